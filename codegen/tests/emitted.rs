@@ -82,6 +82,11 @@ impl<'ast> Visit<'ast> for Operators {
         };
         match path.as_str() {
             p if CONSTRUCTORS.contains(&p) => {}
+            // The module's batched sin_cos: one trig operation per angle.
+            "sin_cos" => match e.args.first() {
+                Some(syn::Expr::Array(a)) if e.args.len() == 1 => self.counts.trig += a.elems.len(),
+                _ => self.other.push("sin_cos without an array literal".to_string()),
+            },
             other => self.other.push(format!("call {other}")),
         }
         syn::visit::visit_expr_call(self, e);
@@ -139,6 +144,10 @@ fn emitted_operators_equal_the_counts_for_every_robot() {
             for item in &m.content.as_ref().unwrap().1 {
                 let syn::Item::Fn(f) = item else { continue };
                 let name = f.sig.ident.to_string();
+                if name == "sin_cos" {
+                    // The batched trig helper (tests/batched_trig.rs), not a counted function.
+                    continue;
+                }
                 let mut ops = Operators::default();
                 ops.visit_block(&f.block);
                 let what = format!("{} {} {name}", path.display(), mode.name());

@@ -100,8 +100,19 @@ fn bench(c: &mut Criterion) {
     });
     g.finish();
 
-    // The floor both codes share: sin_cos of the six joint angles.
+    // sin and cos of the six joint angles: the standard library's, which the
+    // generic recursion calls per link, and the generated module's batched one.
     let mut g = c.benchmark_group("sin_cos");
+    g.bench_function("batched", |b| {
+        b.iter(|| {
+            (0..STATES)
+                .map(|k| {
+                    let (sn, cs) = folded::sin_cos(s.q[k]);
+                    sn.iter().sum::<f64>() + cs.iter().sum::<f64>()
+                })
+                .sum::<f64>()
+        })
+    });
     g.bench_function("six_angles", |b| {
         b.iter(|| {
             (0..STATES)

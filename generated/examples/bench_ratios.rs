@@ -26,13 +26,16 @@ fn main() {
         ("jdot_qdot", "generated_folded", "generic"),
         ("unified", "generated_folded", "generic"),
     ];
-    if let (Some(trig), Some(id)) = (
+    if let (Some(std), Some(batched), Some(id)) = (
         median_ns("sin_cos", "six_angles"),
+        median_ns("sin_cos", "batched"),
         median_ns("inverse_dynamics", "generated_folded"),
     ) {
         println!(
-            "\nsin_cos of the six joint angles: {trig:.1} ns per state, {:.0} % of the generated inverse_dynamics\n",
-            100.0 * trig / id
+            "\nsin and cos of the six joint angles, per state: f64::sin_cos {std:.1} ns (what the generic \
+             recursion calls), the generated batched sin_cos {batched:.1} ns ({:.0} % of the generated \
+             inverse_dynamics)\n",
+            100.0 * batched / id
         );
     }
     println!("| function | generated | ns/call | generic | ns/call | ratio |");

@@ -4,8 +4,11 @@
 //! A node used once, in the same block, is written inline into its user;
 //! every other live operation gets a `let`. Every live node is therefore
 //! written exactly once, so the operators in the emitted Rust are exactly the
-//! counted operations. sin and cos of one angle are one `sin_cos()` call,
-//! named after the joint (`s_elbow`, `c_elbow`) when the angle is that joint's.
+//! counted operations. The sines and cosines of the angles that depend on
+//! the inputs alone (the joint angles) are one call of the module's batched
+//! `sin_cos` at the top, one counted trig operation per angle, named after
+//! the joint (`s_elbow`, `c_elbow`) when the angle is that joint's; any other
+//! angle is a `sin_cos()` (or `sin()`, `cos()`) call where it is needed.
 
 use std::collections::BTreeMap;
 
@@ -30,6 +33,8 @@ pub struct Body {
     pub uses_input: BTreeMap<InputKind, bool>,
     /// Whether `params` is read.
     pub uses_params: bool,
+    /// Whether the module's batched `sin_cos` is called.
+    pub uses_batched_trig: bool,
 }
 
 #[derive(Clone, Copy, PartialEq, PartialOrd)]
@@ -50,6 +55,7 @@ struct Emitter<'a> {
     param_name: ParamName<'a>,
     uses_input: BTreeMap<InputKind, bool>,
     uses_params: bool,
+    uses_batched_trig: bool,
 }
 
 /// Builds the body computing `outputs` (with their labels, used to name them).
@@ -90,6 +96,7 @@ pub fn body(g: &Graph, outputs: &[(String, Id)], joint_names: &[String], param_n
         param_name,
         uses_input: BTreeMap::new(),
         uses_params: false,
+        uses_batched_trig: false,
     };
     for i in 0..n {
         let node = g.nodes()[i];
@@ -141,6 +148,7 @@ pub fn body(g: &Graph, outputs: &[(String, Id)], joint_names: &[String], param_n
         outputs,
         uses_input: e.uses_input,
         uses_params: e.uses_params,
+        uses_batched_trig: e.uses_batched_trig,
     }
 }
 
@@ -193,7 +201,45 @@ impl Emitter<'_> {
             .chain((0..n).filter(|i| !hoisted.contains(i)))
             .collect();
         let trig_section = "sin and cos of the joint angles".to_string();
+        // The hoisted angles, each once, in order: one call of the module's
+        // batched `sin_cos`, a name (or `_` if unused) for each sin and cos.
+        let mut angles: Vec<(Id, Option<Ident>, Option<Ident>)> = Vec::new();
+        for &i in &hoisted {
+            let (Node::Sin(a) | Node::Cos(a)) = self.g.nodes()[i] else {
+                unreachable!("hoisted nodes are sin or cos")
+            };
+            let k = match angles.iter().position(|x| x.0 == a) {
+                Some(k) => k,
+                None => {
+                    angles.push((a, None, None));
+                    angles.len() - 1
+                }
+            };
+            let name = self.names[i].clone();
+            if matches!(self.g.nodes()[i], Node::Sin(_)) {
+                angles[k].1 = name;
+            } else {
+                angles[k].2 = name;
+            }
+        }
+        if !angles.is_empty() {
+            let text = trig_section.clone();
+            out.extend(quote! { #marker!(#text); });
+            let pattern = |name: &Option<Ident>| match name {
+                Some(n) => quote!(#n),
+                None => quote!(_),
+            };
+            let sines = angles.iter().map(|x| pattern(&x.1)).collect::<Vec<_>>();
+            let cosines = angles.iter().map(|x| pattern(&x.2)).collect::<Vec<_>>();
+            let args = angles.iter().map(|x| self.operand(x.0, Prec::Add)).collect::<Vec<_>>();
+            out.extend(quote! { let ([#(#sines),*], [#(#cosines),*]) = sin_cos([#(#args),*]); });
+            self.uses_batched_trig = true;
+            current = Some(trig_section.as_str());
+        }
         for i in order {
+            if hoisted.contains(&i) {
+                continue;
+            }
             let id = Id(i as u32);
             let node = self.g.node(id);
             if self.names[i].is_none() {

@@ -6,6 +6,7 @@
 //! generating twice gives the same bytes.
 
 pub mod body;
+mod trig;
 
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
@@ -137,8 +138,9 @@ fn emit_recorded(robot: &Robot, candidate: &Candidate, functions: Vec<Recorded>,
         pub const DOF: usize = #dof;
 
         /// Arithmetic operations of one generated function, as emitted: `add`
-        /// counts additions and subtractions, `trig` counts `sin_cos` (or `sin`,
-        /// `cos`) calls.
+        /// counts additions and subtractions, `trig` counts the angles whose sine
+        /// and cosine are taken (by [`sin_cos`], or a `sin_cos()`, `sin()` or
+        /// `cos()` call).
         #[derive(Clone, Copy, Debug, PartialEq, Eq)]
         pub struct OpCounts {
             /// Multiplications.
@@ -151,7 +153,7 @@ fn emit_recorded(robot: &Robot, candidate: &Candidate, functions: Vec<Recorded>,
             pub div: usize,
             /// Square roots.
             pub sqrt: usize,
-            /// sin/cos calls.
+            /// Angles whose sine and cosine are taken.
             pub trig: usize,
         }
 
@@ -246,8 +248,14 @@ fn emit_recorded(robot: &Robot, candidate: &Candidate, functions: Vec<Recorded>,
         let d = format!(" Operations of [`{}`]: {}.", rec.function.name(), rec.counts);
         items.extend(quote! { #[doc = #d] pub const #counts_name: OpCounts = #counts; });
     }
+    let mut uses_batched_trig = false;
     for rec in &functions {
-        items.extend(function(rec, n, &joint_names, runtime, &param_ident));
+        let (tokens, batched) = function(rec, n, &joint_names, runtime, &param_ident);
+        items.extend(tokens);
+        uses_batched_trig |= batched;
+    }
+    if uses_batched_trig {
+        items.extend(trig::helper());
     }
 
     let name = format_ident!("{}", robot.name);
@@ -323,7 +331,7 @@ fn function(
     joint_names: &[String],
     runtime: bool,
     param_ident: &dyn Fn(Quantity) -> Ident,
-) -> TokenStream {
+) -> (TokenStream, bool) {
     let b = body::body(&rec.graph, &rec.outputs, joint_names, param_ident);
     let name = format_ident!("{}", rec.function.name());
     let o = &b.outputs;
@@ -422,7 +430,7 @@ fn function(
         }
     ));
     let statements = &b.statements;
-    quote! {
+    let tokens = quote! {
         #docs
         pub fn #name(#(#args),* #params_arg) -> #ret {
             #(let _ = #unused;)*
@@ -430,7 +438,8 @@ fn function(
             #statements
             #value
         }
-    }
+    };
+    (tokens, b.uses_batched_trig)
 }
 
 /// The text of a generated file: an `@generated` header, then the modules.

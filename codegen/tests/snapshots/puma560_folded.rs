@@ -16,8 +16,9 @@ pub mod puma560 {
     /// Number of joints.
     pub const DOF: usize = 6;
     /// Arithmetic operations of one generated function, as emitted: `add`
-    /// counts additions and subtractions, `trig` counts `sin_cos` (or `sin`,
-    /// `cos`) calls.
+    /// counts additions and subtractions, `trig` counts the angles whose sine
+    /// and cosine are taken (by [`sin_cos`], or a `sin_cos()`, `sin()` or
+    /// `cos()` call).
     #[derive(Clone, Copy, Debug, PartialEq, Eq)]
     pub struct OpCounts {
         /// Multiplications.
@@ -30,7 +31,7 @@ pub mod puma560 {
         pub div: usize,
         /// Square roots.
         pub sqrt: usize,
-        /// sin/cos calls.
+        /// Angles whose sine and cosine are taken.
         pub trig: usize,
     }
     /// Orientation and position of the tool frame in the world frame.
@@ -126,12 +127,22 @@ pub mod puma560 {
     /// Operations: 52 mul, 24 add, 3 neg, 6 sin/cos.
     pub fn forward_kinematics(q: &[f64; DOF]) -> Pose {
         // sin and cos of the joint angles
-        let (s_waist, c_waist) = q[0].sin_cos();
-        let (s_shoulder, c_shoulder) = q[1].sin_cos();
-        let (s_elbow, c_elbow) = q[2].sin_cos();
-        let (s_wrist_roll, c_wrist_roll) = q[3].sin_cos();
-        let (s_wrist_bend, c_wrist_bend) = q[4].sin_cos();
-        let (s_wrist_swivel, c_wrist_swivel) = q[5].sin_cos();
+        let (
+            [s_waist,
+            s_shoulder,
+            s_elbow,
+            s_wrist_roll,
+            s_wrist_bend,
+            s_wrist_swivel,
+            ],
+            [c_waist,
+            c_shoulder,
+            c_elbow,
+            c_wrist_roll,
+            c_wrist_bend,
+            c_wrist_swivel,
+            ],
+        ) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
 
         // link 3 (elbow): frame
         let t1 = s_shoulder * 0.4318;
@@ -205,11 +216,20 @@ pub mod puma560 {
     /// Operations: 41 mul, 18 add, 7 neg, 5 sin/cos.
     pub fn jacobian(q: &[f64; DOF]) -> SMatrix<f64, 6, DOF> {
         // sin and cos of the joint angles
-        let (jacobian_3_1, c_waist) = q[0].sin_cos();
-        let (s_shoulder, c_shoulder) = q[1].sin_cos();
-        let (s_elbow, c_elbow) = q[2].sin_cos();
-        let (s_wrist_roll, c_wrist_roll) = q[3].sin_cos();
-        let (s_wrist_bend, c_wrist_bend) = q[4].sin_cos();
+        let (
+            [jacobian_3_1,
+            s_shoulder,
+            s_elbow,
+            s_wrist_roll,
+            s_wrist_bend,
+            ],
+            [c_waist,
+            c_shoulder,
+            c_elbow,
+            c_wrist_roll,
+            c_wrist_bend,
+            ],
+        ) = sin_cos([q[0], q[1], q[2], q[3], q[4]]);
 
         // link 3 (elbow): frame
         let t1 = c_shoulder * 0.4318;
@@ -294,11 +314,20 @@ pub mod puma560 {
     /// Operations: 44 mul, 28 add, 0 neg, 5 sin/cos.
     pub fn tip_velocity(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
         // sin and cos of the joint angles
-        let (s_waist, c_waist) = q[0].sin_cos();
-        let (s_shoulder, c_shoulder) = q[1].sin_cos();
-        let (s_elbow, c_elbow) = q[2].sin_cos();
-        let (s_wrist_roll, c_wrist_roll) = q[3].sin_cos();
-        let (s_wrist_bend, c_wrist_bend) = q[4].sin_cos();
+        let (
+            [s_waist,
+            s_shoulder,
+            s_elbow,
+            s_wrist_roll,
+            s_wrist_bend,
+            ],
+            [c_waist,
+            c_shoulder,
+            c_elbow,
+            c_wrist_roll,
+            c_wrist_bend,
+            ],
+        ) = sin_cos([q[0], q[1], q[2], q[3], q[4]]);
 
         // link 3 (elbow): frame
         let t1 = c_shoulder * 0.4318;
@@ -357,11 +386,20 @@ pub mod puma560 {
     /// Operations: 71 mul, 45 add, 1 neg, 5 sin/cos.
     pub fn jdot_qdot(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
         // sin and cos of the joint angles
-        let (s_waist, c_waist) = q[0].sin_cos();
-        let (s_shoulder, c_shoulder) = q[1].sin_cos();
-        let (s_elbow, c_elbow) = q[2].sin_cos();
-        let (s_wrist_roll, c_wrist_roll) = q[3].sin_cos();
-        let (s_wrist_bend, c_wrist_bend) = q[4].sin_cos();
+        let (
+            [s_waist,
+            s_shoulder,
+            s_elbow,
+            s_wrist_roll,
+            s_wrist_bend,
+            ],
+            [c_waist,
+            c_shoulder,
+            c_elbow,
+            c_wrist_roll,
+            c_wrist_bend,
+            ],
+        ) = sin_cos([q[0], q[1], q[2], q[3], q[4]]);
 
         // link 3 (elbow): frame
         let t1 = c_shoulder * 0.4318;
@@ -466,12 +504,22 @@ pub mod puma560 {
         wrench: &[f64; 6],
     ) -> SVector<f64, DOF> {
         // sin and cos of the joint angles
-        let (s_waist, c_waist) = q[0].sin_cos();
-        let (s_shoulder, c_shoulder) = q[1].sin_cos();
-        let (s_elbow, c_elbow) = q[2].sin_cos();
-        let (s_wrist_roll, c_wrist_roll) = q[3].sin_cos();
-        let (s_wrist_bend, c_wrist_bend) = q[4].sin_cos();
-        let (s_wrist_swivel, c_wrist_swivel) = q[5].sin_cos();
+        let (
+            [s_waist,
+            s_shoulder,
+            s_elbow,
+            s_wrist_roll,
+            s_wrist_bend,
+            s_wrist_swivel,
+            ],
+            [c_waist,
+            c_shoulder,
+            c_elbow,
+            c_wrist_roll,
+            c_wrist_bend,
+            c_wrist_swivel,
+            ],
+        ) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
 
         // link 1 (waist): forward recursion
         let t1 = wrench[0] * c_waist + wrench[1] * s_waist;
@@ -706,10 +754,18 @@ pub mod puma560 {
     /// Operations: 107 mul, 100 add, 1 neg, 4 sin/cos.
     pub fn mass_matrix(q: &[f64; DOF]) -> SMatrix<f64, DOF, DOF> {
         // sin and cos of the joint angles
-        let (s_shoulder, c_shoulder) = q[1].sin_cos();
-        let (s_elbow, c_elbow) = q[2].sin_cos();
-        let (s_wrist_roll, c_wrist_roll) = q[3].sin_cos();
-        let (s_wrist_bend, c_wrist_bend) = q[4].sin_cos();
+        let (
+            [s_shoulder,
+            s_elbow,
+            s_wrist_roll,
+            s_wrist_bend,
+            ],
+            [c_shoulder,
+            c_elbow,
+            c_wrist_roll,
+            c_wrist_bend,
+            ],
+        ) = sin_cos([q[1], q[2], q[3], q[4]]);
 
         // link 5 (wrist_bend): composite inertia
         let t1 = (c_wrist_bend * c_wrist_bend - s_wrist_bend * s_wrist_bend)
@@ -842,12 +898,22 @@ pub mod puma560 {
         wrench: &[f64; 6],
     ) -> Unified {
         // sin and cos of the joint angles
-        let (jacobian_3_1, c_waist) = q[0].sin_cos();
-        let (s_shoulder, c_shoulder) = q[1].sin_cos();
-        let (s_elbow, c_elbow) = q[2].sin_cos();
-        let (s_wrist_roll, c_wrist_roll) = q[3].sin_cos();
-        let (s_wrist_bend, c_wrist_bend) = q[4].sin_cos();
-        let (s_wrist_swivel, c_wrist_swivel) = q[5].sin_cos();
+        let (
+            [jacobian_3_1,
+            s_shoulder,
+            s_elbow,
+            s_wrist_roll,
+            s_wrist_bend,
+            s_wrist_swivel,
+            ],
+            [c_waist,
+            c_shoulder,
+            c_elbow,
+            c_wrist_roll,
+            c_wrist_bend,
+            c_wrist_swivel,
+            ],
+        ) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
 
         // link 2 (shoulder): frame
         let jacobian_4_1 = -c_waist;
@@ -1408,5 +1474,69 @@ pub mod puma560 {
                 ]),
             ),
         }
+    }
+    /// Sine and cosine of every angle (rad): `(sin, cos)` element by element.
+    ///
+    /// The functions of this module take the sines and cosines of their joint angles from one call of
+    /// this. Each angle is reduced by the nearest multiple k of pi/2 (pi/2 in three parts, the first two
+    /// exact in products with k), fdlibm's minimax polynomials give sin and cos of the remainder on
+    /// [-pi/4, pi/4], and k mod 4 picks and signs them: the same branch-free steps for every element,
+    /// which the compiler evaluates several angles at a time. The two leading parts of pi/2 have 33
+    /// significant bits, so their products with k (|k| < 2^19) are exact. The results are within one
+    /// unit in the last place of `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured
+    /// by symdyn's tests); larger angles, infinities and NaN are passed to `f64::sin_cos`.
+    pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+        // adding SHIFT = 1.5 * 2^52 rounds to an integer
+        const SHIFT: f64 = 6.755399441055744e15;
+
+        // beyond LIMIT, products with k are inexact
+        const LIMIT: f64 = 524288.0;
+
+        // pi/2 = PIO2_1 + PIO2_2 + PIO2_3
+        const PIO2_1: f64 = 1.5707963267341256e0;
+        const PIO2_2: f64 = 6.077100506303966e-11;
+        const PIO2_3: f64 = 2.0222662487959506e-21;
+
+        // fdlibm's minimax coefficients, |r| <= pi/4
+        const S1: f64 = -1.6666666666666632e-1;
+        const S2: f64 = 8.33333333332249e-3;
+        const S3: f64 = -1.984126982985795e-4;
+        const S4: f64 = 2.7557313707070068e-6;
+        const S5: f64 = -2.5050760253406863e-8;
+        const S6: f64 = 1.58969099521155e-10;
+        const C1: f64 = 4.16666666666666e-2;
+        const C2: f64 = -1.388888888887411e-3;
+        const C3: f64 = 2.480158728947673e-5;
+        const C4: f64 = -2.7557314351390663e-7;
+        const C5: f64 = 2.087572321298175e-9;
+        const C6: f64 = -1.1359647557788195e-11;
+        if !x.iter().all(|v| v.abs() <= LIMIT) {
+            return (x.map(f64::sin), x.map(f64::cos));
+        }
+        let mut sin = [0.0; N];
+        let mut cos = [0.0; N];
+        for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {
+            // x = k pi/2 + r with |r| <= pi/4
+            let t = x * ::core::f64::consts::FRAC_2_PI + SHIFT;
+            let k = t - SHIFT;
+            let quadrant = t.to_bits();
+            let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
+
+            // sin r and cos r
+            let z = r * r;
+            let sin_r = r
+                + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+            let half = 0.5 * z;
+            let w = 1.0 - half;
+            let cos_r = w
+                + (((1.0 - w) - half)
+                    + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
+
+            // k mod 4 picks and signs them
+            let (s, c) = if quadrant & 1 == 0 { (sin_r, cos_r) } else { (cos_r, sin_r) };
+            *sin = f64::from_bits(s.to_bits() ^ ((quadrant & 2) << 62));
+            *cos = f64::from_bits(c.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62));
+        }
+        (sin, cos)
     }
 }

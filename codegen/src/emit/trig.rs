@@ -1,0 +1,119 @@
+//! The batched `sin_cos` every generated module carries (when one of its
+//! functions has a joint angle): the sines and cosines of all joint angles of
+//! a function in one call, evaluated the same way for every element so the
+//! compiler packs several angles into each SIMD instruction.
+//!
+//! Method (Cody-Waite reduction, fdlibm's kernels): x = k pi/2 + r with k the
+//! nearest integer to x 2/pi and |r| <= pi/4; pi/2 is split in three parts, the
+//! first two of 33 significant bits so that their products with k (|k| < 2^19)
+//! are exact; sin r and cos r are fdlibm's minimax polynomials (k_sin.c and
+//! k_cos.c of fdlibm 5.3, Sun Microsystems 1993; the split of pi/2 from its
+//! e_rem_pio2.c), and k mod 4 picks and signs them. Angles beyond 2^19 rad,
+//! infinities and NaN take `f64::sin_cos`. Accuracy against `f64::sin_cos`
+//! (tests/batched_trig.rs): within 1 ulp for |x| <= 100, 2 ulps up to 2^19.
+
+use proc_macro2::TokenStream;
+
+/// 1.5 * 2^52: adding it rounds to an integer and leaves that integer in the
+/// low bits of the significand.
+const SHIFT: f64 = 6755399441055744.0;
+// The constants by their bits, as fdlibm's sources list them (high and low
+// 32-bit words), so each can be checked against k_sin.c, k_cos.c and
+// e_rem_pio2.c.
+/// pi/2 = PIO2_1 + PIO2_2 + PIO2_3 (fdlibm's pio2_1, pio2_2, pio2_2t).
+const PIO2_1: f64 = f64::from_bits(0x3FF921FB_54400000);
+const PIO2_2: f64 = f64::from_bits(0x3DD0B461_1A600000);
+const PIO2_3: f64 = f64::from_bits(0x3BA3198A_2E037073);
+/// sin r = r + S1 r^3 + ... + S6 r^13 on |r| <= pi/4 (fdlibm k_sin.c).
+const S: [f64; 6] = [
+    f64::from_bits(0xBFC55555_55555549),
+    f64::from_bits(0x3F811111_1110F8A6),
+    f64::from_bits(0xBF2A01A0_19C161D5),
+    f64::from_bits(0x3EC71DE3_57B1FE7D),
+    f64::from_bits(0xBE5AE5E6_8A2B9CEB),
+    f64::from_bits(0x3DE5D93A_5ACFD57C),
+];
+/// cos r = 1 - r^2/2 + C1 r^4 + ... + C6 r^14 on |r| <= pi/4 (fdlibm k_cos.c).
+const C: [f64; 6] = [
+    f64::from_bits(0x3FA55555_5555554C),
+    f64::from_bits(0xBF56C16C_16C15177),
+    f64::from_bits(0x3EFA01A0_19CB1590),
+    f64::from_bits(0xBE927E4F_809C52AD),
+    f64::from_bits(0x3E21EE9E_BDB4B1C4),
+    f64::from_bits(0xBDA8FAE9_BE8838D4),
+];
+
+/// The shortest scientific literal that reads back as `v`.
+fn lit(v: f64) -> String {
+    format!("{v:e}")
+}
+
+/// The helper's item.
+pub fn helper() -> TokenStream {
+    let constants = |prefix: &str, values: &[f64; 6]| {
+        values
+            .iter()
+            .enumerate()
+            .map(|(k, v)| format!("const {prefix}{}: f64 = {};", k + 1, lit(*v)))
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    let marker = super::body::SECTION_MARKER;
+    let source = format!(
+        r#"
+        /// Sine and cosine of every angle (rad): `(sin, cos)` element by element.
+        ///
+        /// The functions of this module take the sines and cosines of their joint angles from one call of
+        /// this. Each angle is reduced by the nearest multiple k of pi/2 (pi/2 in three parts, the first two
+        /// exact in products with k), fdlibm's minimax polynomials give sin and cos of the remainder on
+        /// [-pi/4, pi/4], and k mod 4 picks and signs them: the same branch-free steps for every element,
+        /// which the compiler evaluates several angles at a time. The two leading parts of pi/2 have 33
+        /// significant bits, so their products with k (|k| < 2^19) are exact. The results are within one
+        /// unit in the last place of `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured
+        /// by symdyn's tests); larger angles, infinities and NaN are passed to `f64::sin_cos`.
+        pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {{
+            {marker}!("adding SHIFT = 1.5 * 2^52 rounds to an integer");
+            const SHIFT: f64 = {shift};
+            {marker}!("beyond LIMIT, products with k are inexact");
+            const LIMIT: f64 = 524288.0;
+            {marker}!("pi/2 = PIO2_1 + PIO2_2 + PIO2_3");
+            const PIO2_1: f64 = {p1};
+            const PIO2_2: f64 = {p2};
+            const PIO2_3: f64 = {p3};
+            {marker}!("fdlibm's minimax coefficients, |r| <= pi/4");
+            {s}
+            {c}
+            if !x.iter().all(|v| v.abs() <= LIMIT) {{
+                return (x.map(f64::sin), x.map(f64::cos));
+            }}
+            let mut sin = [0.0; N];
+            let mut cos = [0.0; N];
+            for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {{
+                {marker}!("x = k pi/2 + r with |r| <= pi/4");
+                let t = x * ::core::f64::consts::FRAC_2_PI + SHIFT;
+                let k = t - SHIFT;
+                let quadrant = t.to_bits();
+                let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
+                {marker}!("sin r and cos r");
+                let z = r * r;
+                let sin_r = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+                let half = 0.5 * z;
+                let w = 1.0 - half;
+                let cos_r = w + (((1.0 - w) - half) + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
+                {marker}!("k mod 4 picks and signs them");
+                let (s, c) = if quadrant & 1 == 0 {{ (sin_r, cos_r) }} else {{ (cos_r, sin_r) }};
+                *sin = f64::from_bits(s.to_bits() ^ ((quadrant & 2) << 62));
+                *cos = f64::from_bits(c.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62));
+            }}
+            (sin, cos)
+        }}
+        "#,
+        shift = lit(SHIFT),
+        p1 = lit(PIO2_1),
+        p2 = lit(PIO2_2),
+        p3 = lit(PIO2_3),
+        s = constants("S", &S),
+        c = constants("C", &C),
+    );
+    source.parse().expect("the sin_cos template is Rust")
+}
