@@ -82,9 +82,12 @@ impl<'ast> Visit<'ast> for Operators {
         };
         match path.as_str() {
             p if CONSTRUCTORS.contains(&p) => {}
-            // The module's batched sin_cos: one trig operation per angle.
+            // The module's batched sin_cos: one trig operation per angle (a
+            // literal is the padding to an even count, not an angle).
             "sin_cos" => match e.args.first() {
-                Some(syn::Expr::Array(a)) if e.args.len() == 1 => self.counts.trig += a.elems.len(),
+                Some(syn::Expr::Array(a)) if e.args.len() == 1 => {
+                    self.counts.trig += a.elems.iter().filter(|x| !matches!(x, syn::Expr::Lit(_))).count()
+                }
                 _ => self.other.push("sin_cos without an array literal".to_string()),
             },
             other => self.other.push(format!("call {other}")),

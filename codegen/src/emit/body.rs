@@ -229,9 +229,16 @@ impl Emitter<'_> {
                 Some(n) => quote!(#n),
                 None => quote!(_),
             };
-            let sines = angles.iter().map(|x| pattern(&x.1)).collect::<Vec<_>>();
-            let cosines = angles.iter().map(|x| pattern(&x.2)).collect::<Vec<_>>();
-            let args = angles.iter().map(|x| self.operand(x.0, Prec::Add)).collect::<Vec<_>>();
+            let mut sines = angles.iter().map(|x| pattern(&x.1)).collect::<Vec<_>>();
+            let mut cosines = angles.iter().map(|x| pattern(&x.2)).collect::<Vec<_>>();
+            let mut args = angles.iter().map(|x| self.operand(x.0, Prec::Add)).collect::<Vec<_>>();
+            // An even number of angles: the compiler vectorizes `sin_cos`'s
+            // loop two lanes at a time, and leaves an odd count's loop scalar.
+            if args.len() % 2 == 1 {
+                args.push(quote!(0.0));
+                sines.push(quote!(_));
+                cosines.push(quote!(_));
+            }
             out.extend(quote! { let ([#(#sines),*], [#(#cosines),*]) = sin_cos([#(#args),*]); });
             self.uses_batched_trig = true;
             current = Some(trig_section.as_str());

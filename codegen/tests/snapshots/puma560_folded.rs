@@ -222,14 +222,16 @@ pub mod puma560 {
             s_elbow,
             s_wrist_roll,
             s_wrist_bend,
+            _,
             ],
             [c_waist,
             c_shoulder,
             c_elbow,
             c_wrist_roll,
             c_wrist_bend,
+            _,
             ],
-        ) = sin_cos([q[0], q[1], q[2], q[3], q[4]]);
+        ) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
 
         // link 3 (elbow): frame
         let t1 = c_shoulder * 0.4318;
@@ -320,14 +322,16 @@ pub mod puma560 {
             s_elbow,
             s_wrist_roll,
             s_wrist_bend,
+            _,
             ],
             [c_waist,
             c_shoulder,
             c_elbow,
             c_wrist_roll,
             c_wrist_bend,
+            _,
             ],
-        ) = sin_cos([q[0], q[1], q[2], q[3], q[4]]);
+        ) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
 
         // link 3 (elbow): frame
         let t1 = c_shoulder * 0.4318;
@@ -392,14 +396,16 @@ pub mod puma560 {
             s_elbow,
             s_wrist_roll,
             s_wrist_bend,
+            _,
             ],
             [c_waist,
             c_shoulder,
             c_elbow,
             c_wrist_roll,
             c_wrist_bend,
+            _,
             ],
-        ) = sin_cos([q[0], q[1], q[2], q[3], q[4]]);
+        ) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
 
         // link 3 (elbow): frame
         let t1 = c_shoulder * 0.4318;
@@ -1481,10 +1487,13 @@ pub mod puma560 {
     /// this. Each angle is reduced by the nearest multiple k of pi/2 (pi/2 in three parts, the first two
     /// exact in products with k), fdlibm's minimax polynomials give sin and cos of the remainder on
     /// [-pi/4, pi/4], and k mod 4 picks and signs them: the same branch-free steps for every element,
-    /// which the compiler evaluates several angles at a time. The two leading parts of pi/2 have 33
+    /// which the compiler evaluates several angles at a time (two per SSE2 instruction; the functions
+    /// here pass an even number of angles, padding with 0.0, since an odd count's loop stays
+    /// scalar). The two leading parts of pi/2 have 33
     /// significant bits, so their products with k (|k| < 2^19) are exact. The results are within one
     /// unit in the last place of `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured
     /// by symdyn's tests); larger angles, infinities and NaN are passed to `f64::sin_cos`.
+    #[inline(always)]
     pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
         // adding SHIFT = 1.5 * 2^52 rounds to an integer
         const SHIFT: f64 = 6.755399441055744e15;

@@ -127,12 +127,13 @@ pub mod stanford {
     /// Operations: 43 mul, 19 add, 1 neg, 5 sin/cos.
     pub fn forward_kinematics(q: &[f64; DOF]) -> Pose {
         // sin and cos of the joint angles
-        let ([s_j1, s_j2, s_j4, s_j5, s_j6], [c_j1, c_j2, c_j4, c_j5, c_j6]) = sin_cos([
+        let ([s_j1, s_j2, s_j4, s_j5, s_j6, _], [c_j1, c_j2, c_j4, c_j5, c_j6, _]) = sin_cos([
             q[0],
             q[1],
             q[3],
             q[4],
             q[5],
+            0.0,
         ]);
 
         // link 2 (j2): frame
@@ -408,12 +409,13 @@ pub mod stanford {
         wrench: &[f64; 6],
     ) -> SVector<f64, DOF> {
         // sin and cos of the joint angles
-        let ([s_j1, s_j2, s_j4, s_j5, s_j6], [c_j1, c_j2, c_j4, c_j5, c_j6]) = sin_cos([
+        let ([s_j1, s_j2, s_j4, s_j5, s_j6, _], [c_j1, c_j2, c_j4, c_j5, c_j6, _]) = sin_cos([
             q[0],
             q[1],
             q[3],
             q[4],
             q[5],
+            0.0,
         ]);
 
         // link 1 (j1): forward recursion
@@ -615,7 +617,12 @@ pub mod stanford {
     /// Operations: 76 mul, 72 add, 7 neg, 3 sin/cos.
     pub fn mass_matrix(q: &[f64; DOF]) -> SMatrix<f64, DOF, DOF> {
         // sin and cos of the joint angles
-        let ([s_j2, s_j4, s_j5], [c_j2, c_j4, c_j5]) = sin_cos([q[1], q[3], q[4]]);
+        let ([s_j2, s_j4, s_j5, _], [c_j2, c_j4, c_j5, _]) = sin_cos([
+            q[1],
+            q[3],
+            q[4],
+            0.0,
+        ]);
 
         // link 5 (j5): composite inertia
         let t1 = (c_j5 * c_j5 - s_j5 * s_j5) * 0.6236564149999999;
@@ -735,14 +742,16 @@ pub mod stanford {
             s_j4,
             s_j5,
             s_j6,
+            _,
             ],
             [jacobian_4_1,
             jacobian_2_2,
             c_j4,
             c_j5,
             c_j6,
+            _,
             ],
-        ) = sin_cos([q[0], q[1], q[3], q[4], q[5]]);
+        ) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
 
         // link 1 (j1): frame
         let jacobian_3_1 = -s_j1;
@@ -1197,10 +1206,13 @@ pub mod stanford {
     /// this. Each angle is reduced by the nearest multiple k of pi/2 (pi/2 in three parts, the first two
     /// exact in products with k), fdlibm's minimax polynomials give sin and cos of the remainder on
     /// [-pi/4, pi/4], and k mod 4 picks and signs them: the same branch-free steps for every element,
-    /// which the compiler evaluates several angles at a time. The two leading parts of pi/2 have 33
+    /// which the compiler evaluates several angles at a time (two per SSE2 instruction; the functions
+    /// here pass an even number of angles, padding with 0.0, since an odd count's loop stays
+    /// scalar). The two leading parts of pi/2 have 33
     /// significant bits, so their products with k (|k| < 2^19) are exact. The results are within one
     /// unit in the last place of `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured
     /// by symdyn's tests); larger angles, infinities and NaN are passed to `f64::sin_cos`.
+    #[inline(always)]
     pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
         // adding SHIFT = 1.5 * 2^52 rounds to an integer
         const SHIFT: f64 = 6.755399441055744e15;

@@ -370,12 +370,13 @@ pub mod stanford {
         let _ = params;
 
         // sin and cos of the joint angles
-        let ([s_j1, s_j2, s_j4, s_j5, s_j6], [c_j1, c_j2, c_j4, c_j5, c_j6]) = sin_cos([
+        let ([s_j1, s_j2, s_j4, s_j5, s_j6, _], [c_j1, c_j2, c_j4, c_j5, c_j6, _]) = sin_cos([
             q[0],
             q[1],
             q[3],
             q[4],
             q[5],
+            0.0,
         ]);
 
         // link 2 (j2): frame
@@ -666,12 +667,13 @@ pub mod stanford {
         params: &Params,
     ) -> SVector<f64, DOF> {
         // sin and cos of the joint angles
-        let ([s_j1, s_j2, s_j4, s_j5, s_j6], [c_j1, c_j2, c_j4, c_j5, c_j6]) = sin_cos([
+        let ([s_j1, s_j2, s_j4, s_j5, s_j6, _], [c_j1, c_j2, c_j4, c_j5, c_j6, _]) = sin_cos([
             q[0],
             q[1],
             q[3],
             q[4],
             q[5],
+            0.0,
         ]);
         let t1 = params.j2_com_y + 0.154;
 
@@ -1071,14 +1073,16 @@ pub mod stanford {
             s_j4,
             s_j5,
             s_j6,
+            _,
             ],
             [jacobian_4_1,
             jacobian_2_2,
             c_j4,
             c_j5,
             c_j6,
+            _,
             ],
-        ) = sin_cos([q[0], q[1], q[3], q[4], q[5]]);
+        ) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
         let t1 = params.j2_com_y + 0.154;
 
         // link 1 (j1): frame
@@ -1608,10 +1612,13 @@ pub mod stanford {
     /// this. Each angle is reduced by the nearest multiple k of pi/2 (pi/2 in three parts, the first two
     /// exact in products with k), fdlibm's minimax polynomials give sin and cos of the remainder on
     /// [-pi/4, pi/4], and k mod 4 picks and signs them: the same branch-free steps for every element,
-    /// which the compiler evaluates several angles at a time. The two leading parts of pi/2 have 33
+    /// which the compiler evaluates several angles at a time (two per SSE2 instruction; the functions
+    /// here pass an even number of angles, padding with 0.0, since an odd count's loop stays
+    /// scalar). The two leading parts of pi/2 have 33
     /// significant bits, so their products with k (|k| < 2^19) are exact. The results are within one
     /// unit in the last place of `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured
     /// by symdyn's tests); larger angles, infinities and NaN are passed to `f64::sin_cos`.
+    #[inline(always)]
     pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
         // adding SHIFT = 1.5 * 2^52 rounds to an integer
         const SHIFT: f64 = 6.755399441055744e15;
