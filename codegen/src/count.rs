@@ -7,7 +7,9 @@ use crate::symbolic::{Graph, Id, Node};
 /// Arithmetic operations of one function.
 ///
 /// `add` counts additions and subtractions together (as the thesis's "Add."
-/// column does); `trig` counts calls of `sin_cos`/`sin`/`cos` (one per angle).
+/// column does); `trig` counts the angles whose sine and cosine are taken
+/// (the generated code takes those of the joint angles in one batched
+/// `sin_cos` call).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct OpCounts {
     /// Multiplications.
@@ -20,7 +22,7 @@ pub struct OpCounts {
     pub div: usize,
     /// Square roots.
     pub sqrt: usize,
-    /// sin/cos calls (a sin and cos of the same angle are one `sin_cos` call).
+    /// Angles whose sine and cosine are taken (both of one angle count once).
     pub trig: usize,
 }
 

@@ -869,7 +869,7 @@ pub fn markdown(t: &Tables) -> String {
     let mut s = String::new();
     s.push_str(
         "Counts are multiplications / additions (additions and subtractions together, as the thesis counts); \
-         negations are listed separately in the first table; sin/cos calls in the `trig` columns. No division \
+         negations are listed separately in the first table; the `trig` columns count the angles whose sine and cosine are taken. No division \
          or square root occurs in any of these computations (they would be shown beside the counts).\n",
     );
     for r in &t.robots {
