@@ -5,55 +5,20 @@
 //!
 //! Run: `cargo bench -p symdyn-generated --bench generated_vs_generic`; the
 //! ratios in the README come from `cargo run -p symdyn-generated --example bench_ratios`
-//! reading criterion's estimates of that run.
+//! reading criterion's estimates of that run. `--example bench_interleaved`
+//! times the same pairs interleaved, round by round (robust to a shared
+//! machine's drift); the states and the model are shared with it
+//! (examples/common).
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use symdyn::algorithms::{Model, Wrench, jacobian, luh, unified};
-use symdyn::{FramedRobot, Robot};
+use symdyn::algorithms::{Wrench, jacobian, luh, unified};
 use symdyn_generated::{folded::puma560 as folded, runtime::puma560 as runtime};
 
-const STATES: usize = 1000;
-
-struct States {
-    q: Vec<[f64; 6]>,
-    qd: Vec<[f64; 6]>,
-    qdd: Vec<[f64; 6]>,
-    w: Vec<[f64; 6]>,
-}
-
-fn states() -> States {
-    // SplitMix64, fixed seed.
-    let mut s = 0x1234_5678_9abc_def0u64;
-    let mut next = move |lo: f64, hi: f64| {
-        s = s.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = s;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        lo + (hi - lo) * (((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64)
-    };
-    let mut six = |lo, hi| std::array::from_fn(|_| next(lo, hi));
-    let mut out = States {
-        q: vec![],
-        qd: vec![],
-        qdd: vec![],
-        w: vec![],
-    };
-    for _ in 0..STATES {
-        out.q.push(six(-3.0, 3.0));
-        out.qd.push(six(-2.0, 2.0));
-        out.qdd.push(six(-5.0, 5.0));
-        out.w.push(six(-20.0, 20.0));
-    }
-    out
-}
-
-fn model() -> Model<f64> {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/puma560.yaml");
-    let robot = Robot::from_yaml_file(path).expect("robots/puma560.yaml");
-    Model::numeric(&FramedRobot::as_written(&robot))
-}
+#[path = "../examples/common/mod.rs"]
+mod common;
+use common::{STATES, model, states};
 
 fn bench(c: &mut Criterion) {
     let s = states();
