@@ -184,8 +184,8 @@ impl Emitter<'_> {
         let marker = Ident::new(SECTION_MARKER, Span::call_site());
         let n = self.g.nodes().len();
         let mut done_trig = vec![false; n];
-        // sin/cos of the joint angles come first, before any other value is live
-        // (a libm call clobbers every floating-point register).
+        // sin/cos of the joint angles come first, in one batched call, before
+        // any other value is live.
         let leaf_only = |id: Id| {
             let node = self.g.node(id);
             node.is_leaf() || (self.names[id.index()].is_none() && node.children().all(|c| self.g.node(c).is_leaf()))
@@ -195,12 +195,7 @@ impl Emitter<'_> {
                 self.names[i].is_some() && matches!(self.g.nodes()[i], Node::Sin(a) | Node::Cos(a) if leaf_only(a))
             })
             .collect();
-        let order: Vec<usize> = hoisted
-            .iter()
-            .copied()
-            .chain((0..n).filter(|i| !hoisted.contains(i)))
-            .collect();
-        let trig_section = "sin and cos of the joint angles".to_string();
+        let trig_section = "sin and cos of the joint angles";
         // The hoisted angles, each once, in order: one call of the module's
         // batched `sin_cos`, a name (or `_` if unused) for each sin and cos.
         let mut angles: Vec<(Id, Option<Ident>, Option<Ident>)> = Vec::new();
@@ -223,8 +218,7 @@ impl Emitter<'_> {
             }
         }
         if !angles.is_empty() {
-            let text = trig_section.clone();
-            out.extend(quote! { #marker!(#text); });
+            out.extend(quote! { #marker!(#trig_section); });
             let pattern = |name: &Option<Ident>| match name {
                 Some(n) => quote!(#n),
                 None => quote!(_),
@@ -241,22 +235,15 @@ impl Emitter<'_> {
             }
             out.extend(quote! { let ([#(#sines),*], [#(#cosines),*]) = sin_cos([#(#args),*]); });
             self.uses_batched_trig = true;
-            current = Some(trig_section.as_str());
+            current = Some(trig_section);
         }
-        for i in order {
-            if hoisted.contains(&i) {
-                continue;
-            }
+        for i in (0..n).filter(|i| !hoisted.contains(i)) {
             let id = Id(i as u32);
             let node = self.g.node(id);
             if self.names[i].is_none() {
                 continue;
             }
-            let section = if hoisted.contains(&i) {
-                trig_section.as_str()
-            } else {
-                self.g.section(id)
-            };
+            let section = self.g.section(id);
             if current != Some(section) && !section.is_empty() {
                 let text = section.to_string();
                 out.extend(quote! { #marker!(#text); });
