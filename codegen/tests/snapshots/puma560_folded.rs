@@ -16,9 +16,9 @@ pub mod puma560 {
     /// Number of joints.
     pub const DOF: usize = 6;
     /// Arithmetic operations of one generated function, as emitted: `add`
-    /// counts additions and subtractions, `trig` counts the angles whose sine
-    /// and cosine are taken (by [`sin_cos`], or a `sin_cos()`, `sin()` or
-    /// `cos()` call).
+    /// counts additions and subtractions, `trig` counts the angles whose
+    /// sine and cosine are taken (by the module's batched `sin_cos`, or a
+    /// `sin_cos()`, `sin()` or `cos()` call).
     #[derive(Clone, Copy, Debug, PartialEq, Eq)]
     pub struct OpCounts {
         /// Multiplications.
