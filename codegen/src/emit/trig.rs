@@ -7,7 +7,7 @@
 //! nearest integer to x 2/pi and |r| <= pi/4; pi/2 is split in three parts, the
 //! first two of 33 significant bits so that their products with k (|k| < 2^19)
 //! are exact; sin r and cos r are fdlibm's minimax polynomials (k_sin.c and
-//! k_cos.c of fdlibm 5.3, Sun Microsystems 1993; the split of pi/2 from its
+//! k_cos.c of fdlibm, Sun Microsystems, 1993; the split of pi/2 from its
 //! e_rem_pio2.c), and k mod 4 picks and signs them. Angles beyond 2^19 rad,
 //! infinities and NaN take `f64::sin_cos`. Accuracy against `f64::sin_cos`
 //! (tests/batched_trig.rs): within 1 ulp for |x| <= 100, 2 ulps up to 2^19.
