@@ -4,6 +4,10 @@
 //! ranges, angles at and next to multiples of pi/2, the fast path's limit,
 //! non-finite input, and every array length used.
 
+#[path = "../codegen/tests/common/mod.rs"]
+mod common;
+
+use common::Rng;
 use symdyn_generated::folded::puma560::sin_cos;
 
 /// Error of `got` against `want` in units of `want`'s last place (at least the
@@ -14,18 +18,6 @@ fn ulps(got: f64, want: f64) -> f64 {
         f64::from_bits(v.to_bits() + 1) - v
     };
     (got - want).abs() / ulp(want)
-}
-
-/// Uniform numbers in [-1, 1) (SplitMix64).
-fn uniform(seed: u64) -> impl FnMut() -> f64 {
-    let mut s = seed;
-    move || {
-        s = s.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = s;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        2.0 * (((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64) - 1.0
-    }
 }
 
 /// The worst error in ulps of sin and cos over `angles`, six at a time.
@@ -56,8 +48,7 @@ fn random_angles_are_within_two_ulps_of_std() {
         .into_iter()
         .enumerate()
     {
-        let mut u = uniform(k as u64 + 1);
-        let angles: Vec<f64> = (0..600_000).map(|_| scale * u()).collect();
+        let angles = Rng::new(k as u64 + 1).vec(600_000, -scale, scale);
         let (s, c, at) = worst(&angles);
         eprintln!("|x| <= {scale}: worst sin {s:.3} ulps, cos {c:.3} ulps");
         let bound = if k == 0 { 1.0 } else { 2.0 };
@@ -123,8 +114,8 @@ fn exact_values_and_the_fallback_path() {
 
 #[test]
 fn every_array_length_gives_the_same_values() {
-    let mut u = uniform(99);
-    let x: [f64; 7] = std::array::from_fn(|_| 7.0 * u());
+    let mut rng = Rng::new(99);
+    let x: [f64; 7] = std::array::from_fn(|_| rng.uniform(-7.0, 7.0));
     let one: Vec<(f64, f64)> = x
         .iter()
         .map(|&v| {
