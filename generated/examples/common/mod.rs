@@ -1,50 +1,142 @@
-//! What the criterion bench and the interleaved example share: the PUMA 560
-//! model for the generic recursion and one fixed array of random states.
+//! What the criterion bench and the interleaved example share: one fixed
+//! array of random PUMA 560 states, the model for the generic recursion, and
+//! each timed function applied to one state with every output summed (so
+//! nothing is optimised away).
 
-use symdyn::algorithms::Model;
+use std::hint::black_box;
+
+use symdyn::algorithms::{Model, Wrench, jacobian, luh, unified};
 use symdyn::{FramedRobot, Robot};
+use symdyn_generated::{folded::puma560 as folded, runtime::puma560 as runtime};
+
+#[path = "../../../codegen/tests/common/mod.rs"]
+mod support;
+
+/// One timed batch of one function, as the harnesses hold it.
+pub type Batch<'a> = &'a dyn Fn() -> f64;
 
 /// States per timed batch.
 pub const STATES: usize = 1000;
 
-/// Joint positions, velocities, accelerations and tip wrenches, `STATES` of each.
-pub struct States {
-    pub q: Vec<[f64; 6]>,
-    pub qd: Vec<[f64; 6]>,
-    pub qdd: Vec<[f64; 6]>,
-    pub w: Vec<[f64; 6]>,
+/// The states, the generic model and the runtime parameters.
+pub struct Workload {
+    q: Vec<[f64; 6]>,
+    qd: Vec<[f64; 6]>,
+    qdd: Vec<[f64; 6]>,
+    w: Vec<[f64; 6]>,
+    model: Model<f64>,
+    params: runtime::Params,
 }
 
-/// The same states every run (SplitMix64, fixed seed): q in [-3, 3] rad, qd in
-/// [-2, 2] rad/s, qdd in [-5, 5] rad/s^2, wrench entries in [-20, 20].
-pub fn states() -> States {
-    let mut s = 0x1234_5678_9abc_def0u64;
-    let mut next = move |lo: f64, hi: f64| {
-        s = s.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = s;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        lo + (hi - lo) * (((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64)
-    };
-    let mut six = |lo, hi| std::array::from_fn(|_| next(lo, hi));
-    let mut out = States {
-        q: vec![],
-        qd: vec![],
-        qdd: vec![],
-        w: vec![],
-    };
-    for _ in 0..STATES {
-        out.q.push(six(-3.0, 3.0));
-        out.qd.push(six(-2.0, 2.0));
-        out.qdd.push(six(-5.0, 5.0));
-        out.w.push(six(-20.0, 20.0));
+impl Workload {
+    /// The same states every run (the tests' SplitMix64, fixed seed): q in
+    /// [-3, 3] rad, qd in [-2, 2] rad/s, qdd in [-5, 5] rad/s^2, wrench
+    /// entries in [-20, 20]; the PUMA 560 of robots/ in the file's own frames.
+    pub fn new() -> Workload {
+        let mut rng = support::Rng::new(0x1234_5678_9abc_def0);
+        let mut six = |lo, hi| std::array::from_fn(|_| rng.uniform(lo, hi));
+        let (mut q, mut qd, mut qdd, mut w) = (vec![], vec![], vec![], vec![]);
+        for _ in 0..STATES {
+            q.push(six(-3.0, 3.0));
+            qd.push(six(-2.0, 2.0));
+            qdd.push(six(-5.0, 5.0));
+            w.push(six(-20.0, 20.0));
+        }
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/puma560.yaml");
+        let robot = Robot::from_yaml_file(path).expect("robots/puma560.yaml");
+        Workload {
+            q,
+            qd,
+            qdd,
+            w,
+            model: Model::numeric(&FramedRobot::as_written(&robot)),
+            params: runtime::Params::default(),
+        }
     }
-    out
-}
 
-/// The PUMA 560 of robots/, in the file's own frames, for the generic recursion.
-pub fn model() -> Model<f64> {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/puma560.yaml");
-    let robot = Robot::from_yaml_file(path).expect("robots/puma560.yaml");
-    Model::numeric(&FramedRobot::as_written(&robot))
+    /// One timed batch: `f` on every state, summed.
+    pub fn batch(&self, f: impl Fn(&Self, usize) -> f64) -> f64 {
+        (0..STATES).map(|k| f(self, k)).sum()
+    }
+
+    fn wrench(&self, k: usize) -> Wrench<f64> {
+        Wrench::from_array(self.w[k])
+    }
+
+    pub fn id_folded(&self, k: usize) -> f64 {
+        folded::inverse_dynamics(&self.q[k], &self.qd[k], &self.qdd[k], &self.w[k]).sum()
+    }
+
+    pub fn id_runtime(&self, k: usize) -> f64 {
+        runtime::inverse_dynamics(&self.q[k], &self.qd[k], &self.qdd[k], &self.w[k], &self.params).sum()
+    }
+
+    pub fn id_luh(&self, k: usize) -> f64 {
+        let m = black_box(&self.model);
+        luh::inverse_dynamics(m, &self.q[k], &self.qd[k], &self.qdd[k], Some(&self.wrench(k)))
+            .iter()
+            .sum()
+    }
+
+    pub fn id_unified(&self, k: usize) -> f64 {
+        let m = black_box(&self.model);
+        unified::inverse_dynamics(m, &self.q[k], &self.qd[k], &self.qdd[k], Some(&self.wrench(k)))
+            .iter()
+            .sum()
+    }
+
+    pub fn jacobian_generated(&self, k: usize) -> f64 {
+        folded::jacobian(&self.q[k]).sum()
+    }
+
+    pub fn jacobian_generic(&self, k: usize) -> f64 {
+        let j = jacobian::jacobian(black_box(&self.model), &self.q[k]);
+        j.beta.iter().chain(&j.gamma).map(|v| v.x + v.y + v.z).sum()
+    }
+
+    pub fn jdot_qdot_generated(&self, k: usize) -> f64 {
+        folded::jdot_qdot(&self.q[k], &self.qd[k]).sum()
+    }
+
+    pub fn jdot_qdot_generic(&self, k: usize) -> f64 {
+        jacobian::jdot_qdot(black_box(&self.model), &self.q[k], &self.qd[k])
+            .iter()
+            .sum()
+    }
+
+    pub fn unified_generated(&self, k: usize) -> f64 {
+        let u = folded::unified(&self.q[k], &self.qd[k], &self.qdd[k], &self.w[k]);
+        u.tau.sum() + u.mass_matrix.sum() + u.jacobian.sum() + u.jdot_qdot.sum() + u.pose.position.sum()
+    }
+
+    pub fn unified_generic(&self, k: usize) -> f64 {
+        let u = unified::unified(
+            black_box(&self.model),
+            &self.q[k],
+            &self.qd[k],
+            &self.qdd[k],
+            Some(&self.wrench(k)),
+        );
+        u.tau.iter().sum::<f64>()
+            + u.mass_matrix.iter().flatten().sum::<f64>()
+            + u.jdot_qdot.iter().sum::<f64>()
+            + u.pose.position.x
+    }
+
+    /// sin and cos of the six joint angles by the generated module's batched `sin_cos`.
+    pub fn trig_batched(&self, k: usize) -> f64 {
+        let (s, c) = folded::sin_cos(self.q[k]);
+        s.iter().sum::<f64>() + c.iter().sum::<f64>()
+    }
+
+    /// sin and cos of the six joint angles by `f64::sin_cos`, as the generic recursion takes them.
+    pub fn trig_std(&self, k: usize) -> f64 {
+        self.q[k]
+            .iter()
+            .map(|x| {
+                let (s, c) = x.sin_cos();
+                s + c
+            })
+            .sum()
+    }
 }
