@@ -1204,14 +1204,13 @@ pub mod stanford {
     ///
     /// The functions of this module take the sines and cosines of their joint angles from one call of
     /// this. Each angle is reduced by the nearest multiple k of pi/2 (pi/2 in three parts, the first two
-    /// exact in products with k), fdlibm's minimax polynomials give sin and cos of the remainder on
-    /// [-pi/4, pi/4], and k mod 4 picks and signs them: the same branch-free steps for every element,
-    /// which the compiler evaluates several angles at a time (two per SSE2 instruction; the functions
-    /// here pass an even number of angles, padding with 0.0, since an odd count's loop stays
-    /// scalar). The two leading parts of pi/2 have 33
-    /// significant bits, so their products with k (|k| < 2^19) are exact. The results are within one
-    /// unit in the last place of `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured
-    /// by symdyn's tests); larger angles, infinities and NaN are passed to `f64::sin_cos`.
+    /// of 33 significant bits, so that their products with k are exact for |k| < 2^19), fdlibm's
+    /// minimax polynomials give sin and cos of the remainder on [-pi/4, pi/4], and k mod 4 picks and
+    /// signs them: the same branch-free steps for every element, which the compiler evaluates two
+    /// angles per SSE2 instruction (the functions here pass an even number of angles, padding with
+    /// 0.0, since an odd count's loop stays scalar). The results are within one unit in the last place
+    /// of `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured by symdyn's tests);
+    /// larger angles, infinities and NaN are passed to `f64::sin_cos`.
     #[inline(always)]
     pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
         // adding SHIFT = 1.5 * 2^52 rounds to an integer
