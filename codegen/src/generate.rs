@@ -6,6 +6,7 @@
 //! dynamics for M), each is recorded and the one with the fewest operations
 //! after folding is kept (ties: fewer multiplications).
 
+use crate::algorithms::base_parameters::{FirstMoments, regrouped};
 use crate::algorithms::jacobian::{Jacobian, Rates};
 use crate::algorithms::kinematics::kinematics;
 use crate::algorithms::mass_matrix::composite_mass_matrix;
@@ -230,6 +231,8 @@ fn push_matrix(m: &[Vec<Expr>], out: &mut Vec<(String, Id)>) {
 enum Id_ {
     Unified,
     Luh(luh::Form),
+    /// Luh's recursion on the regrouped parameters (folded mode only).
+    LuhRegrouped(luh::Form),
 }
 
 #[derive(Clone, Copy)]
@@ -237,6 +240,8 @@ enum Mass {
     Composite,
     LuhColumns,
     Crba,
+    /// The composite-rigid-body algorithm on the regrouped parameters (folded mode only).
+    CrbaRegrouped,
 }
 
 /// M(q) as the columns of Luh's inverse dynamics at qdot = 0, qddot = e_j,
@@ -265,11 +270,13 @@ fn mass(
     which: Mass,
     kin: &crate::algorithms::kinematics::Kinematics<Expr>,
     jac: &Jacobian<Expr>,
+    base: &[FirstMoments<f64>],
 ) -> Vec<Vec<Expr>> {
     match which {
         Mass::Composite => composite_mass_matrix(model, kin, jac),
         Mass::LuhColumns => mass_by_columns(model, q),
         Mass::Crba => crate::algorithms::mass_matrix::crba(model, q),
+        Mass::CrbaRegrouped => crate::algorithms::mass_matrix::crba_about_origins(model, Some(&as_literals(base)), q),
     }
 }
 
@@ -290,7 +297,14 @@ fn to_world(r: &crate::spatial::Mat3<Expr>, v: [Expr; 6]) -> [Expr; 6] {
     [a.x, a.y, a.z, b.x, b.y, b.z]
 }
 
-fn record_variant(robot: &FramedRobot, mode: ParamMode, f: Function, v: &Variant) -> (Graph, Vec<(String, Id)>) {
+/// `base`: the robot's regrouped parameters where a variant uses them (folded mode), else empty.
+fn record_variant(
+    robot: &FramedRobot,
+    mode: ParamMode,
+    f: Function,
+    v: &Variant,
+    base: &[FirstMoments<f64>],
+) -> (Graph, Vec<(String, Id)>) {
     let (id, m) = (v.id, v.mass);
     let (outputs, graph) = record(|| {
         let model = symbolic_model(robot, mode);
@@ -355,13 +369,17 @@ fn record_variant(robot: &FramedRobot, mode: ParamMode, f: Function, v: &Variant
                 let tau = match id {
                     Id_::Unified => unified::inverse_dynamics(&model, &x.q, &x.qd, &x.qdd, wrench),
                     Id_::Luh(form) => luh::inverse_dynamics_in_form(&model, &x.q, &x.qd, &x.qdd, wrench, form),
+                    Id_::LuhRegrouped(form) => {
+                        let p = as_literals(base);
+                        luh::inverse_dynamics_about_origins(&model, &p, &x.q, &x.qd, &x.qdd, wrench, form)
+                    }
                 };
                 push_tau(&model, &tau, &mut out);
             }
             Function::MassMatrix => {
                 let kin = kinematics(&model, &x.q);
                 let jac = Jacobian::from_kinematics(&model, &kin);
-                push_matrix(&mass(&model, &x.q, m, &kin, &jac), &mut out);
+                push_matrix(&mass(&model, &x.q, m, &kin, &jac, base), &mut out);
             }
             Function::Unified => {
                 let kin = kinematics(&model, &x.q);
@@ -391,6 +409,17 @@ fn record_variant(robot: &FramedRobot, mode: ParamMode, f: Function, v: &Variant
                     Id_::Unified => unified::torques(&model, &kin, &jac, &rates, &x.qd, &x.qdd, Some(&x.wrench)),
                     Id_::Luh(form) => luh::inverse_dynamics_with_tool_rotation(
                         &model,
+                        None,
+                        &x.q,
+                        &x.qd,
+                        &x.qdd,
+                        &x.wrench,
+                        &kin.tool.rotation,
+                        form,
+                    ),
+                    Id_::LuhRegrouped(form) => luh::inverse_dynamics_with_tool_rotation(
+                        &model,
+                        Some(&as_literals(base)),
                         &x.q,
                         &x.qd,
                         &x.qdd,
@@ -399,7 +428,7 @@ fn record_variant(robot: &FramedRobot, mode: ParamMode, f: Function, v: &Variant
                         form,
                     ),
                 };
-                let mm = mass(&model, &x.q, m, &kin, &jac);
+                let mm = mass(&model, &x.q, m, &kin, &jac, base);
                 push_pose(&kin.tool, &mut out);
                 push_jacobian(&out_jac, &mut out);
                 push_six("velocity", out_vel, &mut out);
@@ -411,6 +440,17 @@ fn record_variant(robot: &FramedRobot, mode: ParamMode, f: Function, v: &Variant
         out
     });
     (graph, outputs)
+}
+
+/// Numeric inertial parameters as literals.
+fn as_literals(base: &[FirstMoments<f64>]) -> Vec<FirstMoments<Expr>> {
+    base.iter()
+        .map(|p| FirstMoments {
+            mass: Expr::constant(p.mass),
+            first_moment: Vec3::constant(p.first_moment.to_array()),
+            inertia: crate::spatial::Mat3::constant_rows(p.inertia.rows()),
+        })
+        .collect()
 }
 
 /// The counts of Luh's inverse dynamics without a tip wrench in `robot`'s frames
@@ -461,11 +501,49 @@ pub fn record_function(robot: &FramedRobot, mode: ParamMode, f: Function) -> Rec
             Id_::Luh(luh::Form::ALL[3]),
         ),
     ];
-    const MASS: [(&str, Mass); 3] = [
+    // In folded mode every inertial number is known, so the recursion may run
+    // on the regrouped parameters instead (same torques, more zeros).
+    let dynamics = matches!(
+        f,
+        Function::InverseDynamics | Function::InverseDynamicsWithoutWrench | Function::MassMatrix | Function::Unified
+    );
+    let base = if mode == ParamMode::Folded && dynamics {
+        regrouped(&Model::numeric(robot))
+    } else {
+        Vec::new()
+    };
+    let regroup = if base.is_empty() { 0 } else { luh::Form::ALL.len() };
+    let forms = [
+        "acceleration operator, gyroscopic products",
+        "textbook form",
+        "acceleration operator",
+        "gyroscopic products",
+    ];
+    let regrouped_names: Vec<String> = forms
+        .iter()
+        .map(|f| format!("Luh's recursion in link coordinates on regrouped (base) inertial parameters ({f})"))
+        .collect();
+    let id: Vec<(&str, Id_)> = ID
+        .iter()
+        .copied()
+        .chain(
+            luh::Form::ALL
+                .iter()
+                .zip(&regrouped_names)
+                .take(regroup)
+                .map(|(form, name)| (name.as_str(), Id_::LuhRegrouped(*form))),
+        )
+        .collect();
+    const MASS: [(&str, Mass); 4] = [
         ("composite rigid bodies at the tool point", Mass::Composite),
         ("columns of Luh's recursion", Mass::LuhColumns),
         ("the composite-rigid-body algorithm in link coordinates", Mass::Crba),
+        (
+            "the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters",
+            Mass::CrbaRegrouped,
+        ),
     ];
+    let mass_variants = if base.is_empty() { 3 } else { 4 };
     let plain = |name: String, id, mass| Variant {
         name,
         id,
@@ -473,18 +551,19 @@ pub fn record_function(robot: &FramedRobot, mode: ParamMode, f: Function) -> Rec
         frame: None,
     };
     let variants: Vec<Variant> = match f {
-        Function::InverseDynamics | Function::InverseDynamicsWithoutWrench => ID
+        Function::InverseDynamics | Function::InverseDynamicsWithoutWrench => id
             .iter()
             .map(|(s, id)| plain(s.to_string(), *id, Mass::Composite))
             .collect(),
-        Function::MassMatrix => MASS
+        Function::MassMatrix => MASS[..mass_variants]
             .iter()
             .map(|(s, m)| plain(s.to_string(), Id_::Unified, *m))
             .collect(),
-        Function::Unified => ID
+        Function::Unified => id
             .iter()
             .flat_map(|(si, id)| {
-                MASS.iter()
+                MASS[..mass_variants]
+                    .iter()
                     .map(move |(sm, m)| plain(format!("inverse dynamics by {si}; M by {sm}"), *id, *m))
             })
             .collect(),
@@ -522,7 +601,7 @@ pub fn record_function(robot: &FramedRobot, mode: ParamMode, f: Function) -> Rec
     let mut tried = Vec::new();
     for v in &variants {
         let name = v.name.clone();
-        let (graph, outputs) = record_variant(robot, mode, f, v);
+        let (graph, outputs) = record_variant(robot, mode, f, v, &base);
         let ids: Vec<Id> = outputs.iter().map(|o| o.1).collect();
         let counts = OpCounts::of(&graph, &ids);
         tried.push((name.clone(), counts));
@@ -552,7 +631,7 @@ pub fn record_function(robot: &FramedRobot, mode: ParamMode, f: Function) -> Rec
                 frame: Some(j),
                 ..v.clone()
             };
-            let (graph, outputs) = record_variant(robot, mode, f, &w);
+            let (graph, outputs) = record_variant(robot, mode, f, &w, &base);
             let ids: Vec<Id> = outputs.iter().map(|o| o.1).collect();
             let counts = OpCounts::of(&graph, &ids);
             tried.push((w.name.clone(), counts));

@@ -20,6 +20,7 @@
 //! through the same steps (rotation `R`: `R f`, `R n`; translation `p`:
 //! `n += p x f`), and `tau_i` is its z component at the joint step plus `b_i qdot_i`.
 
+use super::base_parameters::FirstMoments;
 use super::kinematics::joint_rotation;
 use super::{Model, ModelStep, Wrench};
 use crate::model::JointKind;
@@ -146,7 +147,7 @@ pub fn inverse_dynamics<S: Scalar>(
     qdd: &[S],
     wrench: Option<&Wrench<S>>,
 ) -> Vec<S> {
-    recursion(model, q, qd, qdd, wrench, None, Form::REFINED)
+    recursion(model, None, q, qd, qdd, wrench, None, Form::REFINED)
 }
 
 /// As [`inverse_dynamics`], in a chosen [`Form`].
@@ -158,13 +159,34 @@ pub fn inverse_dynamics_in_form<S: Scalar>(
     wrench: Option<&Wrench<S>>,
     form: Form,
 ) -> Vec<S> {
-    recursion(model, q, qd, qdd, wrench, None, form)
+    recursion(model, None, q, qd, qdd, wrench, None, form)
+}
+
+/// As [`inverse_dynamics_in_form`], with each link's inertial parameters
+/// taken from `inertials` (about the link frame's origin) instead of the
+/// model's: the link's inertial force is `m vdot + U h` and its moment about
+/// the origin `I_o omegadot + omega x (I_o omega) + h x vdot`. With
+/// [`regrouped`](super::base_parameters::regrouped) parameters this is the
+/// customized recursion on base parameters.
+pub fn inverse_dynamics_about_origins<S: Scalar>(
+    model: &Model<S>,
+    inertials: &[FirstMoments<S>],
+    q: &[S],
+    qd: &[S],
+    qdd: &[S],
+    wrench: Option<&Wrench<S>>,
+    form: Form,
+) -> Vec<S> {
+    recursion(model, Some(inertials), q, qd, qdd, wrench, None, form)
 }
 
 /// As [`inverse_dynamics`], with the tool orientation already known (as in the
 /// unified computation): the wrench is rotated into the tool frame by it.
+/// With `inertials`, as [`inverse_dynamics_about_origins`].
+#[allow(clippy::too_many_arguments)]
 pub fn inverse_dynamics_with_tool_rotation<S: Scalar>(
     model: &Model<S>,
+    inertials: Option<&[FirstMoments<S>]>,
     q: &[S],
     qd: &[S],
     qdd: &[S],
@@ -172,7 +194,7 @@ pub fn inverse_dynamics_with_tool_rotation<S: Scalar>(
     tool_rotation: &Mat3<S>,
     form: Form,
 ) -> Vec<S> {
-    recursion(model, q, qd, qdd, Some(wrench), Some(tool_rotation), form)
+    recursion(model, inertials, q, qd, qdd, Some(wrench), Some(tool_rotation), form)
 }
 
 /// Rotates a free wrench (coordinates only) into the frame after `r`.
@@ -183,8 +205,10 @@ fn rotate_into<S: Scalar>(w: Force<S>, r: &Rotation<S>) -> Force<S> {
     }
 }
 
+#[allow(clippy::too_many_arguments)]
 fn recursion<S: Scalar>(
     model: &Model<S>,
+    inertials: Option<&[FirstMoments<S>]>,
     q: &[S],
     qd: &[S],
     qdd: &[S],
@@ -255,18 +279,33 @@ fn recursion<S: Scalar>(
                 }
             };
         }
-        let c = link.com;
-        let accel = m.vd + m.point(c, form);
-        let f = accel * link.mass;
-        let gyro = if form.gyroscopic_products {
-            gyroscopic(&link.inertia, m.w)
-        } else {
-            m.w.cross(link.inertia.mul_vec(m.w))
+        let gyro = |inertia: &Mat3<S>| {
+            if form.gyroscopic_products {
+                gyroscopic(inertia, m.w)
+            } else {
+                m.w.cross(inertia.mul_vec(m.w))
+            }
         };
-        let n_com = link.inertia.mul_vec(m.wd) + gyro;
-        inertial.push(Force {
-            f,
-            n: n_com + c.cross(f),
+        inertial.push(match inertials {
+            None => {
+                let c = link.com;
+                let f = (m.vd + m.point(c, form)) * link.mass;
+                let g = gyro(&link.inertia);
+                let n_com = link.inertia.mul_vec(m.wd) + g;
+                Force {
+                    f,
+                    n: n_com + c.cross(f),
+                }
+            }
+            Some(p) => {
+                let p = &p[i];
+                let f = m.vd * p.mass + m.point(p.first_moment, form);
+                let g = gyro(&p.inertia);
+                Force {
+                    f,
+                    n: p.inertia.mul_vec(m.wd) + g + p.first_moment.cross(m.vd),
+                }
+            }
         });
     }
     // The tip wrench in the tool frame, then moved back to frame n.

@@ -15,6 +15,7 @@
 //! Coriolis, centrifugal, gravity and viscous friction, so that
 //! `ID(q, qdot, qddot) = M(q) qddot + h(q, qdot)`.
 
+use super::base_parameters::FirstMoments;
 use super::jacobian::Jacobian;
 use super::kinematics::{Kinematics, kinematics};
 use super::{Model, unified};
@@ -114,22 +115,18 @@ fn sym(r: usize, c: usize) -> usize {
 }
 
 impl<S: Scalar> BodyInertia<S> {
-    /// A link's inertia about its frame origin: `J = I_c + m (|c|^2 E - c c^T)`.
+    /// A link's inertia about its frame origin.
     fn of_link(link: &super::ModelLink<S>) -> Self {
-        let (m, c) = (link.mass, link.com);
-        let h = c * m;
-        let cc = c.to_array();
-        let hc = h.to_array();
-        let rows = link.inertia.rows();
-        let j = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)].map(|(r, k)| {
-            if r == k {
-                let (a, b) = ((r + 1) % 3, (r + 2) % 3);
-                rows[r][r] + (hc[a] * cc[a] + hc[b] * cc[b])
-            } else {
-                rows[r][k] - hc[r] * cc[k]
-            }
-        });
-        BodyInertia { m, h, j }
+        Self::of(&FirstMoments::of(link))
+    }
+
+    fn of(p: &FirstMoments<S>) -> Self {
+        let rows = p.inertia.rows();
+        BodyInertia {
+            m: p.mass,
+            h: p.first_moment,
+            j: [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)].map(|(r, k)| rows[r][k]),
+        }
     }
 
     fn add(self, o: Self) -> Self {
@@ -196,6 +193,13 @@ impl<S: Scalar> BodyInertia<S> {
 /// axis (or its mass), and the momentum of joint i's unit motion, carried back
 /// as a wrench, gives `M_ji` at every joint j < i.
 pub fn crba<S: Scalar>(model: &Model<S>, q: &[S]) -> Vec<Vec<S>> {
+    crba_about_origins(model, None, q)
+}
+
+/// As [`crba`], with each link's inertial parameters taken from `inertials`
+/// (about the link frame's origin) where given: with
+/// [`regrouped`](super::base_parameters::regrouped) parameters, the same M(q).
+pub fn crba_about_origins<S: Scalar>(model: &Model<S>, inertials: Option<&[FirstMoments<S>]>, q: &[S]) -> Vec<Vec<S>> {
     use super::ModelStep;
     use super::kinematics::joint_rotation;
     use crate::model::JointKind;
@@ -209,7 +213,10 @@ pub fn crba<S: Scalar>(model: &Model<S>, q: &[S]) -> Vec<Vec<S>> {
     for i in (0..n).rev() {
         let link = &model.links[i];
         section(|| format!("link {} ({}): composite inertia", i + 1, link.name));
-        let own = BodyInertia::of_link(link);
+        let own = match inertials {
+            Some(p) => BodyInertia::of(&p[i]),
+            None => BodyInertia::of_link(link),
+        };
         let mut body = match composite {
             Some(c) => c.add(own),
             None => own,

@@ -13,8 +13,10 @@
 //! | [`jacobian`] | Jacobian, tip velocity, Jdot*qdot | (7.14)-(7.24) |
 //! | [`unified`] | inverse dynamics in base coordinates, all outputs of one state | (7.40)-(7.61) |
 //! | [`luh`] | Luh's Newton-Euler recursion in link coordinates | Luh, Walker, Paul 1980 |
+//! | [`base_parameters`] | regrouped inertial parameters (same torques, more zeros) | Gautier 1991; Khalil and Kleinfinger 1987 |
 //! | [`mass_matrix`] | M(q) by composite inertias, h(q, qdot) | |
 
+pub mod base_parameters;
 pub mod jacobian;
 pub mod kinematics;
 pub mod luh;

@@ -4,7 +4,7 @@
 ///
 /// Unimation PUMA 560, standard D-H.
 ///
-/// D-H convention of the file: standard; link frames: optimal (I I I' I' I I; parallel 2-3 forward); parameters: folded. Inputs are SI (rad, m); outputs in world coordinates: see each function.
+/// D-H convention of the file: standard; link frames: optimal (I I' I I I I; parallel 2-3 backward; translations merged); parameters: folded. Inputs are SI (rad, m); outputs in world coordinates: see each function.
 #[allow(
     non_snake_case,
     clippy::approx_constant,
@@ -67,56 +67,56 @@ pub mod puma560 {
         sqrt: 0,
         trig: 6,
     };
-    /// Operations of [`jacobian`]: 41 mul, 18 add, 7 neg, 5 sin/cos.
+    /// Operations of [`jacobian`]: 37 mul, 14 add, 8 neg, 5 sin/cos.
     pub const JACOBIAN_COUNTS: OpCounts = OpCounts {
-        mul: 41,
-        add: 18,
-        neg: 7,
+        mul: 37,
+        add: 14,
+        neg: 8,
         div: 0,
         sqrt: 0,
         trig: 5,
     };
-    /// Operations of [`tip_velocity`]: 44 mul, 28 add, 0 neg, 5 sin/cos.
+    /// Operations of [`tip_velocity`]: 41 mul, 23 add, 0 neg, 5 sin/cos.
     pub const TIP_VELOCITY_COUNTS: OpCounts = OpCounts {
-        mul: 44,
-        add: 28,
+        mul: 41,
+        add: 23,
         neg: 0,
         div: 0,
         sqrt: 0,
         trig: 5,
     };
-    /// Operations of [`jdot_qdot`]: 71 mul, 45 add, 1 neg, 5 sin/cos.
+    /// Operations of [`jdot_qdot`]: 66 mul, 38 add, 2 neg, 5 sin/cos.
     pub const JDOT_QDOT_COUNTS: OpCounts = OpCounts {
-        mul: 71,
-        add: 45,
-        neg: 1,
+        mul: 66,
+        add: 38,
+        neg: 2,
         div: 0,
         sqrt: 0,
         trig: 5,
     };
-    /// Operations of [`inverse_dynamics`]: 262 mul, 201 add, 0 neg, 6 sin/cos.
+    /// Operations of [`inverse_dynamics`]: 243 mul, 184 add, 0 neg, 6 sin/cos.
     pub const INVERSE_DYNAMICS_COUNTS: OpCounts = OpCounts {
-        mul: 262,
-        add: 201,
+        mul: 243,
+        add: 184,
         neg: 0,
         div: 0,
         sqrt: 0,
         trig: 6,
     };
-    /// Operations of [`mass_matrix`]: 107 mul, 100 add, 1 neg, 4 sin/cos.
+    /// Operations of [`mass_matrix`]: 112 mul, 100 add, 1 neg, 4 sin/cos.
     pub const MASS_MATRIX_COUNTS: OpCounts = OpCounts {
-        mul: 107,
+        mul: 112,
         add: 100,
         neg: 1,
         div: 0,
         sqrt: 0,
         trig: 4,
     };
-    /// Operations of [`unified`]: 483 mul, 375 add, 13 neg, 6 sin/cos.
+    /// Operations of [`unified`]: 453 mul, 356 add, 16 neg, 6 sin/cos.
     pub const UNIFIED_COUNTS: OpCounts = OpCounts {
-        mul: 483,
-        add: 375,
-        neg: 13,
+        mul: 453,
+        add: 356,
+        neg: 16,
         div: 0,
         sqrt: 0,
         trig: 6,
@@ -146,55 +146,53 @@ pub mod puma560 {
 
         // link 3 (elbow): frame
         let t1 = s_shoulder * 0.4318;
-        let t2 = s_shoulder * c_elbow + c_shoulder * s_elbow;
-        let t3 = c_shoulder * c_elbow - s_shoulder * s_elbow;
+        let t2 = s_waist * 0.15005;
+        let t3 = c_waist * 0.15005;
+        let t4 = s_shoulder * c_elbow + c_shoulder * s_elbow;
+        let t5 = c_shoulder * c_elbow - s_shoulder * s_elbow;
 
         // link 4 (wrist_roll): frame
-        let t4 = s_waist * 0.15005;
-        let t5 = c_waist * 0.15005;
-        let t6 = t1 + t2 * 0.020299999999999985;
-        let t7 = t2 * c_wrist_roll;
-        let t8 = t2 * s_wrist_roll;
+        let position_z = t1 + (t4 * 0.020299999999999985 + t5 * 0.4318);
+        let t6 = t4 * c_wrist_roll;
+        let t7 = t4 * s_wrist_roll;
 
         // link 5 (wrist_bend): frame
-        let position_z = t6 + t3 * 0.4318;
-        let t9 = t7 * c_wrist_bend + t3 * s_wrist_bend;
-        let rotation_22 = t3 * c_wrist_bend - t7 * s_wrist_bend;
+        let t8 = t6 * c_wrist_bend + t5 * s_wrist_bend;
+        let rotation_22 = t5 * c_wrist_bend - t6 * s_wrist_bend;
 
         // link 6 (wrist_swivel): frame
-        let rotation_20 = t9 * c_wrist_swivel - t8 * s_wrist_swivel;
-        let rotation_21 = -(t8 * c_wrist_swivel + t9 * s_wrist_swivel);
+        let rotation_20 = t8 * c_wrist_swivel - t7 * s_wrist_swivel;
+        let rotation_21 = -(t7 * c_wrist_swivel + t8 * s_wrist_swivel);
 
         // link 3 (elbow): frame
-        let t10 = c_shoulder * 0.4318;
+        let t9 = c_shoulder * 0.4318;
 
         // link 4 (wrist_roll): frame
-        let t11 = t10 + t3 * 0.020299999999999985;
-        let t12 = t3 * c_wrist_roll;
-        let t13 = t3 * s_wrist_roll;
+        let t10 = t9 + (t5 * 0.020299999999999985 - t4 * 0.4318);
+        let t11 = t5 * c_wrist_roll;
+        let t12 = t5 * s_wrist_roll;
 
         // link 5 (wrist_bend): frame
-        let t14 = t11 - t2 * 0.4318;
-        let t15 = s_wrist_roll * c_wrist_bend;
-        let t16 = c_wrist_bend * t12 - t2 * s_wrist_bend;
-        let t17 = s_wrist_roll * s_wrist_bend;
-        let t18 = t2 * c_wrist_bend + s_wrist_bend * t12;
+        let t13 = s_wrist_roll * c_wrist_bend;
+        let t14 = c_wrist_bend * t11 - t4 * s_wrist_bend;
+        let t15 = s_wrist_roll * s_wrist_bend;
+        let t16 = t4 * c_wrist_bend + s_wrist_bend * t11;
 
         // link 6 (wrist_swivel): frame
-        let t19 = c_wrist_swivel * t16 - s_wrist_swivel * t13;
-        let t20 = c_wrist_swivel * t15 + c_wrist_roll * s_wrist_swivel;
-        let t21 = c_wrist_swivel * t13 + s_wrist_swivel * t16;
-        let t22 = c_wrist_roll * c_wrist_swivel - s_wrist_swivel * t15;
+        let t17 = c_wrist_swivel * t14 - s_wrist_swivel * t12;
+        let t18 = c_wrist_swivel * t13 + c_wrist_roll * s_wrist_swivel;
+        let t19 = c_wrist_swivel * t12 + s_wrist_swivel * t14;
+        let t20 = c_wrist_roll * c_wrist_swivel - s_wrist_swivel * t13;
 
         // tool pose = pose of frame 1 * tool pose in frame 1
-        let rotation_00 = c_waist * t19 - s_waist * t20;
-        let rotation_10 = s_waist * t19 + c_waist * t20;
-        let rotation_01 = -(c_waist * t21 + s_waist * t22);
-        let rotation_11 = c_waist * t22 - s_waist * t21;
-        let rotation_02 = s_waist * t17 - c_waist * t18;
-        let rotation_12 = -(s_waist * t18 + c_waist * t17);
-        let position_x = t4 + c_waist * t14;
-        let position_y = s_waist * t14 - t5;
+        let rotation_00 = c_waist * t17 - s_waist * t18;
+        let rotation_10 = s_waist * t17 + c_waist * t18;
+        let rotation_01 = -(c_waist * t19 + s_waist * t20);
+        let rotation_11 = c_waist * t20 - s_waist * t19;
+        let rotation_02 = s_waist * t15 - c_waist * t16;
+        let rotation_12 = -(s_waist * t16 + c_waist * t15);
+        let position_x = t2 + c_waist * t10;
+        let position_y = s_waist * t10 - t3;
         Pose {
             rotation: Matrix3::new(
                 rotation_00,
@@ -213,7 +211,7 @@ pub mod puma560 {
     /// The 6 x DOF Jacobian of the tool point in world coordinates: linear velocity on top, angular below.
     ///
     /// Algorithm: (7.14)-(7.16) in the coordinates of link frame 1, then rotated into the world.
-    /// Operations: 41 mul, 18 add, 7 neg, 5 sin/cos.
+    /// Operations: 37 mul, 14 add, 8 neg, 5 sin/cos.
     pub fn jacobian(q: &[f64; DOF]) -> SMatrix<f64, 6, DOF> {
         // sin and cos of the joint angles
         let (
@@ -240,44 +238,34 @@ pub mod puma560 {
         let t3 = s_shoulder * c_elbow + c_shoulder * s_elbow;
 
         // link 4 (wrist_roll): frame
-        let t4 = t1 + jacobian_5_3 * 0.020299999999999985;
-        let t5 = t2 + t3 * 0.020299999999999985;
+        let jacobian_2_2 = jacobian_5_3 * 0.020299999999999985 - t3 * 0.4318;
+        let t4 = t3 * 0.020299999999999985 + jacobian_5_3 * 0.4318;
+        let jacobian_2_1 = t1 + jacobian_2_2;
+        let t5 = t2 + t4;
         let t6 = jacobian_5_3 * c_wrist_roll;
         let t7 = t3 * c_wrist_roll;
         let t8 = jacobian_5_3 * s_wrist_roll;
         let jacobian_5_4 = t3 * s_wrist_roll;
 
         // link 5 (wrist_bend): frame
-        let t9 = jacobian_5_3 * 0.4318;
-        let jacobian_2_1 = t4 - t3 * 0.4318;
-        let t10 = t5 + t9;
-        let t11 = s_wrist_roll * s_wrist_bend;
-        let t12 = t3 * c_wrist_bend + t6 * s_wrist_bend;
+        let t9 = s_wrist_roll * s_wrist_bend;
+        let t10 = t3 * c_wrist_bend + t6 * s_wrist_bend;
         let jacobian_5_5 = jacobian_5_3 * c_wrist_bend - t7 * s_wrist_bend;
-
-        // link 3 (elbow): Jacobian column
-        let jacobian_2_2 = jacobian_2_1 - t1;
-        let t13 = t2 - t10;
-
-        // link 4 (wrist_roll): Jacobian column
-        let t14 = jacobian_5_3 * (jacobian_2_1 - t4) + t3 * t9;
 
         // link 6 (wrist_swivel): Jacobian column
         let jacobian_0_0 = c_waist * 0.15005 - jacobian_3_1 * jacobian_2_1;
         let jacobian_1_0 = jacobian_3_1 * 0.15005 + c_waist * jacobian_2_1;
-        let jacobian_0_1 = -(c_waist * t10);
-        let jacobian_1_1 = -(jacobian_3_1 * t10);
+        let jacobian_0_1 = -(c_waist * t5);
+        let jacobian_1_1 = -(jacobian_3_1 * t5);
         let jacobian_4_1 = -c_waist;
-        let jacobian_0_2 = c_waist * t13;
-        let jacobian_1_2 = jacobian_3_1 * t13;
-        let jacobian_0_3 = -(jacobian_3_1 * t14);
-        let jacobian_1_3 = c_waist * t14;
+        let jacobian_0_2 = -(c_waist * t4);
+        let jacobian_1_2 = -(jacobian_3_1 * t4);
         let jacobian_3_3 = -(c_waist * t3);
         let jacobian_4_3 = -(jacobian_3_1 * t3);
         let jacobian_3_4 = c_waist * t8 + jacobian_3_1 * c_wrist_roll;
         let jacobian_4_4 = jacobian_3_1 * t8 - c_waist * c_wrist_roll;
-        let jacobian_3_5 = jacobian_3_1 * t11 - c_waist * t12;
-        let jacobian_4_5 = -(jacobian_3_1 * t12 + c_waist * t11);
+        let jacobian_3_5 = jacobian_3_1 * t9 - c_waist * t10;
+        let jacobian_4_5 = -(jacobian_3_1 * t10 + c_waist * t9);
         SMatrix::from_array_storage(
             ArrayStorage([
                 [jacobian_0_0, jacobian_1_0, 0.0, 0.0, 0.0, 1.0],
@@ -297,14 +285,7 @@ pub mod puma560 {
                     jacobian_4_1,
                     0.0,
                 ],
-                [
-                    jacobian_0_3,
-                    jacobian_1_3,
-                    0.0,
-                    jacobian_3_3,
-                    jacobian_4_3,
-                    jacobian_5_3,
-                ],
+                [0.0, 0.0, 0.0, jacobian_3_3, jacobian_4_3, jacobian_5_3],
                 [0.0, 0.0, 0.0, jacobian_3_4, jacobian_4_4, jacobian_5_4],
                 [0.0, 0.0, 0.0, jacobian_3_5, jacobian_4_5, jacobian_5_5],
             ]),
@@ -313,7 +294,7 @@ pub mod puma560 {
     /// The tool velocity `J qd`: linear velocity of the tool point, then angular velocity, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.20) in the coordinates of link frame 1, then rotated into the world.
-    /// Operations: 44 mul, 28 add, 0 neg, 5 sin/cos.
+    /// Operations: 41 mul, 23 add, 0 neg, 5 sin/cos.
     pub fn tip_velocity(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
         // sin and cos of the joint angles
         let (
@@ -340,41 +321,33 @@ pub mod puma560 {
         let t4 = s_shoulder * c_elbow + c_shoulder * s_elbow;
 
         // link 4 (wrist_roll): frame
-        let t5 = t1 + t3 * 0.020299999999999985;
-        let t6 = t2 + t4 * 0.020299999999999985;
-        let t7 = t3 * c_wrist_roll;
-        let t8 = t4 * c_wrist_roll;
-        let t9 = t3 * s_wrist_roll;
-        let t10 = t4 * s_wrist_roll;
+        let t5 = t3 * 0.020299999999999985 - t4 * 0.4318;
+        let t6 = t4 * 0.020299999999999985 + t3 * 0.4318;
+        let t7 = t1 + t5;
+        let t8 = t2 + t6;
+        let t9 = t3 * c_wrist_roll;
+        let t10 = t4 * c_wrist_roll;
+        let t11 = t3 * s_wrist_roll;
+        let t12 = t4 * s_wrist_roll;
 
         // link 5 (wrist_bend): frame
-        let t11 = t3 * 0.4318;
-        let t12 = t5 - t4 * 0.4318;
-        let t13 = t6 + t11;
-        let t14 = s_wrist_roll * s_wrist_bend;
-        let t15 = t4 * c_wrist_bend + t7 * s_wrist_bend;
-        let t16 = t3 * c_wrist_bend - t8 * s_wrist_bend;
-
-        // link 3 (elbow): Jacobian column
-        let t17 = t12 - t1;
-        let t18 = t2 - t13;
-
-        // link 4 (wrist_roll): Jacobian column
-        let t19 = t3 * (t12 - t5) + t4 * t11;
+        let t13 = s_wrist_roll * s_wrist_bend;
+        let t14 = t4 * c_wrist_bend + t9 * s_wrist_bend;
+        let t15 = t3 * c_wrist_bend - t10 * s_wrist_bend;
 
         // velocity terms
-        let t20 = qd[2] * t18 + (qd[0] * 0.15005 - qd[1] * t13);
-        let velocity_2 = qd[1] * t12 + qd[2] * t17;
-        let t21 = qd[0] * t12 + qd[3] * t19;
-        let t22 = qd[4] * t9 - qd[3] * t4 - qd[5] * t15;
-        let t23 = qd[5] * t14 + (qd[4] * c_wrist_roll + (qd[1] + qd[2]));
-        let velocity_5 = qd[5] * t16 + (qd[4] * t10 + (qd[0] + qd[3] * t3));
+        let t16 = qd[0] * t7;
+        let t17 = qd[0] * 0.15005 - qd[1] * t8 - qd[2] * t6;
+        let velocity_2 = qd[1] * t7 + qd[2] * t5;
+        let t18 = qd[4] * t11 - qd[3] * t4 - qd[5] * t14;
+        let t19 = qd[5] * t13 + (qd[4] * c_wrist_roll + (qd[1] + qd[2]));
+        let velocity_5 = qd[5] * t15 + (qd[4] * t12 + (qd[0] + qd[3] * t3));
 
         // into world coordinates
-        let velocity_0 = c_waist * t20 - s_waist * t21;
-        let velocity_1 = s_waist * t20 + c_waist * t21;
-        let velocity_3 = c_waist * t22 + s_waist * t23;
-        let velocity_4 = s_waist * t22 - c_waist * t23;
+        let velocity_0 = c_waist * t17 - s_waist * t16;
+        let velocity_1 = s_waist * t17 + c_waist * t16;
+        let velocity_3 = c_waist * t18 + s_waist * t19;
+        let velocity_4 = s_waist * t18 - c_waist * t19;
         Vector6::new(
             velocity_0,
             velocity_1,
@@ -387,7 +360,7 @@ pub mod puma560 {
     /// `Jdot qd`: the classical acceleration of the tool point (and the angular acceleration) at zero joint acceleration, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.24) in the coordinates of link frame 1, then rotated into the world.
-    /// Operations: 71 mul, 45 add, 1 neg, 5 sin/cos.
+    /// Operations: 66 mul, 38 add, 2 neg, 5 sin/cos.
     pub fn jdot_qdot(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
         // sin and cos of the joint angles
         let (
@@ -414,82 +387,71 @@ pub mod puma560 {
         let t4 = s_shoulder * c_elbow + c_shoulder * s_elbow;
 
         // link 4 (wrist_roll): frame
-        let t5 = t1 + t3 * 0.020299999999999985;
-        let t6 = t2 + t4 * 0.020299999999999985;
-        let t7 = t3 * c_wrist_roll;
-        let t8 = t4 * c_wrist_roll;
-        let t9 = t3 * s_wrist_roll;
-        let t10 = t4 * s_wrist_roll;
+        let t5 = t3 * 0.020299999999999985 - t4 * 0.4318;
+        let t6 = t4 * 0.020299999999999985 + t3 * 0.4318;
+        let t7 = t1 + t5;
+        let t8 = t2 + t6;
+        let t9 = t3 * c_wrist_roll;
+        let t10 = t4 * c_wrist_roll;
+        let t11 = t3 * s_wrist_roll;
+        let t12 = t4 * s_wrist_roll;
 
         // link 5 (wrist_bend): frame
-        let t11 = t3 * 0.4318;
-        let t12 = t5 - t4 * 0.4318;
-        let t13 = t6 + t11;
-        let t14 = s_wrist_roll * s_wrist_bend;
-        let t15 = t4 * c_wrist_bend + t7 * s_wrist_bend;
-        let t16 = t3 * c_wrist_bend - t8 * s_wrist_bend;
-
-        // link 3 (elbow): Jacobian column
-        let t17 = t12 - t1;
-        let t18 = t2 - t13;
-
-        // link 4 (wrist_roll): Jacobian column
-        let t19 = t3 * (t12 - t5) + t4 * t11;
+        let t13 = s_wrist_roll * s_wrist_bend;
+        let t14 = t4 * c_wrist_bend + t9 * s_wrist_bend;
+        let t15 = t3 * c_wrist_bend - t10 * s_wrist_bend;
 
         // velocity terms
-        let t20 = qd[1] * t13;
-        let t21 = qd[2] * t18;
-        let t22 = qd[3] * t19;
-        let t23 = qd[3] * t4;
-        let t24 = qd[3] * t3;
-        let t25 = qd[4] * t9;
-        let t26 = qd[4] * c_wrist_roll;
-        let t27 = qd[4] * t10;
-        let t28 = qd[5] * t15;
-        let t29 = qd[5] * t14;
-        let t30 = qd[5] * t16;
-        let t31 = qd[0] * (qd[0] * t12);
-        let t32 = qd[0] * (qd[0] * 0.15005);
-        let t33 = qd[0] + qd[0];
-        let t34 = qd[1] * (qd[1] * t12);
-        let t35 = t20 * t33;
-        let t36 = qd[1] * t20;
-        let t37 = qd[0] * qd[1];
-        let t38 = qd[1] + qd[2];
-        let t39 = qd[1] + t38;
-        let t40 = qd[2] * t17 * t39;
-        let t41 = t21 * t33;
-        let t42 = t21 * t39;
-        let t43 = qd[0] * qd[2];
-        let t44 = qd[0] + t24;
-        let t45 = t22 * (qd[0] + t44);
-        let t46 = t22 * t23;
-        let t47 = t24 * t38;
-        let t48 = qd[0] * t23;
-        let t49 = t23 * t38;
-        let t50 = t25 - t23;
-        let t51 = t26 + t38;
-        let t52 = t27 + t44;
-        let t53 = t26 * t44 - t27 * t38;
-        let t54 = t25 * t44 + t23 * t27;
-        let t55 = t23 * t26 + t25 * t38;
-        let t56 = t29 * t52 - t30 * t51;
-        let t57 = t28 * t52 + t30 * t50;
-        let t58 = t29 * t50 + t28 * t51;
+        let t16 = qd[1] * t8;
+        let t17 = qd[2] * t6;
+        let t18 = qd[3] * t4;
+        let t19 = qd[3] * t3;
+        let t20 = qd[4] * t11;
+        let t21 = qd[4] * c_wrist_roll;
+        let t22 = qd[4] * t12;
+        let t23 = qd[5] * t14;
+        let t24 = qd[5] * t13;
+        let t25 = qd[5] * t15;
+        let t26 = qd[0] * (qd[0] * t7);
+        let t27 = qd[0] * (qd[0] * 0.15005);
+        let t28 = qd[0] + qd[0];
+        let t29 = qd[1] * (qd[1] * t7);
+        let t30 = t16 * t28;
+        let t31 = qd[1] * t16;
+        let t32 = qd[0] * qd[1];
+        let t33 = qd[1] + qd[2];
+        let t34 = qd[1] + t33;
+        let t35 = qd[2] * t5 * t34;
+        let t36 = t17 * t28;
+        let t37 = t17 * t34;
+        let t38 = qd[0] * qd[2];
+        let t39 = qd[0] + t19;
+        let t40 = t19 * t33;
+        let t41 = qd[0] * t18;
+        let t42 = t18 * t33;
+        let t43 = t20 - t18;
+        let t44 = t21 + t33;
+        let t45 = t22 + t39;
+        let t46 = t21 * t39 - t22 * t33;
+        let t47 = t20 * t39 + t18 * t22;
+        let t48 = t18 * t21 + t20 * t33;
+        let t49 = t24 * t45 - t25 * t44;
+        let t50 = t23 * t45 + t25 * t43;
+        let t51 = t24 * t43 + t23 * t44;
 
         // Jdot qdot
-        let t59 = t41 + (t32 - t35);
-        let t60 = t45 + (t40 + (t31 + t34));
-        let jdot_qdot_2 = t42 - t36 - t46;
-        let t61 = t56 + (t53 + (t37 + t43 - t47));
-        let t62 = t54 - t48 - t57;
-        let jdot_qdot_5 = t55 - t49 - t58;
+        let t52 = t35 + (t26 + t29);
+        let t53 = t27 - t30 - t36;
+        let jdot_qdot_2 = -(t31 + t37);
+        let t54 = t49 + (t46 + (t32 + t38 - t40));
+        let t55 = t47 - t41 - t50;
+        let jdot_qdot_5 = t48 - t42 - t51;
 
         // into world coordinates
-        let jdot_qdot_0 = -(c_waist * t60 + s_waist * t59);
-        let jdot_qdot_1 = c_waist * t59 - s_waist * t60;
-        let jdot_qdot_3 = c_waist * t61 - s_waist * t62;
-        let jdot_qdot_4 = s_waist * t61 + c_waist * t62;
+        let jdot_qdot_0 = -(c_waist * t52 + s_waist * t53);
+        let jdot_qdot_1 = c_waist * t53 - s_waist * t52;
+        let jdot_qdot_3 = c_waist * t54 - s_waist * t55;
+        let jdot_qdot_4 = s_waist * t54 + c_waist * t55;
         Vector6::new(
             jdot_qdot_0,
             jdot_qdot_1,
@@ -501,8 +463,8 @@ pub mod puma560 {
     }
     /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity, viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at the tool point) to the environment.
     ///
-    /// Algorithm: Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
-    /// Operations: 262 mul, 201 add, 0 neg, 6 sin/cos.
+    /// Algorithm: Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
+    /// Operations: 243 mul, 184 add, 0 neg, 6 sin/cos.
     pub fn inverse_dynamics(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -532,7 +494,7 @@ pub mod puma560 {
         let t2 = wrench[1] * c_waist - wrench[0] * s_waist;
         let t3 = wrench[3] * c_waist + wrench[4] * s_waist;
         let t4 = wrench[4] * c_waist - wrench[3] * s_waist;
-        let t5 = qdd[0] * 0.35;
+        let t5 = qdd[0] * 3.153542285624999;
 
         // link 2 (shoulder): forward recursion
         let t6 = t1 * c_shoulder + wrench[2] * s_shoulder;
@@ -553,194 +515,176 @@ pub mod puma560 {
         let t21 = qd[1] * t11;
         let t22 = qd[1] * t12;
         let t23 = t18 + t19;
-        let t24 = qdd[1] + t20;
-        let t25 = t21 - t14;
-        let t26 = t25 * 0.068 + (t13 + t22) * 0.006 - (t17 + t18) * 0.2275;
-        let t27 = t15 + ((t20 - qdd[1]) * 0.006 - t23 * 0.068 + (t14 + t21) * 0.2275);
-        let t28 = t16 + (t24 * 0.068 - (t17 + t19) * 0.006 + (t22 - t13) * 0.2275);
-        let t29 = t22 * 0.015000000000000013 + t13 * 0.13
-            + (t26 * 0.10439999999999999 - t28 * 3.9585);
-        let t30 = t14 * 0.524 - t21 * 0.40900000000000003
-            + (t27 * 3.9585 - t26 * 1.1832);
-        let t31 = t20 * 0.394 + qdd[1] * 0.539
-            + (t28 * 1.1832 - t27 * 0.10439999999999999);
+        let t24 = t14 + t21;
+        let t25 = qdd[1] + t20;
+        let t26 = t22 - t13;
+        let t27 = t21 - t14;
+        let t28 = t17 + t18;
+        let t29 = t21 * 0.0070992 - t20 * 0.6903913435 + t22 * 1.7481140020000003
+            - (t18 - t19) * 0.023750999999999998
+            - (t13 * 1.6018612019999996 + t14 * 0.0070992 + qdd[1] * 0.6903913435);
+        let t30 = t20 * 0.023750999999999998 - t22 * 0.0070992 - t21 * 3.3499752039999997
+            - (t19 - t17) * 0.6903913435
+            - (t13 * 0.0070992 + qdd[1] * 0.023750999999999998);
+        let t31 = t22 * 0.6903913435 - t21 * 0.023750999999999998
+            + t20 * 1.6018612019999996 - (t17 - t18) * 0.0070992
+            + (qdd[1] * 1.7481140020000003
+                - (t13 * 0.6903913435 + t14 * 0.023750999999999998))
+            + (c_shoulder * 37.234737900000006 - s_shoulder * 1.024164);
 
         // link 3 (elbow): forward recursion
-        let t32 = t25 * 0.4318;
-        let t33 = t15 - t23 * 0.4318;
-        let t34 = t16 + t24 * 0.4318;
-        let t35 = t6 * c_elbow + t7 * s_elbow;
-        let t36 = t7 * c_elbow - t6 * s_elbow;
-        let t37 = t8 * c_elbow + t9 * s_elbow;
-        let t38 = t9 * c_elbow - t8 * s_elbow;
-        let t39 = qd[1] + qd[2];
-        let t40 = qdd[1] + qdd[2];
-        let t41 = t13 + qd[2] * t12;
-        let t42 = t14 - qd[2] * t11;
-        let t43 = t11 * c_elbow + t12 * s_elbow;
-        let t44 = t12 * c_elbow - t11 * s_elbow;
-        let t45 = c_elbow * t41 + s_elbow * t42;
-        let t46 = c_elbow * t42 - s_elbow * t41;
-        let t47 = t33 * c_elbow + t34 * s_elbow;
-        let t48 = t34 * c_elbow - t33 * s_elbow;
-        let t49 = t43 * t43;
-        let t50 = t44 * t44;
-        let t51 = t39 * t39;
-        let t52 = t43 * t44;
-        let t53 = t39 * t43;
-        let t54 = t39 * t44;
-        let t55 = t50 + t51;
-        let t56 = t46 + t53;
-        let t57 = t40 + t52;
-        let t58 = t54 - t45;
-        let t59 = t49 + t50;
-        let t60 = t47 + ((t52 - t40) * 0.07 + t56 * 0.16415);
-        let t61 = t48 + (t58 * 0.16415 - (t49 + t51) * 0.07);
-        let t62 = t32 + ((t45 + t54) * 0.07 - t59 * 0.16415);
-        let t63 = t60 * 4.8;
-        let t64 = t61 * 4.8;
-        let t65 = t62 * 4.8;
-        let t66 = t54 * 0.0735 + t45 * 0.066 + (t62 * 0.336 - t61 * 0.78792);
-        let t67 = t46 * 0.0125 - t53 * 0.01999999999999999 + t60 * 0.78792;
-        let t68 = t40 * 0.086 - t52 * 0.053500000000000006 - t60 * 0.336;
+        let t32 = t27 * 0.4318;
+        let t33 = t28 * 0.15005;
+        let t34 = t32 - t33;
+        let t35 = t15 + (t24 * 0.15005 - t23 * 0.4318);
+        let t36 = t16 + (t25 * 0.4318 + t26 * 0.15005);
+        let t37 = t6 * c_elbow + t7 * s_elbow;
+        let t38 = t7 * c_elbow - t6 * s_elbow;
+        let t39 = t8 * c_elbow + t9 * s_elbow;
+        let t40 = t9 * c_elbow - t8 * s_elbow;
+        let t41 = qd[1] + qd[2];
+        let t42 = qdd[1] + qdd[2];
+        let t43 = t13 + qd[2] * t12;
+        let t44 = t14 - qd[2] * t11;
+        let t45 = t11 * c_elbow + t12 * s_elbow;
+        let t46 = t12 * c_elbow - t11 * s_elbow;
+        let t47 = c_elbow * t43 + s_elbow * t44;
+        let t48 = c_elbow * t44 - s_elbow * t43;
+        let t49 = t35 * c_elbow + t36 * s_elbow;
+        let t50 = t36 * c_elbow - t35 * s_elbow;
+        let t51 = t45 * t45;
+        let t52 = t46 * t46;
+        let t53 = t41 * t41;
+        let t54 = t45 * t46;
+        let t55 = t41 * t45;
+        let t56 = t41 * t46;
+        let t57 = t52 + t53;
+        let t58 = t54 - t42;
+        let t59 = t42 + t54;
+        let t60 = t51 + t53;
+        let t61 = t47 + t56;
+        let t62 = t58 * 0.89133 - t57 * 0.025375000000000036;
+        let t63 = t59 * 0.025375000000000036 - t60 * 0.89133;
+        let t64 = (t55 - t48) * 0.025375000000000036 + t61 * 0.89133;
+        let t65 = t55 * 0.011273199000000048 + t56 * 0.35865007049999975
+            - (t52 - t53) * 0.0047376
+            + (t47 * 0.32511984549999967 - t48 * 0.011273199000000048) + t34 * 0.89133;
+        let t66 = t54 * 0.0047376 - t56 * 0.011273199000000048
+            - t55 * 0.03353022500000008 - (t47 * 0.011273199000000048 + t42 * 0.0047376)
+            - t34 * 0.025375000000000036;
+        let t67 = t42 * 0.35865007049999975 - t48 * 0.0047376
+            - (t55 * 0.0047376 + t54 * 0.32511984549999967
+                + (t51 - t52) * 0.011273199000000048)
+            + (t50 * 0.025375000000000036 - t49 * 0.89133);
 
         // link 4 (wrist_roll): forward recursion
-        let t69 = t47 + t56 * 0.15005 - t55 * 0.020299999999999985;
-        let t70 = t59 * 0.15005 - t32 + (t46 - t53) * 0.020299999999999985;
-        let t71 = t48 + t58 * 0.15005 + t57 * 0.020299999999999985;
-        let t72 = t35 * c_wrist_roll + t2 * s_wrist_roll;
-        let t73 = t2 * c_wrist_roll - t35 * s_wrist_roll;
-        let t74 = t37 * c_wrist_roll + t4 * s_wrist_roll;
-        let t75 = t4 * c_wrist_roll - t37 * s_wrist_roll;
-        let t76 = qd[3] + t44;
-        let t77 = qdd[3] + t46;
-        let t78 = t45 - qd[3] * t39;
-        let t79 = t40 + qd[3] * t43;
-        let t80 = t43 * c_wrist_roll - t39 * s_wrist_roll;
-        let t81 = t39 * c_wrist_roll + t43 * s_wrist_roll;
-        let t82 = c_wrist_roll * t78 - s_wrist_roll * t79;
-        let t83 = c_wrist_roll * t79 + s_wrist_roll * t78;
-        let t84 = t69 * c_wrist_roll + t70 * s_wrist_roll;
-        let t85 = t70 * c_wrist_roll - t69 * s_wrist_roll;
-        let t86 = t76 * t80;
-        let t87 = t76 * t81;
-        let t88 = t86 - t83;
-        let t89 = t82 + t87;
-        let t90 = t80 * t80 + t81 * t81;
-        let t91 = t84 + t88 * 0.45080000000000003;
-        let t92 = t85 - t89 * 0.45080000000000003;
-        let t93 = t91 * 0.82;
-        let t94 = t92 * 0.82;
-        let t95 = (t71 - t90 * 0.45080000000000003) * 0.82;
-        let t96 = t77 * 0.0013;
-        let t97 = t87 * 0.0005 + t82 * 0.0018 - t92 * 0.369656;
-        let t98 = t86 * 0.0005 - t83 * 0.0018 + t91 * 0.369656;
+        let t68 = t49 + (t58 * 0.4318 - t57 * 0.020299999999999985);
+        let t69 = t33 - t32 + ((t48 - t55) * 0.020299999999999985 - t61 * 0.4318);
+        let t70 = t50 + (t59 * 0.020299999999999985 - t60 * 0.4318);
+        let t71 = t37 * c_wrist_roll + t2 * s_wrist_roll;
+        let t72 = t2 * c_wrist_roll - t37 * s_wrist_roll;
+        let t73 = t39 * c_wrist_roll + t4 * s_wrist_roll;
+        let t74 = t4 * c_wrist_roll - t39 * s_wrist_roll;
+        let t75 = qd[3] + t46;
+        let t76 = qdd[3] + t48;
+        let t77 = t47 - qd[3] * t41;
+        let t78 = t42 + qd[3] * t45;
+        let t79 = t45 * c_wrist_roll - t41 * s_wrist_roll;
+        let t80 = t41 * c_wrist_roll + t45 * s_wrist_roll;
+        let t81 = c_wrist_roll * t77 - s_wrist_roll * t78;
+        let t82 = c_wrist_roll * t78 + s_wrist_roll * t77;
+        let t83 = t68 * c_wrist_roll + t69 * s_wrist_roll;
+        let t84 = t69 * c_wrist_roll;
+        let t85 = t68 * s_wrist_roll;
+        let t86 = t75 * t79 * 0.0013;
+        let t87 = t81 * 0.0003 - t75 * t80 * 0.0015999999999999999;
+        let t88 = t79 * t80 * 0.0003 + t76 * 0.0015999999999999999;
 
         // link 5 (wrist_bend): forward recursion
-        let t99 = t89 * 0.4318;
-        let t100 = t84 + t88 * 0.4318;
-        let t101 = t85 - t99;
-        let t102 = t71 - t90 * 0.4318;
-        let t103 = t72 * c_wrist_bend + t36 * s_wrist_bend;
-        let t104 = t36 * c_wrist_bend - t72 * s_wrist_bend;
-        let t105 = t74 * c_wrist_bend + t38 * s_wrist_bend;
-        let t106 = t38 * c_wrist_bend - t74 * s_wrist_bend;
-        let t107 = qd[4] + t81;
-        let t108 = qdd[4] + t83;
-        let t109 = t82 + qd[4] * t76;
-        let t110 = t77 - qd[4] * t80;
-        let t111 = t80 * c_wrist_bend + t76 * s_wrist_bend;
-        let t112 = t76 * c_wrist_bend - t80 * s_wrist_bend;
-        let t113 = c_wrist_bend * t109 + s_wrist_bend * t110;
-        let t114 = c_wrist_bend * t110 - s_wrist_bend * t109;
-        let t115 = t100 * c_wrist_bend + t102 * s_wrist_bend;
-        let t116 = t102 * c_wrist_bend - t100 * s_wrist_bend;
-        let t117 = t115 * 0.34;
-        let t118 = t116 * 0.34;
-        let t119 = (t99 - t85) * 0.34;
-        let t120 = t108 * 0.0004;
-        let t121 = t107 * t112 * 0.00010000000000000005 + t113 * 0.0003;
-        let t122 = t114 * 0.0003 - t107 * t111 * 0.00010000000000000005;
+        let t89 = t71 * c_wrist_bend + t38 * s_wrist_bend;
+        let t90 = t38 * c_wrist_bend - t71 * s_wrist_bend;
+        let t91 = t73 * c_wrist_bend + t40 * s_wrist_bend;
+        let t92 = t40 * c_wrist_bend - t73 * s_wrist_bend;
+        let t93 = qd[4] + t80;
+        let t94 = qdd[4] + t82;
+        let t95 = t81 + qd[4] * t75;
+        let t96 = t76 - qd[4] * t79;
+        let t97 = t79 * c_wrist_bend + t75 * s_wrist_bend;
+        let t98 = t75 * c_wrist_bend - t79 * s_wrist_bend;
+        let t99 = c_wrist_bend * t95 + s_wrist_bend * t96;
+        let t100 = c_wrist_bend * t96 - s_wrist_bend * t95;
+        let t101 = t97 * t98;
+        let t102 = t93 * t98;
+        let t103 = (t101 - t94) * 0.0028799999999999997;
+        let t104 = (t97 * t97 + t93 * t93) * 0.0028799999999999997;
+        let t105 = (t99 + t102) * 0.0028799999999999997;
+        let t106 = t93 * t97 * 0.0004;
+        let t107 = t102 * 0.00064216 + t99 * 0.00024216
+            + (t85 - t84) * 0.0028799999999999997;
+        let t108 = t94 * 0.00064216 - t101 * 0.00024216
+            - (t83 * c_wrist_bend + t70 * s_wrist_bend) * 0.0028799999999999997;
 
         // link 6 (wrist_swivel): forward recursion
-        let t123 = t103 * c_wrist_swivel + t73 * s_wrist_swivel;
-        let t124 = t73 * c_wrist_swivel - t103 * s_wrist_swivel;
-        let t125 = t105 * c_wrist_swivel + t75 * s_wrist_swivel;
-        let t126 = t75 * c_wrist_swivel - t105 * s_wrist_swivel;
-        let t127 = qd[5] + t112;
-        let t128 = t113 - qd[5] * t107;
-        let t129 = t108 + qd[5] * t111;
-        let t130 = t111 * c_wrist_swivel - t107 * s_wrist_swivel;
-        let t131 = t107 * c_wrist_swivel + t111 * s_wrist_swivel;
-        let t132 = c_wrist_swivel * t128 - s_wrist_swivel * t129;
-        let t133 = c_wrist_swivel * t129 + s_wrist_swivel * t128;
-        let t134 = t127 * t130;
-        let t135 = t127 * t131;
-        let t136 = t115 * c_wrist_swivel + t101 * s_wrist_swivel + (t134 - t133) * 0.032;
-        let t137 = t101 * c_wrist_swivel - t115 * s_wrist_swivel - (t132 + t135) * 0.032;
-        let t138 = t136 * 0.09;
-        let t139 = t137 * 0.09;
-        let t140 = (t116 - (t130 * t130 + t131 * t131) * 0.032) * 0.09;
-        let t141 = (qdd[5] + t114) * 0.00004;
-        let t142 = t135 * 0.00010999999999999999 + t132 * 0.00015
-            - t137 * 0.0028799999999999997;
-        let t143 = t134 * 0.00010999999999999999 - t133 * 0.00015
-            + t136 * 0.0028799999999999997;
+        let t109 = t89 * c_wrist_swivel + t72 * s_wrist_swivel;
+        let t110 = t72 * c_wrist_swivel - t89 * s_wrist_swivel;
+        let t111 = t91 * c_wrist_swivel + t74 * s_wrist_swivel;
+        let t112 = t74 * c_wrist_swivel - t91 * s_wrist_swivel;
+        let t113 = qd[5] + t98;
+        let t114 = t113 * (t93 * c_wrist_swivel + t97 * s_wrist_swivel) * 0.00004;
+        let t115 = t113 * (t97 * c_wrist_swivel - t93 * s_wrist_swivel) * 0.00004;
+        let t116 = (qdd[5] + t100) * 0.00004;
 
         // link 6 (wrist_swivel): backward recursion
-        let t144 = t123 + t138;
-        let t145 = t124 + t139;
-        let t146 = t104 + t140;
-        let t147 = t125 + t142;
-        let t148 = t126 + t143;
-        let tau_wrist_swivel = t106 + t141;
-        let t149 = c_wrist_swivel * t144 - s_wrist_swivel * t145;
-        let t150 = s_wrist_swivel * t144 + c_wrist_swivel * t145;
-        let t151 = c_wrist_swivel * t147 - s_wrist_swivel * t148;
-        let t152 = s_wrist_swivel * t147 + c_wrist_swivel * t148;
+        let t117 = t111 - t114;
+        let t118 = t112 - t115;
+        let tau_wrist_swivel = t92 + t116;
+        let t119 = c_wrist_swivel * t109 - s_wrist_swivel * t110;
+        let t120 = s_wrist_swivel * t109 + c_wrist_swivel * t110;
+        let t121 = c_wrist_swivel * t117 - s_wrist_swivel * t118;
+        let t122 = s_wrist_swivel * t117 + c_wrist_swivel * t118;
 
         // link 5 (wrist_bend): backward recursion
-        let t153 = t117 + t149;
-        let t154 = t118 + t146;
-        let t155 = t121 + t151;
-        let t156 = t122 + tau_wrist_swivel;
-        let tau_wrist_bend = t120 - t152;
-        let t157 = c_wrist_bend * t153 - s_wrist_bend * t154;
-        let t158 = s_wrist_bend * t153 + c_wrist_bend * t154;
-        let t159 = s_wrist_bend * t155 + c_wrist_bend * t156;
-        let t160 = t150 - t119;
-        let t161 = c_wrist_bend * t155 - s_wrist_bend * t156 - t160 * 0.4318;
-        let t162 = t152 - t120 + t157 * 0.4318;
+        let t123 = t103 + t119;
+        let t124 = t90 - t104;
+        let t125 = t107 + t121;
+        let t126 = tau_wrist_swivel - t106;
+        let tau_wrist_bend = t108 - t122;
+        let t127 = c_wrist_bend * t123 - s_wrist_bend * t124;
+        let t128 = s_wrist_bend * t123 + c_wrist_bend * t124;
+        let t129 = c_wrist_bend * t125 - s_wrist_bend * t126;
+        let t130 = s_wrist_bend * t125 + c_wrist_bend * t126;
+        let t131 = t120 - t105;
+        let t132 = t122 - t108;
 
         // link 4 (wrist_roll): backward recursion
-        let t163 = t93 + t157;
-        let t164 = t94 + t160;
-        let t165 = t95 + t158;
-        let t166 = t97 + t161;
-        let t167 = t98 + t162;
-        let tau_wrist_roll = t96 + t159;
-        let t168 = c_wrist_roll * t163 - s_wrist_roll * t164;
-        let t169 = s_wrist_roll * t163 + c_wrist_roll * t164;
-        let t170 = t165 * 0.020299999999999985
-            - (s_wrist_roll * t166 + c_wrist_roll * t167);
-        let t171 = c_wrist_roll * t166 - s_wrist_roll * t167 - t165 * 0.15005;
-        let t172 = tau_wrist_roll + t169 * 0.020299999999999985 + t168 * 0.15005;
+        let t133 = t87 + t129;
+        let t134 = t132 - t86;
+        let tau_wrist_roll = t88 + t130;
+        let t135 = c_wrist_roll * t127 - s_wrist_roll * t131;
+        let t136 = s_wrist_roll * t127 + c_wrist_roll * t131;
+        let t137 = c_wrist_roll * t133 - s_wrist_roll * t134 - t136 * 0.4318;
+        let t138 = s_wrist_roll * t133 + c_wrist_roll * t134
+            + (t135 * 0.4318 - t128 * 0.020299999999999985);
+        let t139 = tau_wrist_roll + t136 * 0.020299999999999985;
 
         // link 3 (elbow): backward recursion
-        let t173 = t66 + t171;
-        let t174 = t67 + t172;
-        let tau_elbow = t68 + t170;
-        let t175 = c_elbow * t173 - s_elbow * t174;
-        let t176 = s_elbow * t173 + c_elbow * t174 - (t65 - t169) * 0.4318;
-        let t177 = tau_elbow
-            + (s_elbow * (t63 + t168) + c_elbow * (t64 + t165)) * 0.4318;
+        let t140 = t62 + t135;
+        let t141 = t63 + t128;
+        let t142 = t65 + t137;
+        let t143 = t66 + t139;
+        let tau_elbow = t67 - t138;
+        let t144 = s_elbow * t140 + c_elbow * t141;
+        let t145 = c_elbow * t142 - s_elbow * t143 - t144 * 0.15005;
+        let t146 = s_elbow * t142 + c_elbow * t143
+            + ((c_elbow * t140 - s_elbow * t141) * 0.15005 - (t64 - t136) * 0.4318);
+        let t147 = tau_elbow + t144 * 0.4318;
 
         // link 2 (shoulder): backward recursion
-        let tau_shoulder = t31 + t177;
-        let t178 = s_shoulder * (t29 + t175) + c_shoulder * (t30 + t176);
+        let tau_shoulder = t31 + t147;
+        let t148 = s_shoulder * (t29 + t145) + c_shoulder * (t30 + t146);
 
         // link 1 (waist): backward recursion
-        let tau_waist = t5 + t178;
+        let tau_waist = t5 + t148;
         SVector::from_array_storage(
             ArrayStorage([
                 [
@@ -756,8 +700,8 @@ pub mod puma560 {
     }
     /// The joint-space inertia matrix M(q).
     ///
-    /// Algorithm: the composite-rigid-body algorithm in link coordinates.
-    /// Operations: 107 mul, 100 add, 1 neg, 4 sin/cos.
+    /// Algorithm: the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
+    /// Operations: 112 mul, 100 add, 1 neg, 4 sin/cos.
     pub fn mass_matrix(q: &[f64; DOF]) -> SMatrix<f64, DOF, DOF> {
         // sin and cos of the joint angles
         let (
@@ -776,112 +720,112 @@ pub mod puma560 {
         // link 5 (wrist_bend): composite inertia
         let t1 = (c_wrist_bend * c_wrist_bend - s_wrist_bend * s_wrist_bend)
             * 0.00010108;
-        let t2 = 0.00044107999999999994 - t1;
-        let t3 = s_wrist_bend * 0.0028799999999999997;
-        let t4 = c_wrist_bend * 0.0028799999999999997;
-        let t5 = s_wrist_bend * 0.00004;
+        let t2 = 0.00014108 - t1;
+        let t3 = s_wrist_bend * c_wrist_bend * 0.00020216;
+        let t4 = s_wrist_bend * 0.0028799999999999997;
+        let t5 = c_wrist_bend * 0.0028799999999999997;
+        let t6 = s_wrist_bend * 0.00004;
         let mass_3_5 = c_wrist_bend * 0.00004;
-        let t6 = t2 + 0.00064216;
-        let t7 = t6 * 0.5 - (t2 - 0.00064216) * 0.5;
-        let t8 = t6 - t7;
-        let t9 = c_wrist_bend * 0.0012435839999999998;
-        let t10 = t9 + (t4 + 0.18567400000000003) * 0.4318;
-        let t11 = t1 + 0.00044107999999999994 + t10;
-        let t12 = t7 + t10;
-        let t13 = s_wrist_bend * c_wrist_bend * 0.00020216
-            + s_wrist_bend * 0.0012435839999999998;
-        let t14 = t9 + 0.00064216;
+        let t7 = t2 + 0.00064216;
+        let t8 = t7 * 0.5 - (t2 - 0.00064216) * 0.5;
+        let t9 = t7 - t8;
 
         // link 4 (wrist_roll): composite inertia
-        let t15 = t4 + 0.55533;
-        let t16 = t11 + 0.1684409248;
-        let t17 = t12 + 0.1684409248;
-        let mass_3_3 = t8 + 0.0013;
-        let t18 = t16 + t17;
-        let t19 = (t16 - t17) * 0.5;
-        let t20 = t18 * 0.5
-            + (c_wrist_roll * c_wrist_roll - s_wrist_roll * s_wrist_roll) * t19;
-        let t21 = c_wrist_roll * t13;
-        let t22 = s_wrist_roll * t13;
-        let t23 = c_wrist_roll * t3;
-        let t24 = s_wrist_roll * t3;
-        let t25 = c_wrist_roll * t5;
-        let mass_1_5 = s_wrist_roll * t5;
-        let t26 = c_wrist_roll * t4;
-        let t27 = s_wrist_roll * t4;
-        let t28 = 0.02537499999999998 - t23;
-        let t29 = t23 * 0.020299999999999985;
-        let t30 = t28 * 0.020299999999999985 - t29;
-        let t31 = t18 - t20 + t30;
-        let t32 = mass_3_3 + t30;
-        let t33 = t21 - t15 * 0.020299999999999985;
-        let t34 = t31 + t32;
-        let t35 = t34 * 0.5 - (t31 - t32) * 0.5;
-        let t36 = t34 - t35;
-        let mass_2_3 = -t22;
-        let mass_2_4 = c_wrist_roll * t14 - s_wrist_bend * 0.000058463999999999954;
-        let t37 = t24 * 0.15005;
-        let t38 = t37 + (t24 + 0.1875625) * 0.15005;
-        let t39 = t20 + t38;
-        let t40 = t35 + t38;
-        let t41 = s_wrist_roll * c_wrist_roll * 2.0 * t19 + t24 * 0.020299999999999985
-            + t28 * 0.15005;
-        let t42 = t22 + t15 * 0.15005;
-        let t43 = s_wrist_roll * t14 + s_wrist_bend * 0.0004321439999999999;
-        let t44 = t27 * 0.020299999999999985 + t26 * 0.15005;
-        let t45 = mass_3_3 - t29 + t37;
+        let t10 = t1 + 0.00044107999999999994;
+        let mass_3_3 = t9 + 0.0015999999999999999;
+        let t11 = t8 + t10;
+        let t12 = (t10 - t8) * 0.5;
+        let t13 = t11 * 0.5
+            + (c_wrist_roll * c_wrist_roll - s_wrist_roll * s_wrist_roll) * t12;
+        let t14 = c_wrist_roll * t3;
+        let t15 = c_wrist_roll * t4;
+        let t16 = s_wrist_roll * t4;
+        let t17 = c_wrist_roll * t6;
+        let mass_1_5 = s_wrist_roll * t6;
+        let t18 = c_wrist_roll * t5;
+        let t19 = s_wrist_roll * t5;
+        let t20 = t15 * 0.020299999999999985;
+        let t21 = c_wrist_bend * 0.0012435839999999998 - t20;
+        let t22 = t21 + t21;
+        let t23 = t15 * 0.04059999999999997 + (t13 + t22);
+        let t24 = t11 - t13 + t22;
+        let t25 = mass_3_3 + t22 - c_wrist_bend * 0.0024871679999999997;
+        let t26 = s_wrist_roll * c_wrist_roll * 2.0 * t12 + t16 * 0.020299999999999985;
+        let t27 = t15 * 0.4318;
+        let t28 = t14 - (c_wrist_bend * 0.000058463999999999954 - t27);
+        let t29 = t16 * 0.4318;
+        let t30 = s_wrist_roll * t3 + t29;
+        let t31 = t19 * 0.4318;
+        let t32 = t19 * 0.020299999999999985;
+        let t33 = s_wrist_roll * 0.00064216 + t31;
+        let t34 = t14 + t27;
+        let t35 = mass_3_3 - t20;
+        let t36 = t24 + t25;
+        let t37 = t36 * 0.5 - (t24 - t25) * 0.5;
+        let t38 = t36 - t37;
+        let mass_2_3 = -t30;
+        let mass_2_4 = c_wrist_roll * 0.00064216
+            - (s_wrist_bend * 0.000058463999999999954 - t18 * 0.4318);
 
         // link 3 (elbow): composite inertia
-        let t46 = t4 + 0.89133;
-        let t47 = t39 + 0.218857068;
-        let t48 = t40 + 0.14183706799999998;
-        let mass_2_2 = t36 + 0.10951999999999999;
-        let t49 = t42 + 0.0551544;
-        let t50 = c_elbow * c_elbow - s_elbow * s_elbow;
-        let t51 = s_elbow * c_elbow * 2.0;
-        let t52 = t47 + t48;
-        let t53 = (t47 - t48) * 0.5;
-        let t54 = t52 * 0.5 + t50 * t53 - t33 * t51;
-        let t55 = s_elbow * t49 - c_elbow * t41;
-        let t56 = s_elbow * t41 + c_elbow * t49;
-        let t57 = c_elbow * t28 - s_elbow * t46;
-        let t58 = c_elbow * t25 + s_elbow * mass_3_5;
-        let t59 = c_elbow * mass_3_5 - s_elbow * t25;
-        let t60 = c_elbow * t43 + s_elbow * t44;
-        let t61 = c_elbow * t21 - s_elbow * t45;
-        let t62 = t57 * 0.4318;
-        let t63 = t62 + (t57 + 2.61239) * 0.4318;
-        let t64 = t52 - t54 + t63;
-        let t65 = mass_2_2 + t63;
-        let t66 = t51 * t53 + t33 * t50 - (s_elbow * t28 + c_elbow * t46) * 0.4318;
-        let t67 = t55 - (t24 + 0.9754824999999999) * 0.4318;
-        let t68 = s_elbow * t43 - c_elbow * t44 - t27 * 0.4318;
-        let mass_1_4 = mass_2_4 - (s_elbow * t26 + c_elbow * t3) * 0.4318;
-        let t69 = s_elbow * t21 + c_elbow * t45 - t23 * 0.4318;
-        let mass_1_3 = s_elbow * t24 * 0.4318 - t22;
-        let mass_1_2 = mass_2_2 + t62;
+        let t39 = 0.025375000000000036 - t15;
+        let t40 = t5 + 0.89133;
+        let t41 = t23 + 0.32511984549999967;
+        let mass_2_2 = t38 + 0.35865007049999975;
+        let t42 = t28 - 0.011273199000000048;
+        let t43 = t30 + 0.0047376;
+        let t44 = c_elbow * c_elbow - s_elbow * s_elbow;
+        let t45 = s_elbow * c_elbow * 2.0;
+        let t46 = t37 + t41;
+        let t47 = (t41 - t37) * 0.5;
+        let t48 = t46 * 0.5 + t44 * t47 - t42 * t45;
+        let t49 = s_elbow * t43 - c_elbow * t26;
+        let t50 = c_elbow * t39 - s_elbow * t40;
+        let t51 = s_elbow * t39 + c_elbow * t40;
+        let t52 = c_elbow * t17 + s_elbow * mass_3_5;
+        let t53 = c_elbow * mass_3_5 - s_elbow * t17;
+        let t54 = s_elbow * t18 + c_elbow * t4;
+        let t55 = s_elbow * t16;
+        let t56 = t50 * 0.4318;
+        let t57 = t56 + t16 * 0.15005;
+        let t58 = t57 + t57;
+        let t59 = t48 + t58 - t50 * 0.8636;
+        let t60 = t46 - t48 + t58;
+        let t61 = mass_2_2 + t58 - t16 * 0.3001;
+        let t62 = t45 * t47 + t42 * t44 - t51 * 0.4318;
+        let t63 = t50 * 0.15005;
+        let t64 = t49 - (t29 + t63);
+        let t65 = s_elbow * t26 + c_elbow * t43 + t51 * 0.15005;
+        let t66 = c_elbow * t33 + s_elbow * t32 + t54 * 0.15005;
+        let t67 = s_elbow * t33 - c_elbow * t32
+            + ((s_elbow * t4 - c_elbow * t18) * 0.15005 - t31);
+        let mass_1_4 = mass_2_4 - t54 * 0.4318;
+        let t68 = c_elbow * t34 - s_elbow * t35 - t55 * 0.15005;
+        let t69 = s_elbow * t34 + c_elbow * t35 + (c_elbow * t16 * 0.15005 - t27);
+        let mass_1_3 = t55 * 0.4318 - t30;
+        let t70 = t49 - t63;
+        let mass_1_2 = mass_2_2 + t56;
 
         // link 2 (shoulder): composite inertia
-        let t70 = t54 + 1.03118515;
-        let t71 = t64 + 1.50501635;
-        let mass_1_1 = t65 + 0.6200840000000001;
-        let t72 = t70 + t71;
+        let t71 = t59 - 1.6018612019999996;
+        let mass_1_1 = t61 + 1.7481140020000003;
+        let t72 = t60 + t71;
         let t73 = t72
             - (t72 * 0.5
                 + (c_shoulder * c_shoulder - s_shoulder * s_shoulder)
-                    * ((t70 - t71) * 0.5)
-                - (t66 - 0.0070992) * (s_shoulder * c_shoulder * 2.0));
-        let mass_0_1 = s_shoulder * (t67 - 0.26917800000000003)
-            - c_shoulder * (t56 + 0.023750999999999998);
-        let mass_0_5 = c_shoulder * t59 - s_shoulder * t58;
-        let mass_0_4 = s_shoulder * t60 + c_shoulder * t68;
-        let mass_0_3 = s_shoulder * t61 + c_shoulder * t69;
-        let mass_0_2 = s_shoulder * t55 - c_shoulder * t56;
+                    * ((t71 - t60) * 0.5)
+                - (t62 - 0.0070992) * (s_shoulder * c_shoulder * 2.0));
+        let mass_0_1 = s_shoulder * (t64 - 0.6903913435)
+            - c_shoulder * (t65 + 0.023750999999999998);
+        let mass_0_5 = c_shoulder * t53 - s_shoulder * t52;
+        let mass_0_4 = s_shoulder * t66 + c_shoulder * t67;
+        let mass_0_3 = s_shoulder * t68 + c_shoulder * t69;
+        let mass_0_2 = s_shoulder * t70 - c_shoulder * t65;
         let t74 = mass_1_1 + t73;
         let t75 = t74 - (t74 * 0.5 - (t73 - mass_1_1) * 0.5);
 
         // link 1 (waist): composite inertia
-        let mass_0_0 = t75 + 0.35;
+        let mass_0_0 = t75 + 3.153542285624999;
         SMatrix::from_array_storage(
             ArrayStorage([
                 [mass_0_0, mass_0_1, mass_0_2, mass_0_3, mass_0_4, mass_0_5],
@@ -895,8 +839,8 @@ pub mod puma560 {
     }
     /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
     ///
-    /// Algorithm: inverse dynamics by Luh's recursion in link coordinates (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates; J, J qdot and Jdot qdot in link frame 1, rotated into the world.
-    /// Operations: 483 mul, 375 add, 13 neg, 6 sin/cos.
+    /// Algorithm: inverse dynamics by Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
+    /// Operations: 453 mul, 356 add, 16 neg, 6 sin/cos.
     pub fn unified(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -929,472 +873,437 @@ pub mod puma560 {
         let t4 = jacobian_3_1 * s_shoulder;
 
         // link 3 (elbow): frame
-        let t5 = t1 * 0.4318;
-        let t6 = t2 * 0.4318;
-        let t7 = s_shoulder * 0.4318;
+        let t5 = s_shoulder * 0.4318;
+        let t6 = t1 * 0.4318 + jacobian_3_1 * 0.15005;
+        let t7 = t2 * 0.4318 - c_waist * 0.15005;
         let t8 = t1 * c_elbow - t3 * s_elbow;
         let t9 = t2 * c_elbow - t4 * s_elbow;
         let t10 = s_shoulder * c_elbow + c_shoulder * s_elbow;
         let t11 = t3 * c_elbow + t1 * s_elbow;
+        let jacobian_3_3 = -t11;
         let t12 = t4 * c_elbow + t2 * s_elbow;
+        let jacobian_4_3 = -t12;
         let jacobian_5_3 = c_shoulder * c_elbow - s_shoulder * s_elbow;
 
         // link 4 (wrist_roll): frame
-        let t13 = jacobian_3_1 * 0.15005;
-        let t14 = c_waist * 0.15005;
-        let t15 = t5 + t13 + t8 * 0.020299999999999985;
-        let t16 = t6 - t14 + t9 * 0.020299999999999985;
-        let t17 = t7 + t10 * 0.020299999999999985;
-        let t18 = t10 * c_wrist_roll;
-        let t19 = t8 * c_wrist_roll - jacobian_3_1 * s_wrist_roll;
-        let t20 = t9 * c_wrist_roll + c_waist * s_wrist_roll;
-        let t21 = jacobian_3_1 * c_wrist_roll;
-        let t22 = c_waist * c_wrist_roll;
+        let t13 = t8 * 0.020299999999999985 - t11 * 0.4318;
+        let t14 = t9 * 0.020299999999999985 - t12 * 0.4318;
+        let t15 = t10 * 0.020299999999999985 + jacobian_5_3 * 0.4318;
+        let position_x = t6 + t13;
+        let position_y = t7 + t14;
+        let position_z = t5 + t15;
+        let t16 = t10 * c_wrist_roll;
+        let t17 = t8 * c_wrist_roll - jacobian_3_1 * s_wrist_roll;
+        let t18 = t9 * c_wrist_roll + c_waist * s_wrist_roll;
+        let t19 = c_waist * c_wrist_roll;
+        let t20 = t9 * s_wrist_roll;
         let jacobian_5_4 = t10 * s_wrist_roll;
-        let t23 = t21 + t8 * s_wrist_roll;
-        let t24 = t22 - t9 * s_wrist_roll;
+        let jacobian_3_4 = jacobian_3_1 * c_wrist_roll + t8 * s_wrist_roll;
+        let t21 = t19 - t20;
 
         // link 5 (wrist_bend): frame
-        let t25 = jacobian_5_3 * 0.4318;
-        let position_x = t15 - t11 * 0.4318;
-        let position_y = t16 - t12 * 0.4318;
-        let position_z = t17 + t25;
-        let t26 = t19 * c_wrist_bend - t11 * s_wrist_bend;
-        let t27 = t20 * c_wrist_bend - t12 * s_wrist_bend;
-        let t28 = t18 * c_wrist_bend + jacobian_5_3 * s_wrist_bend;
-        let t29 = t11 * c_wrist_bend + t19 * s_wrist_bend;
-        let rotation_02 = -t29;
-        let t30 = t12 * c_wrist_bend + t20 * s_wrist_bend;
-        let rotation_12 = -t30;
-        let rotation_22 = jacobian_5_3 * c_wrist_bend - t18 * s_wrist_bend;
+        let jacobian_4_4 = t20 - t19;
+        let t22 = t17 * c_wrist_bend - t11 * s_wrist_bend;
+        let t23 = t18 * c_wrist_bend - t12 * s_wrist_bend;
+        let t24 = t16 * c_wrist_bend + jacobian_5_3 * s_wrist_bend;
+        let t25 = t11 * c_wrist_bend + t17 * s_wrist_bend;
+        let rotation_02 = -t25;
+        let t26 = t12 * c_wrist_bend + t18 * s_wrist_bend;
+        let rotation_12 = -t26;
+        let rotation_22 = jacobian_5_3 * c_wrist_bend - t16 * s_wrist_bend;
 
         // link 6 (wrist_swivel): frame
-        let rotation_00 = t26 * c_wrist_swivel - t23 * s_wrist_swivel;
-        let rotation_10 = t27 * c_wrist_swivel + t24 * s_wrist_swivel;
-        let rotation_20 = t28 * c_wrist_swivel - jacobian_5_4 * s_wrist_swivel;
-        let t31 = t23 * c_wrist_swivel + t26 * s_wrist_swivel;
-        let rotation_01 = -t31;
-        let rotation_11 = t24 * c_wrist_swivel - t27 * s_wrist_swivel;
-        let t32 = jacobian_5_4 * c_wrist_swivel + t28 * s_wrist_swivel;
-        let rotation_21 = -t32;
+        let rotation_00 = t22 * c_wrist_swivel - jacobian_3_4 * s_wrist_swivel;
+        let rotation_10 = t23 * c_wrist_swivel + t21 * s_wrist_swivel;
+        let rotation_20 = t24 * c_wrist_swivel - jacobian_5_4 * s_wrist_swivel;
+        let t27 = jacobian_3_4 * c_wrist_swivel + t22 * s_wrist_swivel;
+        let rotation_01 = -t27;
+        let rotation_11 = t21 * c_wrist_swivel - t23 * s_wrist_swivel;
+        let t28 = jacobian_5_4 * c_wrist_swivel + t24 * s_wrist_swivel;
+        let rotation_21 = -t28;
+
+        // link 1 (waist): Jacobian column
+        let jacobian_0_0 = -position_y;
 
         // link 2 (shoulder): Jacobian column
-        let jacobian_0_1 = -(c_waist * position_z);
-        let jacobian_1_1 = -(jacobian_3_1 * position_z);
-
-        // velocity terms
-        let t33 = qd[3] * jacobian_5_3;
-        let t34 = qd[4] * jacobian_5_4;
-        let t35 = qd[5] * rotation_22;
-        let t36 = qd[0] + qd[0];
-        let t37 = qd[0] + t33;
-        let t38 = t34 + t37;
-        let velocity_5 = t35 + t38;
-
-        // link 3 (elbow): frame
-        let t39 = c_shoulder * 0.4318;
-
-        // link 4 (wrist_roll): frame
-        let t40 = t39 + jacobian_5_3 * 0.020299999999999985;
-        let t41 = jacobian_5_3 * c_wrist_roll;
-        let t42 = jacobian_5_3 * s_wrist_roll;
-
-        // link 5 (wrist_bend): frame
-        let jacobian_2_1 = t40 - t10 * 0.4318;
-        let t43 = s_wrist_roll * s_wrist_bend;
-        let t44 = t10 * c_wrist_bend + s_wrist_bend * t41;
+        let t29 = c_waist * position_z;
+        let jacobian_0_1 = -t29;
+        let t30 = jacobian_3_1 * position_z;
+        let jacobian_1_1 = -t30;
+        let jacobian_2_1 = jacobian_3_1 * position_y + c_waist * position_x;
 
         // link 3 (elbow): Jacobian column
-        let jacobian_2_2 = jacobian_2_1 - t39;
-        let t45 = t7 - position_z;
-
-        // link 4 (wrist_roll): Jacobian column
-        let t46 = jacobian_5_3 * (jacobian_2_1 - t40) + t10 * t25;
+        let t31 = c_waist * t15;
+        let jacobian_0_2 = -t31;
+        let t32 = jacobian_3_1 * t15;
+        let jacobian_1_2 = -t32;
+        let jacobian_2_2 = jacobian_3_1 * t14 + c_waist * t13;
 
         // velocity terms
-        let t47 = qd[0] * 0.15005;
-        let t48 = qd[0] * jacobian_2_1;
-        let t49 = qd[1] * position_z;
-        let t50 = qd[1] * jacobian_2_1;
-        let t51 = qd[2] * t45;
-        let t52 = qd[2] * jacobian_2_2;
-        let t53 = qd[3] * t46;
-        let t54 = qd[3] * t10;
-        let t55 = qd[4] * t42;
-        let t56 = qd[4] * c_wrist_roll;
-        let t57 = qd[5] * t44;
-        let t58 = qd[5] * t43;
-        let t59 = qd[0] * t48;
-        let t60 = qd[0] * t47;
-        let t61 = qd[1] * t50;
-        let t62 = t36 * t49;
-        let t63 = qd[1] * t49;
-        let t64 = qd[0] * qd[1];
-        let t65 = qd[1] + qd[2];
-        let t66 = t51 + (t47 - t49);
-        let velocity_2 = t50 + t52;
-        let t67 = qd[1] + t65;
-        let t68 = t52 * t67;
-        let t69 = t36 * t51;
-        let t70 = t51 * t67;
-        let t71 = qd[0] * qd[2];
-        let t72 = t48 + t53;
-        let t73 = (qd[0] + t37) * t53;
-        let t74 = t53 * t54;
-        let t75 = t33 * t65;
-        let t76 = qd[0] * t54;
-        let t77 = t54 * t65;
-        let t78 = t55 - t54;
-        let t79 = t56 + t65;
-        let t80 = t37 * t56 - t34 * t65;
-        let t81 = t37 * t55 + t34 * t54;
-        let t82 = t54 * t56 + t55 * t65;
-        let t83 = t78 - t57;
-        let t84 = t58 + t79;
-        let t85 = t38 * t58 - t35 * t79;
-        let t86 = t38 * t57 + t35 * t78;
-        let t87 = t58 * t78 + t57 * t79;
-
-        // into world coordinates
-        let jacobian_0_0 = t14 - jacobian_3_1 * jacobian_2_1;
-        let jacobian_1_0 = t13 + c_waist * jacobian_2_1;
-        let jacobian_0_2 = c_waist * t45;
-        let jacobian_1_2 = jacobian_3_1 * t45;
-        let jacobian_0_3 = -(jacobian_3_1 * t46);
-        let jacobian_1_3 = c_waist * t46;
-        let jacobian_3_3 = -(c_waist * t10);
-        let jacobian_4_3 = -(jacobian_3_1 * t10);
-        let jacobian_3_4 = t21 + c_waist * t42;
-        let jacobian_4_4 = jacobian_3_1 * t42 - t22;
-        let jacobian_3_5 = jacobian_3_1 * t43 - c_waist * t44;
-        let jacobian_4_5 = -(jacobian_3_1 * t44 + c_waist * t43);
-        let velocity_0 = c_waist * t66 - jacobian_3_1 * t72;
-        let velocity_1 = jacobian_3_1 * t66 + c_waist * t72;
-        let velocity_3 = c_waist * t83 + jacobian_3_1 * t84;
-        let velocity_4 = jacobian_3_1 * t83 - c_waist * t84;
+        let t33 = qd[0] * position_y;
+        let t34 = qd[0] * position_x;
+        let t35 = qd[1] * t29;
+        let t36 = qd[1] * t30;
+        let t37 = qd[1] * jacobian_2_1;
+        let t38 = qd[2] * t31;
+        let t39 = qd[2] * t32;
+        let t40 = qd[2] * jacobian_2_2;
+        let t41 = qd[1] * jacobian_3_1;
+        let t42 = qd[1] * c_waist;
+        let t43 = qd[2] * jacobian_3_1;
+        let t44 = qd[2] * c_waist;
+        let t45 = qd[3] * t11;
+        let t46 = qd[3] * t12;
+        let t47 = qd[3] * jacobian_5_3;
+        let t48 = qd[4] * jacobian_3_4;
+        let t49 = qd[4] * jacobian_4_4;
+        let t50 = qd[4] * jacobian_5_4;
+        let t51 = qd[5] * t25;
+        let t52 = qd[5] * t26;
+        let t53 = qd[5] * rotation_22;
+        let t54 = qd[0] * t34;
+        let t55 = qd[0] * t33;
+        let t56 = qd[0] + qd[0];
+        let t57 = t36 * t56 - t37 * t42;
+        let t58 = t35 * t56 + t37 * t41;
+        let t59 = t36 * t41 + t35 * t42;
+        let t60 = qd[0] * t42;
+        let t61 = qd[0] * t41;
+        let t62 = t41 + t43;
+        let t63 = t42 + t44;
+        let velocity_0 = -(t38 + (t33 + t35));
+        let velocity_1 = t34 - t36 - t39;
+        let velocity_2 = t37 + t40;
+        let t64 = t41 + t62;
+        let t65 = t42 + t63;
+        let t66 = t39 * t56 - t40 * t65;
+        let t67 = t38 * t56 + t40 * t64;
+        let t68 = t39 * t64 + t38 * t65;
+        let t69 = qd[0] * t44;
+        let t70 = qd[0] * t43;
+        let t71 = t42 * t43 - t41 * t44;
+        let t72 = t62 - t45;
+        let t73 = t46 + t63;
+        let t74 = qd[0] + t47;
+        let t75 = qd[0] * t46 - t47 * t63;
+        let t76 = qd[0] * t45 + t47 * t62;
+        let t77 = t46 * t62 + t45 * t63;
+        let t78 = t48 + t72;
+        let t79 = t49 - t73;
+        let t80 = t50 + t74;
+        let t81 = t50 * t73 + t49 * t74;
+        let t82 = t48 * t74 - t50 * t72;
+        let t83 = t49 * t72 + t48 * t73;
+        let velocity_3 = t78 - t51;
+        let velocity_4 = t79 - t52;
+        let velocity_5 = t53 + t80;
+        let t84 = t53 * t79 + t52 * t80;
+        let t85 = t51 * t80 + t53 * t78;
+        let t86 = t51 * t79 - t52 * t78;
 
         // Jdot qdot
-        let t88 = t69 + (t60 - t62);
-        let t89 = t73 + (t68 + (t59 + t61));
-        let jdot_qdot_2 = t70 - t63 - t74;
-        let t90 = t85 + (t80 + (t64 + t71 - t75));
-        let t91 = t81 - t76 - t86;
-        let jdot_qdot_5 = t82 - t77 - t87;
-        let jdot_qdot_0 = -(c_waist * t89 + jacobian_3_1 * t88);
-        let jdot_qdot_1 = c_waist * t88 - jacobian_3_1 * t89;
-        let jdot_qdot_3 = c_waist * t90 - jacobian_3_1 * t91;
-        let jdot_qdot_4 = jacobian_3_1 * t90 + c_waist * t91;
+        let jdot_qdot_0 = t66 + (t57 - t54);
+        let jdot_qdot_1 = -(t67 + (t55 + t58));
+        let jdot_qdot_2 = -(t59 + t68);
+        let jdot_qdot_3 = t84 + (t75 + (t60 + t69) - t81);
+        let jdot_qdot_4 = t82 + (t61 + t70 - t76) - t85;
+        let jdot_qdot_5 = t86 + (t83 + (t71 - t77));
 
         // link 1 (waist): forward recursion
-        let t92 = qdd[0] * 0.35;
+        let t87 = qdd[0] * 3.153542285624999;
 
         // link 2 (shoulder): forward recursion
-        let t93 = qd[0] * s_shoulder;
-        let t94 = qd[0] * c_shoulder;
-        let t95 = c_shoulder * t64 + qdd[0] * s_shoulder;
-        let t96 = qdd[0] * c_shoulder - s_shoulder * t64;
-        let t97 = s_shoulder * 9.81;
-        let t98 = c_shoulder * 9.81;
-        let t99 = t93 * t93;
-        let t100 = t94 * t94;
-        let t101 = qd[1] * qd[1];
-        let t102 = t93 * t94;
-        let t103 = qd[1] * t93;
-        let t104 = qd[1] * t94;
-        let t105 = t100 + t101;
-        let t106 = qdd[1] + t102;
-        let t107 = t103 - t96;
-        let t108 = t107 * 0.068 + (t95 + t104) * 0.006 - (t99 + t100) * 0.2275;
-        let t109 = t97
-            + ((t102 - qdd[1]) * 0.006 - t105 * 0.068 + (t96 + t103) * 0.2275);
-        let t110 = t98 + (t106 * 0.068 - (t99 + t101) * 0.006 + (t104 - t95) * 0.2275);
-        let t111 = t104 * 0.015000000000000013 + t95 * 0.13
-            + (t108 * 0.10439999999999999 - t110 * 3.9585);
-        let t112 = t96 * 0.524 - t103 * 0.40900000000000003
-            + (t109 * 3.9585 - t108 * 1.1832);
-        let t113 = t102 * 0.394 + qdd[1] * 0.539
-            + (t110 * 1.1832 - t109 * 0.10439999999999999);
+        let t88 = qd[0] * qd[1];
+        let t89 = qd[0] * s_shoulder;
+        let t90 = qd[0] * c_shoulder;
+        let t91 = c_shoulder * t88 + qdd[0] * s_shoulder;
+        let t92 = qdd[0] * c_shoulder - s_shoulder * t88;
+        let t93 = s_shoulder * 9.81;
+        let t94 = c_shoulder * 9.81;
+        let t95 = t89 * t89;
+        let t96 = t90 * t90;
+        let t97 = qd[1] * qd[1];
+        let t98 = t89 * t90;
+        let t99 = qd[1] * t89;
+        let t100 = qd[1] * t90;
+        let t101 = t96 + t97;
+        let t102 = t92 + t99;
+        let t103 = qdd[1] + t98;
+        let t104 = t100 - t91;
+        let t105 = t99 - t92;
+        let t106 = t95 + t96;
+        let t107 = t99 * 0.0070992 - t98 * 0.6903913435 + t100 * 1.7481140020000003
+            - (t96 - t97) * 0.023750999999999998
+            - (t91 * 1.6018612019999996 + t92 * 0.0070992 + qdd[1] * 0.6903913435);
+        let t108 = t98 * 0.023750999999999998 - t100 * 0.0070992
+            - t99 * 3.3499752039999997 - (t97 - t95) * 0.6903913435
+            - (t91 * 0.0070992 + qdd[1] * 0.023750999999999998);
+        let t109 = t100 * 0.6903913435 - t99 * 0.023750999999999998
+            + t98 * 1.6018612019999996 - (t95 - t96) * 0.0070992
+            + (qdd[1] * 1.7481140020000003
+                - (t91 * 0.6903913435 + t92 * 0.023750999999999998))
+            + (c_shoulder * 37.234737900000006 - s_shoulder * 1.024164);
 
         // link 3 (elbow): forward recursion
-        let t114 = t107 * 0.4318;
-        let t115 = t97 - t105 * 0.4318;
-        let t116 = t98 + t106 * 0.4318;
-        let t117 = qdd[1] + qdd[2];
-        let t118 = t95 + qd[2] * t94;
-        let t119 = t96 - qd[2] * t93;
-        let t120 = c_elbow * t93 + s_elbow * t94;
-        let t121 = c_elbow * t94 - s_elbow * t93;
-        let t122 = c_elbow * t118 + s_elbow * t119;
-        let t123 = c_elbow * t119 - s_elbow * t118;
-        let t124 = c_elbow * t115 + s_elbow * t116;
-        let t125 = c_elbow * t116 - s_elbow * t115;
+        let t110 = t105 * 0.4318;
+        let t111 = t106 * 0.15005;
+        let t112 = t110 - t111;
+        let t113 = t93 + (t102 * 0.15005 - t101 * 0.4318);
+        let t114 = t94 + (t103 * 0.4318 + t104 * 0.15005);
+        let t115 = qd[1] + qd[2];
+        let t116 = qdd[1] + qdd[2];
+        let t117 = t91 + qd[2] * t90;
+        let t118 = t92 - qd[2] * t89;
+        let t119 = c_elbow * t89 + s_elbow * t90;
+        let t120 = c_elbow * t90 - s_elbow * t89;
+        let t121 = c_elbow * t117 + s_elbow * t118;
+        let t122 = c_elbow * t118 - s_elbow * t117;
+        let t123 = c_elbow * t113 + s_elbow * t114;
+        let t124 = c_elbow * t114 - s_elbow * t113;
+        let t125 = t119 * t119;
         let t126 = t120 * t120;
-        let t127 = t121 * t121;
-        let t128 = t65 * t65;
-        let t129 = t120 * t121;
-        let t130 = t65 * t120;
-        let t131 = t65 * t121;
-        let t132 = t127 + t128;
-        let t133 = t123 + t130;
-        let t134 = t117 + t129;
-        let t135 = t131 - t122;
-        let t136 = t126 + t127;
-        let t137 = t124 + ((t129 - t117) * 0.07 + t133 * 0.16415);
-        let t138 = t125 + (t135 * 0.16415 - (t126 + t128) * 0.07);
-        let t139 = t114 + ((t122 + t131) * 0.07 - t136 * 0.16415);
-        let t140 = t137 * 4.8;
-        let t141 = t138 * 4.8;
-        let t142 = t139 * 4.8;
-        let t143 = t131 * 0.0735 + t122 * 0.066 + (t139 * 0.336 - t138 * 0.78792);
-        let t144 = t123 * 0.0125 - t130 * 0.01999999999999999 + t137 * 0.78792;
-        let t145 = t117 * 0.086 - t129 * 0.053500000000000006 - t137 * 0.336;
+        let t127 = t115 * t115;
+        let t128 = t119 * t120;
+        let t129 = t115 * t119;
+        let t130 = t115 * t120;
+        let t131 = t126 + t127;
+        let t132 = t128 - t116;
+        let t133 = t116 + t128;
+        let t134 = t125 + t127;
+        let t135 = t121 + t130;
+        let t136 = t132 * 0.89133 - t131 * 0.025375000000000036;
+        let t137 = t133 * 0.025375000000000036 - t134 * 0.89133;
+        let t138 = (t129 - t122) * 0.025375000000000036 + t135 * 0.89133;
+        let t139 = t129 * 0.011273199000000048 + t130 * 0.35865007049999975
+            - (t126 - t127) * 0.0047376
+            + (t121 * 0.32511984549999967 - t122 * 0.011273199000000048)
+            + t112 * 0.89133;
+        let t140 = t128 * 0.0047376 - t130 * 0.011273199000000048
+            - t129 * 0.03353022500000008
+            - (t121 * 0.011273199000000048 + t116 * 0.0047376)
+            - t112 * 0.025375000000000036;
+        let t141 = t116 * 0.35865007049999975 - t122 * 0.0047376
+            - (t129 * 0.0047376 + t128 * 0.32511984549999967
+                + (t125 - t126) * 0.011273199000000048)
+            + (t124 * 0.025375000000000036 - t123 * 0.89133);
 
         // link 4 (wrist_roll): forward recursion
-        let t146 = t124 + t133 * 0.15005 - t132 * 0.020299999999999985;
-        let t147 = t136 * 0.15005 - t114 + (t123 - t130) * 0.020299999999999985;
-        let t148 = t125 + t135 * 0.15005 + t134 * 0.020299999999999985;
-        let t149 = qd[3] + t121;
-        let t150 = qdd[3] + t123;
-        let t151 = t122 - qd[3] * t65;
-        let t152 = t117 + qd[3] * t120;
-        let t153 = c_wrist_roll * t120 - s_wrist_roll * t65;
-        let t154 = c_wrist_roll * t65 + s_wrist_roll * t120;
-        let t155 = c_wrist_roll * t151 - s_wrist_roll * t152;
-        let t156 = c_wrist_roll * t152 + s_wrist_roll * t151;
-        let t157 = c_wrist_roll * t146 + s_wrist_roll * t147;
-        let t158 = c_wrist_roll * t147 - s_wrist_roll * t146;
-        let t159 = t149 * t153;
-        let t160 = t149 * t154;
-        let t161 = t159 - t156;
-        let t162 = t155 + t160;
-        let t163 = t153 * t153 + t154 * t154;
-        let t164 = t157 + t161 * 0.45080000000000003;
-        let t165 = t158 - t162 * 0.45080000000000003;
-        let t166 = t164 * 0.82;
-        let t167 = t165 * 0.82;
-        let t168 = (t148 - t163 * 0.45080000000000003) * 0.82;
-        let t169 = t150 * 0.0013;
-        let t170 = t160 * 0.0005 + t155 * 0.0018 - t165 * 0.369656;
-        let t171 = t159 * 0.0005 - t156 * 0.0018 + t164 * 0.369656;
+        let t142 = t123 + (t132 * 0.4318 - t131 * 0.020299999999999985);
+        let t143 = t111 - t110 + ((t122 - t129) * 0.020299999999999985 - t135 * 0.4318);
+        let t144 = t124 + (t133 * 0.020299999999999985 - t134 * 0.4318);
+        let t145 = qd[3] + t120;
+        let t146 = qdd[3] + t122;
+        let t147 = t121 - qd[3] * t115;
+        let t148 = t116 + qd[3] * t119;
+        let t149 = c_wrist_roll * t119 - s_wrist_roll * t115;
+        let t150 = c_wrist_roll * t115 + s_wrist_roll * t119;
+        let t151 = c_wrist_roll * t147 - s_wrist_roll * t148;
+        let t152 = c_wrist_roll * t148 + s_wrist_roll * t147;
+        let t153 = c_wrist_roll * t142 + s_wrist_roll * t143;
+        let t154 = c_wrist_roll * t143;
+        let t155 = s_wrist_roll * t142;
+        let t156 = t145 * t149 * 0.0013;
+        let t157 = t151 * 0.0003 - t145 * t150 * 0.0015999999999999999;
+        let t158 = t149 * t150 * 0.0003 + t146 * 0.0015999999999999999;
 
         // link 5 (wrist_bend): forward recursion
-        let t172 = t162 * 0.4318;
-        let t173 = t157 + t161 * 0.4318;
-        let t174 = t158 - t172;
-        let t175 = t148 - t163 * 0.4318;
-        let t176 = qd[4] + t154;
-        let t177 = qdd[4] + t156;
-        let t178 = t155 + qd[4] * t149;
-        let t179 = t150 - qd[4] * t153;
-        let t180 = c_wrist_bend * t153 + s_wrist_bend * t149;
-        let t181 = c_wrist_bend * t149 - s_wrist_bend * t153;
-        let t182 = c_wrist_bend * t178 + s_wrist_bend * t179;
-        let t183 = c_wrist_bend * t179 - s_wrist_bend * t178;
-        let t184 = c_wrist_bend * t173 + s_wrist_bend * t175;
-        let t185 = c_wrist_bend * t175 - s_wrist_bend * t173;
-        let t186 = t184 * 0.34;
-        let t187 = t185 * 0.34;
-        let t188 = (t172 - t158) * 0.34;
-        let t189 = t177 * 0.0004;
-        let t190 = t176 * t181 * 0.00010000000000000005 + t182 * 0.0003;
-        let t191 = t183 * 0.0003 - t176 * t180 * 0.00010000000000000005;
+        let t159 = qd[4] + t150;
+        let t160 = qdd[4] + t152;
+        let t161 = t151 + qd[4] * t145;
+        let t162 = t146 - qd[4] * t149;
+        let t163 = c_wrist_bend * t149 + s_wrist_bend * t145;
+        let t164 = c_wrist_bend * t145 - s_wrist_bend * t149;
+        let t165 = c_wrist_bend * t161 + s_wrist_bend * t162;
+        let t166 = c_wrist_bend * t162 - s_wrist_bend * t161;
+        let t167 = t163 * t164;
+        let t168 = t159 * t164;
+        let t169 = (t167 - t160) * 0.0028799999999999997;
+        let t170 = (t163 * t163 + t159 * t159) * 0.0028799999999999997;
+        let t171 = (t165 + t168) * 0.0028799999999999997;
+        let t172 = t159 * t163 * 0.0004;
+        let t173 = t168 * 0.00064216 + t165 * 0.00024216
+            + (t155 - t154) * 0.0028799999999999997;
+        let t174 = t160 * 0.00064216 - t167 * 0.00024216
+            - (c_wrist_bend * t153 + s_wrist_bend * t144) * 0.0028799999999999997;
 
         // link 6 (wrist_swivel): forward recursion
-        let t192 = qd[5] + t181;
-        let t193 = t182 - qd[5] * t176;
-        let t194 = t177 + qd[5] * t180;
-        let t195 = c_wrist_swivel * t180 - s_wrist_swivel * t176;
-        let t196 = c_wrist_swivel * t176 + s_wrist_swivel * t180;
-        let t197 = c_wrist_swivel * t193 - s_wrist_swivel * t194;
-        let t198 = c_wrist_swivel * t194 + s_wrist_swivel * t193;
-        let t199 = t192 * t195;
-        let t200 = t192 * t196;
-        let t201 = c_wrist_swivel * t184 + s_wrist_swivel * t174 + (t199 - t198) * 0.032;
-        let t202 = c_wrist_swivel * t174 - s_wrist_swivel * t184 - (t197 + t200) * 0.032;
-        let t203 = t201 * 0.09;
-        let t204 = t202 * 0.09;
-        let t205 = (t185 - (t195 * t195 + t196 * t196) * 0.032) * 0.09;
-        let t206 = (qdd[5] + t183) * 0.00004;
-        let t207 = t200 * 0.00010999999999999999 + t197 * 0.00015
-            - t202 * 0.0028799999999999997;
-        let t208 = t199 * 0.00010999999999999999 - t198 * 0.00015
-            + t201 * 0.0028799999999999997;
+        let t175 = qd[5] + t164;
+        let t176 = t175 * (c_wrist_swivel * t159 + s_wrist_swivel * t163) * 0.00004;
+        let t177 = t175 * (c_wrist_swivel * t163 - s_wrist_swivel * t159) * 0.00004;
+        let t178 = (qdd[5] + t166) * 0.00004;
 
         // tip wrench into the tool frame
-        let t209 = wrench[0] * rotation_00 + wrench[1] * rotation_10
+        let t179 = wrench[0] * rotation_00 + wrench[1] * rotation_10
             + wrench[2] * rotation_20;
-        let t210 = wrench[1] * rotation_11 - wrench[0] * t31 - wrench[2] * t32;
-        let t211 = wrench[2] * rotation_22 - (wrench[0] * t29 + wrench[1] * t30);
-        let t212 = wrench[3] * rotation_00 + wrench[4] * rotation_10
+        let t180 = wrench[1] * rotation_11 - wrench[0] * t27 - wrench[2] * t28;
+        let t181 = wrench[2] * rotation_22 - (wrench[0] * t25 + wrench[1] * t26);
+        let t182 = wrench[3] * rotation_00 + wrench[4] * rotation_10
             + wrench[5] * rotation_20;
-        let t213 = wrench[4] * rotation_11 - wrench[3] * t31 - wrench[5] * t32;
-        let t214 = wrench[5] * rotation_22 - (wrench[3] * t29 + wrench[4] * t30);
+        let t183 = wrench[4] * rotation_11 - wrench[3] * t27 - wrench[5] * t28;
+        let t184 = wrench[5] * rotation_22 - (wrench[3] * t25 + wrench[4] * t26);
 
         // link 6 (wrist_swivel): backward recursion
-        let t215 = t203 + t209;
-        let t216 = t204 + t210;
-        let t217 = t205 + t211;
-        let t218 = t207 + t212;
-        let t219 = t208 + t213;
-        let tau_wrist_swivel = t206 + t214;
-        let t220 = c_wrist_swivel * t215 - s_wrist_swivel * t216;
-        let t221 = s_wrist_swivel * t215 + c_wrist_swivel * t216;
-        let t222 = c_wrist_swivel * t218 - s_wrist_swivel * t219;
-        let t223 = s_wrist_swivel * t218 + c_wrist_swivel * t219;
+        let t185 = t182 - t176;
+        let t186 = t183 - t177;
+        let tau_wrist_swivel = t178 + t184;
+        let t187 = c_wrist_swivel * t179 - s_wrist_swivel * t180;
+        let t188 = s_wrist_swivel * t179 + c_wrist_swivel * t180;
+        let t189 = c_wrist_swivel * t185 - s_wrist_swivel * t186;
+        let t190 = s_wrist_swivel * t185 + c_wrist_swivel * t186;
 
         // link 5 (wrist_bend): backward recursion
-        let t224 = t186 + t220;
-        let t225 = t187 + t217;
-        let t226 = t190 + t222;
-        let t227 = t191 + tau_wrist_swivel;
-        let tau_wrist_bend = t189 - t223;
-        let t228 = c_wrist_bend * t224 - s_wrist_bend * t225;
-        let t229 = s_wrist_bend * t224 + c_wrist_bend * t225;
-        let t230 = s_wrist_bend * t226 + c_wrist_bend * t227;
-        let t231 = t221 - t188;
-        let t232 = c_wrist_bend * t226 - s_wrist_bend * t227 - t231 * 0.4318;
-        let t233 = t223 - t189 + t228 * 0.4318;
+        let t191 = t169 + t187;
+        let t192 = t181 - t170;
+        let t193 = t173 + t189;
+        let t194 = tau_wrist_swivel - t172;
+        let tau_wrist_bend = t174 - t190;
+        let t195 = c_wrist_bend * t191 - s_wrist_bend * t192;
+        let t196 = s_wrist_bend * t191 + c_wrist_bend * t192;
+        let t197 = c_wrist_bend * t193 - s_wrist_bend * t194;
+        let t198 = s_wrist_bend * t193 + c_wrist_bend * t194;
+        let t199 = t188 - t171;
+        let t200 = t190 - t174;
 
         // link 4 (wrist_roll): backward recursion
-        let t234 = t166 + t228;
-        let t235 = t167 + t231;
-        let t236 = t168 + t229;
-        let t237 = t170 + t232;
-        let t238 = t171 + t233;
-        let tau_wrist_roll = t169 + t230;
-        let t239 = c_wrist_roll * t234 - s_wrist_roll * t235;
-        let t240 = s_wrist_roll * t234 + c_wrist_roll * t235;
-        let t241 = t236 * 0.020299999999999985
-            - (s_wrist_roll * t237 + c_wrist_roll * t238);
-        let t242 = c_wrist_roll * t237 - s_wrist_roll * t238 - t236 * 0.15005;
-        let t243 = tau_wrist_roll + t240 * 0.020299999999999985 + t239 * 0.15005;
+        let t201 = t157 + t197;
+        let t202 = t200 - t156;
+        let tau_wrist_roll = t158 + t198;
+        let t203 = c_wrist_roll * t195 - s_wrist_roll * t199;
+        let t204 = s_wrist_roll * t195 + c_wrist_roll * t199;
+        let t205 = c_wrist_roll * t201 - s_wrist_roll * t202 - t204 * 0.4318;
+        let t206 = s_wrist_roll * t201 + c_wrist_roll * t202
+            + (t203 * 0.4318 - t196 * 0.020299999999999985);
+        let t207 = tau_wrist_roll + t204 * 0.020299999999999985;
 
         // link 3 (elbow): backward recursion
-        let t244 = t143 + t242;
-        let t245 = t144 + t243;
-        let tau_elbow = t145 + t241;
-        let t246 = c_elbow * t244 - s_elbow * t245;
-        let t247 = s_elbow * t244 + c_elbow * t245 - (t142 - t240) * 0.4318;
-        let t248 = tau_elbow
-            + (s_elbow * (t140 + t239) + c_elbow * (t141 + t236)) * 0.4318;
+        let t208 = t136 + t203;
+        let t209 = t137 + t196;
+        let t210 = t139 + t205;
+        let t211 = t140 + t207;
+        let tau_elbow = t141 - t206;
+        let t212 = s_elbow * t208 + c_elbow * t209;
+        let t213 = c_elbow * t210 - s_elbow * t211 - t212 * 0.15005;
+        let t214 = s_elbow * t210 + c_elbow * t211
+            + ((c_elbow * t208 - s_elbow * t209) * 0.15005 - (t138 - t204) * 0.4318);
+        let t215 = tau_elbow + t212 * 0.4318;
 
         // link 2 (shoulder): backward recursion
-        let tau_shoulder = t113 + t248;
-        let t249 = s_shoulder * (t111 + t246) + c_shoulder * (t112 + t247);
+        let tau_shoulder = t109 + t215;
+        let t216 = s_shoulder * (t107 + t213) + c_shoulder * (t108 + t214);
 
         // link 1 (waist): backward recursion
-        let tau_waist = t92 + t249;
+        let tau_waist = t87 + t216;
 
         // link 5 (wrist_bend): composite inertia
-        let t250 = (c_wrist_bend * c_wrist_bend - s_wrist_bend * s_wrist_bend)
+        let t217 = (c_wrist_bend * c_wrist_bend - s_wrist_bend * s_wrist_bend)
             * 0.00010108;
-        let t251 = 0.00044107999999999994 - t250;
-        let t252 = s_wrist_bend * 0.0028799999999999997;
-        let t253 = c_wrist_bend * 0.0028799999999999997;
-        let t254 = s_wrist_bend * 0.00004;
+        let t218 = 0.00014108 - t217;
+        let t219 = s_wrist_bend * c_wrist_bend * 0.00020216;
+        let t220 = s_wrist_bend * 0.0028799999999999997;
+        let t221 = c_wrist_bend * 0.0028799999999999997;
+        let t222 = s_wrist_bend * 0.00004;
         let mass_3_5 = c_wrist_bend * 0.00004;
-        let t255 = t251 + 0.00064216;
-        let t256 = t255 * 0.5 - (t251 - 0.00064216) * 0.5;
-        let t257 = t255 - t256;
-        let t258 = c_wrist_bend * 0.0012435839999999998;
-        let t259 = t258 + (t253 + 0.18567400000000003) * 0.4318;
-        let t260 = t250 + 0.00044107999999999994 + t259;
-        let t261 = t256 + t259;
-        let t262 = s_wrist_bend * c_wrist_bend * 0.00020216
-            + s_wrist_bend * 0.0012435839999999998;
-        let t263 = t258 + 0.00064216;
+        let t223 = t218 + 0.00064216;
+        let t224 = t223 * 0.5 - (t218 - 0.00064216) * 0.5;
+        let t225 = t223 - t224;
 
         // link 4 (wrist_roll): composite inertia
-        let t264 = t253 + 0.55533;
-        let t265 = t260 + 0.1684409248;
-        let t266 = t261 + 0.1684409248;
-        let mass_3_3 = t257 + 0.0013;
-        let t267 = t265 + t266;
-        let t268 = (t265 - t266) * 0.5;
-        let t269 = t267 * 0.5
-            + (c_wrist_roll * c_wrist_roll - s_wrist_roll * s_wrist_roll) * t268;
-        let t270 = c_wrist_roll * t262;
-        let t271 = s_wrist_roll * t262;
-        let t272 = c_wrist_roll * t252;
-        let t273 = s_wrist_roll * t252;
-        let t274 = c_wrist_roll * t254;
-        let mass_1_5 = s_wrist_roll * t254;
-        let t275 = c_wrist_roll * t253;
-        let t276 = s_wrist_roll * t253;
-        let t277 = 0.02537499999999998 - t272;
-        let t278 = t272 * 0.020299999999999985;
-        let t279 = t277 * 0.020299999999999985 - t278;
-        let t280 = t267 - t269 + t279;
-        let t281 = mass_3_3 + t279;
-        let t282 = t270 - t264 * 0.020299999999999985;
-        let t283 = t280 + t281;
-        let t284 = t283 * 0.5 - (t280 - t281) * 0.5;
-        let t285 = t283 - t284;
-        let mass_2_3 = -t271;
-        let mass_2_4 = c_wrist_roll * t263 - s_wrist_bend * 0.000058463999999999954;
-        let t286 = t273 * 0.15005;
-        let t287 = t286 + (t273 + 0.1875625) * 0.15005;
-        let t288 = t269 + t287;
-        let t289 = t284 + t287;
-        let t290 = s_wrist_roll * c_wrist_roll * 2.0 * t268 + t273 * 0.020299999999999985
-            + t277 * 0.15005;
-        let t291 = t271 + t264 * 0.15005;
-        let t292 = s_wrist_roll * t263 + s_wrist_bend * 0.0004321439999999999;
-        let t293 = t276 * 0.020299999999999985 + t275 * 0.15005;
-        let t294 = mass_3_3 - t278 + t286;
+        let t226 = t217 + 0.00044107999999999994;
+        let mass_3_3 = t225 + 0.0015999999999999999;
+        let t227 = t224 + t226;
+        let t228 = (t226 - t224) * 0.5;
+        let t229 = t227 * 0.5
+            + (c_wrist_roll * c_wrist_roll - s_wrist_roll * s_wrist_roll) * t228;
+        let t230 = c_wrist_roll * t219;
+        let t231 = c_wrist_roll * t220;
+        let t232 = s_wrist_roll * t220;
+        let t233 = c_wrist_roll * t222;
+        let mass_1_5 = s_wrist_roll * t222;
+        let t234 = c_wrist_roll * t221;
+        let t235 = s_wrist_roll * t221;
+        let t236 = t231 * 0.020299999999999985;
+        let t237 = c_wrist_bend * 0.0012435839999999998 - t236;
+        let t238 = t237 + t237;
+        let t239 = t231 * 0.04059999999999997 + (t229 + t238);
+        let t240 = t227 - t229 + t238;
+        let t241 = mass_3_3 + t238 - c_wrist_bend * 0.0024871679999999997;
+        let t242 = s_wrist_roll * c_wrist_roll * 2.0 * t228
+            + t232 * 0.020299999999999985;
+        let t243 = t231 * 0.4318;
+        let t244 = t230 - (c_wrist_bend * 0.000058463999999999954 - t243);
+        let t245 = t232 * 0.4318;
+        let t246 = s_wrist_roll * t219 + t245;
+        let t247 = t235 * 0.4318;
+        let t248 = t235 * 0.020299999999999985;
+        let t249 = s_wrist_roll * 0.00064216 + t247;
+        let t250 = t230 + t243;
+        let t251 = mass_3_3 - t236;
+        let t252 = t240 + t241;
+        let t253 = t252 * 0.5 - (t240 - t241) * 0.5;
+        let t254 = t252 - t253;
+        let mass_2_3 = -t246;
+        let mass_2_4 = c_wrist_roll * 0.00064216
+            - (s_wrist_bend * 0.000058463999999999954 - t234 * 0.4318);
 
         // link 3 (elbow): composite inertia
-        let t295 = t253 + 0.89133;
-        let t296 = t288 + 0.218857068;
-        let t297 = t289 + 0.14183706799999998;
-        let mass_2_2 = t285 + 0.10951999999999999;
-        let t298 = t291 + 0.0551544;
-        let t299 = c_elbow * c_elbow - s_elbow * s_elbow;
-        let t300 = s_elbow * c_elbow * 2.0;
-        let t301 = t296 + t297;
-        let t302 = (t296 - t297) * 0.5;
-        let t303 = t301 * 0.5 + t299 * t302 - t282 * t300;
-        let t304 = s_elbow * t298 - c_elbow * t290;
-        let t305 = s_elbow * t290 + c_elbow * t298;
-        let t306 = c_elbow * t277 - s_elbow * t295;
-        let t307 = c_elbow * t274 + s_elbow * mass_3_5;
-        let t308 = c_elbow * mass_3_5 - s_elbow * t274;
-        let t309 = c_elbow * t292 + s_elbow * t293;
-        let t310 = c_elbow * t270 - s_elbow * t294;
-        let t311 = t306 * 0.4318;
-        let t312 = t311 + (t306 + 2.61239) * 0.4318;
-        let t313 = t301 - t303 + t312;
-        let t314 = mass_2_2 + t312;
-        let t315 = t300 * t302 + t282 * t299
-            - (s_elbow * t277 + c_elbow * t295) * 0.4318;
-        let t316 = t304 - (t273 + 0.9754824999999999) * 0.4318;
-        let t317 = s_elbow * t292 - c_elbow * t293 - t276 * 0.4318;
-        let mass_1_4 = mass_2_4 - (s_elbow * t275 + c_elbow * t252) * 0.4318;
-        let t318 = s_elbow * t270 + c_elbow * t294 - t272 * 0.4318;
-        let mass_1_3 = s_elbow * t273 * 0.4318 - t271;
-        let mass_1_2 = mass_2_2 + t311;
+        let t255 = 0.025375000000000036 - t231;
+        let t256 = t221 + 0.89133;
+        let t257 = t239 + 0.32511984549999967;
+        let mass_2_2 = t254 + 0.35865007049999975;
+        let t258 = t244 - 0.011273199000000048;
+        let t259 = t246 + 0.0047376;
+        let t260 = c_elbow * c_elbow - s_elbow * s_elbow;
+        let t261 = s_elbow * c_elbow * 2.0;
+        let t262 = t253 + t257;
+        let t263 = (t257 - t253) * 0.5;
+        let t264 = t262 * 0.5 + t260 * t263 - t258 * t261;
+        let t265 = s_elbow * t259 - c_elbow * t242;
+        let t266 = c_elbow * t255 - s_elbow * t256;
+        let t267 = s_elbow * t255 + c_elbow * t256;
+        let t268 = c_elbow * t233 + s_elbow * mass_3_5;
+        let t269 = c_elbow * mass_3_5 - s_elbow * t233;
+        let t270 = s_elbow * t234 + c_elbow * t220;
+        let t271 = s_elbow * t232;
+        let t272 = t266 * 0.4318;
+        let t273 = t272 + t232 * 0.15005;
+        let t274 = t273 + t273;
+        let t275 = t264 + t274 - t266 * 0.8636;
+        let t276 = t262 - t264 + t274;
+        let t277 = mass_2_2 + t274 - t232 * 0.3001;
+        let t278 = t261 * t263 + t258 * t260 - t267 * 0.4318;
+        let t279 = t266 * 0.15005;
+        let t280 = t265 - (t245 + t279);
+        let t281 = s_elbow * t242 + c_elbow * t259 + t267 * 0.15005;
+        let t282 = c_elbow * t249 + s_elbow * t248 + t270 * 0.15005;
+        let t283 = s_elbow * t249 - c_elbow * t248
+            + ((s_elbow * t220 - c_elbow * t234) * 0.15005 - t247);
+        let mass_1_4 = mass_2_4 - t270 * 0.4318;
+        let t284 = c_elbow * t250 - s_elbow * t251 - t271 * 0.15005;
+        let t285 = s_elbow * t250 + c_elbow * t251 + (c_elbow * t232 * 0.15005 - t243);
+        let mass_1_3 = t271 * 0.4318 - t246;
+        let t286 = t265 - t279;
+        let mass_1_2 = mass_2_2 + t272;
 
         // link 2 (shoulder): composite inertia
-        let t319 = t303 + 1.03118515;
-        let t320 = t313 + 1.50501635;
-        let mass_1_1 = t314 + 0.6200840000000001;
-        let t321 = t319 + t320;
-        let t322 = t321
-            - (t321 * 0.5
+        let t287 = t275 - 1.6018612019999996;
+        let mass_1_1 = t277 + 1.7481140020000003;
+        let t288 = t276 + t287;
+        let t289 = t288
+            - (t288 * 0.5
                 + (c_shoulder * c_shoulder - s_shoulder * s_shoulder)
-                    * ((t319 - t320) * 0.5)
-                - (t315 - 0.0070992) * (s_shoulder * c_shoulder * 2.0));
-        let mass_0_1 = s_shoulder * (t316 - 0.26917800000000003)
-            - c_shoulder * (t305 + 0.023750999999999998);
-        let mass_0_5 = c_shoulder * t308 - s_shoulder * t307;
-        let mass_0_4 = s_shoulder * t309 + c_shoulder * t317;
-        let mass_0_3 = s_shoulder * t310 + c_shoulder * t318;
-        let mass_0_2 = s_shoulder * t304 - c_shoulder * t305;
-        let t323 = mass_1_1 + t322;
-        let t324 = t323 - (t323 * 0.5 - (t322 - mass_1_1) * 0.5);
+                    * ((t287 - t276) * 0.5)
+                - (t278 - 0.0070992) * (s_shoulder * c_shoulder * 2.0));
+        let mass_0_1 = s_shoulder * (t280 - 0.6903913435)
+            - c_shoulder * (t281 + 0.023750999999999998);
+        let mass_0_5 = c_shoulder * t269 - s_shoulder * t268;
+        let mass_0_4 = s_shoulder * t282 + c_shoulder * t283;
+        let mass_0_3 = s_shoulder * t284 + c_shoulder * t285;
+        let mass_0_2 = s_shoulder * t286 - c_shoulder * t281;
+        let t290 = mass_1_1 + t289;
+        let t291 = t290 - (t290 * 0.5 - (t289 - mass_1_1) * 0.5);
 
         // link 1 (waist): composite inertia
-        let mass_0_0 = t324 + 0.35;
+        let mass_0_0 = t291 + 3.153542285624999;
         Unified {
             pose: Pose {
                 rotation: Matrix3::new(
@@ -1412,7 +1321,7 @@ pub mod puma560 {
             },
             jacobian: SMatrix::from_array_storage(
                 ArrayStorage([
-                    [jacobian_0_0, jacobian_1_0, 0.0, 0.0, 0.0, 1.0],
+                    [jacobian_0_0, position_x, 0.0, 0.0, 0.0, 1.0],
                     [
                         jacobian_0_1,
                         jacobian_1_1,
@@ -1429,16 +1338,9 @@ pub mod puma560 {
                         jacobian_4_1,
                         0.0,
                     ],
-                    [
-                        jacobian_0_3,
-                        jacobian_1_3,
-                        0.0,
-                        jacobian_3_3,
-                        jacobian_4_3,
-                        jacobian_5_3,
-                    ],
+                    [0.0, 0.0, 0.0, jacobian_3_3, jacobian_4_3, jacobian_5_3],
                     [0.0, 0.0, 0.0, jacobian_3_4, jacobian_4_4, jacobian_5_4],
-                    [0.0, 0.0, 0.0, jacobian_3_5, jacobian_4_5, rotation_22],
+                    [0.0, 0.0, 0.0, rotation_02, rotation_12, rotation_22],
                 ]),
             ),
             velocity: Vector6::new(

@@ -94,28 +94,28 @@ pub mod stanford {
         sqrt: 0,
         trig: 4,
     };
-    /// Operations of [`inverse_dynamics`]: 224 mul, 176 add, 0 neg, 5 sin/cos.
+    /// Operations of [`inverse_dynamics`]: 183 mul, 136 add, 0 neg, 5 sin/cos.
     pub const INVERSE_DYNAMICS_COUNTS: OpCounts = OpCounts {
-        mul: 224,
-        add: 176,
+        mul: 183,
+        add: 136,
         neg: 0,
         div: 0,
         sqrt: 0,
         trig: 5,
     };
-    /// Operations of [`mass_matrix`]: 76 mul, 72 add, 7 neg, 3 sin/cos.
+    /// Operations of [`mass_matrix`]: 76 mul, 67 add, 7 neg, 3 sin/cos.
     pub const MASS_MATRIX_COUNTS: OpCounts = OpCounts {
         mul: 76,
-        add: 72,
+        add: 67,
         neg: 7,
         div: 0,
         sqrt: 0,
         trig: 3,
     };
-    /// Operations of [`unified`]: 378 mul, 305 add, 13 neg, 5 sin/cos.
+    /// Operations of [`unified`]: 337 mul, 260 add, 13 neg, 5 sin/cos.
     pub const UNIFIED_COUNTS: OpCounts = OpCounts {
-        mul: 378,
-        add: 305,
+        mul: 337,
+        add: 260,
         neg: 13,
         div: 0,
         sqrt: 0,
@@ -400,8 +400,8 @@ pub mod stanford {
     }
     /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity, viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at the tool point) to the environment.
     ///
-    /// Algorithm: Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
-    /// Operations: 224 mul, 176 add, 0 neg, 5 sin/cos.
+    /// Algorithm: Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
+    /// Operations: 183 mul, 136 add, 0 neg, 5 sin/cos.
     pub fn inverse_dynamics(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -425,7 +425,7 @@ pub mod stanford {
         let t4 = wrench[3] * c_j1 + wrench[4] * s_j1;
         let t5 = wrench[4] * c_j1;
         let t6 = wrench[3] * s_j1;
-        let t7 = qdd[0] * 0.3684332225;
+        let t7 = qdd[0] * 4.532533222500001;
 
         // link 2 (j2): forward recursion
         let t8 = t3 - t2;
@@ -440,181 +440,157 @@ pub mod stanford {
         let t17 = c_j2 * t14 + qdd[0] * s_j2;
         let t18 = qdd[0] * c_j2;
         let t19 = s_j2 * t14;
-        let t20 = t19 - t18;
-        let t21 = s_j2 * 9.81;
-        let t22 = c_j2 * 9.81;
-        let t23 = t15 * t15;
-        let t24 = t15 * t16;
-        let t25 = qd[1] * t15;
-        let t26 = qd[1] * t16;
-        let t27 = t20 - t25;
-        let t28 = t23 + qd[1] * qd[1];
-        let t29 = t17 - t26;
-        let t30 = t17 + t26;
-        let t31 = t23 + t16 * t16;
-        let t32 = qdd[1] * 0.018 - t24 * 0.007999999999999993;
-        let t33 = t26 * 0.082 - t17 * 0.108 - (t22 + t29 * 0.9) * 4.509;
-        let t34 = t20 * 0.1 - t25 * 0.09 + (t21 + t27 * 0.9) * 4.509;
+        let t20 = s_j2 * 9.81;
+        let t21 = c_j2 * 9.81;
+        let t22 = t15 * t15;
+        let t23 = t15 * t16;
+        let t24 = qd[1] * t15;
+        let t25 = qd[1] * t16;
+        let t26 = t19 - t18 - t24;
+        let t27 = t22 + qd[1] * qd[1];
+        let t28 = t17 - t25;
+        let t29 = t17 + t25;
+        let t30 = t22 + t16 * t16;
+        let t31 = t24 * 0.015999999999991132;
+        let t32 = t25 * 179.18432936999997 + t17 * 179.16832936999998;
+        let t33 = qdd[1] * 179.18432936999997 - t23 * 179.16832936999998;
 
         // link 3 (j3): forward recursion
-        let t35 = t18 - t19;
-        let t36 = qdd[1] - t24;
-        let t37 = qd[2] * t15;
-        let t38 = qd[1] * qd[2];
-        let t39 = t31 * 0.13369999999999999 - q[2] * t30 - t37 - t37;
-        let t40 = t38 + (t27 * 0.13369999999999999 - t21 + q[2] * t36 + t38);
-        let t41 = qdd[2] + (t22 - t29 * 0.13369999999999999 - q[2] * t28);
-        let t42 = t39 + t30 * 6.447;
-        let t43 = t40 - t36 * 6.447;
-        let t44 = t42 * 4.25;
-        let t45 = t43 * 4.25;
-        let t46 = (t41 + t28 * 6.447) * 4.25;
-        let t47 = t35 * 0.006;
-        let t48 = t24 * 2.504 - qdd[1] * 2.51 + t43 * 27.39975;
-        let t49 = t26 * 2.504 + t17 * 2.51 + t42 * 27.39975;
+        let t34 = t18 - t19;
+        let t35 = qdd[1] - t23;
+        let t36 = qd[2] * t15;
+        let t37 = qd[1] * qd[2];
+        let t38 = t30 * 0.13369999999999999 - q[2] * t29 - t36 - t36;
+        let t39 = t37 + (t26 * 0.13369999999999999 - t20 + q[2] * t35 + t37);
+        let t40 = qdd[2] + (t21 - t28 * 0.13369999999999999 - q[2] * t27);
+        let t41 = t38 * 6.47 + t29 * 27.49911;
+        let t42 = t39 * 6.47 - t35 * 27.49911;
+        let t43 = t40 * 6.47 + t27 * 27.49911;
+        let t44 = t39 * 27.49911;
+        let t45 = t38 * 27.49911;
 
         // link 4 (j4): forward recursion
-        let t50 = t8 * c_j4 + t10 * s_j4;
-        let t51 = t10 * c_j4 - t8 * s_j4;
-        let t52 = t9 * c_j4 + t12 * s_j4;
-        let t53 = t12 * c_j4 - t9 * s_j4;
-        let t54 = qd[3] + t16;
-        let t55 = qdd[3] + t35;
-        let t56 = qdd[1] + qd[3] * t15;
-        let t57 = qd[1] * qd[3] - t17;
-        let t58 = qd[1] * c_j4 + t15 * s_j4;
-        let t59 = qd[1] * s_j4 - t15 * c_j4;
-        let t60 = s_j4 * t57 - c_j4 * t56;
-        let t61 = c_j4 * t57 + s_j4 * t56;
-        let t62 = t39 * c_j4 + t40 * s_j4;
-        let t63 = t40 * c_j4 - t39 * s_j4;
-        let t64 = t58 * t58;
-        let t65 = t58 * t59;
-        let t66 = t54 * t58;
-        let t67 = t54 * t59;
-        let t68 = t62 + ((t55 + t65) * 0.054 - (t61 - t66) * 0.092);
-        let t69 = t63 + ((t64 + t54 * t54) * 0.054 - (t67 - t60) * 0.092);
-        let t70 = t41 + ((t64 + t59 * t59) * 0.092 - (t60 + t67) * 0.054);
-        let t71 = t68 * 1.08;
-        let t72 = t69 * 1.08;
-        let t73 = t70 * 1.08;
-        let t74 = t60 * 0.002 + (t69 * 0.09936 - t70 * 0.058320000000000004);
-        let t75 = t61 * 0.001 - t66 * 0.001 - t68 * 0.09936;
-        let t76 = t65 * 0.001 + t55 * 0.001 + t68 * 0.058320000000000004;
+        let t46 = t8 * c_j4 + t10 * s_j4;
+        let t47 = t10 * c_j4 - t8 * s_j4;
+        let t48 = t9 * c_j4 + t12 * s_j4;
+        let t49 = t12 * c_j4 - t9 * s_j4;
+        let t50 = qd[3] + t16;
+        let t51 = qdd[3] + t34;
+        let t52 = qdd[1] + qd[3] * t15;
+        let t53 = qd[1] * qd[3] - t17;
+        let t54 = qd[1] * c_j4 + t15 * s_j4;
+        let t55 = qd[1] * s_j4 - t15 * c_j4;
+        let t56 = s_j4 * t53 - c_j4 * t52;
+        let t57 = c_j4 * t53 + s_j4 * t52;
+        let t58 = t38 * c_j4 + t39 * s_j4;
+        let t59 = t39 * c_j4 - t38 * s_j4;
+        let t60 = t50 * t50;
+        let t61 = t54 * t55;
+        let t62 = t50 * t55;
+        let t63 = (t51 + t61) * 0.29825999999999997;
+        let t64 = (t54 * t54 + t60) * 0.29825999999999997;
+        let t65 = (t56 + t62) * 0.29825999999999997;
+        let t66 = t61 * 0.00536544 + t51 * 0.00536544;
+        let t67 = t62 * 0.20597355999999997 - (t55 * t55 - t60) * 0.00536544
+            + t56 * 0.20597355999999997 + t40 * 0.29825999999999997;
+        let t68 = t50 * t54 * 0.00536544 + t61 * 0.20597355999999997
+            + (t51 * 0.20597355999999997 - t57 * 0.00536544) - t58 * 0.29825999999999997;
 
         // link 5 (j5): forward recursion
-        let t77 = t50 * c_j5 - t11 * s_j5;
-        let t78 = t11 * c_j5 + t50 * s_j5;
-        let t79 = t52 * c_j5 - t13 * s_j5;
-        let t80 = t13 * c_j5 + t52 * s_j5;
-        let t81 = qd[4] + t59;
-        let t82 = qdd[4] + t61;
-        let t83 = t60 - qd[4] * t54;
-        let t84 = qd[4] * t58 - t55;
-        let t85 = t58 * c_j5 + t54 * s_j5;
-        let t86 = t54 * c_j5;
-        let t87 = t58 * s_j5;
-        let t88 = t87 - t86;
-        let t89 = c_j5 * t83 + s_j5 * t84;
-        let t90 = c_j5 * t84;
-        let t91 = s_j5 * t83;
-        let t92 = t62 * c_j5 - t41 * s_j5;
-        let t93 = t41 * c_j5 + t62 * s_j5;
-        let t94 = t85 * t85;
-        let t95 = t85 * t88;
-        let t96 = t81 * t85;
-        let t97 = t81 * t88;
-        let t98 = t92 + ((t82 + t95) * 0.003 + (t90 - t91 - t96) * 0.566);
-        let t99 = (t94 + t81 * t81) * 0.003 + (t97 - t89) * 0.566 - t93;
-        let t100 = t63 - ((t89 + t97) * 0.003 + (t94 + t88 * t88) * 0.566);
-        let t101 = t98 * 0.63;
-        let t102 = t99 * 0.63;
-        let t103 = t100 * 0.63;
-        let t104 = t97 * 0.0004 + t89 * 0.003
-            - (t100 * 0.00189 + t99 * 0.35657999999999995);
-        let t105 = t98 * 0.35657999999999995 - t96 * 0.0026;
-        let t106 = t95 * 0.003 + t82 * 0.0004 + t98 * 0.00189;
+        let t69 = t46 * c_j5 - t11 * s_j5;
+        let t70 = t11 * c_j5 + t46 * s_j5;
+        let t71 = t48 * c_j5 - t13 * s_j5;
+        let t72 = t13 * c_j5 + t48 * s_j5;
+        let t73 = qd[4] + t55;
+        let t74 = qdd[4] + t57;
+        let t75 = t56 - qd[4] * t50;
+        let t76 = qd[4] * t54 - t51;
+        let t77 = t54 * c_j5 + t50 * s_j5;
+        let t78 = t50 * c_j5;
+        let t79 = t54 * s_j5;
+        let t80 = t79 - t78;
+        let t81 = c_j5 * t75 + s_j5 * t76;
+        let t82 = c_j5 * t76;
+        let t83 = s_j5 * t75;
+        let t84 = t73 * t73;
+        let t85 = t77 * t80;
+        let t86 = t73 * t77;
+        let t87 = t73 * t80;
+        let t88 = (t74 + t85) * 0.79443;
+        let t89 = (t77 * t77 + t84) * 0.79443;
+        let t90 = (t81 + t87) * 0.79443;
+        let t91 = t85 * 0.0010697399999999998 - t86 * 0.0025999999999999357
+            + t74 * 0.0010697399999999998;
+        let t92 = t87 * 1.2450128299999998 + (t80 * t80 - t84) * 0.0010697399999999998
+            + t81 * 1.2476128299999998 - t59 * 0.79443;
+        let t93 = t85 * 1.2476128299999998 - t86 * 0.0010697399999999998
+            + ((t82 - t83) * 0.0010697399999999998 + t74 * 1.2450128299999998)
+            + (t58 * c_j5 - t40 * s_j5) * 0.79443;
 
         // link 6 (j6): forward recursion
-        let t107 = t77 * c_j6 + t51 * s_j6;
-        let t108 = t51 * c_j6 - t77 * s_j6;
-        let t109 = t79 * c_j6 + t53 * s_j6;
-        let t110 = t53 * c_j6 - t79 * s_j6;
-        let t111 = qd[5] + (t86 - t87);
-        let t112 = t89 + qd[5] * t81;
-        let t113 = t82 + qd[5] * t85;
-        let t114 = t81 * s_j6 - t85 * c_j6;
-        let t115 = t81 * c_j6 + t85 * s_j6;
-        let t116 = c_j6 * t112 + s_j6 * t113;
-        let t117 = c_j6 * t113 - s_j6 * t112;
-        let t118 = t111 * t114;
-        let t119 = t111 * t115;
-        let t120 = t92 * c_j6 + t63 * s_j6 + (t117 + t118) * 1.554;
-        let t121 = t63 * c_j6 - t92 * s_j6 + (t119 - t116) * 1.554;
-        let t122 = t120 * 0.51;
-        let t123 = t121 * 0.51;
-        let t124 = (t93 - (t114 * t114 + t115 * t115) * 1.554) * 0.51;
-        let t125 = (qdd[5] + (t91 - t90)) * 0.0003;
-        let t126 = t116 * 0.013 - t119 * 0.0127 - t121 * 0.79254;
-        let t127 = t118 * 0.0127 + t117 * 0.013 + t120 * 0.79254;
+        let t94 = t69 * c_j6 + t47 * s_j6;
+        let t95 = t47 * c_j6 - t69 * s_j6;
+        let t96 = t71 * c_j6 + t49 * s_j6;
+        let t97 = t49 * c_j6 - t71 * s_j6;
+        let t98 = qd[5] + (t78 - t79);
+        let t99 = t98 * (t73 * c_j6 + t77 * s_j6) * 0.0003;
+        let t100 = t98 * (t73 * s_j6 - t77 * c_j6) * 0.0003;
+        let t101 = (qdd[5] + (t83 - t82)) * 0.0003;
 
         // link 6 (j6): backward recursion
-        let t128 = t107 + t122;
-        let t129 = t108 + t123;
-        let t130 = t78 + t124;
-        let t131 = t109 + t126;
-        let t132 = t110 + t127;
-        let tau_j6 = t80 + t125;
-        let t133 = c_j6 * t128 - s_j6 * t129;
-        let t134 = s_j6 * t128 + c_j6 * t129;
-        let t135 = c_j6 * t131 - s_j6 * t132;
-        let t136 = s_j6 * t131 + c_j6 * t132;
+        let t102 = t96 + t99;
+        let t103 = t97 - t100;
+        let tau_j6 = t72 + t101;
+        let t104 = c_j6 * t94 - s_j6 * t95;
+        let t105 = s_j6 * t94 + c_j6 * t95;
+        let t106 = c_j6 * t102 - s_j6 * t103;
+        let t107 = s_j6 * t102 + c_j6 * t103;
 
         // link 5 (j5): backward recursion
-        let t137 = t101 + t133;
-        let t138 = t102 - t130;
-        let t139 = t103 + t134;
-        let t140 = t104 + t135;
-        let t141 = t105 - tau_j6;
-        let tau_j5 = t106 + t136;
-        let t142 = c_j5 * t137 - s_j5 * t138;
-        let t143 = s_j5 * t137 + c_j5 * t138;
-        let t144 = c_j5 * t140 - s_j5 * t141;
-        let t145 = s_j5 * t140 + c_j5 * t141;
+        let t108 = t88 + t104;
+        let t109 = t89 - t70;
+        let t110 = t105 - t90;
+        let t111 = t92 + t106;
+        let t112 = t91 - tau_j6;
+        let tau_j5 = t93 + t107;
+        let t113 = c_j5 * t108 - s_j5 * t109;
+        let t114 = s_j5 * t108 + c_j5 * t109;
+        let t115 = c_j5 * t111 - s_j5 * t112;
+        let t116 = s_j5 * t111 + c_j5 * t112;
 
         // link 4 (j4): backward recursion
-        let t146 = t71 + t142;
-        let t147 = t72 + t139;
-        let t148 = t73 - t143;
-        let t149 = t74 + t144;
-        let t150 = t75 + tau_j5;
-        let tau_j4 = t76 - t145;
-        let t151 = c_j4 * t146 - s_j4 * t147;
-        let t152 = s_j4 * t146 + c_j4 * t147;
-        let t153 = c_j4 * t149 - s_j4 * t150;
-        let t154 = s_j4 * t149 + c_j4 * t150;
+        let t117 = t113 - t63;
+        let t118 = t110 - t64;
+        let t119 = t65 - t114;
+        let t120 = t67 + t115;
+        let t121 = tau_j5 - t66;
+        let tau_j4 = t68 - t116;
+        let t122 = c_j4 * t117 - s_j4 * t118;
+        let t123 = s_j4 * t117 + c_j4 * t118;
+        let t124 = c_j4 * t120 - s_j4 * t121;
+        let t125 = s_j4 * t120 + c_j4 * t121;
 
         // link 3 (j3): backward recursion
-        let t155 = t45 + t152;
-        let tau_j3 = t46 + t148;
-        let t156 = q[2] * t155 - (t48 + t153);
-        let t157 = t154 - t49 + q[2] * (t44 + t151) + tau_j3 * 0.13369999999999999;
-        let t158 = t155 * 0.13369999999999999 - (t47 + tau_j4);
+        let t126 = t42 + t123;
+        let tau_j3 = t43 + t119;
+        let t127 = q[2] * t126 - (t44 + t124);
+        let t128 = t125 - t45 + q[2] * (t41 + t122) + tau_j3 * 0.13369999999999999;
+        let t129 = t116 - t68 + t126 * 0.13369999999999999;
 
         // link 2 (j2): backward recursion
-        let tau_j2 = t32 + t156;
-        let t159 = s_j2 * (t33 + t157) + c_j2 * (t34 + t158);
+        let tau_j2 = t33 + t127;
+        let t130 = s_j2 * (t128 - t32) + c_j2 * (t31 + t129);
 
         // link 1 (j1): backward recursion
-        let tau_j1 = t7 - t159;
+        let tau_j1 = t7 - t130;
         SVector::from_array_storage(
             ArrayStorage([[tau_j1, tau_j2, tau_j3, tau_j4, tau_j5, tau_j6]]),
         )
     }
     /// The joint-space inertia matrix M(q).
     ///
-    /// Algorithm: the composite-rigid-body algorithm in link coordinates.
-    /// Operations: 76 mul, 72 add, 7 neg, 3 sin/cos.
+    /// Algorithm: the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
+    /// Operations: 76 mul, 67 add, 7 neg, 3 sin/cos.
     pub fn mass_matrix(q: &[f64; DOF]) -> SMatrix<f64, DOF, DOF> {
         // sin and cos of the joint angles
         let ([s_j2, s_j4, s_j5, _], [c_j2, c_j4, c_j5, _]) = sin_cos([
@@ -626,7 +602,7 @@ pub mod stanford {
 
         // link 5 (j5): composite inertia
         let t1 = (c_j5 * c_j5 - s_j5 * s_j5) * 0.6236564149999999;
-        let t2 = 0.825780695 - t1;
+        let t2 = 0.6239564149999999 - t1;
         let t3 = s_j5 * c_j5 * 1.2473128299999998;
         let t4 = s_j5 * 0.0010697399999999998;
         let t5 = c_j5 * 0.0010697399999999998;
@@ -641,84 +617,81 @@ pub mod stanford {
         let mass_3_4 = -t5;
 
         // link 4 (j4): composite inertia
-        let t12 = t1 + 0.840071095;
-        let t13 = t10 + 0.01014112;
-        let mass_3_3 = t11 + 0.00414928;
-        let t14 = t5 + 0.00536544;
-        let t15 = c_j4 * c_j4 - s_j4 * s_j4;
-        let t16 = s_j4 * c_j4 * 2.0;
-        let t17 = t12 + t13;
-        let t18 = (t12 - t13) * 0.5;
-        let t19 = t17 * 0.5 + t15 * t18 + t4 * t16;
-        let t20 = t17 - t19;
-        let t21 = t16 * t18;
-        let t22 = t4 * t15;
-        let t23 = s_j4 * t14 - c_j4 * t3;
-        let t24 = s_j4 * t3 + c_j4 * t14;
-        let t25 = c_j4 * t6;
-        let t26 = s_j4 * 0.29825999999999997;
-        let t27 = t25 - t26;
-        let t28 = s_j4 * t6 + c_j4 * 0.29825999999999997;
-        let t29 = c_j4 * t8;
-        let t30 = s_j4 * t8;
-        let t31 = c_j4 * t7;
-        let t32 = s_j4 * t7;
-        let t33 = c_j4 * t4 + s_j4 * 1.2450128299999998;
-        let t34 = c_j4 * 1.2450128299999998 - s_j4 * t4;
-        let mass_1_2 = -t28;
+        let t12 = t1 + 0.8299299749999999;
+        let mass_3_3 = t11 + 0.20597355999999997;
+        let t13 = t5 + 0.00536544;
+        let t14 = c_j4 * c_j4 - s_j4 * s_j4;
+        let t15 = s_j4 * c_j4 * 2.0;
+        let t16 = t10 + t12;
+        let t17 = (t12 - t10) * 0.5;
+        let t18 = t16 * 0.5 + t14 * t17 + t4 * t15;
+        let t19 = t16 - t18;
+        let t20 = t15 * t17;
+        let t21 = t4 * t14;
+        let t22 = s_j4 * t13 - c_j4 * t3;
+        let t23 = s_j4 * t3 + c_j4 * t13;
+        let t24 = c_j4 * t6;
+        let t25 = s_j4 * 0.29825999999999997;
+        let t26 = t24 - t25;
+        let t27 = s_j4 * t6 + c_j4 * 0.29825999999999997;
+        let t28 = c_j4 * t8;
+        let t29 = s_j4 * t8;
+        let t30 = c_j4 * t7;
+        let t31 = s_j4 * t7;
+        let t32 = c_j4 * t4 + s_j4 * 1.2450128299999998;
+        let t33 = c_j4 * 1.2450128299999998 - s_j4 * t4;
+        let mass_1_2 = -t27;
 
         // link 3 (j3): composite inertia
-        let t35 = t7 - 27.49911;
-        let t36 = t11 + 0.01014928;
-        let t37 = t26 - t25;
-        let t38 = t35 + q[2] * 6.470000000000001;
-        let t39 = q[2] * t35 + q[2] * t38;
-        let t40 = t19 + 179.15618824999999 + t39;
-        let t41 = t20 + 179.15618824999999 + t39;
-        let t42 = q[2] * t27;
-        let t43 = t24 + q[2] * t28;
-        let mass_1_4 = t33 + q[2] * t32;
-        let t44 = t40 + t41;
-        let t45 = t44 * 0.5 - (t40 - t41) * 0.5;
-        let t46 = t44 - t45;
-        let mass_1_3 = t42 - t23;
-        let mass_1_5 = -t29;
-        let t47 = t36 + t46;
-        let t48 = t47 * 0.5 - (t46 - t36) * 0.5;
-        let t49 = t47 - t48;
-        let t50 = t37 + 0.865039;
-        let t51 = t37 * 0.13369999999999999 + t50 * 0.13369999999999999;
-        let t52 = t45 + t51;
-        let t53 = t48 + t51;
-        let t54 = t22 - t21 - t28 * 0.13369999999999999;
-        let t55 = t23 - t42 + t38 * 0.13369999999999999;
-        let t56 = t34 + q[2] * t31 - s_j5 * 0.10621529099999999;
-        let t57 = t5 + t32 * 0.13369999999999999;
-        let t58 = t27 * 0.13369999999999999 - mass_3_3;
+        let t34 = t7 - 27.49911;
+        let t35 = t25 - t24;
+        let t36 = t34 + q[2] * 6.47;
+        let t37 = q[2] * t34 + q[2] * t36;
+        let t38 = t18 + t37;
+        let t39 = t19 + t37;
+        let t40 = q[2] * t26;
+        let t41 = t23 + q[2] * t27;
+        let mass_1_4 = t32 + q[2] * t31;
+        let t42 = t38 + t39;
+        let t43 = t42 * 0.5 - (t38 - t39) * 0.5;
+        let t44 = t42 - t43;
+        let mass_1_3 = t40 - t22;
+        let mass_1_5 = -t28;
+        let t45 = mass_3_3 + t44;
+        let t46 = t45 * 0.5 - (t44 - mass_3_3) * 0.5;
+        let t47 = t45 - t46;
+        let t48 = t35 + 0.8650389999999999;
+        let t49 = t35 * 0.13369999999999999 + t48 * 0.13369999999999999;
+        let t50 = t43 + t49;
+        let t51 = t46 + t49;
+        let t52 = t21 - t20 - t27 * 0.13369999999999999;
+        let t53 = t22 - t40 + t36 * 0.13369999999999999;
+        let t54 = t33 + q[2] * t30 - s_j5 * 0.10621529099999999;
+        let t55 = t5 + t31 * 0.13369999999999999;
+        let t56 = t26 * 0.13369999999999999 - mass_3_3;
 
         // link 2 (j2): composite inertia
-        let t59 = t52 + 4.1661;
-        let t60 = t53 + 4.1581;
-        let mass_1_1 = t49 + 0.018;
-        let t61 = t59 + t60;
-        let t62 = t61
-            - (t61 * 0.5 + (c_j2 * c_j2 - s_j2 * s_j2) * ((t59 - t60) * 0.5)
-                - t43 * (s_j2 * c_j2 * 2.0));
-        let t63 = mass_1_1 + t62;
-        let t64 = t63 - (t63 * 0.5 - (t62 - mass_1_1) * 0.5);
-        let mass_0_1 = -(s_j2 * t54 + c_j2 * t55);
-        let mass_0_5 = c_j2 * mass_3_5 - s_j2 * t30;
-        let mass_0_4 = -(s_j2 * t56 + c_j2 * t57);
-        let mass_0_3 = s_j2 * t43 - c_j2 * t58;
-        let mass_0_2 = -(s_j2 * t50);
+        let t57 = t50 + 179.16832936999998;
+        let mass_1_1 = t47 + 179.18432936999997;
+        let t58 = t51 + t57;
+        let t59 = t58
+            - (t58 * 0.5 + (c_j2 * c_j2 - s_j2 * s_j2) * ((t57 - t51) * 0.5)
+                - t41 * (s_j2 * c_j2 * 2.0));
+        let t60 = mass_1_1 + t59;
+        let t61 = t60 - (t60 * 0.5 - (t59 - mass_1_1) * 0.5);
+        let mass_0_1 = -(s_j2 * t52 + c_j2 * t53);
+        let mass_0_5 = c_j2 * mass_3_5 - s_j2 * t29;
+        let mass_0_4 = -(s_j2 * t54 + c_j2 * t55);
+        let mass_0_3 = s_j2 * t41 - c_j2 * t56;
+        let mass_0_2 = -(s_j2 * t48);
 
         // link 1 (j1): composite inertia
-        let mass_0_0 = t64 + 0.3684332225;
+        let mass_0_0 = t61 + 4.532533222500001;
         SMatrix::from_array_storage(
             ArrayStorage([
                 [mass_0_0, mass_0_1, mass_0_2, mass_0_3, mass_0_4, mass_0_5],
                 [mass_0_1, mass_1_1, mass_1_2, mass_1_3, mass_1_4, mass_1_5],
-                [mass_0_2, mass_1_2, 6.470000000000001, 0.0, mass_2_4, 0.0],
+                [mass_0_2, mass_1_2, 6.47, 0.0, mass_2_4, 0.0],
                 [mass_0_3, mass_1_3, 0.0, mass_3_3, mass_3_4, mass_3_5],
                 [mass_0_4, mass_1_4, mass_2_4, mass_3_4, 1.2450128299999998, 0.0],
                 [mass_0_5, mass_1_5, 0.0, mass_3_5, 0.0, 0.0003],
@@ -727,8 +700,8 @@ pub mod stanford {
     }
     /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
     ///
-    /// Algorithm: inverse dynamics by Luh's recursion in link coordinates (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates.
-    /// Operations: 378 mul, 305 add, 13 neg, 5 sin/cos.
+    /// Algorithm: inverse dynamics by Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
+    /// Operations: 337 mul, 260 add, 13 neg, 5 sin/cos.
     pub fn unified(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -869,7 +842,7 @@ pub mod stanford {
         let jdot_qdot_5 = t61 + (t58 - t52);
 
         // link 1 (j1): forward recursion
-        let t62 = qdd[0] * 0.3684332225;
+        let t62 = qdd[0] * 4.532533222500001;
 
         // link 2 (j2): forward recursion
         let t63 = qd[0] * qd[1];
@@ -878,265 +851,240 @@ pub mod stanford {
         let t66 = jacobian_2_2 * t63 + qdd[0] * s_j2;
         let t67 = qdd[0] * jacobian_2_2;
         let t68 = s_j2 * t63;
-        let t69 = t68 - t67;
-        let t70 = s_j2 * 9.81;
-        let t71 = jacobian_2_2 * 9.81;
-        let t72 = t64 * t64;
-        let t73 = t64 * t65;
-        let t74 = qd[1] * t64;
-        let t75 = qd[1] * t65;
-        let t76 = t69 - t74;
-        let t77 = t72 + qd[1] * qd[1];
-        let t78 = t66 - t75;
-        let t79 = t66 + t75;
-        let t80 = t72 + t65 * t65;
-        let t81 = qdd[1] * 0.018 - t73 * 0.007999999999999993;
-        let t82 = t75 * 0.082 - t66 * 0.108 - (t71 + t78 * 0.9) * 4.509;
-        let t83 = t69 * 0.1 - t74 * 0.09 + (t70 + t76 * 0.9) * 4.509;
+        let t69 = s_j2 * 9.81;
+        let t70 = jacobian_2_2 * 9.81;
+        let t71 = t64 * t64;
+        let t72 = t64 * t65;
+        let t73 = qd[1] * t64;
+        let t74 = qd[1] * t65;
+        let t75 = t68 - t67 - t73;
+        let t76 = t71 + qd[1] * qd[1];
+        let t77 = t66 - t74;
+        let t78 = t66 + t74;
+        let t79 = t71 + t65 * t65;
+        let t80 = t73 * 0.015999999999991132;
+        let t81 = t74 * 179.18432936999997 + t66 * 179.16832936999998;
+        let t82 = qdd[1] * 179.18432936999997 - t72 * 179.16832936999998;
 
         // link 3 (j3): forward recursion
-        let t84 = t67 - t68;
-        let t85 = qdd[1] - t73;
-        let t86 = qd[2] * t64;
-        let t87 = qd[1] * qd[2];
-        let t88 = t80 * 0.13369999999999999 - q[2] * t79 - t86 - t86;
-        let t89 = t87 + (t76 * 0.13369999999999999 - t70 + q[2] * t85 + t87);
-        let t90 = qdd[2] + (t71 - t78 * 0.13369999999999999 - q[2] * t77);
-        let t91 = t88 + t79 * 6.447;
-        let t92 = t89 - t85 * 6.447;
-        let t93 = t91 * 4.25;
-        let t94 = t92 * 4.25;
-        let t95 = (t90 + t77 * 6.447) * 4.25;
-        let t96 = t84 * 0.006;
-        let t97 = t73 * 2.504 - qdd[1] * 2.51 + t92 * 27.39975;
-        let t98 = t75 * 2.504 + t66 * 2.51 + t91 * 27.39975;
+        let t83 = t67 - t68;
+        let t84 = qdd[1] - t72;
+        let t85 = qd[2] * t64;
+        let t86 = qd[1] * qd[2];
+        let t87 = t79 * 0.13369999999999999 - q[2] * t78 - t85 - t85;
+        let t88 = t86 + (t75 * 0.13369999999999999 - t69 + q[2] * t84 + t86);
+        let t89 = qdd[2] + (t70 - t77 * 0.13369999999999999 - q[2] * t76);
+        let t90 = t87 * 6.47 + t78 * 27.49911;
+        let t91 = t88 * 6.47 - t84 * 27.49911;
+        let t92 = t89 * 6.47 + t76 * 27.49911;
+        let t93 = t88 * 27.49911;
+        let t94 = t87 * 27.49911;
 
         // link 4 (j4): forward recursion
-        let t99 = qd[3] + t65;
-        let t100 = qdd[3] + t84;
-        let t101 = qdd[1] + qd[3] * t64;
-        let t102 = qd[1] * qd[3] - t66;
-        let t103 = qd[1] * c_j4 + s_j4 * t64;
-        let t104 = qd[1] * s_j4 - c_j4 * t64;
-        let t105 = s_j4 * t102 - c_j4 * t101;
-        let t106 = c_j4 * t102 + s_j4 * t101;
-        let t107 = c_j4 * t88 + s_j4 * t89;
-        let t108 = c_j4 * t89 - s_j4 * t88;
-        let t109 = t103 * t103;
-        let t110 = t103 * t104;
-        let t111 = t99 * t103;
-        let t112 = t99 * t104;
-        let t113 = t107 + ((t100 + t110) * 0.054 - (t106 - t111) * 0.092);
-        let t114 = t108 + ((t109 + t99 * t99) * 0.054 - (t112 - t105) * 0.092);
-        let t115 = t90 + ((t109 + t104 * t104) * 0.092 - (t105 + t112) * 0.054);
-        let t116 = t113 * 1.08;
-        let t117 = t114 * 1.08;
-        let t118 = t115 * 1.08;
-        let t119 = t105 * 0.002 + (t114 * 0.09936 - t115 * 0.058320000000000004);
-        let t120 = t106 * 0.001 - t111 * 0.001 - t113 * 0.09936;
-        let t121 = t110 * 0.001 + t100 * 0.001 + t113 * 0.058320000000000004;
+        let t95 = qd[3] + t65;
+        let t96 = qdd[3] + t83;
+        let t97 = qdd[1] + qd[3] * t64;
+        let t98 = qd[1] * qd[3] - t66;
+        let t99 = qd[1] * c_j4 + s_j4 * t64;
+        let t100 = qd[1] * s_j4 - c_j4 * t64;
+        let t101 = s_j4 * t98 - c_j4 * t97;
+        let t102 = c_j4 * t98 + s_j4 * t97;
+        let t103 = c_j4 * t87 + s_j4 * t88;
+        let t104 = c_j4 * t88 - s_j4 * t87;
+        let t105 = t95 * t95;
+        let t106 = t99 * t100;
+        let t107 = t95 * t100;
+        let t108 = (t96 + t106) * 0.29825999999999997;
+        let t109 = (t99 * t99 + t105) * 0.29825999999999997;
+        let t110 = (t101 + t107) * 0.29825999999999997;
+        let t111 = t106 * 0.00536544 + t96 * 0.00536544;
+        let t112 = t107 * 0.20597355999999997 - (t100 * t100 - t105) * 0.00536544
+            + t101 * 0.20597355999999997 + t89 * 0.29825999999999997;
+        let t113 = t95 * t99 * 0.00536544 + t106 * 0.20597355999999997
+            + (t96 * 0.20597355999999997 - t102 * 0.00536544)
+            - t103 * 0.29825999999999997;
 
         // link 5 (j5): forward recursion
-        let t122 = qd[4] + t104;
-        let t123 = qdd[4] + t106;
-        let t124 = t105 - qd[4] * t99;
-        let t125 = qd[4] * t103 - t100;
-        let t126 = c_j5 * t103 + s_j5 * t99;
-        let t127 = c_j5 * t99;
-        let t128 = s_j5 * t103;
-        let t129 = t128 - t127;
-        let t130 = c_j5 * t124 + s_j5 * t125;
-        let t131 = c_j5 * t125;
-        let t132 = s_j5 * t124;
-        let t133 = c_j5 * t107 - s_j5 * t90;
-        let t134 = c_j5 * t90 + s_j5 * t107;
-        let t135 = t126 * t126;
-        let t136 = t126 * t129;
-        let t137 = t122 * t126;
-        let t138 = t122 * t129;
-        let t139 = t133 + ((t123 + t136) * 0.003 + (t131 - t132 - t137) * 0.566);
-        let t140 = (t135 + t122 * t122) * 0.003 + (t138 - t130) * 0.566 - t134;
-        let t141 = t108 - ((t130 + t138) * 0.003 + (t135 + t129 * t129) * 0.566);
-        let t142 = t139 * 0.63;
-        let t143 = t140 * 0.63;
-        let t144 = t141 * 0.63;
-        let t145 = t138 * 0.0004 + t130 * 0.003
-            - (t141 * 0.00189 + t140 * 0.35657999999999995);
-        let t146 = t139 * 0.35657999999999995 - t137 * 0.0026;
-        let t147 = t136 * 0.003 + t123 * 0.0004 + t139 * 0.00189;
+        let t114 = qd[4] + t100;
+        let t115 = qdd[4] + t102;
+        let t116 = t101 - qd[4] * t95;
+        let t117 = qd[4] * t99 - t96;
+        let t118 = c_j5 * t99 + s_j5 * t95;
+        let t119 = c_j5 * t95;
+        let t120 = s_j5 * t99;
+        let t121 = t120 - t119;
+        let t122 = c_j5 * t116 + s_j5 * t117;
+        let t123 = c_j5 * t117;
+        let t124 = s_j5 * t116;
+        let t125 = t114 * t114;
+        let t126 = t118 * t121;
+        let t127 = t114 * t118;
+        let t128 = t114 * t121;
+        let t129 = (t115 + t126) * 0.79443;
+        let t130 = (t118 * t118 + t125) * 0.79443;
+        let t131 = (t122 + t128) * 0.79443;
+        let t132 = t126 * 0.0010697399999999998 - t127 * 0.0025999999999999357
+            + t115 * 0.0010697399999999998;
+        let t133 = t128 * 1.2450128299999998
+            + (t121 * t121 - t125) * 0.0010697399999999998 + t122 * 1.2476128299999998
+            - t104 * 0.79443;
+        let t134 = t126 * 1.2476128299999998 - t127 * 0.0010697399999999998
+            + ((t123 - t124) * 0.0010697399999999998 + t115 * 1.2450128299999998)
+            + (c_j5 * t103 - s_j5 * t89) * 0.79443;
 
         // link 6 (j6): forward recursion
-        let t148 = qd[5] + (t127 - t128);
-        let t149 = t130 + qd[5] * t122;
-        let t150 = t123 + qd[5] * t126;
-        let t151 = s_j6 * t122 - c_j6 * t126;
-        let t152 = c_j6 * t122 + s_j6 * t126;
-        let t153 = c_j6 * t149 + s_j6 * t150;
-        let t154 = c_j6 * t150 - s_j6 * t149;
-        let t155 = t148 * t151;
-        let t156 = t148 * t152;
-        let t157 = c_j6 * t133 + s_j6 * t108 + (t154 + t155) * 1.554;
-        let t158 = c_j6 * t108 - s_j6 * t133 + (t156 - t153) * 1.554;
-        let t159 = t157 * 0.51;
-        let t160 = t158 * 0.51;
-        let t161 = (t134 - (t151 * t151 + t152 * t152) * 1.554) * 0.51;
-        let t162 = (qdd[5] + (t132 - t131)) * 0.0003;
-        let t163 = t153 * 0.013 - t156 * 0.0127 - t158 * 0.79254;
-        let t164 = t155 * 0.0127 + t154 * 0.013 + t157 * 0.79254;
+        let t135 = qd[5] + (t119 - t120);
+        let t136 = t135 * (c_j6 * t114 + s_j6 * t118) * 0.0003;
+        let t137 = t135 * (s_j6 * t114 - c_j6 * t118) * 0.0003;
+        let t138 = (qdd[5] + (t124 - t123)) * 0.0003;
 
         // tip wrench into the tool frame
-        let t165 = wrench[0] * rotation_00 + wrench[1] * rotation_10 - wrench[2] * t13;
-        let t166 = wrench[0] * rotation_01 + wrench[1] * rotation_11
+        let t139 = wrench[0] * rotation_00 + wrench[1] * rotation_10 - wrench[2] * t13;
+        let t140 = wrench[0] * rotation_01 + wrench[1] * rotation_11
             + wrench[2] * rotation_21;
-        let t167 = wrench[0] * rotation_02 + wrench[1] * rotation_12
+        let t141 = wrench[0] * rotation_02 + wrench[1] * rotation_12
             + wrench[2] * rotation_22;
-        let t168 = wrench[3] * rotation_00 + wrench[4] * rotation_10 - wrench[5] * t13;
-        let t169 = wrench[3] * rotation_01 + wrench[4] * rotation_11
+        let t142 = wrench[3] * rotation_00 + wrench[4] * rotation_10 - wrench[5] * t13;
+        let t143 = wrench[3] * rotation_01 + wrench[4] * rotation_11
             + wrench[5] * rotation_21;
-        let t170 = wrench[3] * rotation_02 + wrench[4] * rotation_12
+        let t144 = wrench[3] * rotation_02 + wrench[4] * rotation_12
             + wrench[5] * rotation_22;
 
         // link 6 (j6): backward recursion
-        let t171 = t159 + t165;
-        let t172 = t160 + t166;
-        let t173 = t161 + t167;
-        let t174 = t163 + t168;
-        let t175 = t164 + t169;
-        let tau_j6 = t162 + t170;
-        let t176 = c_j6 * t171 - s_j6 * t172;
-        let t177 = s_j6 * t171 + c_j6 * t172;
-        let t178 = c_j6 * t174 - s_j6 * t175;
-        let t179 = s_j6 * t174 + c_j6 * t175;
+        let t145 = t136 + t142;
+        let t146 = t143 - t137;
+        let tau_j6 = t138 + t144;
+        let t147 = c_j6 * t139 - s_j6 * t140;
+        let t148 = s_j6 * t139 + c_j6 * t140;
+        let t149 = c_j6 * t145 - s_j6 * t146;
+        let t150 = s_j6 * t145 + c_j6 * t146;
 
         // link 5 (j5): backward recursion
-        let t180 = t142 + t176;
-        let t181 = t143 - t173;
-        let t182 = t144 + t177;
-        let t183 = t145 + t178;
-        let t184 = t146 - tau_j6;
-        let tau_j5 = t147 + t179;
-        let t185 = c_j5 * t180 - s_j5 * t181;
-        let t186 = s_j5 * t180 + c_j5 * t181;
-        let t187 = c_j5 * t183 - s_j5 * t184;
-        let t188 = s_j5 * t183 + c_j5 * t184;
+        let t151 = t129 + t147;
+        let t152 = t130 - t141;
+        let t153 = t148 - t131;
+        let t154 = t133 + t149;
+        let t155 = t132 - tau_j6;
+        let tau_j5 = t134 + t150;
+        let t156 = c_j5 * t151 - s_j5 * t152;
+        let t157 = s_j5 * t151 + c_j5 * t152;
+        let t158 = c_j5 * t154 - s_j5 * t155;
+        let t159 = s_j5 * t154 + c_j5 * t155;
 
         // link 4 (j4): backward recursion
-        let t189 = t116 + t185;
-        let t190 = t117 + t182;
-        let t191 = t118 - t186;
-        let t192 = t119 + t187;
-        let t193 = t120 + tau_j5;
-        let tau_j4 = t121 - t188;
-        let t194 = c_j4 * t189 - s_j4 * t190;
-        let t195 = s_j4 * t189 + c_j4 * t190;
-        let t196 = c_j4 * t192 - s_j4 * t193;
-        let t197 = s_j4 * t192 + c_j4 * t193;
+        let t160 = t156 - t108;
+        let t161 = t153 - t109;
+        let t162 = t110 - t157;
+        let t163 = t112 + t158;
+        let t164 = tau_j5 - t111;
+        let tau_j4 = t113 - t159;
+        let t165 = c_j4 * t160 - s_j4 * t161;
+        let t166 = s_j4 * t160 + c_j4 * t161;
+        let t167 = c_j4 * t163 - s_j4 * t164;
+        let t168 = s_j4 * t163 + c_j4 * t164;
 
         // link 3 (j3): backward recursion
-        let t198 = t94 + t195;
-        let tau_j3 = t95 + t191;
-        let t199 = q[2] * t198 - (t97 + t196);
-        let t200 = t197 - t98 + q[2] * (t93 + t194) + tau_j3 * 0.13369999999999999;
-        let t201 = t198 * 0.13369999999999999 - (t96 + tau_j4);
+        let t169 = t91 + t166;
+        let tau_j3 = t92 + t162;
+        let t170 = q[2] * t169 - (t93 + t167);
+        let t171 = t168 - t94 + q[2] * (t90 + t165) + tau_j3 * 0.13369999999999999;
+        let t172 = t159 - t113 + t169 * 0.13369999999999999;
 
         // link 2 (j2): backward recursion
-        let tau_j2 = t81 + t199;
-        let t202 = s_j2 * (t82 + t200) + jacobian_2_2 * (t83 + t201);
+        let tau_j2 = t82 + t170;
+        let t173 = s_j2 * (t171 - t81) + jacobian_2_2 * (t80 + t172);
 
         // link 1 (j1): backward recursion
-        let tau_j1 = t62 - t202;
+        let tau_j1 = t62 - t173;
 
         // link 5 (j5): composite inertia
-        let t203 = (c_j5 * c_j5 - s_j5 * s_j5) * 0.6236564149999999;
-        let t204 = 0.825780695 - t203;
-        let t205 = s_j5 * c_j5 * 1.2473128299999998;
-        let t206 = s_j5 * 0.0010697399999999998;
-        let t207 = c_j5 * 0.0010697399999999998;
-        let t208 = s_j5 * 0.79443;
-        let mass_2_4 = -t208;
-        let t209 = c_j5 * 0.79443;
-        let t210 = s_j5 * 0.0003;
+        let t174 = (c_j5 * c_j5 - s_j5 * s_j5) * 0.6236564149999999;
+        let t175 = 0.6239564149999999 - t174;
+        let t176 = s_j5 * c_j5 * 1.2473128299999998;
+        let t177 = s_j5 * 0.0010697399999999998;
+        let t178 = c_j5 * 0.0010697399999999998;
+        let t179 = s_j5 * 0.79443;
+        let mass_2_4 = -t179;
+        let t180 = c_j5 * 0.79443;
+        let t181 = s_j5 * 0.0003;
         let mass_3_5 = c_j5 * 0.0003;
-        let t211 = t204 + 1.2450128299999998;
-        let t212 = t211 * 0.5 - (t204 - 1.2450128299999998) * 0.5;
-        let t213 = t211 - t212;
-        let mass_3_4 = -t207;
+        let t182 = t175 + 1.2450128299999998;
+        let t183 = t182 * 0.5 - (t175 - 1.2450128299999998) * 0.5;
+        let t184 = t182 - t183;
+        let mass_3_4 = -t178;
 
         // link 4 (j4): composite inertia
-        let t214 = t203 + 0.840071095;
-        let t215 = t212 + 0.01014112;
-        let mass_3_3 = t213 + 0.00414928;
-        let t216 = t207 + 0.00536544;
-        let t217 = c_j4 * c_j4 - s_j4 * s_j4;
-        let t218 = s_j4 * c_j4 * 2.0;
-        let t219 = t214 + t215;
-        let t220 = (t214 - t215) * 0.5;
-        let t221 = t219 * 0.5 + t217 * t220 + t206 * t218;
-        let t222 = t219 - t221;
-        let t223 = t218 * t220;
-        let t224 = t206 * t217;
-        let t225 = s_j4 * t216 - c_j4 * t205;
-        let t226 = s_j4 * t205 + c_j4 * t216;
-        let t227 = c_j4 * t208;
-        let t228 = s_j4 * 0.29825999999999997;
-        let t229 = t227 - t228;
-        let t230 = s_j4 * t208 + c_j4 * 0.29825999999999997;
-        let t231 = c_j4 * t210;
-        let t232 = s_j4 * t210;
-        let t233 = c_j4 * t209;
-        let t234 = s_j4 * t209;
-        let t235 = c_j4 * t206 + s_j4 * 1.2450128299999998;
-        let t236 = c_j4 * 1.2450128299999998 - s_j4 * t206;
-        let mass_1_2 = -t230;
+        let t185 = t174 + 0.8299299749999999;
+        let mass_3_3 = t184 + 0.20597355999999997;
+        let t186 = t178 + 0.00536544;
+        let t187 = c_j4 * c_j4 - s_j4 * s_j4;
+        let t188 = s_j4 * c_j4 * 2.0;
+        let t189 = t183 + t185;
+        let t190 = (t185 - t183) * 0.5;
+        let t191 = t189 * 0.5 + t187 * t190 + t177 * t188;
+        let t192 = t189 - t191;
+        let t193 = t188 * t190;
+        let t194 = t177 * t187;
+        let t195 = s_j4 * t186 - c_j4 * t176;
+        let t196 = s_j4 * t176 + c_j4 * t186;
+        let t197 = c_j4 * t179;
+        let t198 = s_j4 * 0.29825999999999997;
+        let t199 = t197 - t198;
+        let t200 = s_j4 * t179 + c_j4 * 0.29825999999999997;
+        let t201 = c_j4 * t181;
+        let t202 = s_j4 * t181;
+        let t203 = c_j4 * t180;
+        let t204 = s_j4 * t180;
+        let t205 = c_j4 * t177 + s_j4 * 1.2450128299999998;
+        let t206 = c_j4 * 1.2450128299999998 - s_j4 * t177;
+        let mass_1_2 = -t200;
 
         // link 3 (j3): composite inertia
-        let t237 = t209 - 27.49911;
-        let t238 = t213 + 0.01014928;
-        let t239 = t228 - t227;
-        let t240 = t237 + q[2] * 6.470000000000001;
-        let t241 = q[2] * t237 + q[2] * t240;
-        let t242 = t221 + 179.15618824999999 + t241;
-        let t243 = t222 + 179.15618824999999 + t241;
-        let t244 = q[2] * t229;
-        let t245 = t226 + q[2] * t230;
-        let mass_1_4 = t235 + q[2] * t234;
-        let t246 = t242 + t243;
-        let t247 = t246 * 0.5 - (t242 - t243) * 0.5;
-        let t248 = t246 - t247;
-        let mass_1_3 = t244 - t225;
-        let mass_1_5 = -t231;
-        let t249 = t238 + t248;
-        let t250 = t249 * 0.5 - (t248 - t238) * 0.5;
-        let t251 = t249 - t250;
-        let t252 = t239 + 0.865039;
-        let t253 = t239 * 0.13369999999999999 + t252 * 0.13369999999999999;
-        let t254 = t247 + t253;
-        let t255 = t250 + t253;
-        let t256 = t224 - t223 - t230 * 0.13369999999999999;
-        let t257 = t225 - t244 + t240 * 0.13369999999999999;
-        let t258 = t236 + q[2] * t233 - s_j5 * 0.10621529099999999;
-        let t259 = t207 + t234 * 0.13369999999999999;
-        let t260 = t229 * 0.13369999999999999 - mass_3_3;
+        let t207 = t180 - 27.49911;
+        let t208 = t198 - t197;
+        let t209 = t207 + q[2] * 6.47;
+        let t210 = q[2] * t207 + q[2] * t209;
+        let t211 = t191 + t210;
+        let t212 = t192 + t210;
+        let t213 = q[2] * t199;
+        let t214 = t196 + q[2] * t200;
+        let mass_1_4 = t205 + q[2] * t204;
+        let t215 = t211 + t212;
+        let t216 = t215 * 0.5 - (t211 - t212) * 0.5;
+        let t217 = t215 - t216;
+        let mass_1_3 = t213 - t195;
+        let mass_1_5 = -t201;
+        let t218 = mass_3_3 + t217;
+        let t219 = t218 * 0.5 - (t217 - mass_3_3) * 0.5;
+        let t220 = t218 - t219;
+        let t221 = t208 + 0.8650389999999999;
+        let t222 = t208 * 0.13369999999999999 + t221 * 0.13369999999999999;
+        let t223 = t216 + t222;
+        let t224 = t219 + t222;
+        let t225 = t194 - t193 - t200 * 0.13369999999999999;
+        let t226 = t195 - t213 + t209 * 0.13369999999999999;
+        let t227 = t206 + q[2] * t203 - s_j5 * 0.10621529099999999;
+        let t228 = t178 + t204 * 0.13369999999999999;
+        let t229 = t199 * 0.13369999999999999 - mass_3_3;
 
         // link 2 (j2): composite inertia
-        let t261 = t254 + 4.1661;
-        let t262 = t255 + 4.1581;
-        let mass_1_1 = t251 + 0.018;
-        let t263 = t261 + t262;
-        let t264 = t263
-            - (t263 * 0.5
-                + (jacobian_2_2 * jacobian_2_2 - s_j2 * s_j2) * ((t261 - t262) * 0.5)
-                - t245 * (s_j2 * jacobian_2_2 * 2.0));
-        let t265 = mass_1_1 + t264;
-        let t266 = t265 - (t265 * 0.5 - (t264 - mass_1_1) * 0.5);
-        let mass_0_1 = -(s_j2 * t256 + jacobian_2_2 * t257);
-        let mass_0_5 = jacobian_2_2 * mass_3_5 - s_j2 * t232;
-        let mass_0_4 = -(s_j2 * t258 + jacobian_2_2 * t259);
-        let mass_0_3 = s_j2 * t245 - jacobian_2_2 * t260;
-        let mass_0_2 = -(s_j2 * t252);
+        let t230 = t223 + 179.16832936999998;
+        let mass_1_1 = t220 + 179.18432936999997;
+        let t231 = t224 + t230;
+        let t232 = t231
+            - (t231 * 0.5
+                + (jacobian_2_2 * jacobian_2_2 - s_j2 * s_j2) * ((t230 - t224) * 0.5)
+                - t214 * (s_j2 * jacobian_2_2 * 2.0));
+        let t233 = mass_1_1 + t232;
+        let t234 = t233 - (t233 * 0.5 - (t232 - mass_1_1) * 0.5);
+        let mass_0_1 = -(s_j2 * t225 + jacobian_2_2 * t226);
+        let mass_0_5 = jacobian_2_2 * mass_3_5 - s_j2 * t202;
+        let mass_0_4 = -(s_j2 * t227 + jacobian_2_2 * t228);
+        let mass_0_3 = s_j2 * t214 - jacobian_2_2 * t229;
+        let mass_0_2 = -(s_j2 * t221);
 
         // link 1 (j1): composite inertia
-        let mass_0_0 = t266 + 0.3684332225;
+        let mass_0_0 = t234 + 4.532533222500001;
         Unified {
             pose: Pose {
                 rotation: Matrix3::new(
@@ -1192,7 +1140,7 @@ pub mod stanford {
                 ArrayStorage([
                     [mass_0_0, mass_0_1, mass_0_2, mass_0_3, mass_0_4, mass_0_5],
                     [mass_0_1, mass_1_1, mass_1_2, mass_1_3, mass_1_4, mass_1_5],
-                    [mass_0_2, mass_1_2, 6.470000000000001, 0.0, mass_2_4, 0.0],
+                    [mass_0_2, mass_1_2, 6.47, 0.0, mass_2_4, 0.0],
                     [mass_0_3, mass_1_3, 0.0, mass_3_3, mass_3_4, mass_3_5],
                     [mass_0_4, mass_1_4, mass_2_4, mass_3_4, 1.2450128299999998, 0.0],
                     [mass_0_5, mass_1_5, 0.0, mass_3_5, 0.0, 0.0003],

@@ -1,0 +1,128 @@
+//! The regrouped inertial parameters: the same joint torques as the file's
+//! parameters at states they were not computed from, with more zeros, and the
+//! zeros Khalil and Kleinfinger's regrouping rules predict.
+
+mod common;
+
+use common::{Rng, all_robots, load, workspace_root};
+use symdyn::FramedRobot;
+use symdyn::algorithms::base_parameters::{FirstMoments, regrouped};
+use symdyn::algorithms::luh::{self, Form};
+use symdyn::algorithms::{Model, Wrench};
+use symdyn::model::JointKind;
+
+fn close(a: &[f64], b: &[f64], what: &str) {
+    let scale = b.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+    for (k, (x, y)) in a.iter().zip(b).enumerate() {
+        assert!(
+            (x - y).abs() <= 1e-10 * scale,
+            "{what}: tau[{k}] = {x:e}, expected {y:e} (scale {scale:e})"
+        );
+    }
+}
+
+fn nonzero(p: &[FirstMoments<f64>]) -> usize {
+    p.iter()
+        .map(|l| {
+            let i = l.inertia.rows();
+            let entries = [i[0][0], i[1][1], i[2][2], i[0][1], i[0][2], i[1][2]];
+            entries
+                .iter()
+                .chain(&l.first_moment.to_array())
+                .chain([&l.mass])
+                .filter(|x| **x != 0.0)
+                .count()
+        })
+        .sum()
+}
+
+/// Every robot (robots/ and random arms of both conventions), in the frames
+/// the generated code uses and as written: torques with the regrouped
+/// parameters equal the textbook recursion on the file's own parameters, with
+/// and without a tip wrench, in every form of the recursion.
+#[test]
+fn regrouped_parameters_give_the_same_torques() {
+    let mut rng = Rng::new(0xba5e);
+    for (name, robot) in all_robots() {
+        let framings = [
+            ("as written", FramedRobot::as_written(&robot)),
+            (
+                "optimal",
+                symdyn::frames::choose::resolve(&robot, symdyn::FrameChoice::Optimal, symdyn::ParamMode::Folded)
+                    .candidate
+                    .robot,
+            ),
+        ];
+        for (frames, framed) in framings {
+            let model = Model::numeric(&framed);
+            let base = regrouped(&model);
+            let own: Vec<FirstMoments<f64>> = model.links.iter().map(FirstMoments::of).collect();
+            assert!(
+                nonzero(&base) <= nonzero(&own),
+                "{name} ({frames}): regrouping added parameters"
+            );
+            let n = model.dof();
+            for s in 0..50 {
+                let q = rng.vec(n, -4.0, 4.0);
+                let qd = rng.vec(n, -3.0, 3.0);
+                let qdd = rng.vec(n, -3.0, 3.0);
+                let w = rng.vec(6, -20.0, 20.0);
+                let wrench = Wrench::from_array([w[0], w[1], w[2], w[3], w[4], w[5]]);
+                for with in [None, Some(&wrench)] {
+                    let expected = luh::inverse_dynamics_in_form(&model, &q, &qd, &qdd, with, Form::TEXTBOOK);
+                    for form in Form::ALL {
+                        let what = format!("{name} ({frames}), state {s}, {form:?}, wrench {}", with.is_some());
+                        let about_origins =
+                            luh::inverse_dynamics_about_origins(&model, &own, &q, &qd, &qdd, with, form);
+                        close(
+                            &about_origins,
+                            &expected,
+                            &format!("{what}, file parameters about the origins"),
+                        );
+                        let got = luh::inverse_dynamics_about_origins(&model, &base, &q, &qd, &qdd, with, form);
+                        close(&got, &expected, &format!("{what}, regrouped"));
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// For a revolute joint whose axis is the z axis of its link frame, Khalil
+/// and Kleinfinger's rules (1987) group the link's mass M, first moment MZ
+/// along the axis and moment YY into the links before it, leaving XX - YY;
+/// the first link of a fixed base keeps only the moment about its axis (and
+/// the first moments that gravity acts on). The numerical regrouping must find
+/// those zeros exactly (not 1e-17) on the PUMA 560 and the Stanford arm in
+/// modified D-H (Craig) frames, the frames the rules are stated in (joint j's
+/// axis is z of frame j, its origin on the axis).
+#[test]
+fn regrouping_finds_khalils_zeros() {
+    for file in ["puma560.yaml", "stanford.yaml"] {
+        let robot = load(&workspace_root().join("robots").join(file));
+        let craig = symdyn::frames::choose::named(&robot, symdyn::FrameChoice::Craig).expect("Craig frames");
+        let model = Model::numeric(&craig.robot);
+        let base = regrouped(&model);
+        for (j, (link, p)) in model.links.iter().zip(&base).enumerate() {
+            if link.kind == JointKind::Revolute {
+                let i = p.inertia.rows();
+                assert_eq!(p.mass, 0.0, "{file}: link {} mass", j + 1);
+                assert_eq!(p.first_moment.z, 0.0, "{file}: link {} MZ", j + 1);
+                assert_eq!(i[1][1], 0.0, "{file}: link {} YY", j + 1);
+            }
+        }
+        let first = base[0].inertia.rows();
+        assert_eq!(
+            [
+                first[0][0],
+                first[0][1],
+                first[0][2],
+                first[1][2],
+                base[0].first_moment.x,
+                base[0].first_moment.y
+            ],
+            [0.0; 6],
+            "{file}: only ZZ of link 1 acts about a vertical first axis"
+        );
+    }
+}
