@@ -507,10 +507,9 @@ pub fn record_function(robot: &FramedRobot, mode: ParamMode, f: Function) -> Rec
         f,
         Function::InverseDynamics | Function::InverseDynamicsWithoutWrench | Function::MassMatrix | Function::Unified
     );
-    let base = if mode == ParamMode::Folded && dynamics {
-        regrouped(&Model::numeric(robot))
-    } else {
-        Vec::new()
+    let base = match mode {
+        ParamMode::Folded if dynamics => regrouped(&Model::numeric(robot)).unwrap_or_default(),
+        _ => Vec::new(),
     };
     let regroup = if base.is_empty() { 0 } else { luh::Form::ALL.len() };
     let forms = [

@@ -55,7 +55,7 @@ fn regrouped_parameters_give_the_same_torques() {
         ];
         for (frames, framed) in framings {
             let model = Model::numeric(&framed);
-            let base = regrouped(&model);
+            let base = regrouped(&model).expect("regrouped parameters that pass their check");
             let own: Vec<FirstMoments<f64>> = model.links.iter().map(FirstMoments::of).collect();
             assert!(
                 nonzero(&base) <= nonzero(&own),
@@ -102,7 +102,7 @@ fn regrouping_finds_khalils_zeros() {
         let robot = load(&workspace_root().join("robots").join(file));
         let craig = symdyn::frames::choose::named(&robot, symdyn::FrameChoice::Craig).expect("Craig frames");
         let model = Model::numeric(&craig.robot);
-        let base = regrouped(&model);
+        let base = regrouped(&model).expect("regrouped parameters that pass their check");
         for (j, (link, p)) in model.links.iter().zip(&base).enumerate() {
             if link.kind == JointKind::Revolute {
                 let i = p.inertia.rows();
@@ -125,4 +125,49 @@ fn regrouping_finds_khalils_zeros() {
             "{file}: only ZZ of link 1 acts about a vertical first axis"
         );
     }
+}
+
+/// A geometry a hair away from a structural dependence (a link offset where
+/// the PUMA has none) must not be regrouped as if the dependence were exact:
+/// either the regrouping declines (its closing check fails: at 1e-10 m it
+/// does) or what it returns still gives the model's torques.
+#[test]
+fn near_dependence_is_not_taken_for_dependence() {
+    use symdyn::algorithms::ModelStep;
+    let robot = load(&workspace_root().join("robots").join("puma560.yaml"));
+    let mut declined = Vec::new();
+    for offset in [1e-4, 1e-7, 1e-10, 1e-13] {
+        let mut model = Model::numeric(&FramedRobot::as_written(&robot));
+        let step = model.links[3]
+            .steps
+            .iter_mut()
+            .find_map(|s| match s {
+                ModelStep::Translate(p) => Some(p),
+                _ => None,
+            })
+            .expect("link 4 has a translation");
+        step.y += offset;
+        let own: Vec<FirstMoments<f64>> = model.links.iter().map(FirstMoments::of).collect();
+        let mut rng = Rng::new(0x0ff5e7);
+        let Some(base) = regrouped(&model) else {
+            declined.push(offset);
+            continue;
+        };
+        for s in 0..200 {
+            let q = rng.vec(6, -4.0, 4.0);
+            let qd = rng.vec(6, -3.0, 3.0);
+            let qdd = rng.vec(6, -3.0, 3.0);
+            let expected = luh::inverse_dynamics_about_origins(&model, &own, &q, &qd, &qdd, None, Form::REFINED);
+            let got = luh::inverse_dynamics_about_origins(&model, &base, &q, &qd, &qdd, None, Form::REFINED);
+            let scale = expected.iter().fold(1e-300f64, |m, x| m.max(x.abs()));
+            for (x, y) in got.iter().zip(&expected) {
+                assert!(
+                    (x - y).abs() <= 1e-11 * scale,
+                    "offset {offset:e}, state {s}: {x:e} vs {y:e}"
+                );
+            }
+        }
+    }
+    // The check is what catches 1e-10 m (taken for dependent at 1e-9 of the column's norm).
+    assert_eq!(declined, [1e-10], "offsets for which the regrouping declined");
 }

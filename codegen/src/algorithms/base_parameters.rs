@@ -123,11 +123,19 @@ const DEPENDENT: f64 = 1e-9;
 /// Coefficients and regrouped values this small, relative to their scale, are
 /// rounding of an exact zero.
 const ROUNDING: f64 = 1e-12;
+/// The closing check's tolerance, relative to the largest torque of the state.
+const CHECK: f64 = 1e-12;
 
 /// Regrouped parameters of every link of `model`: the same joint torques as
 /// the model's own (viscous friction aside, which is not inertial) at every
 /// state, with as many parameters exactly zero as the regrouping allows.
-pub fn regrouped(model: &Model<f64>) -> Vec<FirstMoments<f64>> {
+///
+/// `None` when the regrouped set fails the check that closes the computation:
+/// at fresh random states its torques must equal those of the model's own
+/// parameters to 1e-12 relative. (A column that is almost, but not exactly, a
+/// combination of others, such as a link offset of a micrometre, could
+/// otherwise be taken as dependent.)
+pub fn regrouped(model: &Model<f64>) -> Option<Vec<FirstMoments<f64>>> {
     let n = model.dof();
     let cols = n * PER_LINK;
     let mut unit = model.clone();
@@ -135,16 +143,11 @@ pub fn regrouped(model: &Model<f64>) -> Vec<FirstMoments<f64>> {
         l.viscous = 0.0;
     }
     let mut rng = SplitMix(0x0ba5_e9a2_a3e7_e125);
-    let states: Vec<[Vec<f64>; 3]> = (0..STATES)
-        .map(|_| {
-            let mut draw = |lo: f64, hi: f64| (0..n).map(|_| rng.uniform(lo, hi)).collect::<Vec<f64>>();
-            [
-                draw(-std::f64::consts::PI, std::f64::consts::PI),
-                draw(-2.0, 2.0),
-                draw(-2.0, 2.0),
-            ]
-        })
-        .collect();
+    let draw = |rng: &mut SplitMix| -> [Vec<f64>; 3] {
+        let pi = std::f64::consts::PI;
+        [(-pi, pi), (-2.0, 2.0), (-2.0, 2.0)].map(|(lo, hi)| (0..n).map(|_| rng.uniform(lo, hi)).collect())
+    };
+    let states: Vec<[Vec<f64>; 3]> = (0..STATES).map(|_| draw(&mut rng)).collect();
     // Column k of Y, over all sampled states: the torques with parameter k alone equal to 1.
     let column = |k: usize| -> Vec<f64> {
         let mut phi = vec![0.0; cols];
@@ -221,7 +224,16 @@ pub fn regrouped(model: &Model<f64>) -> Vec<FirstMoments<f64>> {
             *x = 0.0;
         }
     }
-    phi.chunks(PER_LINK).map(FirstMoments::from_array).collect()
+    let base: Vec<FirstMoments<f64>> = phi.chunks(PER_LINK).map(FirstMoments::from_array).collect();
+    let own: Vec<FirstMoments<f64>> = original.chunks(PER_LINK).map(FirstMoments::from_array).collect();
+    let same = (0..STATES).all(|_| {
+        let [q, qd, qdd] = draw(&mut rng);
+        let a = luh::inverse_dynamics_about_origins(&unit, &base, &q, &qd, &qdd, None, Form::REFINED);
+        let b = luh::inverse_dynamics_about_origins(&unit, &own, &q, &qd, &qdd, None, Form::REFINED);
+        let scale = b.iter().fold(f64::MIN_POSITIVE, |m, x| m.max(x.abs()));
+        a.iter().zip(&b).all(|(x, y)| (x - y).abs() <= CHECK * scale)
+    });
+    same.then_some(base)
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
