@@ -133,8 +133,9 @@ const CHECK: f64 = 1e-12;
 /// `None` when the regrouped set fails the check that closes the computation:
 /// at fresh random states its torques must equal those of the model's own
 /// parameters to 1e-12 relative. (A column that is almost, but not exactly, a
-/// combination of others, such as a link offset of a micrometre, could
-/// otherwise be taken as dependent.)
+/// combination of others, as with a link offset of 1e-10 m where the
+/// dependence would be exact without it, can be taken as dependent; the check
+/// catches it.)
 pub fn regrouped(model: &Model<f64>) -> Option<Vec<FirstMoments<f64>>> {
     let n = model.dof();
     let cols = n * PER_LINK;

@@ -63,6 +63,16 @@ impl<S: Scalar> Motion<S> {
         }
     }
 
+    /// `w x (I w)`, from the products `w_a w_b` or as written.
+    #[inline]
+    fn gyroscopic(&self, inertia: &Mat3<S>, form: Form) -> Vec3<S> {
+        if form.gyroscopic_products {
+            gyroscopic(inertia, self.w)
+        } else {
+            self.w.cross(inertia.mul_vec(self.w))
+        }
+    }
+
     fn step(self, step: &ModelStep<S>, form: Form) -> Self {
         match step {
             ModelStep::Rotate(r) => self.rotate_into(r),
@@ -279,18 +289,11 @@ fn recursion<S: Scalar>(
                 }
             };
         }
-        let gyro = |inertia: &Mat3<S>| {
-            if form.gyroscopic_products {
-                gyroscopic(inertia, m.w)
-            } else {
-                m.w.cross(inertia.mul_vec(m.w))
-            }
-        };
         inertial.push(match inertials {
             None => {
                 let c = link.com;
                 let f = (m.vd + m.point(c, form)) * link.mass;
-                let g = gyro(&link.inertia);
+                let g = m.gyroscopic(&link.inertia, form);
                 let n_com = link.inertia.mul_vec(m.wd) + g;
                 Force {
                     f,
@@ -300,7 +303,7 @@ fn recursion<S: Scalar>(
             Some(p) => {
                 let p = &p[i];
                 let f = m.vd * p.mass + m.point(p.first_moment, form);
-                let g = gyro(&p.inertia);
+                let g = m.gyroscopic(&p.inertia, form);
                 Force {
                     f,
                     n: p.inertia.mul_vec(m.wd) + g + p.first_moment.cross(m.vd),
