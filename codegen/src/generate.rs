@@ -6,7 +6,7 @@
 //! dynamics for M), each is recorded and the one with the fewest operations
 //! after folding is kept (ties: fewer multiplications).
 
-use crate::algorithms::base_parameters::{FirstMoments, regrouped};
+use crate::algorithms::base_parameters::{OriginInertia, regrouped};
 use crate::algorithms::jacobian::{Jacobian, Rates};
 use crate::algorithms::kinematics::kinematics;
 use crate::algorithms::mass_matrix::composite_mass_matrix;
@@ -270,13 +270,13 @@ fn mass(
     which: Mass,
     kin: &crate::algorithms::kinematics::Kinematics<Expr>,
     jac: &Jacobian<Expr>,
-    base: &[FirstMoments<f64>],
+    base: &[OriginInertia<f64>],
 ) -> Vec<Vec<Expr>> {
     match which {
         Mass::Composite => composite_mass_matrix(model, kin, jac),
         Mass::LuhColumns => mass_by_columns(model, q),
         Mass::Crba => crate::algorithms::mass_matrix::crba(model, q),
-        Mass::CrbaRegrouped => crate::algorithms::mass_matrix::crba_about_origins(model, Some(&as_literals(base)), q),
+        Mass::CrbaRegrouped => crate::algorithms::mass_matrix::crba_about_origins(model, &as_literals(base), q),
     }
 }
 
@@ -303,7 +303,7 @@ fn record_variant(
     mode: ParamMode,
     f: Function,
     v: &Variant,
-    base: &[FirstMoments<f64>],
+    base: &[OriginInertia<f64>],
 ) -> (Graph, Vec<(String, Id)>) {
     let (id, m) = (v.id, v.mass);
     let (outputs, graph) = record(|| {
@@ -443,9 +443,9 @@ fn record_variant(
 }
 
 /// Numeric inertial parameters as literals.
-fn as_literals(base: &[FirstMoments<f64>]) -> Vec<FirstMoments<Expr>> {
+fn as_literals(base: &[OriginInertia<f64>]) -> Vec<OriginInertia<Expr>> {
     base.iter()
-        .map(|p| FirstMoments {
+        .map(|p| OriginInertia {
             mass: Expr::constant(p.mass),
             first_moment: Vec3::constant(p.first_moment.to_array()),
             inertia: crate::spatial::Mat3::constant_rows(p.inertia.rows()),
@@ -507,31 +507,27 @@ pub fn record_function(robot: &FramedRobot, mode: ParamMode, f: Function) -> Rec
         f,
         Function::InverseDynamics | Function::InverseDynamicsWithoutWrench | Function::MassMatrix | Function::Unified
     );
-    let base = match mode {
-        ParamMode::Folded if dynamics => regrouped(&Model::numeric(robot)).unwrap_or_default(),
-        _ => Vec::new(),
+    // Folded mode knows every inertial number and gravity, so the recursions
+    // may also run on the regrouped parameters (same torques and M, more zeros),
+    // unless the regrouping declines (its closing check fails).
+    let base: Option<Vec<OriginInertia<f64>>> = match mode {
+        ParamMode::Folded if dynamics => regrouped(&Model::numeric(robot)),
+        _ => None,
     };
-    let regroup = if base.is_empty() { 0 } else { luh::Form::ALL.len() };
-    let forms = [
-        "acceleration operator, gyroscopic products",
-        "textbook form",
-        "acceleration operator",
-        "gyroscopic products",
-    ];
-    let regrouped_names: Vec<String> = forms
+    const ON_BASE: &str = "in link coordinates on regrouped (base) inertial parameters";
+    let regrouped_ids: Vec<(String, Id_)> = ID
         .iter()
-        .map(|f| format!("Luh's recursion in link coordinates on regrouped (base) inertial parameters ({f})"))
+        .filter_map(|(name, id)| match id {
+            Id_::Luh(form) if base.is_some() => {
+                Some((name.replace("in link coordinates", ON_BASE), Id_::LuhRegrouped(*form)))
+            }
+            _ => None,
+        })
         .collect();
     let id: Vec<(&str, Id_)> = ID
         .iter()
         .copied()
-        .chain(
-            luh::Form::ALL
-                .iter()
-                .zip(&regrouped_names)
-                .take(regroup)
-                .map(|(form, name)| (name.as_str(), Id_::LuhRegrouped(*form))),
-        )
+        .chain(regrouped_ids.iter().map(|(name, id)| (name.as_str(), *id)))
         .collect();
     const MASS: [(&str, Mass); 4] = [
         ("composite rigid bodies at the tool point", Mass::Composite),
@@ -542,7 +538,8 @@ pub fn record_function(robot: &FramedRobot, mode: ParamMode, f: Function) -> Rec
             Mass::CrbaRegrouped,
         ),
     ];
-    let mass_variants = if base.is_empty() { 3 } else { 4 };
+    let mass_variants = if base.is_some() { 4 } else { 3 };
+    let base = base.unwrap_or_default();
     let plain = |name: String, id, mass| Variant {
         name,
         id,

@@ -2,14 +2,16 @@
 //!
 //! The joint torques are linear in the inertial parameters of the links when
 //! each link's are written about its frame origin: mass `m`, first moment
-//! `h = m c` and inertia `I_o = I_c + m (|c|^2 E - c c^T)` ([`FirstMoments`]).
+//! `h = m c` and inertia `I_o = I_c + m (|c|^2 E - c c^T)` ([`OriginInertia`]).
 //! Stacking these ten numbers per link into `phi`, `tau = Y(q, qdot, qddot) phi`
 //! (gravity included in `Y`). Some columns of `Y` are zero or combinations of
-//! others whatever the state (a link's mass and the moments of inertia about its
-//! own joint axis, for instance, act only in certain sums with the previous
-//! link's), so many `phi` give the same torques. [`regrouped`] picks one with as
-//! many zeros as possible: Gautier's numerical method (1991) on the generic
-//! recursion itself. It samples `Y` at random states column by column, keeps
+//! others whatever the state (for a revolute joint, the link's mass, its first
+//! moment along the joint axis and one moment of inertia perpendicular to the
+//! axis act only in sums with the previous links' parameters), so many `phi`
+//! give the same torques. [`regrouped`] picks one with at most as many nonzero
+//! parameters as `Y` has independent columns: Gautier's numerical method (1991)
+//! on the generic recursion itself. It samples `Y` at random states column by
+//! column, keeps
 //! the columns that are independent of those already kept (in the order base
 //! to tip, inertia before first moment before mass, so that the parameters
 //! that cost the most to carry, masses and first moments, are the ones
@@ -19,19 +21,30 @@
 //! The result gives the same torques, and hence the same `M(q)`, as the file's
 //! parameters in every state (the null space of `Y` is structural: it does not
 //! depend on the state), but the individual links' wrenches it implies are not
-//! physical; only joint torques may be computed from it. It is used only where
-//! every inertial number is folded into the code (`ParamMode::Folded`), and
-//! every function generated from it is checked against the generic recursion
-//! on the file's own parameters.
+//! physical; only joint torques and M(q) may be computed from it. It holds for
+//! the model's gravity vector only (gravity is part of `Y`: the first moments
+//! of a first link whose axis is parallel to gravity drop out), so it is used
+//! only where every inertial number and gravity are folded into the code
+//! (`ParamMode::Folded`). [`regrouped`] closes with a check against the
+//! textbook recursion on the model's own parameters (torques and M(q) at
+//! fresh states), and `tests/generated_matches_generic.rs` checks the emitted
+//! code against the generic recursion.
+//!
+//! The sampling runs in a scalar of its own whose sine and cosine are plain
+//! IEEE arithmetic, not the platform's libm, so that the regrouped numbers
+//! (which become literals of the generated code) are the same bit for bit on
+//! every platform.
 
 use super::luh::{self, Form};
+use super::mass_matrix::crba;
 use super::{Model, ModelLink};
 use crate::scalar::Scalar;
 use crate::spatial::{Mat3, Vec3};
+use std::ops::{Add, Div, Mul, Neg, Sub};
 
 /// A link's inertial parameters about its frame origin, in its frame's axes.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct FirstMoments<S> {
+pub struct OriginInertia<S> {
     /// Mass `m`.
     pub mass: S,
     /// First moment `h = m c`.
@@ -40,7 +53,7 @@ pub struct FirstMoments<S> {
     pub inertia: Mat3<S>,
 }
 
-impl<S: Scalar> FirstMoments<S> {
+impl<S: Scalar> OriginInertia<S> {
     /// The parameters of `link` (mass, centre of mass, inertia about the centre
     /// of mass) about its frame origin: `h = m c`, `I_o = I_c + m (|c|^2 E - c c^T)`,
     /// written as `I_aa + h_b c_b + h_c c_c` and `I_ab - h_a c_b`.
@@ -60,7 +73,7 @@ impl<S: Scalar> FirstMoments<S> {
             io[r][k] = v;
             io[k][r] = v;
         }
-        FirstMoments {
+        OriginInertia {
             mass: m,
             first_moment: h,
             inertia: Mat3::from_rows(io),
@@ -69,11 +82,12 @@ impl<S: Scalar> FirstMoments<S> {
 }
 
 /// Parameters per link in the layout of [`regrouped`]'s regressor: the inertia
-/// entries xx, yy, zz, xy, xz, yz, the first moment x, y, z, the mass.
+/// entries ([`ENTRIES`]), the first moment x, y, z, the mass.
 const PER_LINK: usize = 10;
-const ENTRIES: [(usize, usize); 6] = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
+/// The independent entries `(row, column)` of a symmetric 3x3 matrix: xx, yy, zz, xy, xz, yz.
+pub const ENTRIES: [(usize, usize); 6] = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
 
-impl FirstMoments<f64> {
+impl OriginInertia<f64> {
     fn to_array(self) -> [f64; PER_LINK] {
         let i = self.inertia.rows();
         let h = self.first_moment.to_array();
@@ -92,7 +106,7 @@ impl FirstMoments<f64> {
             i[r][c] = a[k];
             i[c][r] = a[k];
         }
-        FirstMoments {
+        OriginInertia {
             mass: a[9],
             first_moment: Vec3::new(a[6], a[7], a[8]),
             inertia: Mat3::from_rows(i),
@@ -115,7 +129,78 @@ impl SplitMix {
     }
 }
 
-/// Sampled states: more rows (6 per state, one per joint) than parameters.
+/// `f64` for the sampling, with a sine and cosine of plain IEEE arithmetic
+/// (the same bits on every platform, unlike the platform's libm).
+#[derive(Clone, Copy, Debug)]
+struct Sample(f64);
+
+macro_rules! sample_op {
+    ($trait:ident, $method:ident, $op:tt) => {
+        impl $trait for Sample {
+            type Output = Sample;
+            fn $method(self, o: Sample) -> Sample {
+                Sample(self.0 $op o.0)
+            }
+        }
+    };
+}
+sample_op!(Add, add, +);
+sample_op!(Sub, sub, -);
+sample_op!(Mul, mul, *);
+sample_op!(Div, div, /);
+
+impl Neg for Sample {
+    type Output = Sample;
+    fn neg(self) -> Sample {
+        Sample(-self.0)
+    }
+}
+
+impl Scalar for Sample {
+    fn constant(value: f64) -> Self {
+        Sample(value)
+    }
+
+    fn sin_cos(self) -> (Self, Self) {
+        let (s, c) = sin_cos(self.0);
+        (Sample(s), Sample(c))
+    }
+
+    fn sqrt(self) -> Self {
+        Sample(self.0.sqrt()) // IEEE: correctly rounded everywhere
+    }
+}
+
+/// `(sin x, cos x)` to a few ulps for the moderate angles sampled here: `x`
+/// reduced by `pi/2` (fdlibm's 33-bit first part, exact in `k * PIO2_1`, and
+/// its tail), then the Taylor series to `r^17` and `r^18` (remainder below
+/// 1e-19 for `|r| <= pi/4`), the quadrant chosen by `k mod 4`.
+fn sin_cos(x: f64) -> (f64, f64) {
+    const PIO2_1: f64 = 1.570_796_326_734_125_614_17; // 0x3FF921FB54400000
+    const PIO2_1T: f64 = 6.077_100_506_506_192_249_32e-11;
+    let k = (x * std::f64::consts::FRAC_2_PI).round();
+    let r = (x - k * PIO2_1) - k * PIO2_1T;
+    let z = r * r;
+    // sin r = r (1 - z/(2*3) (1 - z/(4*5) (...))), cos r = 1 - z/(1*2) (1 - z/(3*4) (...)).
+    let (mut s, mut c) = (1.0, 1.0);
+    for j in (1..=8).rev() {
+        let j = j as f64;
+        s = 1.0 - z / ((2.0 * j) * (2.0 * j + 1.0)) * s;
+    }
+    for j in (1..=9).rev() {
+        let j = j as f64;
+        c = 1.0 - z / ((2.0 * j - 1.0) * (2.0 * j)) * c;
+    }
+    let s = r * s;
+    match (k as i64).rem_euclid(4) {
+        0 => (s, c),
+        1 => (c, -s),
+        2 => (-s, -c),
+        _ => (-c, s),
+    }
+}
+
+/// Sampled states: more rows (n per state, one per joint) than parameters (10 n).
 const STATES: usize = 2 * PER_LINK;
 /// A column whose part independent of the kept ones is below this fraction of
 /// its own norm is a combination of them.
@@ -123,43 +208,62 @@ const DEPENDENT: f64 = 1e-9;
 /// Coefficients and regrouped values this small, relative to their scale, are
 /// rounding of an exact zero.
 const ROUNDING: f64 = 1e-12;
-/// The closing check's tolerance, relative to the largest torque of the state.
+/// The closing check's tolerance, relative to each joint's (each entry's) largest value over the checked states.
 const CHECK: f64 = 1e-12;
 
-/// Regrouped parameters of every link of `model`: the same joint torques as
-/// the model's own (viscous friction aside, which is not inertial) at every
-/// state, with as many parameters exactly zero as the regrouping allows.
+/// Regrouped parameters of every link of `model`: the same joint torques and
+/// M(q) as the model's own (viscous friction aside, which is not inertial) at
+/// every state, for the model's gravity, with at most as many nonzero
+/// parameters as there are independent columns in the regressor.
 ///
 /// `None` when the regrouped set fails the check that closes the computation:
-/// at fresh random states its torques must equal those of the model's own
-/// parameters to 1e-12 relative. (A column that is almost, but not exactly, a
-/// combination of others, as with a link offset of 1e-10 m where the
-/// dependence would be exact without it, can be taken as dependent; the check
-/// catches it.)
-pub fn regrouped(model: &Model<f64>) -> Option<Vec<FirstMoments<f64>>> {
+/// at fresh random states its torques and M(q) must equal those of the
+/// textbook recursion and the CRBA on the model's own parameters to 1e-12 of
+/// each joint's (entry's) largest value. (A column that is almost, but not
+/// exactly, a combination of others, as with a link offset of 1e-10 m where
+/// the dependence would be exact without it, can be taken as dependent; the
+/// check catches it.)
+pub fn regrouped(model: &Model<f64>) -> Option<Vec<OriginInertia<f64>>> {
     let n = model.dof();
     let cols = n * PER_LINK;
-    let mut unit = model.clone();
+    let mut unit = model.map(Sample);
     for l in &mut unit.links {
-        l.viscous = 0.0;
+        l.viscous = Sample(0.0);
     }
     let mut rng = SplitMix(0x0ba5_e9a2_a3e7_e125);
-    let draw = |rng: &mut SplitMix| -> [Vec<f64>; 3] {
+    let draw = |rng: &mut SplitMix| -> [Vec<Sample>; 3] {
         let pi = std::f64::consts::PI;
-        [(-pi, pi), (-2.0, 2.0), (-2.0, 2.0)].map(|(lo, hi)| (0..n).map(|_| rng.uniform(lo, hi)).collect())
+        [(-pi, pi), (-2.0, 2.0), (-2.0, 2.0)].map(|(lo, hi)| (0..n).map(|_| Sample(rng.uniform(lo, hi))).collect())
     };
-    let states: Vec<[Vec<f64>; 3]> = (0..STATES).map(|_| draw(&mut rng)).collect();
+    let as_params = |phi: &[f64]| -> Vec<OriginInertia<Sample>> {
+        phi.chunks(PER_LINK)
+            .map(|a| {
+                let p = OriginInertia::from_array(a);
+                OriginInertia {
+                    mass: Sample(p.mass),
+                    first_moment: Vec3::new(
+                        Sample(p.first_moment.x),
+                        Sample(p.first_moment.y),
+                        Sample(p.first_moment.z),
+                    ),
+                    inertia: Mat3::from_rows(p.inertia.rows().map(|r| r.map(Sample))),
+                }
+            })
+            .collect()
+    };
+    let torques = |params: &[OriginInertia<Sample>], [q, qd, qdd]: &[Vec<Sample>; 3]| -> Vec<f64> {
+        luh::inverse_dynamics_about_origins(&unit, params, q, qd, qdd, None, Form::REFINED)
+            .iter()
+            .map(|t| t.0)
+            .collect()
+    };
+    let states: Vec<[Vec<Sample>; 3]> = (0..STATES).map(|_| draw(&mut rng)).collect();
     // Column k of Y, over all sampled states: the torques with parameter k alone equal to 1.
     let column = |k: usize| -> Vec<f64> {
         let mut phi = vec![0.0; cols];
         phi[k] = 1.0;
-        let params: Vec<FirstMoments<f64>> = phi.chunks(PER_LINK).map(FirstMoments::from_array).collect();
-        states
-            .iter()
-            .flat_map(|[q, qd, qdd]| {
-                luh::inverse_dynamics_about_origins(&unit, &params, q, qd, qdd, None, Form::REFINED)
-            })
-            .collect()
+        let params = as_params(&phi);
+        states.iter().flat_map(|x| torques(&params, x)).collect()
     };
     let y: Vec<Vec<f64>> = (0..cols).map(column).collect();
     let scale = y.iter().map(|c| norm(c)).fold(0.0, f64::max);
@@ -196,12 +300,12 @@ pub fn regrouped(model: &Model<f64>) -> Option<Vec<FirstMoments<f64>>> {
         }
     }
     // Each dependent column is sum_t beta_t (kept column t): solve R beta = coef.
-    let mut phi: Vec<f64> = model
+    let original: Vec<f64> = model
         .links
         .iter()
-        .flat_map(|l| FirstMoments::of(l).to_array())
+        .flat_map(|l| OriginInertia::of(l).to_array())
         .collect();
-    let original = phi.clone();
+    let mut phi = original.clone();
     let size = original.iter().fold(0.0f64, |a, x| a.max(x.abs()));
     for (k, coef) in &dependent {
         let mut beta = vec![0.0; coef.len()];
@@ -221,20 +325,79 @@ pub fn regrouped(model: &Model<f64>) -> Option<Vec<FirstMoments<f64>>> {
         }
     }
     for x in &mut phi {
-        if x.abs() <= ROUNDING * size {
-            *x = 0.0;
-        }
+        *x = if x.abs() <= ROUNDING * size {
+            0.0
+        } else {
+            significant(*x)
+        };
     }
-    let base: Vec<FirstMoments<f64>> = phi.chunks(PER_LINK).map(FirstMoments::from_array).collect();
-    let own: Vec<FirstMoments<f64>> = original.chunks(PER_LINK).map(FirstMoments::from_array).collect();
-    let same = (0..STATES).all(|_| {
-        let [q, qd, qdd] = draw(&mut rng);
-        let a = luh::inverse_dynamics_about_origins(&unit, &base, &q, &qd, &qdd, None, Form::REFINED);
-        let b = luh::inverse_dynamics_about_origins(&unit, &own, &q, &qd, &qdd, None, Form::REFINED);
-        let scale = b.iter().fold(f64::MIN_POSITIVE, |m, x| m.max(x.abs()));
-        a.iter().zip(&b).all(|(x, y)| (x - y).abs() <= CHECK * scale)
+    // The check: the textbook recursion and the CRBA on the model's own
+    // parameters (centre-of-mass form: another path than the sampling's).
+    let base = as_params(&phi);
+    let fresh: Vec<[Vec<Sample>; 3]> = (0..STATES).map(|_| draw(&mut rng)).collect();
+    let got: Vec<Vec<f64>> = fresh
+        .iter()
+        .map(|x| {
+            let mut v = torques(&base, x);
+            v.extend(
+                super::mass_matrix::crba_about_origins(&unit, &base, &x[0])
+                    .iter()
+                    .flatten()
+                    .map(|m| m.0),
+            );
+            v
+        })
+        .collect();
+    let expected: Vec<Vec<f64>> = fresh
+        .iter()
+        .map(|[q, qd, qdd]| {
+            let mut v: Vec<f64> = luh::inverse_dynamics_in_form(&unit, q, qd, qdd, None, Form::TEXTBOOK)
+                .iter()
+                .map(|t| t.0)
+                .collect();
+            v.extend(crba(&unit, q).iter().flatten().map(|m| m.0));
+            v
+        })
+        .collect();
+    // Per output, the largest value over the states; an entry of M is measured
+    // against its diagonal (|M_ij| <= sqrt(M_ii M_jj)), a torque against at
+    // least 1e-6 of the largest torque (a joint that never carries load).
+    let peak: Vec<f64> = (0..n + n * n)
+        .map(|k| expected.iter().map(|v| v[k].abs()).fold(0.0, f64::max))
+        .collect();
+    let largest_torque = peak[..n].iter().fold(0.0f64, |a, &b| a.max(b));
+    let tolerance: Vec<f64> = (0..n + n * n)
+        .map(|k| {
+            let at = if k < n {
+                peak[k].max(1e-6 * largest_torque)
+            } else {
+                let (i, j) = ((k - n) / n, (k - n) % n);
+                (peak[n + i * n + i] * peak[n + j * n + j]).sqrt()
+            };
+            CHECK * at.max(f64::MIN_POSITIVE)
+        })
+        .collect();
+    let same = got.iter().zip(&expected).all(|(a, b)| {
+        a.iter()
+            .zip(b)
+            .zip(&tolerance)
+            .all(|((x, y), tol)| (x - y).abs() <= *tol)
     });
-    same.then_some(base)
+    same.then(|| phi.chunks(PER_LINK).map(OriginInertia::from_array).collect())
+}
+
+/// Significant digits kept of a regrouped value. Each is an exact sum of
+/// products of the file's numbers (a few digits each), which the sampling
+/// recovers to a few ulps; rounding to 13 digits gives back that decimal
+/// (`0.6903913435`, not `0.6903913434999986`), so values that are equal come
+/// out equal, and fold as such, and the literals read as the file's numbers.
+/// The rounding is below 5e-14 relative, and the closing check runs after it.
+const DIGITS: usize = 13;
+
+fn significant(x: f64) -> f64 {
+    format!("{x:.prec$e}", prec = DIGITS - 1)
+        .parse()
+        .expect("a formatted f64 parses")
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {

@@ -20,7 +20,7 @@
 //! through the same steps (rotation `R`: `R f`, `R n`; translation `p`:
 //! `n += p x f`), and `tau_i` is its z component at the joint step plus `b_i qdot_i`.
 
-use super::base_parameters::FirstMoments;
+use super::base_parameters::OriginInertia;
 use super::kinematics::joint_rotation;
 use super::{Model, ModelStep, Wrench};
 use crate::model::JointKind;
@@ -180,13 +180,14 @@ pub fn inverse_dynamics_in_form<S: Scalar>(
 /// customized recursion on base parameters.
 pub fn inverse_dynamics_about_origins<S: Scalar>(
     model: &Model<S>,
-    inertials: &[FirstMoments<S>],
+    inertials: &[OriginInertia<S>],
     q: &[S],
     qd: &[S],
     qdd: &[S],
     wrench: Option<&Wrench<S>>,
     form: Form,
 ) -> Vec<S> {
+    assert_eq!(inertials.len(), model.dof(), "one set of inertial parameters per link");
     recursion(model, Some(inertials), q, qd, qdd, wrench, None, form)
 }
 
@@ -196,7 +197,7 @@ pub fn inverse_dynamics_about_origins<S: Scalar>(
 #[allow(clippy::too_many_arguments)]
 pub fn inverse_dynamics_with_tool_rotation<S: Scalar>(
     model: &Model<S>,
-    inertials: Option<&[FirstMoments<S>]>,
+    inertials: Option<&[OriginInertia<S>]>,
     q: &[S],
     qd: &[S],
     qdd: &[S],
@@ -218,7 +219,7 @@ fn rotate_into<S: Scalar>(w: Force<S>, r: &Rotation<S>) -> Force<S> {
 #[allow(clippy::too_many_arguments)]
 fn recursion<S: Scalar>(
     model: &Model<S>,
-    inertials: Option<&[FirstMoments<S>]>,
+    inertials: Option<&[OriginInertia<S>]>,
     q: &[S],
     qd: &[S],
     qdd: &[S],
@@ -230,6 +231,10 @@ fn recursion<S: Scalar>(
     assert!(
         q.len() == n && qd.len() == n && qdd.len() == n,
         "state has the wrong length"
+    );
+    assert!(
+        inertials.is_none_or(|p| p.len() == n),
+        "one set of inertial parameters per link"
     );
     let z = Vec3::unit(Axis::Z);
     let mut m = Motion {

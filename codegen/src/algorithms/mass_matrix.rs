@@ -15,7 +15,7 @@
 //! Coriolis, centrifugal, gravity and viscous friction, so that
 //! `ID(q, qdot, qddot) = M(q) qddot + h(q, qdot)`.
 
-use super::base_parameters::FirstMoments;
+use super::base_parameters::{ENTRIES, OriginInertia};
 use super::jacobian::Jacobian;
 use super::kinematics::{Kinematics, kinematics};
 use super::{Model, unified};
@@ -117,15 +117,15 @@ fn sym(r: usize, c: usize) -> usize {
 impl<S: Scalar> BodyInertia<S> {
     /// A link's inertia about its frame origin.
     fn of_link(link: &super::ModelLink<S>) -> Self {
-        Self::of(&FirstMoments::of(link))
+        Self::of(&OriginInertia::of(link))
     }
 
-    fn of(p: &FirstMoments<S>) -> Self {
+    fn of(p: &OriginInertia<S>) -> Self {
         let rows = p.inertia.rows();
         BodyInertia {
             m: p.mass,
             h: p.first_moment,
-            j: [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)].map(|(r, k)| rows[r][k]),
+            j: ENTRIES.map(|(r, k)| rows[r][k]),
         }
     }
 
@@ -175,7 +175,7 @@ impl<S: Scalar> BodyInertia<S> {
         let h2 = self.h + p * self.m;
         let (hv, pv, h2v) = (self.h.to_array(), p.to_array(), h2.to_array());
         let trace = self.h.dot(p) + h2.dot(p);
-        let j = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)].map(|(a, b)| {
+        let j = ENTRIES.map(|(a, b)| {
             let cross = hv[a] * pv[b] + pv[a] * h2v[b];
             if a == b {
                 self.j[sym(a, a)] + trace - cross
@@ -193,13 +193,18 @@ impl<S: Scalar> BodyInertia<S> {
 /// axis (or its mass), and the momentum of joint i's unit motion, carried back
 /// as a wrench, gives `M_ji` at every joint j < i.
 pub fn crba<S: Scalar>(model: &Model<S>, q: &[S]) -> Vec<Vec<S>> {
-    crba_about_origins(model, None, q)
+    crba_with(model, None, q)
 }
 
 /// As [`crba`], with each link's inertial parameters taken from `inertials`
-/// (about the link frame's origin) where given: with
+/// (about the link frame's origin, one per link) instead of the model's: with
 /// [`regrouped`](super::base_parameters::regrouped) parameters, the same M(q).
-pub fn crba_about_origins<S: Scalar>(model: &Model<S>, inertials: Option<&[FirstMoments<S>]>, q: &[S]) -> Vec<Vec<S>> {
+pub fn crba_about_origins<S: Scalar>(model: &Model<S>, inertials: &[OriginInertia<S>], q: &[S]) -> Vec<Vec<S>> {
+    assert_eq!(inertials.len(), model.dof(), "one set of inertial parameters per link");
+    crba_with(model, Some(inertials), q)
+}
+
+fn crba_with<S: Scalar>(model: &Model<S>, inertials: Option<&[OriginInertia<S>]>, q: &[S]) -> Vec<Vec<S>> {
     use super::ModelStep;
     use super::kinematics::joint_rotation;
     use crate::model::JointKind;

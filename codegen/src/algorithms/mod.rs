@@ -237,6 +237,45 @@ impl<S: Scalar> Model<S> {
     pub fn dof(&self) -> usize {
         self.links.len()
     }
+
+    /// The same model with every constant mapped through `f` (to run a
+    /// recursion in another scalar on numbers already cast).
+    pub fn map<T: Scalar>(&self, f: impl Fn(S) -> T + Copy) -> Model<T> {
+        let v = |v: Vec3<S>| Vec3::new(f(v.x), f(v.y), f(v.z));
+        let steps = |steps: &[ModelStep<S>]| -> Vec<ModelStep<T>> {
+            steps
+                .iter()
+                .map(|s| match *s {
+                    ModelStep::Rotate(r) => ModelStep::Rotate(Rotation {
+                        axis: r.axis,
+                        cos: f(r.cos),
+                        sin: f(r.sin),
+                    }),
+                    ModelStep::Translate(p) => ModelStep::Translate(v(p)),
+                    ModelStep::Joint => ModelStep::Joint,
+                })
+                .collect()
+        };
+        Model {
+            base: steps(&self.base),
+            links: self
+                .links
+                .iter()
+                .map(|l| ModelLink {
+                    name: l.name.clone(),
+                    kind: l.kind,
+                    offset: f(l.offset),
+                    steps: steps(&l.steps),
+                    mass: f(l.mass),
+                    com: v(l.com),
+                    inertia: Mat3::from_rows(l.inertia.rows().map(|r| r.map(f))),
+                    viscous: f(l.viscous),
+                })
+                .collect(),
+            tool: steps(&self.tool),
+            gravity: v(self.gravity),
+        }
+    }
 }
 
 /// Force and moment that the tool applies to the environment, at the tool

@@ -4,7 +4,7 @@
 ///
 /// Stanford arm (Victor Scheinman), joints R R P R R R, standard D-H.
 ///
-/// D-H convention of the file: standard; link frames: optimal (I I' I I I I; prismatic 3 backward; parallel 3-4 backward); parameters: folded. Inputs are SI (rad, m); outputs in world coordinates: see each function.
+/// D-H convention of the file: standard; link frames: optimal (II II II II II II; prismatic 3 backward; parallel 3-4 backward); parameters: folded. Inputs are SI (rad, m); outputs in world coordinates: see each function.
 #[allow(
     non_snake_case,
     clippy::approx_constant,
@@ -76,29 +76,29 @@ pub mod stanford {
         sqrt: 0,
         trig: 4,
     };
-    /// Operations of [`tip_velocity`]: 33 mul, 16 add, 0 neg, 4 sin/cos.
+    /// Operations of [`tip_velocity`]: 33 mul, 16 add, 1 neg, 4 sin/cos.
     pub const TIP_VELOCITY_COUNTS: OpCounts = OpCounts {
         mul: 33,
         add: 16,
-        neg: 0,
-        div: 0,
-        sqrt: 0,
-        trig: 4,
-    };
-    /// Operations of [`jdot_qdot`]: 57 mul, 30 add, 1 neg, 4 sin/cos.
-    pub const JDOT_QDOT_COUNTS: OpCounts = OpCounts {
-        mul: 57,
-        add: 30,
         neg: 1,
         div: 0,
         sqrt: 0,
         trig: 4,
     };
-    /// Operations of [`inverse_dynamics`]: 183 mul, 136 add, 0 neg, 5 sin/cos.
+    /// Operations of [`jdot_qdot`]: 57 mul, 30 add, 2 neg, 4 sin/cos.
+    pub const JDOT_QDOT_COUNTS: OpCounts = OpCounts {
+        mul: 57,
+        add: 30,
+        neg: 2,
+        div: 0,
+        sqrt: 0,
+        trig: 4,
+    };
+    /// Operations of [`inverse_dynamics`]: 183 mul, 133 add, 1 neg, 5 sin/cos.
     pub const INVERSE_DYNAMICS_COUNTS: OpCounts = OpCounts {
         mul: 183,
-        add: 136,
-        neg: 0,
+        add: 133,
+        neg: 1,
         div: 0,
         sqrt: 0,
         trig: 5,
@@ -112,11 +112,11 @@ pub mod stanford {
         sqrt: 0,
         trig: 3,
     };
-    /// Operations of [`unified`]: 337 mul, 260 add, 13 neg, 5 sin/cos.
+    /// Operations of [`unified`]: 337 mul, 257 add, 14 neg, 5 sin/cos.
     pub const UNIFIED_COUNTS: OpCounts = OpCounts {
         mul: 337,
-        add: 260,
-        neg: 13,
+        add: 257,
+        neg: 14,
         div: 0,
         sqrt: 0,
         trig: 5,
@@ -141,37 +141,37 @@ pub mod stanford {
         let t2 = s_j1 * c_j2;
         let t3 = c_j1 * s_j2;
         let t4 = s_j1 * s_j2;
+        let t5 = s_j1 * 0.13369999999999999;
+        let t6 = c_j1 * 0.13369999999999999;
 
         // link 3 (j3): frame
-        let position_x = q[2] * t3 - s_j1 * 0.13369999999999999;
-        let position_y = c_j1 * 0.13369999999999999 + q[2] * t4;
+        let position_x = q[2] * t3 - t5;
+        let position_y = t6 + q[2] * t4;
         let position_z = q[2] * c_j2 + 0.412;
 
         // link 4 (j4): frame
-        let t5 = s_j2 * s_j4;
-        let t6 = s_j1 * c_j4 + t1 * s_j4;
-        let t7 = t2 * s_j4 - c_j1 * c_j4;
-        let t8 = s_j2 * c_j4;
-        let t9 = t1 * c_j4 - s_j1 * s_j4;
-        let t10 = t2 * c_j4 + c_j1 * s_j4;
+        let t7 = s_j2 * s_j4;
+        let t8 = s_j1 * c_j4 + t1 * s_j4;
+        let t9 = t2 * s_j4 - c_j1 * c_j4;
+        let t10 = s_j2 * c_j4;
+        let t11 = t1 * c_j4 - s_j1 * s_j4;
+        let t12 = t2 * c_j4 + c_j1 * s_j4;
 
         // link 5 (j5): frame
-        let t11 = t6 * c_j5 - t3 * s_j5;
-        let t12 = t7 * c_j5 - t4 * s_j5;
-        let t13 = t5 * c_j5 + c_j2 * s_j5;
-        let t14 = c_j2 * c_j5;
-        let t15 = t5 * s_j5;
-        let rotation_02 = t3 * c_j5 + t6 * s_j5;
-        let rotation_12 = t4 * c_j5 + t7 * s_j5;
+        let t13 = t8 * c_j5 - t3 * s_j5;
+        let t14 = t9 * c_j5 - t4 * s_j5;
+        let t15 = t7 * c_j5 + c_j2 * s_j5;
+        let rotation_02 = t3 * c_j5 + t8 * s_j5;
+        let rotation_12 = t4 * c_j5 + t9 * s_j5;
+        let rotation_22 = c_j2 * c_j5 - t7 * s_j5;
 
         // link 6 (j6): frame
-        let rotation_22 = t14 - t15;
-        let rotation_00 = t11 * c_j6 + t9 * s_j6;
-        let rotation_10 = t12 * c_j6 + t10 * s_j6;
-        let rotation_20 = -(t13 * c_j6 + t8 * s_j6);
-        let rotation_01 = t9 * c_j6 - t11 * s_j6;
-        let rotation_11 = t10 * c_j6 - t12 * s_j6;
-        let rotation_21 = t13 * s_j6 - t8 * c_j6;
+        let rotation_00 = t13 * c_j6 + t11 * s_j6;
+        let rotation_10 = t14 * c_j6 + t12 * s_j6;
+        let rotation_20 = -(t15 * c_j6 + t10 * s_j6);
+        let rotation_01 = t11 * c_j6 - t13 * s_j6;
+        let rotation_11 = t12 * c_j6 - t14 * s_j6;
+        let rotation_21 = t15 * s_j6 - t10 * c_j6;
         Pose {
             rotation: Matrix3::new(
                 rotation_00,
@@ -214,15 +214,11 @@ pub mod stanford {
         let jacobian_5_4 = -(s_j2 * c_j4);
 
         // link 5 (j5): frame
-        let t6 = jacobian_2_2 * c_j5;
-        let t7 = c_j4 * s_j5;
-        let t8 = t4 * s_j5;
-        let t9 = s_j2 * c_j5 + t3 * s_j5;
+        let t6 = c_j4 * s_j5;
+        let t7 = s_j2 * c_j5 + t3 * s_j5;
+        let jacobian_5_5 = jacobian_2_2 * c_j5 - t4 * s_j5;
 
-        // link 6 (j6): frame
-        let jacobian_5_5 = t6 - t8;
-
-        // link 2 (j2): Jacobian column
+        // link 1 (j1): Jacobian column
         let jacobian_2_1 = -t1;
 
         // link 6 (j6): Jacobian column
@@ -234,8 +230,8 @@ pub mod stanford {
         let jacobian_1_2 = s_j1 * s_j2;
         let jacobian_3_4 = jacobian_4_1 * t5 - s_j1 * s_j4;
         let jacobian_4_4 = s_j1 * t5 + jacobian_4_1 * s_j4;
-        let jacobian_3_5 = jacobian_4_1 * t9 + s_j1 * t7;
-        let jacobian_4_5 = s_j1 * t9 - jacobian_4_1 * t7;
+        let jacobian_3_5 = jacobian_4_1 * t7 + s_j1 * t6;
+        let jacobian_4_5 = s_j1 * t7 - jacobian_4_1 * t6;
         SMatrix::from_array_storage(
             ArrayStorage([
                 [jacobian_0_0, jacobian_1_0, 0.0, 0.0, 0.0, 1.0],
@@ -257,7 +253,7 @@ pub mod stanford {
     /// The tool velocity `J qd`: linear velocity of the tool point, then angular velocity, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.20) in the coordinates of link frame 1, then rotated into the world.
-    /// Operations: 33 mul, 16 add, 0 neg, 4 sin/cos.
+    /// Operations: 33 mul, 16 add, 1 neg, 4 sin/cos.
     pub fn tip_velocity(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
         // sin and cos of the joint angles
         let ([s_j1, s_j2, s_j4, s_j5], [c_j1, c_j2, c_j4, c_j5]) = sin_cos([
@@ -278,27 +274,26 @@ pub mod stanford {
         let t6 = s_j2 * c_j4;
 
         // link 5 (j5): frame
-        let t7 = c_j2 * c_j5;
-        let t8 = c_j4 * s_j5;
-        let t9 = t4 * s_j5;
-        let t10 = s_j2 * c_j5 + t3 * s_j5;
-
-        // link 6 (j6): frame
-        let t11 = t7 - t9;
+        let t7 = c_j4 * s_j5;
+        let t8 = s_j2 * c_j5 + t3 * s_j5;
+        let t9 = t4 * s_j5 - c_j2 * c_j5;
 
         // velocity terms
-        let t12 = qd[0] * t1;
+        let t10 = qd[0] * t1;
+        let t11 = qd[1] * t1;
+        let t12 = qd[2] * c_j2;
         let t13 = qd[2] * s_j2 + (qd[1] * t2 - qd[0] * 0.13369999999999999);
-        let velocity_2 = qd[2] * c_j2 - qd[1] * t1;
-        let t14 = qd[5] * t10 + (qd[3] * s_j2 + qd[4] * t5);
-        let t15 = qd[1] + qd[4] * s_j4 - qd[5] * t8;
-        let velocity_5 = qd[5] * t11 + (qd[0] + qd[3] * c_j2 - qd[4] * t6);
+        let t14 = qd[5] * t8 + (qd[3] * s_j2 + qd[4] * t5);
+        let t15 = qd[5] * t9 + (qd[4] * t6 - (qd[0] + qd[3] * c_j2));
+        let t16 = qd[1] + qd[4] * s_j4 - qd[5] * t7;
 
         // into world coordinates
-        let velocity_0 = c_j1 * t13 - s_j1 * t12;
-        let velocity_1 = s_j1 * t13 + c_j1 * t12;
-        let velocity_3 = c_j1 * t14 - s_j1 * t15;
-        let velocity_4 = s_j1 * t14 + c_j1 * t15;
+        let velocity_2 = t12 - t11;
+        let velocity_0 = c_j1 * t13 - s_j1 * t10;
+        let velocity_1 = s_j1 * t13 + c_j1 * t10;
+        let velocity_5 = -t15;
+        let velocity_3 = c_j1 * t14 - s_j1 * t16;
+        let velocity_4 = s_j1 * t14 + c_j1 * t16;
         Vector6::new(
             velocity_0,
             velocity_1,
@@ -311,7 +306,7 @@ pub mod stanford {
     /// `Jdot qd`: the classical acceleration of the tool point (and the angular acceleration) at zero joint acceleration, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.24) in the coordinates of link frame 1, then rotated into the world.
-    /// Operations: 57 mul, 30 add, 1 neg, 4 sin/cos.
+    /// Operations: 57 mul, 30 add, 2 neg, 4 sin/cos.
     pub fn jdot_qdot(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
         // sin and cos of the joint angles
         let ([s_j1, s_j2, s_j4, s_j5], [c_j1, c_j2, c_j4, c_j5]) = sin_cos([
@@ -332,63 +327,61 @@ pub mod stanford {
         let t6 = s_j2 * c_j4;
 
         // link 5 (j5): frame
-        let t7 = c_j2 * c_j5;
-        let t8 = c_j4 * s_j5;
-        let t9 = t4 * s_j5;
-        let t10 = s_j2 * c_j5 + t3 * s_j5;
-
-        // link 6 (j6): frame
-        let t11 = t7 - t9;
+        let t7 = c_j4 * s_j5;
+        let t8 = s_j2 * c_j5 + t3 * s_j5;
+        let t9 = t4 * s_j5 - c_j2 * c_j5;
 
         // velocity terms
-        let t12 = qd[1] * t2;
-        let t13 = qd[2] * s_j2;
-        let t14 = qd[3] * s_j2;
-        let t15 = qd[3] * c_j2;
-        let t16 = qd[4] * t5;
-        let t17 = qd[4] * s_j4;
-        let t18 = qd[4] * t6;
-        let t19 = qd[5] * t10;
-        let t20 = qd[5] * t8;
-        let t21 = qd[5] * t11;
-        let t22 = qd[0] * (qd[0] * t1);
-        let t23 = qd[0] * (qd[0] * 0.13369999999999999);
-        let t24 = qd[0] + qd[0];
-        let t25 = qd[1] * (qd[1] * t1);
-        let t26 = t12 * t24;
-        let t27 = qd[1] * t12;
-        let t28 = qd[0] * qd[1];
-        let t29 = qd[1] + qd[1];
-        let t30 = qd[2] * c_j2 * t29;
-        let t31 = t13 * t24;
-        let t32 = t13 * t29;
-        let t33 = qd[0] + t15;
-        let t34 = qd[1] * t15;
-        let t35 = qd[0] * t14;
-        let t36 = qd[1] * t14;
-        let t37 = t14 + t16;
-        let t38 = qd[1] + t17;
-        let t39 = t33 - t18;
-        let t40 = qd[1] * t18 + t17 * t33;
-        let t41 = t16 * t33 + t14 * t18;
-        let t42 = t14 * t17 - qd[1] * t16;
-        let t43 = t21 * t38 + t20 * t39;
-        let t44 = t19 * t39 - t21 * t37;
-        let t45 = t20 * t37 + t19 * t38;
+        let t10 = qd[1] * t2;
+        let t11 = qd[2] * s_j2;
+        let t12 = qd[3] * s_j2;
+        let t13 = qd[3] * c_j2;
+        let t14 = qd[4] * t5;
+        let t15 = qd[4] * t6;
+        let t16 = qd[4] * s_j4;
+        let t17 = qd[5] * t8;
+        let t18 = qd[5] * t9;
+        let t19 = qd[5] * t7;
+        let t20 = qd[0] * (qd[0] * t1);
+        let t21 = qd[0] * (qd[0] * 0.13369999999999999);
+        let t22 = qd[0] + qd[0];
+        let t23 = qd[1] * (qd[1] * t1);
+        let t24 = qd[1] * t10;
+        let t25 = t10 * t22;
+        let t26 = qd[0] * qd[1];
+        let t27 = qd[1] + qd[1];
+        let t28 = qd[2] * c_j2 * t27;
+        let t29 = t11 * t27;
+        let t30 = t11 * t22;
+        let t31 = qd[0] + t13;
+        let t32 = qd[1] * t13;
+        let t33 = qd[1] * t12;
+        let t34 = qd[0] * t12;
+        let t35 = t12 + t14;
+        let t36 = t15 - t31;
+        let t37 = qd[1] + t16;
+        let t38 = t16 * t31 + qd[1] * t15;
+        let t39 = qd[1] * t14 - t12 * t16;
+        let t40 = t12 * t15 + t14 * t31;
+        let t41 = t19 * t36 + t18 * t37;
+        let t42 = t17 * t37 + t19 * t35;
+        let t43 = t18 * t35 - t17 * t36;
 
         // Jdot qdot
-        let t46 = t30 - (t22 + t25);
-        let t47 = t31 + (t26 - t23);
-        let jdot_qdot_2 = -(t27 + t32);
-        let t48 = t43 + (t34 - t28 - t40);
-        let t49 = t44 + (t35 + t41);
-        let jdot_qdot_5 = t42 - t36 - t45;
+        let t44 = t28 - (t20 + t23);
+        let t45 = t24 + t29;
+        let t46 = t30 + (t25 - t21);
+        let t47 = t32 - t26 - t38 - t41;
+        let t48 = t42 + (t33 + t39);
+        let t49 = t43 + (t34 + t40);
 
         // into world coordinates
-        let jdot_qdot_0 = c_j1 * t46 - s_j1 * t47;
-        let jdot_qdot_1 = s_j1 * t46 + c_j1 * t47;
-        let jdot_qdot_3 = c_j1 * t48 - s_j1 * t49;
-        let jdot_qdot_4 = s_j1 * t48 + c_j1 * t49;
+        let jdot_qdot_2 = -t45;
+        let jdot_qdot_0 = c_j1 * t44 - s_j1 * t46;
+        let jdot_qdot_1 = s_j1 * t44 + c_j1 * t46;
+        let jdot_qdot_5 = -t48;
+        let jdot_qdot_3 = c_j1 * t47 - s_j1 * t49;
+        let jdot_qdot_4 = s_j1 * t47 + c_j1 * t49;
         Vector6::new(
             jdot_qdot_0,
             jdot_qdot_1,
@@ -401,7 +394,7 @@ pub mod stanford {
     /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity, viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at the tool point) to the environment.
     ///
     /// Algorithm: Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
-    /// Operations: 183 mul, 136 add, 0 neg, 5 sin/cos.
+    /// Operations: 183 mul, 133 add, 1 neg, 5 sin/cos.
     pub fn inverse_dynamics(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -420,169 +413,160 @@ pub mod stanford {
 
         // link 1 (j1): forward recursion
         let t1 = wrench[0] * c_j1 + wrench[1] * s_j1;
-        let t2 = wrench[1] * c_j1;
-        let t3 = wrench[0] * s_j1;
-        let t4 = wrench[3] * c_j1 + wrench[4] * s_j1;
-        let t5 = wrench[4] * c_j1;
-        let t6 = wrench[3] * s_j1;
-        let t7 = qdd[0] * 4.532533222500001;
+        let t2 = wrench[3] * c_j1 + wrench[4] * s_j1;
+        let t3 = wrench[0] * s_j1 - wrench[1] * c_j1;
+        let t4 = wrench[3] * s_j1 - wrench[4] * c_j1;
+        let t5 = qdd[0] * 4.5325332225;
 
         // link 2 (j2): forward recursion
-        let t8 = t3 - t2;
-        let t9 = t6 - t5;
-        let t10 = t1 * c_j2 - wrench[2] * s_j2;
-        let t11 = wrench[2] * c_j2 + t1 * s_j2;
-        let t12 = t4 * c_j2 - wrench[5] * s_j2;
-        let t13 = wrench[5] * c_j2 + t4 * s_j2;
-        let t14 = qd[0] * qd[1];
-        let t15 = qd[0] * s_j2;
-        let t16 = qd[0] * c_j2;
-        let t17 = c_j2 * t14 + qdd[0] * s_j2;
-        let t18 = qdd[0] * c_j2;
-        let t19 = s_j2 * t14;
-        let t20 = s_j2 * 9.81;
-        let t21 = c_j2 * 9.81;
-        let t22 = t15 * t15;
-        let t23 = t15 * t16;
-        let t24 = qd[1] * t15;
-        let t25 = qd[1] * t16;
-        let t26 = t19 - t18 - t24;
-        let t27 = t22 + qd[1] * qd[1];
-        let t28 = t17 - t25;
-        let t29 = t17 + t25;
-        let t30 = t22 + t16 * t16;
-        let t31 = t24 * 0.015999999999991132;
-        let t32 = t25 * 179.18432936999997 + t17 * 179.16832936999998;
-        let t33 = qdd[1] * 179.18432936999997 - t23 * 179.16832936999998;
+        let t6 = t1 * c_j2 - wrench[2] * s_j2;
+        let t7 = wrench[2] * c_j2 + t1 * s_j2;
+        let t8 = t2 * c_j2 - wrench[5] * s_j2;
+        let t9 = wrench[5] * c_j2 + t2 * s_j2;
+        let t10 = qd[0] * qd[1];
+        let t11 = qd[0] * s_j2;
+        let t12 = qd[0] * c_j2;
+        let t13 = c_j2 * t10 + qdd[0] * s_j2;
+        let t14 = qdd[0] * c_j2;
+        let t15 = s_j2 * t10;
+        let t16 = t11 * t11;
+        let t17 = t11 * t12;
+        let t18 = qd[1] * t11;
+        let t19 = qd[1] * t12;
+        let t20 = t16 + qd[1] * qd[1];
+        let t21 = t13 + t19;
+        let t22 = (t16 + t12 * t12) * 0.13369999999999999;
+        let t23 = (t15 - t14 - t18) * 0.13369999999999999 - s_j2 * 9.81;
+        let t24 = t14 - t15;
+        let t25 = c_j2 * 9.81 - (t13 - t19) * 0.13369999999999999;
+        let t26 = qdd[1] - t17;
+        let t27 = t18 * 0.015999999999991132;
+        let t28 = t19 * 179.18432937 + t13 * 179.16832937;
+        let t29 = qdd[1] * 179.18432937 - t17 * 179.16832937;
 
         // link 3 (j3): forward recursion
-        let t34 = t18 - t19;
-        let t35 = qdd[1] - t23;
-        let t36 = qd[2] * t15;
-        let t37 = qd[1] * qd[2];
-        let t38 = t30 * 0.13369999999999999 - q[2] * t29 - t36 - t36;
-        let t39 = t37 + (t26 * 0.13369999999999999 - t20 + q[2] * t35 + t37);
-        let t40 = qdd[2] + (t21 - t28 * 0.13369999999999999 - q[2] * t27);
-        let t41 = t38 * 6.47 + t29 * 27.49911;
-        let t42 = t39 * 6.47 - t35 * 27.49911;
-        let t43 = t40 * 6.47 + t27 * 27.49911;
-        let t44 = t39 * 27.49911;
-        let t45 = t38 * 27.49911;
+        let t30 = qd[2] * t11;
+        let t31 = qd[1] * qd[2];
+        let t32 = t22 - q[2] * t21 - t30 - t30;
+        let t33 = t31 + (t23 + q[2] * t26 + t31);
+        let t34 = qdd[2] + (t25 - q[2] * t20);
+        let t35 = t32 * 6.47 + t21 * 27.49911;
+        let t36 = t33 * 6.47 - t26 * 27.49911;
+        let t37 = t34 * 6.47 + t20 * 27.49911;
+        let t38 = t33 * 27.49911;
+        let t39 = t32 * 27.49911;
 
         // link 4 (j4): forward recursion
-        let t46 = t8 * c_j4 + t10 * s_j4;
-        let t47 = t10 * c_j4 - t8 * s_j4;
-        let t48 = t9 * c_j4 + t12 * s_j4;
-        let t49 = t12 * c_j4 - t9 * s_j4;
-        let t50 = qd[3] + t16;
-        let t51 = qdd[3] + t34;
-        let t52 = qdd[1] + qd[3] * t15;
-        let t53 = qd[1] * qd[3] - t17;
-        let t54 = qd[1] * c_j4 + t15 * s_j4;
-        let t55 = qd[1] * s_j4 - t15 * c_j4;
-        let t56 = s_j4 * t53 - c_j4 * t52;
-        let t57 = c_j4 * t53 + s_j4 * t52;
-        let t58 = t38 * c_j4 + t39 * s_j4;
-        let t59 = t39 * c_j4 - t38 * s_j4;
-        let t60 = t50 * t50;
-        let t61 = t54 * t55;
-        let t62 = t50 * t55;
-        let t63 = (t51 + t61) * 0.29825999999999997;
-        let t64 = (t54 * t54 + t60) * 0.29825999999999997;
-        let t65 = (t56 + t62) * 0.29825999999999997;
-        let t66 = t61 * 0.00536544 + t51 * 0.00536544;
-        let t67 = t62 * 0.20597355999999997 - (t55 * t55 - t60) * 0.00536544
-            + t56 * 0.20597355999999997 + t40 * 0.29825999999999997;
-        let t68 = t50 * t54 * 0.00536544 + t61 * 0.20597355999999997
-            + (t51 * 0.20597355999999997 - t57 * 0.00536544) - t58 * 0.29825999999999997;
+        let t40 = t3 * c_j4 + t6 * s_j4;
+        let t41 = t6 * c_j4 - t3 * s_j4;
+        let t42 = t4 * c_j4 + t8 * s_j4;
+        let t43 = t8 * c_j4 - t4 * s_j4;
+        let t44 = qd[3] + t12;
+        let t45 = qdd[3] + t24;
+        let t46 = qdd[1] + qd[3] * t11;
+        let t47 = qd[1] * qd[3] - t13;
+        let t48 = qd[1] * c_j4 + t11 * s_j4;
+        let t49 = qd[1] * s_j4 - t11 * c_j4;
+        let t50 = s_j4 * t47 - c_j4 * t46;
+        let t51 = c_j4 * t47 + s_j4 * t46;
+        let t52 = t32 * c_j4 + t33 * s_j4;
+        let t53 = t33 * c_j4 - t32 * s_j4;
+        let t54 = t44 * t44;
+        let t55 = t48 * t49;
+        let t56 = t44 * t49;
+        let t57 = (t45 + t55) * 0.29826;
+        let t58 = (t50 + t56) * 0.29826;
+        let t59 = (t48 * t48 + t54) * 0.29826;
+        let t60 = t55 * 0.00536544 + t45 * 0.00536544;
+        let t61 = t56 * 0.20597356 + (t54 - t49 * t49) * 0.00536544 + t50 * 0.20597356
+            + t34 * 0.29826;
+        let t62 = t51 * 0.00536544 - t45 * 0.20597356
+            - (t44 * t48 * 0.00536544 + t55 * 0.20597356) + t52 * 0.29826;
 
         // link 5 (j5): forward recursion
-        let t69 = t46 * c_j5 - t11 * s_j5;
-        let t70 = t11 * c_j5 + t46 * s_j5;
-        let t71 = t48 * c_j5 - t13 * s_j5;
-        let t72 = t13 * c_j5 + t48 * s_j5;
-        let t73 = qd[4] + t55;
-        let t74 = qdd[4] + t57;
-        let t75 = t56 - qd[4] * t50;
-        let t76 = qd[4] * t54 - t51;
-        let t77 = t54 * c_j5 + t50 * s_j5;
-        let t78 = t50 * c_j5;
-        let t79 = t54 * s_j5;
-        let t80 = t79 - t78;
-        let t81 = c_j5 * t75 + s_j5 * t76;
-        let t82 = c_j5 * t76;
-        let t83 = s_j5 * t75;
-        let t84 = t73 * t73;
-        let t85 = t77 * t80;
-        let t86 = t73 * t77;
-        let t87 = t73 * t80;
-        let t88 = (t74 + t85) * 0.79443;
-        let t89 = (t77 * t77 + t84) * 0.79443;
-        let t90 = (t81 + t87) * 0.79443;
-        let t91 = t85 * 0.0010697399999999998 - t86 * 0.0025999999999999357
-            + t74 * 0.0010697399999999998;
-        let t92 = t87 * 1.2450128299999998 + (t80 * t80 - t84) * 0.0010697399999999998
-            + t81 * 1.2476128299999998 - t59 * 0.79443;
-        let t93 = t85 * 1.2476128299999998 - t86 * 0.0010697399999999998
-            + ((t82 - t83) * 0.0010697399999999998 + t74 * 1.2450128299999998)
-            + (t58 * c_j5 - t40 * s_j5) * 0.79443;
+        let t63 = t40 * c_j5 - t7 * s_j5;
+        let t64 = t7 * c_j5 + t40 * s_j5;
+        let t65 = t42 * c_j5 - t9 * s_j5;
+        let t66 = t9 * c_j5 + t42 * s_j5;
+        let t67 = qd[4] + t49;
+        let t68 = qdd[4] + t51;
+        let t69 = t50 - qd[4] * t44;
+        let t70 = qd[4] * t48 - t45;
+        let t71 = t48 * c_j5 + t44 * s_j5;
+        let t72 = c_j5 * t69 + s_j5 * t70;
+        let t73 = t44 * c_j5 - t48 * s_j5;
+        let t74 = s_j5 * t69 - c_j5 * t70;
+        let t75 = t67 * t67;
+        let t76 = t67 * t71;
+        let t77 = t71 * t73;
+        let t78 = t67 * t73;
+        let t79 = (t68 - t77) * 0.79443;
+        let t80 = (t78 - t72) * 0.79443;
+        let t81 = (t71 * t71 + t75) * 0.79443;
+        let t82 = t77 * 0.00106974 + t76 * 0.0025999999999999357 - t68 * 0.00106974;
+        let t83 = t72 * 1.24761283 - (t78 * 1.24501283 + (t75 - t73 * t73) * 0.00106974)
+            - t53 * 0.79443;
+        let t84 = t68 * 1.24501283 - t74 * 0.00106974
+            - (t76 * 0.00106974 + t77 * 1.24761283)
+            + (t52 * c_j5 - t34 * s_j5) * 0.79443;
 
         // link 6 (j6): forward recursion
-        let t94 = t69 * c_j6 + t47 * s_j6;
-        let t95 = t47 * c_j6 - t69 * s_j6;
-        let t96 = t71 * c_j6 + t49 * s_j6;
-        let t97 = t49 * c_j6 - t71 * s_j6;
-        let t98 = qd[5] + (t78 - t79);
-        let t99 = t98 * (t73 * c_j6 + t77 * s_j6) * 0.0003;
-        let t100 = t98 * (t73 * s_j6 - t77 * c_j6) * 0.0003;
-        let t101 = (qdd[5] + (t83 - t82)) * 0.0003;
+        let t85 = t63 * c_j6 + t41 * s_j6;
+        let t86 = t41 * c_j6 - t63 * s_j6;
+        let t87 = t65 * c_j6 + t43 * s_j6;
+        let t88 = t43 * c_j6 - t65 * s_j6;
+        let t89 = qd[5] + t73;
+        let t90 = t89 * (t67 * c_j6 + t71 * s_j6) * 0.0003;
+        let t91 = t89 * (t67 * s_j6 - t71 * c_j6) * 0.0003;
+        let t92 = (qdd[5] + t74) * 0.0003;
 
         // link 6 (j6): backward recursion
-        let t102 = t96 + t99;
-        let t103 = t97 - t100;
-        let tau_j6 = t72 + t101;
-        let t104 = c_j6 * t94 - s_j6 * t95;
-        let t105 = s_j6 * t94 + c_j6 * t95;
-        let t106 = c_j6 * t102 - s_j6 * t103;
-        let t107 = s_j6 * t102 + c_j6 * t103;
+        let t93 = t87 + t90;
+        let t94 = t88 - t91;
+        let tau_j6 = t66 + t92;
+        let t95 = c_j6 * t85 - s_j6 * t86;
+        let t96 = s_j6 * t85 + c_j6 * t86;
+        let t97 = c_j6 * t93 - s_j6 * t94;
+        let t98 = s_j6 * t93 + c_j6 * t94;
 
         // link 5 (j5): backward recursion
-        let t108 = t88 + t104;
-        let t109 = t89 - t70;
-        let t110 = t105 - t90;
-        let t111 = t92 + t106;
-        let t112 = t91 - tau_j6;
-        let tau_j5 = t93 + t107;
-        let t113 = c_j5 * t108 - s_j5 * t109;
-        let t114 = s_j5 * t108 + c_j5 * t109;
-        let t115 = c_j5 * t111 - s_j5 * t112;
-        let t116 = s_j5 * t111 + c_j5 * t112;
+        let t99 = t79 + t95;
+        let t100 = t80 + t96;
+        let t101 = t83 + t97;
+        let tau_j5 = t84 + t98;
+        let t102 = t82 + tau_j6;
+        let t103 = t81 - t64;
+        let t104 = c_j5 * t99 - s_j5 * t103;
+        let t105 = s_j5 * t99 + c_j5 * t103;
+        let t106 = c_j5 * t101 + s_j5 * t102;
+        let t107 = s_j5 * t101 - c_j5 * t102;
 
         // link 4 (j4): backward recursion
-        let t117 = t113 - t63;
-        let t118 = t110 - t64;
-        let t119 = t65 - t114;
-        let t120 = t67 + t115;
-        let t121 = tau_j5 - t66;
-        let tau_j4 = t68 - t116;
-        let t122 = c_j4 * t117 - s_j4 * t118;
-        let t123 = s_j4 * t117 + c_j4 * t118;
-        let t124 = c_j4 * t120 - s_j4 * t121;
-        let t125 = s_j4 * t120 + c_j4 * t121;
+        let t108 = t104 - t57;
+        let t109 = t100 - t59;
+        let t110 = t61 + t106;
+        let t111 = t62 + t107;
+        let t112 = tau_j5 - t60;
+        let t113 = t58 - t105;
+        let tau_j4 = -t111;
+        let t114 = c_j4 * t108 - s_j4 * t109;
+        let t115 = s_j4 * t108 + c_j4 * t109;
+        let t116 = c_j4 * t110 - s_j4 * t112;
+        let t117 = s_j4 * t110 + c_j4 * t112;
 
         // link 3 (j3): backward recursion
-        let t126 = t42 + t123;
-        let tau_j3 = t43 + t119;
-        let t127 = q[2] * t126 - (t44 + t124);
-        let t128 = t125 - t45 + q[2] * (t41 + t122) + tau_j3 * 0.13369999999999999;
-        let t129 = t116 - t68 + t126 * 0.13369999999999999;
+        let t118 = t36 + t115;
+        let tau_j3 = t37 + t113;
+        let t119 = t117 - t39 + q[2] * (t35 + t114);
+        let t120 = q[2] * t118 - (t38 + t116);
 
         // link 2 (j2): backward recursion
-        let tau_j2 = t33 + t127;
-        let t130 = s_j2 * (t128 - t32) + c_j2 * (t31 + t129);
+        let tau_j2 = t29 + t120;
+        let t121 = s_j2 * (t119 - t28 + tau_j3 * 0.13369999999999999)
+            + c_j2 * (t27 + t111 + t118 * 0.13369999999999999);
 
         // link 1 (j1): backward recursion
-        let tau_j1 = t7 - t130;
+        let tau_j1 = t5 - t121;
         SVector::from_array_storage(
             ArrayStorage([[tau_j1, tau_j2, tau_j3, tau_j4, tau_j5, tau_j6]]),
         )
@@ -601,99 +585,104 @@ pub mod stanford {
         ]);
 
         // link 5 (j5): composite inertia
-        let t1 = (c_j5 * c_j5 - s_j5 * s_j5) * 0.6236564149999999;
-        let t2 = 0.6239564149999999 - t1;
-        let t3 = s_j5 * c_j5 * 1.2473128299999998;
-        let t4 = s_j5 * 0.0010697399999999998;
-        let t5 = c_j5 * 0.0010697399999999998;
+        let t1 = (c_j5 * c_j5 - s_j5 * s_j5) * 0.623656415;
+        let t2 = 0.623956415 - t1;
+        let t3 = s_j5 * c_j5 * 1.24731283;
+        let t4 = s_j5 * 0.00106974;
+        let t5 = c_j5 * 0.00106974;
         let t6 = s_j5 * 0.79443;
         let mass_2_4 = -t6;
         let t7 = c_j5 * 0.79443;
         let t8 = s_j5 * 0.0003;
         let mass_3_5 = c_j5 * 0.0003;
-        let t9 = t2 + 1.2450128299999998;
-        let t10 = t9 * 0.5 - (t2 - 1.2450128299999998) * 0.5;
-        let t11 = t9 - t10;
-        let mass_3_4 = -t5;
 
         // link 4 (j4): composite inertia
-        let t12 = t1 + 0.8299299749999999;
-        let mass_3_3 = t11 + 0.20597355999999997;
-        let t13 = t5 + 0.00536544;
-        let t14 = c_j4 * c_j4 - s_j4 * s_j4;
-        let t15 = s_j4 * c_j4 * 2.0;
-        let t16 = t10 + t12;
-        let t17 = (t12 - t10) * 0.5;
-        let t18 = t16 * 0.5 + t14 * t17 + t4 * t15;
-        let t19 = t16 - t18;
-        let t20 = t15 * t17;
-        let t21 = t4 * t14;
-        let t22 = s_j4 * t13 - c_j4 * t3;
-        let t23 = s_j4 * t3 + c_j4 * t13;
-        let t24 = c_j4 * t6;
-        let t25 = s_j4 * 0.29825999999999997;
-        let t26 = t24 - t25;
-        let t27 = s_j4 * t6 + c_j4 * 0.29825999999999997;
-        let t28 = c_j4 * t8;
-        let t29 = s_j4 * t8;
-        let t30 = c_j4 * t7;
-        let t31 = s_j4 * t7;
-        let t32 = c_j4 * t4 + s_j4 * 1.2450128299999998;
-        let t33 = c_j4 * 1.2450128299999998 - s_j4 * t4;
-        let mass_1_2 = -t27;
+        let t9 = t1 + 0.829929975;
+        let t10 = t5 + 0.00536544;
+        let t11 = t2 + 1.4509863900000002;
+        let t12 = t11 * 0.5 - (t2 - 1.03903927) * 0.5;
+        let mass_3_3 = t11 - t12;
+        let mass_3_4 = -t5;
+        let t13 = c_j4 * c_j4 - s_j4 * s_j4;
+        let t14 = s_j4 * c_j4 * 2.0;
+        let t15 = t9 + t12;
+        let t16 = (t9 - t12) * 0.5;
+        let t17 = t15 * 0.5 + t13 * t16 + t4 * t14;
+        let t18 = t15 - t17;
+        let t19 = t14 * t16;
+        let t20 = t4 * t13;
+        let t21 = s_j4 * t10 - c_j4 * t3;
+        let t22 = s_j4 * t3 + c_j4 * t10;
+        let t23 = c_j4 * t6;
+        let t24 = s_j4 * 0.29826;
+        let t25 = t23 - t24;
+        let t26 = s_j4 * t6 + c_j4 * 0.29826;
+        let t27 = c_j4 * t8;
+        let t28 = s_j4 * t8;
+        let t29 = c_j4 * t7;
+        let t30 = s_j4 * t7;
+        let t31 = c_j4 * t4 + s_j4 * 1.24501283;
+        let t32 = c_j4 * 1.24501283 - s_j4 * t4;
+        let mass_1_2 = -t26;
 
         // link 3 (j3): composite inertia
-        let t34 = t7 - 27.49911;
-        let t35 = t25 - t24;
-        let t36 = t34 + q[2] * 6.47;
-        let t37 = q[2] * t34 + q[2] * t36;
-        let t38 = t18 + t37;
-        let t39 = t19 + t37;
-        let t40 = q[2] * t26;
-        let t41 = t23 + q[2] * t27;
-        let mass_1_4 = t32 + q[2] * t31;
-        let t42 = t38 + t39;
-        let t43 = t42 * 0.5 - (t38 - t39) * 0.5;
-        let t44 = t42 - t43;
-        let mass_1_3 = t40 - t22;
-        let mass_1_5 = -t28;
-        let t45 = mass_3_3 + t44;
-        let t46 = t45 * 0.5 - (t44 - mass_3_3) * 0.5;
-        let t47 = t45 - t46;
-        let t48 = t35 + 0.8650389999999999;
-        let t49 = t35 * 0.13369999999999999 + t48 * 0.13369999999999999;
-        let t50 = t43 + t49;
-        let t51 = t46 + t49;
-        let t52 = t21 - t20 - t27 * 0.13369999999999999;
-        let t53 = t22 - t40 + t36 * 0.13369999999999999;
-        let t54 = t33 + q[2] * t30 - s_j5 * 0.10621529099999999;
-        let t55 = t5 + t31 * 0.13369999999999999;
-        let t56 = t26 * 0.13369999999999999 - mass_3_3;
+        let t33 = t7 - 27.49911;
+        let t34 = t24 - t23;
+        let t35 = t33 + q[2] * 6.47;
+        let t36 = q[2] * t33 + q[2] * t35;
+        let t37 = t17 + t36;
+        let t38 = t18 + t36;
+        let t39 = q[2] * t25;
+        let t40 = t21 - t39;
+        let t41 = t22 + q[2] * t26;
+        let mass_1_4 = t31 + q[2] * t30;
+        let t42 = t32 + q[2] * t29;
+        let t43 = t37 + t38;
+        let t44 = t43 * 0.5 - (t37 - t38) * 0.5;
+        let t45 = t43 - t44;
+        let t46 = t20 - t19;
+        let mass_1_3 = t39 - t21;
+        let mass_1_5 = -t27;
 
         // link 2 (j2): composite inertia
-        let t57 = t50 + 179.16832936999998;
-        let mass_1_1 = t47 + 179.18432936999997;
-        let t58 = t51 + t57;
-        let t59 = t58
-            - (t58 * 0.5 + (c_j2 * c_j2 - s_j2 * s_j2) * ((t57 - t51) * 0.5)
+        let t47 = t45 + 179.18432937;
+        let t48 = mass_3_3 + t47;
+        let t49 = t48 * 0.5 - (t47 - mass_3_3) * 0.5;
+        let mass_1_1 = t48 - t49;
+        let t50 = t34 + 0.8650389999999999;
+        let t51 = t34 * 0.13369999999999999 + t50 * 0.13369999999999999;
+        let t52 = t44 + 179.16832937 + t51;
+        let t53 = t49 + t51;
+        let t54 = t52 + t53;
+        let t55 = t54
+            - (t54 * 0.5 + (c_j2 * c_j2 - s_j2 * s_j2) * ((t52 - t53) * 0.5)
                 - t41 * (s_j2 * c_j2 * 2.0));
-        let t60 = mass_1_1 + t59;
-        let t61 = t60 - (t60 * 0.5 - (t59 - mass_1_1) * 0.5);
-        let mass_0_1 = -(s_j2 * t52 + c_j2 * t53);
-        let mass_0_5 = c_j2 * mass_3_5 - s_j2 * t29;
-        let mass_0_4 = -(s_j2 * t54 + c_j2 * t55);
-        let mass_0_3 = s_j2 * t41 - c_j2 * t56;
-        let mass_0_2 = -(s_j2 * t48);
+        let t56 = s_j2 * (t46 - t26 * 0.13369999999999999)
+            + c_j2 * (t40 + t35 * 0.13369999999999999);
+        let t57 = s_j2 * t28;
+        let t58 = c_j2 * mass_3_5;
+        let t59 = s_j2 * (t42 - s_j5 * 0.10621529099999999)
+            + c_j2 * (t5 + t30 * 0.13369999999999999);
+        let t60 = s_j2 * t41;
+        let t61 = c_j2 * (t12 - t11 + t25 * 0.13369999999999999);
+        let t62 = s_j2 * t50;
 
         // link 1 (j1): composite inertia
-        let mass_0_0 = t61 + 4.532533222500001;
+        let t63 = t55 + 4.5325332225;
+        let t64 = mass_1_1 + t63;
+        let mass_0_0 = t64 - (t64 * 0.5 - (t63 - mass_1_1) * 0.5);
+        let mass_0_1 = -t56;
+        let mass_0_5 = t58 - t57;
+        let mass_0_4 = -t59;
+        let mass_0_3 = t60 - t61;
+        let mass_0_2 = -t62;
         SMatrix::from_array_storage(
             ArrayStorage([
                 [mass_0_0, mass_0_1, mass_0_2, mass_0_3, mass_0_4, mass_0_5],
                 [mass_0_1, mass_1_1, mass_1_2, mass_1_3, mass_1_4, mass_1_5],
                 [mass_0_2, mass_1_2, 6.47, 0.0, mass_2_4, 0.0],
                 [mass_0_3, mass_1_3, 0.0, mass_3_3, mass_3_4, mass_3_5],
-                [mass_0_4, mass_1_4, mass_2_4, mass_3_4, 1.2450128299999998, 0.0],
+                [mass_0_4, mass_1_4, mass_2_4, mass_3_4, 1.24501283, 0.0],
                 [mass_0_5, mass_1_5, 0.0, mass_3_5, 0.0, 0.0003],
             ]),
         )
@@ -701,7 +690,7 @@ pub mod stanford {
     /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
     ///
     /// Algorithm: inverse dynamics by Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
-    /// Operations: 337 mul, 260 add, 13 neg, 5 sin/cos.
+    /// Operations: 337 mul, 257 add, 14 neg, 5 sin/cos.
     pub fn unified(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -734,47 +723,47 @@ pub mod stanford {
         let t2 = s_j1 * jacobian_2_2;
         let jacobian_0_2 = jacobian_4_1 * s_j2;
         let jacobian_1_2 = s_j1 * s_j2;
+        let t3 = s_j1 * 0.13369999999999999;
+        let t4 = jacobian_4_1 * 0.13369999999999999;
 
         // link 3 (j3): frame
-        let t3 = q[2] * jacobian_2_2;
-        let position_x = q[2] * jacobian_0_2 - s_j1 * 0.13369999999999999;
-        let position_y = jacobian_4_1 * 0.13369999999999999 + q[2] * jacobian_1_2;
-        let position_z = t3 + 0.412;
+        let t5 = q[2] * jacobian_2_2;
+        let position_x = q[2] * jacobian_0_2 - t3;
+        let position_y = t4 + q[2] * jacobian_1_2;
+        let position_z = t5 + 0.412;
 
         // link 4 (j4): frame
-        let t4 = s_j2 * s_j4;
-        let t5 = s_j1 * c_j4 + t1 * s_j4;
-        let t6 = t2 * s_j4 - jacobian_4_1 * c_j4;
-        let t7 = s_j2 * c_j4;
-        let jacobian_5_4 = -t7;
+        let t6 = s_j2 * s_j4;
+        let t7 = s_j1 * c_j4 + t1 * s_j4;
+        let t8 = t2 * s_j4 - jacobian_4_1 * c_j4;
+        let t9 = s_j2 * c_j4;
+        let jacobian_5_4 = -t9;
         let jacobian_3_4 = t1 * c_j4 - s_j1 * s_j4;
         let jacobian_4_4 = t2 * c_j4 + jacobian_4_1 * s_j4;
 
         // link 5 (j5): frame
-        let t8 = t5 * c_j5 - jacobian_0_2 * s_j5;
-        let t9 = t6 * c_j5 - jacobian_1_2 * s_j5;
-        let t10 = t4 * c_j5 + jacobian_2_2 * s_j5;
-        let t11 = jacobian_2_2 * c_j5;
-        let t12 = t4 * s_j5;
-        let rotation_02 = jacobian_0_2 * c_j5 + t5 * s_j5;
-        let rotation_12 = jacobian_1_2 * c_j5 + t6 * s_j5;
+        let t10 = t7 * c_j5 - jacobian_0_2 * s_j5;
+        let t11 = t8 * c_j5 - jacobian_1_2 * s_j5;
+        let t12 = t6 * c_j5 + jacobian_2_2 * s_j5;
+        let rotation_02 = jacobian_0_2 * c_j5 + t7 * s_j5;
+        let rotation_12 = jacobian_1_2 * c_j5 + t8 * s_j5;
+        let rotation_22 = jacobian_2_2 * c_j5 - t6 * s_j5;
 
         // link 6 (j6): frame
-        let rotation_22 = t11 - t12;
-        let rotation_00 = t8 * c_j6 + jacobian_3_4 * s_j6;
-        let rotation_10 = t9 * c_j6 + jacobian_4_4 * s_j6;
-        let t13 = t10 * c_j6 + t7 * s_j6;
+        let rotation_00 = t10 * c_j6 + jacobian_3_4 * s_j6;
+        let rotation_10 = t11 * c_j6 + jacobian_4_4 * s_j6;
+        let t13 = t12 * c_j6 + t9 * s_j6;
         let rotation_20 = -t13;
-        let rotation_01 = jacobian_3_4 * c_j6 - t8 * s_j6;
-        let rotation_11 = jacobian_4_4 * c_j6 - t9 * s_j6;
-        let rotation_21 = t10 * s_j6 - t7 * c_j6;
+        let rotation_01 = jacobian_3_4 * c_j6 - t10 * s_j6;
+        let rotation_11 = jacobian_4_4 * c_j6 - t11 * s_j6;
+        let rotation_21 = t12 * s_j6 - t9 * c_j6;
 
         // link 1 (j1): Jacobian column
         let jacobian_0_0 = -position_y;
 
         // link 2 (j2): Jacobian column
-        let jacobian_0_1 = jacobian_4_1 * t3;
-        let jacobian_1_1 = s_j1 * t3;
+        let jacobian_0_1 = jacobian_4_1 * t5;
+        let jacobian_1_1 = s_j1 * t5;
         let t14 = s_j1 * position_y + jacobian_4_1 * position_x;
         let jacobian_2_1 = -t14;
 
@@ -794,7 +783,7 @@ pub mod stanford {
         let t27 = qd[3] * jacobian_2_2;
         let t28 = qd[4] * jacobian_3_4;
         let t29 = qd[4] * jacobian_4_4;
-        let t30 = qd[4] * t7;
+        let t30 = qd[4] * t9;
         let t31 = qd[5] * rotation_02;
         let t32 = qd[5] * rotation_12;
         let t33 = qd[5] * rotation_22;
@@ -842,7 +831,7 @@ pub mod stanford {
         let jdot_qdot_5 = t61 + (t58 - t52);
 
         // link 1 (j1): forward recursion
-        let t62 = qdd[0] * 4.532533222500001;
+        let t62 = qdd[0] * 4.5325332225;
 
         // link 2 (j2): forward recursion
         let t63 = qd[0] * qd[1];
@@ -851,240 +840,238 @@ pub mod stanford {
         let t66 = jacobian_2_2 * t63 + qdd[0] * s_j2;
         let t67 = qdd[0] * jacobian_2_2;
         let t68 = s_j2 * t63;
-        let t69 = s_j2 * 9.81;
-        let t70 = jacobian_2_2 * 9.81;
-        let t71 = t64 * t64;
-        let t72 = t64 * t65;
-        let t73 = qd[1] * t64;
-        let t74 = qd[1] * t65;
-        let t75 = t68 - t67 - t73;
-        let t76 = t71 + qd[1] * qd[1];
-        let t77 = t66 - t74;
-        let t78 = t66 + t74;
-        let t79 = t71 + t65 * t65;
-        let t80 = t73 * 0.015999999999991132;
-        let t81 = t74 * 179.18432936999997 + t66 * 179.16832936999998;
-        let t82 = qdd[1] * 179.18432936999997 - t72 * 179.16832936999998;
+        let t69 = t64 * t64;
+        let t70 = t64 * t65;
+        let t71 = qd[1] * t64;
+        let t72 = qd[1] * t65;
+        let t73 = t69 + qd[1] * qd[1];
+        let t74 = t66 + t72;
+        let t75 = (t69 + t65 * t65) * 0.13369999999999999;
+        let t76 = (t68 - t67 - t71) * 0.13369999999999999 - s_j2 * 9.81;
+        let t77 = t67 - t68;
+        let t78 = jacobian_2_2 * 9.81 - (t66 - t72) * 0.13369999999999999;
+        let t79 = qdd[1] - t70;
+        let t80 = t71 * 0.015999999999991132;
+        let t81 = t72 * 179.18432937 + t66 * 179.16832937;
+        let t82 = qdd[1] * 179.18432937 - t70 * 179.16832937;
 
         // link 3 (j3): forward recursion
-        let t83 = t67 - t68;
-        let t84 = qdd[1] - t72;
-        let t85 = qd[2] * t64;
-        let t86 = qd[1] * qd[2];
-        let t87 = t79 * 0.13369999999999999 - q[2] * t78 - t85 - t85;
-        let t88 = t86 + (t75 * 0.13369999999999999 - t69 + q[2] * t84 + t86);
-        let t89 = qdd[2] + (t70 - t77 * 0.13369999999999999 - q[2] * t76);
-        let t90 = t87 * 6.47 + t78 * 27.49911;
-        let t91 = t88 * 6.47 - t84 * 27.49911;
-        let t92 = t89 * 6.47 + t76 * 27.49911;
-        let t93 = t88 * 27.49911;
-        let t94 = t87 * 27.49911;
+        let t83 = qd[2] * t64;
+        let t84 = qd[1] * qd[2];
+        let t85 = t75 - q[2] * t74 - t83 - t83;
+        let t86 = t84 + (t76 + q[2] * t79 + t84);
+        let t87 = qdd[2] + (t78 - q[2] * t73);
+        let t88 = t85 * 6.47 + t74 * 27.49911;
+        let t89 = t86 * 6.47 - t79 * 27.49911;
+        let t90 = t87 * 6.47 + t73 * 27.49911;
+        let t91 = t86 * 27.49911;
+        let t92 = t85 * 27.49911;
 
         // link 4 (j4): forward recursion
-        let t95 = qd[3] + t65;
-        let t96 = qdd[3] + t83;
-        let t97 = qdd[1] + qd[3] * t64;
-        let t98 = qd[1] * qd[3] - t66;
-        let t99 = qd[1] * c_j4 + s_j4 * t64;
-        let t100 = qd[1] * s_j4 - c_j4 * t64;
-        let t101 = s_j4 * t98 - c_j4 * t97;
-        let t102 = c_j4 * t98 + s_j4 * t97;
-        let t103 = c_j4 * t87 + s_j4 * t88;
-        let t104 = c_j4 * t88 - s_j4 * t87;
-        let t105 = t95 * t95;
-        let t106 = t99 * t100;
-        let t107 = t95 * t100;
-        let t108 = (t96 + t106) * 0.29825999999999997;
-        let t109 = (t99 * t99 + t105) * 0.29825999999999997;
-        let t110 = (t101 + t107) * 0.29825999999999997;
-        let t111 = t106 * 0.00536544 + t96 * 0.00536544;
-        let t112 = t107 * 0.20597355999999997 - (t100 * t100 - t105) * 0.00536544
-            + t101 * 0.20597355999999997 + t89 * 0.29825999999999997;
-        let t113 = t95 * t99 * 0.00536544 + t106 * 0.20597355999999997
-            + (t96 * 0.20597355999999997 - t102 * 0.00536544)
-            - t103 * 0.29825999999999997;
+        let t93 = qd[3] + t65;
+        let t94 = qdd[3] + t77;
+        let t95 = qdd[1] + qd[3] * t64;
+        let t96 = qd[1] * qd[3] - t66;
+        let t97 = qd[1] * c_j4 + s_j4 * t64;
+        let t98 = qd[1] * s_j4 - c_j4 * t64;
+        let t99 = s_j4 * t96 - c_j4 * t95;
+        let t100 = c_j4 * t96 + s_j4 * t95;
+        let t101 = c_j4 * t85 + s_j4 * t86;
+        let t102 = c_j4 * t86 - s_j4 * t85;
+        let t103 = t93 * t93;
+        let t104 = t97 * t98;
+        let t105 = t93 * t98;
+        let t106 = (t94 + t104) * 0.29826;
+        let t107 = (t99 + t105) * 0.29826;
+        let t108 = (t97 * t97 + t103) * 0.29826;
+        let t109 = t104 * 0.00536544 + t94 * 0.00536544;
+        let t110 = t105 * 0.20597356 + (t103 - t98 * t98) * 0.00536544 + t99 * 0.20597356
+            + t87 * 0.29826;
+        let t111 = t100 * 0.00536544 - t94 * 0.20597356
+            - (t93 * t97 * 0.00536544 + t104 * 0.20597356) + t101 * 0.29826;
 
         // link 5 (j5): forward recursion
-        let t114 = qd[4] + t100;
-        let t115 = qdd[4] + t102;
-        let t116 = t101 - qd[4] * t95;
-        let t117 = qd[4] * t99 - t96;
-        let t118 = c_j5 * t99 + s_j5 * t95;
-        let t119 = c_j5 * t95;
-        let t120 = s_j5 * t99;
-        let t121 = t120 - t119;
-        let t122 = c_j5 * t116 + s_j5 * t117;
-        let t123 = c_j5 * t117;
-        let t124 = s_j5 * t116;
-        let t125 = t114 * t114;
-        let t126 = t118 * t121;
-        let t127 = t114 * t118;
-        let t128 = t114 * t121;
-        let t129 = (t115 + t126) * 0.79443;
-        let t130 = (t118 * t118 + t125) * 0.79443;
-        let t131 = (t122 + t128) * 0.79443;
-        let t132 = t126 * 0.0010697399999999998 - t127 * 0.0025999999999999357
-            + t115 * 0.0010697399999999998;
-        let t133 = t128 * 1.2450128299999998
-            + (t121 * t121 - t125) * 0.0010697399999999998 + t122 * 1.2476128299999998
-            - t104 * 0.79443;
-        let t134 = t126 * 1.2476128299999998 - t127 * 0.0010697399999999998
-            + ((t123 - t124) * 0.0010697399999999998 + t115 * 1.2450128299999998)
-            + (c_j5 * t103 - s_j5 * t89) * 0.79443;
+        let t112 = qd[4] + t98;
+        let t113 = qdd[4] + t100;
+        let t114 = t99 - qd[4] * t93;
+        let t115 = qd[4] * t97 - t94;
+        let t116 = c_j5 * t97 + s_j5 * t93;
+        let t117 = c_j5 * t114 + s_j5 * t115;
+        let t118 = c_j5 * t93 - s_j5 * t97;
+        let t119 = s_j5 * t114 - c_j5 * t115;
+        let t120 = t112 * t112;
+        let t121 = t112 * t116;
+        let t122 = t116 * t118;
+        let t123 = t112 * t118;
+        let t124 = (t113 - t122) * 0.79443;
+        let t125 = (t123 - t117) * 0.79443;
+        let t126 = (t116 * t116 + t120) * 0.79443;
+        let t127 = t122 * 0.00106974 + t121 * 0.0025999999999999357 - t113 * 0.00106974;
+        let t128 = t117 * 1.24761283
+            - (t123 * 1.24501283 + (t120 - t118 * t118) * 0.00106974) - t102 * 0.79443;
+        let t129 = t113 * 1.24501283 - t119 * 0.00106974
+            - (t121 * 0.00106974 + t122 * 1.24761283)
+            + (c_j5 * t101 - s_j5 * t87) * 0.79443;
 
         // link 6 (j6): forward recursion
-        let t135 = qd[5] + (t119 - t120);
-        let t136 = t135 * (c_j6 * t114 + s_j6 * t118) * 0.0003;
-        let t137 = t135 * (s_j6 * t114 - c_j6 * t118) * 0.0003;
-        let t138 = (qdd[5] + (t124 - t123)) * 0.0003;
+        let t130 = qd[5] + t118;
+        let t131 = t130 * (c_j6 * t112 + s_j6 * t116) * 0.0003;
+        let t132 = t130 * (s_j6 * t112 - c_j6 * t116) * 0.0003;
+        let t133 = (qdd[5] + t119) * 0.0003;
 
         // tip wrench into the tool frame
-        let t139 = wrench[0] * rotation_00 + wrench[1] * rotation_10 - wrench[2] * t13;
-        let t140 = wrench[0] * rotation_01 + wrench[1] * rotation_11
+        let t134 = wrench[0] * rotation_00 + wrench[1] * rotation_10 - wrench[2] * t13;
+        let t135 = wrench[0] * rotation_01 + wrench[1] * rotation_11
             + wrench[2] * rotation_21;
-        let t141 = wrench[0] * rotation_02 + wrench[1] * rotation_12
+        let t136 = wrench[0] * rotation_02 + wrench[1] * rotation_12
             + wrench[2] * rotation_22;
-        let t142 = wrench[3] * rotation_00 + wrench[4] * rotation_10 - wrench[5] * t13;
-        let t143 = wrench[3] * rotation_01 + wrench[4] * rotation_11
+        let t137 = wrench[3] * rotation_00 + wrench[4] * rotation_10 - wrench[5] * t13;
+        let t138 = wrench[3] * rotation_01 + wrench[4] * rotation_11
             + wrench[5] * rotation_21;
-        let t144 = wrench[3] * rotation_02 + wrench[4] * rotation_12
+        let t139 = wrench[3] * rotation_02 + wrench[4] * rotation_12
             + wrench[5] * rotation_22;
 
         // link 6 (j6): backward recursion
-        let t145 = t136 + t142;
-        let t146 = t143 - t137;
-        let tau_j6 = t138 + t144;
-        let t147 = c_j6 * t139 - s_j6 * t140;
-        let t148 = s_j6 * t139 + c_j6 * t140;
-        let t149 = c_j6 * t145 - s_j6 * t146;
-        let t150 = s_j6 * t145 + c_j6 * t146;
+        let t140 = t131 + t137;
+        let t141 = t138 - t132;
+        let tau_j6 = t133 + t139;
+        let t142 = c_j6 * t134 - s_j6 * t135;
+        let t143 = s_j6 * t134 + c_j6 * t135;
+        let t144 = c_j6 * t140 - s_j6 * t141;
+        let t145 = s_j6 * t140 + c_j6 * t141;
 
         // link 5 (j5): backward recursion
-        let t151 = t129 + t147;
-        let t152 = t130 - t141;
-        let t153 = t148 - t131;
-        let t154 = t133 + t149;
-        let t155 = t132 - tau_j6;
-        let tau_j5 = t134 + t150;
-        let t156 = c_j5 * t151 - s_j5 * t152;
-        let t157 = s_j5 * t151 + c_j5 * t152;
-        let t158 = c_j5 * t154 - s_j5 * t155;
-        let t159 = s_j5 * t154 + c_j5 * t155;
+        let t146 = t124 + t142;
+        let t147 = t125 + t143;
+        let t148 = t128 + t144;
+        let tau_j5 = t129 + t145;
+        let t149 = t127 + tau_j6;
+        let t150 = t126 - t136;
+        let t151 = c_j5 * t146 - s_j5 * t150;
+        let t152 = s_j5 * t146 + c_j5 * t150;
+        let t153 = c_j5 * t148 + s_j5 * t149;
+        let t154 = s_j5 * t148 - c_j5 * t149;
 
         // link 4 (j4): backward recursion
-        let t160 = t156 - t108;
-        let t161 = t153 - t109;
-        let t162 = t110 - t157;
-        let t163 = t112 + t158;
-        let t164 = tau_j5 - t111;
-        let tau_j4 = t113 - t159;
-        let t165 = c_j4 * t160 - s_j4 * t161;
-        let t166 = s_j4 * t160 + c_j4 * t161;
-        let t167 = c_j4 * t163 - s_j4 * t164;
-        let t168 = s_j4 * t163 + c_j4 * t164;
+        let t155 = t151 - t106;
+        let t156 = t147 - t108;
+        let t157 = t110 + t153;
+        let t158 = t111 + t154;
+        let t159 = tau_j5 - t109;
+        let t160 = t107 - t152;
+        let tau_j4 = -t158;
+        let t161 = c_j4 * t155 - s_j4 * t156;
+        let t162 = s_j4 * t155 + c_j4 * t156;
+        let t163 = c_j4 * t157 - s_j4 * t159;
+        let t164 = s_j4 * t157 + c_j4 * t159;
 
         // link 3 (j3): backward recursion
-        let t169 = t91 + t166;
-        let tau_j3 = t92 + t162;
-        let t170 = q[2] * t169 - (t93 + t167);
-        let t171 = t168 - t94 + q[2] * (t90 + t165) + tau_j3 * 0.13369999999999999;
-        let t172 = t159 - t113 + t169 * 0.13369999999999999;
+        let t165 = t89 + t162;
+        let tau_j3 = t90 + t160;
+        let t166 = t164 - t92 + q[2] * (t88 + t161);
+        let t167 = q[2] * t165 - (t91 + t163);
 
         // link 2 (j2): backward recursion
-        let tau_j2 = t82 + t170;
-        let t173 = s_j2 * (t171 - t81) + jacobian_2_2 * (t80 + t172);
+        let tau_j2 = t82 + t167;
+        let t168 = s_j2 * (t166 - t81 + tau_j3 * 0.13369999999999999)
+            + jacobian_2_2 * (t80 + t158 + t165 * 0.13369999999999999);
 
         // link 1 (j1): backward recursion
-        let tau_j1 = t62 - t173;
+        let tau_j1 = t62 - t168;
 
         // link 5 (j5): composite inertia
-        let t174 = (c_j5 * c_j5 - s_j5 * s_j5) * 0.6236564149999999;
-        let t175 = 0.6239564149999999 - t174;
-        let t176 = s_j5 * c_j5 * 1.2473128299999998;
-        let t177 = s_j5 * 0.0010697399999999998;
-        let t178 = c_j5 * 0.0010697399999999998;
-        let t179 = s_j5 * 0.79443;
-        let mass_2_4 = -t179;
-        let t180 = c_j5 * 0.79443;
-        let t181 = s_j5 * 0.0003;
+        let t169 = (c_j5 * c_j5 - s_j5 * s_j5) * 0.623656415;
+        let t170 = 0.623956415 - t169;
+        let t171 = s_j5 * c_j5 * 1.24731283;
+        let t172 = s_j5 * 0.00106974;
+        let t173 = c_j5 * 0.00106974;
+        let t174 = s_j5 * 0.79443;
+        let mass_2_4 = -t174;
+        let t175 = c_j5 * 0.79443;
+        let t176 = s_j5 * 0.0003;
         let mass_3_5 = c_j5 * 0.0003;
-        let t182 = t175 + 1.2450128299999998;
-        let t183 = t182 * 0.5 - (t175 - 1.2450128299999998) * 0.5;
-        let t184 = t182 - t183;
-        let mass_3_4 = -t178;
 
         // link 4 (j4): composite inertia
-        let t185 = t174 + 0.8299299749999999;
-        let mass_3_3 = t184 + 0.20597355999999997;
-        let t186 = t178 + 0.00536544;
-        let t187 = c_j4 * c_j4 - s_j4 * s_j4;
-        let t188 = s_j4 * c_j4 * 2.0;
-        let t189 = t183 + t185;
-        let t190 = (t185 - t183) * 0.5;
-        let t191 = t189 * 0.5 + t187 * t190 + t177 * t188;
-        let t192 = t189 - t191;
-        let t193 = t188 * t190;
-        let t194 = t177 * t187;
-        let t195 = s_j4 * t186 - c_j4 * t176;
-        let t196 = s_j4 * t176 + c_j4 * t186;
-        let t197 = c_j4 * t179;
-        let t198 = s_j4 * 0.29825999999999997;
-        let t199 = t197 - t198;
-        let t200 = s_j4 * t179 + c_j4 * 0.29825999999999997;
-        let t201 = c_j4 * t181;
-        let t202 = s_j4 * t181;
-        let t203 = c_j4 * t180;
-        let t204 = s_j4 * t180;
-        let t205 = c_j4 * t177 + s_j4 * 1.2450128299999998;
-        let t206 = c_j4 * 1.2450128299999998 - s_j4 * t177;
-        let mass_1_2 = -t200;
+        let t177 = t169 + 0.829929975;
+        let t178 = t173 + 0.00536544;
+        let t179 = t170 + 1.4509863900000002;
+        let t180 = t179 * 0.5 - (t170 - 1.03903927) * 0.5;
+        let mass_3_3 = t179 - t180;
+        let mass_3_4 = -t173;
+        let t181 = c_j4 * c_j4 - s_j4 * s_j4;
+        let t182 = s_j4 * c_j4 * 2.0;
+        let t183 = t177 + t180;
+        let t184 = (t177 - t180) * 0.5;
+        let t185 = t183 * 0.5 + t181 * t184 + t172 * t182;
+        let t186 = t183 - t185;
+        let t187 = t182 * t184;
+        let t188 = t172 * t181;
+        let t189 = s_j4 * t178 - c_j4 * t171;
+        let t190 = s_j4 * t171 + c_j4 * t178;
+        let t191 = c_j4 * t174;
+        let t192 = s_j4 * 0.29826;
+        let t193 = t191 - t192;
+        let t194 = s_j4 * t174 + c_j4 * 0.29826;
+        let t195 = c_j4 * t176;
+        let t196 = s_j4 * t176;
+        let t197 = c_j4 * t175;
+        let t198 = s_j4 * t175;
+        let t199 = c_j4 * t172 + s_j4 * 1.24501283;
+        let t200 = c_j4 * 1.24501283 - s_j4 * t172;
+        let mass_1_2 = -t194;
 
         // link 3 (j3): composite inertia
-        let t207 = t180 - 27.49911;
-        let t208 = t198 - t197;
-        let t209 = t207 + q[2] * 6.47;
-        let t210 = q[2] * t207 + q[2] * t209;
-        let t211 = t191 + t210;
-        let t212 = t192 + t210;
-        let t213 = q[2] * t199;
-        let t214 = t196 + q[2] * t200;
-        let mass_1_4 = t205 + q[2] * t204;
-        let t215 = t211 + t212;
-        let t216 = t215 * 0.5 - (t211 - t212) * 0.5;
-        let t217 = t215 - t216;
-        let mass_1_3 = t213 - t195;
-        let mass_1_5 = -t201;
-        let t218 = mass_3_3 + t217;
-        let t219 = t218 * 0.5 - (t217 - mass_3_3) * 0.5;
-        let t220 = t218 - t219;
-        let t221 = t208 + 0.8650389999999999;
-        let t222 = t208 * 0.13369999999999999 + t221 * 0.13369999999999999;
-        let t223 = t216 + t222;
-        let t224 = t219 + t222;
-        let t225 = t194 - t193 - t200 * 0.13369999999999999;
-        let t226 = t195 - t213 + t209 * 0.13369999999999999;
-        let t227 = t206 + q[2] * t203 - s_j5 * 0.10621529099999999;
-        let t228 = t178 + t204 * 0.13369999999999999;
-        let t229 = t199 * 0.13369999999999999 - mass_3_3;
+        let t201 = t175 - 27.49911;
+        let t202 = t192 - t191;
+        let t203 = t201 + q[2] * 6.47;
+        let t204 = q[2] * t201 + q[2] * t203;
+        let t205 = t185 + t204;
+        let t206 = t186 + t204;
+        let t207 = q[2] * t193;
+        let t208 = t189 - t207;
+        let t209 = t190 + q[2] * t194;
+        let mass_1_4 = t199 + q[2] * t198;
+        let t210 = t200 + q[2] * t197;
+        let t211 = t205 + t206;
+        let t212 = t211 * 0.5 - (t205 - t206) * 0.5;
+        let t213 = t211 - t212;
+        let t214 = t188 - t187;
+        let mass_1_3 = t207 - t189;
+        let mass_1_5 = -t195;
 
         // link 2 (j2): composite inertia
-        let t230 = t223 + 179.16832936999998;
-        let mass_1_1 = t220 + 179.18432936999997;
-        let t231 = t224 + t230;
-        let t232 = t231
-            - (t231 * 0.5
-                + (jacobian_2_2 * jacobian_2_2 - s_j2 * s_j2) * ((t230 - t224) * 0.5)
-                - t214 * (s_j2 * jacobian_2_2 * 2.0));
-        let t233 = mass_1_1 + t232;
-        let t234 = t233 - (t233 * 0.5 - (t232 - mass_1_1) * 0.5);
-        let mass_0_1 = -(s_j2 * t225 + jacobian_2_2 * t226);
-        let mass_0_5 = jacobian_2_2 * mass_3_5 - s_j2 * t202;
-        let mass_0_4 = -(s_j2 * t227 + jacobian_2_2 * t228);
-        let mass_0_3 = s_j2 * t214 - jacobian_2_2 * t229;
-        let mass_0_2 = -(s_j2 * t221);
+        let t215 = t213 + 179.18432937;
+        let t216 = mass_3_3 + t215;
+        let t217 = t216 * 0.5 - (t215 - mass_3_3) * 0.5;
+        let mass_1_1 = t216 - t217;
+        let t218 = t202 + 0.8650389999999999;
+        let t219 = t202 * 0.13369999999999999 + t218 * 0.13369999999999999;
+        let t220 = t212 + 179.16832937 + t219;
+        let t221 = t217 + t219;
+        let t222 = t220 + t221;
+        let t223 = t222
+            - (t222 * 0.5
+                + (jacobian_2_2 * jacobian_2_2 - s_j2 * s_j2) * ((t220 - t221) * 0.5)
+                - t209 * (s_j2 * jacobian_2_2 * 2.0));
+        let t224 = s_j2 * (t214 - t194 * 0.13369999999999999)
+            + jacobian_2_2 * (t208 + t203 * 0.13369999999999999);
+        let t225 = s_j2 * t196;
+        let t226 = jacobian_2_2 * mass_3_5;
+        let t227 = s_j2 * (t210 - s_j5 * 0.10621529099999999)
+            + jacobian_2_2 * (t173 + t198 * 0.13369999999999999);
+        let t228 = s_j2 * t209;
+        let t229 = jacobian_2_2 * (t180 - t179 + t193 * 0.13369999999999999);
+        let t230 = s_j2 * t218;
 
         // link 1 (j1): composite inertia
-        let mass_0_0 = t234 + 4.532533222500001;
+        let t231 = t223 + 4.5325332225;
+        let t232 = mass_1_1 + t231;
+        let mass_0_0 = t232 - (t232 * 0.5 - (t231 - mass_1_1) * 0.5);
+        let mass_0_1 = -t224;
+        let mass_0_5 = t226 - t225;
+        let mass_0_4 = -t227;
+        let mass_0_3 = t228 - t229;
+        let mass_0_2 = -t230;
         Unified {
             pose: Pose {
                 rotation: Matrix3::new(
@@ -1142,7 +1129,7 @@ pub mod stanford {
                     [mass_0_1, mass_1_1, mass_1_2, mass_1_3, mass_1_4, mass_1_5],
                     [mass_0_2, mass_1_2, 6.47, 0.0, mass_2_4, 0.0],
                     [mass_0_3, mass_1_3, 0.0, mass_3_3, mass_3_4, mass_3_5],
-                    [mass_0_4, mass_1_4, mass_2_4, mass_3_4, 1.2450128299999998, 0.0],
+                    [mass_0_4, mass_1_4, mass_2_4, mass_3_4, 1.24501283, 0.0],
                     [mass_0_5, mass_1_5, 0.0, mass_3_5, 0.0, 0.0003],
                 ]),
             ),
