@@ -176,8 +176,8 @@ impl Scalar for Sample {
 /// its tail), then the Taylor series to `r^17` and `r^18` (remainder below
 /// 1e-19 for `|r| <= pi/4`), the quadrant chosen by `k mod 4`.
 fn sin_cos(x: f64) -> (f64, f64) {
-    const PIO2_1: f64 = 1.570_796_326_734_125_614_17; // 0x3FF921FB54400000
-    const PIO2_1T: f64 = 6.077_100_506_506_192_249_32e-11;
+    const PIO2_1: f64 = f64::from_bits(0x3FF9_21FB_5440_0000); // 1.57079632673412561417
+    const PIO2_1T: f64 = f64::from_bits(0x3DD0_B461_1A62_6331); // 6.07710050650619224932e-11
     let k = (x * std::f64::consts::FRAC_2_PI).round();
     let r = (x - k * PIO2_1) - k * PIO2_1T;
     let z = r * r;
