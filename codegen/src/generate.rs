@@ -444,13 +444,7 @@ fn record_variant(
 
 /// Numeric inertial parameters as literals.
 fn as_literals(base: &[OriginInertia<f64>]) -> Vec<OriginInertia<Expr>> {
-    base.iter()
-        .map(|p| OriginInertia {
-            mass: Expr::constant(p.mass),
-            first_moment: Vec3::constant(p.first_moment.to_array()),
-            inertia: crate::spatial::Mat3::constant_rows(p.inertia.rows()),
-        })
-        .collect()
+    base.iter().map(|p| p.map(Expr::constant)).collect()
 }
 
 /// The counts of Luh's inverse dynamics without a tip wrench in `robot`'s frames
@@ -501,8 +495,6 @@ pub fn record_function(robot: &FramedRobot, mode: ParamMode, f: Function) -> Rec
             Id_::Luh(luh::Form::ALL[3]),
         ),
     ];
-    // In folded mode every inertial number is known, so the recursion may run
-    // on the regrouped parameters instead (same torques, more zeros).
     let dynamics = matches!(
         f,
         Function::InverseDynamics | Function::InverseDynamicsWithoutWrench | Function::MassMatrix | Function::Unified

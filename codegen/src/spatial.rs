@@ -37,6 +37,11 @@ impl<S: Scalar> Vec3<S> {
         Vec3::new(S::constant(v[0]), S::constant(v[1]), S::constant(v[2]))
     }
 
+    /// Each component mapped through `f` (into another scalar).
+    pub fn map<T: Scalar>(self, f: impl Fn(S) -> T) -> Vec3<T> {
+        Vec3::new(f(self.x), f(self.y), f(self.z))
+    }
+
     /// The unit vector along `axis`.
     pub fn unit(axis: Axis) -> Self {
         let mut v = Vec3::zero();
@@ -128,6 +133,13 @@ impl<S: Scalar> Mat3<S> {
     pub fn identity() -> Self {
         Mat3 {
             cols: [Vec3::unit(Axis::X), Vec3::unit(Axis::Y), Vec3::unit(Axis::Z)],
+        }
+    }
+
+    /// Each entry mapped through `f` (into another scalar).
+    pub fn map<T: Scalar>(&self, f: impl Fn(S) -> T) -> Mat3<T> {
+        Mat3 {
+            cols: self.cols.map(|c| c.map(&f)),
         }
     }
 

@@ -54,6 +54,15 @@ pub struct OriginInertia<S> {
 }
 
 impl<S: Scalar> OriginInertia<S> {
+    /// Each parameter mapped through `f` (into another scalar).
+    pub fn map<T: Scalar>(&self, f: impl Fn(S) -> T) -> OriginInertia<T> {
+        OriginInertia {
+            mass: f(self.mass),
+            first_moment: self.first_moment.map(&f),
+            inertia: self.inertia.map(&f),
+        }
+    }
+
     /// The parameters of `link` (mass, centre of mass, inertia about the centre
     /// of mass) about its frame origin: `h = m c`, `I_o = I_c + m (|c|^2 E - c c^T)`,
     /// written as `I_aa + h_b c_b + h_c c_c` and `I_ab - h_a c_b`.
@@ -237,18 +246,7 @@ pub fn regrouped(model: &Model<f64>) -> Option<Vec<OriginInertia<f64>>> {
     };
     let as_params = |phi: &[f64]| -> Vec<OriginInertia<Sample>> {
         phi.chunks(PER_LINK)
-            .map(|a| {
-                let p = OriginInertia::from_array(a);
-                OriginInertia {
-                    mass: Sample(p.mass),
-                    first_moment: Vec3::new(
-                        Sample(p.first_moment.x),
-                        Sample(p.first_moment.y),
-                        Sample(p.first_moment.z),
-                    ),
-                    inertia: Mat3::from_rows(p.inertia.rows().map(|r| r.map(Sample))),
-                }
-            })
+            .map(|a| OriginInertia::from_array(a).map(Sample))
             .collect()
     };
     let torques = |params: &[OriginInertia<Sample>], [q, qd, qdd]: &[Vec<Sample>; 3]| -> Vec<f64> {

@@ -241,7 +241,6 @@ impl<S: Scalar> Model<S> {
     /// The same model with every constant mapped through `f` (to run a
     /// recursion in another scalar on numbers already cast).
     pub fn map<T: Scalar>(&self, f: impl Fn(S) -> T + Copy) -> Model<T> {
-        let v = |v: Vec3<S>| Vec3::new(f(v.x), f(v.y), f(v.z));
         let steps = |steps: &[ModelStep<S>]| -> Vec<ModelStep<T>> {
             steps
                 .iter()
@@ -251,7 +250,7 @@ impl<S: Scalar> Model<S> {
                         cos: f(r.cos),
                         sin: f(r.sin),
                     }),
-                    ModelStep::Translate(p) => ModelStep::Translate(v(p)),
+                    ModelStep::Translate(p) => ModelStep::Translate(p.map(f)),
                     ModelStep::Joint => ModelStep::Joint,
                 })
                 .collect()
@@ -267,13 +266,13 @@ impl<S: Scalar> Model<S> {
                     offset: f(l.offset),
                     steps: steps(&l.steps),
                     mass: f(l.mass),
-                    com: v(l.com),
-                    inertia: Mat3::from_rows(l.inertia.rows().map(|r| r.map(f))),
+                    com: l.com.map(f),
+                    inertia: l.inertia.map(f),
                     viscous: f(l.viscous),
                 })
                 .collect(),
             tool: steps(&self.tool),
-            gravity: v(self.gravity),
+            gravity: self.gravity.map(f),
         }
     }
 }
