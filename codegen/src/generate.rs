@@ -471,8 +471,40 @@ pub fn luh_without_wrench_in_form(robot: &FramedRobot, mode: ParamMode, form: lu
     OpCounts::of(&graph, &ids)
 }
 
+/// The robot's regrouped inertial parameters where `mode` may use them:
+/// folded mode knows every inertial number and gravity, so the recursions may
+/// also run on them (same torques and M, more zeros). `None` in the other
+/// modes, or where the regrouping declines (its closing check fails).
+pub fn regrouped_parameters(robot: &FramedRobot, mode: ParamMode) -> Option<Vec<OriginInertia<f64>>> {
+    match mode {
+        ParamMode::Folded => regrouped(&Model::numeric(robot)),
+        _ => None,
+    }
+}
+
 /// Records `f` for `robot` in `mode`, keeping the cheapest correct variant.
 pub fn record_function(robot: &FramedRobot, mode: ParamMode, f: Function) -> Recorded {
+    let dynamics = matches!(
+        f,
+        Function::InverseDynamics | Function::InverseDynamicsWithoutWrench | Function::MassMatrix | Function::Unified
+    );
+    let base = if dynamics {
+        regrouped_parameters(robot, mode)
+    } else {
+        None
+    };
+    record_function_on(robot, mode, f, base.as_deref())
+}
+
+/// As [`record_function`], with the robot's [`regrouped_parameters`] already
+/// computed (once for all the functions of a module); with `base`, the
+/// inverse dynamics and M are also recorded on them.
+pub fn record_function_on(
+    robot: &FramedRobot,
+    mode: ParamMode,
+    f: Function,
+    base: Option<&[OriginInertia<f64>]>,
+) -> Recorded {
     const ID: [(&str, Id_); 5] = [
         (
             "the thesis's unified algorithm in base coordinates (7.40)-(7.61)",
@@ -495,17 +527,6 @@ pub fn record_function(robot: &FramedRobot, mode: ParamMode, f: Function) -> Rec
             Id_::Luh(luh::Form::ALL[3]),
         ),
     ];
-    let dynamics = matches!(
-        f,
-        Function::InverseDynamics | Function::InverseDynamicsWithoutWrench | Function::MassMatrix | Function::Unified
-    );
-    // Folded mode knows every inertial number and gravity, so the recursions
-    // may also run on the regrouped parameters (same torques and M, more zeros),
-    // unless the regrouping declines (its closing check fails).
-    let base: Option<Vec<OriginInertia<f64>>> = match mode {
-        ParamMode::Folded if dynamics => regrouped(&Model::numeric(robot)),
-        _ => None,
-    };
     const ON_BASE: &str = "in link coordinates on regrouped (base) inertial parameters";
     let regrouped_ids: Vec<(String, Id_)> = ID
         .iter()
@@ -589,7 +610,7 @@ pub fn record_function(robot: &FramedRobot, mode: ParamMode, f: Function) -> Rec
     let mut tried = Vec::new();
     for v in &variants {
         let name = v.name.clone();
-        let (graph, outputs) = record_variant(robot, mode, f, v, &base);
+        let (graph, outputs) = record_variant(robot, mode, f, v, base);
         let ids: Vec<Id> = outputs.iter().map(|o| o.1).collect();
         let counts = OpCounts::of(&graph, &ids);
         tried.push((name.clone(), counts));
@@ -619,7 +640,7 @@ pub fn record_function(robot: &FramedRobot, mode: ParamMode, f: Function) -> Rec
                 frame: Some(j),
                 ..v.clone()
             };
-            let (graph, outputs) = record_variant(robot, mode, f, &w, &base);
+            let (graph, outputs) = record_variant(robot, mode, f, &w, base);
             let ids: Vec<Id> = outputs.iter().map(|o| o.1).collect();
             let counts = OpCounts::of(&graph, &ids);
             tried.push((w.name.clone(), counts));

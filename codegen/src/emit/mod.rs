@@ -15,7 +15,7 @@ use crate::algorithms::Quantity;
 use crate::count::OpCounts;
 use crate::frames::FramedRobot;
 use crate::frames::choose::{self, Candidate, FrameChoice};
-use crate::generate::{Function, ParamMode, Recorded, record_function};
+use crate::generate::{Function, ParamMode, Recorded, record_function_on, regrouped_parameters};
 use crate::model::Robot;
 use crate::symbolic::InputKind;
 
@@ -115,9 +115,10 @@ pub fn module_in_frames(robot: &Robot, candidate: &Candidate, options: &Options)
 
 /// Every function of the API, recorded.
 pub fn record_all(framed: &FramedRobot, mode: ParamMode) -> Vec<Recorded> {
+    let base = regrouped_parameters(framed, mode);
     Function::ALL
         .iter()
-        .map(|&f| record_function(framed, mode, f))
+        .map(|&f| record_function_on(framed, mode, f, base.as_deref()))
         .collect()
 }
 
