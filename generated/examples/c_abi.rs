@@ -1,0 +1,131 @@
+//! A C ABI over the generated PUMA 560 `inverse_dynamics` and the generic Luh
+//! recursion, so that programs in other languages can time them side by side
+//! with their own code in one process (`generated/pinocchio/run.sh` links it
+//! with Pinocchio's RNEA and a hand-written C++ recursion).
+//!
+//! Built as a static library:
+//! `cargo build --release -p symdyn-generated --example c_abi` gives
+//! `target/release/examples/libc_abi.a`. The declarations for C and C++ are in
+//! `generated/pinocchio/symdyn_puma560.h`.
+
+use std::sync::OnceLock;
+
+use symdyn::algorithms::{Model, Wrench, luh};
+use symdyn::model::{Convention, JointKind};
+use symdyn::{FramedRobot, Robot};
+use symdyn_generated::folded::puma560 as folded;
+
+/// Values per joint written by [`symdyn_puma560_links`].
+pub const LINK_VALUES: usize = 17;
+
+const PUMA560: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/puma560.yaml");
+
+fn robot() -> Option<&'static Robot> {
+    static ROBOT: OnceLock<Option<Robot>> = OnceLock::new();
+    ROBOT.get_or_init(|| Robot::from_yaml_file(PUMA560).ok()).as_ref()
+}
+
+fn model() -> Option<&'static Model<f64>> {
+    static MODEL: OnceLock<Option<Model<f64>>> = OnceLock::new();
+    MODEL
+        .get_or_init(|| robot().map(|r| Model::numeric(&FramedRobot::as_written(r))))
+        .as_ref()
+}
+
+/// Writes robots/puma560.yaml's joints into `out[0 .. 6 * LINK_VALUES]`, joint by
+/// joint: `a, cos alpha, sin alpha, d, mass, com (3), inertia about the com
+/// (3 x 3, row by row)`, in SI units and in standard D-H link frames. Returns 0;
+/// 1 if the file cannot be read, 2 if the robot is not six revolute joints in
+/// standard D-H with zero joint offsets, an identity base and the gravity
+/// `[0, 0, -9.81]` (what the C++ programs assume).
+///
+/// # Safety
+/// `out` must be valid for writing `6 * LINK_VALUES` doubles.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn symdyn_puma560_links(out: *mut f64) -> i32 {
+    let Some(robot) = robot() else { return 1 };
+    let plain = robot.convention == Convention::Standard
+        && robot.joints.len() == 6
+        && robot.gravity == [0.0, 0.0, -9.81]
+        && robot.base.xyz == [0.0; 3]
+        && robot.base.rpy.iter().all(|a| a.rad == 0.0)
+        && robot
+            .joints
+            .iter()
+            .all(|j| j.kind == JointKind::Revolute && j.theta.rad == 0.0);
+    if !plain {
+        return 2;
+    }
+    // SAFETY: the caller provides 6 * LINK_VALUES writable doubles.
+    let out = unsafe { std::slice::from_raw_parts_mut(out, 6 * LINK_VALUES) };
+    for (j, values) in robot.joints.iter().zip(out.chunks_exact_mut(LINK_VALUES)) {
+        let l = &j.link;
+        let head = [j.a, j.alpha.cos, j.alpha.sin, j.d, l.mass, l.com[0], l.com[1], l.com[2]];
+        let inertia = l.inertia.iter().flatten();
+        for (v, x) in values.iter_mut().zip(head.iter().chain(inertia)) {
+            *v = *x;
+        }
+    }
+    0
+}
+
+/// The states and torques of one batch: `n` rows of 6 doubles each.
+///
+/// # Safety
+/// Each input pointer must be valid for reading, and `tau` for writing, `6 * n`
+/// doubles; `tau` must not overlap the inputs.
+unsafe fn rows<'a>(n: usize, inputs: [*const f64; 4], tau: *mut f64) -> ([&'a [[f64; 6]]; 4], &'a mut [[f64; 6]]) {
+    // SAFETY: as the caller promises; [f64; 6] has the alignment of f64.
+    unsafe {
+        (
+            inputs.map(|p| std::slice::from_raw_parts(p.cast::<[f64; 6]>(), n)),
+            std::slice::from_raw_parts_mut(tau.cast::<[f64; 6]>(), n),
+        )
+    }
+}
+
+/// `tau[k] = inverse_dynamics(q[k], qd[k], qdd[k], wrench[k])` for `k < n` by the
+/// generated code (folded parameters, optimal frames). Rows of 6 doubles.
+///
+/// # Safety
+/// As for [`rows`].
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn symdyn_puma560_inverse_dynamics(
+    n: usize,
+    q: *const f64,
+    qd: *const f64,
+    qdd: *const f64,
+    wrench: *const f64,
+    tau: *mut f64,
+) {
+    // SAFETY: forwarded from the caller.
+    let ([q, qd, qdd, w], tau) = unsafe { rows(n, [q, qd, qdd, wrench], tau) };
+    for k in 0..n {
+        tau[k] = folded::inverse_dynamics(&q[k], &qd[k], &qdd[k], &w[k]).into();
+    }
+}
+
+/// As [`symdyn_puma560_inverse_dynamics`], by the generic Luh recursion on
+/// `f64` (robots/puma560.yaml in its own frames). Returns 0; 1 if the file
+/// cannot be read.
+///
+/// # Safety
+/// As for [`rows`].
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn symdyn_puma560_generic_luh(
+    n: usize,
+    q: *const f64,
+    qd: *const f64,
+    qdd: *const f64,
+    wrench: *const f64,
+    tau: *mut f64,
+) -> i32 {
+    let Some(model) = model() else { return 1 };
+    // SAFETY: forwarded from the caller.
+    let ([q, qd, qdd, w], tau) = unsafe { rows(n, [q, qd, qdd, wrench], tau) };
+    for k in 0..n {
+        let t = luh::inverse_dynamics(model, &q[k], &qd[k], &qdd[k], Some(&Wrench::from_array(w[k])));
+        tau[k].copy_from_slice(&t);
+    }
+    0
+}
