@@ -15,8 +15,14 @@ use symdyn::model::{Convention, JointKind};
 use symdyn::{FramedRobot, Robot};
 use symdyn_generated::folded::puma560 as folded;
 
-/// Values per joint written by [`symdyn_puma560_links`].
+/// Values per joint written by [`symdyn_puma560_links`]: 8 + a 3 x 3 inertia.
 pub const LINK_VALUES: usize = 17;
+
+/// [`LINK_VALUES`], for callers to check their copy of it against.
+#[unsafe(no_mangle)]
+pub extern "C" fn symdyn_link_values() -> usize {
+    LINK_VALUES
+}
 
 const PUMA560: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/puma560.yaml");
 
@@ -35,12 +41,15 @@ fn model() -> Option<&'static Model<f64>> {
 /// Writes robots/puma560.yaml's joints into `out[0 .. 6 * LINK_VALUES]`, joint by
 /// joint: `a, cos alpha, sin alpha, d, mass, com (3), inertia about the com
 /// (3 x 3, row by row)`, in SI units and in standard D-H link frames. Returns 0;
-/// 1 if the file cannot be read, 2 if the robot is not six revolute joints in
-/// standard D-H with zero joint offsets, an identity base and the gravity
-/// `[0, 0, -9.81]` (what the C++ programs assume).
+/// 1 if the file cannot be read, 2 if the robot is not what the C++ programs
+/// model: six revolute joints in standard D-H with zero joint offsets and no
+/// viscous friction, an identity base and the gravity `[0, 0, -9.81]` (nothing
+/// is written then).
 ///
 /// # Safety
-/// `out` must be valid for writing `6 * LINK_VALUES` doubles.
+/// `out` must be non-null, aligned for `f64` and valid for writing
+/// `6 * LINK_VALUES` doubles (it may be uninitialised), and nothing else may
+/// access them during the call.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn symdyn_puma560_links(out: *mut f64) -> i32 {
     let Some(robot) = robot() else { return 1 };
@@ -52,19 +61,19 @@ pub unsafe extern "C" fn symdyn_puma560_links(out: *mut f64) -> i32 {
         && robot
             .joints
             .iter()
-            .all(|j| j.kind == JointKind::Revolute && j.theta.rad == 0.0);
+            .all(|j| j.kind == JointKind::Revolute && j.theta.rad == 0.0 && j.viscous == 0.0);
     if !plain {
         return 2;
     }
-    // SAFETY: the caller provides 6 * LINK_VALUES writable doubles.
-    let out = unsafe { std::slice::from_raw_parts_mut(out, 6 * LINK_VALUES) };
-    for (j, values) in robot.joints.iter().zip(out.chunks_exact_mut(LINK_VALUES)) {
+    let values = robot.joints.iter().flat_map(|j| {
         let l = &j.link;
         let head = [j.a, j.alpha.cos, j.alpha.sin, j.d, l.mass, l.com[0], l.com[1], l.com[2]];
-        let inertia = l.inertia.iter().flatten();
-        for (v, x) in values.iter_mut().zip(head.iter().chain(inertia)) {
-            *v = *x;
-        }
+        head.into_iter().chain(l.inertia.into_iter().flatten())
+    });
+    for (i, v) in values.enumerate().take(6 * LINK_VALUES) {
+        // SAFETY: i < 6 * LINK_VALUES, which the caller provides for writing;
+        // `write` does not read the (possibly uninitialised) old value.
+        unsafe { out.add(i).write(v) };
     }
     0
 }
@@ -72,8 +81,10 @@ pub unsafe extern "C" fn symdyn_puma560_links(out: *mut f64) -> i32 {
 /// The states and torques of one batch: `n` rows of 6 doubles each.
 ///
 /// # Safety
-/// Each input pointer must be valid for reading, and `tau` for writing, `6 * n`
-/// doubles; `tau` must not overlap the inputs.
+/// `n > 0`; each pointer non-null and aligned for `f64`; each input valid for
+/// reading and `tau` for writing `6 * n` initialised doubles; `tau` overlapping
+/// no input; nothing else writing to any of them (or reading `tau`) during the
+/// call.
 unsafe fn rows<'a>(n: usize, inputs: [*const f64; 4], tau: *mut f64) -> ([&'a [[f64; 6]]; 4], &'a mut [[f64; 6]]) {
     // SAFETY: as the caller promises; [f64; 6] has the alignment of f64.
     unsafe {
@@ -85,10 +96,11 @@ unsafe fn rows<'a>(n: usize, inputs: [*const f64; 4], tau: *mut f64) -> ([&'a [[
 }
 
 /// `tau[k] = inverse_dynamics(q[k], qd[k], qdd[k], wrench[k])` for `k < n` by the
-/// generated code (folded parameters, optimal frames). Rows of 6 doubles.
+/// generated code (folded parameters, optimal frames). Rows of 6 doubles; nothing
+/// is read or written if `n == 0`.
 ///
 /// # Safety
-/// As for [`rows`].
+/// For `n > 0`, as for [`rows`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn symdyn_puma560_inverse_dynamics(
     n: usize,
@@ -98,7 +110,10 @@ pub unsafe extern "C" fn symdyn_puma560_inverse_dynamics(
     wrench: *const f64,
     tau: *mut f64,
 ) {
-    // SAFETY: forwarded from the caller.
+    if n == 0 {
+        return;
+    }
+    // SAFETY: forwarded from the caller, n > 0.
     let ([q, qd, qdd, w], tau) = unsafe { rows(n, [q, qd, qdd, wrench], tau) };
     for k in 0..n {
         tau[k] = folded::inverse_dynamics(&q[k], &qd[k], &qdd[k], &w[k]).into();
@@ -107,10 +122,10 @@ pub unsafe extern "C" fn symdyn_puma560_inverse_dynamics(
 
 /// As [`symdyn_puma560_inverse_dynamics`], by the generic Luh recursion on
 /// `f64` (robots/puma560.yaml in its own frames). Returns 0; 1 if the file
-/// cannot be read.
+/// cannot be read (then nothing is written).
 ///
 /// # Safety
-/// As for [`rows`].
+/// For `n > 0`, as for [`rows`].
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn symdyn_puma560_generic_luh(
     n: usize,
@@ -121,7 +136,10 @@ pub unsafe extern "C" fn symdyn_puma560_generic_luh(
     tau: *mut f64,
 ) -> i32 {
     let Some(model) = model() else { return 1 };
-    // SAFETY: forwarded from the caller.
+    if n == 0 {
+        return 0;
+    }
+    // SAFETY: forwarded from the caller, n > 0.
     let ([q, qd, qdd, w], tau) = unsafe { rows(n, [q, qd, qdd, wrench], tau) };
     for k in 0..n {
         let t = luh::inverse_dynamics(model, &q[k], &qd[k], &qdd[k], Some(&Wrench::from_array(w[k])));

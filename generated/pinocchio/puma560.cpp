@@ -2,8 +2,9 @@
 // generated code and its generic Luh recursion (through the C ABI of
 // generated/examples/c_abi.rs), Pinocchio's RNEA, and a hand-written C++
 // recursion (Luh, Walker and Paul, in link coordinates). All four get the same
-// 1,000 random states (zero tip wrench: Pinocchio's rnea takes none) and must
-// agree to 1e-9 before anything is timed. Built and run by run.sh beside this.
+// 1,000 random states with zero tip wrench (Pinocchio's rnea takes external
+// forces per joint in local frames, symdyn a world-frame tool wrench; zero is
+// the same for both) and must agree to 1e-9 before anything is timed. Built and run by run.sh beside this.
 //
 // Usage: puma560 [ROUNDS]   (default 400 rounds after 40 warm-up rounds)
 
@@ -143,6 +144,15 @@ double median(std::vector<double> v) {
 
 int main(int argc, char **argv) {
   const int rounds = argc > 1 ? std::atoi(argv[1]) : 400;
+  if (rounds < 1) {
+    std::fprintf(stderr, "ROUNDS: a positive number of rounds, not '%s'\n", argv[1]);
+    return 2;
+  }
+  if (symdyn_link_values() != SYMDYN_LINK_VALUES) {
+    std::fprintf(stderr, "symdyn_puma560.h and libc_abi.a disagree on the values per joint (%d, %zu)\n",
+                 static_cast<int>(SYMDYN_LINK_VALUES), symdyn_link_values());
+    return 1;
+  }
   std::array<double, kDof * SYMDYN_LINK_VALUES> raw;
   if (int status = symdyn_puma560_links(raw.data())) {
     std::fprintf(stderr, "symdyn_puma560_links failed (%d): robots/puma560.yaml unreadable or not plain D-H\n", status);
@@ -174,7 +184,12 @@ int main(int argc, char **argv) {
       {"symdyn generated inverse_dynamics",
        [&] { symdyn_puma560_inverse_dynamics(kStates, q[0].data(), qd[0].data(), qdd[0].data(), wrench[0].data(), tau[0].data()); }},
       {"symdyn generic Luh recursion",
-       [&] { symdyn_puma560_generic_luh(kStates, q[0].data(), qd[0].data(), qdd[0].data(), wrench[0].data(), tau[0].data()); }},
+       [&] {
+         if (symdyn_puma560_generic_luh(kStates, q[0].data(), qd[0].data(), qdd[0].data(), wrench[0].data(), tau[0].data())) {
+           std::fprintf(stderr, "symdyn_puma560_generic_luh: robots/puma560.yaml unreadable\n");
+           std::exit(1);
+         }
+       }},
       {"Pinocchio 4.1.0 rnea",
        [&] {
          for (size_t k = 0; k < kStates; ++k) {
@@ -191,21 +206,39 @@ int main(int argc, char **argv) {
        }},
   };
 
-  // Agreement first: every code against the generated one, 1e-9 of the largest torque.
-  codes[0].second();
+  // Agreement first: every code against the generated one, 1e-9 of the largest
+  // torque. tau is filled with NaN before each code, so a code that writes
+  // nothing, or writes NaN or infinity, fails.
+  auto run_fresh = [&](size_t c) {
+    for (Row &r : tau) r.fill(std::nan(""));
+    codes[c].second();
+  };
+  run_fresh(0);
   const std::vector<Row> reference = tau;
   double largest = 0;
+  bool finite = true;
   for (const Row &r : reference)
-    for (double v : r) largest = std::max(largest, std::fabs(v));
+    for (double v : r) {
+      finite = finite && std::isfinite(v);
+      largest = std::max(largest, std::fabs(v));
+    }
+  if (!finite || !(largest > 0)) {
+    std::fprintf(stderr, "the generated code gave a non-finite or all-zero torque\n");
+    return 1;
+  }
   std::printf("agreement with the generated code on %zu states (largest torque %.3g N m):\n", kStates, largest);
   bool agree = true;
   for (size_t c = 1; c < codes.size(); ++c) {
-    codes[c].second();
+    run_fresh(c);
     double worst = 0;
     for (size_t k = 0; k < kStates; ++k)
-      for (int i = 0; i < kDof; ++i) worst = std::max(worst, std::fabs(tau[k][i] - reference[k][i]));
+      for (int i = 0; i < kDof; ++i) {
+        const double e = std::fabs(tau[k][i] - reference[k][i]);
+        worst = std::isnan(e) ? e : std::max(worst, e);  // NaN sticks
+        if (std::isnan(worst)) break;
+      }
     std::printf("  %s: largest difference %.2e N m (%.1e of the largest torque)\n", codes[c].first, worst, worst / largest);
-    agree = agree && worst <= 1e-9 * largest;
+    agree = agree && worst <= 1e-9 * largest;  // false for NaN
   }
   if (!agree) {
     std::fprintf(stderr, "the codes disagree by more than 1e-9 of the largest torque\n");
