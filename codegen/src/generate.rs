@@ -439,7 +439,24 @@ fn record_variant(
         }
         out
     });
-    (graph, outputs)
+    factor_if_cheaper(graph, outputs)
+}
+
+/// The graph with its sums factored ([`crate::symbolic::factor`]) where that is
+/// cheaper, else as recorded.
+fn factor_if_cheaper(graph: Graph, outputs: Vec<(String, Id)>) -> (Graph, Vec<(String, Id)>) {
+    let ids: Vec<Id> = outputs.iter().map(|o| o.1).collect();
+    let (factored, new_ids) = crate::symbolic::factor::factored(&graph, &ids);
+    if OpCounts::of(&factored, &new_ids).cost_key() < OpCounts::of(&graph, &ids).cost_key() {
+        let outputs = outputs
+            .into_iter()
+            .zip(new_ids)
+            .map(|((label, _), id)| (label, id))
+            .collect();
+        (factored, outputs)
+    } else {
+        (graph, outputs)
+    }
 }
 
 /// Numeric inertial parameters as literals.

@@ -137,3 +137,41 @@ fn like_terms_and_constant_offsets_are_collected() {
     rule("(+ 2 (- q0 0.5))", "(+ q0 1.5)");
     rule("(- (* q0 2) (* q0 2))", "0");
 }
+
+fn factors(input: &str, expected: &str) {
+    assert_eq!(symdyn::symbolic::sexpr::factor(input), expected, "{input}");
+}
+
+#[test]
+fn sums_are_factored_by_a_common_constant() {
+    factors("(+ (* q0 3) (* q1 3))", "(* (+ q0 q1) 3)");
+    factors("(- (+ (* q0 3) q2) (* q1 3))", "(+ q2 (* (- q0 q1) 3))");
+    factors(
+        "(+ (+ (* q0 3) (* q2 5)) (+ (* q1 3) (* q3 5)))",
+        "(+ (* (+ q0 q1) 3) (* (+ q2 q3) 5))",
+    );
+    factors("(- (neg (* q0 3)) (* q1 3))", "(neg (* (+ q0 q1) 3))");
+    factors("(- q2 (+ (* q0 3) (* q1 3)))", "(- q2 (* (+ q0 q1) 3))");
+    // different constants, or one product: nothing to factor
+    factors("(+ (* q0 3) (* q1 2))", "(+ (* q0 3) (* q1 2))");
+    factors("(+ (* q0 3) q1)", "(+ (* q0 3) q1)");
+}
+
+#[test]
+fn factoring_keeps_shared_products_and_reuses_existing_sums() {
+    let mut g = Graph::new();
+    let sum = parse(&mut g, "(+ (* q0 3) (* q1 3))").unwrap();
+    let product = parse(&mut g, "(* q1 3)").unwrap();
+    let (f, ids) = symdyn::symbolic::factor::factored(&g, &[sum, product]);
+    // q1 * 3 is needed anyway: factoring it out would add a multiplication
+    assert_eq!(to_sexpr(&f, ids[0]), "(+ (* q0 3) (* q1 3))");
+
+    let mut g = Graph::new();
+    let difference = parse(&mut g, "(- q0 q1)").unwrap();
+    let sum = parse(&mut g, "(- (* q0 3) (* q1 3))").unwrap();
+    assert_eq!(OpCounts::of(&g, &[difference, sum]).mul, 2);
+    let (f, ids) = symdyn::symbolic::factor::factored(&g, &[difference, sum]);
+    assert_eq!(to_sexpr(&f, ids[1]), "(* (- q0 q1) 3)");
+    let c = OpCounts::of(&f, &ids);
+    assert_eq!((c.mul, c.add), (1, 1), "the existing q0 - q1 is shared");
+}

@@ -15,7 +15,7 @@
 //! The floor is a model, not a proof: it takes the sines and cosines as not
 //! overlapping the arithmetic (out-of-order execution can overlap them a
 //! little across states) and the 1:1 mixed rate for the function's own mix
-//! (243 : 184 for the PUMA 560; the rates measured here fit two ports for each
+//! (about 4 : 3 for the PUMA 560; the rates measured here fit two ports for each
 //! kind and three in all, on which any mix between 1:2 and 2:1 runs at the
 //! mixed rate).
 //!

@@ -7,6 +7,7 @@
 //! (see [`graph`]), shares equal subexpressions, and is then pruned to the
 //! requested outputs, counted and emitted.
 
+pub mod factor;
 pub mod graph;
 pub mod node;
 pub mod sexpr;

@@ -87,3 +87,11 @@ pub fn simplify(text: &str) -> String {
     let id = parse(&mut g, text).unwrap_or_else(|e| panic!("{text}: {e}"));
     to_sexpr(&g, id)
 }
+
+/// Parses, factors the sums ([`super::factor`]) and prints back.
+pub fn factor(text: &str) -> String {
+    let mut g = Graph::new();
+    let id = parse(&mut g, text).unwrap_or_else(|e| panic!("{text}: {e}"));
+    let (f, ids) = super::factor::factored(&g, &[id]);
+    to_sexpr(&f, ids[0])
+}

@@ -58,9 +58,9 @@ pub mod puma560 {
         /// Joint-space inertia matrix M(q).
         pub mass_matrix: SMatrix<f64, DOF, DOF>,
     }
-    /// Operations of [`forward_kinematics`]: 52 mul, 24 add, 3 neg, 6 sin/cos.
+    /// Operations of [`forward_kinematics`]: 50 mul, 24 add, 3 neg, 6 sin/cos.
     pub const FORWARD_KINEMATICS_COUNTS: OpCounts = OpCounts {
-        mul: 52,
+        mul: 50,
         add: 24,
         neg: 3,
         div: 0,
@@ -94,28 +94,28 @@ pub mod puma560 {
         sqrt: 0,
         trig: 5,
     };
-    /// Operations of [`inverse_dynamics`]: 243 mul, 184 add, 0 neg, 6 sin/cos.
+    /// Operations of [`inverse_dynamics`]: 233 mul, 177 add, 0 neg, 6 sin/cos.
     pub const INVERSE_DYNAMICS_COUNTS: OpCounts = OpCounts {
-        mul: 243,
-        add: 184,
+        mul: 233,
+        add: 177,
         neg: 0,
         div: 0,
         sqrt: 0,
         trig: 6,
     };
-    /// Operations of [`mass_matrix`]: 112 mul, 100 add, 1 neg, 4 sin/cos.
+    /// Operations of [`mass_matrix`]: 109 mul, 99 add, 1 neg, 4 sin/cos.
     pub const MASS_MATRIX_COUNTS: OpCounts = OpCounts {
-        mul: 112,
-        add: 100,
+        mul: 109,
+        add: 99,
         neg: 1,
         div: 0,
         sqrt: 0,
         trig: 4,
     };
-    /// Operations of [`unified`]: 453 mul, 356 add, 16 neg, 6 sin/cos.
+    /// Operations of [`unified`]: 440 mul, 348 add, 16 neg, 6 sin/cos.
     pub const UNIFIED_COUNTS: OpCounts = OpCounts {
-        mul: 453,
-        add: 356,
+        mul: 440,
+        add: 348,
         neg: 16,
         div: 0,
         sqrt: 0,
@@ -124,7 +124,7 @@ pub mod puma560 {
     /// The pose of the tool frame in the world frame.
     ///
     /// Algorithm: (7.11)-(7.13) in two halves: base to link frame 1, link frame 1 to the tool.
-    /// Operations: 52 mul, 24 add, 3 neg, 6 sin/cos.
+    /// Operations: 50 mul, 24 add, 3 neg, 6 sin/cos.
     pub fn forward_kinematics(q: &[f64; DOF]) -> Pose {
         // sin and cos of the joint angles
         let (
@@ -145,54 +145,50 @@ pub mod puma560 {
         ) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
 
         // link 3 (elbow): frame
-        let t1 = s_shoulder * 0.4318;
-        let t2 = s_waist * 0.15005;
-        let t3 = c_waist * 0.15005;
-        let t4 = s_shoulder * c_elbow + c_shoulder * s_elbow;
-        let t5 = c_shoulder * c_elbow - s_shoulder * s_elbow;
+        let t1 = s_waist * 0.15005;
+        let t2 = c_waist * 0.15005;
+        let t3 = s_shoulder * c_elbow + c_shoulder * s_elbow;
+        let t4 = c_shoulder * c_elbow - s_shoulder * s_elbow;
 
         // link 4 (wrist_roll): frame
-        let position_z = t1 + (t4 * 0.020299999999999985 + t5 * 0.4318);
-        let t6 = t4 * c_wrist_roll;
-        let t7 = t4 * s_wrist_roll;
+        let position_z = t3 * 0.020299999999999985 + (s_shoulder + t4) * 0.4318;
+        let t5 = t3 * c_wrist_roll;
+        let t6 = t3 * s_wrist_roll;
 
         // link 5 (wrist_bend): frame
-        let t8 = t6 * c_wrist_bend + t5 * s_wrist_bend;
-        let rotation_22 = t5 * c_wrist_bend - t6 * s_wrist_bend;
+        let t7 = t5 * c_wrist_bend + t4 * s_wrist_bend;
+        let rotation_22 = t4 * c_wrist_bend - t5 * s_wrist_bend;
 
         // link 6 (wrist_swivel): frame
-        let rotation_20 = t8 * c_wrist_swivel - t7 * s_wrist_swivel;
-        let rotation_21 = -(t7 * c_wrist_swivel + t8 * s_wrist_swivel);
-
-        // link 3 (elbow): frame
-        let t9 = c_shoulder * 0.4318;
+        let rotation_20 = t7 * c_wrist_swivel - t6 * s_wrist_swivel;
+        let rotation_21 = -(t6 * c_wrist_swivel + t7 * s_wrist_swivel);
 
         // link 4 (wrist_roll): frame
-        let t10 = t9 + (t5 * 0.020299999999999985 - t4 * 0.4318);
-        let t11 = t5 * c_wrist_roll;
-        let t12 = t5 * s_wrist_roll;
+        let t8 = t4 * 0.020299999999999985 + (c_shoulder - t3) * 0.4318;
+        let t9 = t4 * c_wrist_roll;
+        let t10 = t4 * s_wrist_roll;
 
         // link 5 (wrist_bend): frame
-        let t13 = s_wrist_roll * c_wrist_bend;
-        let t14 = c_wrist_bend * t11 - t4 * s_wrist_bend;
-        let t15 = s_wrist_roll * s_wrist_bend;
-        let t16 = t4 * c_wrist_bend + s_wrist_bend * t11;
+        let t11 = s_wrist_roll * c_wrist_bend;
+        let t12 = c_wrist_bend * t9 - t3 * s_wrist_bend;
+        let t13 = s_wrist_roll * s_wrist_bend;
+        let t14 = t3 * c_wrist_bend + s_wrist_bend * t9;
 
         // link 6 (wrist_swivel): frame
-        let t17 = c_wrist_swivel * t14 - s_wrist_swivel * t12;
-        let t18 = c_wrist_swivel * t13 + c_wrist_roll * s_wrist_swivel;
-        let t19 = c_wrist_swivel * t12 + s_wrist_swivel * t14;
-        let t20 = c_wrist_roll * c_wrist_swivel - s_wrist_swivel * t13;
+        let t15 = c_wrist_swivel * t12 - s_wrist_swivel * t10;
+        let t16 = c_wrist_swivel * t11 + c_wrist_roll * s_wrist_swivel;
+        let t17 = c_wrist_swivel * t10 + s_wrist_swivel * t12;
+        let t18 = c_wrist_roll * c_wrist_swivel - s_wrist_swivel * t11;
 
         // tool pose = pose of frame 1 * tool pose in frame 1
-        let rotation_00 = c_waist * t17 - s_waist * t18;
-        let rotation_10 = s_waist * t17 + c_waist * t18;
-        let rotation_01 = -(c_waist * t19 + s_waist * t20);
-        let rotation_11 = c_waist * t20 - s_waist * t19;
-        let rotation_02 = s_waist * t15 - c_waist * t16;
-        let rotation_12 = -(s_waist * t16 + c_waist * t15);
-        let position_x = t2 + c_waist * t10;
-        let position_y = s_waist * t10 - t3;
+        let rotation_00 = c_waist * t15 - s_waist * t16;
+        let rotation_10 = s_waist * t15 + c_waist * t16;
+        let rotation_01 = -(c_waist * t17 + s_waist * t18);
+        let rotation_11 = c_waist * t18 - s_waist * t17;
+        let rotation_02 = s_waist * t13 - c_waist * t14;
+        let rotation_12 = -(s_waist * t14 + c_waist * t13);
+        let position_x = t1 + c_waist * t8;
+        let position_y = s_waist * t8 - t2;
         Pose {
             rotation: Matrix3::new(
                 rotation_00,
@@ -464,7 +460,7 @@ pub mod puma560 {
     /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity, viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at the tool point) to the environment.
     ///
     /// Algorithm: Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
-    /// Operations: 243 mul, 184 add, 0 neg, 6 sin/cos.
+    /// Operations: 233 mul, 177 add, 0 neg, 6 sin/cos.
     pub fn inverse_dynamics(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -520,22 +516,21 @@ pub mod puma560 {
         let t26 = t22 - t13;
         let t27 = t21 - t14;
         let t28 = t17 + t18;
-        let t29 = t21 * 0.0070992 - t20 * 0.6903913435 + t22 * 1.748114002
-            - (t18 - t19) * 0.023751
-            - (t13 * 1.601861202 + t14 * 0.0070992 + qdd[1] * 0.6903913435);
-        let t30 = t20 * 0.023751 - t22 * 0.0070992 - t21 * 3.3499752039999997
-            - (t19 - t17) * 0.6903913435 - (t13 * 0.0070992 + qdd[1] * 0.023751);
-        let t31 = t22 * 0.6903913435 - t21 * 0.023751 + t20 * 1.601861202
-            - (t17 - t18) * 0.0070992
-            + (qdd[1] * 1.748114002 - (t13 * 0.6903913435 + t14 * 0.023751))
-            + (c_shoulder * 37.2347379 - s_shoulder * 1.024164);
+        let t29 = t22 * 1.748114002 + (t27 * 0.0070992 - t25 * 0.6903913435)
+            - (t18 - t19) * 0.023751 - t13 * 1.601861202;
+        let t30 = (t20 - qdd[1]) * 0.023751 - (t13 + t22) * 0.0070992
+            - t21 * 3.3499752039999997 - (t19 - t17) * 0.6903913435;
+        let t31 = c_shoulder * 37.2347379
+            + (qdd[1] * 1.748114002
+                + (t20 * 1.601861202 + (t26 * 0.6903913435 - t24 * 0.023751)
+                    - (t17 - t18) * 0.0070992)) - s_shoulder * 1.024164;
 
         // link 3 (elbow): forward recursion
         let t32 = t27 * 0.4318;
         let t33 = t28 * 0.15005;
         let t34 = t32 - t33;
-        let t35 = t15 + (t24 * 0.15005 - t23 * 0.4318);
-        let t36 = t16 + (t25 * 0.4318 + t26 * 0.15005);
+        let t35 = t15 + t24 * 0.15005 - t23 * 0.4318;
+        let t36 = t26 * 0.15005 + (t16 + t25 * 0.4318);
         let t37 = t6 * c_elbow + t7 * s_elbow;
         let t38 = t7 * c_elbow - t6 * s_elbow;
         let t39 = t8 * c_elbow + t9 * s_elbow;
@@ -560,125 +555,127 @@ pub mod puma560 {
         let t58 = t54 - t42;
         let t59 = t42 + t54;
         let t60 = t51 + t53;
-        let t61 = t47 + t56;
-        let t62 = t58 * 0.89133 - t57 * 0.025375;
-        let t63 = t59 * 0.025375 - t60 * 0.89133;
-        let t64 = (t55 - t48) * 0.025375 + t61 * 0.89133;
-        let t65 = t55 * 0.011273199 + t56 * 0.3586500705 - (t52 - t53) * 0.0047376
-            + (t47 * 0.3251198455 - t48 * 0.011273199) + t34 * 0.89133;
-        let t66 = t54 * 0.0047376 - t56 * 0.011273199 - t55 * 0.03353022499999997
-            - (t47 * 0.011273199 + t42 * 0.0047376) - t34 * 0.025375;
-        let t67 = t42 * 0.3586500705 - t48 * 0.0047376
-            - (t55 * 0.0047376 + t54 * 0.3251198455 + (t51 - t52) * 0.011273199)
-            + (t50 * 0.025375 - t49 * 0.89133);
+        let t61 = t55 - t48;
+        let t62 = t47 + t56;
+        let t63 = t58 * 0.89133 - t57 * 0.025375;
+        let t64 = t59 * 0.025375 - t60 * 0.89133;
+        let t65 = t61 * 0.025375 + t62 * 0.89133;
+        let t66 = t34 * 0.89133
+            + (t47 * 0.3251198455
+                + (t56 * 0.3586500705 + t61 * 0.011273199 - (t52 - t53) * 0.0047376));
+        let t67 = t58 * 0.0047376 - t62 * 0.011273199 - t55 * 0.03353022499999997
+            - t34 * 0.025375;
+        let t68 = t50 * 0.025375
+            + (t42 * 0.3586500705 - (t48 + t55) * 0.0047376 - t54 * 0.3251198455
+                - (t51 - t52) * 0.011273199) - t49 * 0.89133;
 
         // link 4 (wrist_roll): forward recursion
-        let t68 = t49 + (t58 * 0.4318 - t57 * 0.020299999999999985);
-        let t69 = t33 - t32 + ((t48 - t55) * 0.020299999999999985 - t61 * 0.4318);
-        let t70 = t50 + (t59 * 0.020299999999999985 - t60 * 0.4318);
-        let t71 = t37 * c_wrist_roll + t2 * s_wrist_roll;
-        let t72 = t2 * c_wrist_roll - t37 * s_wrist_roll;
-        let t73 = t39 * c_wrist_roll + t4 * s_wrist_roll;
-        let t74 = t4 * c_wrist_roll - t39 * s_wrist_roll;
-        let t75 = qd[3] + t46;
-        let t76 = qdd[3] + t48;
-        let t77 = t47 - qd[3] * t41;
-        let t78 = t42 + qd[3] * t45;
-        let t79 = t45 * c_wrist_roll - t41 * s_wrist_roll;
-        let t80 = t41 * c_wrist_roll + t45 * s_wrist_roll;
-        let t81 = c_wrist_roll * t77 - s_wrist_roll * t78;
-        let t82 = c_wrist_roll * t78 + s_wrist_roll * t77;
-        let t83 = t68 * c_wrist_roll + t69 * s_wrist_roll;
-        let t84 = t69 * c_wrist_roll;
-        let t85 = t68 * s_wrist_roll;
-        let t86 = t75 * t79 * 0.0013000000000000002;
-        let t87 = t81 * 0.0003 - t75 * t80 * 0.0016;
-        let t88 = t79 * t80 * 0.0003 + t76 * 0.0016;
+        let t69 = t49 + t58 * 0.4318 - t57 * 0.020299999999999985;
+        let t70 = (t48 - t55) * 0.020299999999999985 + (t33 - t32) - t62 * 0.4318;
+        let t71 = t50 + t59 * 0.020299999999999985 - t60 * 0.4318;
+        let t72 = t37 * c_wrist_roll + t2 * s_wrist_roll;
+        let t73 = t2 * c_wrist_roll - t37 * s_wrist_roll;
+        let t74 = t39 * c_wrist_roll + t4 * s_wrist_roll;
+        let t75 = t4 * c_wrist_roll - t39 * s_wrist_roll;
+        let t76 = qd[3] + t46;
+        let t77 = qdd[3] + t48;
+        let t78 = t47 - qd[3] * t41;
+        let t79 = t42 + qd[3] * t45;
+        let t80 = t45 * c_wrist_roll - t41 * s_wrist_roll;
+        let t81 = t41 * c_wrist_roll + t45 * s_wrist_roll;
+        let t82 = c_wrist_roll * t78 - s_wrist_roll * t79;
+        let t83 = c_wrist_roll * t79 + s_wrist_roll * t78;
+        let t84 = t69 * c_wrist_roll + t70 * s_wrist_roll;
+        let t85 = t70 * c_wrist_roll;
+        let t86 = t69 * s_wrist_roll;
+        let t87 = t76 * t80 * 0.0013000000000000002;
+        let t88 = t82 * 0.0003 - t76 * t81 * 0.0016;
+        let t89 = t80 * t81 * 0.0003 + t77 * 0.0016;
 
         // link 5 (wrist_bend): forward recursion
-        let t89 = t71 * c_wrist_bend + t38 * s_wrist_bend;
-        let t90 = t38 * c_wrist_bend - t71 * s_wrist_bend;
-        let t91 = t73 * c_wrist_bend + t40 * s_wrist_bend;
-        let t92 = t40 * c_wrist_bend - t73 * s_wrist_bend;
-        let t93 = qd[4] + t80;
-        let t94 = qdd[4] + t82;
-        let t95 = t81 + qd[4] * t75;
-        let t96 = t76 - qd[4] * t79;
-        let t97 = t79 * c_wrist_bend + t75 * s_wrist_bend;
-        let t98 = t75 * c_wrist_bend - t79 * s_wrist_bend;
-        let t99 = c_wrist_bend * t95 + s_wrist_bend * t96;
-        let t100 = c_wrist_bend * t96 - s_wrist_bend * t95;
-        let t101 = t97 * t98;
-        let t102 = t93 * t98;
-        let t103 = (t101 - t94) * 0.00288;
-        let t104 = (t97 * t97 + t93 * t93) * 0.00288;
-        let t105 = (t99 + t102) * 0.00288;
-        let t106 = t93 * t97 * 0.0004;
-        let t107 = t102 * 0.00064216 + t99 * 0.00024216 + (t85 - t84) * 0.00288;
-        let t108 = t94 * 0.00064216 - t101 * 0.00024216
-            - (t83 * c_wrist_bend + t70 * s_wrist_bend) * 0.00288;
+        let t90 = t72 * c_wrist_bend + t38 * s_wrist_bend;
+        let t91 = t38 * c_wrist_bend - t72 * s_wrist_bend;
+        let t92 = t74 * c_wrist_bend + t40 * s_wrist_bend;
+        let t93 = t40 * c_wrist_bend - t74 * s_wrist_bend;
+        let t94 = qd[4] + t81;
+        let t95 = qdd[4] + t83;
+        let t96 = t82 + qd[4] * t76;
+        let t97 = t77 - qd[4] * t80;
+        let t98 = t80 * c_wrist_bend + t76 * s_wrist_bend;
+        let t99 = t76 * c_wrist_bend - t80 * s_wrist_bend;
+        let t100 = c_wrist_bend * t96 + s_wrist_bend * t97;
+        let t101 = c_wrist_bend * t97 - s_wrist_bend * t96;
+        let t102 = t98 * t99;
+        let t103 = t94 * t99;
+        let t104 = (t102 - t95) * 0.00288;
+        let t105 = (t98 * t98 + t94 * t94) * 0.00288;
+        let t106 = (t100 + t103) * 0.00288;
+        let t107 = t94 * t98 * 0.0004;
+        let t108 = (t86 - t85) * 0.00288 + (t103 * 0.00064216 + t100 * 0.00024216);
+        let t109 = t95 * 0.00064216 - t102 * 0.00024216
+            - (t84 * c_wrist_bend + t71 * s_wrist_bend) * 0.00288;
 
         // link 6 (wrist_swivel): forward recursion
-        let t109 = t89 * c_wrist_swivel + t72 * s_wrist_swivel;
-        let t110 = t72 * c_wrist_swivel - t89 * s_wrist_swivel;
-        let t111 = t91 * c_wrist_swivel + t74 * s_wrist_swivel;
-        let t112 = t74 * c_wrist_swivel - t91 * s_wrist_swivel;
-        let t113 = qd[5] + t98;
-        let t114 = t113 * (t93 * c_wrist_swivel + t97 * s_wrist_swivel) * 0.00004;
-        let t115 = t113 * (t97 * c_wrist_swivel - t93 * s_wrist_swivel) * 0.00004;
-        let t116 = (qdd[5] + t100) * 0.00004;
+        let t110 = t90 * c_wrist_swivel + t73 * s_wrist_swivel;
+        let t111 = t73 * c_wrist_swivel - t90 * s_wrist_swivel;
+        let t112 = t92 * c_wrist_swivel + t75 * s_wrist_swivel;
+        let t113 = t75 * c_wrist_swivel - t92 * s_wrist_swivel;
+        let t114 = qd[5] + t99;
+        let t115 = t114 * (t94 * c_wrist_swivel + t98 * s_wrist_swivel) * 0.00004;
+        let t116 = t114 * (t98 * c_wrist_swivel - t94 * s_wrist_swivel) * 0.00004;
+        let t117 = (qdd[5] + t101) * 0.00004;
 
         // link 6 (wrist_swivel): backward recursion
-        let t117 = t111 - t114;
         let t118 = t112 - t115;
-        let tau_wrist_swivel = t92 + t116;
-        let t119 = c_wrist_swivel * t109 - s_wrist_swivel * t110;
-        let t120 = s_wrist_swivel * t109 + c_wrist_swivel * t110;
-        let t121 = c_wrist_swivel * t117 - s_wrist_swivel * t118;
-        let t122 = s_wrist_swivel * t117 + c_wrist_swivel * t118;
+        let t119 = t113 - t116;
+        let tau_wrist_swivel = t93 + t117;
+        let t120 = c_wrist_swivel * t110 - s_wrist_swivel * t111;
+        let t121 = s_wrist_swivel * t110 + c_wrist_swivel * t111;
+        let t122 = c_wrist_swivel * t118 - s_wrist_swivel * t119;
+        let t123 = s_wrist_swivel * t118 + c_wrist_swivel * t119;
 
         // link 5 (wrist_bend): backward recursion
-        let t123 = t103 + t119;
-        let t124 = t90 - t104;
-        let t125 = t107 + t121;
-        let t126 = tau_wrist_swivel - t106;
-        let tau_wrist_bend = t108 - t122;
-        let t127 = c_wrist_bend * t123 - s_wrist_bend * t124;
-        let t128 = s_wrist_bend * t123 + c_wrist_bend * t124;
-        let t129 = c_wrist_bend * t125 - s_wrist_bend * t126;
-        let t130 = s_wrist_bend * t125 + c_wrist_bend * t126;
-        let t131 = t120 - t105;
-        let t132 = t122 - t108;
+        let t124 = t104 + t120;
+        let t125 = t91 - t105;
+        let t126 = t108 + t122;
+        let t127 = tau_wrist_swivel - t107;
+        let tau_wrist_bend = t109 - t123;
+        let t128 = c_wrist_bend * t124 - s_wrist_bend * t125;
+        let t129 = s_wrist_bend * t124 + c_wrist_bend * t125;
+        let t130 = c_wrist_bend * t126 - s_wrist_bend * t127;
+        let t131 = s_wrist_bend * t126 + c_wrist_bend * t127;
+        let t132 = t121 - t106;
+        let t133 = t123 - t109;
 
         // link 4 (wrist_roll): backward recursion
-        let t133 = t87 + t129;
-        let t134 = t132 - t86;
-        let tau_wrist_roll = t88 + t130;
-        let t135 = c_wrist_roll * t127 - s_wrist_roll * t131;
-        let t136 = s_wrist_roll * t127 + c_wrist_roll * t131;
-        let t137 = c_wrist_roll * t133 - s_wrist_roll * t134 - t136 * 0.4318;
-        let t138 = s_wrist_roll * t133 + c_wrist_roll * t134
-            + (t135 * 0.4318 - t128 * 0.020299999999999985);
-        let t139 = tau_wrist_roll + t136 * 0.020299999999999985;
+        let t134 = t88 + t130;
+        let t135 = t133 - t87;
+        let tau_wrist_roll = t89 + t131;
+        let t136 = c_wrist_roll * t128 - s_wrist_roll * t132;
+        let t137 = s_wrist_roll * t128 + c_wrist_roll * t132;
+        let t138 = c_wrist_roll * t134 - s_wrist_roll * t135 - t137 * 0.4318;
+        let t139 = t136 * 0.4318 + (s_wrist_roll * t134 + c_wrist_roll * t135)
+            - t129 * 0.020299999999999985;
+        let t140 = tau_wrist_roll + t137 * 0.020299999999999985;
 
         // link 3 (elbow): backward recursion
-        let t140 = t62 + t135;
-        let t141 = t63 + t128;
-        let t142 = t65 + t137;
-        let t143 = t66 + t139;
-        let tau_elbow = t67 - t138;
-        let t144 = s_elbow * t140 + c_elbow * t141;
-        let t145 = c_elbow * t142 - s_elbow * t143 - t144 * 0.15005;
-        let t146 = s_elbow * t142 + c_elbow * t143
-            + ((c_elbow * t140 - s_elbow * t141) * 0.15005 - (t64 - t136) * 0.4318);
-        let t147 = tau_elbow + t144 * 0.4318;
+        let t141 = t63 + t136;
+        let t142 = t64 + t129;
+        let t143 = t66 + t138;
+        let t144 = t67 + t140;
+        let tau_elbow = t68 - t139;
+        let t145 = s_elbow * t141 + c_elbow * t142;
+        let t146 = c_elbow * t143 - s_elbow * t144 - t145 * 0.15005;
+        let t147 = (c_elbow * t141 - s_elbow * t142) * 0.15005
+            + (s_elbow * t143 + c_elbow * t144) - (t65 - t137) * 0.4318;
+        let t148 = tau_elbow + t145 * 0.4318;
 
         // link 2 (shoulder): backward recursion
-        let tau_shoulder = t31 + t147;
-        let t148 = s_shoulder * (t29 + t145) + c_shoulder * (t30 + t146);
+        let tau_shoulder = t31 + t148;
+        let t149 = s_shoulder * (t29 + t146) + c_shoulder * (t30 + t147);
 
         // link 1 (waist): backward recursion
-        let tau_waist = t5 + t148;
+        let tau_waist = t5 + t149;
         SVector::from_array_storage(
             ArrayStorage([
                 [
@@ -695,7 +692,7 @@ pub mod puma560 {
     /// The joint-space inertia matrix M(q).
     ///
     /// Algorithm: the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
-    /// Operations: 112 mul, 100 add, 1 neg, 4 sin/cos.
+    /// Operations: 109 mul, 99 add, 1 neg, 4 sin/cos.
     pub fn mass_matrix(q: &[f64; DOF]) -> SMatrix<f64, DOF, DOF> {
         // sin and cos of the joint angles
         let (
@@ -721,7 +718,7 @@ pub mod puma560 {
         let t6 = s_wrist_bend * 0.00004;
         let mass_3_5 = c_wrist_bend * 0.00004;
         let t7 = t2 + 0.00064216;
-        let t8 = t7 * 0.5 - (t2 - 0.00064216) * 0.5;
+        let t8 = (t7 - (t2 - 0.00064216)) * 0.5;
         let t9 = t7 - t8;
 
         // link 4 (wrist_roll): composite inertia
@@ -741,12 +738,12 @@ pub mod puma560 {
         let t20 = t15 * 0.020299999999999985;
         let t21 = c_wrist_bend * 0.001243584 - t20;
         let t22 = t21 + t21;
-        let t23 = t15 * 0.04059999999999997 + (t13 + t22);
-        let t24 = t11 - t13 + t22;
+        let t23 = t22 + (t13 + t15 * 0.04059999999999997);
+        let t24 = t22 + (t11 - t13);
         let t25 = mass_3_3 + t22 - c_wrist_bend * 0.002487168;
         let t26 = s_wrist_roll * c_wrist_roll * 2.0 * t12 + t16 * 0.020299999999999985;
         let t27 = t15 * 0.4318;
-        let t28 = t14 - (c_wrist_bend * 0.00005846399999999996 - t27);
+        let t28 = t27 + (t14 - c_wrist_bend * 0.00005846399999999996);
         let t29 = t16 * 0.4318;
         let t30 = s_wrist_roll * t3 + t29;
         let t31 = t19 * 0.4318;
@@ -755,11 +752,11 @@ pub mod puma560 {
         let t34 = t14 + t27;
         let t35 = mass_3_3 - t20;
         let t36 = t24 + t25;
-        let t37 = t36 * 0.5 - (t24 - t25) * 0.5;
+        let t37 = (t36 - (t24 - t25)) * 0.5;
         let t38 = t36 - t37;
         let mass_2_3 = -t30;
-        let mass_2_4 = c_wrist_roll * 0.00064216
-            - (s_wrist_bend * 0.00005846399999999996 - t18 * 0.4318);
+        let mass_2_4 = t18 * 0.4318
+            + (c_wrist_roll * 0.00064216 - s_wrist_bend * 0.00005846399999999996);
 
         // link 3 (elbow): composite inertia
         let t39 = 0.025375 - t15;
@@ -784,18 +781,18 @@ pub mod puma560 {
         let t57 = t56 + t16 * 0.15005;
         let t58 = t57 + t57;
         let t59 = t48 + t58 - t50 * 0.8636;
-        let t60 = t46 - t48 + t58;
+        let t60 = t58 + (t46 - t48);
         let t61 = mass_2_2 + t58 - t16 * 0.3001;
         let t62 = t45 * t47 + t42 * t44 - t51 * 0.4318;
         let t63 = t50 * 0.15005;
-        let t64 = t49 - (t29 + t63);
-        let t65 = s_elbow * t26 + c_elbow * t43 + t51 * 0.15005;
-        let t66 = c_elbow * t33 + s_elbow * t32 + t54 * 0.15005;
-        let t67 = s_elbow * t33 - c_elbow * t32
-            + ((s_elbow * t4 - c_elbow * t18) * 0.15005 - t31);
+        let t64 = t49 - t29 - t63;
+        let t65 = t51 * 0.15005 + (s_elbow * t26 + c_elbow * t43);
+        let t66 = t54 * 0.15005 + (c_elbow * t33 + s_elbow * t32);
+        let t67 = (s_elbow * t4 - c_elbow * t18) * 0.15005
+            + (s_elbow * t33 - c_elbow * t32) - t31;
         let mass_1_4 = mass_2_4 - t54 * 0.4318;
         let t68 = c_elbow * t34 - s_elbow * t35 - t55 * 0.15005;
-        let t69 = s_elbow * t34 + c_elbow * t35 + (c_elbow * t16 * 0.15005 - t27);
+        let t69 = c_elbow * t16 * 0.15005 + (s_elbow * t34 + c_elbow * t35) - t27;
         let mass_1_3 = t55 * 0.4318 - t30;
         let t70 = t49 - t63;
         let mass_1_2 = mass_2_2 + t56;
@@ -803,22 +800,20 @@ pub mod puma560 {
         // link 2 (shoulder): composite inertia
         let t71 = t59 - 1.601861202;
         let mass_1_1 = t61 + 1.748114002;
-        let t72 = t60 + t71;
-        let t73 = t72
-            - (t72 * 0.5
-                + (c_shoulder * c_shoulder - s_shoulder * s_shoulder)
-                    * ((t71 - t60) * 0.5)
-                - (t62 - 0.0070992) * (s_shoulder * c_shoulder * 2.0));
+        let t72 = (t62 - 0.0070992) * (s_shoulder * c_shoulder * 2.0)
+            + ((t60 + t71) * 0.5
+                - (c_shoulder * c_shoulder - s_shoulder * s_shoulder)
+                    * ((t71 - t60) * 0.5));
         let mass_0_1 = s_shoulder * (t64 - 0.6903913435) - c_shoulder * (t65 + 0.023751);
         let mass_0_5 = c_shoulder * t53 - s_shoulder * t52;
         let mass_0_4 = s_shoulder * t66 + c_shoulder * t67;
         let mass_0_3 = s_shoulder * t68 + c_shoulder * t69;
         let mass_0_2 = s_shoulder * t70 - c_shoulder * t65;
-        let t74 = mass_1_1 + t73;
-        let t75 = t74 - (t74 * 0.5 - (t73 - mass_1_1) * 0.5);
+        let t73 = mass_1_1 + t72;
+        let t74 = t73 - (t73 - (t72 - mass_1_1)) * 0.5;
 
         // link 1 (waist): composite inertia
-        let mass_0_0 = t75 + 3.153542285625;
+        let mass_0_0 = t74 + 3.153542285625;
         SMatrix::from_array_storage(
             ArrayStorage([
                 [mass_0_0, mass_0_1, mass_0_2, mass_0_3, mass_0_4, mass_0_5],
@@ -833,7 +828,7 @@ pub mod puma560 {
     /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
     ///
     /// Algorithm: inverse dynamics by Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
-    /// Operations: 453 mul, 356 add, 16 neg, 6 sin/cos.
+    /// Operations: 440 mul, 348 add, 16 neg, 6 sin/cos.
     pub fn unified(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -964,7 +959,7 @@ pub mod puma560 {
         let t61 = qd[0] * t41;
         let t62 = t41 + t43;
         let t63 = t42 + t44;
-        let velocity_0 = -(t38 + (t33 + t35));
+        let velocity_0 = -(t35 + (t33 + t38));
         let velocity_1 = t34 - t36 - t39;
         let velocity_2 = t37 + t40;
         let t64 = t41 + t62;
@@ -995,12 +990,12 @@ pub mod puma560 {
         let t86 = t51 * t79 - t52 * t78;
 
         // Jdot qdot
-        let jdot_qdot_0 = t66 + (t57 - t54);
-        let jdot_qdot_1 = -(t67 + (t55 + t58));
+        let jdot_qdot_0 = t57 + t66 - t54;
+        let jdot_qdot_1 = -(t58 + (t55 + t67));
         let jdot_qdot_2 = -(t59 + t68);
-        let jdot_qdot_3 = t84 + (t75 + (t60 + t69) - t81);
-        let jdot_qdot_4 = t82 + (t61 + t70 - t76) - t85;
-        let jdot_qdot_5 = t86 + (t83 + (t71 - t77));
+        let jdot_qdot_3 = t69 + (t60 + (t75 + t84)) - t81;
+        let jdot_qdot_4 = t70 + (t61 + t82) - t76 - t85;
+        let jdot_qdot_5 = t71 + (t83 + t86) - t77;
 
         // link 1 (waist): forward recursion
         let t87 = qdd[0] * 3.153542285625;
@@ -1025,22 +1020,21 @@ pub mod puma560 {
         let t104 = t100 - t91;
         let t105 = t99 - t92;
         let t106 = t95 + t96;
-        let t107 = t99 * 0.0070992 - t98 * 0.6903913435 + t100 * 1.748114002
-            - (t96 - t97) * 0.023751
-            - (t91 * 1.601861202 + t92 * 0.0070992 + qdd[1] * 0.6903913435);
-        let t108 = t98 * 0.023751 - t100 * 0.0070992 - t99 * 3.3499752039999997
-            - (t97 - t95) * 0.6903913435 - (t91 * 0.0070992 + qdd[1] * 0.023751);
-        let t109 = t100 * 0.6903913435 - t99 * 0.023751 + t98 * 1.601861202
-            - (t95 - t96) * 0.0070992
-            + (qdd[1] * 1.748114002 - (t91 * 0.6903913435 + t92 * 0.023751))
-            + (c_shoulder * 37.2347379 - s_shoulder * 1.024164);
+        let t107 = t100 * 1.748114002 + (t105 * 0.0070992 - t103 * 0.6903913435)
+            - (t96 - t97) * 0.023751 - t91 * 1.601861202;
+        let t108 = (t98 - qdd[1]) * 0.023751 - (t91 + t100) * 0.0070992
+            - t99 * 3.3499752039999997 - (t97 - t95) * 0.6903913435;
+        let t109 = c_shoulder * 37.2347379
+            + (qdd[1] * 1.748114002
+                + (t98 * 1.601861202 + (t104 * 0.6903913435 - t102 * 0.023751)
+                    - (t95 - t96) * 0.0070992)) - s_shoulder * 1.024164;
 
         // link 3 (elbow): forward recursion
         let t110 = t105 * 0.4318;
         let t111 = t106 * 0.15005;
         let t112 = t110 - t111;
-        let t113 = t93 + (t102 * 0.15005 - t101 * 0.4318);
-        let t114 = t94 + (t103 * 0.4318 + t104 * 0.15005);
+        let t113 = t93 + t102 * 0.15005 - t101 * 0.4318;
+        let t114 = t104 * 0.15005 + (t94 + t103 * 0.4318);
         let t115 = qd[1] + qd[2];
         let t116 = qdd[1] + qdd[2];
         let t117 = t91 + qd[2] * t90;
@@ -1061,231 +1055,232 @@ pub mod puma560 {
         let t132 = t128 - t116;
         let t133 = t116 + t128;
         let t134 = t125 + t127;
-        let t135 = t121 + t130;
-        let t136 = t132 * 0.89133 - t131 * 0.025375;
-        let t137 = t133 * 0.025375 - t134 * 0.89133;
-        let t138 = (t129 - t122) * 0.025375 + t135 * 0.89133;
-        let t139 = t129 * 0.011273199 + t130 * 0.3586500705 - (t126 - t127) * 0.0047376
-            + (t121 * 0.3251198455 - t122 * 0.011273199) + t112 * 0.89133;
-        let t140 = t128 * 0.0047376 - t130 * 0.011273199 - t129 * 0.03353022499999997
-            - (t121 * 0.011273199 + t116 * 0.0047376) - t112 * 0.025375;
-        let t141 = t116 * 0.3586500705 - t122 * 0.0047376
-            - (t129 * 0.0047376 + t128 * 0.3251198455 + (t125 - t126) * 0.011273199)
-            + (t124 * 0.025375 - t123 * 0.89133);
+        let t135 = t129 - t122;
+        let t136 = t121 + t130;
+        let t137 = t132 * 0.89133 - t131 * 0.025375;
+        let t138 = t133 * 0.025375 - t134 * 0.89133;
+        let t139 = t135 * 0.025375 + t136 * 0.89133;
+        let t140 = t112 * 0.89133
+            + (t121 * 0.3251198455
+                + (t130 * 0.3586500705 + t135 * 0.011273199
+                    - (t126 - t127) * 0.0047376));
+        let t141 = t132 * 0.0047376 - t136 * 0.011273199 - t129 * 0.03353022499999997
+            - t112 * 0.025375;
+        let t142 = t124 * 0.025375
+            + (t116 * 0.3586500705 - (t122 + t129) * 0.0047376 - t128 * 0.3251198455
+                - (t125 - t126) * 0.011273199) - t123 * 0.89133;
 
         // link 4 (wrist_roll): forward recursion
-        let t142 = t123 + (t132 * 0.4318 - t131 * 0.020299999999999985);
-        let t143 = t111 - t110 + ((t122 - t129) * 0.020299999999999985 - t135 * 0.4318);
-        let t144 = t124 + (t133 * 0.020299999999999985 - t134 * 0.4318);
-        let t145 = qd[3] + t120;
-        let t146 = qdd[3] + t122;
-        let t147 = t121 - qd[3] * t115;
-        let t148 = t116 + qd[3] * t119;
-        let t149 = c_wrist_roll * t119 - s_wrist_roll * t115;
-        let t150 = c_wrist_roll * t115 + s_wrist_roll * t119;
-        let t151 = c_wrist_roll * t147 - s_wrist_roll * t148;
-        let t152 = c_wrist_roll * t148 + s_wrist_roll * t147;
-        let t153 = c_wrist_roll * t142 + s_wrist_roll * t143;
-        let t154 = c_wrist_roll * t143;
-        let t155 = s_wrist_roll * t142;
-        let t156 = t145 * t149 * 0.0013000000000000002;
-        let t157 = t151 * 0.0003 - t145 * t150 * 0.0016;
-        let t158 = t149 * t150 * 0.0003 + t146 * 0.0016;
+        let t143 = t123 + t132 * 0.4318 - t131 * 0.020299999999999985;
+        let t144 = (t122 - t129) * 0.020299999999999985 + (t111 - t110) - t136 * 0.4318;
+        let t145 = t124 + t133 * 0.020299999999999985 - t134 * 0.4318;
+        let t146 = qd[3] + t120;
+        let t147 = qdd[3] + t122;
+        let t148 = t121 - qd[3] * t115;
+        let t149 = t116 + qd[3] * t119;
+        let t150 = c_wrist_roll * t119 - s_wrist_roll * t115;
+        let t151 = c_wrist_roll * t115 + s_wrist_roll * t119;
+        let t152 = c_wrist_roll * t148 - s_wrist_roll * t149;
+        let t153 = c_wrist_roll * t149 + s_wrist_roll * t148;
+        let t154 = c_wrist_roll * t143 + s_wrist_roll * t144;
+        let t155 = c_wrist_roll * t144;
+        let t156 = s_wrist_roll * t143;
+        let t157 = t146 * t150 * 0.0013000000000000002;
+        let t158 = t152 * 0.0003 - t146 * t151 * 0.0016;
+        let t159 = t150 * t151 * 0.0003 + t147 * 0.0016;
 
         // link 5 (wrist_bend): forward recursion
-        let t159 = qd[4] + t150;
-        let t160 = qdd[4] + t152;
-        let t161 = t151 + qd[4] * t145;
-        let t162 = t146 - qd[4] * t149;
-        let t163 = c_wrist_bend * t149 + s_wrist_bend * t145;
-        let t164 = c_wrist_bend * t145 - s_wrist_bend * t149;
-        let t165 = c_wrist_bend * t161 + s_wrist_bend * t162;
-        let t166 = c_wrist_bend * t162 - s_wrist_bend * t161;
-        let t167 = t163 * t164;
-        let t168 = t159 * t164;
-        let t169 = (t167 - t160) * 0.00288;
-        let t170 = (t163 * t163 + t159 * t159) * 0.00288;
-        let t171 = (t165 + t168) * 0.00288;
-        let t172 = t159 * t163 * 0.0004;
-        let t173 = t168 * 0.00064216 + t165 * 0.00024216 + (t155 - t154) * 0.00288;
-        let t174 = t160 * 0.00064216 - t167 * 0.00024216
-            - (c_wrist_bend * t153 + s_wrist_bend * t144) * 0.00288;
+        let t160 = qd[4] + t151;
+        let t161 = qdd[4] + t153;
+        let t162 = t152 + qd[4] * t146;
+        let t163 = t147 - qd[4] * t150;
+        let t164 = c_wrist_bend * t150 + s_wrist_bend * t146;
+        let t165 = c_wrist_bend * t146 - s_wrist_bend * t150;
+        let t166 = c_wrist_bend * t162 + s_wrist_bend * t163;
+        let t167 = c_wrist_bend * t163 - s_wrist_bend * t162;
+        let t168 = t164 * t165;
+        let t169 = t160 * t165;
+        let t170 = (t168 - t161) * 0.00288;
+        let t171 = (t164 * t164 + t160 * t160) * 0.00288;
+        let t172 = (t166 + t169) * 0.00288;
+        let t173 = t160 * t164 * 0.0004;
+        let t174 = (t156 - t155) * 0.00288 + (t169 * 0.00064216 + t166 * 0.00024216);
+        let t175 = t161 * 0.00064216 - t168 * 0.00024216
+            - (c_wrist_bend * t154 + s_wrist_bend * t145) * 0.00288;
 
         // link 6 (wrist_swivel): forward recursion
-        let t175 = qd[5] + t164;
-        let t176 = t175 * (c_wrist_swivel * t159 + s_wrist_swivel * t163) * 0.00004;
-        let t177 = t175 * (c_wrist_swivel * t163 - s_wrist_swivel * t159) * 0.00004;
-        let t178 = (qdd[5] + t166) * 0.00004;
+        let t176 = qd[5] + t165;
+        let t177 = t176 * (c_wrist_swivel * t160 + s_wrist_swivel * t164) * 0.00004;
+        let t178 = t176 * (c_wrist_swivel * t164 - s_wrist_swivel * t160) * 0.00004;
+        let t179 = (qdd[5] + t167) * 0.00004;
 
         // tip wrench into the tool frame
-        let t179 = wrench[0] * rotation_00 + wrench[1] * rotation_10
-            + wrench[2] * rotation_20;
-        let t180 = wrench[1] * rotation_11 - wrench[0] * t27 - wrench[2] * t28;
-        let t181 = wrench[2] * rotation_22 - (wrench[0] * t25 + wrench[1] * t26);
-        let t182 = wrench[3] * rotation_00 + wrench[4] * rotation_10
-            + wrench[5] * rotation_20;
-        let t183 = wrench[4] * rotation_11 - wrench[3] * t27 - wrench[5] * t28;
-        let t184 = wrench[5] * rotation_22 - (wrench[3] * t25 + wrench[4] * t26);
+        let t180 = wrench[2] * rotation_20
+            + (wrench[0] * rotation_00 + wrench[1] * rotation_10);
+        let t181 = wrench[1] * rotation_11 - wrench[0] * t27 - wrench[2] * t28;
+        let t182 = wrench[2] * rotation_22 - wrench[0] * t25 - wrench[1] * t26;
+        let t183 = wrench[5] * rotation_20
+            + (wrench[3] * rotation_00 + wrench[4] * rotation_10);
+        let t184 = wrench[4] * rotation_11 - wrench[3] * t27 - wrench[5] * t28;
+        let t185 = wrench[5] * rotation_22 - wrench[3] * t25 - wrench[4] * t26;
 
         // link 6 (wrist_swivel): backward recursion
-        let t185 = t182 - t176;
         let t186 = t183 - t177;
-        let tau_wrist_swivel = t178 + t184;
-        let t187 = c_wrist_swivel * t179 - s_wrist_swivel * t180;
-        let t188 = s_wrist_swivel * t179 + c_wrist_swivel * t180;
-        let t189 = c_wrist_swivel * t185 - s_wrist_swivel * t186;
-        let t190 = s_wrist_swivel * t185 + c_wrist_swivel * t186;
+        let t187 = t184 - t178;
+        let tau_wrist_swivel = t179 + t185;
+        let t188 = c_wrist_swivel * t180 - s_wrist_swivel * t181;
+        let t189 = s_wrist_swivel * t180 + c_wrist_swivel * t181;
+        let t190 = c_wrist_swivel * t186 - s_wrist_swivel * t187;
+        let t191 = s_wrist_swivel * t186 + c_wrist_swivel * t187;
 
         // link 5 (wrist_bend): backward recursion
-        let t191 = t169 + t187;
-        let t192 = t181 - t170;
-        let t193 = t173 + t189;
-        let t194 = tau_wrist_swivel - t172;
-        let tau_wrist_bend = t174 - t190;
-        let t195 = c_wrist_bend * t191 - s_wrist_bend * t192;
-        let t196 = s_wrist_bend * t191 + c_wrist_bend * t192;
-        let t197 = c_wrist_bend * t193 - s_wrist_bend * t194;
-        let t198 = s_wrist_bend * t193 + c_wrist_bend * t194;
-        let t199 = t188 - t171;
-        let t200 = t190 - t174;
+        let t192 = t170 + t188;
+        let t193 = t182 - t171;
+        let t194 = t174 + t190;
+        let t195 = tau_wrist_swivel - t173;
+        let tau_wrist_bend = t175 - t191;
+        let t196 = c_wrist_bend * t192 - s_wrist_bend * t193;
+        let t197 = s_wrist_bend * t192 + c_wrist_bend * t193;
+        let t198 = c_wrist_bend * t194 - s_wrist_bend * t195;
+        let t199 = s_wrist_bend * t194 + c_wrist_bend * t195;
+        let t200 = t189 - t172;
+        let t201 = t191 - t175;
 
         // link 4 (wrist_roll): backward recursion
-        let t201 = t157 + t197;
-        let t202 = t200 - t156;
-        let tau_wrist_roll = t158 + t198;
-        let t203 = c_wrist_roll * t195 - s_wrist_roll * t199;
-        let t204 = s_wrist_roll * t195 + c_wrist_roll * t199;
-        let t205 = c_wrist_roll * t201 - s_wrist_roll * t202 - t204 * 0.4318;
-        let t206 = s_wrist_roll * t201 + c_wrist_roll * t202
-            + (t203 * 0.4318 - t196 * 0.020299999999999985);
-        let t207 = tau_wrist_roll + t204 * 0.020299999999999985;
+        let t202 = t158 + t198;
+        let t203 = t201 - t157;
+        let tau_wrist_roll = t159 + t199;
+        let t204 = c_wrist_roll * t196 - s_wrist_roll * t200;
+        let t205 = s_wrist_roll * t196 + c_wrist_roll * t200;
+        let t206 = c_wrist_roll * t202 - s_wrist_roll * t203 - t205 * 0.4318;
+        let t207 = t204 * 0.4318 + (s_wrist_roll * t202 + c_wrist_roll * t203)
+            - t197 * 0.020299999999999985;
+        let t208 = tau_wrist_roll + t205 * 0.020299999999999985;
 
         // link 3 (elbow): backward recursion
-        let t208 = t136 + t203;
-        let t209 = t137 + t196;
-        let t210 = t139 + t205;
-        let t211 = t140 + t207;
-        let tau_elbow = t141 - t206;
-        let t212 = s_elbow * t208 + c_elbow * t209;
-        let t213 = c_elbow * t210 - s_elbow * t211 - t212 * 0.15005;
-        let t214 = s_elbow * t210 + c_elbow * t211
-            + ((c_elbow * t208 - s_elbow * t209) * 0.15005 - (t138 - t204) * 0.4318);
-        let t215 = tau_elbow + t212 * 0.4318;
+        let t209 = t137 + t204;
+        let t210 = t138 + t197;
+        let t211 = t140 + t206;
+        let t212 = t141 + t208;
+        let tau_elbow = t142 - t207;
+        let t213 = s_elbow * t209 + c_elbow * t210;
+        let t214 = c_elbow * t211 - s_elbow * t212 - t213 * 0.15005;
+        let t215 = (c_elbow * t209 - s_elbow * t210) * 0.15005
+            + (s_elbow * t211 + c_elbow * t212) - (t139 - t205) * 0.4318;
+        let t216 = tau_elbow + t213 * 0.4318;
 
         // link 2 (shoulder): backward recursion
-        let tau_shoulder = t109 + t215;
-        let t216 = s_shoulder * (t107 + t213) + c_shoulder * (t108 + t214);
+        let tau_shoulder = t109 + t216;
+        let t217 = s_shoulder * (t107 + t214) + c_shoulder * (t108 + t215);
 
         // link 1 (waist): backward recursion
-        let tau_waist = t87 + t216;
+        let tau_waist = t87 + t217;
 
         // link 5 (wrist_bend): composite inertia
-        let t217 = (c_wrist_bend * c_wrist_bend - s_wrist_bend * s_wrist_bend)
+        let t218 = (c_wrist_bend * c_wrist_bend - s_wrist_bend * s_wrist_bend)
             * 0.00010108;
-        let t218 = 0.00014108 - t217;
-        let t219 = s_wrist_bend * c_wrist_bend * 0.00020216;
-        let t220 = s_wrist_bend * 0.00288;
-        let t221 = c_wrist_bend * 0.00288;
-        let t222 = s_wrist_bend * 0.00004;
+        let t219 = 0.00014108 - t218;
+        let t220 = s_wrist_bend * c_wrist_bend * 0.00020216;
+        let t221 = s_wrist_bend * 0.00288;
+        let t222 = c_wrist_bend * 0.00288;
+        let t223 = s_wrist_bend * 0.00004;
         let mass_3_5 = c_wrist_bend * 0.00004;
-        let t223 = t218 + 0.00064216;
-        let t224 = t223 * 0.5 - (t218 - 0.00064216) * 0.5;
-        let t225 = t223 - t224;
+        let t224 = t219 + 0.00064216;
+        let t225 = (t224 - (t219 - 0.00064216)) * 0.5;
+        let t226 = t224 - t225;
 
         // link 4 (wrist_roll): composite inertia
-        let t226 = t217 + 0.00044107999999999994;
-        let mass_3_3 = t225 + 0.0016;
-        let t227 = t224 + t226;
-        let t228 = (t226 - t224) * 0.5;
-        let t229 = t227 * 0.5
-            + (c_wrist_roll * c_wrist_roll - s_wrist_roll * s_wrist_roll) * t228;
-        let t230 = c_wrist_roll * t219;
+        let t227 = t218 + 0.00044107999999999994;
+        let mass_3_3 = t226 + 0.0016;
+        let t228 = t225 + t227;
+        let t229 = (t227 - t225) * 0.5;
+        let t230 = t228 * 0.5
+            + (c_wrist_roll * c_wrist_roll - s_wrist_roll * s_wrist_roll) * t229;
         let t231 = c_wrist_roll * t220;
-        let t232 = s_wrist_roll * t220;
-        let t233 = c_wrist_roll * t222;
-        let mass_1_5 = s_wrist_roll * t222;
-        let t234 = c_wrist_roll * t221;
-        let t235 = s_wrist_roll * t221;
-        let t236 = t231 * 0.020299999999999985;
-        let t237 = c_wrist_bend * 0.001243584 - t236;
-        let t238 = t237 + t237;
-        let t239 = t231 * 0.04059999999999997 + (t229 + t238);
-        let t240 = t227 - t229 + t238;
-        let t241 = mass_3_3 + t238 - c_wrist_bend * 0.002487168;
-        let t242 = s_wrist_roll * c_wrist_roll * 2.0 * t228
-            + t232 * 0.020299999999999985;
-        let t243 = t231 * 0.4318;
-        let t244 = t230 - (c_wrist_bend * 0.00005846399999999996 - t243);
-        let t245 = t232 * 0.4318;
-        let t246 = s_wrist_roll * t219 + t245;
-        let t247 = t235 * 0.4318;
-        let t248 = t235 * 0.020299999999999985;
-        let t249 = s_wrist_roll * 0.00064216 + t247;
-        let t250 = t230 + t243;
-        let t251 = mass_3_3 - t236;
-        let t252 = t240 + t241;
-        let t253 = t252 * 0.5 - (t240 - t241) * 0.5;
-        let t254 = t252 - t253;
-        let mass_2_3 = -t246;
-        let mass_2_4 = c_wrist_roll * 0.00064216
-            - (s_wrist_bend * 0.00005846399999999996 - t234 * 0.4318);
+        let t232 = c_wrist_roll * t221;
+        let t233 = s_wrist_roll * t221;
+        let t234 = c_wrist_roll * t223;
+        let mass_1_5 = s_wrist_roll * t223;
+        let t235 = c_wrist_roll * t222;
+        let t236 = s_wrist_roll * t222;
+        let t237 = t232 * 0.020299999999999985;
+        let t238 = c_wrist_bend * 0.001243584 - t237;
+        let t239 = t238 + t238;
+        let t240 = t239 + (t230 + t232 * 0.04059999999999997);
+        let t241 = t239 + (t228 - t230);
+        let t242 = mass_3_3 + t239 - c_wrist_bend * 0.002487168;
+        let t243 = s_wrist_roll * c_wrist_roll * 2.0 * t229
+            + t233 * 0.020299999999999985;
+        let t244 = t232 * 0.4318;
+        let t245 = t244 + (t231 - c_wrist_bend * 0.00005846399999999996);
+        let t246 = t233 * 0.4318;
+        let t247 = s_wrist_roll * t220 + t246;
+        let t248 = t236 * 0.4318;
+        let t249 = t236 * 0.020299999999999985;
+        let t250 = s_wrist_roll * 0.00064216 + t248;
+        let t251 = t231 + t244;
+        let t252 = mass_3_3 - t237;
+        let t253 = t241 + t242;
+        let t254 = (t253 - (t241 - t242)) * 0.5;
+        let t255 = t253 - t254;
+        let mass_2_3 = -t247;
+        let mass_2_4 = t235 * 0.4318
+            + (c_wrist_roll * 0.00064216 - s_wrist_bend * 0.00005846399999999996);
 
         // link 3 (elbow): composite inertia
-        let t255 = 0.025375 - t231;
-        let t256 = t221 + 0.89133;
-        let t257 = t239 + 0.3251198455;
-        let mass_2_2 = t254 + 0.3586500705;
-        let t258 = t244 - 0.011273199;
-        let t259 = t246 + 0.0047376;
-        let t260 = c_elbow * c_elbow - s_elbow * s_elbow;
-        let t261 = s_elbow * c_elbow * 2.0;
-        let t262 = t253 + t257;
-        let t263 = (t257 - t253) * 0.5;
-        let t264 = t262 * 0.5 + t260 * t263 - t258 * t261;
-        let t265 = s_elbow * t259 - c_elbow * t242;
-        let t266 = c_elbow * t255 - s_elbow * t256;
-        let t267 = s_elbow * t255 + c_elbow * t256;
-        let t268 = c_elbow * t233 + s_elbow * mass_3_5;
-        let t269 = c_elbow * mass_3_5 - s_elbow * t233;
-        let t270 = s_elbow * t234 + c_elbow * t220;
-        let t271 = s_elbow * t232;
-        let t272 = t266 * 0.4318;
-        let t273 = t272 + t232 * 0.15005;
-        let t274 = t273 + t273;
-        let t275 = t264 + t274 - t266 * 0.8636;
-        let t276 = t262 - t264 + t274;
-        let t277 = mass_2_2 + t274 - t232 * 0.3001;
-        let t278 = t261 * t263 + t258 * t260 - t267 * 0.4318;
-        let t279 = t266 * 0.15005;
-        let t280 = t265 - (t245 + t279);
-        let t281 = s_elbow * t242 + c_elbow * t259 + t267 * 0.15005;
-        let t282 = c_elbow * t249 + s_elbow * t248 + t270 * 0.15005;
-        let t283 = s_elbow * t249 - c_elbow * t248
-            + ((s_elbow * t220 - c_elbow * t234) * 0.15005 - t247);
-        let mass_1_4 = mass_2_4 - t270 * 0.4318;
-        let t284 = c_elbow * t250 - s_elbow * t251 - t271 * 0.15005;
-        let t285 = s_elbow * t250 + c_elbow * t251 + (c_elbow * t232 * 0.15005 - t243);
-        let mass_1_3 = t271 * 0.4318 - t246;
-        let t286 = t265 - t279;
-        let mass_1_2 = mass_2_2 + t272;
+        let t256 = 0.025375 - t232;
+        let t257 = t222 + 0.89133;
+        let t258 = t240 + 0.3251198455;
+        let mass_2_2 = t255 + 0.3586500705;
+        let t259 = t245 - 0.011273199;
+        let t260 = t247 + 0.0047376;
+        let t261 = c_elbow * c_elbow - s_elbow * s_elbow;
+        let t262 = s_elbow * c_elbow * 2.0;
+        let t263 = t254 + t258;
+        let t264 = (t258 - t254) * 0.5;
+        let t265 = t263 * 0.5 + t261 * t264 - t259 * t262;
+        let t266 = s_elbow * t260 - c_elbow * t243;
+        let t267 = c_elbow * t256 - s_elbow * t257;
+        let t268 = s_elbow * t256 + c_elbow * t257;
+        let t269 = c_elbow * t234 + s_elbow * mass_3_5;
+        let t270 = c_elbow * mass_3_5 - s_elbow * t234;
+        let t271 = s_elbow * t235 + c_elbow * t221;
+        let t272 = s_elbow * t233;
+        let t273 = t267 * 0.4318;
+        let t274 = t273 + t233 * 0.15005;
+        let t275 = t274 + t274;
+        let t276 = t265 + t275 - t267 * 0.8636;
+        let t277 = t275 + (t263 - t265);
+        let t278 = mass_2_2 + t275 - t233 * 0.3001;
+        let t279 = t262 * t264 + t259 * t261 - t268 * 0.4318;
+        let t280 = t267 * 0.15005;
+        let t281 = t266 - t246 - t280;
+        let t282 = t268 * 0.15005 + (s_elbow * t243 + c_elbow * t260);
+        let t283 = t271 * 0.15005 + (c_elbow * t250 + s_elbow * t249);
+        let t284 = (s_elbow * t221 - c_elbow * t235) * 0.15005
+            + (s_elbow * t250 - c_elbow * t249) - t248;
+        let mass_1_4 = mass_2_4 - t271 * 0.4318;
+        let t285 = c_elbow * t251 - s_elbow * t252 - t272 * 0.15005;
+        let t286 = c_elbow * t233 * 0.15005 + (s_elbow * t251 + c_elbow * t252) - t244;
+        let mass_1_3 = t272 * 0.4318 - t247;
+        let t287 = t266 - t280;
+        let mass_1_2 = mass_2_2 + t273;
 
         // link 2 (shoulder): composite inertia
-        let t287 = t275 - 1.601861202;
-        let mass_1_1 = t277 + 1.748114002;
-        let t288 = t276 + t287;
-        let t289 = t288
-            - (t288 * 0.5
-                + (c_shoulder * c_shoulder - s_shoulder * s_shoulder)
-                    * ((t287 - t276) * 0.5)
-                - (t278 - 0.0070992) * (s_shoulder * c_shoulder * 2.0));
-        let mass_0_1 = s_shoulder * (t280 - 0.6903913435)
-            - c_shoulder * (t281 + 0.023751);
-        let mass_0_5 = c_shoulder * t269 - s_shoulder * t268;
-        let mass_0_4 = s_shoulder * t282 + c_shoulder * t283;
-        let mass_0_3 = s_shoulder * t284 + c_shoulder * t285;
-        let mass_0_2 = s_shoulder * t286 - c_shoulder * t281;
+        let t288 = t276 - 1.601861202;
+        let mass_1_1 = t278 + 1.748114002;
+        let t289 = (t279 - 0.0070992) * (s_shoulder * c_shoulder * 2.0)
+            + ((t277 + t288) * 0.5
+                - (c_shoulder * c_shoulder - s_shoulder * s_shoulder)
+                    * ((t288 - t277) * 0.5));
+        let mass_0_1 = s_shoulder * (t281 - 0.6903913435)
+            - c_shoulder * (t282 + 0.023751);
+        let mass_0_5 = c_shoulder * t270 - s_shoulder * t269;
+        let mass_0_4 = s_shoulder * t283 + c_shoulder * t284;
+        let mass_0_3 = s_shoulder * t285 + c_shoulder * t286;
+        let mass_0_2 = s_shoulder * t287 - c_shoulder * t282;
         let t290 = mass_1_1 + t289;
-        let t291 = t290 - (t290 * 0.5 - (t289 - mass_1_1) * 0.5);
+        let t291 = t290 - (t290 - (t289 - mass_1_1)) * 0.5;
 
         // link 1 (waist): composite inertia
         let mass_0_0 = t291 + 3.153542285625;

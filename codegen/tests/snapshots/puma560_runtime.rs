@@ -4,7 +4,7 @@
 ///
 /// Unimation PUMA 560, standard D-H.
 ///
-/// D-H convention of the file: standard; link frames: optimal (I I' I I I I; parallel 2-3 backward; translations merged); parameters: runtime. Inputs are SI (rad, m); outputs in world coordinates: see each function.
+/// D-H convention of the file: standard; link frames: optimal (I I I' I I I; parallel 2-3 forward); parameters: runtime. Inputs are SI (rad, m); outputs in world coordinates: see each function.
 #[allow(
     non_snake_case,
     clippy::approx_constant,
@@ -280,65 +280,65 @@ pub mod puma560 {
             }
         }
     }
-    /// Operations of [`forward_kinematics`]: 52 mul, 24 add, 3 neg, 6 sin/cos.
+    /// Operations of [`forward_kinematics`]: 50 mul, 24 add, 3 neg, 6 sin/cos.
     pub const FORWARD_KINEMATICS_COUNTS: OpCounts = OpCounts {
-        mul: 52,
+        mul: 50,
         add: 24,
         neg: 3,
         div: 0,
         sqrt: 0,
         trig: 6,
     };
-    /// Operations of [`jacobian`]: 37 mul, 14 add, 8 neg, 5 sin/cos.
+    /// Operations of [`jacobian`]: 41 mul, 18 add, 7 neg, 5 sin/cos.
     pub const JACOBIAN_COUNTS: OpCounts = OpCounts {
-        mul: 37,
-        add: 14,
-        neg: 8,
+        mul: 41,
+        add: 18,
+        neg: 7,
         div: 0,
         sqrt: 0,
         trig: 5,
     };
-    /// Operations of [`tip_velocity`]: 41 mul, 23 add, 0 neg, 5 sin/cos.
+    /// Operations of [`tip_velocity`]: 44 mul, 28 add, 0 neg, 5 sin/cos.
     pub const TIP_VELOCITY_COUNTS: OpCounts = OpCounts {
-        mul: 41,
-        add: 23,
+        mul: 44,
+        add: 28,
         neg: 0,
         div: 0,
         sqrt: 0,
         trig: 5,
     };
-    /// Operations of [`jdot_qdot`]: 66 mul, 38 add, 2 neg, 5 sin/cos.
+    /// Operations of [`jdot_qdot`]: 71 mul, 45 add, 1 neg, 5 sin/cos.
     pub const JDOT_QDOT_COUNTS: OpCounts = OpCounts {
-        mul: 66,
-        add: 38,
-        neg: 2,
+        mul: 71,
+        add: 45,
+        neg: 1,
         div: 0,
         sqrt: 0,
         trig: 5,
     };
-    /// Operations of [`inverse_dynamics`]: 284 mul, 234 add, 0 neg, 6 sin/cos.
+    /// Operations of [`inverse_dynamics`]: 282 mul, 234 add, 0 neg, 6 sin/cos.
     pub const INVERSE_DYNAMICS_COUNTS: OpCounts = OpCounts {
-        mul: 284,
+        mul: 282,
         add: 234,
         neg: 0,
         div: 0,
         sqrt: 0,
         trig: 6,
     };
-    /// Operations of [`mass_matrix`]: 160 mul, 159 add, 2 neg, 5 sin/cos.
+    /// Operations of [`mass_matrix`]: 150 mul, 145 add, 2 neg, 5 sin/cos.
     pub const MASS_MATRIX_COUNTS: OpCounts = OpCounts {
-        mul: 160,
-        add: 159,
+        mul: 150,
+        add: 145,
         neg: 2,
         div: 0,
         sqrt: 0,
         trig: 5,
     };
-    /// Operations of [`unified`]: 542 mul, 463 add, 17 neg, 6 sin/cos.
+    /// Operations of [`unified`]: 544 mul, 450 add, 14 neg, 6 sin/cos.
     pub const UNIFIED_COUNTS: OpCounts = OpCounts {
-        mul: 542,
-        add: 463,
-        neg: 17,
+        mul: 544,
+        add: 450,
+        neg: 14,
         div: 0,
         sqrt: 0,
         trig: 6,
@@ -346,7 +346,7 @@ pub mod puma560 {
     /// The pose of the tool frame in the world frame.
     ///
     /// Algorithm: (7.11)-(7.13) in two halves: base to link frame 1, link frame 1 to the tool.
-    /// Operations: 52 mul, 24 add, 3 neg, 6 sin/cos.
+    /// Operations: 50 mul, 24 add, 3 neg, 6 sin/cos.
     /// Constants marked as parameters are read from `params`.
     pub fn forward_kinematics(q: &[f64; DOF], params: &Params) -> Pose {
         let _ = params;
@@ -370,54 +370,50 @@ pub mod puma560 {
         ) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
 
         // link 3 (elbow): frame
-        let t1 = s_shoulder * 0.4318;
-        let t2 = s_waist * 0.15005;
-        let t3 = c_waist * 0.15005;
-        let t4 = s_shoulder * c_elbow + c_shoulder * s_elbow;
-        let t5 = c_shoulder * c_elbow - s_shoulder * s_elbow;
+        let t1 = s_shoulder * c_elbow + c_shoulder * s_elbow;
+        let t2 = c_shoulder * c_elbow - s_shoulder * s_elbow;
 
         // link 4 (wrist_roll): frame
-        let position_z = t1 + (t4 * 0.020299999999999985 + t5 * 0.4318);
-        let t6 = t4 * c_wrist_roll;
-        let t7 = t4 * s_wrist_roll;
+        let t3 = s_waist * 0.15005;
+        let t4 = c_waist * 0.15005;
+        let t5 = t1 * c_wrist_roll;
+        let t6 = t1 * s_wrist_roll;
+        let position_z = t1 * 0.020299999999999985 + (s_shoulder + t2) * 0.4318;
 
         // link 5 (wrist_bend): frame
-        let t8 = t6 * c_wrist_bend + t5 * s_wrist_bend;
-        let rotation_22 = t5 * c_wrist_bend - t6 * s_wrist_bend;
+        let t7 = t5 * c_wrist_bend + t2 * s_wrist_bend;
+        let rotation_22 = t2 * c_wrist_bend - t5 * s_wrist_bend;
 
         // link 6 (wrist_swivel): frame
-        let rotation_20 = t8 * c_wrist_swivel - t7 * s_wrist_swivel;
-        let rotation_21 = -(t7 * c_wrist_swivel + t8 * s_wrist_swivel);
-
-        // link 3 (elbow): frame
-        let t9 = c_shoulder * 0.4318;
+        let rotation_20 = t7 * c_wrist_swivel - t6 * s_wrist_swivel;
+        let rotation_21 = -(t6 * c_wrist_swivel + t7 * s_wrist_swivel);
 
         // link 4 (wrist_roll): frame
-        let t10 = t9 + (t5 * 0.020299999999999985 - t4 * 0.4318);
-        let t11 = t5 * c_wrist_roll;
-        let t12 = t5 * s_wrist_roll;
+        let t8 = t2 * c_wrist_roll;
+        let t9 = t2 * s_wrist_roll;
+        let t10 = t2 * 0.020299999999999985 + (c_shoulder - t1) * 0.4318;
 
         // link 5 (wrist_bend): frame
-        let t13 = s_wrist_roll * c_wrist_bend;
-        let t14 = c_wrist_bend * t11 - t4 * s_wrist_bend;
-        let t15 = s_wrist_roll * s_wrist_bend;
-        let t16 = t4 * c_wrist_bend + s_wrist_bend * t11;
+        let t11 = s_wrist_roll * c_wrist_bend;
+        let t12 = c_wrist_bend * t8 - t1 * s_wrist_bend;
+        let t13 = s_wrist_roll * s_wrist_bend;
+        let t14 = t1 * c_wrist_bend + s_wrist_bend * t8;
 
         // link 6 (wrist_swivel): frame
-        let t17 = c_wrist_swivel * t14 - s_wrist_swivel * t12;
-        let t18 = c_wrist_swivel * t13 + c_wrist_roll * s_wrist_swivel;
-        let t19 = c_wrist_swivel * t12 + s_wrist_swivel * t14;
-        let t20 = c_wrist_roll * c_wrist_swivel - s_wrist_swivel * t13;
+        let t15 = c_wrist_swivel * t12 - s_wrist_swivel * t9;
+        let t16 = c_wrist_swivel * t11 + c_wrist_roll * s_wrist_swivel;
+        let t17 = c_wrist_swivel * t9 + s_wrist_swivel * t12;
+        let t18 = c_wrist_roll * c_wrist_swivel - s_wrist_swivel * t11;
 
         // tool pose = pose of frame 1 * tool pose in frame 1
-        let rotation_00 = c_waist * t17 - s_waist * t18;
-        let rotation_10 = s_waist * t17 + c_waist * t18;
-        let rotation_01 = -(c_waist * t19 + s_waist * t20);
-        let rotation_11 = c_waist * t20 - s_waist * t19;
-        let rotation_02 = s_waist * t15 - c_waist * t16;
-        let rotation_12 = -(s_waist * t16 + c_waist * t15);
-        let position_x = t2 + c_waist * t10;
-        let position_y = s_waist * t10 - t3;
+        let rotation_00 = c_waist * t15 - s_waist * t16;
+        let rotation_10 = s_waist * t15 + c_waist * t16;
+        let rotation_01 = -(c_waist * t17 + s_waist * t18);
+        let rotation_11 = c_waist * t18 - s_waist * t17;
+        let rotation_02 = s_waist * t13 - c_waist * t14;
+        let rotation_12 = -(s_waist * t14 + c_waist * t13);
+        let position_x = t3 + c_waist * t10;
+        let position_y = s_waist * t10 - t4;
         Pose {
             rotation: Matrix3::new(
                 rotation_00,
@@ -436,7 +432,7 @@ pub mod puma560 {
     /// The 6 x DOF Jacobian of the tool point in world coordinates: linear velocity on top, angular below.
     ///
     /// Algorithm: (7.14)-(7.16) in the coordinates of link frame 1, then rotated into the world.
-    /// Operations: 37 mul, 14 add, 8 neg, 5 sin/cos.
+    /// Operations: 41 mul, 18 add, 7 neg, 5 sin/cos.
     /// Constants marked as parameters are read from `params`.
     pub fn jacobian(q: &[f64; DOF], params: &Params) -> SMatrix<f64, 6, DOF> {
         let _ = params;
@@ -466,34 +462,43 @@ pub mod puma560 {
         let t3 = s_shoulder * c_elbow + c_shoulder * s_elbow;
 
         // link 4 (wrist_roll): frame
-        let jacobian_2_2 = jacobian_5_3 * 0.020299999999999985 - t3 * 0.4318;
-        let t4 = t3 * 0.020299999999999985 + jacobian_5_3 * 0.4318;
-        let jacobian_2_1 = t1 + jacobian_2_2;
-        let t5 = t2 + t4;
-        let t6 = jacobian_5_3 * c_wrist_roll;
-        let t7 = t3 * c_wrist_roll;
-        let t8 = jacobian_5_3 * s_wrist_roll;
+        let t4 = t1 + jacobian_5_3 * 0.020299999999999985;
+        let t5 = jacobian_5_3 * c_wrist_roll;
+        let t6 = t3 * c_wrist_roll;
+        let t7 = jacobian_5_3 * s_wrist_roll;
         let jacobian_5_4 = t3 * s_wrist_roll;
+        let t8 = jacobian_5_3 * 0.4318;
+        let jacobian_2_1 = t4 - t3 * 0.4318;
+        let t9 = t2 + t3 * 0.020299999999999985 + t8;
 
         // link 5 (wrist_bend): frame
-        let t9 = s_wrist_roll * s_wrist_bend;
-        let t10 = t3 * c_wrist_bend + t6 * s_wrist_bend;
-        let jacobian_5_5 = jacobian_5_3 * c_wrist_bend - t7 * s_wrist_bend;
+        let t10 = s_wrist_roll * s_wrist_bend;
+        let t11 = t3 * c_wrist_bend + t5 * s_wrist_bend;
+        let jacobian_5_5 = jacobian_5_3 * c_wrist_bend - t6 * s_wrist_bend;
+
+        // link 3 (elbow): Jacobian column
+        let jacobian_2_2 = jacobian_2_1 - t1;
+        let t12 = t2 - t9;
+
+        // link 4 (wrist_roll): Jacobian column
+        let t13 = jacobian_5_3 * (jacobian_2_1 - t4) + t3 * t8;
 
         // link 6 (wrist_swivel): Jacobian column
         let jacobian_0_0 = c_waist * 0.15005 - jacobian_3_1 * jacobian_2_1;
         let jacobian_1_0 = jacobian_3_1 * 0.15005 + c_waist * jacobian_2_1;
-        let jacobian_0_1 = -(c_waist * t5);
-        let jacobian_1_1 = -(jacobian_3_1 * t5);
+        let jacobian_0_1 = -(c_waist * t9);
+        let jacobian_1_1 = -(jacobian_3_1 * t9);
         let jacobian_4_1 = -c_waist;
-        let jacobian_0_2 = -(c_waist * t4);
-        let jacobian_1_2 = -(jacobian_3_1 * t4);
+        let jacobian_0_2 = c_waist * t12;
+        let jacobian_1_2 = jacobian_3_1 * t12;
+        let jacobian_0_3 = -(jacobian_3_1 * t13);
+        let jacobian_1_3 = c_waist * t13;
         let jacobian_3_3 = -(c_waist * t3);
         let jacobian_4_3 = -(jacobian_3_1 * t3);
-        let jacobian_3_4 = c_waist * t8 + jacobian_3_1 * c_wrist_roll;
-        let jacobian_4_4 = jacobian_3_1 * t8 - c_waist * c_wrist_roll;
-        let jacobian_3_5 = jacobian_3_1 * t9 - c_waist * t10;
-        let jacobian_4_5 = -(jacobian_3_1 * t10 + c_waist * t9);
+        let jacobian_3_4 = c_waist * t7 + jacobian_3_1 * c_wrist_roll;
+        let jacobian_4_4 = jacobian_3_1 * t7 - c_waist * c_wrist_roll;
+        let jacobian_3_5 = jacobian_3_1 * t10 - c_waist * t11;
+        let jacobian_4_5 = -(jacobian_3_1 * t11 + c_waist * t10);
         SMatrix::from_array_storage(
             ArrayStorage([
                 [jacobian_0_0, jacobian_1_0, 0.0, 0.0, 0.0, 1.0],
@@ -513,7 +518,14 @@ pub mod puma560 {
                     jacobian_4_1,
                     0.0,
                 ],
-                [0.0, 0.0, 0.0, jacobian_3_3, jacobian_4_3, jacobian_5_3],
+                [
+                    jacobian_0_3,
+                    jacobian_1_3,
+                    0.0,
+                    jacobian_3_3,
+                    jacobian_4_3,
+                    jacobian_5_3,
+                ],
                 [0.0, 0.0, 0.0, jacobian_3_4, jacobian_4_4, jacobian_5_4],
                 [0.0, 0.0, 0.0, jacobian_3_5, jacobian_4_5, jacobian_5_5],
             ]),
@@ -522,7 +534,7 @@ pub mod puma560 {
     /// The tool velocity `J qd`: linear velocity of the tool point, then angular velocity, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.20) in the coordinates of link frame 1, then rotated into the world.
-    /// Operations: 41 mul, 23 add, 0 neg, 5 sin/cos.
+    /// Operations: 44 mul, 28 add, 0 neg, 5 sin/cos.
     /// Constants marked as parameters are read from `params`.
     pub fn tip_velocity(
         q: &[f64; DOF],
@@ -556,33 +568,40 @@ pub mod puma560 {
         let t4 = s_shoulder * c_elbow + c_shoulder * s_elbow;
 
         // link 4 (wrist_roll): frame
-        let t5 = t3 * 0.020299999999999985 - t4 * 0.4318;
-        let t6 = t4 * 0.020299999999999985 + t3 * 0.4318;
-        let t7 = t1 + t5;
-        let t8 = t2 + t6;
-        let t9 = t3 * c_wrist_roll;
-        let t10 = t4 * c_wrist_roll;
-        let t11 = t3 * s_wrist_roll;
-        let t12 = t4 * s_wrist_roll;
+        let t5 = t1 + t3 * 0.020299999999999985;
+        let t6 = t3 * c_wrist_roll;
+        let t7 = t4 * c_wrist_roll;
+        let t8 = t3 * s_wrist_roll;
+        let t9 = t4 * s_wrist_roll;
+        let t10 = t3 * 0.4318;
+        let t11 = t5 - t4 * 0.4318;
+        let t12 = t2 + t4 * 0.020299999999999985 + t10;
 
         // link 5 (wrist_bend): frame
         let t13 = s_wrist_roll * s_wrist_bend;
-        let t14 = t4 * c_wrist_bend + t9 * s_wrist_bend;
-        let t15 = t3 * c_wrist_bend - t10 * s_wrist_bend;
+        let t14 = t4 * c_wrist_bend + t6 * s_wrist_bend;
+        let t15 = t3 * c_wrist_bend - t7 * s_wrist_bend;
+
+        // link 3 (elbow): Jacobian column
+        let t16 = t11 - t1;
+        let t17 = t2 - t12;
+
+        // link 4 (wrist_roll): Jacobian column
+        let t18 = t3 * (t11 - t5) + t4 * t10;
 
         // velocity terms
-        let t16 = qd[0] * t7;
-        let t17 = qd[0] * 0.15005 - qd[1] * t8 - qd[2] * t6;
-        let velocity_2 = qd[1] * t7 + qd[2] * t5;
-        let t18 = qd[4] * t11 - qd[3] * t4 - qd[5] * t14;
-        let t19 = qd[5] * t13 + (qd[4] * c_wrist_roll + (qd[1] + qd[2]));
-        let velocity_5 = qd[5] * t15 + (qd[4] * t12 + (qd[0] + qd[3] * t3));
+        let t19 = qd[2] * t17 + (qd[0] * 0.15005 - qd[1] * t12);
+        let velocity_2 = qd[1] * t11 + qd[2] * t16;
+        let t20 = qd[0] * t11 + qd[3] * t18;
+        let t21 = qd[4] * t8 - qd[3] * t4 - qd[5] * t14;
+        let t22 = qd[5] * t13 + (qd[4] * c_wrist_roll + (qd[1] + qd[2]));
+        let velocity_5 = qd[5] * t15 + (qd[4] * t9 + (qd[0] + qd[3] * t3));
 
         // into world coordinates
-        let velocity_0 = c_waist * t17 - s_waist * t16;
-        let velocity_1 = s_waist * t17 + c_waist * t16;
-        let velocity_3 = c_waist * t18 + s_waist * t19;
-        let velocity_4 = s_waist * t18 - c_waist * t19;
+        let velocity_0 = c_waist * t19 - s_waist * t20;
+        let velocity_1 = s_waist * t19 + c_waist * t20;
+        let velocity_3 = c_waist * t21 + s_waist * t22;
+        let velocity_4 = s_waist * t21 - c_waist * t22;
         Vector6::new(
             velocity_0,
             velocity_1,
@@ -595,7 +614,7 @@ pub mod puma560 {
     /// `Jdot qd`: the classical acceleration of the tool point (and the angular acceleration) at zero joint acceleration, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.24) in the coordinates of link frame 1, then rotated into the world.
-    /// Operations: 66 mul, 38 add, 2 neg, 5 sin/cos.
+    /// Operations: 71 mul, 45 add, 1 neg, 5 sin/cos.
     /// Constants marked as parameters are read from `params`.
     pub fn jdot_qdot(q: &[f64; DOF], qd: &[f64; DOF], params: &Params) -> Vector6<f64> {
         let _ = params;
@@ -625,71 +644,81 @@ pub mod puma560 {
         let t4 = s_shoulder * c_elbow + c_shoulder * s_elbow;
 
         // link 4 (wrist_roll): frame
-        let t5 = t3 * 0.020299999999999985 - t4 * 0.4318;
-        let t6 = t4 * 0.020299999999999985 + t3 * 0.4318;
-        let t7 = t1 + t5;
-        let t8 = t2 + t6;
-        let t9 = t3 * c_wrist_roll;
-        let t10 = t4 * c_wrist_roll;
-        let t11 = t3 * s_wrist_roll;
-        let t12 = t4 * s_wrist_roll;
+        let t5 = t1 + t3 * 0.020299999999999985;
+        let t6 = t3 * c_wrist_roll;
+        let t7 = t4 * c_wrist_roll;
+        let t8 = t3 * s_wrist_roll;
+        let t9 = t4 * s_wrist_roll;
+        let t10 = t3 * 0.4318;
+        let t11 = t5 - t4 * 0.4318;
+        let t12 = t2 + t4 * 0.020299999999999985 + t10;
 
         // link 5 (wrist_bend): frame
         let t13 = s_wrist_roll * s_wrist_bend;
-        let t14 = t4 * c_wrist_bend + t9 * s_wrist_bend;
-        let t15 = t3 * c_wrist_bend - t10 * s_wrist_bend;
+        let t14 = t4 * c_wrist_bend + t6 * s_wrist_bend;
+        let t15 = t3 * c_wrist_bend - t7 * s_wrist_bend;
+
+        // link 3 (elbow): Jacobian column
+        let t16 = t11 - t1;
+        let t17 = t2 - t12;
+
+        // link 4 (wrist_roll): Jacobian column
+        let t18 = t3 * (t11 - t5) + t4 * t10;
 
         // velocity terms
-        let t16 = qd[1] * t8;
-        let t17 = qd[2] * t6;
-        let t18 = qd[3] * t4;
-        let t19 = qd[3] * t3;
-        let t20 = qd[4] * t11;
-        let t21 = qd[4] * c_wrist_roll;
-        let t22 = qd[4] * t12;
-        let t23 = qd[5] * t14;
-        let t24 = qd[5] * t13;
-        let t25 = qd[5] * t15;
-        let t26 = qd[0] * (qd[0] * t7);
-        let t27 = qd[0] * (qd[0] * 0.15005);
-        let t28 = qd[0] + qd[0];
-        let t29 = qd[1] * (qd[1] * t7);
-        let t30 = t16 * t28;
-        let t31 = qd[1] * t16;
-        let t32 = qd[0] * qd[1];
-        let t33 = qd[1] + qd[2];
-        let t34 = qd[1] + t33;
-        let t35 = qd[2] * t5 * t34;
-        let t36 = t17 * t28;
-        let t37 = t17 * t34;
-        let t38 = qd[0] * qd[2];
-        let t39 = qd[0] + t19;
-        let t40 = t19 * t33;
-        let t41 = qd[0] * t18;
-        let t42 = t18 * t33;
-        let t43 = t20 - t18;
-        let t44 = t21 + t33;
-        let t45 = t22 + t39;
-        let t46 = t21 * t39 - t22 * t33;
-        let t47 = t20 * t39 + t18 * t22;
-        let t48 = t18 * t21 + t20 * t33;
-        let t49 = t24 * t45 - t25 * t44;
-        let t50 = t23 * t45 + t25 * t43;
-        let t51 = t24 * t43 + t23 * t44;
+        let t19 = qd[1] * t12;
+        let t20 = qd[2] * t17;
+        let t21 = qd[3] * t18;
+        let t22 = qd[3] * t4;
+        let t23 = qd[3] * t3;
+        let t24 = qd[4] * t8;
+        let t25 = qd[4] * c_wrist_roll;
+        let t26 = qd[4] * t9;
+        let t27 = qd[5] * t14;
+        let t28 = qd[5] * t13;
+        let t29 = qd[5] * t15;
+        let t30 = qd[0] * (qd[0] * t11);
+        let t31 = qd[0] * (qd[0] * 0.15005);
+        let t32 = qd[0] + qd[0];
+        let t33 = qd[1] * (qd[1] * t11);
+        let t34 = t19 * t32;
+        let t35 = qd[1] * t19;
+        let t36 = qd[0] * qd[1];
+        let t37 = qd[1] + qd[2];
+        let t38 = qd[1] + t37;
+        let t39 = qd[2] * t16 * t38;
+        let t40 = t20 * t32;
+        let t41 = t20 * t38;
+        let t42 = qd[0] * qd[2];
+        let t43 = qd[0] + t23;
+        let t44 = t21 * (qd[0] + t43);
+        let t45 = t21 * t22;
+        let t46 = t23 * t37;
+        let t47 = qd[0] * t22;
+        let t48 = t22 * t37;
+        let t49 = t24 - t22;
+        let t50 = t25 + t37;
+        let t51 = t26 + t43;
+        let t52 = t25 * t43 - t26 * t37;
+        let t53 = t24 * t43 + t22 * t26;
+        let t54 = t22 * t25 + t24 * t37;
+        let t55 = t28 * t51 - t29 * t50;
+        let t56 = t27 * t51 + t29 * t49;
+        let t57 = t28 * t49 + t27 * t50;
 
         // Jdot qdot
-        let t52 = t35 + (t26 + t29);
-        let t53 = t27 - t30 - t36;
-        let jdot_qdot_2 = -(t31 + t37);
-        let t54 = t49 + (t46 + (t32 + t38 - t40));
-        let t55 = t47 - t41 - t50;
-        let jdot_qdot_5 = t48 - t42 - t51;
+        let t58 = t40 + (t31 - t34);
+        let t59 = t44 + (t39 + (t30 + t33));
+        let jdot_qdot_2 = t41 - t35 - t45;
+        let t60 = t55 + (t52 + (t36 + t42 - t46));
+        let t61 = t53 - t47 - t56;
+        let jdot_qdot_5 = t54 - t48 - t57;
 
         // into world coordinates
-        let jdot_qdot_0 = -(c_waist * t52 + s_waist * t53);
-        let jdot_qdot_1 = c_waist * t53 - s_waist * t52;
-        let jdot_qdot_3 = c_waist * t54 - s_waist * t55;
-        let jdot_qdot_4 = s_waist * t54 + c_waist * t55;
+        let jdot_qdot_0 = -(c_waist * t59 + s_waist * t58);
+        let jdot_qdot_1 = c_waist * t58 - s_waist * t59;
+        let jdot_qdot_3 = c_waist * t60 - s_waist * t61;
+        let jdot_qdot_4 = s_waist * t60 + c_waist * t61;
         Vector6::new(
             jdot_qdot_0,
             jdot_qdot_1,
@@ -702,7 +731,7 @@ pub mod puma560 {
     /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity, viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at the tool point) to the environment.
     ///
     /// Algorithm: Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
-    /// Operations: 284 mul, 234 add, 0 neg, 6 sin/cos.
+    /// Operations: 282 mul, 234 add, 0 neg, 6 sin/cos.
     /// Constants marked as parameters are read from `params`.
     pub fn inverse_dynamics(
         q: &[f64; DOF],
@@ -730,263 +759,253 @@ pub mod puma560 {
         ) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
         let t1 = params.shoulder_com_x + 0.4318;
         let t2 = params.elbow_com_x + 0.020299999999999985;
+        let t3 = 0.15005 - params.elbow_com_y;
 
         // link 1 (waist): forward recursion
-        let t3 = wrench[0] * c_waist + wrench[1] * s_waist;
-        let t4 = wrench[1] * c_waist - wrench[0] * s_waist;
-        let t5 = wrench[3] * c_waist + wrench[4] * s_waist;
-        let t6 = wrench[4] * c_waist - wrench[3] * s_waist;
-        let t7 = params.gravity_x * c_waist + params.gravity_y * s_waist;
-        let t8 = params.gravity_y * c_waist;
-        let t9 = params.gravity_x * s_waist;
-        let t10 = params.waist_inertia_yy * qdd[0];
+        let t4 = wrench[0] * c_waist + wrench[1] * s_waist;
+        let t5 = wrench[1] * c_waist - wrench[0] * s_waist;
+        let t6 = wrench[3] * c_waist + wrench[4] * s_waist;
+        let t7 = wrench[4] * c_waist - wrench[3] * s_waist;
+        let t8 = params.gravity_x * c_waist + params.gravity_y * s_waist;
+        let t9 = params.gravity_y * c_waist;
+        let t10 = params.gravity_x * s_waist;
+        let t11 = params.waist_inertia_yy * qdd[0];
 
         // link 2 (shoulder): forward recursion
-        let t11 = t8 - t9;
-        let t12 = t3 * c_shoulder + wrench[2] * s_shoulder;
-        let t13 = wrench[2] * c_shoulder - t3 * s_shoulder;
-        let t14 = t5 * c_shoulder + wrench[5] * s_shoulder;
-        let t15 = wrench[5] * c_shoulder - t5 * s_shoulder;
-        let t16 = qd[0] * qd[1];
-        let t17 = qd[0] * s_shoulder;
-        let t18 = qd[0] * c_shoulder;
-        let t19 = c_shoulder * t16 + qdd[0] * s_shoulder;
-        let t20 = qdd[0] * c_shoulder - s_shoulder * t16;
-        let t21 = t7 * c_shoulder + params.gravity_z * s_shoulder;
-        let t22 = t7 * s_shoulder - params.gravity_z * c_shoulder;
-        let t23 = t17 * t17;
+        let t12 = t9 - t10;
+        let t13 = t4 * c_shoulder + wrench[2] * s_shoulder;
+        let t14 = wrench[2] * c_shoulder - t4 * s_shoulder;
+        let t15 = t6 * c_shoulder + wrench[5] * s_shoulder;
+        let t16 = wrench[5] * c_shoulder - t6 * s_shoulder;
+        let t17 = qd[0] * qd[1];
+        let t18 = qd[0] * s_shoulder;
+        let t19 = qd[0] * c_shoulder;
+        let t20 = c_shoulder * t17 + qdd[0] * s_shoulder;
+        let t21 = qdd[0] * c_shoulder - s_shoulder * t17;
+        let t22 = t8 * c_shoulder + params.gravity_z * s_shoulder;
+        let t23 = t8 * s_shoulder - params.gravity_z * c_shoulder;
         let t24 = t18 * t18;
-        let t25 = qd[1] * qd[1];
-        let t26 = t17 * t18;
-        let t27 = qd[1] * t17;
+        let t25 = t19 * t19;
+        let t26 = qd[1] * qd[1];
+        let t27 = t18 * t19;
         let t28 = qd[1] * t18;
-        let t29 = t24 + t25;
-        let t30 = t20 + t27;
-        let t31 = qdd[1] + t26;
-        let t32 = t28 - t19;
-        let t33 = t27 - t20;
-        let t34 = t23 + t24;
+        let t29 = qd[1] * t19;
+        let t30 = t25 + t26;
+        let t31 = qdd[1] + t27;
+        let t32 = t28 - t21;
+        let t33 = params.shoulder_mass
+            * (params.shoulder_com_y * (t27 - qdd[1]) - t1 * t30
+                + params.shoulder_com_z * (t21 + t28) - t22);
+        let t34 = params.shoulder_mass
+            * (t23
+                + (t1 * t31 - params.shoulder_com_y * (t24 + t26)
+                    + params.shoulder_com_z * (t29 - t20)));
         let t35 = params.shoulder_mass
-            * (params.shoulder_com_y * (t26 - qdd[1]) - t1 * t29
-                + params.shoulder_com_z * t30 - t21);
-        let t36 = params.shoulder_mass
-            * (t22
-                + (t1 * t31 - params.shoulder_com_y * (t23 + t25)
-                    + params.shoulder_com_z * t32));
-        let t37 = params.shoulder_mass
-            * (t11
-                + (t1 * t33 + params.shoulder_com_y * (t19 + t28)
-                    - params.shoulder_com_z * t34));
-        let t38 = t28 * (params.shoulder_inertia_zz - params.shoulder_inertia_yy)
-            + params.shoulder_inertia_xx * t19
-            + (params.shoulder_com_y * t37 - params.shoulder_com_z * t36);
-        let t39 = t27 * (params.shoulder_inertia_xx - params.shoulder_inertia_zz)
-            + params.shoulder_inertia_yy * t20
-            + (params.shoulder_com_z * t35 - t1 * t37);
-        let t40 = t26 * (params.shoulder_inertia_yy - params.shoulder_inertia_xx)
+            * (t12
+                + (t1 * t32 + params.shoulder_com_y * (t20 + t29)
+                    - params.shoulder_com_z * (t24 + t25)));
+        let t36 = t29 * (params.shoulder_inertia_zz - params.shoulder_inertia_yy)
+            + params.shoulder_inertia_xx * t20
+            + (params.shoulder_com_y * t35 - params.shoulder_com_z * t34);
+        let t37 = t28 * (params.shoulder_inertia_xx - params.shoulder_inertia_zz)
+            + params.shoulder_inertia_yy * t21
+            + (params.shoulder_com_z * t33 - t1 * t35);
+        let t38 = t27 * (params.shoulder_inertia_yy - params.shoulder_inertia_xx)
             + params.shoulder_inertia_zz * qdd[1]
-            + (t1 * t36 - params.shoulder_com_y * t35);
+            + (t1 * t34 - params.shoulder_com_y * t33);
 
         // link 3 (elbow): forward recursion
-        let t41 = t30 * 0.15005 - t29 * 0.4318 - t21;
-        let t42 = t22 + (t31 * 0.4318 + t32 * 0.15005);
-        let t43 = t11 + (t33 * 0.4318 - t34 * 0.15005);
-        let t44 = t12 * c_elbow + t13 * s_elbow;
-        let t45 = t13 * c_elbow - t12 * s_elbow;
-        let t46 = t14 * c_elbow + t15 * s_elbow;
-        let t47 = t15 * c_elbow - t14 * s_elbow;
-        let t48 = qd[1] + qd[2];
-        let t49 = qdd[1] + qdd[2];
-        let t50 = t19 + qd[2] * t18;
-        let t51 = t20 - qd[2] * t17;
-        let t52 = t17 * c_elbow + t18 * s_elbow;
-        let t53 = t18 * c_elbow - t17 * s_elbow;
-        let t54 = c_elbow * t50 + s_elbow * t51;
-        let t55 = c_elbow * t51 - s_elbow * t50;
-        let t56 = t41 * c_elbow + t42 * s_elbow;
-        let t57 = t42 * c_elbow - t41 * s_elbow;
-        let t58 = t52 * t52;
-        let t59 = t53 * t53;
-        let t60 = t48 * t48;
-        let t61 = t52 * t53;
-        let t62 = t48 * t52;
-        let t63 = t48 * t53;
-        let t64 = t59 + t60;
-        let t65 = t61 - t49;
-        let t66 = t49 + t61;
-        let t67 = t58 + t60;
-        let t68 = t54 + t63;
+        let t39 = t22 + t30 * 0.4318;
+        let t40 = t23 + t31 * 0.4318;
+        let t41 = t12 + t32 * 0.4318;
+        let t42 = t13 * c_elbow + t14 * s_elbow;
+        let t43 = t14 * c_elbow - t13 * s_elbow;
+        let t44 = t15 * c_elbow + t16 * s_elbow;
+        let t45 = t16 * c_elbow - t15 * s_elbow;
+        let t46 = qd[1] + qd[2];
+        let t47 = qdd[1] + qdd[2];
+        let t48 = t20 + qd[2] * t19;
+        let t49 = t21 - qd[2] * t18;
+        let t50 = t18 * c_elbow + t19 * s_elbow;
+        let t51 = t19 * c_elbow - t18 * s_elbow;
+        let t52 = c_elbow * t48 + s_elbow * t49;
+        let t53 = c_elbow * t49 - s_elbow * t48;
+        let t54 = t40 * s_elbow - t39 * c_elbow;
+        let t55 = t40 * c_elbow + t39 * s_elbow;
+        let t56 = t50 * t50;
+        let t57 = t51 * t51;
+        let t58 = t46 * t46;
+        let t59 = t50 * t51;
+        let t60 = t46 * t50;
+        let t61 = t46 * t51;
+        let t62 = t57 + t58;
+        let t63 = t53 + t60;
+        let t64 = t47 + t59;
+        let t65 = t61 - t52;
+        let t66 = t56 + t57;
+        let t67 = params.elbow_mass
+            * (t54 + (params.elbow_com_z * (t59 - t47) - t2 * t62 + t3 * t63));
+        let t68 = params.elbow_mass
+            * (t55 + (t2 * t64 - params.elbow_com_z * (t56 + t58) + t3 * t65));
         let t69 = params.elbow_mass
-            * (t56
-                + (params.elbow_com_z * t65 - t2 * t64
-                    - params.elbow_com_y * (t55 + t62)));
-        let t70 = params.elbow_mass
-            * (t57
-                + (t2 * t66 - params.elbow_com_z * t67
-                    - params.elbow_com_y * (t63 - t54)));
-        let t71 = params.elbow_mass
-            * (t43
-                + (t2 * (t62 - t55) + params.elbow_com_z * t68
-                    + params.elbow_com_y * (t58 + t59)));
-        let t72 = t63 * (params.elbow_inertia_yy - params.elbow_inertia_zz)
-            + params.elbow_inertia_xx * t54
-            + (params.elbow_com_z * t71 + params.elbow_com_y * t70);
-        let t73 = t62 * (params.elbow_inertia_xx - params.elbow_inertia_yy)
-            + params.elbow_inertia_zz * t55 - (params.elbow_com_y * t69 + t2 * t71);
-        let t74 = t61 * (params.elbow_inertia_zz - params.elbow_inertia_xx)
-            + params.elbow_inertia_yy * t49 + (t2 * t70 - params.elbow_com_z * t69);
+            * (t41 + (t2 * (t60 - t53) + params.elbow_com_z * (t52 + t61) - t3 * t66));
+        let t70 = t61 * (params.elbow_inertia_yy - params.elbow_inertia_zz)
+            + params.elbow_inertia_xx * t52 + (params.elbow_com_z * t69 - t3 * t68);
+        let t71 = t60 * (params.elbow_inertia_xx - params.elbow_inertia_yy)
+            + params.elbow_inertia_zz * t53 + (t3 * t67 - t2 * t69);
+        let t72 = t59 * (params.elbow_inertia_zz - params.elbow_inertia_xx)
+            + params.elbow_inertia_yy * t47 + (t2 * t68 - params.elbow_com_z * t67);
 
         // link 4 (wrist_roll): forward recursion
-        let t75 = t56 + (t65 * 0.4318 - t64 * 0.020299999999999985);
-        let t76 = (t55 - t62) * 0.020299999999999985 - t68 * 0.4318 - t43;
-        let t77 = t57 + (t66 * 0.020299999999999985 - t67 * 0.4318);
-        let t78 = t44 * c_wrist_roll + t4 * s_wrist_roll;
-        let t79 = t4 * c_wrist_roll - t44 * s_wrist_roll;
-        let t80 = t46 * c_wrist_roll + t6 * s_wrist_roll;
-        let t81 = t6 * c_wrist_roll - t46 * s_wrist_roll;
-        let t82 = qd[3] + t53;
-        let t83 = qdd[3] + t55;
-        let t84 = t54 - qd[3] * t48;
-        let t85 = t49 + qd[3] * t52;
-        let t86 = t52 * c_wrist_roll - t48 * s_wrist_roll;
-        let t87 = t48 * c_wrist_roll + t52 * s_wrist_roll;
-        let t88 = c_wrist_roll * t84 - s_wrist_roll * t85;
-        let t89 = c_wrist_roll * t85 + s_wrist_roll * t84;
-        let t90 = t75 * c_wrist_roll + t76 * s_wrist_roll;
-        let t91 = t76 * c_wrist_roll;
-        let t92 = t75 * s_wrist_roll;
-        let t93 = t91 - t92;
-        let t94 = t82 * t86;
-        let t95 = t82 * t87;
-        let t96 = params.wrist_roll_mass * (t90 + params.wrist_roll_com_y * (t94 - t89));
-        let t97 = params.wrist_roll_mass * (t93 - params.wrist_roll_com_y * (t88 + t95));
-        let t98 = params.wrist_roll_mass
-            * (t77 - params.wrist_roll_com_y * (t86 * t86 + t87 * t87));
-        let t99 = params.wrist_roll_inertia_yy * t83
-            - t86 * t87 * (params.wrist_roll_inertia_zz - params.wrist_roll_inertia_xx);
-        let t100 = params.wrist_roll_inertia_xx * t88
-            - t95 * (params.wrist_roll_inertia_yy - params.wrist_roll_inertia_zz)
-            - params.wrist_roll_com_y * t97;
-        let t101 = t94 * (params.wrist_roll_inertia_xx - params.wrist_roll_inertia_yy)
-            - params.wrist_roll_inertia_zz * t89 + params.wrist_roll_com_y * t96;
+        let t73 = t54 + t63 * 0.15005 - t62 * 0.020299999999999985;
+        let t74 = t66 * 0.15005 - t41 + (t53 - t60) * 0.020299999999999985;
+        let t75 = t42 * c_wrist_roll + t5 * s_wrist_roll;
+        let t76 = t5 * c_wrist_roll - t42 * s_wrist_roll;
+        let t77 = t44 * c_wrist_roll + t7 * s_wrist_roll;
+        let t78 = t7 * c_wrist_roll - t44 * s_wrist_roll;
+        let t79 = qd[3] + t51;
+        let t80 = qdd[3] + t53;
+        let t81 = t52 - qd[3] * t46;
+        let t82 = t47 + qd[3] * t50;
+        let t83 = t50 * c_wrist_roll - t46 * s_wrist_roll;
+        let t84 = t46 * c_wrist_roll + t50 * s_wrist_roll;
+        let t85 = c_wrist_roll * t81 - s_wrist_roll * t82;
+        let t86 = c_wrist_roll * t82 + s_wrist_roll * t81;
+        let t87 = t74 * c_wrist_roll - t73 * s_wrist_roll;
+        let t88 = t79 * t83;
+        let t89 = t79 * t84;
+        let t90 = t88 - t86;
+        let t91 = t85 + t89;
+        let t92 = t83 * t83 + t84 * t84;
+        let t93 = t91 * 0.4318;
+        let t94 = t73 * c_wrist_roll + t74 * s_wrist_roll + t90 * 0.4318;
+        let t95 = t87 - t93;
+        let t96 = t55 + t65 * 0.15005 + t64 * 0.020299999999999985 - t92 * 0.4318;
+        let t97 = params.wrist_roll_mass * (t94 + params.wrist_roll_com_y * t90);
+        let t98 = params.wrist_roll_mass * (t95 - params.wrist_roll_com_y * t91);
+        let t99 = params.wrist_roll_mass * (t96 - params.wrist_roll_com_y * t92);
+        let t100 = params.wrist_roll_inertia_yy * t80
+            - t83 * t84 * (params.wrist_roll_inertia_zz - params.wrist_roll_inertia_xx);
+        let t101 = params.wrist_roll_inertia_xx * t85
+            - t89 * (params.wrist_roll_inertia_yy - params.wrist_roll_inertia_zz)
+            - params.wrist_roll_com_y * t98;
+        let t102 = t88 * (params.wrist_roll_inertia_xx - params.wrist_roll_inertia_yy)
+            - params.wrist_roll_inertia_zz * t86 + params.wrist_roll_com_y * t97;
 
         // link 5 (wrist_bend): forward recursion
-        let t102 = t78 * c_wrist_bend + t45 * s_wrist_bend;
-        let t103 = t45 * c_wrist_bend - t78 * s_wrist_bend;
-        let t104 = t80 * c_wrist_bend + t47 * s_wrist_bend;
-        let t105 = t47 * c_wrist_bend - t80 * s_wrist_bend;
-        let t106 = qd[4] + t87;
-        let t107 = qdd[4] + t89;
-        let t108 = t88 + qd[4] * t82;
-        let t109 = t83 - qd[4] * t86;
-        let t110 = t86 * c_wrist_bend + t82 * s_wrist_bend;
-        let t111 = t82 * c_wrist_bend - t86 * s_wrist_bend;
-        let t112 = c_wrist_bend * t108 + s_wrist_bend * t109;
-        let t113 = c_wrist_bend * t109 - s_wrist_bend * t108;
-        let t114 = t90 * c_wrist_bend + t77 * s_wrist_bend;
-        let t115 = t77 * c_wrist_bend - t90 * s_wrist_bend;
-        let t116 = params.wrist_bend_mass * t114;
+        let t103 = t75 * c_wrist_bend + t43 * s_wrist_bend;
+        let t104 = t43 * c_wrist_bend - t75 * s_wrist_bend;
+        let t105 = t77 * c_wrist_bend + t45 * s_wrist_bend;
+        let t106 = t45 * c_wrist_bend - t77 * s_wrist_bend;
+        let t107 = qd[4] + t84;
+        let t108 = qdd[4] + t86;
+        let t109 = t85 + qd[4] * t79;
+        let t110 = t80 - qd[4] * t83;
+        let t111 = t83 * c_wrist_bend + t79 * s_wrist_bend;
+        let t112 = t79 * c_wrist_bend - t83 * s_wrist_bend;
+        let t113 = c_wrist_bend * t109 + s_wrist_bend * t110;
+        let t114 = c_wrist_bend * t110 - s_wrist_bend * t109;
+        let t115 = t94 * c_wrist_bend + t96 * s_wrist_bend;
+        let t116 = t96 * c_wrist_bend - t94 * s_wrist_bend;
         let t117 = params.wrist_bend_mass * t115;
-        let t118 = params.wrist_bend_mass * (t92 - t91);
-        let t119 = t106 * t111
+        let t118 = params.wrist_bend_mass * t116;
+        let t119 = params.wrist_bend_mass * (t93 - t87);
+        let t120 = t107 * t112
             * (params.wrist_bend_inertia_yy - params.wrist_bend_inertia_zz)
-            + params.wrist_bend_inertia_xx * t112;
-        let t120 = t106 * t110
+            + params.wrist_bend_inertia_xx * t113;
+        let t121 = t107 * t111
             * (params.wrist_bend_inertia_xx - params.wrist_bend_inertia_yy)
-            + params.wrist_bend_inertia_zz * t113;
-        let t121 = t110 * t111
+            + params.wrist_bend_inertia_zz * t114;
+        let t122 = t111 * t112
             * (params.wrist_bend_inertia_zz - params.wrist_bend_inertia_xx)
-            + params.wrist_bend_inertia_yy * t107;
+            + params.wrist_bend_inertia_yy * t108;
 
         // link 6 (wrist_swivel): forward recursion
-        let t122 = t102 * c_wrist_swivel + t79 * s_wrist_swivel;
-        let t123 = t79 * c_wrist_swivel - t102 * s_wrist_swivel;
-        let t124 = t104 * c_wrist_swivel + t81 * s_wrist_swivel;
-        let t125 = t81 * c_wrist_swivel - t104 * s_wrist_swivel;
-        let t126 = qd[5] + t111;
-        let t127 = t112 - qd[5] * t106;
-        let t128 = t107 + qd[5] * t110;
-        let t129 = t110 * c_wrist_swivel - t106 * s_wrist_swivel;
-        let t130 = t106 * c_wrist_swivel + t110 * s_wrist_swivel;
-        let t131 = c_wrist_swivel * t127 - s_wrist_swivel * t128;
-        let t132 = c_wrist_swivel * t128 + s_wrist_swivel * t127;
-        let t133 = t126 * t129;
-        let t134 = t126 * t130;
-        let t135 = params.wrist_swivel_mass
-            * (t114 * c_wrist_swivel + t93 * s_wrist_swivel
-                + params.wrist_swivel_com_z * (t133 - t132));
+        let t123 = t103 * c_wrist_swivel + t76 * s_wrist_swivel;
+        let t124 = t76 * c_wrist_swivel - t103 * s_wrist_swivel;
+        let t125 = t105 * c_wrist_swivel + t78 * s_wrist_swivel;
+        let t126 = t78 * c_wrist_swivel - t105 * s_wrist_swivel;
+        let t127 = qd[5] + t112;
+        let t128 = t113 - qd[5] * t107;
+        let t129 = t108 + qd[5] * t111;
+        let t130 = t111 * c_wrist_swivel - t107 * s_wrist_swivel;
+        let t131 = t107 * c_wrist_swivel + t111 * s_wrist_swivel;
+        let t132 = c_wrist_swivel * t128 - s_wrist_swivel * t129;
+        let t133 = c_wrist_swivel * t129 + s_wrist_swivel * t128;
+        let t134 = t127 * t130;
+        let t135 = t127 * t131;
         let t136 = params.wrist_swivel_mass
-            * (t93 * c_wrist_swivel - t114 * s_wrist_swivel
-                - params.wrist_swivel_com_z * (t131 + t134));
+            * (t115 * c_wrist_swivel + t95 * s_wrist_swivel
+                + params.wrist_swivel_com_z * (t134 - t133));
         let t137 = params.wrist_swivel_mass
-            * (t115 - params.wrist_swivel_com_z * (t129 * t129 + t130 * t130));
-        let t138 = params.wrist_swivel_inertia_zz * (qdd[5] + t113)
-            - t129 * t130
+            * (t95 * c_wrist_swivel - t115 * s_wrist_swivel
+                - params.wrist_swivel_com_z * (t132 + t135));
+        let t138 = params.wrist_swivel_mass
+            * (t116 - params.wrist_swivel_com_z * (t130 * t130 + t131 * t131));
+        let t139 = params.wrist_swivel_inertia_zz * (qdd[5] + t114)
+            - t130 * t131
                 * (params.wrist_swivel_inertia_yy - params.wrist_swivel_inertia_xx);
-        let t139 = params.wrist_swivel_inertia_xx * t131
-            - t134 * (params.wrist_swivel_inertia_zz - params.wrist_swivel_inertia_yy)
-            - params.wrist_swivel_com_z * t136;
-        let t140 = t133
+        let t140 = params.wrist_swivel_inertia_xx * t132
+            - t135 * (params.wrist_swivel_inertia_zz - params.wrist_swivel_inertia_yy)
+            - params.wrist_swivel_com_z * t137;
+        let t141 = t134
             * (params.wrist_swivel_inertia_xx - params.wrist_swivel_inertia_zz)
-            - params.wrist_swivel_inertia_yy * t132 + params.wrist_swivel_com_z * t135;
+            - params.wrist_swivel_inertia_yy * t133 + params.wrist_swivel_com_z * t136;
 
         // link 6 (wrist_swivel): backward recursion
-        let t141 = t122 + t135;
         let t142 = t123 + t136;
-        let t143 = t103 + t137;
-        let t144 = t124 + t139;
+        let t143 = t124 + t137;
+        let t144 = t104 + t138;
         let t145 = t125 + t140;
-        let tau_wrist_swivel = t105 + t138;
-        let t146 = c_wrist_swivel * t141 - s_wrist_swivel * t142;
-        let t147 = s_wrist_swivel * t141 + c_wrist_swivel * t142;
-        let t148 = c_wrist_swivel * t144 - s_wrist_swivel * t145;
-        let t149 = s_wrist_swivel * t144 + c_wrist_swivel * t145;
+        let t146 = t126 + t141;
+        let tau_wrist_swivel = t106 + t139;
+        let t147 = c_wrist_swivel * t142 - s_wrist_swivel * t143;
+        let t148 = s_wrist_swivel * t142 + c_wrist_swivel * t143;
+        let t149 = c_wrist_swivel * t145 - s_wrist_swivel * t146;
+        let t150 = s_wrist_swivel * t145 + c_wrist_swivel * t146;
 
         // link 5 (wrist_bend): backward recursion
-        let t150 = t116 + t146;
-        let t151 = t117 + t143;
-        let t152 = t119 + t148;
-        let t153 = t120 + tau_wrist_swivel;
-        let tau_wrist_bend = t121 - t149;
-        let t154 = c_wrist_bend * t150 - s_wrist_bend * t151;
-        let t155 = s_wrist_bend * t150 + c_wrist_bend * t151;
-        let t156 = c_wrist_bend * t152 - s_wrist_bend * t153;
-        let t157 = s_wrist_bend * t152 + c_wrist_bend * t153;
-        let t158 = t147 - t118;
-        let t159 = t149 - t121;
+        let t151 = t117 + t147;
+        let t152 = t118 + t144;
+        let t153 = t120 + t149;
+        let t154 = t121 + tau_wrist_swivel;
+        let tau_wrist_bend = t122 - t150;
+        let t155 = c_wrist_bend * t151 - s_wrist_bend * t152;
+        let t156 = s_wrist_bend * t151 + c_wrist_bend * t152;
+        let t157 = c_wrist_bend * t153 - s_wrist_bend * t154;
+        let t158 = s_wrist_bend * t153 + c_wrist_bend * t154;
+        let t159 = t148 - t119;
+        let t160 = t150 - t122;
 
         // link 4 (wrist_roll): backward recursion
-        let t160 = t96 + t154;
-        let t161 = t97 + t158;
-        let t162 = t98 + t155;
-        let t163 = t100 + t156;
-        let t164 = t101 + t159;
-        let tau_wrist_roll = t99 + t157;
-        let t165 = c_wrist_roll * t160 - s_wrist_roll * t161;
-        let t166 = s_wrist_roll * t160 + c_wrist_roll * t161;
-        let t167 = c_wrist_roll * t163 - s_wrist_roll * t164 - t166 * 0.4318;
-        let t168 = s_wrist_roll * t163 + c_wrist_roll * t164
-            + (t165 * 0.4318 - t162 * 0.020299999999999985);
-        let t169 = tau_wrist_roll + t166 * 0.020299999999999985;
+        let t161 = t97 + t155;
+        let t162 = t98 + t159;
+        let t163 = t99 + t156;
+        let tau_wrist_roll = t100 + t158;
+        let t164 = t101 + t157 - t162 * 0.4318;
+        let t165 = t102 + t160 + t161 * 0.4318;
+        let t166 = c_wrist_roll * t161 - s_wrist_roll * t162;
+        let t167 = s_wrist_roll * t161 + c_wrist_roll * t162;
+        let t168 = t163 * 0.020299999999999985
+            - (s_wrist_roll * t164 + c_wrist_roll * t165);
+        let t169 = c_wrist_roll * t164 - s_wrist_roll * t165 - t163 * 0.15005;
+        let t170 = tau_wrist_roll + t167 * 0.020299999999999985 + t166 * 0.15005;
 
         // link 3 (elbow): backward recursion
-        let t170 = t69 + t165;
-        let t171 = t70 + t162;
-        let t172 = t72 + t167;
-        let t173 = t73 + t169;
-        let tau_elbow = t74 - t168;
-        let t174 = s_elbow * t170 + c_elbow * t171;
-        let t175 = c_elbow * t172 - s_elbow * t173 - t174 * 0.15005;
-        let t176 = s_elbow * t172 + c_elbow * t173
-            + ((c_elbow * t170 - s_elbow * t171) * 0.15005 - (t71 - t166) * 0.4318);
-        let t177 = tau_elbow + t174 * 0.4318;
+        let t171 = t70 + t169;
+        let t172 = t71 + t170;
+        let tau_elbow = t72 + t168;
+        let t173 = c_elbow * t171 - s_elbow * t172;
+        let t174 = s_elbow * t171 + c_elbow * t172 - (t69 - t167) * 0.4318;
+        let t175 = tau_elbow
+            + (s_elbow * (t67 + t166) + c_elbow * (t68 + t163)) * 0.4318;
 
         // link 2 (shoulder): backward recursion
-        let tau_shoulder = t40 + t177;
-        let t178 = s_shoulder * (t38 + t175) + c_shoulder * (t39 + t176);
+        let tau_shoulder = t38 + t175;
+        let t176 = s_shoulder * (t36 + t173) + c_shoulder * (t37 + t174);
 
         // link 1 (waist): backward recursion
-        let tau_waist = t10 + t178;
+        let tau_waist = t11 + t176;
         SVector::from_array_storage(
             ArrayStorage([
                 [
@@ -1003,7 +1022,7 @@ pub mod puma560 {
     /// The joint-space inertia matrix M(q).
     ///
     /// Algorithm: the composite-rigid-body algorithm in link coordinates.
-    /// Operations: 160 mul, 159 add, 2 neg, 5 sin/cos.
+    /// Operations: 150 mul, 145 add, 2 neg, 5 sin/cos.
     /// Constants marked as parameters are read from `params`.
     pub fn mass_matrix(q: &[f64; DOF], params: &Params) -> SMatrix<f64, DOF, DOF> {
         // sin and cos of the joint angles
@@ -1025,170 +1044,158 @@ pub mod puma560 {
         ) = sin_cos([q[1], q[2], q[3], q[4], q[5], 0.0]);
         let t1 = params.shoulder_com_x + 0.4318;
         let t2 = params.elbow_com_x + 0.020299999999999985;
+        let t3 = 0.15005 - params.elbow_com_y;
 
         // link 6 (wrist_swivel): composite inertia
-        let t3 = params.wrist_swivel_mass * params.wrist_swivel_com_z;
-        let t4 = params.wrist_swivel_com_z * t3;
-        let t5 = params.wrist_swivel_inertia_xx + t4;
-        let t6 = params.wrist_swivel_inertia_yy + t4;
-        let t7 = t5 + t6;
-        let t8 = (t5 - t6) * 0.5;
-        let t9 = t7 * 0.5
-            + (c_wrist_swivel * c_wrist_swivel - s_wrist_swivel * s_wrist_swivel) * t8;
-        let t10 = t7 - t9;
-        let t11 = s_wrist_swivel * c_wrist_swivel * 2.0 * t8;
-        let t12 = params.wrist_swivel_inertia_zz + t10;
-        let t13 = t12 * 0.5 - (t10 - params.wrist_swivel_inertia_zz) * 0.5;
-        let t14 = t12 - t13;
+        let t4 = params.wrist_swivel_mass * params.wrist_swivel_com_z;
+        let t5 = params.wrist_swivel_com_z * t4;
+        let t6 = params.wrist_swivel_inertia_xx + t5;
+        let t7 = params.wrist_swivel_inertia_yy + t5;
+        let t8 = t6 + t7;
+        let t9 = (t6 - t7) * 0.5;
+        let t10 = t8 * 0.5
+            + (c_wrist_swivel * c_wrist_swivel - s_wrist_swivel * s_wrist_swivel) * t9;
+        let t11 = t8 - t10;
+        let t12 = s_wrist_swivel * c_wrist_swivel * 2.0 * t9;
+        let t13 = params.wrist_swivel_inertia_zz + t11;
+        let t14 = (t13 - (t11 - params.wrist_swivel_inertia_zz)) * 0.5;
+        let t15 = t13 - t14;
 
         // link 5 (wrist_bend): composite inertia
-        let t15 = params.wrist_bend_mass + params.wrist_swivel_mass;
-        let t16 = params.wrist_bend_inertia_xx + t9;
-        let t17 = params.wrist_bend_inertia_zz + t13;
-        let mass_4_4 = params.wrist_bend_inertia_yy + t14;
-        let t18 = t16 + t17;
-        let t19 = (t16 - t17) * 0.5;
-        let t20 = t18 * 0.5
-            + (c_wrist_bend * c_wrist_bend - s_wrist_bend * s_wrist_bend) * t19;
-        let t21 = t18 - t20;
-        let t22 = s_wrist_bend * c_wrist_bend * 2.0 * t19;
-        let t23 = c_wrist_bend * t11;
-        let t24 = s_wrist_bend * t11;
-        let mass_3_4 = -t24;
-        let t25 = s_wrist_bend * t3;
-        let t26 = c_wrist_bend * t3;
-        let t27 = params.wrist_swivel_inertia_zz * s_wrist_bend;
+        let t16 = params.wrist_bend_mass + params.wrist_swivel_mass;
+        let t17 = params.wrist_bend_inertia_xx + t10;
+        let t18 = params.wrist_bend_inertia_zz + t14;
+        let mass_4_4 = params.wrist_bend_inertia_yy + t15;
+        let t19 = t17 + t18;
+        let t20 = (t17 - t18) * 0.5;
+        let t21 = t19 * 0.5
+            + (c_wrist_bend * c_wrist_bend - s_wrist_bend * s_wrist_bend) * t20;
+        let t22 = t19 - t21;
+        let t23 = s_wrist_bend * c_wrist_bend * 2.0 * t20;
+        let t24 = c_wrist_bend * t12;
+        let t25 = s_wrist_bend * t12;
+        let mass_3_4 = -t25;
+        let t26 = s_wrist_bend * t4;
+        let t27 = c_wrist_bend * t4;
+        let t28 = params.wrist_swivel_inertia_zz * s_wrist_bend;
         let mass_3_5 = params.wrist_swivel_inertia_zz * c_wrist_bend;
-        let t28 = mass_4_4 + t21;
-        let t29 = t28 * 0.5 - (t21 - mass_4_4) * 0.5;
-        let t30 = t28 - t29;
+        let t29 = mass_4_4 + t22;
+        let t30 = (t29 - (t22 - mass_4_4)) * 0.5;
+        let t31 = t29 - t30;
 
         // link 4 (wrist_roll): composite inertia
-        let t31 = params.wrist_roll_mass * params.wrist_roll_com_y;
-        let t32 = params.wrist_roll_com_y * t31;
-        let t33 = params.wrist_roll_mass + t15;
-        let t34 = t26 + t31;
-        let t35 = t20 + (params.wrist_roll_inertia_xx + t32);
-        let t36 = t29 + (params.wrist_roll_inertia_zz + t32);
-        let mass_3_3 = params.wrist_roll_inertia_yy + t30;
-        let t37 = c_wrist_roll * c_wrist_roll - s_wrist_roll * s_wrist_roll;
-        let t38 = s_wrist_roll * c_wrist_roll * 2.0;
-        let t39 = t35 + t36;
-        let t40 = (t35 - t36) * 0.5;
-        let t41 = t39 * 0.5 + t37 * t40 - t23 * t38;
-        let t42 = c_wrist_roll * t22 - s_wrist_roll * t24;
-        let t43 = c_wrist_roll * t25;
-        let t44 = s_wrist_roll * t25;
-        let t45 = c_wrist_roll * t27;
-        let mass_1_5 = s_wrist_roll * t27;
-        let t46 = c_wrist_roll * t26;
-        let t47 = s_wrist_roll * t26;
-        let t48 = t33 * 0.020299999999999985 - t43;
-        let t49 = t34 + t33 * 0.4318;
-        let t50 = t43 * 0.020299999999999985;
-        let t51 = t34 * 0.4318;
-        let t52 = t48 * 0.020299999999999985;
-        let t53 = t49 * 0.4318;
-        let t54 = t51 - t50 + (t52 + t53);
-        let t55 = t41 + t54 - (t52 - t50);
-        let t56 = t39 - t41 + t54;
-        let t57 = mass_3_3 + t54 - (t51 + t53);
-        let t58 = t38 * t40 + t23 * t37 + t44 * 0.020299999999999985;
-        let t59 = t43 * 0.4318;
-        let t60 = t42 - (t49 * 0.020299999999999985 - t59);
-        let t61 = s_wrist_roll * t22 + c_wrist_roll * t24 + t44 * 0.4318;
-        let t62 = t47 * 0.4318;
-        let t63 = s_wrist_roll * mass_4_4 - c_wrist_roll * t23 + t62;
-        let t64 = t24 + t47 * 0.020299999999999985;
-        let t65 = t42 + t59;
-        let t66 = mass_3_3 - t50;
-        let t67 = t56 + t57;
-        let t68 = t67 * 0.5 - (t56 - t57) * 0.5;
-        let t69 = t67 - t68;
-        let mass_2_3 = -t61;
-        let mass_2_4 = s_wrist_roll * t23 + c_wrist_roll * mass_4_4
-            - (t25 * 0.020299999999999985 - t46 * 0.4318);
+        let t32 = params.wrist_roll_mass * params.wrist_roll_com_y;
+        let t33 = params.wrist_roll_com_y * t32;
+        let t34 = params.wrist_roll_mass + t16;
+        let t35 = t27 + t32;
+        let mass_3_3 = params.wrist_roll_inertia_yy + t31;
+        let t36 = t35 + t34 * 0.4318;
+        let t37 = (t35 + t36) * 0.4318;
+        let t38 = t37 + (t33 + (params.wrist_roll_inertia_xx + t21));
+        let t39 = t37 + (t33 + (params.wrist_roll_inertia_zz + t30));
+        let t40 = t23 + t26 * 0.4318;
+        let t41 = mass_4_4 + t27 * 0.4318;
+        let t42 = c_wrist_roll * c_wrist_roll - s_wrist_roll * s_wrist_roll;
+        let t43 = s_wrist_roll * c_wrist_roll * 2.0;
+        let t44 = t38 + t39;
+        let t45 = (t38 - t39) * 0.5;
+        let t46 = t44 * 0.5 + t42 * t45 - t24 * t43;
+        let t47 = c_wrist_roll * t40 - s_wrist_roll * t25;
+        let t48 = s_wrist_roll * t40 + c_wrist_roll * t25;
+        let t49 = c_wrist_roll * t26;
+        let t50 = s_wrist_roll * t26;
+        let t51 = c_wrist_roll * t28;
+        let mass_1_5 = s_wrist_roll * t28;
+        let t52 = c_wrist_roll * t27;
+        let t53 = s_wrist_roll * t27;
+        let t54 = t34 * 0.020299999999999985 - t49;
+        let t55 = t49 * 0.020299999999999985;
+        let t56 = t54 * 0.020299999999999985 - t55;
+        let t57 = t56 + (t44 - t46);
+        let t58 = mass_3_3 + t56;
+        let t59 = t47 - t36 * 0.020299999999999985;
+        let t60 = t57 + t58;
+        let t61 = (t60 - (t57 - t58)) * 0.5;
+        let t62 = t60 - t61;
+        let mass_2_3 = -t48;
+        let mass_2_4 = s_wrist_roll * t24 + c_wrist_roll * t41
+            - t26 * 0.020299999999999985;
+        let t63 = t50 + t34 * 0.15005;
+        let t64 = t50 * 0.15005;
+        let t65 = t64 + t63 * 0.15005;
+        let t66 = t46 + t65;
+        let t67 = t61 + t65;
+        let t68 = t54 * 0.15005 + (t50 * 0.020299999999999985 + (t43 * t45 + t24 * t42));
+        let t69 = t48 + t36 * 0.15005;
+        let t70 = t26 * 0.15005 + (s_wrist_roll * t41 - c_wrist_roll * t24);
+        let t71 = t52 * 0.15005 + (t25 + t53 * 0.020299999999999985);
+        let t72 = t64 + (mass_3_3 - t55);
 
         // link 3 (elbow): composite inertia
-        let t70 = params.elbow_mass * t2;
-        let t71 = params.elbow_mass * params.elbow_com_z;
-        let t72 = params.elbow_mass * params.elbow_com_y;
-        let t73 = params.elbow_com_z * t71;
-        let t74 = params.elbow_com_y * t72;
-        let t75 = t2 * t70;
-        let t76 = params.elbow_mass + t33;
-        let t77 = t48 + t70;
-        let t78 = t49 + t71;
-        let t79 = t44 - t72;
-        let t80 = t55 + (params.elbow_inertia_xx + (t73 + t74));
-        let t81 = t68 + (params.elbow_inertia_zz + (t74 + t75));
-        let mass_2_2 = t69 + (params.elbow_inertia_yy + (t73 + t75));
-        let t82 = t60 - params.elbow_com_z * t70;
-        let t83 = params.elbow_com_y * t70 - t58;
-        let t84 = params.elbow_com_y * t71 - t61;
-        let t85 = c_elbow * c_elbow - s_elbow * s_elbow;
-        let t86 = s_elbow * c_elbow * 2.0;
-        let t87 = t80 + t81;
-        let t88 = (t80 - t81) * 0.5;
-        let t89 = t87 * 0.5 + t85 * t88 - t82 * t86;
-        let t90 = c_elbow * t83 - s_elbow * t84;
-        let t91 = c_elbow * t77 - s_elbow * t78;
-        let t92 = s_elbow * t77 + c_elbow * t78;
-        let t93 = c_elbow * t45 + s_elbow * mass_3_5;
-        let t94 = c_elbow * mass_3_5 - s_elbow * t45;
-        let t95 = s_elbow * t46 + c_elbow * t25;
-        let t96 = s_elbow * t44;
-        let t97 = t79 + t76 * 0.15005;
-        let t98 = t91 * 0.4318;
-        let t99 = t79 * 0.15005;
-        let t100 = (t91 + t76 * 0.4318) * 0.4318;
-        let t101 = t97 * 0.15005;
-        let t102 = t98 + t99 + (t100 + t101);
-        let t103 = t89 + t102 - (t98 + t100);
-        let t104 = t87 - t89 + t102;
-        let t105 = mass_2_2 + t102 - (t99 + t101);
-        let t106 = t86 * t88 + t82 * t85 - t92 * 0.4318;
-        let t107 = t91 * 0.15005;
-        let t108 = t90 - (t107 + t97 * 0.4318);
-        let t109 = s_elbow * t83 + c_elbow * t84 - t92 * 0.15005;
-        let t110 = c_elbow * t63 + s_elbow * t64 + t95 * 0.15005;
-        let t111 = s_elbow * t63 - c_elbow * t64
-            + ((s_elbow * t25 - c_elbow * t46) * 0.15005 - t62);
-        let mass_1_4 = mass_2_4 - t95 * 0.4318;
-        let t112 = c_elbow * t65 - s_elbow * t66 - t96 * 0.15005;
-        let t113 = s_elbow * t65 + c_elbow * t66 + (c_elbow * t44 * 0.15005 - t59);
-        let mass_1_3 = t96 * 0.4318 - t61;
-        let t114 = t90 - t107;
+        let t73 = params.elbow_mass * t2;
+        let t74 = params.elbow_mass * params.elbow_com_z;
+        let t75 = params.elbow_mass * t3;
+        let t76 = params.elbow_com_z * t74;
+        let t77 = t3 * t75;
+        let t78 = t2 * t73;
+        let t79 = t54 + t73;
+        let t80 = t36 + t74;
+        let t81 = t77 + (t76 + (params.elbow_inertia_xx + t66));
+        let t82 = t78 + (t77 + (params.elbow_inertia_zz + t67));
+        let mass_2_2 = t78 + (t76 + (params.elbow_inertia_yy + t62));
+        let t83 = t59 - params.elbow_com_z * t73;
+        let t84 = t68 + t3 * t73;
+        let t85 = t69 + t3 * t74;
+        let t86 = c_elbow * c_elbow - s_elbow * s_elbow;
+        let t87 = s_elbow * c_elbow * 2.0;
+        let t88 = t81 + t82;
+        let t89 = (t81 - t82) * 0.5;
+        let t90 = t88 * 0.5 + t86 * t89 - t83 * t87;
+        let t91 = s_elbow * t85 - c_elbow * t84;
+        let t92 = s_elbow * t84 + c_elbow * t85;
+        let t93 = c_elbow * t79 - s_elbow * t80;
+        let t94 = c_elbow * t51 + s_elbow * mass_3_5;
+        let t95 = c_elbow * mass_3_5 - s_elbow * t51;
+        let t96 = c_elbow * t70 + s_elbow * t71;
+        let t97 = c_elbow * t47 - s_elbow * t72;
+        let t98 = t93 * 0.4318;
+        let t99 = t98 + (t93 + (params.elbow_mass + t34) * 0.4318) * 0.4318;
+        let t100 = t99 + (t88 - t90);
+        let t101 = mass_2_2 + t99;
+        let t102 = t87 * t89 + t83 * t86 - (s_elbow * t79 + c_elbow * t80) * 0.4318;
+        let t103 = t91 - (t63 + t75) * 0.4318;
+        let t104 = s_elbow * t70 - c_elbow * t71 - t53 * 0.4318;
+        let mass_1_4 = mass_2_4 - (s_elbow * t52 + c_elbow * t26) * 0.4318;
+        let t105 = s_elbow * t47 + c_elbow * t72 - t49 * 0.4318;
+        let mass_1_3 = s_elbow * t50 * 0.4318 - t48;
         let mass_1_2 = mass_2_2 + t98;
 
         // link 2 (shoulder): composite inertia
-        let t115 = params.shoulder_mass * t1;
-        let t116 = params.shoulder_mass * params.shoulder_com_y;
-        let t117 = params.shoulder_com_y * t116;
-        let t118 = params.shoulder_com_z
+        let t106 = params.shoulder_mass * t1;
+        let t107 = params.shoulder_mass * params.shoulder_com_y;
+        let t108 = params.shoulder_com_y * t107;
+        let t109 = params.shoulder_com_z
             * (params.shoulder_mass * params.shoulder_com_z);
-        let t119 = t1 * t115;
-        let t120 = t103 + (params.shoulder_inertia_xx + (t117 + t118));
-        let t121 = t104 + (params.shoulder_inertia_yy + (t118 + t119));
-        let mass_1_1 = t105 + (params.shoulder_inertia_zz + (t117 + t119));
-        let t122 = t120 + t121;
-        let t123 = t122
-            - (t122 * 0.5
-                + (c_shoulder * c_shoulder - s_shoulder * s_shoulder)
-                    * ((t120 - t121) * 0.5)
-                - (t106 - params.shoulder_com_y * t115)
-                    * (s_shoulder * c_shoulder * 2.0));
-        let mass_0_1 = s_shoulder * (t108 - params.shoulder_com_z * t115)
-            + c_shoulder * (t109 - params.shoulder_com_z * t116);
-        let mass_0_5 = c_shoulder * t94 - s_shoulder * t93;
-        let mass_0_4 = s_shoulder * t110 + c_shoulder * t111;
-        let mass_0_3 = s_shoulder * t112 + c_shoulder * t113;
-        let mass_0_2 = s_shoulder * t114 + c_shoulder * t109;
-        let t124 = mass_1_1 + t123;
-        let t125 = t124 - (t124 * 0.5 - (t123 - mass_1_1) * 0.5);
+        let t110 = t1 * t106;
+        let t111 = t109 + (t108 + (params.shoulder_inertia_xx + t90));
+        let t112 = t110 + (t109 + (params.shoulder_inertia_yy + t100));
+        let mass_1_1 = t110 + (t108 + (params.shoulder_inertia_zz + t101));
+        let t113 = (t102 - params.shoulder_com_y * t106)
+            * (s_shoulder * c_shoulder * 2.0)
+            + ((t111 + t112) * 0.5
+                - (c_shoulder * c_shoulder - s_shoulder * s_shoulder)
+                    * ((t111 - t112) * 0.5));
+        let mass_0_1 = s_shoulder * (t103 - params.shoulder_com_z * t106)
+            - c_shoulder * (t92 + params.shoulder_com_z * t107);
+        let mass_0_5 = c_shoulder * t95 - s_shoulder * t94;
+        let mass_0_4 = s_shoulder * t96 + c_shoulder * t104;
+        let mass_0_3 = s_shoulder * t97 + c_shoulder * t105;
+        let mass_0_2 = s_shoulder * t91 - c_shoulder * t92;
+        let t114 = mass_1_1 + t113;
+        let t115 = t114 - (t114 - (t113 - mass_1_1)) * 0.5;
 
         // link 1 (waist): composite inertia
-        let mass_0_0 = params.waist_inertia_yy + t125;
+        let mass_0_0 = params.waist_inertia_yy + t115;
         SMatrix::from_array_storage(
             ArrayStorage([
                 [mass_0_0, mass_0_1, mass_0_2, mass_0_3, mass_0_4, mass_0_5],
@@ -1209,8 +1216,8 @@ pub mod puma560 {
     }
     /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
     ///
-    /// Algorithm: inverse dynamics by Luh's recursion in link coordinates (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates.
-    /// Operations: 542 mul, 463 add, 17 neg, 6 sin/cos.
+    /// Algorithm: inverse dynamics by Luh's recursion in link coordinates (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates; J, J qdot and Jdot qdot in link frame 1, rotated into the world.
+    /// Operations: 544 mul, 450 add, 14 neg, 6 sin/cos.
     /// Constants marked as parameters are read from `params`.
     pub fn unified(
         q: &[f64; DOF],
@@ -1238,166 +1245,181 @@ pub mod puma560 {
         ) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
         let t1 = params.shoulder_com_x + 0.4318;
         let t2 = params.elbow_com_x + 0.020299999999999985;
+        let t3 = 0.15005 - params.elbow_com_y;
 
         // link 2 (shoulder): frame
         let jacobian_4_1 = -c_waist;
-        let t3 = c_waist * c_shoulder;
-        let t4 = jacobian_3_1 * c_shoulder;
-        let t5 = c_waist * s_shoulder;
-        let t6 = jacobian_3_1 * s_shoulder;
+        let t4 = c_waist * c_shoulder;
+        let t5 = jacobian_3_1 * c_shoulder;
+        let t6 = c_waist * s_shoulder;
+        let t7 = jacobian_3_1 * s_shoulder;
 
         // link 3 (elbow): frame
-        let t7 = s_shoulder * 0.4318;
-        let t8 = t3 * 0.4318 + jacobian_3_1 * 0.15005;
-        let t9 = t4 * 0.4318 - c_waist * 0.15005;
-        let t10 = t3 * c_elbow - t5 * s_elbow;
-        let t11 = t4 * c_elbow - t6 * s_elbow;
-        let t12 = s_shoulder * c_elbow + c_shoulder * s_elbow;
-        let t13 = t5 * c_elbow + t3 * s_elbow;
-        let jacobian_3_3 = -t13;
-        let t14 = t6 * c_elbow + t4 * s_elbow;
-        let jacobian_4_3 = -t14;
+        let t8 = s_shoulder * 0.4318;
+        let t9 = t4 * c_elbow - t6 * s_elbow;
+        let t10 = t5 * c_elbow - t7 * s_elbow;
+        let t11 = s_shoulder * c_elbow + c_shoulder * s_elbow;
+        let t12 = t6 * c_elbow + t4 * s_elbow;
+        let t13 = t7 * c_elbow + t5 * s_elbow;
         let jacobian_5_3 = c_shoulder * c_elbow - s_shoulder * s_elbow;
 
         // link 4 (wrist_roll): frame
-        let t15 = t10 * 0.020299999999999985 - t13 * 0.4318;
-        let t16 = t11 * 0.020299999999999985 - t14 * 0.4318;
-        let t17 = t12 * 0.020299999999999985 + jacobian_5_3 * 0.4318;
-        let position_x = t8 + t15;
-        let position_y = t9 + t16;
-        let position_z = t7 + t17;
-        let t18 = t12 * c_wrist_roll;
-        let t19 = t10 * c_wrist_roll - jacobian_3_1 * s_wrist_roll;
-        let t20 = t11 * c_wrist_roll + c_waist * s_wrist_roll;
-        let t21 = c_waist * c_wrist_roll;
-        let t22 = t11 * s_wrist_roll;
-        let jacobian_5_4 = t12 * s_wrist_roll;
-        let jacobian_3_4 = jacobian_3_1 * c_wrist_roll + t10 * s_wrist_roll;
-        let t23 = t21 - t22;
+        let t14 = jacobian_3_1 * 0.15005;
+        let t15 = c_waist * 0.15005;
+        let t16 = t11 * c_wrist_roll;
+        let t17 = t9 * c_wrist_roll - jacobian_3_1 * s_wrist_roll;
+        let t18 = t10 * c_wrist_roll + c_waist * s_wrist_roll;
+        let t19 = jacobian_3_1 * c_wrist_roll;
+        let t20 = c_waist * c_wrist_roll;
+        let jacobian_5_4 = t11 * s_wrist_roll;
+        let t21 = t19 + t9 * s_wrist_roll;
+        let t22 = t20 - t10 * s_wrist_roll;
+        let t23 = jacobian_5_3 * 0.4318;
+        let position_x = t9 * 0.020299999999999985 + (t14 + (t4 - t12) * 0.4318);
+        let position_y = t10 * 0.020299999999999985 + ((t5 - t13) * 0.4318 - t15);
+        let position_z = t23 + (t8 + t11 * 0.020299999999999985);
 
         // link 5 (wrist_bend): frame
-        let jacobian_4_4 = t22 - t21;
-        let t24 = t19 * c_wrist_bend - t13 * s_wrist_bend;
-        let t25 = t20 * c_wrist_bend - t14 * s_wrist_bend;
-        let t26 = t18 * c_wrist_bend + jacobian_5_3 * s_wrist_bend;
-        let t27 = t13 * c_wrist_bend + t19 * s_wrist_bend;
+        let t24 = t17 * c_wrist_bend - t12 * s_wrist_bend;
+        let t25 = t18 * c_wrist_bend - t13 * s_wrist_bend;
+        let t26 = t16 * c_wrist_bend + jacobian_5_3 * s_wrist_bend;
+        let t27 = t12 * c_wrist_bend + t17 * s_wrist_bend;
         let rotation_02 = -t27;
-        let t28 = t14 * c_wrist_bend + t20 * s_wrist_bend;
+        let t28 = t13 * c_wrist_bend + t18 * s_wrist_bend;
         let rotation_12 = -t28;
-        let rotation_22 = jacobian_5_3 * c_wrist_bend - t18 * s_wrist_bend;
+        let rotation_22 = jacobian_5_3 * c_wrist_bend - t16 * s_wrist_bend;
 
         // link 6 (wrist_swivel): frame
-        let rotation_00 = t24 * c_wrist_swivel - jacobian_3_4 * s_wrist_swivel;
-        let rotation_10 = t25 * c_wrist_swivel + t23 * s_wrist_swivel;
+        let rotation_00 = t24 * c_wrist_swivel - t21 * s_wrist_swivel;
+        let rotation_10 = t25 * c_wrist_swivel + t22 * s_wrist_swivel;
         let rotation_20 = t26 * c_wrist_swivel - jacobian_5_4 * s_wrist_swivel;
-        let t29 = jacobian_3_4 * c_wrist_swivel + t24 * s_wrist_swivel;
+        let t29 = t21 * c_wrist_swivel + t24 * s_wrist_swivel;
         let rotation_01 = -t29;
-        let rotation_11 = t23 * c_wrist_swivel - t25 * s_wrist_swivel;
+        let rotation_11 = t22 * c_wrist_swivel - t25 * s_wrist_swivel;
         let t30 = jacobian_5_4 * c_wrist_swivel + t26 * s_wrist_swivel;
         let rotation_21 = -t30;
 
-        // link 1 (waist): Jacobian column
-        let jacobian_0_0 = -position_y;
-
         // link 2 (shoulder): Jacobian column
-        let t31 = c_waist * position_z;
-        let jacobian_0_1 = -t31;
-        let t32 = jacobian_3_1 * position_z;
-        let jacobian_1_1 = -t32;
-        let jacobian_2_1 = jacobian_3_1 * position_y + c_waist * position_x;
-
-        // link 3 (elbow): Jacobian column
-        let t33 = c_waist * t17;
-        let jacobian_0_2 = -t33;
-        let t34 = jacobian_3_1 * t17;
-        let jacobian_1_2 = -t34;
-        let jacobian_2_2 = jacobian_3_1 * t16 + c_waist * t15;
+        let jacobian_0_1 = -(c_waist * position_z);
+        let jacobian_1_1 = -(jacobian_3_1 * position_z);
 
         // velocity terms
-        let t35 = qd[0] * position_y;
-        let t36 = qd[0] * position_x;
-        let t37 = qd[1] * t31;
-        let t38 = qd[1] * t32;
-        let t39 = qd[1] * jacobian_2_1;
-        let t40 = qd[2] * t33;
-        let t41 = qd[2] * t34;
-        let t42 = qd[2] * jacobian_2_2;
-        let t43 = qd[1] * jacobian_3_1;
-        let t44 = qd[1] * c_waist;
-        let t45 = qd[2] * jacobian_3_1;
-        let t46 = qd[2] * c_waist;
-        let t47 = qd[3] * t13;
-        let t48 = qd[3] * t14;
-        let t49 = qd[3] * jacobian_5_3;
-        let t50 = qd[4] * jacobian_3_4;
-        let t51 = qd[4] * jacobian_4_4;
-        let t52 = qd[4] * jacobian_5_4;
-        let t53 = qd[5] * t27;
-        let t54 = qd[5] * t28;
-        let t55 = qd[5] * rotation_22;
-        let t56 = qd[0] * t36;
-        let t57 = qd[0] * t35;
-        let t58 = qd[0] + qd[0];
-        let t59 = t38 * t58 - t39 * t44;
-        let t60 = t37 * t58 + t39 * t43;
-        let t61 = t38 * t43 + t37 * t44;
-        let t62 = qd[0] * t44;
-        let t63 = qd[0] * t43;
-        let t64 = t43 + t45;
-        let t65 = t44 + t46;
-        let velocity_0 = -(t40 + (t35 + t37));
-        let velocity_1 = t36 - t38 - t41;
-        let velocity_2 = t39 + t42;
-        let t66 = t43 + t64;
-        let t67 = t44 + t65;
-        let t68 = t41 * t58 - t42 * t67;
-        let t69 = t40 * t58 + t42 * t66;
-        let t70 = t41 * t66 + t40 * t67;
-        let t71 = qd[0] * t46;
-        let t72 = qd[0] * t45;
-        let t73 = t44 * t45 - t43 * t46;
-        let t74 = t64 - t47;
-        let t75 = t48 + t65;
-        let t76 = qd[0] + t49;
-        let t77 = qd[0] * t48 - t49 * t65;
-        let t78 = qd[0] * t47 + t49 * t64;
-        let t79 = t48 * t64 + t47 * t65;
-        let t80 = t50 + t74;
-        let t81 = t51 - t75;
-        let t82 = t52 + t76;
-        let t83 = t52 * t75 + t51 * t76;
-        let t84 = t50 * t76 - t52 * t74;
-        let t85 = t51 * t74 + t50 * t75;
-        let velocity_3 = t80 - t53;
-        let velocity_4 = t81 - t54;
-        let velocity_5 = t55 + t82;
-        let t86 = t55 * t81 + t54 * t82;
-        let t87 = t53 * t82 + t55 * t80;
-        let t88 = t53 * t81 - t54 * t80;
+        let t31 = qd[3] * jacobian_5_3;
+        let t32 = qd[4] * jacobian_5_4;
+        let t33 = qd[5] * rotation_22;
+        let t34 = qd[0] + qd[0];
+        let t35 = qd[0] + t31;
+        let t36 = t32 + t35;
+        let velocity_5 = t33 + t36;
+
+        // link 3 (elbow): frame
+        let t37 = c_shoulder * 0.4318;
+
+        // link 4 (wrist_roll): frame
+        let t38 = t37 + jacobian_5_3 * 0.020299999999999985;
+        let t39 = jacobian_5_3 * c_wrist_roll;
+        let t40 = jacobian_5_3 * s_wrist_roll;
+        let jacobian_2_1 = t38 - t11 * 0.4318;
+
+        // link 5 (wrist_bend): frame
+        let t41 = s_wrist_roll * s_wrist_bend;
+        let t42 = t11 * c_wrist_bend + s_wrist_bend * t39;
+
+        // link 3 (elbow): Jacobian column
+        let jacobian_2_2 = jacobian_2_1 - t37;
+        let t43 = t8 - position_z;
+
+        // link 4 (wrist_roll): Jacobian column
+        let t44 = jacobian_5_3 * (jacobian_2_1 - t38) + t11 * t23;
+
+        // velocity terms
+        let t45 = qd[0] * 0.15005;
+        let t46 = qd[0] * jacobian_2_1;
+        let t47 = qd[1] * position_z;
+        let t48 = qd[1] * jacobian_2_1;
+        let t49 = qd[2] * t43;
+        let t50 = qd[2] * jacobian_2_2;
+        let t51 = qd[3] * t44;
+        let t52 = qd[3] * t11;
+        let t53 = qd[4] * t40;
+        let t54 = qd[4] * c_wrist_roll;
+        let t55 = qd[5] * t42;
+        let t56 = qd[5] * t41;
+        let t57 = qd[0] * t46;
+        let t58 = qd[0] * t45;
+        let t59 = qd[1] * t48;
+        let t60 = t34 * t47;
+        let t61 = qd[1] * t47;
+        let t62 = qd[0] * qd[1];
+        let t63 = qd[1] + qd[2];
+        let t64 = t45 + t49 - t47;
+        let velocity_2 = t48 + t50;
+        let t65 = qd[1] + t63;
+        let t66 = t50 * t65;
+        let t67 = t34 * t49;
+        let t68 = t49 * t65;
+        let t69 = qd[0] * qd[2];
+        let t70 = t46 + t51;
+        let t71 = (qd[0] + t35) * t51;
+        let t72 = t51 * t52;
+        let t73 = t31 * t63;
+        let t74 = qd[0] * t52;
+        let t75 = t52 * t63;
+        let t76 = t53 - t52;
+        let t77 = t54 + t63;
+        let t78 = t35 * t54 - t32 * t63;
+        let t79 = t35 * t53 + t32 * t52;
+        let t80 = t52 * t54 + t53 * t63;
+        let t81 = t76 - t55;
+        let t82 = t56 + t77;
+        let t83 = t36 * t56 - t33 * t77;
+        let t84 = t36 * t55 + t33 * t76;
+        let t85 = t56 * t76 + t55 * t77;
+
+        // into world coordinates
+        let jacobian_0_0 = t15 - jacobian_3_1 * jacobian_2_1;
+        let jacobian_1_0 = t14 + c_waist * jacobian_2_1;
+        let jacobian_0_2 = c_waist * t43;
+        let jacobian_1_2 = jacobian_3_1 * t43;
+        let jacobian_0_3 = -(jacobian_3_1 * t44);
+        let jacobian_1_3 = c_waist * t44;
+        let jacobian_3_3 = -(c_waist * t11);
+        let jacobian_4_3 = -(jacobian_3_1 * t11);
+        let jacobian_3_4 = t19 + c_waist * t40;
+        let jacobian_4_4 = jacobian_3_1 * t40 - t20;
+        let jacobian_3_5 = jacobian_3_1 * t41 - c_waist * t42;
+        let jacobian_4_5 = -(jacobian_3_1 * t42 + c_waist * t41);
+        let velocity_0 = c_waist * t64 - jacobian_3_1 * t70;
+        let velocity_1 = jacobian_3_1 * t64 + c_waist * t70;
+        let velocity_3 = c_waist * t81 + jacobian_3_1 * t82;
+        let velocity_4 = jacobian_3_1 * t81 - c_waist * t82;
 
         // Jdot qdot
-        let jdot_qdot_0 = t68 + (t59 - t56);
-        let jdot_qdot_1 = -(t69 + (t57 + t60));
-        let jdot_qdot_2 = -(t61 + t70);
-        let jdot_qdot_3 = t86 + (t77 + (t62 + t71) - t83);
-        let jdot_qdot_4 = t84 + (t63 + t72 - t78) - t87;
-        let jdot_qdot_5 = t88 + (t85 + (t73 - t79));
+        let t86 = t58 + t67 - t60;
+        let t87 = t59 + (t57 + (t66 + t71));
+        let jdot_qdot_2 = t68 - t61 - t72;
+        let t88 = t69 + (t62 + (t78 + t83)) - t73;
+        let t89 = t79 - t74 - t84;
+        let jdot_qdot_5 = t80 - t75 - t85;
+        let jdot_qdot_0 = -(c_waist * t87 + jacobian_3_1 * t86);
+        let jdot_qdot_1 = c_waist * t86 - jacobian_3_1 * t87;
+        let jdot_qdot_3 = c_waist * t88 - jacobian_3_1 * t89;
+        let jdot_qdot_4 = jacobian_3_1 * t88 + c_waist * t89;
 
         // link 1 (waist): forward recursion
-        let t89 = params.gravity_x * c_waist + params.gravity_y * jacobian_3_1;
-        let t90 = params.gravity_y * c_waist;
-        let t91 = params.gravity_x * jacobian_3_1;
-        let t92 = params.waist_inertia_yy * qdd[0];
+        let t90 = params.gravity_x * c_waist + params.gravity_y * jacobian_3_1;
+        let t91 = params.gravity_y * c_waist;
+        let t92 = params.gravity_x * jacobian_3_1;
+        let t93 = params.waist_inertia_yy * qdd[0];
 
         // link 2 (shoulder): forward recursion
-        let t93 = t90 - t91;
-        let t94 = qd[0] * qd[1];
+        let t94 = t91 - t92;
         let t95 = qd[0] * s_shoulder;
         let t96 = qd[0] * c_shoulder;
-        let t97 = c_shoulder * t94 + qdd[0] * s_shoulder;
-        let t98 = qdd[0] * c_shoulder - s_shoulder * t94;
-        let t99 = c_shoulder * t89 + params.gravity_z * s_shoulder;
-        let t100 = s_shoulder * t89 - params.gravity_z * c_shoulder;
+        let t97 = c_shoulder * t62 + qdd[0] * s_shoulder;
+        let t98 = qdd[0] * c_shoulder - s_shoulder * t62;
+        let t99 = c_shoulder * t90 + params.gravity_z * s_shoulder;
+        let t100 = s_shoulder * t90 - params.gravity_z * c_shoulder;
         let t101 = t95 * t95;
         let t102 = t96 * t96;
         let t103 = qd[1] * qd[1];
@@ -1405,393 +1427,371 @@ pub mod puma560 {
         let t105 = qd[1] * t95;
         let t106 = qd[1] * t96;
         let t107 = t102 + t103;
-        let t108 = t98 + t105;
-        let t109 = qdd[1] + t104;
-        let t110 = t106 - t97;
-        let t111 = t105 - t98;
-        let t112 = t101 + t102;
-        let t113 = params.shoulder_mass
-            * (params.shoulder_com_y * (t104 - qdd[1]) - t1 * t107
-                + params.shoulder_com_z * t108 - t99);
-        let t114 = params.shoulder_mass
-            * (t100
-                + (t1 * t109 - params.shoulder_com_y * (t101 + t103)
-                    + params.shoulder_com_z * t110));
-        let t115 = params.shoulder_mass
-            * (t93
-                + (t1 * t111 + params.shoulder_com_y * (t97 + t106)
-                    - params.shoulder_com_z * t112));
-        let t116 = t106 * (params.shoulder_inertia_zz - params.shoulder_inertia_yy)
-            + params.shoulder_inertia_xx * t97
-            + (params.shoulder_com_y * t115 - params.shoulder_com_z * t114);
-        let t117 = t105 * (params.shoulder_inertia_xx - params.shoulder_inertia_zz)
-            + params.shoulder_inertia_yy * t98
-            + (params.shoulder_com_z * t113 - t1 * t115);
-        let t118 = t104 * (params.shoulder_inertia_yy - params.shoulder_inertia_xx)
-            + params.shoulder_inertia_zz * qdd[1]
-            + (t1 * t114 - params.shoulder_com_y * t113);
+        let t108 = qdd[1] + t104;
+        let t109 = t105 - t98;
+        let t110 = params.shoulder_mass
+            * (params.shoulder_com_z * (t98 + t105)
+                + (params.shoulder_com_y * (t104 - qdd[1]) - t1 * t107) - t99);
+        let t111 = params.shoulder_mass
+            * (params.shoulder_com_z * (t106 - t97)
+                + (t100 + t1 * t108 - params.shoulder_com_y * (t101 + t103)));
+        let t112 = params.shoulder_mass
+            * (params.shoulder_com_y * (t97 + t106) + (t94 + t1 * t109)
+                - params.shoulder_com_z * (t101 + t102));
+        let t113 = params.shoulder_com_y * t112
+            + (t106 * (params.shoulder_inertia_zz - params.shoulder_inertia_yy)
+                + params.shoulder_inertia_xx * t97) - params.shoulder_com_z * t111;
+        let t114 = params.shoulder_com_z * t110
+            + (t105 * (params.shoulder_inertia_xx - params.shoulder_inertia_zz)
+                + params.shoulder_inertia_yy * t98) - t1 * t112;
+        let t115 = t1 * t111
+            + (t104 * (params.shoulder_inertia_yy - params.shoulder_inertia_xx)
+                + params.shoulder_inertia_zz * qdd[1]) - params.shoulder_com_y * t110;
 
         // link 3 (elbow): forward recursion
-        let t119 = t108 * 0.15005 - t107 * 0.4318 - t99;
-        let t120 = t100 + (t109 * 0.4318 + t110 * 0.15005);
-        let t121 = t93 + (t111 * 0.4318 - t112 * 0.15005);
-        let t122 = qd[1] + qd[2];
-        let t123 = qdd[1] + qdd[2];
-        let t124 = t97 + qd[2] * t96;
-        let t125 = t98 - qd[2] * t95;
-        let t126 = c_elbow * t95 + s_elbow * t96;
-        let t127 = c_elbow * t96 - s_elbow * t95;
-        let t128 = c_elbow * t124 + s_elbow * t125;
-        let t129 = c_elbow * t125 - s_elbow * t124;
-        let t130 = c_elbow * t119 + s_elbow * t120;
-        let t131 = c_elbow * t120 - s_elbow * t119;
-        let t132 = t126 * t126;
-        let t133 = t127 * t127;
-        let t134 = t122 * t122;
-        let t135 = t126 * t127;
-        let t136 = t122 * t126;
-        let t137 = t122 * t127;
-        let t138 = t133 + t134;
-        let t139 = t135 - t123;
-        let t140 = t123 + t135;
-        let t141 = t132 + t134;
-        let t142 = t128 + t137;
-        let t143 = params.elbow_mass
-            * (t130
-                + (params.elbow_com_z * t139 - t2 * t138
-                    - params.elbow_com_y * (t129 + t136)));
-        let t144 = params.elbow_mass
-            * (t131
-                + (t2 * t140 - params.elbow_com_z * t141
-                    - params.elbow_com_y * (t137 - t128)));
-        let t145 = params.elbow_mass
-            * (t121
-                + (t2 * (t136 - t129) + params.elbow_com_z * t142
-                    + params.elbow_com_y * (t132 + t133)));
-        let t146 = t137 * (params.elbow_inertia_yy - params.elbow_inertia_zz)
-            + params.elbow_inertia_xx * t128
-            + (params.elbow_com_z * t145 + params.elbow_com_y * t144);
-        let t147 = t136 * (params.elbow_inertia_xx - params.elbow_inertia_yy)
-            + params.elbow_inertia_zz * t129 - (params.elbow_com_y * t143 + t2 * t145);
-        let t148 = t135 * (params.elbow_inertia_zz - params.elbow_inertia_xx)
-            + params.elbow_inertia_yy * t123 + (t2 * t144 - params.elbow_com_z * t143);
+        let t116 = t99 + t107 * 0.4318;
+        let t117 = t100 + t108 * 0.4318;
+        let t118 = t94 + t109 * 0.4318;
+        let t119 = qdd[1] + qdd[2];
+        let t120 = t97 + qd[2] * t96;
+        let t121 = t98 - qd[2] * t95;
+        let t122 = c_elbow * t95 + s_elbow * t96;
+        let t123 = c_elbow * t96 - s_elbow * t95;
+        let t124 = c_elbow * t120 + s_elbow * t121;
+        let t125 = c_elbow * t121 - s_elbow * t120;
+        let t126 = s_elbow * t117 - c_elbow * t116;
+        let t127 = c_elbow * t117 + s_elbow * t116;
+        let t128 = t122 * t122;
+        let t129 = t123 * t123;
+        let t130 = t63 * t63;
+        let t131 = t122 * t123;
+        let t132 = t63 * t122;
+        let t133 = t63 * t123;
+        let t134 = t129 + t130;
+        let t135 = t125 + t132;
+        let t136 = t119 + t131;
+        let t137 = t133 - t124;
+        let t138 = t128 + t129;
+        let t139 = params.elbow_mass
+            * (t3 * t135 + (t126 + params.elbow_com_z * (t131 - t119) - t2 * t134));
+        let t140 = params.elbow_mass
+            * (t3 * t137 + (t127 + t2 * t136 - params.elbow_com_z * (t128 + t130)));
+        let t141 = params.elbow_mass
+            * (params.elbow_com_z * (t124 + t133) + (t118 + t2 * (t132 - t125))
+                - t3 * t138);
+        let t142 = params.elbow_com_z * t141
+            + (t133 * (params.elbow_inertia_yy - params.elbow_inertia_zz)
+                + params.elbow_inertia_xx * t124) - t3 * t140;
+        let t143 = t3 * t139
+            + (t132 * (params.elbow_inertia_xx - params.elbow_inertia_yy)
+                + params.elbow_inertia_zz * t125) - t2 * t141;
+        let t144 = t2 * t140
+            + (t131 * (params.elbow_inertia_zz - params.elbow_inertia_xx)
+                + params.elbow_inertia_yy * t119) - params.elbow_com_z * t139;
 
         // link 4 (wrist_roll): forward recursion
-        let t149 = t130 + (t139 * 0.4318 - t138 * 0.020299999999999985);
-        let t150 = (t129 - t136) * 0.020299999999999985 - t142 * 0.4318 - t121;
-        let t151 = t131 + (t140 * 0.020299999999999985 - t141 * 0.4318);
-        let t152 = qd[3] + t127;
-        let t153 = qdd[3] + t129;
-        let t154 = t128 - qd[3] * t122;
-        let t155 = t123 + qd[3] * t126;
-        let t156 = c_wrist_roll * t126 - s_wrist_roll * t122;
-        let t157 = c_wrist_roll * t122 + s_wrist_roll * t126;
-        let t158 = c_wrist_roll * t154 - s_wrist_roll * t155;
-        let t159 = c_wrist_roll * t155 + s_wrist_roll * t154;
-        let t160 = c_wrist_roll * t149 + s_wrist_roll * t150;
-        let t161 = c_wrist_roll * t150;
-        let t162 = s_wrist_roll * t149;
-        let t163 = t161 - t162;
-        let t164 = t152 * t156;
-        let t165 = t152 * t157;
-        let t166 = params.wrist_roll_mass
-            * (t160 + params.wrist_roll_com_y * (t164 - t159));
-        let t167 = params.wrist_roll_mass
-            * (t163 - params.wrist_roll_com_y * (t158 + t165));
-        let t168 = params.wrist_roll_mass
-            * (t151 - params.wrist_roll_com_y * (t156 * t156 + t157 * t157));
-        let t169 = params.wrist_roll_inertia_yy * t153
-            - t156 * t157
+        let t145 = t126 + t135 * 0.15005 - t134 * 0.020299999999999985;
+        let t146 = (t125 - t132) * 0.020299999999999985 + (t138 * 0.15005 - t118);
+        let t147 = qd[3] + t123;
+        let t148 = qdd[3] + t125;
+        let t149 = t124 - qd[3] * t63;
+        let t150 = t119 + qd[3] * t122;
+        let t151 = c_wrist_roll * t122 - s_wrist_roll * t63;
+        let t152 = c_wrist_roll * t63 + s_wrist_roll * t122;
+        let t153 = c_wrist_roll * t149 - s_wrist_roll * t150;
+        let t154 = c_wrist_roll * t150 + s_wrist_roll * t149;
+        let t155 = c_wrist_roll * t146 - s_wrist_roll * t145;
+        let t156 = t147 * t151;
+        let t157 = t147 * t152;
+        let t158 = t156 - t154;
+        let t159 = t153 + t157;
+        let t160 = t151 * t151 + t152 * t152;
+        let t161 = t159 * 0.4318;
+        let t162 = t158 * 0.4318 + (c_wrist_roll * t145 + s_wrist_roll * t146);
+        let t163 = t155 - t161;
+        let t164 = t136 * 0.020299999999999985 + (t127 + t137 * 0.15005) - t160 * 0.4318;
+        let t165 = params.wrist_roll_mass * (t162 + params.wrist_roll_com_y * t158);
+        let t166 = params.wrist_roll_mass * (t163 - params.wrist_roll_com_y * t159);
+        let t167 = params.wrist_roll_mass * (t164 - params.wrist_roll_com_y * t160);
+        let t168 = params.wrist_roll_inertia_yy * t148
+            - t151 * t152
                 * (params.wrist_roll_inertia_zz - params.wrist_roll_inertia_xx);
-        let t170 = params.wrist_roll_inertia_xx * t158
-            - t165 * (params.wrist_roll_inertia_yy - params.wrist_roll_inertia_zz)
-            - params.wrist_roll_com_y * t167;
-        let t171 = t164 * (params.wrist_roll_inertia_xx - params.wrist_roll_inertia_yy)
-            - params.wrist_roll_inertia_zz * t159 + params.wrist_roll_com_y * t166;
+        let t169 = params.wrist_roll_inertia_xx * t153
+            - t157 * (params.wrist_roll_inertia_yy - params.wrist_roll_inertia_zz)
+            - params.wrist_roll_com_y * t166;
+        let t170 = params.wrist_roll_com_y * t165
+            + (t156 * (params.wrist_roll_inertia_xx - params.wrist_roll_inertia_yy)
+                - params.wrist_roll_inertia_zz * t154);
 
         // link 5 (wrist_bend): forward recursion
-        let t172 = qd[4] + t157;
-        let t173 = qdd[4] + t159;
-        let t174 = t158 + qd[4] * t152;
-        let t175 = t153 - qd[4] * t156;
-        let t176 = c_wrist_bend * t156 + s_wrist_bend * t152;
-        let t177 = c_wrist_bend * t152 - s_wrist_bend * t156;
-        let t178 = c_wrist_bend * t174 + s_wrist_bend * t175;
-        let t179 = c_wrist_bend * t175 - s_wrist_bend * t174;
-        let t180 = c_wrist_bend * t160 + s_wrist_bend * t151;
-        let t181 = c_wrist_bend * t151 - s_wrist_bend * t160;
+        let t171 = qd[4] + t152;
+        let t172 = qdd[4] + t154;
+        let t173 = t153 + qd[4] * t147;
+        let t174 = t148 - qd[4] * t151;
+        let t175 = c_wrist_bend * t151 + s_wrist_bend * t147;
+        let t176 = c_wrist_bend * t147 - s_wrist_bend * t151;
+        let t177 = c_wrist_bend * t173 + s_wrist_bend * t174;
+        let t178 = c_wrist_bend * t174 - s_wrist_bend * t173;
+        let t179 = c_wrist_bend * t162 + s_wrist_bend * t164;
+        let t180 = c_wrist_bend * t164 - s_wrist_bend * t162;
+        let t181 = params.wrist_bend_mass * t179;
         let t182 = params.wrist_bend_mass * t180;
-        let t183 = params.wrist_bend_mass * t181;
-        let t184 = params.wrist_bend_mass * (t162 - t161);
-        let t185 = t172 * t177
+        let t183 = params.wrist_bend_mass * (t161 - t155);
+        let t184 = t171 * t176
             * (params.wrist_bend_inertia_yy - params.wrist_bend_inertia_zz)
-            + params.wrist_bend_inertia_xx * t178;
-        let t186 = t172 * t176
+            + params.wrist_bend_inertia_xx * t177;
+        let t185 = t171 * t175
             * (params.wrist_bend_inertia_xx - params.wrist_bend_inertia_yy)
-            + params.wrist_bend_inertia_zz * t179;
-        let t187 = t176 * t177
+            + params.wrist_bend_inertia_zz * t178;
+        let t186 = t175 * t176
             * (params.wrist_bend_inertia_zz - params.wrist_bend_inertia_xx)
-            + params.wrist_bend_inertia_yy * t173;
+            + params.wrist_bend_inertia_yy * t172;
 
         // link 6 (wrist_swivel): forward recursion
-        let t188 = qd[5] + t177;
-        let t189 = t178 - qd[5] * t172;
-        let t190 = t173 + qd[5] * t176;
-        let t191 = c_wrist_swivel * t176 - s_wrist_swivel * t172;
-        let t192 = c_wrist_swivel * t172 + s_wrist_swivel * t176;
-        let t193 = c_wrist_swivel * t189 - s_wrist_swivel * t190;
-        let t194 = c_wrist_swivel * t190 + s_wrist_swivel * t189;
-        let t195 = t188 * t191;
-        let t196 = t188 * t192;
+        let t187 = qd[5] + t176;
+        let t188 = t177 - qd[5] * t171;
+        let t189 = t172 + qd[5] * t175;
+        let t190 = c_wrist_swivel * t175 - s_wrist_swivel * t171;
+        let t191 = c_wrist_swivel * t171 + s_wrist_swivel * t175;
+        let t192 = c_wrist_swivel * t188 - s_wrist_swivel * t189;
+        let t193 = c_wrist_swivel * t189 + s_wrist_swivel * t188;
+        let t194 = t187 * t190;
+        let t195 = t187 * t191;
+        let t196 = params.wrist_swivel_mass
+            * (params.wrist_swivel_com_z * (t194 - t193)
+                + (c_wrist_swivel * t179 + s_wrist_swivel * t163));
         let t197 = params.wrist_swivel_mass
-            * (c_wrist_swivel * t180 + s_wrist_swivel * t163
-                + params.wrist_swivel_com_z * (t195 - t194));
+            * (c_wrist_swivel * t163 - s_wrist_swivel * t179
+                - params.wrist_swivel_com_z * (t192 + t195));
         let t198 = params.wrist_swivel_mass
-            * (c_wrist_swivel * t163 - s_wrist_swivel * t180
-                - params.wrist_swivel_com_z * (t193 + t196));
-        let t199 = params.wrist_swivel_mass
-            * (t181 - params.wrist_swivel_com_z * (t191 * t191 + t192 * t192));
-        let t200 = params.wrist_swivel_inertia_zz * (qdd[5] + t179)
-            - t191 * t192
+            * (t180 - params.wrist_swivel_com_z * (t190 * t190 + t191 * t191));
+        let t199 = params.wrist_swivel_inertia_zz * (qdd[5] + t178)
+            - t190 * t191
                 * (params.wrist_swivel_inertia_yy - params.wrist_swivel_inertia_xx);
-        let t201 = params.wrist_swivel_inertia_xx * t193
-            - t196 * (params.wrist_swivel_inertia_zz - params.wrist_swivel_inertia_yy)
-            - params.wrist_swivel_com_z * t198;
-        let t202 = t195
-            * (params.wrist_swivel_inertia_xx - params.wrist_swivel_inertia_zz)
-            - params.wrist_swivel_inertia_yy * t194 + params.wrist_swivel_com_z * t197;
+        let t200 = params.wrist_swivel_inertia_xx * t192
+            - t195 * (params.wrist_swivel_inertia_zz - params.wrist_swivel_inertia_yy)
+            - params.wrist_swivel_com_z * t197;
+        let t201 = params.wrist_swivel_com_z * t196
+            + (t194 * (params.wrist_swivel_inertia_xx - params.wrist_swivel_inertia_zz)
+                - params.wrist_swivel_inertia_yy * t193);
 
         // tip wrench into the tool frame
-        let t203 = wrench[0] * rotation_00 + wrench[1] * rotation_10
-            + wrench[2] * rotation_20;
-        let t204 = wrench[1] * rotation_11 - wrench[0] * t29 - wrench[2] * t30;
-        let t205 = wrench[2] * rotation_22 - (wrench[0] * t27 + wrench[1] * t28);
-        let t206 = wrench[3] * rotation_00 + wrench[4] * rotation_10
-            + wrench[5] * rotation_20;
-        let t207 = wrench[4] * rotation_11 - wrench[3] * t29 - wrench[5] * t30;
-        let t208 = wrench[5] * rotation_22 - (wrench[3] * t27 + wrench[4] * t28);
+        let t202 = wrench[2] * rotation_20
+            + (wrench[0] * rotation_00 + wrench[1] * rotation_10);
+        let t203 = wrench[1] * rotation_11 - wrench[0] * t29 - wrench[2] * t30;
+        let t204 = wrench[2] * rotation_22 - wrench[0] * t27 - wrench[1] * t28;
+        let t205 = wrench[5] * rotation_20
+            + (wrench[3] * rotation_00 + wrench[4] * rotation_10);
+        let t206 = wrench[4] * rotation_11 - wrench[3] * t29 - wrench[5] * t30;
+        let t207 = wrench[5] * rotation_22 - wrench[3] * t27 - wrench[4] * t28;
 
         // link 6 (wrist_swivel): backward recursion
+        let t208 = t196 + t202;
         let t209 = t197 + t203;
         let t210 = t198 + t204;
-        let t211 = t199 + t205;
+        let t211 = t200 + t205;
         let t212 = t201 + t206;
-        let t213 = t202 + t207;
-        let tau_wrist_swivel = t200 + t208;
-        let t214 = c_wrist_swivel * t209 - s_wrist_swivel * t210;
-        let t215 = s_wrist_swivel * t209 + c_wrist_swivel * t210;
-        let t216 = c_wrist_swivel * t212 - s_wrist_swivel * t213;
-        let t217 = s_wrist_swivel * t212 + c_wrist_swivel * t213;
+        let tau_wrist_swivel = t199 + t207;
+        let t213 = c_wrist_swivel * t208 - s_wrist_swivel * t209;
+        let t214 = s_wrist_swivel * t208 + c_wrist_swivel * t209;
+        let t215 = c_wrist_swivel * t211 - s_wrist_swivel * t212;
+        let t216 = s_wrist_swivel * t211 + c_wrist_swivel * t212;
 
         // link 5 (wrist_bend): backward recursion
-        let t218 = t182 + t214;
-        let t219 = t183 + t211;
-        let t220 = t185 + t216;
-        let t221 = t186 + tau_wrist_swivel;
-        let tau_wrist_bend = t187 - t217;
-        let t222 = c_wrist_bend * t218 - s_wrist_bend * t219;
-        let t223 = s_wrist_bend * t218 + c_wrist_bend * t219;
-        let t224 = c_wrist_bend * t220 - s_wrist_bend * t221;
-        let t225 = s_wrist_bend * t220 + c_wrist_bend * t221;
-        let t226 = t215 - t184;
-        let t227 = t217 - t187;
+        let t217 = t181 + t213;
+        let t218 = t182 + t210;
+        let t219 = t184 + t215;
+        let t220 = t185 + tau_wrist_swivel;
+        let tau_wrist_bend = t186 - t216;
+        let t221 = c_wrist_bend * t217 - s_wrist_bend * t218;
+        let t222 = s_wrist_bend * t217 + c_wrist_bend * t218;
+        let t223 = c_wrist_bend * t219 - s_wrist_bend * t220;
+        let t224 = s_wrist_bend * t219 + c_wrist_bend * t220;
+        let t225 = t214 - t183;
+        let t226 = t216 - t186;
 
         // link 4 (wrist_roll): backward recursion
-        let t228 = t166 + t222;
-        let t229 = t167 + t226;
-        let t230 = t168 + t223;
-        let t231 = t170 + t224;
-        let t232 = t171 + t227;
-        let tau_wrist_roll = t169 + t225;
-        let t233 = c_wrist_roll * t228 - s_wrist_roll * t229;
-        let t234 = s_wrist_roll * t228 + c_wrist_roll * t229;
-        let t235 = c_wrist_roll * t231 - s_wrist_roll * t232 - t234 * 0.4318;
-        let t236 = s_wrist_roll * t231 + c_wrist_roll * t232
-            + (t233 * 0.4318 - t230 * 0.020299999999999985);
-        let t237 = tau_wrist_roll + t234 * 0.020299999999999985;
+        let t227 = t165 + t221;
+        let t228 = t166 + t225;
+        let t229 = t167 + t222;
+        let tau_wrist_roll = t168 + t224;
+        let t230 = t169 + t223 - t228 * 0.4318;
+        let t231 = t227 * 0.4318 + (t170 + t226);
+        let t232 = c_wrist_roll * t227 - s_wrist_roll * t228;
+        let t233 = s_wrist_roll * t227 + c_wrist_roll * t228;
+        let t234 = t229 * 0.020299999999999985 - s_wrist_roll * t230
+            - c_wrist_roll * t231;
+        let t235 = c_wrist_roll * t230 - s_wrist_roll * t231 - t229 * 0.15005;
+        let t236 = t232 * 0.15005 + (tau_wrist_roll + t233 * 0.020299999999999985);
 
         // link 3 (elbow): backward recursion
-        let t238 = t143 + t233;
-        let t239 = t144 + t230;
-        let t240 = t146 + t235;
-        let t241 = t147 + t237;
-        let tau_elbow = t148 - t236;
-        let t242 = s_elbow * t238 + c_elbow * t239;
-        let t243 = c_elbow * t240 - s_elbow * t241 - t242 * 0.15005;
-        let t244 = s_elbow * t240 + c_elbow * t241
-            + ((c_elbow * t238 - s_elbow * t239) * 0.15005 - (t145 - t234) * 0.4318);
-        let t245 = tau_elbow + t242 * 0.4318;
+        let t237 = t142 + t235;
+        let t238 = t143 + t236;
+        let tau_elbow = t144 + t234;
+        let t239 = c_elbow * t237 - s_elbow * t238;
+        let t240 = s_elbow * t237 + c_elbow * t238 - (t141 - t233) * 0.4318;
+        let t241 = tau_elbow
+            + (s_elbow * (t139 + t232) + c_elbow * (t140 + t229)) * 0.4318;
 
         // link 2 (shoulder): backward recursion
-        let tau_shoulder = t118 + t245;
-        let t246 = s_shoulder * (t116 + t243) + c_shoulder * (t117 + t244);
+        let tau_shoulder = t115 + t241;
+        let t242 = s_shoulder * (t113 + t239) + c_shoulder * (t114 + t240);
 
         // link 1 (waist): backward recursion
-        let tau_waist = t92 + t246;
+        let tau_waist = t93 + t242;
 
         // link 6 (wrist_swivel): composite inertia
-        let t247 = params.wrist_swivel_mass * params.wrist_swivel_com_z;
-        let t248 = params.wrist_swivel_com_z * t247;
-        let t249 = params.wrist_swivel_inertia_xx + t248;
-        let t250 = params.wrist_swivel_inertia_yy + t248;
-        let t251 = t249 + t250;
-        let t252 = (t249 - t250) * 0.5;
-        let t253 = t251 * 0.5
-            + (c_wrist_swivel * c_wrist_swivel - s_wrist_swivel * s_wrist_swivel) * t252;
-        let t254 = t251 - t253;
-        let t255 = s_wrist_swivel * c_wrist_swivel * 2.0 * t252;
-        let t256 = params.wrist_swivel_inertia_zz + t254;
-        let t257 = t256 * 0.5 - (t254 - params.wrist_swivel_inertia_zz) * 0.5;
-        let t258 = t256 - t257;
+        let t243 = params.wrist_swivel_mass * params.wrist_swivel_com_z;
+        let t244 = params.wrist_swivel_com_z * t243;
+        let t245 = params.wrist_swivel_inertia_xx + t244;
+        let t246 = params.wrist_swivel_inertia_yy + t244;
+        let t247 = t245 + t246;
+        let t248 = (t245 - t246) * 0.5;
+        let t249 = t247 * 0.5
+            + (c_wrist_swivel * c_wrist_swivel - s_wrist_swivel * s_wrist_swivel) * t248;
+        let t250 = t247 - t249;
+        let t251 = s_wrist_swivel * c_wrist_swivel * 2.0 * t248;
+        let t252 = params.wrist_swivel_inertia_zz + t250;
+        let t253 = (t252 - (t250 - params.wrist_swivel_inertia_zz)) * 0.5;
+        let t254 = t252 - t253;
 
         // link 5 (wrist_bend): composite inertia
-        let t259 = params.wrist_bend_mass + params.wrist_swivel_mass;
-        let t260 = params.wrist_bend_inertia_xx + t253;
-        let t261 = params.wrist_bend_inertia_zz + t257;
-        let mass_4_4 = params.wrist_bend_inertia_yy + t258;
-        let t262 = t260 + t261;
-        let t263 = (t260 - t261) * 0.5;
-        let t264 = t262 * 0.5
-            + (c_wrist_bend * c_wrist_bend - s_wrist_bend * s_wrist_bend) * t263;
-        let t265 = t262 - t264;
-        let t266 = s_wrist_bend * c_wrist_bend * 2.0 * t263;
-        let t267 = c_wrist_bend * t255;
-        let t268 = s_wrist_bend * t255;
-        let mass_3_4 = -t268;
-        let t269 = s_wrist_bend * t247;
-        let t270 = c_wrist_bend * t247;
-        let t271 = params.wrist_swivel_inertia_zz * s_wrist_bend;
+        let t255 = params.wrist_bend_mass + params.wrist_swivel_mass;
+        let t256 = params.wrist_bend_inertia_xx + t249;
+        let t257 = params.wrist_bend_inertia_zz + t253;
+        let mass_4_4 = params.wrist_bend_inertia_yy + t254;
+        let t258 = t256 + t257;
+        let t259 = (t256 - t257) * 0.5;
+        let t260 = t258 * 0.5
+            + (c_wrist_bend * c_wrist_bend - s_wrist_bend * s_wrist_bend) * t259;
+        let t261 = t258 - t260;
+        let t262 = s_wrist_bend * c_wrist_bend * 2.0 * t259;
+        let t263 = c_wrist_bend * t251;
+        let t264 = s_wrist_bend * t251;
+        let mass_3_4 = -t264;
+        let t265 = s_wrist_bend * t243;
+        let t266 = c_wrist_bend * t243;
+        let t267 = params.wrist_swivel_inertia_zz * s_wrist_bend;
         let mass_3_5 = params.wrist_swivel_inertia_zz * c_wrist_bend;
-        let t272 = mass_4_4 + t265;
-        let t273 = t272 * 0.5 - (t265 - mass_4_4) * 0.5;
-        let t274 = t272 - t273;
+        let t268 = mass_4_4 + t261;
+        let t269 = (t268 - (t261 - mass_4_4)) * 0.5;
+        let t270 = t268 - t269;
 
         // link 4 (wrist_roll): composite inertia
-        let t275 = params.wrist_roll_mass * params.wrist_roll_com_y;
-        let t276 = params.wrist_roll_com_y * t275;
-        let t277 = params.wrist_roll_mass + t259;
-        let t278 = t270 + t275;
-        let t279 = t264 + (params.wrist_roll_inertia_xx + t276);
-        let t280 = t273 + (params.wrist_roll_inertia_zz + t276);
-        let mass_3_3 = params.wrist_roll_inertia_yy + t274;
+        let t271 = params.wrist_roll_mass * params.wrist_roll_com_y;
+        let t272 = params.wrist_roll_com_y * t271;
+        let t273 = params.wrist_roll_mass + t255;
+        let t274 = t266 + t271;
+        let mass_3_3 = params.wrist_roll_inertia_yy + t270;
+        let t275 = t274 + t273 * 0.4318;
+        let t276 = (t274 + t275) * 0.4318;
+        let t277 = t276 + (t272 + (params.wrist_roll_inertia_xx + t260));
+        let t278 = t276 + (t272 + (params.wrist_roll_inertia_zz + t269));
+        let t279 = t262 + t265 * 0.4318;
+        let t280 = mass_4_4 + t266 * 0.4318;
         let t281 = c_wrist_roll * c_wrist_roll - s_wrist_roll * s_wrist_roll;
         let t282 = s_wrist_roll * c_wrist_roll * 2.0;
-        let t283 = t279 + t280;
-        let t284 = (t279 - t280) * 0.5;
-        let t285 = t283 * 0.5 + t281 * t284 - t267 * t282;
-        let t286 = c_wrist_roll * t266 - s_wrist_roll * t268;
-        let t287 = c_wrist_roll * t269;
-        let t288 = s_wrist_roll * t269;
-        let t289 = c_wrist_roll * t271;
-        let mass_1_5 = s_wrist_roll * t271;
-        let t290 = c_wrist_roll * t270;
-        let t291 = s_wrist_roll * t270;
-        let t292 = t277 * 0.020299999999999985 - t287;
-        let t293 = t278 + t277 * 0.4318;
-        let t294 = t287 * 0.020299999999999985;
-        let t295 = t278 * 0.4318;
-        let t296 = t292 * 0.020299999999999985;
-        let t297 = t293 * 0.4318;
-        let t298 = t295 - t294 + (t296 + t297);
-        let t299 = t285 + t298 - (t296 - t294);
-        let t300 = t283 - t285 + t298;
-        let t301 = mass_3_3 + t298 - (t295 + t297);
-        let t302 = t282 * t284 + t267 * t281 + t288 * 0.020299999999999985;
-        let t303 = t287 * 0.4318;
-        let t304 = t286 - (t293 * 0.020299999999999985 - t303);
-        let t305 = s_wrist_roll * t266 + c_wrist_roll * t268 + t288 * 0.4318;
-        let t306 = t291 * 0.4318;
-        let t307 = s_wrist_roll * mass_4_4 - c_wrist_roll * t267 + t306;
-        let t308 = t268 + t291 * 0.020299999999999985;
-        let t309 = t286 + t303;
-        let t310 = mass_3_3 - t294;
-        let t311 = t300 + t301;
-        let t312 = t311 * 0.5 - (t300 - t301) * 0.5;
-        let t313 = t311 - t312;
-        let mass_2_3 = -t305;
-        let mass_2_4 = s_wrist_roll * t267 + c_wrist_roll * mass_4_4
-            - (t269 * 0.020299999999999985 - t290 * 0.4318);
+        let t283 = t277 + t278;
+        let t284 = (t277 - t278) * 0.5;
+        let t285 = t283 * 0.5 + t281 * t284 - t263 * t282;
+        let t286 = c_wrist_roll * t279 - s_wrist_roll * t264;
+        let t287 = s_wrist_roll * t279 + c_wrist_roll * t264;
+        let t288 = c_wrist_roll * t265;
+        let t289 = s_wrist_roll * t265;
+        let t290 = c_wrist_roll * t267;
+        let mass_1_5 = s_wrist_roll * t267;
+        let t291 = c_wrist_roll * t266;
+        let t292 = s_wrist_roll * t266;
+        let t293 = t273 * 0.020299999999999985 - t288;
+        let t294 = t288 * 0.020299999999999985;
+        let t295 = t293 * 0.020299999999999985 - t294;
+        let t296 = t295 + (t283 - t285);
+        let t297 = mass_3_3 + t295;
+        let t298 = t286 - t275 * 0.020299999999999985;
+        let t299 = t296 + t297;
+        let t300 = (t299 - (t296 - t297)) * 0.5;
+        let t301 = t299 - t300;
+        let mass_2_3 = -t287;
+        let mass_2_4 = s_wrist_roll * t263 + c_wrist_roll * t280
+            - t265 * 0.020299999999999985;
+        let t302 = t289 + t273 * 0.15005;
+        let t303 = t289 * 0.15005;
+        let t304 = t303 + t302 * 0.15005;
+        let t305 = t285 + t304;
+        let t306 = t300 + t304;
+        let t307 = t293 * 0.15005
+            + (t289 * 0.020299999999999985 + (t282 * t284 + t263 * t281));
+        let t308 = t287 + t275 * 0.15005;
+        let t309 = t265 * 0.15005 + (s_wrist_roll * t280 - c_wrist_roll * t263);
+        let t310 = t291 * 0.15005 + (t264 + t292 * 0.020299999999999985);
+        let t311 = t303 + (mass_3_3 - t294);
 
         // link 3 (elbow): composite inertia
-        let t314 = params.elbow_mass * t2;
-        let t315 = params.elbow_mass * params.elbow_com_z;
-        let t316 = params.elbow_mass * params.elbow_com_y;
-        let t317 = params.elbow_com_z * t315;
-        let t318 = params.elbow_com_y * t316;
-        let t319 = t2 * t314;
-        let t320 = params.elbow_mass + t277;
-        let t321 = t292 + t314;
-        let t322 = t293 + t315;
-        let t323 = t288 - t316;
-        let t324 = t299 + (params.elbow_inertia_xx + (t317 + t318));
-        let t325 = t312 + (params.elbow_inertia_zz + (t318 + t319));
-        let mass_2_2 = t313 + (params.elbow_inertia_yy + (t317 + t319));
-        let t326 = t304 - params.elbow_com_z * t314;
-        let t327 = params.elbow_com_y * t314 - t302;
-        let t328 = params.elbow_com_y * t315 - t305;
-        let t329 = c_elbow * c_elbow - s_elbow * s_elbow;
-        let t330 = s_elbow * c_elbow * 2.0;
-        let t331 = t324 + t325;
-        let t332 = (t324 - t325) * 0.5;
-        let t333 = t331 * 0.5 + t329 * t332 - t326 * t330;
-        let t334 = c_elbow * t327 - s_elbow * t328;
-        let t335 = c_elbow * t321 - s_elbow * t322;
-        let t336 = s_elbow * t321 + c_elbow * t322;
-        let t337 = c_elbow * t289 + s_elbow * mass_3_5;
-        let t338 = c_elbow * mass_3_5 - s_elbow * t289;
-        let t339 = s_elbow * t290 + c_elbow * t269;
-        let t340 = s_elbow * t288;
-        let t341 = t323 + t320 * 0.15005;
-        let t342 = t335 * 0.4318;
-        let t343 = t323 * 0.15005;
-        let t344 = (t335 + t320 * 0.4318) * 0.4318;
-        let t345 = t341 * 0.15005;
-        let t346 = t342 + t343 + (t344 + t345);
-        let t347 = t333 + t346 - (t342 + t344);
-        let t348 = t331 - t333 + t346;
-        let t349 = mass_2_2 + t346 - (t343 + t345);
-        let t350 = t330 * t332 + t326 * t329 - t336 * 0.4318;
-        let t351 = t335 * 0.15005;
-        let t352 = t334 - (t351 + t341 * 0.4318);
-        let t353 = s_elbow * t327 + c_elbow * t328 - t336 * 0.15005;
-        let t354 = c_elbow * t307 + s_elbow * t308 + t339 * 0.15005;
-        let t355 = s_elbow * t307 - c_elbow * t308
-            + ((s_elbow * t269 - c_elbow * t290) * 0.15005 - t306);
-        let mass_1_4 = mass_2_4 - t339 * 0.4318;
-        let t356 = c_elbow * t309 - s_elbow * t310 - t340 * 0.15005;
-        let t357 = s_elbow * t309 + c_elbow * t310 + (c_elbow * t288 * 0.15005 - t303);
-        let mass_1_3 = t340 * 0.4318 - t305;
-        let t358 = t334 - t351;
-        let mass_1_2 = mass_2_2 + t342;
+        let t312 = params.elbow_mass * t2;
+        let t313 = params.elbow_mass * params.elbow_com_z;
+        let t314 = params.elbow_mass * t3;
+        let t315 = params.elbow_com_z * t313;
+        let t316 = t3 * t314;
+        let t317 = t2 * t312;
+        let t318 = t293 + t312;
+        let t319 = t275 + t313;
+        let t320 = t316 + (t315 + (params.elbow_inertia_xx + t305));
+        let t321 = t317 + (t316 + (params.elbow_inertia_zz + t306));
+        let mass_2_2 = t317 + (t315 + (params.elbow_inertia_yy + t301));
+        let t322 = t298 - params.elbow_com_z * t312;
+        let t323 = t307 + t3 * t312;
+        let t324 = t308 + t3 * t313;
+        let t325 = c_elbow * c_elbow - s_elbow * s_elbow;
+        let t326 = s_elbow * c_elbow * 2.0;
+        let t327 = t320 + t321;
+        let t328 = (t320 - t321) * 0.5;
+        let t329 = t327 * 0.5 + t325 * t328 - t322 * t326;
+        let t330 = s_elbow * t324 - c_elbow * t323;
+        let t331 = s_elbow * t323 + c_elbow * t324;
+        let t332 = c_elbow * t318 - s_elbow * t319;
+        let t333 = c_elbow * t290 + s_elbow * mass_3_5;
+        let t334 = c_elbow * mass_3_5 - s_elbow * t290;
+        let t335 = c_elbow * t309 + s_elbow * t310;
+        let t336 = c_elbow * t286 - s_elbow * t311;
+        let t337 = t332 * 0.4318;
+        let t338 = t337 + (t332 + (params.elbow_mass + t273) * 0.4318) * 0.4318;
+        let t339 = t338 + (t327 - t329);
+        let t340 = mass_2_2 + t338;
+        let t341 = t326 * t328 + t322 * t325
+            - (s_elbow * t318 + c_elbow * t319) * 0.4318;
+        let t342 = t330 - (t302 + t314) * 0.4318;
+        let t343 = s_elbow * t309 - c_elbow * t310 - t292 * 0.4318;
+        let mass_1_4 = mass_2_4 - (s_elbow * t291 + c_elbow * t265) * 0.4318;
+        let t344 = s_elbow * t286 + c_elbow * t311 - t288 * 0.4318;
+        let mass_1_3 = s_elbow * t289 * 0.4318 - t287;
+        let mass_1_2 = mass_2_2 + t337;
 
         // link 2 (shoulder): composite inertia
-        let t359 = params.shoulder_mass * t1;
-        let t360 = params.shoulder_mass * params.shoulder_com_y;
-        let t361 = params.shoulder_com_y * t360;
-        let t362 = params.shoulder_com_z
+        let t345 = params.shoulder_mass * t1;
+        let t346 = params.shoulder_mass * params.shoulder_com_y;
+        let t347 = params.shoulder_com_y * t346;
+        let t348 = params.shoulder_com_z
             * (params.shoulder_mass * params.shoulder_com_z);
-        let t363 = t1 * t359;
-        let t364 = t347 + (params.shoulder_inertia_xx + (t361 + t362));
-        let t365 = t348 + (params.shoulder_inertia_yy + (t362 + t363));
-        let mass_1_1 = t349 + (params.shoulder_inertia_zz + (t361 + t363));
-        let t366 = t364 + t365;
-        let t367 = t366
-            - (t366 * 0.5
-                + (c_shoulder * c_shoulder - s_shoulder * s_shoulder)
-                    * ((t364 - t365) * 0.5)
-                - (t350 - params.shoulder_com_y * t359)
-                    * (s_shoulder * c_shoulder * 2.0));
-        let mass_0_1 = s_shoulder * (t352 - params.shoulder_com_z * t359)
-            + c_shoulder * (t353 - params.shoulder_com_z * t360);
-        let mass_0_5 = c_shoulder * t338 - s_shoulder * t337;
-        let mass_0_4 = s_shoulder * t354 + c_shoulder * t355;
-        let mass_0_3 = s_shoulder * t356 + c_shoulder * t357;
-        let mass_0_2 = s_shoulder * t358 + c_shoulder * t353;
-        let t368 = mass_1_1 + t367;
-        let t369 = t368 - (t368 * 0.5 - (t367 - mass_1_1) * 0.5);
+        let t349 = t1 * t345;
+        let t350 = t348 + (t347 + (params.shoulder_inertia_xx + t329));
+        let t351 = t349 + (t348 + (params.shoulder_inertia_yy + t339));
+        let mass_1_1 = t349 + (t347 + (params.shoulder_inertia_zz + t340));
+        let t352 = (t341 - params.shoulder_com_y * t345)
+            * (s_shoulder * c_shoulder * 2.0)
+            + ((t350 + t351) * 0.5
+                - (c_shoulder * c_shoulder - s_shoulder * s_shoulder)
+                    * ((t350 - t351) * 0.5));
+        let mass_0_1 = s_shoulder * (t342 - params.shoulder_com_z * t345)
+            - c_shoulder * (t331 + params.shoulder_com_z * t346);
+        let mass_0_5 = c_shoulder * t334 - s_shoulder * t333;
+        let mass_0_4 = s_shoulder * t335 + c_shoulder * t343;
+        let mass_0_3 = s_shoulder * t336 + c_shoulder * t344;
+        let mass_0_2 = s_shoulder * t330 - c_shoulder * t331;
+        let t353 = mass_1_1 + t352;
+        let t354 = t353 - (t353 - (t352 - mass_1_1)) * 0.5;
 
         // link 1 (waist): composite inertia
-        let mass_0_0 = params.waist_inertia_yy + t369;
+        let mass_0_0 = params.waist_inertia_yy + t354;
         Unified {
             pose: Pose {
                 rotation: Matrix3::new(
@@ -1809,7 +1809,7 @@ pub mod puma560 {
             },
             jacobian: SMatrix::from_array_storage(
                 ArrayStorage([
-                    [jacobian_0_0, position_x, 0.0, 0.0, 0.0, 1.0],
+                    [jacobian_0_0, jacobian_1_0, 0.0, 0.0, 0.0, 1.0],
                     [
                         jacobian_0_1,
                         jacobian_1_1,
@@ -1826,9 +1826,16 @@ pub mod puma560 {
                         jacobian_4_1,
                         0.0,
                     ],
-                    [0.0, 0.0, 0.0, jacobian_3_3, jacobian_4_3, jacobian_5_3],
+                    [
+                        jacobian_0_3,
+                        jacobian_1_3,
+                        0.0,
+                        jacobian_3_3,
+                        jacobian_4_3,
+                        jacobian_5_3,
+                    ],
                     [0.0, 0.0, 0.0, jacobian_3_4, jacobian_4_4, jacobian_5_4],
-                    [0.0, 0.0, 0.0, rotation_02, rotation_12, rotation_22],
+                    [0.0, 0.0, 0.0, jacobian_3_5, jacobian_4_5, rotation_22],
                 ]),
             ),
             velocity: Vector6::new(

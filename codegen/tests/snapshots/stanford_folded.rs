@@ -76,11 +76,11 @@ pub mod stanford {
         sqrt: 0,
         trig: 4,
     };
-    /// Operations of [`tip_velocity`]: 33 mul, 16 add, 1 neg, 4 sin/cos.
+    /// Operations of [`tip_velocity`]: 33 mul, 16 add, 0 neg, 4 sin/cos.
     pub const TIP_VELOCITY_COUNTS: OpCounts = OpCounts {
         mul: 33,
         add: 16,
-        neg: 1,
+        neg: 0,
         div: 0,
         sqrt: 0,
         trig: 4,
@@ -94,28 +94,28 @@ pub mod stanford {
         sqrt: 0,
         trig: 4,
     };
-    /// Operations of [`inverse_dynamics`]: 183 mul, 133 add, 1 neg, 5 sin/cos.
+    /// Operations of [`inverse_dynamics`]: 177 mul, 130 add, 1 neg, 5 sin/cos.
     pub const INVERSE_DYNAMICS_COUNTS: OpCounts = OpCounts {
-        mul: 183,
-        add: 133,
+        mul: 177,
+        add: 130,
         neg: 1,
         div: 0,
         sqrt: 0,
         trig: 5,
     };
-    /// Operations of [`mass_matrix`]: 76 mul, 67 add, 7 neg, 3 sin/cos.
+    /// Operations of [`mass_matrix`]: 71 mul, 66 add, 7 neg, 3 sin/cos.
     pub const MASS_MATRIX_COUNTS: OpCounts = OpCounts {
-        mul: 76,
-        add: 67,
+        mul: 71,
+        add: 66,
         neg: 7,
         div: 0,
         sqrt: 0,
         trig: 3,
     };
-    /// Operations of [`unified`]: 337 mul, 257 add, 14 neg, 5 sin/cos.
+    /// Operations of [`unified`]: 326 mul, 253 add, 14 neg, 5 sin/cos.
     pub const UNIFIED_COUNTS: OpCounts = OpCounts {
-        mul: 337,
-        add: 257,
+        mul: 326,
+        add: 253,
         neg: 14,
         div: 0,
         sqrt: 0,
@@ -253,7 +253,7 @@ pub mod stanford {
     /// The tool velocity `J qd`: linear velocity of the tool point, then angular velocity, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.20) in the coordinates of link frame 1, then rotated into the world.
-    /// Operations: 33 mul, 16 add, 1 neg, 4 sin/cos.
+    /// Operations: 33 mul, 16 add, 0 neg, 4 sin/cos.
     pub fn tip_velocity(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
         // sin and cos of the joint angles
         let ([s_j1, s_j2, s_j4, s_j5], [c_j1, c_j2, c_j4, c_j5]) = sin_cos([
@@ -282,18 +282,19 @@ pub mod stanford {
         let t10 = qd[0] * t1;
         let t11 = qd[1] * t1;
         let t12 = qd[2] * c_j2;
-        let t13 = qd[2] * s_j2 + (qd[1] * t2 - qd[0] * 0.13369999999999999);
-        let t14 = qd[5] * t8 + (qd[3] * s_j2 + qd[4] * t5);
-        let t15 = qd[5] * t9 + (qd[4] * t6 - (qd[0] + qd[3] * c_j2));
-        let t16 = qd[1] + qd[4] * s_j4 - qd[5] * t7;
+        let t13 = qd[3] * c_j2;
+        let t14 = qd[1] * t2 + qd[2] * s_j2 - qd[0] * 0.13369999999999999;
+        let t15 = qd[4] * t5 + (qd[3] * s_j2 + qd[5] * t8);
+        let t16 = qd[4] * t6 + qd[5] * t9 - qd[0];
+        let t17 = qd[1] + qd[4] * s_j4 - qd[5] * t7;
 
         // into world coordinates
         let velocity_2 = t12 - t11;
-        let velocity_0 = c_j1 * t13 - s_j1 * t10;
-        let velocity_1 = s_j1 * t13 + c_j1 * t10;
-        let velocity_5 = -t15;
-        let velocity_3 = c_j1 * t14 - s_j1 * t16;
-        let velocity_4 = s_j1 * t14 + c_j1 * t16;
+        let velocity_0 = c_j1 * t14 - s_j1 * t10;
+        let velocity_1 = s_j1 * t14 + c_j1 * t10;
+        let velocity_5 = t13 - t16;
+        let velocity_3 = c_j1 * t15 - s_j1 * t17;
+        let velocity_4 = s_j1 * t15 + c_j1 * t17;
         Vector6::new(
             velocity_0,
             velocity_1,
@@ -394,7 +395,7 @@ pub mod stanford {
     /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity, viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at the tool point) to the environment.
     ///
     /// Algorithm: Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
-    /// Operations: 183 mul, 133 add, 1 neg, 5 sin/cos.
+    /// Operations: 177 mul, 130 add, 1 neg, 5 sin/cos.
     pub fn inverse_dynamics(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -448,8 +449,8 @@ pub mod stanford {
         let t30 = qd[2] * t11;
         let t31 = qd[1] * qd[2];
         let t32 = t22 - q[2] * t21 - t30 - t30;
-        let t33 = t31 + (t23 + q[2] * t26 + t31);
-        let t34 = qdd[2] + (t25 - q[2] * t20);
+        let t33 = t31 + (q[2] * t26 + (t23 + t31));
+        let t34 = qdd[2] + t25 - q[2] * t20;
         let t35 = t32 * 6.47 + t21 * 27.49911;
         let t36 = t33 * 6.47 - t26 * 27.49911;
         let t37 = t34 * 6.47 + t20 * 27.49911;
@@ -472,16 +473,14 @@ pub mod stanford {
         let t52 = t32 * c_j4 + t33 * s_j4;
         let t53 = t33 * c_j4 - t32 * s_j4;
         let t54 = t44 * t44;
-        let t55 = t48 * t49;
-        let t56 = t44 * t49;
-        let t57 = (t45 + t55) * 0.29826;
-        let t58 = (t50 + t56) * 0.29826;
+        let t55 = t45 + t48 * t49;
+        let t56 = t50 + t44 * t49;
+        let t57 = t55 * 0.29826;
+        let t58 = t56 * 0.29826;
         let t59 = (t48 * t48 + t54) * 0.29826;
-        let t60 = t55 * 0.00536544 + t45 * 0.00536544;
-        let t61 = t56 * 0.20597356 + (t54 - t49 * t49) * 0.00536544 + t50 * 0.20597356
-            + t34 * 0.29826;
-        let t62 = t51 * 0.00536544 - t45 * 0.20597356
-            - (t44 * t48 * 0.00536544 + t55 * 0.20597356) + t52 * 0.29826;
+        let t60 = t55 * 0.00536544;
+        let t61 = t34 * 0.29826 + ((t54 - t49 * t49) * 0.00536544 + t56 * 0.20597356);
+        let t62 = t52 * 0.29826 + ((t51 - t44 * t48) * 0.00536544 - t55 * 0.20597356);
 
         // link 5 (j5): forward recursion
         let t63 = t40 * c_j5 - t7 * s_j5;
@@ -503,12 +502,11 @@ pub mod stanford {
         let t79 = (t68 - t77) * 0.79443;
         let t80 = (t78 - t72) * 0.79443;
         let t81 = (t71 * t71 + t75) * 0.79443;
-        let t82 = t77 * 0.00106974 + t76 * 0.0025999999999999357 - t68 * 0.00106974;
-        let t83 = t72 * 1.24761283 - (t78 * 1.24501283 + (t75 - t73 * t73) * 0.00106974)
+        let t82 = t76 * 0.0025999999999999357 + (t77 - t68) * 0.00106974;
+        let t83 = t72 * 1.24761283 - t78 * 1.24501283 - (t75 - t73 * t73) * 0.00106974
             - t53 * 0.79443;
-        let t84 = t68 * 1.24501283 - t74 * 0.00106974
-            - (t76 * 0.00106974 + t77 * 1.24761283)
-            + (t52 * c_j5 - t34 * s_j5) * 0.79443;
+        let t84 = (t52 * c_j5 - t34 * s_j5) * 0.79443
+            + (t68 * 1.24501283 - (t74 + t76) * 0.00106974 - t77 * 1.24761283);
 
         // link 6 (j6): forward recursion
         let t85 = t63 * c_j6 + t41 * s_j6;
@@ -557,13 +555,13 @@ pub mod stanford {
         // link 3 (j3): backward recursion
         let t118 = t36 + t115;
         let tau_j3 = t37 + t113;
-        let t119 = t117 - t39 + q[2] * (t35 + t114);
-        let t120 = q[2] * t118 - (t38 + t116);
+        let t119 = q[2] * (t35 + t114) + (t117 - t39);
+        let t120 = q[2] * t118 - t38 - t116;
 
         // link 2 (j2): backward recursion
         let tau_j2 = t29 + t120;
-        let t121 = s_j2 * (t119 - t28 + tau_j3 * 0.13369999999999999)
-            + c_j2 * (t27 + t111 + t118 * 0.13369999999999999);
+        let t121 = s_j2 * (tau_j3 * 0.13369999999999999 + (t119 - t28))
+            + c_j2 * (t118 * 0.13369999999999999 + (t27 + t111));
 
         // link 1 (j1): backward recursion
         let tau_j1 = t5 - t121;
@@ -574,7 +572,7 @@ pub mod stanford {
     /// The joint-space inertia matrix M(q).
     ///
     /// Algorithm: the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
-    /// Operations: 76 mul, 67 add, 7 neg, 3 sin/cos.
+    /// Operations: 71 mul, 66 add, 7 neg, 3 sin/cos.
     pub fn mass_matrix(q: &[f64; DOF]) -> SMatrix<f64, DOF, DOF> {
         // sin and cos of the joint angles
         let ([s_j2, s_j4, s_j5, _], [c_j2, c_j4, c_j5, _]) = sin_cos([
@@ -600,14 +598,14 @@ pub mod stanford {
         let t9 = t1 + 0.829929975;
         let t10 = t5 + 0.00536544;
         let t11 = t2 + 1.4509863900000002;
-        let t12 = t11 * 0.5 - (t2 - 1.03903927) * 0.5;
+        let t12 = (t11 - (t2 - 1.03903927)) * 0.5;
         let mass_3_3 = t11 - t12;
         let mass_3_4 = -t5;
         let t13 = c_j4 * c_j4 - s_j4 * s_j4;
         let t14 = s_j4 * c_j4 * 2.0;
         let t15 = t9 + t12;
         let t16 = (t9 - t12) * 0.5;
-        let t17 = t15 * 0.5 + t13 * t16 + t4 * t14;
+        let t17 = t4 * t14 + (t15 * 0.5 + t13 * t16);
         let t18 = t15 - t17;
         let t19 = t14 * t16;
         let t20 = t4 * t13;
@@ -638,7 +636,7 @@ pub mod stanford {
         let mass_1_4 = t31 + q[2] * t30;
         let t42 = t32 + q[2] * t29;
         let t43 = t37 + t38;
-        let t44 = t43 * 0.5 - (t37 - t38) * 0.5;
+        let t44 = (t43 - (t37 - t38)) * 0.5;
         let t45 = t43 - t44;
         let t46 = t20 - t19;
         let mass_1_3 = t39 - t21;
@@ -647,35 +645,33 @@ pub mod stanford {
         // link 2 (j2): composite inertia
         let t47 = t45 + 179.18432937;
         let t48 = mass_3_3 + t47;
-        let t49 = t48 * 0.5 - (t47 - mass_3_3) * 0.5;
+        let t49 = (t48 - (t47 - mass_3_3)) * 0.5;
         let mass_1_1 = t48 - t49;
         let t50 = t34 + 0.8650389999999999;
-        let t51 = t34 * 0.13369999999999999 + t50 * 0.13369999999999999;
-        let t52 = t44 + 179.16832937 + t51;
+        let t51 = (t34 + t50) * 0.13369999999999999;
+        let t52 = t51 + (t44 + 179.16832937);
         let t53 = t49 + t51;
-        let t54 = t52 + t53;
-        let t55 = t54
-            - (t54 * 0.5 + (c_j2 * c_j2 - s_j2 * s_j2) * ((t52 - t53) * 0.5)
-                - t41 * (s_j2 * c_j2 * 2.0));
-        let t56 = s_j2 * (t46 - t26 * 0.13369999999999999)
+        let t54 = t41 * (s_j2 * c_j2 * 2.0)
+            + ((t52 + t53) * 0.5 - (c_j2 * c_j2 - s_j2 * s_j2) * ((t52 - t53) * 0.5));
+        let t55 = s_j2 * (t46 - t26 * 0.13369999999999999)
             + c_j2 * (t40 + t35 * 0.13369999999999999);
-        let t57 = s_j2 * t28;
-        let t58 = c_j2 * mass_3_5;
-        let t59 = s_j2 * (t42 - s_j5 * 0.10621529099999999)
+        let t56 = s_j2 * t28;
+        let t57 = c_j2 * mass_3_5;
+        let t58 = s_j2 * (t42 - s_j5 * 0.10621529099999999)
             + c_j2 * (t5 + t30 * 0.13369999999999999);
-        let t60 = s_j2 * t41;
-        let t61 = c_j2 * (t12 - t11 + t25 * 0.13369999999999999);
-        let t62 = s_j2 * t50;
+        let t59 = s_j2 * t41;
+        let t60 = c_j2 * (t25 * 0.13369999999999999 + (t12 - t11));
+        let t61 = s_j2 * t50;
 
         // link 1 (j1): composite inertia
-        let t63 = t55 + 4.5325332225;
-        let t64 = mass_1_1 + t63;
-        let mass_0_0 = t64 - (t64 * 0.5 - (t63 - mass_1_1) * 0.5);
-        let mass_0_1 = -t56;
-        let mass_0_5 = t58 - t57;
-        let mass_0_4 = -t59;
-        let mass_0_3 = t60 - t61;
-        let mass_0_2 = -t62;
+        let t62 = t54 + 4.5325332225;
+        let t63 = mass_1_1 + t62;
+        let mass_0_0 = t63 - (t63 - (t62 - mass_1_1)) * 0.5;
+        let mass_0_1 = -t55;
+        let mass_0_5 = t57 - t56;
+        let mass_0_4 = -t58;
+        let mass_0_3 = t59 - t60;
+        let mass_0_2 = -t61;
         SMatrix::from_array_storage(
             ArrayStorage([
                 [mass_0_0, mass_0_1, mass_0_2, mass_0_3, mass_0_4, mass_0_5],
@@ -690,7 +686,7 @@ pub mod stanford {
     /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
     ///
     /// Algorithm: inverse dynamics by Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
-    /// Operations: 337 mul, 257 add, 14 neg, 5 sin/cos.
+    /// Operations: 326 mul, 253 add, 14 neg, 5 sin/cos.
     pub fn unified(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -795,8 +791,8 @@ pub mod stanford {
         let t39 = t18 * t23 + t17 * t24;
         let t40 = qd[0] * t24;
         let t41 = qd[0] * t23;
-        let velocity_0 = t20 + (t17 - t15);
-        let velocity_1 = t21 + (t16 + t18);
+        let velocity_0 = t17 + t20 - t15;
+        let velocity_1 = t18 + (t16 + t21);
         let velocity_2 = t22 - t19;
         let t42 = t23 + t23;
         let t43 = t24 + t24;
@@ -823,12 +819,12 @@ pub mod stanford {
         let t61 = t32 * t53 - t31 * t54;
 
         // Jdot qdot
-        let jdot_qdot_0 = t44 - (t34 + t37);
-        let jdot_qdot_1 = t45 + (t38 - t35);
+        let jdot_qdot_0 = t44 - t34 - t37;
+        let jdot_qdot_1 = t38 + t45 - t35;
         let jdot_qdot_2 = -(t39 + t46);
-        let jdot_qdot_3 = t59 + (t50 - t40 - t56);
-        let jdot_qdot_4 = t60 + (t57 + (t51 - t41));
-        let jdot_qdot_5 = t61 + (t58 - t52);
+        let jdot_qdot_3 = t50 + t59 - t40 - t56;
+        let jdot_qdot_4 = t51 + (t57 + t60) - t41;
+        let jdot_qdot_5 = t58 + t61 - t52;
 
         // link 1 (j1): forward recursion
         let t62 = qdd[0] * 4.5325332225;
@@ -859,8 +855,8 @@ pub mod stanford {
         let t83 = qd[2] * t64;
         let t84 = qd[1] * qd[2];
         let t85 = t75 - q[2] * t74 - t83 - t83;
-        let t86 = t84 + (t76 + q[2] * t79 + t84);
-        let t87 = qdd[2] + (t78 - q[2] * t73);
+        let t86 = t84 + (q[2] * t79 + (t76 + t84));
+        let t87 = qdd[2] + t78 - q[2] * t73;
         let t88 = t85 * 6.47 + t74 * 27.49911;
         let t89 = t86 * 6.47 - t79 * 27.49911;
         let t90 = t87 * 6.47 + t73 * 27.49911;
@@ -879,16 +875,15 @@ pub mod stanford {
         let t101 = c_j4 * t85 + s_j4 * t86;
         let t102 = c_j4 * t86 - s_j4 * t85;
         let t103 = t93 * t93;
-        let t104 = t97 * t98;
-        let t105 = t93 * t98;
-        let t106 = (t94 + t104) * 0.29826;
-        let t107 = (t99 + t105) * 0.29826;
+        let t104 = t94 + t97 * t98;
+        let t105 = t99 + t93 * t98;
+        let t106 = t104 * 0.29826;
+        let t107 = t105 * 0.29826;
         let t108 = (t97 * t97 + t103) * 0.29826;
-        let t109 = t104 * 0.00536544 + t94 * 0.00536544;
-        let t110 = t105 * 0.20597356 + (t103 - t98 * t98) * 0.00536544 + t99 * 0.20597356
-            + t87 * 0.29826;
-        let t111 = t100 * 0.00536544 - t94 * 0.20597356
-            - (t93 * t97 * 0.00536544 + t104 * 0.20597356) + t101 * 0.29826;
+        let t109 = t104 * 0.00536544;
+        let t110 = t87 * 0.29826 + ((t103 - t98 * t98) * 0.00536544 + t105 * 0.20597356);
+        let t111 = t101 * 0.29826
+            + ((t100 - t93 * t97) * 0.00536544 - t104 * 0.20597356);
 
         // link 5 (j5): forward recursion
         let t112 = qd[4] + t98;
@@ -906,12 +901,11 @@ pub mod stanford {
         let t124 = (t113 - t122) * 0.79443;
         let t125 = (t123 - t117) * 0.79443;
         let t126 = (t116 * t116 + t120) * 0.79443;
-        let t127 = t122 * 0.00106974 + t121 * 0.0025999999999999357 - t113 * 0.00106974;
-        let t128 = t117 * 1.24761283
-            - (t123 * 1.24501283 + (t120 - t118 * t118) * 0.00106974) - t102 * 0.79443;
-        let t129 = t113 * 1.24501283 - t119 * 0.00106974
-            - (t121 * 0.00106974 + t122 * 1.24761283)
-            + (c_j5 * t101 - s_j5 * t87) * 0.79443;
+        let t127 = t121 * 0.0025999999999999357 + (t122 - t113) * 0.00106974;
+        let t128 = t117 * 1.24761283 - t123 * 1.24501283
+            - (t120 - t118 * t118) * 0.00106974 - t102 * 0.79443;
+        let t129 = (c_j5 * t101 - s_j5 * t87) * 0.79443
+            + (t113 * 1.24501283 - (t119 + t121) * 0.00106974 - t122 * 1.24761283);
 
         // link 6 (j6): forward recursion
         let t130 = qd[5] + t118;
@@ -921,15 +915,15 @@ pub mod stanford {
 
         // tip wrench into the tool frame
         let t134 = wrench[0] * rotation_00 + wrench[1] * rotation_10 - wrench[2] * t13;
-        let t135 = wrench[0] * rotation_01 + wrench[1] * rotation_11
-            + wrench[2] * rotation_21;
-        let t136 = wrench[0] * rotation_02 + wrench[1] * rotation_12
-            + wrench[2] * rotation_22;
+        let t135 = wrench[2] * rotation_21
+            + (wrench[0] * rotation_01 + wrench[1] * rotation_11);
+        let t136 = wrench[2] * rotation_22
+            + (wrench[0] * rotation_02 + wrench[1] * rotation_12);
         let t137 = wrench[3] * rotation_00 + wrench[4] * rotation_10 - wrench[5] * t13;
-        let t138 = wrench[3] * rotation_01 + wrench[4] * rotation_11
-            + wrench[5] * rotation_21;
-        let t139 = wrench[3] * rotation_02 + wrench[4] * rotation_12
-            + wrench[5] * rotation_22;
+        let t138 = wrench[5] * rotation_21
+            + (wrench[3] * rotation_01 + wrench[4] * rotation_11);
+        let t139 = wrench[5] * rotation_22
+            + (wrench[3] * rotation_02 + wrench[4] * rotation_12);
 
         // link 6 (j6): backward recursion
         let t140 = t131 + t137;
@@ -968,13 +962,13 @@ pub mod stanford {
         // link 3 (j3): backward recursion
         let t165 = t89 + t162;
         let tau_j3 = t90 + t160;
-        let t166 = t164 - t92 + q[2] * (t88 + t161);
-        let t167 = q[2] * t165 - (t91 + t163);
+        let t166 = q[2] * (t88 + t161) + (t164 - t92);
+        let t167 = q[2] * t165 - t91 - t163;
 
         // link 2 (j2): backward recursion
         let tau_j2 = t82 + t167;
-        let t168 = s_j2 * (t166 - t81 + tau_j3 * 0.13369999999999999)
-            + jacobian_2_2 * (t80 + t158 + t165 * 0.13369999999999999);
+        let t168 = s_j2 * (tau_j3 * 0.13369999999999999 + (t166 - t81))
+            + jacobian_2_2 * (t165 * 0.13369999999999999 + (t80 + t158));
 
         // link 1 (j1): backward recursion
         let tau_j1 = t62 - t168;
@@ -995,14 +989,14 @@ pub mod stanford {
         let t177 = t169 + 0.829929975;
         let t178 = t173 + 0.00536544;
         let t179 = t170 + 1.4509863900000002;
-        let t180 = t179 * 0.5 - (t170 - 1.03903927) * 0.5;
+        let t180 = (t179 - (t170 - 1.03903927)) * 0.5;
         let mass_3_3 = t179 - t180;
         let mass_3_4 = -t173;
         let t181 = c_j4 * c_j4 - s_j4 * s_j4;
         let t182 = s_j4 * c_j4 * 2.0;
         let t183 = t177 + t180;
         let t184 = (t177 - t180) * 0.5;
-        let t185 = t183 * 0.5 + t181 * t184 + t172 * t182;
+        let t185 = t172 * t182 + (t183 * 0.5 + t181 * t184);
         let t186 = t183 - t185;
         let t187 = t182 * t184;
         let t188 = t172 * t181;
@@ -1033,7 +1027,7 @@ pub mod stanford {
         let mass_1_4 = t199 + q[2] * t198;
         let t210 = t200 + q[2] * t197;
         let t211 = t205 + t206;
-        let t212 = t211 * 0.5 - (t205 - t206) * 0.5;
+        let t212 = (t211 - (t205 - t206)) * 0.5;
         let t213 = t211 - t212;
         let t214 = t188 - t187;
         let mass_1_3 = t207 - t189;
@@ -1042,36 +1036,34 @@ pub mod stanford {
         // link 2 (j2): composite inertia
         let t215 = t213 + 179.18432937;
         let t216 = mass_3_3 + t215;
-        let t217 = t216 * 0.5 - (t215 - mass_3_3) * 0.5;
+        let t217 = (t216 - (t215 - mass_3_3)) * 0.5;
         let mass_1_1 = t216 - t217;
         let t218 = t202 + 0.8650389999999999;
-        let t219 = t202 * 0.13369999999999999 + t218 * 0.13369999999999999;
-        let t220 = t212 + 179.16832937 + t219;
+        let t219 = (t202 + t218) * 0.13369999999999999;
+        let t220 = t219 + (t212 + 179.16832937);
         let t221 = t217 + t219;
-        let t222 = t220 + t221;
-        let t223 = t222
-            - (t222 * 0.5
-                + (jacobian_2_2 * jacobian_2_2 - s_j2 * s_j2) * ((t220 - t221) * 0.5)
-                - t209 * (s_j2 * jacobian_2_2 * 2.0));
-        let t224 = s_j2 * (t214 - t194 * 0.13369999999999999)
+        let t222 = t209 * (s_j2 * jacobian_2_2 * 2.0)
+            + ((t220 + t221) * 0.5
+                - (jacobian_2_2 * jacobian_2_2 - s_j2 * s_j2) * ((t220 - t221) * 0.5));
+        let t223 = s_j2 * (t214 - t194 * 0.13369999999999999)
             + jacobian_2_2 * (t208 + t203 * 0.13369999999999999);
-        let t225 = s_j2 * t196;
-        let t226 = jacobian_2_2 * mass_3_5;
-        let t227 = s_j2 * (t210 - s_j5 * 0.10621529099999999)
+        let t224 = s_j2 * t196;
+        let t225 = jacobian_2_2 * mass_3_5;
+        let t226 = s_j2 * (t210 - s_j5 * 0.10621529099999999)
             + jacobian_2_2 * (t173 + t198 * 0.13369999999999999);
-        let t228 = s_j2 * t209;
-        let t229 = jacobian_2_2 * (t180 - t179 + t193 * 0.13369999999999999);
-        let t230 = s_j2 * t218;
+        let t227 = s_j2 * t209;
+        let t228 = jacobian_2_2 * (t193 * 0.13369999999999999 + (t180 - t179));
+        let t229 = s_j2 * t218;
 
         // link 1 (j1): composite inertia
-        let t231 = t223 + 4.5325332225;
-        let t232 = mass_1_1 + t231;
-        let mass_0_0 = t232 - (t232 * 0.5 - (t231 - mass_1_1) * 0.5);
-        let mass_0_1 = -t224;
-        let mass_0_5 = t226 - t225;
-        let mass_0_4 = -t227;
-        let mass_0_3 = t228 - t229;
-        let mass_0_2 = -t230;
+        let t230 = t222 + 4.5325332225;
+        let t231 = mass_1_1 + t230;
+        let mass_0_0 = t231 - (t231 - (t230 - mass_1_1)) * 0.5;
+        let mass_0_1 = -t223;
+        let mass_0_5 = t225 - t224;
+        let mass_0_4 = -t226;
+        let mass_0_3 = t227 - t228;
+        let mass_0_2 = -t229;
         Unified {
             pose: Pose {
                 rotation: Matrix3::new(

@@ -343,19 +343,19 @@ pub mod stanford {
         sqrt: 0,
         trig: 5,
     };
-    /// Operations of [`mass_matrix`]: 110 mul, 110 add, 7 neg, 4 sin/cos.
+    /// Operations of [`mass_matrix`]: 104 mul, 109 add, 7 neg, 4 sin/cos.
     pub const MASS_MATRIX_COUNTS: OpCounts = OpCounts {
-        mul: 110,
-        add: 110,
+        mul: 104,
+        add: 109,
         neg: 7,
         div: 0,
         sqrt: 0,
         trig: 4,
     };
-    /// Operations of [`unified`]: 427 mul, 368 add, 13 neg, 5 sin/cos.
+    /// Operations of [`unified`]: 421 mul, 367 add, 13 neg, 5 sin/cos.
     pub const UNIFIED_COUNTS: OpCounts = OpCounts {
-        mul: 427,
-        add: 368,
+        mul: 421,
+        add: 367,
         neg: 13,
         div: 0,
         sqrt: 0,
@@ -902,7 +902,7 @@ pub mod stanford {
     /// The joint-space inertia matrix M(q).
     ///
     /// Algorithm: the composite-rigid-body algorithm in link coordinates.
-    /// Operations: 110 mul, 110 add, 7 neg, 4 sin/cos.
+    /// Operations: 104 mul, 109 add, 7 neg, 4 sin/cos.
     /// Constants marked as parameters are read from `params`.
     pub fn mass_matrix(q: &[f64; DOF], params: &Params) -> SMatrix<f64, DOF, DOF> {
         // sin and cos of the joint angles
@@ -925,7 +925,7 @@ pub mod stanford {
         let t9 = t6 - t8;
         let t10 = s_j6 * c_j6 * 2.0 * t7;
         let t11 = params.j6_inertia_zz + t9;
-        let t12 = t11 * 0.5 - (t9 - params.j6_inertia_zz) * 0.5;
+        let t12 = (t11 - (t9 - params.j6_inertia_zz)) * 0.5;
         let t13 = t11 - t12;
 
         // link 5 (j5): composite inertia
@@ -936,9 +936,9 @@ pub mod stanford {
         let t18 = params.j5_com_y * t14;
         let t19 = params.j5_mass + params.j6_mass;
         let t20 = t2 + t14;
-        let t21 = t8 + (params.j5_inertia_xx + (t16 + t17));
+        let t21 = t17 + (t16 + (params.j5_inertia_xx + t8));
         let t22 = t12 + t17;
-        let mass_4_4 = t13 + (params.j5_inertia_yy + t16);
+        let mass_4_4 = t16 + (params.j5_inertia_yy + t13);
         let t23 = t21 + t22;
         let t24 = (t21 - t22) * 0.5;
         let t25 = t23 * 0.5 + (c_j5 * c_j5 - s_j5 * s_j5) * t24;
@@ -952,7 +952,7 @@ pub mod stanford {
         let t32 = params.j6_inertia_zz * s_j5;
         let mass_3_5 = params.j6_inertia_zz * c_j5;
         let t33 = mass_4_4 + t26;
-        let t34 = t33 * 0.5 - (t26 - mass_4_4) * 0.5;
+        let t34 = (t33 - (t26 - mass_4_4)) * 0.5;
         let t35 = t33 - t34;
         let mass_3_4 = -t29;
 
@@ -964,9 +964,9 @@ pub mod stanford {
         let t40 = params.j4_mass + t19;
         let t41 = t15 + t36;
         let t42 = t31 - t37;
-        let t43 = t25 + (params.j4_inertia_xx + (t38 + t39));
-        let t44 = t34 + (params.j4_inertia_zz + t39);
-        let mass_3_3 = t35 + (params.j4_inertia_yy + t38);
+        let t43 = t39 + (t38 + (params.j4_inertia_xx + t25));
+        let t44 = t39 + (params.j4_inertia_zz + t34);
+        let mass_3_3 = t38 + (params.j4_inertia_yy + t35);
         let t45 = params.j4_com_y * t36 - t29;
         let t46 = c_j4 * c_j4 - s_j4 * s_j4;
         let t47 = s_j4 * c_j4 * 2.0;
@@ -998,22 +998,22 @@ pub mod stanford {
         let t69 = t56 - t55;
         let t70 = t67 + q[2] * mass_2_2;
         let t71 = q[2] * t67 + q[2] * t70;
-        let t72 = t50 + (params.j3_inertia_xx + t66) + t71;
-        let t73 = t51 + (params.j3_inertia_yy + t66) + t71;
+        let t72 = t71 + (t66 + (params.j3_inertia_xx + t50));
+        let t73 = t71 + (t66 + (params.j3_inertia_yy + t51));
         let mass_1_3 = t53 + q[2] * t57;
         let t74 = q[2] * t58;
         let t75 = t54 - t74;
         let t76 = t72 + t73;
-        let t77 = t76 * 0.5 - (t72 - t73) * 0.5;
+        let t77 = (t76 - (t72 - t73)) * 0.5;
         let t78 = t76 - t77;
         let t79 = t74 - t54;
         let mass_1_5 = -t59;
         let mass_1_4 = q[2] * t62 - t63;
         let t80 = t68 + t78;
-        let t81 = t80 * 0.5 - (t78 - t68) * 0.5;
+        let t81 = (t80 - (t78 - t68)) * 0.5;
         let t82 = t80 - t81;
         let t83 = t69 + mass_2_2 * 0.13369999999999999;
-        let t84 = t69 * 0.13369999999999999 + t83 * 0.13369999999999999;
+        let t84 = (t69 + t83) * 0.13369999999999999;
         let t85 = t77 + t84;
         let t86 = t81 + t84;
         let t87 = t52 + t58 * 0.13369999999999999;
@@ -1024,15 +1024,13 @@ pub mod stanford {
 
         // link 2 (j2): composite inertia
         let t92 = t1 * (params.j2_mass * t1);
-        let t93 = t85 + (params.j2_inertia_xx + t92);
-        let t94 = t86 + (params.j2_inertia_zz + t92);
+        let t93 = t92 + (params.j2_inertia_xx + t85);
+        let t94 = t92 + (params.j2_inertia_zz + t86);
         let mass_1_1 = params.j2_inertia_yy + t82;
-        let t95 = t93 + t94;
-        let t96 = t95
-            - (t95 * 0.5 + (c_j2 * c_j2 - s_j2 * s_j2) * ((t93 - t94) * 0.5)
-                - t79 * (s_j2 * c_j2 * 2.0));
-        let t97 = mass_1_1 + t96;
-        let t98 = t97 - (t97 * 0.5 - (t96 - mass_1_1) * 0.5);
+        let t95 = t79 * (s_j2 * c_j2 * 2.0)
+            + ((t93 + t94) * 0.5 - (c_j2 * c_j2 - s_j2 * s_j2) * ((t93 - t94) * 0.5));
+        let t96 = mass_1_1 + t95;
+        let t97 = t96 - (t96 - (t95 - mass_1_1)) * 0.5;
         let mass_0_1 = s_j2 * t87 - c_j2 * t88;
         let mass_0_5 = c_j2 * mass_3_5 - s_j2 * t60;
         let mass_0_4 = -(s_j2 * t89 + c_j2 * t90);
@@ -1040,9 +1038,8 @@ pub mod stanford {
         let mass_0_2 = -(s_j2 * t83);
 
         // link 1 (j1): composite inertia
-        let mass_0_0 = t98
-            + (params.j1_inertia_yy
-                + params.j1_com_z * (params.j1_mass * params.j1_com_z));
+        let mass_0_0 = params.j1_com_z * (params.j1_mass * params.j1_com_z)
+            + (params.j1_inertia_yy + t97);
         SMatrix::from_array_storage(
             ArrayStorage([
                 [mass_0_0, mass_0_1, mass_0_2, mass_0_3, mass_0_4, mass_0_5],
@@ -1057,7 +1054,7 @@ pub mod stanford {
     /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
     ///
     /// Algorithm: inverse dynamics by Luh's recursion in link coordinates (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates.
-    /// Operations: 427 mul, 368 add, 13 neg, 5 sin/cos.
+    /// Operations: 421 mul, 367 add, 13 neg, 5 sin/cos.
     /// Constants marked as parameters are read from `params`.
     pub fn unified(
         q: &[f64; DOF],
@@ -1165,8 +1162,8 @@ pub mod stanford {
         let t40 = t19 * t24 + t18 * t25;
         let t41 = qd[0] * t25;
         let t42 = qd[0] * t24;
-        let velocity_0 = t21 + (t18 - t16);
-        let velocity_1 = t22 + (t17 + t19);
+        let velocity_0 = t18 + t21 - t16;
+        let velocity_1 = t19 + (t17 + t22);
         let velocity_2 = t23 - t20;
         let t43 = t24 + t24;
         let t44 = t25 + t25;
@@ -1193,12 +1190,12 @@ pub mod stanford {
         let t62 = t33 * t54 - t32 * t55;
 
         // Jdot qdot
-        let jdot_qdot_0 = t45 - (t35 + t38);
-        let jdot_qdot_1 = t46 + (t39 - t36);
+        let jdot_qdot_0 = t45 - t35 - t38;
+        let jdot_qdot_1 = t39 + t46 - t36;
         let jdot_qdot_2 = -(t40 + t47);
-        let jdot_qdot_3 = t60 + (t51 - t41 - t57);
-        let jdot_qdot_4 = t61 + (t58 + (t52 - t42));
-        let jdot_qdot_5 = t62 + (t59 - t53);
+        let jdot_qdot_3 = t51 + t60 - t41 - t57;
+        let jdot_qdot_4 = t52 + (t58 + t61) - t42;
+        let jdot_qdot_5 = t59 + t62 - t53;
 
         // link 1 (j1): forward recursion
         let t63 = params.gravity_x * jacobian_4_1 + params.gravity_y * s_j1;
@@ -1227,31 +1224,33 @@ pub mod stanford {
         let t83 = t75 + t68 * t68;
         let t84 = t76 * (params.j2_inertia_zz - params.j2_inertia_xx)
             + params.j2_inertia_yy * qdd[1];
-        let t85 = t78 * (params.j2_inertia_yy - params.j2_inertia_zz)
-            + params.j2_inertia_xx * t69 + t1 * (params.j2_mass * (t74 + t1 * t81));
-        let t86 = params.j2_inertia_zz * t72
-            - t77 * (params.j2_inertia_xx - params.j2_inertia_yy)
-            + t1 * (params.j2_mass * (t73 + t1 * t79));
+        let t85 = t1 * (params.j2_mass * (t74 + t1 * t81))
+            + (t78 * (params.j2_inertia_yy - params.j2_inertia_zz)
+                + params.j2_inertia_xx * t69);
+        let t86 = t1 * (params.j2_mass * (t73 + t1 * t79))
+            + (params.j2_inertia_zz * t72
+                - t77 * (params.j2_inertia_xx - params.j2_inertia_yy));
 
         // link 3 (j3): forward recursion
         let t87 = t70 - t71;
         let t88 = qdd[1] - t76;
-        let t89 = t74 + t81 * 0.13369999999999999 + q[2] * t80;
+        let t89 = q[2] * t80 + (t74 + t81 * 0.13369999999999999);
         let t90 = qd[2] * t67;
         let t91 = qd[1] * qd[2];
         let t92 = t83 * 0.13369999999999999 - t64 - q[2] * t82 - t90 - t90;
-        let t93 = t91 + (t73 + t79 * 0.13369999999999999 + q[2] * t88 + t91);
+        let t93 = t91 + (q[2] * t88 + (t79 * 0.13369999999999999 + (t73 + t91)));
         let t94 = qdd[2] - t89;
         let t95 = params.j3_mass * (t92 - params.j3_com_z * t82);
         let t96 = params.j3_mass * (t93 + params.j3_com_z * t88);
         let t97 = params.j3_mass * (t94 - params.j3_com_z * t80);
         let t98 = t77 * (params.j3_inertia_yy - params.j3_inertia_xx)
             + params.j3_inertia_zz * t87;
-        let t99 = t76 * (params.j3_inertia_zz - params.j3_inertia_yy)
-            + params.j3_inertia_xx * qdd[1] + params.j3_com_z * t96;
+        let t99 = params.j3_com_z * t96
+            + (t76 * (params.j3_inertia_zz - params.j3_inertia_yy)
+                + params.j3_inertia_xx * qdd[1]);
         let t100 = params.j3_com_z * t95
-            - (t78 * (params.j3_inertia_xx - params.j3_inertia_zz)
-                + params.j3_inertia_yy * t69);
+            - t78 * (params.j3_inertia_xx - params.j3_inertia_zz)
+            - params.j3_inertia_yy * t69;
 
         // link 4 (j4): forward recursion
         let t101 = qd[3] + t68;
@@ -1269,19 +1268,17 @@ pub mod stanford {
         let t113 = t101 * t105;
         let t114 = t101 * t106;
         let t115 = params.j4_mass
-            * (t109
-                - (params.j4_com_z * (t102 + t112) + params.j4_com_y * (t108 - t113)));
+            * (t109 - params.j4_com_z * (t102 + t112) - params.j4_com_y * (t108 - t113));
         let t116 = params.j4_mass
-            * (t110
-                - (params.j4_com_z * (t111 + t101 * t101)
-                    + params.j4_com_y * (t114 - t107)));
+            * (t110 - params.j4_com_z * (t111 + t101 * t101)
+                - params.j4_com_y * (t114 - t107));
         let t117 = params.j4_mass
-            * (t94
-                + (params.j4_com_z * (t107 + t114)
-                    + params.j4_com_y * (t111 + t106 * t106)));
-        let t118 = t114 * (params.j4_inertia_yy - params.j4_inertia_zz)
-            + params.j4_inertia_xx * t107
-            + (params.j4_com_z * t117 + params.j4_com_y * t116);
+            * (params.j4_com_y * (t111 + t106 * t106)
+                + (t94 + params.j4_com_z * (t107 + t114)));
+        let t118 = params.j4_com_y * t116
+            + (params.j4_com_z * t117
+                + (t114 * (params.j4_inertia_yy - params.j4_inertia_zz)
+                    + params.j4_inertia_xx * t107));
         let t119 = params.j4_inertia_zz * t108
             - t113 * (params.j4_inertia_xx - params.j4_inertia_yy)
             - params.j4_com_y * t115;
@@ -1310,26 +1307,23 @@ pub mod stanford {
         let t138 = t122 * t126;
         let t139 = t122 * t129;
         let t140 = params.j5_mass
-            * (t133
-                + (params.j5_com_z * (t123 + t137)
-                    + params.j5_com_y * (t131 - t132 - t138)));
+            * (params.j5_com_y * (t131 - t132 - t138)
+                + (t133 + params.j5_com_z * (t123 + t137)));
         let t141 = params.j5_mass
-            * (t134 - t135
-                + (params.j5_com_z * (t136 + t122 * t122)
-                    + params.j5_com_y * (t139 - t130)));
+            * (params.j5_com_y * (t139 - t130)
+                + (params.j5_com_z * (t136 + t122 * t122) + (t134 - t135)));
         let t142 = params.j5_mass
-            * (t110
-                - (params.j5_com_z * (t130 + t139)
-                    + params.j5_com_y * (t136 + t129 * t129)));
+            * (t110 - params.j5_com_z * (t130 + t139)
+                - params.j5_com_y * (t136 + t129 * t129));
         let t143 = params.j5_inertia_yy * t139 + params.j5_inertia_xx * t130
-            - (params.j5_com_z * t142 + params.j5_com_y * t141);
+            - params.j5_com_z * t142 - params.j5_com_y * t141;
         let t144 = params.j5_com_y * t140
             - t138 * (params.j5_inertia_xx - params.j5_inertia_yy);
-        let t145 = params.j5_inertia_xx * t137 + params.j5_inertia_yy * t123
-            + params.j5_com_z * t140;
+        let t145 = params.j5_com_z * t140
+            + (params.j5_inertia_xx * t137 + params.j5_inertia_yy * t123);
 
         // link 6 (j6): forward recursion
-        let t146 = qd[5] + (t127 - t128);
+        let t146 = qd[5] + t127 - t128;
         let t147 = t130 + qd[5] * t122;
         let t148 = t123 + qd[5] * t126;
         let t149 = s_j6 * t122 - c_j6 * t126;
@@ -1339,29 +1333,30 @@ pub mod stanford {
         let t153 = t146 * t149;
         let t154 = t146 * t150;
         let t155 = params.j6_mass
-            * (c_j6 * t133 + s_j6 * t110 + params.j6_com_z * (t152 + t153));
+            * (params.j6_com_z * (t152 + t153) + (c_j6 * t133 + s_j6 * t110));
         let t156 = params.j6_mass
-            * (c_j6 * t110 - s_j6 * t133 + params.j6_com_z * (t154 - t151));
+            * (params.j6_com_z * (t154 - t151) + (c_j6 * t110 - s_j6 * t133));
         let t157 = params.j6_mass
             * (t135 - t134 - params.j6_com_z * (t149 * t149 + t150 * t150));
         let t158 = t149 * t150 * (params.j6_inertia_yy - params.j6_inertia_xx)
-            + params.j6_inertia_zz * (qdd[5] + (t132 - t131));
+            + params.j6_inertia_zz * (qdd[5] + t132 - t131);
         let t159 = t154 * (params.j6_inertia_zz - params.j6_inertia_yy)
             + params.j6_inertia_xx * t151 - params.j6_com_z * t156;
-        let t160 = t153 * (params.j6_inertia_xx - params.j6_inertia_zz)
-            + params.j6_inertia_yy * t152 + params.j6_com_z * t155;
+        let t160 = params.j6_com_z * t155
+            + (t153 * (params.j6_inertia_xx - params.j6_inertia_zz)
+                + params.j6_inertia_yy * t152);
 
         // tip wrench into the tool frame
         let t161 = wrench[0] * rotation_00 + wrench[1] * rotation_10 - wrench[2] * t14;
-        let t162 = wrench[0] * rotation_01 + wrench[1] * rotation_11
-            + wrench[2] * rotation_21;
-        let t163 = wrench[0] * rotation_02 + wrench[1] * rotation_12
-            + wrench[2] * rotation_22;
+        let t162 = wrench[2] * rotation_21
+            + (wrench[0] * rotation_01 + wrench[1] * rotation_11);
+        let t163 = wrench[2] * rotation_22
+            + (wrench[0] * rotation_02 + wrench[1] * rotation_12);
         let t164 = wrench[3] * rotation_00 + wrench[4] * rotation_10 - wrench[5] * t14;
-        let t165 = wrench[3] * rotation_01 + wrench[4] * rotation_11
-            + wrench[5] * rotation_21;
-        let t166 = wrench[3] * rotation_02 + wrench[4] * rotation_12
-            + wrench[5] * rotation_22;
+        let t165 = wrench[5] * rotation_21
+            + (wrench[3] * rotation_01 + wrench[4] * rotation_11);
+        let t166 = wrench[5] * rotation_22
+            + (wrench[3] * rotation_02 + wrench[4] * rotation_12);
 
         // link 6 (j6): backward recursion
         let t167 = t155 + t161;
@@ -1402,9 +1397,9 @@ pub mod stanford {
         // link 3 (j3): backward recursion
         let t194 = t96 + t191;
         let tau_j3 = t97 + t187;
-        let t195 = q[2] * t194 - (t192 - t99);
-        let t196 = t100 + t193 + q[2] * (t95 + t190) + tau_j3 * 0.13369999999999999;
-        let t197 = t194 * 0.13369999999999999 - (t98 + tau_j4);
+        let t195 = t99 + (q[2] * t194 - t192);
+        let t196 = tau_j3 * 0.13369999999999999 + (q[2] * (t95 + t190) + (t100 + t193));
+        let t197 = t194 * 0.13369999999999999 - t98 - tau_j4;
 
         // link 2 (j2): backward recursion
         let tau_j2 = t84 + t195;
@@ -1424,7 +1419,7 @@ pub mod stanford {
         let t206 = t203 - t205;
         let t207 = s_j6 * c_j6 * 2.0 * t204;
         let t208 = params.j6_inertia_zz + t206;
-        let t209 = t208 * 0.5 - (t206 - params.j6_inertia_zz) * 0.5;
+        let t209 = (t208 - (t206 - params.j6_inertia_zz)) * 0.5;
         let t210 = t208 - t209;
 
         // link 5 (j5): composite inertia
@@ -1435,9 +1430,9 @@ pub mod stanford {
         let t215 = params.j5_com_y * t211;
         let t216 = params.j5_mass + params.j6_mass;
         let t217 = t199 + t211;
-        let t218 = t205 + (params.j5_inertia_xx + (t213 + t214));
+        let t218 = t214 + (t213 + (params.j5_inertia_xx + t205));
         let t219 = t209 + t214;
-        let mass_4_4 = t210 + (params.j5_inertia_yy + t213);
+        let mass_4_4 = t213 + (params.j5_inertia_yy + t210);
         let t220 = t218 + t219;
         let t221 = (t218 - t219) * 0.5;
         let t222 = t220 * 0.5 + (c_j5 * c_j5 - s_j5 * s_j5) * t221;
@@ -1451,7 +1446,7 @@ pub mod stanford {
         let t229 = params.j6_inertia_zz * s_j5;
         let mass_3_5 = params.j6_inertia_zz * c_j5;
         let t230 = mass_4_4 + t223;
-        let t231 = t230 * 0.5 - (t223 - mass_4_4) * 0.5;
+        let t231 = (t230 - (t223 - mass_4_4)) * 0.5;
         let t232 = t230 - t231;
         let mass_3_4 = -t226;
 
@@ -1463,9 +1458,9 @@ pub mod stanford {
         let t237 = params.j4_mass + t216;
         let t238 = t212 + t233;
         let t239 = t228 - t234;
-        let t240 = t222 + (params.j4_inertia_xx + (t235 + t236));
-        let t241 = t231 + (params.j4_inertia_zz + t236);
-        let mass_3_3 = t232 + (params.j4_inertia_yy + t235);
+        let t240 = t236 + (t235 + (params.j4_inertia_xx + t222));
+        let t241 = t236 + (params.j4_inertia_zz + t231);
+        let mass_3_3 = t235 + (params.j4_inertia_yy + t232);
         let t242 = params.j4_com_y * t233 - t226;
         let t243 = c_j4 * c_j4 - s_j4 * s_j4;
         let t244 = s_j4 * c_j4 * 2.0;
@@ -1497,22 +1492,22 @@ pub mod stanford {
         let t266 = t253 - t252;
         let t267 = t264 + q[2] * mass_2_2;
         let t268 = q[2] * t264 + q[2] * t267;
-        let t269 = t247 + (params.j3_inertia_xx + t263) + t268;
-        let t270 = t248 + (params.j3_inertia_yy + t263) + t268;
+        let t269 = t268 + (t263 + (params.j3_inertia_xx + t247));
+        let t270 = t268 + (t263 + (params.j3_inertia_yy + t248));
         let mass_1_3 = t250 + q[2] * t254;
         let t271 = q[2] * t255;
         let t272 = t251 - t271;
         let t273 = t269 + t270;
-        let t274 = t273 * 0.5 - (t269 - t270) * 0.5;
+        let t274 = (t273 - (t269 - t270)) * 0.5;
         let t275 = t273 - t274;
         let t276 = t271 - t251;
         let mass_1_5 = -t256;
         let mass_1_4 = q[2] * t259 - t260;
         let t277 = t265 + t275;
-        let t278 = t277 * 0.5 - (t275 - t265) * 0.5;
+        let t278 = (t277 - (t275 - t265)) * 0.5;
         let t279 = t277 - t278;
         let t280 = t266 + mass_2_2 * 0.13369999999999999;
-        let t281 = t266 * 0.13369999999999999 + t280 * 0.13369999999999999;
+        let t281 = (t266 + t280) * 0.13369999999999999;
         let t282 = t274 + t281;
         let t283 = t278 + t281;
         let t284 = t249 + t255 * 0.13369999999999999;
@@ -1523,16 +1518,14 @@ pub mod stanford {
 
         // link 2 (j2): composite inertia
         let t289 = t1 * (params.j2_mass * t1);
-        let t290 = t282 + (params.j2_inertia_xx + t289);
-        let t291 = t283 + (params.j2_inertia_zz + t289);
+        let t290 = t289 + (params.j2_inertia_xx + t282);
+        let t291 = t289 + (params.j2_inertia_zz + t283);
         let mass_1_1 = params.j2_inertia_yy + t279;
-        let t292 = t290 + t291;
-        let t293 = t292
-            - (t292 * 0.5
-                + (jacobian_2_2 * jacobian_2_2 - s_j2 * s_j2) * ((t290 - t291) * 0.5)
-                - t276 * (s_j2 * jacobian_2_2 * 2.0));
-        let t294 = mass_1_1 + t293;
-        let t295 = t294 - (t294 * 0.5 - (t293 - mass_1_1) * 0.5);
+        let t292 = t276 * (s_j2 * jacobian_2_2 * 2.0)
+            + ((t290 + t291) * 0.5
+                - (jacobian_2_2 * jacobian_2_2 - s_j2 * s_j2) * ((t290 - t291) * 0.5));
+        let t293 = mass_1_1 + t292;
+        let t294 = t293 - (t293 - (t292 - mass_1_1)) * 0.5;
         let mass_0_1 = s_j2 * t284 - jacobian_2_2 * t285;
         let mass_0_5 = jacobian_2_2 * mass_3_5 - s_j2 * t257;
         let mass_0_4 = -(s_j2 * t286 + jacobian_2_2 * t287);
@@ -1540,9 +1533,8 @@ pub mod stanford {
         let mass_0_2 = -(s_j2 * t280);
 
         // link 1 (j1): composite inertia
-        let mass_0_0 = t295
-            + (params.j1_inertia_yy
-                + params.j1_com_z * (params.j1_mass * params.j1_com_z));
+        let mass_0_0 = params.j1_com_z * (params.j1_mass * params.j1_com_z)
+            + (params.j1_inertia_yy + t294);
         Unified {
             pose: Pose {
                 rotation: Matrix3::new(

@@ -1,0 +1,228 @@
+//! Distributive factoring of sums: the terms of one sum that are multiplied by
+//! the same constant (or, in runtime mode, the same parameter) are added first
+//! and multiplied once, `x*c + y*c - z*c -> (x + y - z)*c`.
+//!
+//! The smart constructors of [`Graph`] see one operation at a time, so they
+//! cannot find two products three terms apart in a sum. This pass rebuilds the
+//! graph: every maximal sum (additions, subtractions and negations whose inner
+//! nodes have no other use, within one section) is flattened into signed
+//! terms, products by one factor that have no other use are grouped, and the
+//! sum is rebuilt through the same constructors, so a regrouped inner sum that
+//! already exists (`t21 - t14`) is shared. A group of k products saves k - 1
+//! multiplications and costs no addition; nothing else changes.
+
+use std::collections::HashMap;
+
+use super::{Graph, Id, Node};
+
+/// What a product's terms are grouped by: a constant (by its bits) or a leaf.
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+enum Factor {
+    Constant(u64),
+    Leaf(Id),
+}
+
+/// `g` rebuilt with every sum factored, holding only what `outputs` need; the
+/// outputs' new ids, in order.
+pub fn factored(g: &Graph, outputs: &[Id]) -> (Graph, Vec<Id>) {
+    let live = g.live(outputs);
+    let uses = g.uses(outputs, &live);
+    let n = g.nodes().len();
+    // The one user of each node used once.
+    let mut user = vec![None; n];
+    for (i, node) in g.nodes().iter().enumerate() {
+        if live[i] {
+            for c in node.children() {
+                user[c.index()] = Some(i);
+            }
+        }
+    }
+    let mut is_output = vec![false; n];
+    for o in outputs {
+        is_output[o.index()] = true;
+    }
+    let summing = |node: Node| matches!(node, Node::Add(..) | Node::Sub(..) | Node::Neg(_));
+    // A sum node inside another sum: built as part of that sum, not on its own.
+    let absorbed: Vec<bool> = (0..n)
+        .map(|i| {
+            let node = g.nodes()[i];
+            live[i]
+                && matches!(node, Node::Add(..) | Node::Sub(..))
+                && uses[i] == 1
+                && !is_output[i]
+                && user[i].is_some_and(|u| summing(g.nodes()[u]) && g.section(Id(u as u32)) == g.section(Id(i as u32)))
+        })
+        .collect();
+    let mut f = Factoring {
+        g,
+        uses: &uses,
+        absorbed: &absorbed,
+        new: Graph::new(),
+        map: vec![None; n],
+    };
+    for i in 0..n {
+        if !live[i] || absorbed[i] {
+            continue;
+        }
+        let id = Id(i as u32);
+        f.new.begin_section(g.section(id).to_string());
+        let rebuilt = f.rebuild(id);
+        f.map[i] = Some(rebuilt);
+    }
+    let ids = outputs
+        .iter()
+        .map(|o| f.map[o.index()].expect("outputs are rebuilt"))
+        .collect();
+    (f.new, ids)
+}
+
+struct Factoring<'a> {
+    g: &'a Graph,
+    uses: &'a [u32],
+    absorbed: &'a [bool],
+    new: Graph,
+    map: Vec<Option<Id>>,
+}
+
+impl Factoring<'_> {
+    /// The new id of an already rebuilt node.
+    fn mapped(&self, id: Id) -> Id {
+        self.map[id.index()].expect("children are rebuilt before their users")
+    }
+
+    fn rebuild(&mut self, id: Id) -> Id {
+        let node = self.g.node(id);
+        if let Some(v) = self.g.value(id) {
+            return self.new.constant(v);
+        }
+        match node {
+            Node::Add(..) | Node::Sub(..) => self.sum(id),
+            Node::Neg(a) if self.absorbed[a.index()] => self.sum(id),
+            Node::Neg(a) => {
+                let a = self.mapped(a);
+                self.new.neg(a)
+            }
+            Node::Const(_) => unreachable!("constants have a value"),
+            Node::Input(kind, i) => self.new.input(kind, i as usize),
+            Node::Param(q) => self.new.param(q),
+            Node::Mul(a, b) => {
+                let (a, b) = (self.mapped(a), self.mapped(b));
+                self.new.mul(a, b)
+            }
+            Node::Div(a, b) => {
+                let (a, b) = (self.mapped(a), self.mapped(b));
+                self.new.div(a, b)
+            }
+            Node::Sqrt(a) => {
+                let a = self.mapped(a);
+                self.new.sqrt(a)
+            }
+            Node::Sin(a) => {
+                let a = self.mapped(a);
+                self.new.sin(a)
+            }
+            Node::Cos(a) => {
+                let a = self.mapped(a);
+                self.new.cos(a)
+            }
+        }
+    }
+
+    /// The signed terms of the sum rooted at `id`, in order.
+    fn terms(&self, id: Id, positive: bool, out: &mut Vec<(bool, Id)>) {
+        match self.g.node(id) {
+            Node::Add(a, b) => {
+                self.term(a, positive, out);
+                self.term(b, positive, out);
+            }
+            Node::Sub(a, b) => {
+                self.term(a, positive, out);
+                self.term(b, !positive, out);
+            }
+            Node::Neg(a) => self.term(a, !positive, out),
+            _ => unreachable!("only sums are flattened"),
+        }
+    }
+
+    fn term(&self, id: Id, positive: bool, out: &mut Vec<(bool, Id)>) {
+        if self.absorbed[id.index()] {
+            self.terms(id, positive, out);
+        } else {
+            out.push((positive, id));
+        }
+    }
+
+    /// The factor a term may be grouped by, and the term without it: a product
+    /// by a constant or a leaf that nothing else uses.
+    fn factor_of(&self, id: Id) -> Option<(Factor, Id)> {
+        let Node::Mul(a, b) = self.g.node(id) else {
+            return None;
+        };
+        if self.uses[id.index()] != 1 {
+            return None;
+        }
+        if let Some(c) = self.g.value(b) {
+            return Some((Factor::Constant(c.to_bits()), a));
+        }
+        let leaf = |x: Id| matches!(self.g.node(x), Node::Param(_));
+        if leaf(b) {
+            return Some((Factor::Leaf(b), a));
+        }
+        if leaf(a) {
+            return Some((Factor::Leaf(a), b));
+        }
+        None
+    }
+
+    /// Rebuilds a flattened sum with its groups factored.
+    fn sum(&mut self, id: Id) -> Id {
+        let mut terms = Vec::new();
+        self.terms(id, true, &mut terms);
+        // Terms by factor, in order of their first appearance.
+        let mut groups: HashMap<Factor, Vec<usize>> = HashMap::new();
+        for (k, &(_, t)) in terms.iter().enumerate() {
+            if let Some((factor, _)) = self.factor_of(t) {
+                groups.entry(factor).or_default().push(k);
+            }
+        }
+        let mut parts: Vec<Option<(bool, Id)>> = vec![None; terms.len()];
+        for (k, &(positive, t)) in terms.iter().enumerate() {
+            match self.factor_of(t) {
+                Some((factor, rest)) if groups[&factor].len() > 1 => {
+                    let members = &groups[&factor];
+                    if members[0] != k {
+                        continue; // folded into the group's first term
+                    }
+                    // sum of the cofactors, signed relative to the first
+                    let mut inner = self.mapped(rest);
+                    for &m in &members[1..] {
+                        let (p, t) = terms[m];
+                        let (_, r) = self.factor_of(t).expect("a member has the factor");
+                        let r = self.mapped(r);
+                        inner = if p == positive {
+                            self.new.add(inner, r)
+                        } else {
+                            self.new.sub(inner, r)
+                        };
+                    }
+                    let factor = match factor {
+                        Factor::Constant(bits) => self.new.constant(f64::from_bits(bits)),
+                        Factor::Leaf(leaf) => self.mapped(leaf),
+                    };
+                    parts[k] = Some((positive, self.new.mul(inner, factor)));
+                }
+                _ => parts[k] = Some((positive, self.mapped(t))),
+            }
+        }
+        let mut acc: Option<Id> = None;
+        for (positive, t) in parts.into_iter().flatten() {
+            acc = Some(match acc {
+                None if positive => t,
+                None => self.new.neg(t),
+                Some(a) if positive => self.new.add(a, t),
+                Some(a) => self.new.sub(a, t),
+            });
+        }
+        acc.expect("a sum has terms")
+    }
+}
