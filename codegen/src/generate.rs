@@ -442,8 +442,8 @@ fn record_variant(
     factor_if_cheaper(graph, outputs)
 }
 
-/// The graph with its sums factored ([`crate::symbolic::factor`]) where that is
-/// cheaper, else as recorded.
+/// The graph with its sums factored ([`crate::symbolic::factor`]) if that makes
+/// the whole graph cheaper, else as recorded.
 fn factor_if_cheaper(graph: Graph, outputs: Vec<(String, Id)>) -> (Graph, Vec<(String, Id)>) {
     let ids: Vec<Id> = outputs.iter().map(|o| o.1).collect();
     let (factored, new_ids) = crate::symbolic::factor::factored(&graph, &ids);

@@ -7,23 +7,32 @@
 //! graph: every maximal sum (additions, subtractions and negations whose inner
 //! nodes have no other use, within one section) is flattened into signed
 //! terms, products by one factor that have no other use are grouped, and the
-//! sum is rebuilt through the same constructors, so a regrouped inner sum that
-//! already exists (`t21 - t14`) is shared. A group of k products saves k - 1
-//! multiplications and costs no addition; nothing else changes.
+//! sum is rebuilt from its terms, left to right, through the same constructors
+//! (so a regrouped inner sum that already exists, `t21 - t14`, is shared). A
+//! group of k products saves k - 1 multiplications and adds no addition. Every
+//! flattened sum is rebuilt so, grouped or not: its association, and with it
+//! the rounding, may change, and a constructor's rule may fire that did not
+//! before, which may save or (rarely) cost an operation. (Rebuilding the sums
+//! without a group as recorded was tried: one to three more operations in
+//! some functions of the PUMA 560 and the Stanford arm.) So the pass is not
+//! guaranteed to make every sum cheaper: the caller keeps its result only if
+//! the whole graph is (`generate.rs`).
 
 use std::collections::HashMap;
 
 use super::{Graph, Id, Node};
 
-/// What a product's terms are grouped by: a constant (by its bits) or a leaf.
+/// What a product's terms are grouped by: a constant (by its bits) or a
+/// runtime parameter.
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 enum Factor {
     Constant(u64),
     Leaf(Id),
 }
 
-/// `g` rebuilt with every sum factored, holding only what `outputs` need; the
-/// outputs' new ids, in order.
+/// `g` rebuilt, from the nodes `outputs` need, with its sums factored, and the
+/// outputs' new ids in order. Nodes that the factoring replaced stay in the new
+/// graph, unused (counts and emission look only at what the outputs need).
 pub fn factored(g: &Graph, outputs: &[Id]) -> (Graph, Vec<Id>) {
     let live = g.live(outputs);
     let uses = g.uses(outputs, &live);
@@ -153,7 +162,7 @@ impl Factoring<'_> {
     }
 
     /// The factor a term may be grouped by, and the term without it: a product
-    /// by a constant or a leaf that nothing else uses.
+    /// by a constant or a runtime parameter that nothing else uses.
     fn factor_of(&self, id: Id) -> Option<(Factor, Id)> {
         let Node::Mul(a, b) = self.g.node(id) else {
             return None;
@@ -178,7 +187,7 @@ impl Factoring<'_> {
     fn sum(&mut self, id: Id) -> Id {
         let mut terms = Vec::new();
         self.terms(id, true, &mut terms);
-        // Terms by factor, in order of their first appearance.
+        // The terms of each factor, in the terms' order.
         let mut groups: HashMap<Factor, Vec<usize>> = HashMap::new();
         for (k, &(_, t)) in terms.iter().enumerate() {
             if let Some((factor, _)) = self.factor_of(t) {
