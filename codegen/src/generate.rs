@@ -298,13 +298,14 @@ fn to_world(r: &crate::spatial::Mat3<Expr>, v: [Expr; 6]) -> [Expr; 6] {
 }
 
 /// `base`: the robot's regrouped parameters where a variant uses them (folded mode), else empty.
+/// The graph, its labelled outputs, and their counts.
 fn record_variant(
     robot: &FramedRobot,
     mode: ParamMode,
     f: Function,
     v: &Variant,
     base: &[OriginInertia<f64>],
-) -> (Graph, Vec<(String, Id)>) {
+) -> (Graph, Vec<(String, Id)>, OpCounts) {
     let (id, m) = (v.id, v.mass);
     let (outputs, graph) = record(|| {
         let model = symbolic_model(robot, mode);
@@ -443,19 +444,20 @@ fn record_variant(
 }
 
 /// The graph with its sums factored ([`crate::symbolic::factor`]) if that makes
-/// the whole graph cheaper, else as recorded.
-fn factor_if_cheaper(graph: Graph, outputs: Vec<(String, Id)>) -> (Graph, Vec<(String, Id)>) {
+/// the whole graph cheaper, else as recorded; with the counts of the one kept.
+fn factor_if_cheaper(graph: Graph, outputs: Vec<(String, Id)>) -> (Graph, Vec<(String, Id)>, OpCounts) {
     let ids: Vec<Id> = outputs.iter().map(|o| o.1).collect();
     let (factored, new_ids) = crate::symbolic::factor::factored(&graph, &ids);
-    if OpCounts::of(&factored, &new_ids).cost_key() < OpCounts::of(&graph, &ids).cost_key() {
+    let (recorded, counts) = (OpCounts::of(&graph, &ids), OpCounts::of(&factored, &new_ids));
+    if counts.cost_key() < recorded.cost_key() {
         let outputs = outputs
             .into_iter()
             .zip(new_ids)
             .map(|((label, _), id)| (label, id))
             .collect();
-        (factored, outputs)
+        (factored, outputs, counts)
     } else {
-        (graph, outputs)
+        (graph, outputs, recorded)
     }
 }
 
@@ -627,9 +629,7 @@ pub fn record_function_on(
     let mut tried = Vec::new();
     for v in &variants {
         let name = v.name.clone();
-        let (graph, outputs) = record_variant(robot, mode, f, v, base);
-        let ids: Vec<Id> = outputs.iter().map(|o| o.1).collect();
-        let counts = OpCounts::of(&graph, &ids);
+        let (graph, outputs, counts) = record_variant(robot, mode, f, v, base);
         tried.push((name.clone(), counts));
         if best.as_ref().is_none_or(|b| counts.cost_key() < b.counts.cost_key()) {
             best = Some(Recorded {
@@ -657,9 +657,7 @@ pub fn record_function_on(
                 frame: Some(j),
                 ..v.clone()
             };
-            let (graph, outputs) = record_variant(robot, mode, f, &w, base);
-            let ids: Vec<Id> = outputs.iter().map(|o| o.1).collect();
-            let counts = OpCounts::of(&graph, &ids);
+            let (graph, outputs, counts) = record_variant(robot, mode, f, &w, base);
             tried.push((w.name.clone(), counts));
             if counts.cost_key() < best.counts.cost_key() {
                 best = Recorded {

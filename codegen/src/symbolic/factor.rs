@@ -46,19 +46,15 @@ pub fn factored(g: &Graph, outputs: &[Id]) -> (Graph, Vec<Id>) {
             }
         }
     }
-    let mut is_output = vec![false; n];
-    for o in outputs {
-        is_output[o.index()] = true;
-    }
     let summing = |node: Node| matches!(node, Node::Add(..) | Node::Sub(..) | Node::Neg(_));
     // A sum node inside another sum: built as part of that sum, not on its own.
+    // (An output never is: being an output is a use besides its user's.)
     let absorbed: Vec<bool> = (0..n)
         .map(|i| {
             let node = g.nodes()[i];
             live[i]
                 && matches!(node, Node::Add(..) | Node::Sub(..))
                 && uses[i] == 1
-                && !is_output[i]
                 && user[i].is_some_and(|u| summing(g.nodes()[u]) && g.section(Id(u as u32)) == g.section(Id(i as u32)))
         })
         .collect();
@@ -187,16 +183,17 @@ impl Factoring<'_> {
     fn sum(&mut self, id: Id) -> Id {
         let mut terms = Vec::new();
         self.terms(id, true, &mut terms);
+        let factors: Vec<Option<(Factor, Id)>> = terms.iter().map(|&(_, t)| self.factor_of(t)).collect();
         // The terms of each factor, in the terms' order.
         let mut groups: HashMap<Factor, Vec<usize>> = HashMap::new();
-        for (k, &(_, t)) in terms.iter().enumerate() {
-            if let Some((factor, _)) = self.factor_of(t) {
-                groups.entry(factor).or_default().push(k);
+        for (k, f) in factors.iter().enumerate() {
+            if let Some((factor, _)) = f {
+                groups.entry(*factor).or_default().push(k);
             }
         }
         let mut parts: Vec<Option<(bool, Id)>> = vec![None; terms.len()];
         for (k, &(positive, t)) in terms.iter().enumerate() {
-            match self.factor_of(t) {
+            match factors[k] {
                 Some((factor, rest)) if groups[&factor].len() > 1 => {
                     let members = &groups[&factor];
                     if members[0] != k {
@@ -205,8 +202,8 @@ impl Factoring<'_> {
                     // sum of the cofactors, signed relative to the first
                     let mut inner = self.mapped(rest);
                     for &m in &members[1..] {
-                        let (p, t) = terms[m];
-                        let (_, r) = self.factor_of(t).expect("a member has the factor");
+                        let p = terms[m].0;
+                        let (_, r) = factors[m].expect("a member has the factor");
                         let r = self.mapped(r);
                         inner = if p == positive {
                             self.new.add(inner, r)
