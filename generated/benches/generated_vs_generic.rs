@@ -13,6 +13,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 
 #[path = "../examples/common/mod.rs"]
+#[allow(dead_code)] // the examples use the rest of it
 mod common;
 use common::{Batch, Workload};
 

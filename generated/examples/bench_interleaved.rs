@@ -9,22 +9,8 @@
 //! (default 400 rounds after 40 warm-up rounds; FILTER keeps the rows whose
 //! function or baseline contains it).
 
-use std::hint::black_box;
-use std::time::Instant;
-
 mod common;
-use common::{Batch, STATES, Workload};
-
-/// ns per state of one batch.
-fn time(f: Batch) -> f64 {
-    let t = Instant::now();
-    black_box(f());
-    t.elapsed().as_secs_f64() * 1e9 / STATES as f64
-}
-
-fn quantile(sorted: &[f64], p: f64) -> f64 {
-    sorted[((sorted.len() - 1) as f64 * p).round() as usize]
-}
+use common::{Batch, STATES, Workload, ns_per_state as time, quantile};
 
 fn main() {
     let rounds: usize = std::env::args()

@@ -27,7 +27,7 @@ use std::time::Instant;
 
 #[allow(dead_code)] // the other harnesses use the rest of it
 mod common;
-use common::{STATES, Workload};
+use common::{Workload, ns_per_state, quantile};
 use symdyn_generated::folded::puma560::INVERSE_DYNAMICS_COUNTS;
 
 /// Iterations of one peak-rate sample.
@@ -139,16 +139,9 @@ fn peak_ops_per_ns(_: Kind) -> f64 {
     std::process::exit(2)
 }
 
-/// ns per state of one batch of `f`.
-fn time(w: &Workload, f: fn(&Workload, usize) -> f64) -> f64 {
-    let t = Instant::now();
-    black_box(w.batch(f));
-    t.elapsed().as_secs_f64() * 1e9 / STATES as f64
-}
-
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
+    quantile(&v, 0.5)
 }
 
 fn main() {
@@ -168,10 +161,10 @@ fn main() {
             peak_ops_per_ns(Kind::Mix),
             peak_ops_per_ns(Kind::Add),
             peak_ops_per_ns(Kind::Mul),
-            time(&w, Workload::id_folded),
-            time(&w, Workload::trig_batched),
-            time(&w, Workload::id_luh),
-            time(&w, Workload::id_unified),
+            ns_per_state(&|| w.batch(Workload::id_folded)),
+            ns_per_state(&|| w.batch(Workload::trig_batched)),
+            ns_per_state(&|| w.batch(Workload::id_luh)),
+            ns_per_state(&|| w.batch(Workload::id_unified)),
         ];
         if round >= rounds / 10 {
             for (s, v) in samples.iter_mut().zip(row) {

@@ -54,7 +54,7 @@ impl Workload {
         }
     }
 
-    /// One timed batch: `f` on every state, summed.
+    /// One batch: `f` on every state, summed.
     pub fn batch(&self, f: impl Fn(&Self, usize) -> f64) -> f64 {
         (0..STATES).map(|k| f(self, k)).sum()
     }
@@ -139,4 +139,16 @@ impl Workload {
             })
             .sum()
     }
+}
+
+/// ns per state of one timed batch (its result consumed).
+pub fn ns_per_state(f: Batch) -> f64 {
+    let t = std::time::Instant::now();
+    black_box(f());
+    t.elapsed().as_secs_f64() * 1e9 / STATES as f64
+}
+
+/// The `p` quantile of sorted samples (the nearest one).
+pub fn quantile(sorted: &[f64], p: f64) -> f64 {
+    sorted[((sorted.len() - 1) as f64 * p).round() as usize]
 }
