@@ -187,7 +187,6 @@ pub fn inverse_dynamics_about_origins<S: Scalar>(
     wrench: Option<&Wrench<S>>,
     form: Form,
 ) -> Vec<S> {
-    assert_eq!(inertials.len(), model.dof(), "one set of inertial parameters per link");
     recursion(model, Some(inertials), q, qd, qdd, wrench, None, form)
 }
 
