@@ -4,11 +4,8 @@
 //! ranges, angles at and next to multiples of pi/2, the fast path's limit,
 //! non-finite input, and every array length used.
 
-#[path = "../codegen/tests/common/mod.rs"]
-mod common;
-
-use common::Rng;
 use symdyn_generated::folded::puma560::sin_cos;
+use symdyn_test_support::Rng;
 
 /// Error of `got` against `want` in units of `want`'s last place (at least the
 /// smallest normal's, so an exact zero does not divide by zero).

@@ -5,12 +5,28 @@
 //! near-singular state, with and without a tip wrench: 1e-10 relative, 1e-9
 //! absolute floor.
 
-#[path = "../codegen/tests/common/mod.rs"]
-mod common;
-
-use common::{Rng, assert_close};
-use symdyn::algorithms::{Model, Wrench, unified};
+use symdyn::recursions::{Model, Wrench, unified};
+use symdyn::{FramedRobot, JointKind, Robot};
 use symdyn_generated::{folded, runtime, thesis};
+use symdyn_test_support::{Rng, assert_close, joint_range, robot_files, workspace_root};
+
+fn load(path: &std::path::Path) -> Robot {
+    symdyn::load(path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The generic recursion in the file's own frames.
+fn numeric(robot: &Robot) -> Model<f64> {
+    Model::numeric(&FramedRobot::as_written(robot))
+}
+
+fn random_state(rng: &mut Rng, robot: &Robot) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    let ranges: Vec<[f64; 2]> = robot
+        .joints
+        .iter()
+        .map(|j| joint_range(j.kind == JointKind::Prismatic, j.limits))
+        .collect();
+    symdyn_test_support::random_state(rng, &ranges)
+}
 
 const REL: f64 = 1e-10;
 const FLOOR: f64 = 1e-9;
@@ -21,7 +37,7 @@ const RANDOM_STATES: usize = 1000;
 /// q, qd, qdd and the tip wrench.
 type TestState = (Vec<f64>, Vec<f64>, Vec<f64>, [f64; 6]);
 
-fn states(robot: &symdyn::Robot) -> Vec<TestState> {
+fn states(robot: &Robot) -> Vec<TestState> {
     let n = robot.dof();
     let mut rng = Rng::new(0xC0FFEE);
     let mut out = vec![(vec![0.0; n], vec![0.0; n], vec![0.0; n], [0.0; 6])];
@@ -33,7 +49,7 @@ fn states(robot: &symdyn::Robot) -> Vec<TestState> {
         [1.0, -2.0, 3.0, 0.1, -0.2, 0.3],
     ));
     for k in 0..RANDOM_STATES {
-        let (q, qd, qdd) = common::random_state(&mut rng, robot);
+        let (q, qd, qdd) = random_state(&mut rng, robot);
         let w = if k % 2 == 0 {
             let w = rng.vec(6, -20.0, 20.0);
             [w[0], w[1], w[2], w[3], w[4], w[5]]
@@ -97,9 +113,9 @@ macro_rules! robot_tests {
         $(
             #[test]
             fn $name() {
-                let path = common::workspace_root().join(concat!("robots/", stringify!($name), ".yaml"));
-                let robot = common::load(&path);
-                let model = common::numeric(&robot);
+                let path = workspace_root().join(concat!("robots/", stringify!($name), ".yaml"));
+                let robot = load(&path);
+                let model = numeric(&robot);
                 check_module!(folded::$name, &model, &robot, concat!(stringify!($name), " folded"));
                 check_module!(thesis::$name, &model, &robot, concat!(stringify!($name), " thesis frames"));
                 let params = runtime::$name::Params::default();
@@ -111,7 +127,7 @@ macro_rules! robot_tests {
         #[test]
         fn every_robot_is_checked() {
             let listed = [$(stringify!($name)),*];
-            for file in common::robot_files() {
+            for file in robot_files() {
                 let stem = file.file_stem().unwrap().to_string_lossy().into_owned();
                 assert!(listed.contains(&stem.as_str()), "add {stem} to robot_tests! in {}", file!());
             }
@@ -123,7 +139,7 @@ robot_tests!(operator2, panda, planar2, planar3, puma560, scara, slider1, stanfo
 
 /// A payload on the last link (mass, centre of mass and inertia changed) and a
 /// tilted gravity, applied to `Params` by field name and to the robot itself.
-fn with_payload(robot: &symdyn::Robot, names: &[&str], values: &mut [f64]) -> symdyn::Robot {
+fn with_payload(robot: &Robot, names: &[&str], values: &mut [f64]) -> Robot {
     let mut changed = robot.clone();
     let last = robot.joints.last().unwrap().name.clone();
     let link = &mut changed.joints.last_mut().unwrap().link;
@@ -171,12 +187,12 @@ macro_rules! payload_tests {
         #[test]
         fn runtime_params_follow_a_payload_and_tilted_gravity() {
             $(
-                let path = common::workspace_root().join(concat!("robots/", stringify!($name), ".yaml"));
-                let robot = common::load(&path);
+                let path = workspace_root().join(concat!("robots/", stringify!($name), ".yaml"));
+                let robot = load(&path);
                 let mut values = runtime::$name::Params::default().to_array();
                 let changed = with_payload(&robot, &runtime::$name::Params::NAMES, &mut values);
                 let params = runtime::$name::Params::from_array(values);
-                let model = common::numeric(&changed);
+                let model = numeric(&changed);
                 check_module!(runtime::$name, &model, &changed, concat!(stringify!($name), " runtime with payload"), &params);
             )*
         }
@@ -188,14 +204,14 @@ payload_tests!(operator2, panda, planar2, planar3, puma560, scara, slider1, stan
 /// A robot of the same joint structure with random values: twists, lengths,
 /// inertials, gravity and friction (the joint-variable offsets, which general
 /// mode folds, are kept).
-fn random_like(robot: &symdyn::Robot, rng: &mut Rng) -> symdyn::Robot {
+fn random_like(robot: &Robot, rng: &mut Rng) -> Robot {
     let mut r = robot.clone();
     for j in &mut r.joints {
         j.a = rng.uniform(-0.5, 0.5);
-        j.alpha = symdyn::model::Angle::from_radians(rng.uniform(-3.0, 3.0));
+        j.alpha = symdyn::Angle::from_radians(rng.uniform(-3.0, 3.0));
         match j.kind {
-            symdyn::model::JointKind::Revolute => j.d = rng.uniform(-0.5, 0.5),
-            symdyn::model::JointKind::Prismatic => j.theta = symdyn::model::Angle::from_radians(rng.uniform(-3.0, 3.0)),
+            symdyn::JointKind::Revolute => j.d = rng.uniform(-0.5, 0.5),
+            symdyn::JointKind::Prismatic => j.theta = symdyn::Angle::from_radians(rng.uniform(-3.0, 3.0)),
         }
         j.viscous = rng.uniform(0.0, 1.0);
         j.link.mass = rng.uniform(0.1, 3.0);
@@ -222,17 +238,15 @@ macro_rules! general_tests {
             use symdyn_generated::general;
             let mut rng = Rng::new(77);
             $(
-                let path = common::workspace_root().join(concat!("robots/", stringify!($name), ".yaml"));
-                let robot = common::load(&path);
+                let path = workspace_root().join(concat!("robots/", stringify!($name), ".yaml"));
+                let robot = load(&path);
                 for _ in 0..5 {
                     let other = random_like(&robot, &mut rng);
-                    let framed = symdyn::FramedRobot::general_structure(&other);
-                    let values: Vec<f64> = symdyn::emit::runtime_params(&framed, symdyn::ParamMode::General)
-                        .into_iter()
-                        .map(|(_, v)| v)
-                        .collect();
+                    let (names, values): (Vec<String>, Vec<f64>) =
+                        symdyn::runtime_parameters(&other, symdyn::ParamMode::General).into_iter().unzip();
+                    assert_eq!(names, general::$name::Params::NAMES);
                     let params = general::$name::Params::from_array(values.try_into().unwrap());
-                    let model = common::numeric(&other);
+                    let model = numeric(&other);
                     check_module!(general::$name, &model, &other, concat!(stringify!($name), " general"), &params);
                 }
             )*

@@ -15,65 +15,13 @@
 //! include!(concat!(env!("OUT_DIR"), "/robots.rs"));
 //! ```
 
-use std::fmt;
 use std::path::{Path, PathBuf};
 
-use crate::emit::{self, Options};
-use crate::error::{LoadError, Severity};
-use crate::frames::choose::FrameChoice;
-use crate::generate::ParamMode;
+use crate::error::{Error, Severity};
+use crate::frames::enumerate::FrameChoice;
 use crate::model::Robot;
-
-/// Why generation failed. `Debug` prints the same located text as `Display`,
-/// so `fn main() -> Result<(), symdyn::Error>` in a build script reports it readably.
-pub enum Error {
-    /// A robot description is invalid (every problem, located).
-    Load(LoadError),
-    /// A file could not be read or written.
-    Io {
-        /// The file.
-        path: PathBuf,
-        /// What was being done.
-        action: &'static str,
-        /// The operating system's error.
-        error: std::io::Error,
-    },
-    /// The builder was configured in a way that cannot work.
-    Config(String),
-}
-
-impl fmt::Display for Error {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Error::Load(e) => write!(f, "{e}"),
-            Error::Io { path, action, error } => write!(f, "{}: cannot {action}: {error}", path.display()),
-            Error::Config(m) => write!(f, "symdyn::Builder: {m}"),
-        }
-    }
-}
-
-impl fmt::Debug for Error {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        fmt::Display::fmt(self, f)
-    }
-}
-
-impl std::error::Error for Error {}
-
-impl From<LoadError> for Error {
-    fn from(e: LoadError) -> Error {
-        Error::Load(e)
-    }
-}
-
-/// A robot description given as text (for [`Builder::generate`]).
-#[derive(Clone, Copy, Debug)]
-pub struct Source<'a> {
-    /// How the file is named in messages and docs (e.g. `robots/puma560.yaml`).
-    pub file: &'a str,
-    /// Its contents.
-    pub text: &'a str,
-}
+use crate::pipeline::{self, Source};
+use crate::record::ParamMode;
 
 /// One generated file.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -127,7 +75,7 @@ impl Builder {
     /// ```
     /// let files = symdyn::Builder::new()
     ///     .params(symdyn::ParamMode::Runtime)
-    ///     .generate(&[symdyn::Source { file: "arm.yaml", text: symdyn::builder::EXAMPLE_YAML }])
+    ///     .generate(&[symdyn::Source { file: "arm.yaml", text: symdyn::EXAMPLE_YAML }])
     ///     .unwrap();
     /// assert!(files[0].contents.contains("pub struct Params"));
     /// ```
@@ -144,7 +92,7 @@ impl Builder {
     /// use symdyn::FrameChoice;
     /// let files = symdyn::Builder::new()
     ///     .frames(FrameChoice::Dh)
-    ///     .generate(&[symdyn::Source { file: "arm.yaml", text: symdyn::builder::EXAMPLE_YAML }])
+    ///     .generate(&[symdyn::Source { file: "arm.yaml", text: symdyn::EXAMPLE_YAML }])
     ///     .unwrap();
     /// assert!(files[0].contents.contains("link frames: dh"));
     /// ```
@@ -160,7 +108,7 @@ impl Builder {
     /// let dir = std::env::temp_dir().join(format!("symdyn-doc-out-dir-{}", std::process::id()));
     /// std::fs::create_dir_all(&dir).unwrap();
     /// let yaml = dir.join("arm.yaml");
-    /// std::fs::write(&yaml, symdyn::builder::EXAMPLE_YAML).unwrap();
+    /// std::fs::write(&yaml, symdyn::EXAMPLE_YAML).unwrap();
     /// symdyn::Builder::new().out_dir(&dir).emit_rerun_if_changed(false).compile(&[&yaml]).unwrap();
     /// assert!(dir.join("arm.rs").exists());
     /// ```
@@ -176,7 +124,7 @@ impl Builder {
     /// let dir = std::env::temp_dir().join(format!("symdyn-doc-include-{}", std::process::id()));
     /// std::fs::create_dir_all(&dir).unwrap();
     /// let yaml = dir.join("arm.yaml");
-    /// std::fs::write(&yaml, symdyn::builder::EXAMPLE_YAML).unwrap();
+    /// std::fs::write(&yaml, symdyn::EXAMPLE_YAML).unwrap();
     /// symdyn::Builder::new()
     ///     .out_dir(&dir)
     ///     .include_file("robots.rs")
@@ -221,34 +169,21 @@ impl Builder {
     ///
     /// ```
     /// let files = symdyn::Builder::new()
-    ///     .generate(&[symdyn::Source { file: "arm.yaml", text: symdyn::builder::EXAMPLE_YAML }])
+    ///     .generate(&[symdyn::Source { file: "arm.yaml", text: symdyn::EXAMPLE_YAML }])
     ///     .unwrap();
     /// assert_eq!(files[0].name, "arm.rs");
     /// assert!(files[0].contents.starts_with("// @generated"));
     /// ```
     pub fn generate(&self, sources: &[Source]) -> Result<Vec<GeneratedFile>, Error> {
-        let mut out: Vec<GeneratedFile> = Vec::new();
-        for s in sources {
-            let robot = Robot::from_yaml_str(s.text, s.file)?;
-            if out.iter().any(|f| f.module == robot.name) {
-                return Err(Error::Config(format!(
-                    "{}: a robot named `{}` was already generated; robot names must differ",
-                    s.file, robot.name
-                )));
-            }
-            let options = Options {
-                params: self.params,
-                frames: self.frames,
-                source: s.file.to_string(),
-            };
-            let module = emit::module(&robot, &options);
-            out.push(GeneratedFile {
+        let modules = pipeline::generate(sources, self.params, self.frames)?;
+        Ok(modules
+            .into_iter()
+            .map(|(robot, module)| GeneratedFile {
                 name: format!("{}.rs", robot.name),
-                module: robot.name.clone(),
-                contents: emit::generated_file(&[module]),
-            });
-        }
-        Ok(out)
+                module: robot.name,
+                contents: pipeline::file_text(&[module]),
+            })
+            .collect())
     }
 
     /// The include file's contents for `files`.
@@ -281,11 +216,7 @@ impl Builder {
         let out_dir = match (&self.out_dir, std::env::var_os("OUT_DIR")) {
             (Some(d), _) => d.clone(),
             (None, Some(d)) => PathBuf::from(d),
-            (None, None) => {
-                return Err(Error::Config(
-                    "no output directory: OUT_DIR is not set (not in a build script); call .out_dir(..)".into(),
-                ));
-            }
+            (None, None) => return Err(Error::NoOutputDirectory),
         };
         let mut texts = Vec::new();
         for p in paths {

@@ -6,13 +6,14 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use crate::algorithms::Model;
-use crate::emit;
-use crate::eval;
+use crate::commands::{eval, frames, table};
+use crate::error::Error;
 use crate::frames::FramedRobot;
-use crate::frames::choose::FrameChoice;
-use crate::generate::ParamMode;
+use crate::frames::enumerate::FrameChoice;
 use crate::model::Robot;
+use crate::pipeline;
+use crate::record::{Mode, ParamMode};
+use crate::recursions::Model;
 
 /// symdyn: D-H robot arms in YAML to kinematics and dynamics.
 #[derive(Debug, Parser)]
@@ -98,83 +99,86 @@ pub fn run() -> ExitCode {
     let cli = Cli::parse();
     match execute(&cli.command) {
         Ok(()) => ExitCode::SUCCESS,
-        Err(message) => {
-            eprintln!("{message}");
+        Err(error) => {
+            eprintln!("{error}");
             ExitCode::FAILURE
         }
     }
 }
 
-fn load(path: &std::path::Path) -> Result<Robot, String> {
-    let robot = Robot::from_yaml_file(path).map_err(|e| e.to_string())?;
+/// Loads a robot file, printing its warnings to stderr.
+fn load(path: &std::path::Path) -> Result<Robot, Error> {
+    let robot = pipeline::load(path)?;
     for w in &robot.warnings {
         eprintln!("{w}");
     }
     Ok(robot)
 }
 
-/// Runs one command, writing its output to stdout.
-pub fn execute(command: &Command) -> Result<(), String> {
-    let stdout = std::io::stdout();
-    let mut out = stdout.lock();
+fn read(path: &std::path::Path, what: &'static str) -> Result<String, Error> {
+    std::fs::read_to_string(path).map_err(|error| Error::Io {
+        path: path.to_path_buf(),
+        action: what,
+        error,
+    })
+}
+
+fn json(value: &impl serde::Serialize) -> String {
+    let mut text = serde_json::to_string_pretty(value).expect("the outputs serialize");
+    text.push('\n');
+    text
+}
+
+/// Runs one command, writing its output to stdout (only once it is complete).
+pub fn execute(command: &Command) -> Result<(), Error> {
     let text = match command {
-        Command::Table { robots, json } => table(robots, *json)?,
-        Command::Emit { robot, params, frames } => {
-            let source = robot.display().to_string();
-            let robot = load(robot)?;
-            let options = emit::Options {
-                params: (*params).into(),
-                frames: *frames,
-                source,
-            };
-            emit::generated_file(&[emit::module(&robot, &options)])
-        }
-        Command::Frames { robot, json } => {
-            let robot = load(robot)?;
-            let report = crate::frames::report::report(&robot);
-            if *json {
-                let mut text = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
-                text.push('\n');
-                text
+        Command::Table { robots, json: as_json } => {
+            let mut loaded = Vec::new();
+            for path in robots {
+                loaded.push((path.display().to_string(), load(path)?));
+            }
+            let tables = table::tables(&loaded);
+            if *as_json {
+                json(&tables)
             } else {
-                crate::frames::report::markdown(&report)
+                table::markdown(&tables)
+            }
+        }
+        Command::Emit { robot, params, frames } => {
+            let file = robot.display().to_string();
+            let robot = load(robot)?;
+            let module = pipeline::module(&robot, *frames, Mode::from(ParamMode::from(*params)), &file);
+            pipeline::file_text(&[module])
+        }
+        Command::Frames { robot, json: as_json } => {
+            let robot = load(robot)?;
+            let report = frames::report(&robot);
+            if *as_json {
+                json(&report)
+            } else {
+                frames::markdown(&report)
             }
         }
         Command::Eval { robot, states, frames } => {
             let robot = load(robot)?;
             let file = states.display().to_string();
-            let text = std::fs::read_to_string(states).map_err(|e| format!("{file}: cannot read the file: {e}"))?;
+            let text = read(states, "read the file")?;
             let states = eval::parse_states(&text, &file, robot.dof())?;
             let framed = match frames {
                 FrameChoice::AsWritten => FramedRobot::as_written(&robot),
-                choice => {
-                    crate::frames::choose::resolve(&robot, *choice, crate::ParamMode::Folded)
-                        .candidate
-                        .robot
-                }
+                choice => pipeline::resolve(&robot, *choice, Mode::Folded).candidate.robot,
             };
             let model = Model::numeric(&framed);
             let results: Vec<_> = states.iter().map(|s| eval::evaluate(&model, s)).collect();
-            let mut json = serde_json::to_string_pretty(&results).map_err(|e| e.to_string())?;
-            json.push('\n');
-            json
+            json(&results)
         }
     };
-    out.write_all(text.as_bytes())
-        .map_err(|e| format!("cannot write the output: {e}"))
-}
-
-fn table(paths: &[PathBuf], json: bool) -> Result<String, String> {
-    let mut robots = Vec::new();
-    for path in paths {
-        robots.push((path.display().to_string(), load(path)?));
-    }
-    let tables = crate::table::tables(&robots);
-    if json {
-        let mut text = serde_json::to_string_pretty(&tables).map_err(|e| e.to_string())?;
-        text.push('\n');
-        Ok(text)
-    } else {
-        Ok(crate::table::markdown(&tables))
-    }
+    std::io::stdout()
+        .lock()
+        .write_all(text.as_bytes())
+        .map_err(|error| Error::Io {
+            path: "<stdout>".into(),
+            action: "write the output",
+            error,
+        })
 }

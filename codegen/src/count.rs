@@ -1,4 +1,5 @@
-//! Operation counts, taken from the pruned graph that is emitted.
+//! Operation counts, taken from the pruned graph that is emitted (the graph
+//! alone: a count knows nothing of what the leaves stand for).
 
 use serde::{Deserialize, Serialize};
 
@@ -38,7 +39,7 @@ impl OpCounts {
         let mut angles = std::collections::BTreeSet::new();
         for (node, _) in graph.nodes().iter().zip(live).filter(|(_, l)| **l) {
             match node {
-                Node::Const(_) | Node::Input(..) | Node::Param(_) => {}
+                Node::Const(_) | Node::Leaf(_) => {}
                 Node::Add(..) | Node::Sub(..) => c.add += 1,
                 Node::Mul(..) => c.mul += 1,
                 Node::Div(..) => c.div += 1,

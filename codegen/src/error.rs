@@ -1,7 +1,9 @@
-//! Located diagnostics: every problem names the file, line, column and field,
-//! and says what would be accepted.
+//! Errors: located diagnostics (every problem names the file, line, column
+//! and field, and says what would be accepted) and the one [`Error`] type
+//! every entry point returns.
 
 use std::fmt;
+use std::path::PathBuf;
 
 /// Error or warning.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -130,3 +132,113 @@ impl fmt::Display for LoadError {
 }
 
 impl std::error::Error for LoadError {}
+
+/// One problem in a states file (`symdyn eval` and the other commands that read states).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct StateProblem {
+    /// 1-based line and column, where known.
+    pub position: Option<(usize, usize)>,
+    /// The field, e.g. `states[2].qd` (empty for a syntax error).
+    pub field: String,
+    /// What is wrong and what is accepted.
+    pub message: String,
+}
+
+/// Why generation or a command failed. `Debug` prints the same located text as
+/// `Display`, so `fn main() -> Result<(), symdyn::Error>` in a build script
+/// reports it readably.
+pub enum Error {
+    /// A robot description is invalid (every problem, located).
+    Load(LoadError),
+    /// A states file is invalid (every problem, located).
+    States {
+        /// The file, as the user named it.
+        file: String,
+        /// The problems, in document order.
+        problems: Vec<StateProblem>,
+    },
+    /// A file could not be read or written.
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// What was being done.
+        action: &'static str,
+        /// The operating system's error.
+        error: std::io::Error,
+    },
+    /// Two robot descriptions generated together have the same name.
+    DuplicateRobot {
+        /// The second file with the name.
+        file: String,
+        /// The name.
+        name: String,
+    },
+    /// A build script's output directory is unknown.
+    NoOutputDirectory,
+    /// A file named by the macro was not found.
+    NotFound {
+        /// The path as written.
+        path: String,
+        /// Where it was looked for.
+        looked_in: &'static str,
+    },
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::Load(e) => write!(f, "{e}"),
+            Error::States { file, problems } => {
+                for (k, p) in problems.iter().enumerate() {
+                    if k > 0 {
+                        writeln!(f)?;
+                    }
+                    write!(f, "{file}")?;
+                    if let Some((line, column)) = p.position {
+                        write!(f, ":{line}:{column}")?;
+                    }
+                    write!(f, ": error: ")?;
+                    if !p.field.is_empty() {
+                        write!(f, "{}: ", p.field)?;
+                    }
+                    write!(f, "{}", p.message)?;
+                }
+                Ok(())
+            }
+            Error::Io { path, action, error } => write!(f, "{}: cannot {action}: {error}", path.display()),
+            Error::DuplicateRobot { file, name } => write!(
+                f,
+                "{file}: a robot named `{name}` was already generated; robot names must differ"
+            ),
+            Error::NoOutputDirectory => write!(
+                f,
+                "symdyn::Builder: no output directory: OUT_DIR is not set (not in a build script); call .out_dir(..)"
+            ),
+            Error::NotFound { path, looked_in } => {
+                write!(f, "cannot read `{path}`: no such file (looked relative to {looked_in})")
+            }
+        }
+    }
+}
+
+impl fmt::Debug for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(self, f)
+    }
+}
+
+impl std::error::Error for Error {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            Error::Load(e) => Some(e),
+            Error::Io { error, .. } => Some(error),
+            _ => None,
+        }
+    }
+}
+
+impl From<LoadError> for Error {
+    fn from(e: LoadError) -> Error {
+        Error::Load(e)
+    }
+}

@@ -75,11 +75,12 @@
 //! YAML --load+validate--> Robot --frames--> FramedRobot --cast--> Model<S> --recursions--> outputs
 //! ```
 //!
-//! Every algorithm is written once over [`Scalar`]: with `f64` it is the
-//! reference, with [`symbolic::Expr`] it records the graph that is emitted.
+//! Every algorithm is written once over [`Scalar`](recursions::Scalar): with
+//! `f64` it is the reference, with the symbolic scalar it records the graph
+//! that is emitted.
 //!
 //! ```
-//! use symdyn::{Robot, FramedRobot, Model, algorithms};
+//! use symdyn::{Robot, FramedRobot, recursions::{self, Model}};
 //! let robot = Robot::from_yaml_str(r#"
 //! name: pendulum
 //! convention: standard
@@ -88,34 +89,52 @@
 //!       link: { mass: 2.0, com: [-0.5, 0, 0] } }
 //! "#, "pendulum.yaml").unwrap();
 //! let model = Model::numeric(&FramedRobot::as_written(&robot));
-//! let tau = algorithms::unified::inverse_dynamics(&model, &[0.0], &[0.0], &[0.0], None);
+//! let tau = recursions::unified::inverse_dynamics(&model, &[0.0], &[0.0], &[0.0], None);
 //! // Horizontal pendulum, gravity along -z of the world, joint axis along z: no torque.
 //! assert!(tau[0].abs() < 1e-12);
 //! ```
 #![deny(missing_docs)]
 
-pub mod algorithms;
-pub mod builder;
+// Layers, each importing only those above it in this list (checked by the
+// test `layers` in this file):
+//   scalar, spatial, error       the scalar algebra, small vectors, errors
+//   model                        YAML in, physical arm out
+//   frames                       geometry and assignment of link frames
+//   recursions                   the algorithms, generic over Scalar
+//   symbolic                     the expression graph (knows no robot)
+//   passes, count                factoring; operation counts
+//   record                       the recursions recorded, variants kept
+//   choose                       frame choices that need recorded counts
+//   emit                         Rust from recorded functions
+//   pipeline                     load -> frames -> record -> choose -> emit
+//   builder, macro_support, commands, cli   the entry points
+mod builder;
+mod choose;
 #[cfg(feature = "cli")]
 pub mod cli;
-pub mod count;
-pub mod emit;
-pub mod error;
-pub mod eval;
-pub mod frames;
-pub mod generate;
+#[cfg(feature = "cli")]
+mod commands;
+mod count;
+mod emit;
+mod error;
+mod frames;
+#[doc(hidden)]
 pub mod macro_support;
-pub mod model;
-pub mod scalar;
-pub mod spatial;
-pub mod symbolic;
-pub mod table;
+mod model;
+mod passes;
+mod pipeline;
+mod record;
+pub mod recursions;
+mod scalar;
+mod spatial;
+mod symbolic;
+#[cfg(test)]
+mod tests;
 
-pub use algorithms::Model;
-pub use builder::{Builder, Error, GeneratedFile, Source};
-pub use error::{Diagnostic, LoadError, Severity};
+pub use builder::{Builder, EXAMPLE_YAML, GeneratedFile};
+pub use error::{Diagnostic, Error, LoadError, Severity, StateProblem};
 pub use frames::FramedRobot;
-pub use frames::choose::FrameChoice;
-pub use generate::ParamMode;
-pub use model::Robot;
-pub use scalar::Scalar;
+pub use frames::enumerate::FrameChoice;
+pub use model::{Angle, Convention, Inertial, Joint, JointKind, Robot, Transform};
+pub use pipeline::{Source, framed, load, runtime_parameters};
+pub use record::ParamMode;

@@ -1,4 +1,4 @@
-//! Small 3-vectors and 3x3 matrices over any [`Scalar`], with explicit formulas.
+//! Small 3-vectors, 3x3 matrices and poses over any [`Scalar`], with explicit formulas.
 //!
 //! The recursions use these instead of nalgebra so that the sequence of
 //! operations is exactly what is written here: the symbolic interpretation
@@ -332,4 +332,51 @@ mod tests {
             assert!(close(r.right_multiply(&m), m.mul_mat(&full)));
         }
     }
+}
+
+/// A rigid pose: orientation and position of a frame in the world.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose<S> {
+    /// Orientation (columns are the frame's axes in world coordinates).
+    pub rotation: Mat3<S>,
+    /// Origin in world coordinates.
+    pub position: Vec3<S>,
+}
+
+impl<S: Scalar> Pose<S> {
+    /// The identity pose.
+    pub fn identity() -> Self {
+        Pose {
+            rotation: Mat3::identity(),
+            position: Vec3::zero(),
+        }
+    }
+}
+
+/// `(sin x, cos x)` of an angle in radians, exactly 0 and +-1 at multiples of
+/// 90 degrees: a value within 4 ulp of a multiple of pi/2 (as
+/// `1.5707963267948966` is) is taken as that multiple. `None` for other angles.
+pub fn quarter_turn_sin_cos(rad: f64) -> Option<(f64, f64)> {
+    let quarter = (rad / std::f64::consts::FRAC_PI_2).round();
+    let nearest = quarter * std::f64::consts::FRAC_PI_2;
+    if quarter.abs() < 1e6 && (rad - nearest).abs() <= 4.0 * f64::EPSILON * nearest.abs().max(1.0) {
+        Some(quarter_turns(quarter as i64))
+    } else {
+        None
+    }
+}
+
+/// `(sin, cos)` of `k` quarter turns.
+pub fn quarter_turns(k: i64) -> (f64, f64) {
+    match k.rem_euclid(4) {
+        0 => (0.0, 1.0),
+        1 => (1.0, 0.0),
+        2 => (0.0, -1.0),
+        _ => (-1.0, 0.0),
+    }
+}
+
+/// `(sin x, cos x)`, exact at multiples of 90 degrees ([`quarter_turn_sin_cos`]).
+pub fn exact_sin_cos(rad: f64) -> (f64, f64) {
+    quarter_turn_sin_cos(rad).unwrap_or_else(|| rad.sin_cos())
 }

@@ -10,8 +10,8 @@
 
 use std::sync::OnceLock;
 
-use symdyn::algorithms::{Model, Wrench, luh};
-use symdyn::model::{Convention, JointKind};
+use symdyn::recursions::{Model, Wrench, luh};
+use symdyn::{Convention, JointKind};
 use symdyn::{FramedRobot, Robot};
 use symdyn_generated::folded::puma560 as folded;
 

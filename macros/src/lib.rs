@@ -110,7 +110,9 @@ pub fn robot(input: TokenStream) -> TokenStream {
         frames: args.frames,
     };
     match expand(&options, &manifest_dir, calling_dir.as_deref()) {
-        Err(message) => syn::Error::new(args.path.span(), message).to_compile_error().into(),
+        Err(error) => syn::Error::new(args.path.span(), error.to_string())
+            .to_compile_error()
+            .into(),
         Ok(expansion) => {
             let tracked = expansion.file.display().to_string();
             let module: proc_macro2::TokenStream = match expansion.source.parse() {

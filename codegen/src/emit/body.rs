@@ -10,31 +10,34 @@
 //! the joint (`s_elbow`, `c_elbow`) when the angle is that joint's; any other
 //! angle is a `sin_cos()` (or `sin()`, `cos()`) call where it is needed.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 use proc_macro2::{Ident, Literal, Span, TokenStream};
-use quote::{format_ident, quote};
+use quote::{ToTokens, format_ident, quote};
 
-use crate::symbolic::{Graph, Id, InputKind, Node};
+use super::labels;
+use crate::record::{Arg, Leaf, Leaves};
+use crate::recursions::Quantity;
+use crate::symbolic::{Graph, Id, LeafId, Node};
 
 /// Marker macro that the formatter turns into a `// comment` line.
-pub const SECTION_MARKER: &str = "symdyn_section";
+pub(crate) const SECTION_MARKER: &str = "symdyn_section";
 
 /// How a parameter leaf is written (`params.elbow_mass`).
-pub type ParamName<'a> = &'a dyn Fn(crate::algorithms::Quantity) -> Ident;
+pub(crate) type ParamName<'a> = &'a dyn Fn(Quantity) -> Ident;
 
 /// The emitted statements and, for each output, an expression naming it.
-pub struct Body {
+pub(crate) struct Body {
     /// `let` statements and section markers.
-    pub statements: TokenStream,
+    pub(crate) statements: TokenStream,
     /// One atom (a name or a literal) per output.
-    pub outputs: Vec<TokenStream>,
-    /// Which input vectors (and whether `params`) the body reads.
-    pub uses_input: BTreeMap<InputKind, bool>,
+    pub(crate) outputs: Vec<TokenStream>,
+    /// Which arguments the body reads.
+    pub(crate) uses_arg: BTreeSet<Arg>,
     /// Whether `params` is read.
-    pub uses_params: bool,
+    pub(crate) uses_params: bool,
     /// Whether the module's batched `sin_cos` is called.
-    pub uses_batched_trig: bool,
+    pub(crate) uses_batched_trig: bool,
 }
 
 #[derive(Clone, Copy, PartialEq, PartialOrd)]
@@ -47,35 +50,45 @@ enum Prec {
 
 struct Emitter<'a> {
     g: &'a Graph,
+    leaves: &'a Leaves,
     live: Vec<bool>,
     names: Vec<Option<Ident>>,
     /// Nodes written inline into their single user.
     inline: Vec<bool>,
     joint_names: &'a [String],
     param_name: ParamName<'a>,
-    uses_input: BTreeMap<InputKind, bool>,
+    /// The number of each angle whose sine and cosine are `s<k>`, `c<k>`.
+    trig_numbers: HashMap<Id, usize>,
+    uses_arg: BTreeSet<Arg>,
     uses_params: bool,
     uses_batched_trig: bool,
 }
 
-/// Builds the body computing `outputs` (with their labels, used to name them).
-pub fn body(g: &Graph, outputs: &[(String, Id)], joint_names: &[String], param_name: ParamName) -> Body {
+/// Builds the body computing `outputs` (each with the name of the variable
+/// that holds it).
+pub(crate) fn body(
+    g: &Graph,
+    leaves: &Leaves,
+    outputs: &[(String, Id)],
+    joint_names: &[String],
+    param_name: ParamName,
+) -> Body {
     let ids: Vec<Id> = outputs.iter().map(|o| o.1).collect();
     let live = g.live(&ids);
     let uses = g.uses(&ids, &live);
     let n = g.nodes().len();
     // The section of each node's first user decides whether it can be inlined there.
-    let mut user_section: Vec<Option<&str>> = vec![None; n];
+    let mut user: Vec<Option<Id>> = vec![None; n];
     let mut cross_section = vec![false; n];
     for (i, node) in g.nodes().iter().enumerate() {
         if !live[i] {
             continue;
         }
-        let here = g.section(Id(i as u32));
+        let here = Id(i as u32);
         for c in node.children() {
-            match user_section[c.index()] {
-                None => user_section[c.index()] = Some(here),
-                Some(s) if s != here => cross_section[c.index()] = true,
+            match user[c.index()] {
+                None => user[c.index()] = Some(here),
+                Some(u) if !g.same_section(u, here) => cross_section[c.index()] = true,
                 _ => {}
             }
         }
@@ -89,18 +102,20 @@ pub fn body(g: &Graph, outputs: &[(String, Id)], joint_names: &[String], param_n
     };
     let mut e = Emitter {
         g,
+        leaves,
         live,
         names: vec![None; n],
         inline: vec![false; n],
         joint_names,
         param_name,
-        uses_input: BTreeMap::new(),
+        trig_numbers: HashMap::new(),
+        uses_arg: BTreeSet::new(),
         uses_params: false,
         uses_batched_trig: false,
     };
     for i in 0..n {
         let node = g.nodes()[i];
-        let same_block = user_section[i] == Some(g.section(Id(i as u32))) && !cross_section[i];
+        let same_block = user[i].is_some_and(|u| g.same_section(u, Id(i as u32))) && !cross_section[i];
         e.inline[i] = e.live[i]
             && !node.is_leaf()
             && !matches!(node, Node::Sin(_) | Node::Cos(_))
@@ -114,8 +129,7 @@ pub fn body(g: &Graph, outputs: &[(String, Id)], joint_names: &[String], param_n
         output_label.entry(id.index()).or_insert(label);
     }
     let mut counter = 0usize;
-    let mut trig_counter = 0usize;
-    let mut taken = std::collections::BTreeSet::new();
+    let mut taken = BTreeSet::new();
     for i in 0..n {
         let node = g.nodes()[i];
         if !e.live[i] || node.is_leaf() || e.inline[i] {
@@ -129,7 +143,8 @@ pub fn body(g: &Graph, outputs: &[(String, Id)], joint_names: &[String], param_n
                     Some(j) => format_ident!("{prefix}_{}", e.joint_names[j]),
                     None => {
                         // pair numbering: both of one angle share a number
-                        let k = e.trig_number(a, &mut trig_counter);
+                        let next = e.trig_numbers.len() + 1;
+                        let k = *e.trig_numbers.entry(a).or_insert(next);
                         format_ident!("{prefix}{k}")
                     }
                 }
@@ -146,7 +161,7 @@ pub fn body(g: &Graph, outputs: &[(String, Id)], joint_names: &[String], param_n
     Body {
         statements,
         outputs,
-        uses_input: e.uses_input,
+        uses_arg: e.uses_arg,
         uses_params: e.uses_params,
         uses_batched_trig: e.uses_batched_trig,
     }
@@ -155,32 +170,40 @@ pub fn body(g: &Graph, outputs: &[(String, Id)], joint_names: &[String], param_n
 impl Emitter<'_> {
     /// The joint `j` if `a` is `q[j]` or `q[j] + constant`.
     fn joint_of(&self, a: Id) -> Option<usize> {
-        match self.g.node(a) {
-            Node::Input(InputKind::Q, j) => Some(j as usize),
-            Node::Add(x, c) if self.g.value(c).is_some() => match self.g.node(x) {
-                Node::Input(InputKind::Q, j) => Some(j as usize),
+        let joint = |id: Id| match self.g.node(id) {
+            Node::Leaf(k) => match self.leaves.get(k) {
+                Leaf::Input(Arg::Q, j) => Some(j),
                 _ => None,
             },
+            _ => None,
+        };
+        match self.g.node(a) {
+            Node::Leaf(_) => joint(a),
+            Node::Add(x, c) if self.g.value(c).is_some() => joint(x),
             _ => None,
         }
     }
 
-    fn trig_number(&self, a: Id, counter: &mut usize) -> usize {
-        // The partner (sin or cos of the same angle) may already be named.
-        for (i, node) in self.g.nodes().iter().enumerate() {
-            if let (Node::Sin(x) | Node::Cos(x), Some(name)) = (node, &self.names[i])
-                && *x == a
-            {
-                return name.to_string()[1..].parse().expect("numbered trig name");
+    /// A leaf as the generated code reads it.
+    fn leaf(&mut self, k: LeafId) -> TokenStream {
+        match self.leaves.get(k) {
+            Leaf::Input(arg, i) => {
+                self.uses_arg.insert(arg);
+                let v = Ident::new(arg.name(), Span::call_site());
+                let i = Literal::usize_unsuffixed(i);
+                quote!(#v[#i])
+            }
+            Leaf::Param(q) => {
+                self.uses_params = true;
+                let f = (self.param_name)(q);
+                quote!(params.#f)
             }
         }
-        *counter += 1;
-        *counter
     }
 
     fn statements(&mut self) -> TokenStream {
         let mut out = TokenStream::new();
-        let mut current: Option<&str> = None;
+        let mut current: Option<labels::Block> = None;
         let marker = Ident::new(SECTION_MARKER, Span::call_site());
         let n = self.g.nodes().len();
         let mut done_trig = vec![false; n];
@@ -195,7 +218,7 @@ impl Emitter<'_> {
                 self.names[i].is_some() && matches!(self.g.nodes()[i], Node::Sin(a) | Node::Cos(a) if leaf_only(a))
             })
             .collect();
-        let trig_section = "sin and cos of the joint angles";
+        let trig_section = labels::Block::Trig;
         // The hoisted angles, each once, in order: one call of the module's
         // batched `sin_cos`, a name (or `_` if unused) for each sin and cos.
         let mut angles: Vec<(Id, Option<Ident>, Option<Ident>)> = Vec::new();
@@ -218,7 +241,8 @@ impl Emitter<'_> {
             }
         }
         if !angles.is_empty() {
-            out.extend(quote! { #marker!(#trig_section); });
+            let text = labels::TRIG;
+            out.extend(quote! { #marker!(#text); });
             let pattern = |name: &Option<Ident>| match name {
                 Some(n) => quote!(#n),
                 None => quote!(_),
@@ -243,11 +267,12 @@ impl Emitter<'_> {
             if self.names[i].is_none() {
                 continue;
             }
-            let section = self.g.section(id);
-            if current != Some(section) && !section.is_empty() {
-                let text = section.to_string();
+            if let Some(section) = self.g.section(id)
+                && current != Some(labels::Block::Section(section))
+            {
+                let text = labels::label(section, self.joint_names);
                 out.extend(quote! { #marker!(#text); });
-                current = Some(section);
+                current = Some(labels::Block::Section(section));
             }
             let name = self.names[i].clone().expect("named");
             match node {
@@ -321,17 +346,7 @@ impl Emitter<'_> {
                 Literal::f64_unsuffixed(f64::from_bits(bits)).into_token_stream(),
                 Prec::Atom,
             ),
-            Node::Input(kind, i) => {
-                self.uses_input.insert(kind, true);
-                let v = Ident::new(kind.name(), Span::call_site());
-                let i = Literal::usize_unsuffixed(i as usize);
-                (quote!(#v[#i]), Prec::Atom)
-            }
-            Node::Param(q) => {
-                self.uses_params = true;
-                let f = (self.param_name)(q);
-                (quote!(params.#f), Prec::Atom)
-            }
+            Node::Leaf(k) => (self.leaf(k), Prec::Atom),
             // The right operand of + - * / keeps its grouping: a - (b - c), a * (b * c).
             Node::Add(a, b) => bin(self, a, b, quote!(+), Prec::Add, Prec::Mul),
             Node::Sub(a, b) => bin(self, a, b, quote!(-), Prec::Add, Prec::Mul),
@@ -349,5 +364,3 @@ impl Emitter<'_> {
         }
     }
 }
-
-use quote::ToTokens;

@@ -49,7 +49,7 @@ fn lit(v: f64) -> String {
 }
 
 /// The helper's item.
-pub fn helper() -> TokenStream {
+pub(crate) fn helper() -> TokenStream {
     let constants = |prefix: &str, values: &[f64; 6]| {
         values
             .iter()

@@ -12,9 +12,8 @@
 
 use super::geometry::{Geometry, Line, closest_points, normalize, parallel, project, snap_dir, snap_unit};
 use super::{FramedLink, FramedRobot, Step};
-use crate::algorithms::{Model, Pose};
 use crate::model::{Angle, Inertial, JointKind};
-use crate::spatial::{Axis, Mat3, Vec3};
+use crate::spatial::{Axis, Mat3, Pose, Vec3};
 
 /// The frame type of one link (section 9.2.1).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -100,6 +99,7 @@ impl Geometry {
 
     /// Whether `types` is allowed: I' needs a revolute joint i, II' a revolute
     /// joint i+1 (and is the same as II on the last link).
+    #[cfg_attr(not(feature = "cli"), allow(dead_code))] // the tables of the command line
     pub fn allows(&self, types: &[FrameType]) -> bool {
         types.iter().enumerate().all(|(i, t)| match t {
             FrameType::IPrime => self.kinds[i] == JointKind::Revolute,
@@ -660,7 +660,7 @@ pub fn framed(g: &Geometry, runs: &Runs, assignment: &Assignment) -> FramedRobot
         });
         let mut pose = f1;
         for s in &back {
-            crate::algorithms::kinematics::apply_step(&mut pose, &cast_step(s));
+            s.apply(&mut pose);
         }
         pose
     };
@@ -681,20 +681,6 @@ fn is_quarter(a: &Angle) -> bool {
     (a.cos == 0.0 || a.sin == 0.0) && !is_identity(a)
 }
 
-fn cast_step(s: &Step) -> crate::algorithms::ModelStep<f64> {
-    let m = Model::<f64>::cast(
-        &FramedRobot {
-            name: String::new(),
-            gravity: [0.0; 3],
-            base: vec![*s],
-            links: Vec::new(),
-            tool: Vec::new(),
-        },
-        |_, v| v,
-    );
-    m.base[0]
-}
-
 /// The relative position p* of link i (thesis (9.1)-(9.6)): the vector from
 /// frame i-1's origin to frame i's, in frame i-1's coordinates if those do not
 /// depend on theta_i, else in frame i's. Each component is `(constant,
@@ -708,8 +694,7 @@ pub fn p_star(robot: &FramedRobot, i: usize) -> [(f64, f64); 3] {
         links: vec![link.clone()],
         tool: Vec::new(),
     };
-    let m = Model::numeric(&single);
-    let at = |q: f64| crate::algorithms::kinematics::forward_kinematics(&m, &[q]);
+    let at = |q: f64| single.walk(&[q]).tool;
     let (p0, p1, p2) = (at(0.0), at(1.0), at(0.5));
     let in_prev = |p: &Pose<f64>| p.position.to_array();
     let in_self = |p: &Pose<f64>| p.rotation.tr_mul_vec(p.position).to_array();

@@ -7,12 +7,9 @@
 //! and direction cosines within `EPS` of 0 or +-1, are snapped to exactly those
 //! values, so that zeros survive into the symbolic code.
 
-use crate::algorithms::Model;
-use crate::algorithms::Pose;
-use crate::algorithms::kinematics::kinematics;
 use crate::frames::FramedRobot;
 use crate::model::{Inertial, JointKind};
-use crate::spatial::{Axis, Mat3, Vec3};
+use crate::spatial::{Axis, Pose, Vec3};
 
 /// Relative tolerance for snapping.
 pub const EPS: f64 = 1e-12;
@@ -63,17 +60,9 @@ impl Geometry {
             base: Vec::new(),
             ..robot.clone()
         };
-        let model = Model::numeric(&local);
         let n = robot.dof();
-        let kin = kinematics(&model, &vec![0.0; n]);
-        let axes: Vec<Line> = kin
-            .axes
-            .iter()
-            .map(|a| Line {
-                point: a.point,
-                dir: a.axis,
-            })
-            .collect();
+        let kin = local.walk(&vec![0.0; n]);
+        let axes: Vec<Line> = kin.axes.iter().map(|&(dir, point)| Line { point, dir }).collect();
         let last_frame = *kin.frames.last().expect("at least one joint");
         let mut scale: f64 = 1.0;
         for f in kin.frames.iter().chain([&kin.tool]) {
@@ -123,11 +112,6 @@ pub fn snap_dir(v: Vec3<f64>) -> Vec3<f64> {
 pub fn normalize(v: Vec3<f64>) -> Vec3<f64> {
     let n = v.dot(v).sqrt();
     v * (1.0 / n)
-}
-
-/// The rotation with the given columns.
-pub fn from_columns(x: Vec3<f64>, y: Vec3<f64>, z: Vec3<f64>) -> Mat3<f64> {
-    Mat3 { cols: [x, y, z] }
 }
 
 /// Whether two unit directions are parallel (or anti-parallel).

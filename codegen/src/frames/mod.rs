@@ -1,4 +1,6 @@
-//! Link frames: the robot as the recursions see it.
+//! Link frames: geometry and assignment (chapter 9), the robot as the
+//! recursions see it. Numbers only: this layer imports the model, never the
+//! recursions or the recording.
 //!
 //! A [`FramedRobot`] describes each link by the chain of elementary steps that
 //! carries link frame i-1 to link frame i (constant rotations about x, y or z,
@@ -17,12 +19,13 @@
 //! orientation of frame i in the world (the thesis's 0A_i), `pos_0_i` its origin.
 
 pub mod assign;
-pub mod choose;
+pub mod enumerate;
 pub mod geometry;
-pub mod report;
+#[cfg(test)]
+mod tests;
 
 use crate::model::{Angle, Convention, Inertial, JointKind, Robot, Transform};
-use crate::spatial::Axis;
+use crate::spatial::{Axis, Pose, Rotation, Vec3};
 
 /// One elementary step of a link's transform.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -67,7 +70,7 @@ pub struct FramedLink {
     pub file_inertial: Inertial,
     /// The pose of the file's link frame i in this frame i (identity for the
     /// file's own frames): `com = p + R com_file`, `I = R I_file R^T`.
-    pub file_frame: crate::algorithms::Pose<f64>,
+    pub file_frame: Pose<f64>,
     /// Viscous friction coefficient.
     pub viscous: f64,
 }
@@ -131,7 +134,7 @@ impl FramedRobot {
                     steps,
                     inertial: j.link,
                     file_inertial: j.link,
-                    file_frame: crate::algorithms::Pose::identity(),
+                    file_frame: Pose::identity(),
                     viscous: j.viscous,
                 }
             })
@@ -190,6 +193,122 @@ impl FramedRobot {
             };
         }
         out
+    }
+}
+
+impl Step {
+    /// Applies a constant step to a numeric pose (the joint step is the caller's).
+    fn apply(&self, pose: &mut Pose<f64>) {
+        match *self {
+            Step::Rotate { axis, angle } => {
+                pose.rotation = rotation(axis, angle.cos, angle.sin).right_multiply(&pose.rotation)
+            }
+            Step::Translate(v) => pose.position = pose.position + pose.rotation.mul_vec(Vec3::from_array(v)),
+            Step::TranslateSome { v, present } => {
+                let part = |j: usize| if present[j] { v[j] } else { 0.0 };
+                pose.position = pose.position + pose.rotation.mul_vec(Vec3::new(part(0), part(1), part(2)));
+            }
+            Step::Joint => unreachable!("joint steps are applied by the caller"),
+        }
+    }
+}
+
+fn rotation(axis: Axis, cos: f64, sin: f64) -> Rotation<f64> {
+    Rotation { axis, cos, sin }
+}
+
+/// The numeric poses of one configuration, in the coordinates of the base steps' start.
+pub(crate) struct Walk {
+    /// Joint axes: (direction, a point on it), base to tip.
+    pub axes: Vec<(Vec3<f64>, Vec3<f64>)>,
+    /// Link frames 1..n.
+    pub frames: Vec<Pose<f64>>,
+    /// The tool frame.
+    pub tool: Pose<f64>,
+}
+
+impl FramedRobot {
+    /// Every number and structural choice of the framed robot as words (the
+    /// numbers by their bits), for telling assignments apart.
+    pub(crate) fn fingerprint(&self) -> Vec<u64> {
+        let mut out = Vec::new();
+        let steps = |out: &mut Vec<u64>, steps: &[Step]| {
+            for step in steps {
+                match *step {
+                    Step::Rotate { axis, angle } => out.extend([
+                        1,
+                        axis.index() as u64,
+                        angle.rad.to_bits(),
+                        angle.cos.to_bits(),
+                        angle.sin.to_bits(),
+                    ]),
+                    Step::Translate(v) => out.extend([2].into_iter().chain(v.map(f64::to_bits))),
+                    Step::TranslateSome { v, present } => {
+                        out.extend([3].into_iter().chain(v.map(f64::to_bits)).chain(present.map(u64::from)))
+                    }
+                    Step::Joint => out.push(4),
+                }
+            }
+            out.push(0);
+        };
+        let inertial = |out: &mut Vec<u64>, i: &Inertial| {
+            out.push(i.mass.to_bits());
+            out.extend(i.com.map(f64::to_bits));
+            out.extend(i.inertia.concat().into_iter().map(f64::to_bits));
+        };
+        out.extend(self.gravity.map(f64::to_bits));
+        steps(&mut out, &self.base);
+        for link in &self.links {
+            out.extend([
+                u64::from(link.kind == JointKind::Prismatic),
+                link.offset.to_bits(),
+                link.viscous.to_bits(),
+            ]);
+            steps(&mut out, &link.steps);
+            inertial(&mut out, &link.inertial);
+            inertial(&mut out, &link.file_inertial);
+            out.extend(link.file_frame.rotation.rows().concat().into_iter().map(f64::to_bits));
+            out.extend(link.file_frame.position.to_array().map(f64::to_bits));
+        }
+        steps(&mut out, &self.tool);
+        out
+    }
+
+    /// Walks the steps at joint values `q` (the same operations, in the same
+    /// order, as the recursions' kinematics with `f64`).
+    pub(crate) fn walk(&self, q: &[f64]) -> Walk {
+        let mut pose = Pose::identity();
+        for step in &self.base {
+            step.apply(&mut pose);
+        }
+        let mut axes = Vec::with_capacity(self.dof());
+        let mut frames = Vec::with_capacity(self.dof());
+        for (link, &qi) in self.links.iter().zip(q) {
+            for step in &link.steps {
+                if let Step::Joint = step {
+                    let axis = pose.rotation.col(Axis::Z);
+                    axes.push((axis, pose.position));
+                    match link.kind {
+                        JointKind::Revolute => {
+                            let (sin, cos) = (qi + link.offset).sin_cos();
+                            pose.rotation = rotation(Axis::Z, cos, sin).right_multiply(&pose.rotation);
+                        }
+                        JointKind::Prismatic => pose.position = pose.position + axis * (qi + link.offset),
+                    }
+                } else {
+                    step.apply(&mut pose);
+                }
+            }
+            frames.push(pose);
+        }
+        for step in &self.tool {
+            step.apply(&mut pose);
+        }
+        Walk {
+            axes,
+            frames,
+            tool: pose,
+        }
     }
 }
 

@@ -12,6 +12,7 @@ mod yaml;
 use std::path::Path;
 
 use crate::error::{Diagnostic, LoadError};
+use crate::spatial;
 
 /// Which Denavit-Hartenberg convention a file is written in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -55,10 +56,13 @@ impl Angle {
     /// An angle given in degrees; multiples of 90 are exact.
     pub fn from_degrees(deg: f64) -> Angle {
         let quarter = deg / 90.0;
+        let rad = deg.to_radians();
         if quarter == quarter.round() && quarter.abs() < 1e15 {
-            Self::quarter_turns(quarter as i64, deg.to_radians())
+            let (sin, cos) = spatial::quarter_turns(quarter as i64);
+            Angle { rad, cos, sin }
         } else {
-            Self::from_radians_inexact(deg.to_radians())
+            let (sin, cos) = rad.sin_cos();
+            Angle { rad, cos, sin }
         }
     }
 
@@ -66,27 +70,7 @@ impl Angle {
     /// `1.5707963267948966` is) is taken as that multiple, so its cosine and sine
     /// are exactly 0 and +-1.
     pub fn from_radians(rad: f64) -> Angle {
-        let quarter = (rad / std::f64::consts::FRAC_PI_2).round();
-        let nearest = quarter * std::f64::consts::FRAC_PI_2;
-        if quarter.abs() < 1e6 && (rad - nearest).abs() <= 4.0 * f64::EPSILON * nearest.abs().max(1.0) {
-            Self::quarter_turns(quarter as i64, rad)
-        } else {
-            Self::from_radians_inexact(rad)
-        }
-    }
-
-    fn from_radians_inexact(rad: f64) -> Angle {
-        let (sin, cos) = rad.sin_cos();
-        Angle { rad, cos, sin }
-    }
-
-    fn quarter_turns(k: i64, rad: f64) -> Angle {
-        let (cos, sin) = match k.rem_euclid(4) {
-            0 => (1.0, 0.0),
-            1 => (0.0, 1.0),
-            2 => (-1.0, 0.0),
-            _ => (0.0, -1.0),
-        };
+        let (sin, cos) = spatial::exact_sin_cos(rad);
         Angle { rad, cos, sin }
     }
 }

@@ -1,4 +1,6 @@
 //! The append-only, hash-consed expression graph and its smart constructors.
+//! The graph knows expressions and opaque leaves only ([`LeafId`]); what a
+//! leaf stands for belongs to the recording.
 //!
 //! Every node is simplified before it is interned, by directional rules that
 //! never make an expression more expensive (in the spirit of Cranelift's
@@ -11,19 +13,25 @@
 //! the generic recursion with a tolerance.
 
 use std::collections::HashMap;
+use std::hash::BuildHasherDefault;
 
-use super::node::{Id, InputKind, Node};
-use crate::algorithms::Quantity;
-use crate::model::Angle;
+use super::node::{Id, LeafId, Node, NodeHasher};
+use crate::scalar::Section;
+use crate::spatial::exact_sin_cos;
+
+type Memo = HashMap<Node, Id, BuildHasherDefault<NodeHasher>>;
 
 /// An append-only arena of nodes with a memo table.
 #[derive(Clone, Debug, Default)]
 pub struct Graph {
     nodes: Vec<Node>,
-    memo: HashMap<Node, Id>,
-    /// For each node, the section that was current when it was created.
+    memo: Memo,
+    /// For each node, the index (into `sections`) of the section that was
+    /// current when it was created.
     section_of: Vec<u32>,
-    sections: Vec<String>,
+    /// `None` first: before any section.
+    sections: Vec<Option<Section>>,
+    section_index: HashMap<Section, u32, BuildHasherDefault<NodeHasher>>,
     current: u32,
 }
 
@@ -31,7 +39,8 @@ impl Graph {
     /// An empty graph.
     pub fn new() -> Graph {
         Graph {
-            sections: vec![String::new()],
+            sections: vec![None],
+            memo: Memo::with_capacity_and_hasher(1 << 12, BuildHasherDefault::default()),
             ..Graph::default()
         }
     }
@@ -46,21 +55,31 @@ impl Graph {
         &self.nodes
     }
 
-    /// The label of the section a node was created in ("" before any section).
-    pub fn section(&self, id: Id) -> &str {
-        &self.sections[self.section_of[id.index()] as usize]
+    /// The section a node was created in (`None` before any section).
+    pub fn section(&self, id: Id) -> Option<Section> {
+        self.sections[self.section_of[id.index()] as usize]
     }
 
-    /// Starts a new section: nodes created from now on are labelled with it.
-    pub fn begin_section(&mut self, label: String) {
-        let k = match self.sections.iter().position(|s| *s == label) {
-            Some(k) => k,
-            None => {
-                self.sections.push(label);
-                self.sections.len() - 1
-            }
+    /// Whether two nodes were created in the same section.
+    pub fn same_section(&self, a: Id, b: Id) -> bool {
+        self.section_of[a.index()] == self.section_of[b.index()]
+    }
+
+    /// Starts a section: nodes created from now on are labelled with it
+    /// (`None`: with no section).
+    pub fn begin_section(&mut self, section: Option<Section>) {
+        self.current = match section {
+            None => 0,
+            Some(s) => match self.section_index.get(&s) {
+                Some(&k) => k,
+                None => {
+                    let k = self.sections.len() as u32;
+                    self.sections.push(Some(s));
+                    self.section_index.insert(s, k);
+                    k
+                }
+            },
         };
-        self.current = k as u32;
     }
 
     fn intern(&mut self, node: Node) -> Id {
@@ -168,14 +187,9 @@ impl Graph {
         }
     }
 
-    /// An input leaf.
-    pub fn input(&mut self, kind: InputKind, index: usize) -> Id {
-        self.intern(Node::Input(kind, u16::try_from(index).expect("index fits u16")))
-    }
-
-    /// A runtime parameter leaf.
-    pub fn param(&mut self, q: Quantity) -> Id {
-        self.intern(Node::Param(q))
+    /// A leaf (an input element or a parameter).
+    pub fn leaf(&mut self, leaf: LeafId) -> Id {
+        self.intern(Node::Leaf(leaf))
     }
 
     /// Folds `f(a, b)` if both are constants and the result is finite.
@@ -322,7 +336,7 @@ impl Graph {
     /// `sin a`; exact at multiples of 90 degrees.
     pub fn sin(&mut self, a: Id) -> Id {
         if let Some(v) = self.value(a) {
-            return self.constant(Angle::from_radians(v).sin); // sin(c), exact at k pi/2
+            return self.constant(exact_sin_cos(v).0); // sin(c), exact at k pi/2
         }
         if let Some(x) = self.negated(a) {
             let s = self.sin(x);
@@ -334,7 +348,7 @@ impl Graph {
     /// `cos a`; exact at multiples of 90 degrees.
     pub fn cos(&mut self, a: Id) -> Id {
         if let Some(v) = self.value(a) {
-            return self.constant(Angle::from_radians(v).cos); // cos(c), exact at k pi/2
+            return self.constant(exact_sin_cos(v).1); // cos(c), exact at k pi/2
         }
         if let Some(x) = self.negated(a) {
             return self.cos(x); // cos(-x) == cos x

@@ -1,4 +1,5 @@
-//! The symbolic interpretation of the recursions.
+//! The symbolic interpretation of the recursions: an expression graph that
+//! knows operations, constants and opaque leaves, nothing about robots.
 //!
 //! [`Expr`] is a `Copy` handle to a node of the [`Graph`] being recorded by
 //! [`record`]. It implements [`Scalar`], so the very same generic recursion that
@@ -7,23 +8,24 @@
 //! (see [`graph`]), shares equal subexpressions, and is then pruned to the
 //! requested outputs, counted and emitted.
 
-pub mod factor;
 pub mod graph;
 pub mod node;
-pub mod sexpr;
+#[cfg(test)]
+pub(crate) mod sexpr;
+#[cfg(test)]
+mod tests;
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
 pub use graph::Graph;
-pub use node::{Id, InputKind, Node};
+pub use node::{Id, LeafId, Node};
 
-use crate::algorithms::Quantity;
-use crate::scalar::Scalar;
+use crate::scalar::{Scalar, Section};
 
 thread_local! {
     static RECORDING: RefCell<Vec<(u32, Graph)>> = const { RefCell::new(Vec::new()) };
-    static NEXT_TAG: std::cell::Cell<u32> = const { std::cell::Cell::new(1) };
+    static NEXT_TAG: Cell<u32> = const { Cell::new(1) };
 }
 
 /// A node of the graph being recorded.
@@ -74,19 +76,9 @@ impl Expr {
         })
     }
 
-    /// An input leaf of the current recording.
-    pub fn input(kind: InputKind, index: usize) -> Expr {
-        Expr::make(|g| g.input(kind, index))
-    }
-
-    /// A runtime parameter leaf of the current recording.
-    pub fn param(q: Quantity) -> Expr {
-        Expr::make(|g| g.param(q))
-    }
-
-    /// `n` inputs of one kind.
-    pub fn inputs(kind: InputKind, n: usize) -> Vec<Expr> {
-        (0..n).map(|i| Expr::input(kind, i)).collect()
+    /// A leaf of the current recording.
+    pub fn leaf(leaf: LeafId) -> Expr {
+        Expr::make(|g| g.leaf(leaf))
     }
 }
 
@@ -112,17 +104,6 @@ pub fn record<R>(f: impl FnOnce() -> R) -> (R, Graph) {
     let graph = RECORDING.with(|r| r.borrow_mut().last_mut().map(|(_, g)| std::mem::take(g)));
     drop(guard);
     (result, graph.expect("recording present"))
-}
-
-/// Labels the nodes created from now on (when a recording is active; a no-op
-/// otherwise, e.g. in the `f64` interpretation). Used for the per-link blocks and
-/// comments of the emitted code.
-pub fn section(label: impl FnOnce() -> String) {
-    RECORDING.with(|r| {
-        if let Some((_, g)) = r.borrow_mut().last_mut() {
-            g.begin_section(label());
-        }
-    });
 }
 
 impl Add for Expr {
@@ -171,5 +152,14 @@ impl Scalar for Expr {
 
     fn sqrt(self) -> Self {
         self.unary(Graph::sqrt)
+    }
+
+    /// Labels the nodes created from now on (when a recording is active).
+    fn section(section: Section) {
+        RECORDING.with(|r| {
+            if let Some((_, g)) = r.borrow_mut().last_mut() {
+                g.begin_section(Some(crate::scalar::merged(section)));
+            }
+        });
     }
 }

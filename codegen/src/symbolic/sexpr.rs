@@ -1,21 +1,38 @@
-//! S-expressions for graphs: `(+ q0 (* 2 (cos q1)))`. Used by the rule tests
-//! (expression in, simplified expression out) and for debugging.
+//! S-expressions for graphs: `(+ q0 (* 2 (cos q1)))`, for the rule tests
+//! (expression in, simplified expression out).
 //!
-//! Atoms: numbers; inputs `q0`, `qd1`, `qdd2`, `wrench3`. Forms: `(+ a b)`,
-//! `(- a b)`, `(* a b)`, `(/ a b)`, `(neg a)`, `(sin a)`, `(cos a)`, `(sqrt a)`.
-//! Parsing builds through the smart constructors, so it simplifies.
+//! Atoms: numbers, and symbols (any other word: `q0`, `qd1`), each a leaf of
+//! its own. Forms: `(+ a b)`, `(- a b)`, `(* a b)`, `(/ a b)`, `(neg a)`,
+//! `(sin a)`, `(cos a)`, `(sqrt a)`. Parsing builds through the smart
+//! constructors, so it simplifies.
 
 use super::graph::Graph;
-use super::node::{Id, InputKind, Node};
+use super::node::{Id, LeafId, Node};
+
+/// The names of the leaves, by leaf number.
+#[derive(Default)]
+pub(crate) struct Symbols(Vec<String>);
+
+impl Symbols {
+    fn leaf(&mut self, name: &str) -> LeafId {
+        let k = match self.0.iter().position(|n| n == name) {
+            Some(k) => k,
+            None => {
+                self.0.push(name.to_string());
+                self.0.len() - 1
+            }
+        };
+        LeafId(k as u32)
+    }
+}
 
 /// Writes the expression rooted at `id` (shared nodes are written out in full).
-pub fn to_sexpr(g: &Graph, id: Id) -> String {
-    let bin = |op: &str, a: Id, b: Id| format!("({op} {} {})", to_sexpr(g, a), to_sexpr(g, b));
-    let un = |op: &str, a: Id| format!("({op} {})", to_sexpr(g, a));
+pub(crate) fn to_sexpr(g: &Graph, symbols: &Symbols, id: Id) -> String {
+    let bin = |op: &str, a: Id, b: Id| format!("({op} {} {})", to_sexpr(g, symbols, a), to_sexpr(g, symbols, b));
+    let un = |op: &str, a: Id| format!("({op} {})", to_sexpr(g, symbols, a));
     match g.node(id) {
         Node::Const(bits) => format!("{}", f64::from_bits(bits)),
-        Node::Input(kind, i) => format!("{}{i}", kind.name()),
-        Node::Param(q) => format!("{q:?}"),
+        Node::Leaf(k) => symbols.0[k.0 as usize].clone(),
         Node::Add(a, b) => bin("+", a, b),
         Node::Sub(a, b) => bin("-", a, b),
         Node::Mul(a, b) => bin("*", a, b),
@@ -28,7 +45,7 @@ pub fn to_sexpr(g: &Graph, id: Id) -> String {
 }
 
 /// Parses an s-expression into `g` through the smart constructors.
-pub fn parse(g: &mut Graph, text: &str) -> Result<Id, String> {
+pub(crate) fn parse(g: &mut Graph, symbols: &mut Symbols, text: &str) -> Result<Id, String> {
     let tokens: Vec<String> = text
         .replace('(', " ( ")
         .replace(')', " ) ")
@@ -36,24 +53,27 @@ pub fn parse(g: &mut Graph, text: &str) -> Result<Id, String> {
         .map(str::to_string)
         .collect();
     let mut pos = 0;
-    let id = parse_at(g, &tokens, &mut pos)?;
+    let id = parse_at(g, symbols, &tokens, &mut pos)?;
     if pos != tokens.len() {
         return Err(format!("trailing tokens after position {pos}"));
     }
     Ok(id)
 }
 
-fn parse_at(g: &mut Graph, t: &[String], pos: &mut usize) -> Result<Id, String> {
+fn parse_at(g: &mut Graph, symbols: &mut Symbols, t: &[String], pos: &mut usize) -> Result<Id, String> {
     let tok = t.get(*pos).ok_or("unexpected end")?.clone();
     *pos += 1;
     if tok != "(" {
-        return atom(g, &tok);
+        return Ok(match tok.parse::<f64>() {
+            Ok(v) => g.constant(v),
+            Err(_) => g.leaf(symbols.leaf(&tok)),
+        });
     }
     let op = t.get(*pos).ok_or("missing operator")?.clone();
     *pos += 1;
     let mut args = Vec::new();
     while t.get(*pos).map(String::as_str) != Some(")") {
-        args.push(parse_at(g, t, pos)?);
+        args.push(parse_at(g, symbols, t, pos)?);
     }
     *pos += 1;
     match (op.as_str(), args.as_slice()) {
@@ -69,29 +89,17 @@ fn parse_at(g: &mut Graph, t: &[String], pos: &mut usize) -> Result<Id, String> 
     }
 }
 
-fn atom(g: &mut Graph, tok: &str) -> Result<Id, String> {
-    if let Ok(v) = tok.parse::<f64>() {
-        return Ok(g.constant(v));
-    }
-    for kind in [InputKind::Qdd, InputKind::Qd, InputKind::Q, InputKind::Wrench] {
-        if let Some(i) = tok.strip_prefix(kind.name()).and_then(|r| r.parse::<usize>().ok()) {
-            return Ok(g.input(kind, i));
-        }
-    }
-    Err(format!("unknown atom `{tok}`"))
-}
-
 /// Parses and prints back: the simplified form of `text`.
-pub fn simplify(text: &str) -> String {
-    let mut g = Graph::new();
-    let id = parse(&mut g, text).unwrap_or_else(|e| panic!("{text}: {e}"));
-    to_sexpr(&g, id)
+pub(crate) fn simplify(text: &str) -> String {
+    let (mut g, mut symbols) = (Graph::new(), Symbols::default());
+    let id = parse(&mut g, &mut symbols, text).unwrap_or_else(|e| panic!("{text}: {e}"));
+    to_sexpr(&g, &symbols, id)
 }
 
-/// Parses, factors the sums ([`super::factor`]) and prints back.
-pub fn factor(text: &str) -> String {
-    let mut g = Graph::new();
-    let id = parse(&mut g, text).unwrap_or_else(|e| panic!("{text}: {e}"));
-    let (f, ids) = super::factor::factored(&g, &[id]);
-    to_sexpr(&f, ids[0])
+/// Parses, factors the sums ([`crate::passes::factor`]) and prints back.
+pub(crate) fn factor(text: &str) -> String {
+    let (mut g, mut symbols) = (Graph::new(), Symbols::default());
+    let id = parse(&mut g, &mut symbols, text).unwrap_or_else(|e| panic!("{text}: {e}"));
+    let (f, ids) = crate::passes::factor::factored(&g, &[id], &|_| false);
+    to_sexpr(&f, &symbols, ids[0])
 }

@@ -5,12 +5,9 @@
 
 use std::hint::black_box;
 
-use symdyn::algorithms::{Model, Wrench, jacobian, luh, unified};
+use symdyn::recursions::{Model, Wrench, jacobian, luh, unified};
 use symdyn::{FramedRobot, Robot};
 use symdyn_generated::{folded::puma560 as folded, runtime::puma560 as runtime};
-
-#[path = "../../../codegen/tests/common/mod.rs"]
-mod support;
 
 /// One timed batch of one function, as the harnesses hold it.
 pub type Batch<'a> = &'a dyn Fn() -> f64;
@@ -33,7 +30,7 @@ impl Workload {
     /// [-3, 3] rad, qd in [-2, 2] rad/s, qdd in [-5, 5] rad/s^2, wrench
     /// entries in [-20, 20]; the PUMA 560 of robots/ in the file's own frames.
     pub fn new() -> Workload {
-        let mut rng = support::Rng::new(0x1234_5678_9abc_def0);
+        let mut rng = symdyn_test_support::Rng::new(0x1234_5678_9abc_def0);
         let mut six = |lo, hi| std::array::from_fn(|_| rng.uniform(lo, hi));
         let (mut q, mut qd, mut qdd, mut w) = (vec![], vec![], vec![], vec![]);
         for _ in 0..STATES {

@@ -1,0 +1,206 @@
+//! The emitted Rust itself: its arithmetic operators are exactly the counted
+//! operations (parsed back with syn), generation is deterministic, and the
+//! committed snapshots of the PUMA 560 and Stanford arm are current.
+//!
+//! To accept a change of the snapshots: `SYMDYN_BLESS=1 cargo test -p symdyn --lib emit::tests`.
+
+use std::collections::BTreeMap;
+
+use symdyn_test_support::{robot_files, workspace_root};
+use syn::visit::Visit;
+
+use crate::choose::Resolved;
+use crate::count::OpCounts;
+use crate::emit::{self, Module};
+use crate::frames::enumerate::FrameChoice;
+use crate::model::Robot;
+use crate::pipeline;
+use crate::record::Mode;
+
+const MODES: [Mode; 4] = [Mode::Folded, Mode::Runtime, Mode::Structural, Mode::General];
+
+/// The robot's recorded functions (optimal frames) and the module emitted from them.
+fn generate(path: &std::path::Path, mode: Mode) -> (Resolved, Module) {
+    let robot = Robot::from_yaml_file(path).unwrap_or_else(|e| panic!("{e}"));
+    let source = format!("robots/{}", path.file_name().unwrap().to_string_lossy());
+    let resolved = pipeline::resolve(&robot, FrameChoice::Optimal, mode);
+    let module = emit::module(&robot, &resolved, FrameChoice::Optimal, mode, &source);
+    (resolved, module)
+}
+
+/// Counts the operators of one function body.
+#[derive(Default)]
+struct Operators {
+    counts: OpCounts,
+    other: Vec<String>,
+}
+
+impl<'ast> Visit<'ast> for Operators {
+    fn visit_expr_binary(&mut self, e: &'ast syn::ExprBinary) {
+        match e.op {
+            syn::BinOp::Add(_) | syn::BinOp::Sub(_) => self.counts.add += 1,
+            syn::BinOp::Mul(_) => self.counts.mul += 1,
+            syn::BinOp::Div(_) => self.counts.div += 1,
+            ref op => self.other.push(format!("binary {}", quote::quote!(#op))),
+        }
+        syn::visit::visit_expr_binary(self, e);
+    }
+    fn visit_expr_unary(&mut self, e: &'ast syn::ExprUnary) {
+        match e.op {
+            syn::UnOp::Neg(_) => self.counts.neg += 1,
+            ref op => self.other.push(format!("unary {}", quote::quote!(#op))),
+        }
+        syn::visit::visit_expr_unary(self, e);
+    }
+    fn visit_expr_method_call(&mut self, e: &'ast syn::ExprMethodCall) {
+        match e.method.to_string().as_str() {
+            "sin_cos" | "sin" | "cos" => self.counts.trig += 1,
+            "sqrt" => self.counts.sqrt += 1,
+            other => self.other.push(format!("method {other}")),
+        }
+        syn::visit::visit_expr_method_call(self, e);
+    }
+    fn visit_expr_call(&mut self, e: &'ast syn::ExprCall) {
+        // The output constructors are not arithmetic.
+        const CONSTRUCTORS: [&str; 6] = [
+            "Matrix3 :: new",
+            "Vector3 :: new",
+            "Vector6 :: new",
+            "SMatrix :: from_array_storage",
+            "SVector :: from_array_storage",
+            "ArrayStorage",
+        ];
+        let path = match &*e.func {
+            syn::Expr::Path(p) => quote::quote!(#p).to_string(),
+            other => quote::quote!(#other).to_string(),
+        };
+        match path.as_str() {
+            p if CONSTRUCTORS.contains(&p) => {}
+            // The module's batched sin_cos: one trig operation per angle (a
+            // literal is the padding to an even count, not an angle).
+            "sin_cos" => match e.args.first() {
+                Some(syn::Expr::Array(a)) if e.args.len() == 1 => {
+                    self.counts.trig += a.elems.iter().filter(|x| !matches!(x, syn::Expr::Lit(_))).count()
+                }
+                _ => self.other.push("sin_cos without an array literal".to_string()),
+            },
+            other => self.other.push(format!("call {other}")),
+        }
+        syn::visit::visit_expr_call(self, e);
+    }
+}
+
+/// `NAME_COUNTS` constants of the emitted module, parsed from their struct literals.
+fn emitted_count_constants(file: &syn::File) -> BTreeMap<String, OpCounts> {
+    let syn::Item::Mod(m) = file.items.iter().find(|i| matches!(i, syn::Item::Mod(_))).unwrap() else {
+        unreachable!()
+    };
+    let mut out = BTreeMap::new();
+    for item in &m.content.as_ref().unwrap().1 {
+        if let syn::Item::Const(c) = item
+            && let Some(function) = c.ident.to_string().strip_suffix("_COUNTS")
+            && let syn::Expr::Struct(s) = &*c.expr
+        {
+            let mut counts = OpCounts::default();
+            for f in &s.fields {
+                let syn::Member::Named(name) = &f.member else { panic!() };
+                let syn::Expr::Lit(syn::ExprLit {
+                    lit: syn::Lit::Int(v), ..
+                }) = &f.expr
+                else {
+                    panic!()
+                };
+                let v: usize = v.base10_parse().unwrap();
+                match name.to_string().as_str() {
+                    "mul" => counts.mul = v,
+                    "add" => counts.add = v,
+                    "neg" => counts.neg = v,
+                    "div" => counts.div = v,
+                    "sqrt" => counts.sqrt = v,
+                    "trig" => counts.trig = v,
+                    other => panic!("unknown count field {other}"),
+                }
+            }
+            out.insert(function.to_lowercase(), counts);
+        }
+    }
+    out
+}
+
+#[test]
+fn emitted_operators_equal_the_counts_for_every_robot() {
+    for path in robot_files() {
+        for mode in MODES {
+            let (resolved, module) = generate(&path, mode);
+            let file = syn::parse_file(&module.source).expect("emitted code parses");
+            let constants = emitted_count_constants(&file);
+            let syn::Item::Mod(m) = &file.items[0] else {
+                panic!("first item is the module")
+            };
+            let mut seen = 0;
+            for item in &m.content.as_ref().unwrap().1 {
+                let syn::Item::Fn(f) = item else { continue };
+                let name = f.sig.ident.to_string();
+                if name == "sin_cos" {
+                    // The batched trig helper (tests/batched_trig.rs), not a counted function.
+                    continue;
+                }
+                let mut ops = Operators::default();
+                ops.visit_block(&f.block);
+                let what = format!("{} {} {name}", path.display(), mode.name());
+                assert!(ops.other.is_empty(), "{what}: unexpected operations {:?}", ops.other);
+                let recorded = resolved.functions.iter().find(|r| r.function.name() == name).unwrap();
+                assert_eq!(
+                    ops.counts,
+                    recorded.counts(),
+                    "{what}: emitted operators vs the graph's counts"
+                );
+                assert_eq!(constants[&name], recorded.counts(), "{what}: the _COUNTS constant");
+                seen += 1;
+            }
+            assert_eq!(seen, 7, "{}: seven functions", path.display());
+        }
+    }
+}
+
+#[test]
+fn generation_is_deterministic() {
+    for path in robot_files() {
+        for mode in MODES {
+            let first = generate(&path, mode).1.source;
+            for _ in 0..3 {
+                assert_eq!(
+                    generate(&path, mode).1.source,
+                    first,
+                    "{} {}",
+                    path.display(),
+                    mode.name()
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn snapshots_are_current() {
+    let bless = std::env::var_os("SYMDYN_BLESS").is_some();
+    let dir = workspace_root().join("codegen/tests/snapshots");
+    let mut stale = Vec::new();
+    for robot in ["puma560", "stanford"] {
+        let path = workspace_root().join(format!("robots/{robot}.yaml"));
+        for mode in [Mode::Folded, Mode::Runtime] {
+            let text = emit::generated_file(&[generate(&path, mode).1]);
+            let snapshot = dir.join(format!("{robot}_{}.rs", mode.name()));
+            if bless {
+                std::fs::create_dir_all(&dir).unwrap();
+                std::fs::write(&snapshot, &text).unwrap();
+            } else if std::fs::read_to_string(&snapshot).ok().as_deref() != Some(text.as_str()) {
+                stale.push(snapshot.display().to_string());
+            }
+        }
+    }
+    assert!(
+        stale.is_empty(),
+        "snapshots differ from the generated code: {stale:?}\nreview the change, then run SYMDYN_BLESS=1 cargo test -p symdyn --lib emit::tests"
+    );
+}

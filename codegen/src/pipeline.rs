@@ -1,0 +1,113 @@
+//! The pipeline, in one place: load and validate a robot file, assign its
+//! link frames, record every function (the factoring pass and the counts
+//! inside), choose the frames by those counts, emit. The [`Builder`](crate::Builder),
+//! the `robot!()` macro and every command of the command line call it the same way.
+
+use std::path::Path;
+
+use crate::choose::{self, Resolved};
+use crate::emit::{self, Module};
+use crate::error::{Error, LoadError};
+use crate::frames::enumerate::{FrameChoice, general_candidate};
+use crate::model::Robot;
+use crate::record::{Mode, ParamMode, record_all};
+
+/// A robot description given as text.
+#[derive(Clone, Copy, Debug)]
+pub struct Source<'a> {
+    /// How the file is named in messages and docs (e.g. `robots/puma560.yaml`).
+    pub file: &'a str,
+    /// Its contents.
+    pub text: &'a str,
+}
+
+/// Reads and validates a robot file (every problem located).
+pub fn load(path: impl AsRef<Path>) -> Result<Robot, Error> {
+    Robot::from_yaml_file(path).map_err(Error::from)
+}
+
+/// Validates a robot description given as text.
+pub(crate) fn load_source(source: &Source) -> Result<Robot, LoadError> {
+    Robot::from_yaml_str(source.text, source.file)
+}
+
+/// The link frames and recorded functions for `robot` in `mode`: general mode
+/// runs in the file's own D-H structure with every step kept; the others
+/// resolve `frames` (recording each candidate they must compare).
+pub(crate) fn resolve(robot: &Robot, frames: FrameChoice, mode: Mode) -> Resolved {
+    match mode {
+        Mode::General | Mode::AlphaFolded => {
+            let candidate = general_candidate(robot);
+            let functions = record_all(&candidate.robot, mode);
+            Resolved { candidate, functions }
+        }
+        _ => choose::resolve(robot, frames, mode),
+    }
+}
+
+/// The generated module of one robot.
+pub(crate) fn module(robot: &Robot, frames: FrameChoice, mode: Mode, source: &str) -> Module {
+    emit::module(robot, &resolve(robot, frames, mode), frames, mode, source)
+}
+
+/// One generated file for the robots of `sources`: every description
+/// validated first (nothing is generated unless all are valid), then each
+/// module generated; robot names must differ.
+pub(crate) fn generate(
+    sources: &[Source],
+    params: ParamMode,
+    frames: FrameChoice,
+) -> Result<Vec<(Robot, Module)>, Error> {
+    let mut robots: Vec<(&Source, Robot)> = Vec::new();
+    for s in sources {
+        let robot = load_source(s)?;
+        if robots.iter().any(|(_, r)| r.name == robot.name) {
+            return Err(Error::DuplicateRobot {
+                file: s.file.to_string(),
+                name: robot.name,
+            });
+        }
+        robots.push((s, robot));
+    }
+    Ok(robots
+        .into_iter()
+        .map(|(s, robot)| {
+            let m = module(&robot, frames, params.into(), s.file);
+            (robot, m)
+        })
+        .collect())
+}
+
+/// The text of a generated file holding `modules`.
+pub(crate) fn file_text(modules: &[Module]) -> String {
+    emit::generated_file(modules)
+}
+
+/// The link frames the generated code for `robot` runs in, for `frames` and
+/// `params` (general mode: the file's D-H structure with every step kept).
+/// The generic recursion gives the same outputs in any of them; only the
+/// operation counts differ.
+pub fn framed(robot: &Robot, frames: FrameChoice, params: ParamMode) -> crate::frames::FramedRobot {
+    match frames {
+        // The file's own frames need no recording.
+        FrameChoice::AsWritten if params != ParamMode::General => crate::frames::FramedRobot::as_written(robot),
+        _ => resolve(robot, frames, params.into()).candidate.robot,
+    }
+}
+
+/// The values a runtime `Params` struct of `robot` holds in `mode` (the
+/// YAML's numbers), by field name in the order of `Params::NAMES`; empty in
+/// folded mode. Runtime parameters are the file's own inertials, gravity and
+/// friction, so they do not depend on the link frames; general mode's are
+/// those of the file's D-H structure with every step kept.
+pub fn runtime_parameters(robot: &Robot, params: ParamMode) -> Vec<(String, f64)> {
+    let mode = Mode::from(params);
+    let framed = match params {
+        ParamMode::General => general_candidate(robot).robot,
+        _ => crate::frames::FramedRobot::as_written(robot),
+    };
+    emit::runtime_params(&framed, mode)
+        .into_iter()
+        .map(|(q, v)| (emit::param_field(&framed, q), v))
+        .collect()
+}

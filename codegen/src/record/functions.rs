@@ -1,0 +1,261 @@
+//! One variant of one function, recorded: the recursions called with symbolic
+//! inputs, their results typed as [`Outputs`].
+
+use super::{Arg, Function, IdAlgorithm, Leaves, MassAlgorithm, Mode, Outputs, Rate, Target, Value, Variant};
+use crate::frames::FramedRobot;
+use crate::recursions::base_parameters::OriginInertia;
+use crate::recursions::jacobian::{Jacobian, Rates};
+use crate::recursions::kinematics::{Kinematics, kinematics, kinematics_in_frame};
+use crate::recursions::mass_matrix::{composite_mass_matrix, crba, crba_about_origins};
+use crate::recursions::{Mat3, Model, Pose, Vec3, Wrench, luh, unified};
+use crate::scalar::{Scalar, Section};
+use crate::symbolic::{Expr, Id};
+
+/// The symbolic inputs of a recording.
+struct Inputs {
+    q: Vec<Expr>,
+    qd: Vec<Expr>,
+    qdd: Vec<Expr>,
+    wrench: Wrench<Expr>,
+}
+
+impl Inputs {
+    fn new(n: usize, leaves: &mut Leaves) -> Inputs {
+        // (The wrench first: the leaves' order decides the operands' canonical order.)
+        let w = leaves.inputs(Arg::Wrench, 6);
+        let (q, qd, qdd) = (
+            leaves.inputs(Arg::Q, n),
+            leaves.inputs(Arg::Qd, n),
+            leaves.inputs(Arg::Qdd, n),
+        );
+        Inputs {
+            q,
+            qd,
+            qdd,
+            wrench: Wrench::from_array([w[0], w[1], w[2], w[3], w[4], w[5]]),
+        }
+    }
+}
+
+/// One recording's model, inputs and regrouped parameters.
+struct Context<'a> {
+    model: Model<Expr>,
+    x: Inputs,
+    base: &'a [OriginInertia<f64>],
+}
+
+/// Records one variant of `target` (inside an active recording).
+pub(super) fn record(
+    robot: &FramedRobot,
+    mode: Mode,
+    target: Target,
+    variant: &Variant,
+    base: &[OriginInertia<f64>],
+    leaves: &mut Leaves,
+) -> Outputs {
+    let model = super::symbolic_model(robot, mode, leaves);
+    let x = Inputs::new(model.dof(), leaves);
+    let c = Context { model, x, base };
+    let with_wrench = target != Target::InverseDynamicsWithoutWrench;
+    match (*variant, target) {
+        (Variant::Pose { halves_at }, _) => Outputs::one(Value::pose(&c.pose(halves_at))),
+        (Variant::Rates { rate, frame }, _) => c.rates(rate, frame),
+        (Variant::InverseDynamics(id), _) => {
+            let tau = c.inverse_dynamics(id, with_wrench.then_some(&c.x.wrench));
+            Outputs::one(Value::joints("tau", &tau))
+        }
+        (Variant::MassMatrix(m), _) => {
+            let kin = kinematics(&c.model, &c.x.q);
+            let jac = Jacobian::from_kinematics(&c.model, &kin);
+            Outputs::one(Value::joint_matrix("mass", &c.mass(m, &kin, &jac)))
+        }
+        (Variant::Unified { id, mass, rates_frame }, Target::Function(Function::Unified)) => {
+            c.unified(id, mass, rates_frame)
+        }
+        (Variant::Unified { .. }, _) => unreachable!("unified variants belong to the unified function"),
+    }
+}
+
+/// Luh's inverse dynamics without a tip wrench in one form (inside an active recording).
+pub(super) fn luh_without_wrench(robot: &FramedRobot, mode: Mode, form: luh::Form, leaves: &mut Leaves) -> Vec<Id> {
+    let model = super::symbolic_model(robot, mode, leaves);
+    let x = Inputs::new(model.dof(), leaves);
+    luh::inverse_dynamics_in_form(&model, &x.q, &x.qd, &x.qdd, None, form)
+        .iter()
+        .map(|t| t.id())
+        .collect()
+}
+
+/// Numeric inertial parameters as literals.
+fn as_literals(base: &[OriginInertia<f64>]) -> Vec<OriginInertia<Expr>> {
+    base.iter().map(|p| p.map(Expr::constant)).collect()
+}
+
+/// `v` (in the coordinates of the frame whose orientation in the world is `r`) in world coordinates.
+fn to_world(r: &Mat3<Expr>, v: [Expr; 6]) -> [Expr; 6] {
+    let a = r.mul_vec(Vec3::new(v[0], v[1], v[2]));
+    let b = r.mul_vec(Vec3::new(v[3], v[4], v[5]));
+    [a.x, a.y, a.z, b.x, b.y, b.z]
+}
+
+/// A Jacobian in the coordinates of the frame whose orientation is `r`, in world coordinates.
+fn jacobian_to_world(r: &Mat3<Expr>, jac: &Jacobian<Expr>) -> Jacobian<Expr> {
+    let cols: Vec<[Expr; 6]> = (0..jac.beta.len()).map(|c| to_world(r, jac.column(c))).collect();
+    Jacobian {
+        beta: cols.iter().map(|c| Vec3::new(c[0], c[1], c[2])).collect(),
+        gamma: cols.iter().map(|c| Vec3::new(c[3], c[4], c[5])).collect(),
+    }
+}
+
+impl Context<'_> {
+    /// The tool pose, in one pass or in two halves meeting at link frame `j`:
+    /// world <- frame j (forward from the world), frame j <- tool (forward from frame j).
+    fn pose(&self, halves_at: Option<usize>) -> Pose<Expr> {
+        let (model, q) = (&self.model, &self.x.q);
+        match halves_at {
+            None => kinematics(model, q).tool,
+            Some(j) => {
+                let head = kinematics(model, q).frames[j - 1];
+                let tail = kinematics_in_frame(model, q, j).0.tool;
+                Expr::section(Section::ToolPoseFromHalves { frame: j });
+                Pose {
+                    rotation: head.rotation.mul_mat(&tail.rotation),
+                    position: head.position + head.rotation.mul_vec(tail.position),
+                }
+            }
+        }
+    }
+
+    /// The kinematics in the world or in link frame `j`, with the rotation of frame `j`.
+    fn kinematics_in(&self, frame: Option<usize>) -> (Kinematics<Expr>, Option<Mat3<Expr>>) {
+        match frame {
+            Some(j) => {
+                let (kin, r) = kinematics_in_frame(&self.model, &self.x.q, j);
+                (kin, Some(r))
+            }
+            None => (kinematics(&self.model, &self.x.q), None),
+        }
+    }
+
+    fn rates(&self, rate: Rate, frame: Option<usize>) -> Outputs {
+        let (kin, r) = self.kinematics_in(frame);
+        let jac = Jacobian::from_kinematics(&self.model, &kin);
+        if rate == Rate::Jacobian {
+            let jac = match r {
+                None => jac,
+                Some(r) => jacobian_to_world(&r, &jac),
+            };
+            return Outputs::one(Value::jacobian(&jac));
+        }
+        let rates = Rates::new(&jac, &self.x.qd);
+        let (element, value) = match rate {
+            Rate::TipVelocity => ("velocity", rates.tip_velocity()),
+            _ => ("jdot_qdot", rates.jdot_qdot()),
+        };
+        Expr::section(Section::IntoWorld);
+        let value = match r {
+            Some(r) => to_world(&r, value),
+            None => value,
+        };
+        Outputs::one(Value::six(element, value))
+    }
+
+    fn inverse_dynamics(&self, id: IdAlgorithm, wrench: Option<&Wrench<Expr>>) -> Vec<Expr> {
+        let (m, x) = (&self.model, &self.x);
+        match id {
+            IdAlgorithm::Unified => unified::inverse_dynamics(m, &x.q, &x.qd, &x.qdd, wrench),
+            IdAlgorithm::Luh(form) => luh::inverse_dynamics_in_form(m, &x.q, &x.qd, &x.qdd, wrench, form),
+            IdAlgorithm::LuhRegrouped(form) => {
+                let p = as_literals(self.base);
+                luh::inverse_dynamics_about_origins(m, &p, &x.q, &x.qd, &x.qdd, wrench, form)
+            }
+        }
+    }
+
+    /// M(q) as the columns of Luh's inverse dynamics at qdot = 0, qddot = e_j,
+    /// without gravity and friction.
+    fn mass_by_columns(&self) -> Vec<Vec<Expr>> {
+        let n = self.model.dof();
+        let mut m = self.model.clone();
+        m.gravity = Vec3::zero();
+        for l in &mut m.links {
+            l.viscous = Expr::zero();
+        }
+        let zero = vec![Expr::zero(); n];
+        let cols: Vec<Vec<Expr>> = (0..n)
+            .map(|j| {
+                let mut e = zero.clone();
+                e[j] = Expr::one();
+                luh::inverse_dynamics(&m, &self.x.q, &zero, &e, None)
+            })
+            .collect();
+        (0..n).map(|r| (0..n).map(|c| cols[c][r]).collect()).collect()
+    }
+
+    fn mass(&self, which: MassAlgorithm, kin: &Kinematics<Expr>, jac: &Jacobian<Expr>) -> Vec<Vec<Expr>> {
+        match which {
+            MassAlgorithm::Composite => composite_mass_matrix(&self.model, kin, jac),
+            MassAlgorithm::LuhColumns => self.mass_by_columns(),
+            MassAlgorithm::Crba => crba(&self.model, &self.x.q),
+            MassAlgorithm::CrbaRegrouped => crba_about_origins(&self.model, &as_literals(self.base), &self.x.q),
+        }
+    }
+
+    fn unified(&self, id: IdAlgorithm, mass: MassAlgorithm, rates_frame: Option<usize>) -> Outputs {
+        let (model, x) = (&self.model, &self.x);
+        let kin = kinematics(model, &x.q);
+        let jac = Jacobian::from_kinematics(model, &kin);
+        let rates = Rates::new(&jac, &x.qd);
+        // J, J qdot and Jdot qdot may come from another link frame, rotated into the world.
+        let (out_jac, out_vel, out_jdq) = match rates_frame {
+            None => (jac.clone(), rates.tip_velocity(), rates.jdot_qdot()),
+            Some(j) => {
+                let (kin_j, r) = kinematics_in_frame(model, &x.q, j);
+                let jac_j = Jacobian::from_kinematics(model, &kin_j);
+                let rates_j = Rates::new(&jac_j, &x.qd);
+                Expr::section(Section::IntoWorld);
+                let world = jacobian_to_world(&r, &jac_j);
+                (
+                    world,
+                    to_world(&r, rates_j.tip_velocity()),
+                    to_world(&r, rates_j.jdot_qdot()),
+                )
+            }
+        };
+        let tool_rotation = &kin.tool.rotation;
+        let tau = match id {
+            IdAlgorithm::Unified => unified::torques(model, &kin, &jac, &rates, &x.qd, &x.qdd, Some(&x.wrench)),
+            IdAlgorithm::Luh(form) => luh::inverse_dynamics_with_tool_rotation(
+                model,
+                None,
+                &x.q,
+                &x.qd,
+                &x.qdd,
+                &x.wrench,
+                tool_rotation,
+                form,
+            ),
+            IdAlgorithm::LuhRegrouped(form) => luh::inverse_dynamics_with_tool_rotation(
+                model,
+                Some(&as_literals(self.base)),
+                &x.q,
+                &x.qd,
+                &x.qdd,
+                &x.wrench,
+                tool_rotation,
+                form,
+            ),
+        };
+        let mm = self.mass(mass, &kin, &jac);
+        Outputs {
+            fields: vec![
+                ("pose", Value::pose(&kin.tool)),
+                ("jacobian", Value::jacobian(&out_jac)),
+                ("velocity", Value::six("velocity", out_vel)),
+                ("jdot_qdot", Value::six("jdot_qdot", out_jdq)),
+                ("tau", Value::joints("tau", &tau)),
+                ("mass_matrix", Value::joint_matrix("mass", &mm)),
+            ],
+        }
+    }
+}

@@ -1,0 +1,197 @@
+//! The outputs of a recorded function, as types: the emitter derives the
+//! layout of the generated code (return types, element names, nalgebra
+//! constructors) from these, never from labels or positions.
+
+use crate::recursions::Pose;
+use crate::recursions::jacobian::Jacobian;
+use crate::symbolic::{Expr, Id};
+
+/// A dimension as the generated code spells it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Dim {
+    /// The number of joints, `DOF`.
+    Dof,
+    /// A fixed size.
+    Fixed(usize),
+}
+
+impl Dim {
+    /// Its value for an arm with `dof` joints.
+    pub(crate) fn of(self, dof: usize) -> usize {
+        match self {
+            Dim::Dof => dof,
+            Dim::Fixed(n) => n,
+        }
+    }
+}
+
+/// One output value and the graph ids of its elements.
+#[derive(Clone, Debug)]
+pub(crate) enum Value {
+    /// A pose: the rotation's rows, then the position.
+    Pose {
+        /// Rotation, row-major.
+        rotation: [[Id; 3]; 3],
+        /// Position x, y, z.
+        position: [Id; 3],
+    },
+    /// A matrix, row-major; its elements are named `<element>_<row>_<column>`.
+    Matrix {
+        /// Prefix of the element names.
+        element: &'static str,
+        /// Rows.
+        rows: Dim,
+        /// Columns.
+        cols: Dim,
+        /// The elements, row-major.
+        ids: Vec<Id>,
+    },
+    /// A 6-vector; its elements are named `<element>_<k>`.
+    Six {
+        /// Prefix of the element names.
+        element: &'static str,
+        /// The elements.
+        ids: [Id; 6],
+    },
+    /// One element per joint, named `<element>_<joint>`.
+    Joints {
+        /// Prefix of the element names.
+        element: &'static str,
+        /// The elements, joint 1 first.
+        ids: Vec<Id>,
+    },
+}
+
+impl Value {
+    /// A pose's value.
+    pub(crate) fn pose(pose: &Pose<Expr>) -> Value {
+        Value::Pose {
+            rotation: pose.rotation.rows().map(|row| row.map(Expr::id)),
+            position: pose.position.to_array().map(Expr::id),
+        }
+    }
+
+    /// The 6 x n Jacobian.
+    pub(crate) fn jacobian(j: &Jacobian<Expr>) -> Value {
+        Value::Matrix {
+            element: "jacobian",
+            rows: Dim::Fixed(6),
+            cols: Dim::Dof,
+            ids: j.rows().concat().into_iter().map(Expr::id).collect(),
+        }
+    }
+
+    /// An n x n joint-space matrix (rows).
+    pub(crate) fn joint_matrix(element: &'static str, m: &[Vec<Expr>]) -> Value {
+        Value::Matrix {
+            element,
+            rows: Dim::Dof,
+            cols: Dim::Dof,
+            ids: m.concat().into_iter().map(Expr::id).collect(),
+        }
+    }
+
+    /// A 6-vector.
+    pub(crate) fn six(element: &'static str, v: [Expr; 6]) -> Value {
+        Value::Six {
+            element,
+            ids: v.map(Expr::id),
+        }
+    }
+
+    /// A vector with one element per joint.
+    pub(crate) fn joints(element: &'static str, v: &[Expr]) -> Value {
+        Value::Joints {
+            element,
+            ids: v.iter().map(|x| x.id()).collect(),
+        }
+    }
+
+    /// The elements' ids, in layout order.
+    pub(crate) fn ids(&self) -> Vec<Id> {
+        match self {
+            Value::Pose { rotation, position } => rotation.concat().into_iter().chain(*position).collect(),
+            Value::Matrix { ids, .. } | Value::Joints { ids, .. } => ids.clone(),
+            Value::Six { ids, .. } => ids.to_vec(),
+        }
+    }
+
+    /// The elements' names, in layout order (for the variables that hold them).
+    pub(crate) fn element_names(&self, joints: &[String]) -> Vec<String> {
+        const AXES: [&str; 3] = ["x", "y", "z"];
+        match self {
+            Value::Pose { .. } => (0..3)
+                .flat_map(|r| (0..3).map(move |c| format!("rotation_{r}{c}")))
+                .chain(AXES.iter().map(|a| format!("position_{a}")))
+                .collect(),
+            Value::Matrix {
+                element, rows, cols, ..
+            } => {
+                let (rows, cols) = (rows.of(joints.len()), cols.of(joints.len()));
+                (0..rows)
+                    .flat_map(|r| (0..cols).map(move |c| format!("{element}_{r}_{c}")))
+                    .collect()
+            }
+            Value::Six { element, .. } => (0..6).map(|k| format!("{element}_{k}")).collect(),
+            Value::Joints { element, .. } => joints.iter().map(|j| format!("{element}_{j}")).collect(),
+        }
+    }
+
+    /// The same value with every id mapped (after a pass rebuilt the graph).
+    pub(crate) fn map_ids(&self, f: &mut impl FnMut(Id) -> Id) -> Value {
+        match self {
+            Value::Pose { rotation, position } => Value::Pose {
+                rotation: rotation.map(|row| row.map(&mut *f)),
+                position: position.map(&mut *f),
+            },
+            Value::Matrix {
+                element,
+                rows,
+                cols,
+                ids,
+            } => Value::Matrix {
+                element,
+                rows: *rows,
+                cols: *cols,
+                ids: ids.iter().map(|&i| f(i)).collect(),
+            },
+            Value::Six { element, ids } => Value::Six {
+                element,
+                ids: ids.map(&mut *f),
+            },
+            Value::Joints { element, ids } => Value::Joints {
+                element,
+                ids: ids.iter().map(|&i| f(i)).collect(),
+            },
+        }
+    }
+}
+
+/// Every output of one function: one value, or the named fields of a struct.
+#[derive(Clone, Debug)]
+pub(crate) struct Outputs {
+    /// `(field name, value)` in layout order; one unnamed value for a function
+    /// that returns it directly.
+    pub(crate) fields: Vec<(&'static str, Value)>,
+}
+
+impl Outputs {
+    /// A function that returns one value.
+    pub(crate) fn one(value: Value) -> Outputs {
+        Outputs {
+            fields: vec![("", value)],
+        }
+    }
+
+    /// Every element id, in layout order.
+    pub(crate) fn ids(&self) -> Vec<Id> {
+        self.fields.iter().flat_map(|(_, v)| v.ids()).collect()
+    }
+
+    /// The same outputs with every id mapped.
+    pub(crate) fn map_ids(&self, mut f: impl FnMut(Id) -> Id) -> Outputs {
+        Outputs {
+            fields: self.fields.iter().map(|(n, v)| (*n, v.map_ids(&mut f))).collect(),
+        }
+    }
+}

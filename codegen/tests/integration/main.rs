@@ -1,0 +1,17 @@
+//! symdyn's integration tests, as a user of its public API sees it: one test
+//! binary, its modules sharing [`helpers`].
+//!
+//! - [`physics`]: independent physics checks of the generic recursion;
+//! - [`toolbox`]: the generic recursion against Robotics Toolbox for Python;
+//! - [`base_parameters`]: the regrouped inertial parameters;
+//! - [`yaml_errors`]: one test per kind of bad input, each message whole;
+//! - [`cli`]: the command line as a user runs it;
+//! - [`as_a_user`]: crates that use the macro and the Builder, built by cargo.
+
+mod as_a_user;
+mod base_parameters;
+mod cli;
+mod helpers;
+mod physics;
+mod toolbox;
+mod yaml_errors;
