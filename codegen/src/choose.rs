@@ -6,6 +6,7 @@
 use crate::count::OpCounts;
 use crate::frames::enumerate::{Candidate, FrameChoice, enumerate, named};
 use crate::model::Robot;
+use crate::parallel;
 use crate::record::{Mode, Recorded, luh_without_wrench_in_form, record_all};
 use crate::recursions::luh;
 
@@ -88,15 +89,14 @@ pub(crate) fn resolve(robot: &Robot, choice: FrameChoice, mode: Mode) -> Resolve
                     all.into_iter().filter(|c| key(c) == best).collect()
                 }
             };
-            let mut best: Option<(OpCounts, Resolved)> = None;
-            for candidate in pool {
-                let functions = record(&candidate);
-                let t = total(&functions);
-                if best.as_ref().is_none_or(|(b, _)| t.cost_key() < b.cost_key()) {
-                    best = Some((t, Resolved { candidate, functions }));
-                }
-            }
-            best.expect("at least one candidate").1
+            // Every candidate's module, recorded in parallel; the cheapest kept (ties: the first).
+            let modules = parallel::map(&pool, record);
+            let best = (0..pool.len())
+                .min_by_key(|&k| (total(&modules[k]).cost_key(), k))
+                .expect("at least one candidate");
+            let functions = modules.into_iter().nth(best).expect("the best candidate");
+            let candidate = pool.into_iter().nth(best).expect("the best candidate");
+            Resolved { candidate, functions }
         }
     }
 }

@@ -36,7 +36,7 @@ impl OpCounts {
     /// The counts of the nodes marked in `live`.
     pub fn of_mask(graph: &Graph, live: &[bool]) -> OpCounts {
         let mut c = OpCounts::default();
-        let mut angles = std::collections::BTreeSet::new();
+        let mut angles = Vec::new();
         for (node, _) in graph.nodes().iter().zip(live).filter(|(_, l)| **l) {
             match node {
                 Node::Const(_) | Node::Leaf(_) => {}
@@ -46,10 +46,12 @@ impl OpCounts {
                 Node::Neg(_) => c.neg += 1,
                 Node::Sqrt(_) => c.sqrt += 1,
                 Node::Sin(a) | Node::Cos(a) => {
-                    angles.insert(*a);
+                    angles.push(*a);
                 }
             }
         }
+        angles.sort_unstable();
+        angles.dedup();
         c.trig = angles.len();
         c
     }

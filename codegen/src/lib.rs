@@ -98,6 +98,7 @@
 // Layers, each importing only those above it in this list (checked by the
 // test `layers` in this file):
 //   scalar, spatial, error       the scalar algebra, small vectors, errors
+//   parallel                     work over the cores, in a fixed order
 //   model                        YAML in, physical arm out
 //   frames                       geometry and assignment of link frames
 //   recursions                   the algorithms, generic over Scalar
@@ -121,6 +122,7 @@ mod frames;
 #[doc(hidden)]
 pub mod macro_support;
 mod model;
+mod parallel;
 mod passes;
 mod pipeline;
 mod record;

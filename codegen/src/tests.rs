@@ -6,6 +6,7 @@
 const LAYERS: &[(&str, usize)] = &[
     ("scalar", 0),
     ("error", 0),
+    ("parallel", 0),
     ("spatial", 1),
     ("model", 2),
     ("frames", 3),

@@ -19,8 +19,6 @@
 //! guaranteed to make every sum cheaper: the caller keeps its result only if
 //! the whole graph is (`generate.rs`).
 
-use std::collections::HashMap;
-
 use crate::symbolic::{Graph, Id, LeafId, Node};
 
 /// What a product's terms are grouped by: a constant (by its bits) or a
@@ -36,9 +34,14 @@ enum Factor {
 /// `is_factor` holds (the runtime parameters), are grouped. Nodes that the
 /// factoring replaced stay in the new graph, unused (counts and emission look
 /// only at what the outputs need).
+#[cfg(test)]
 pub fn factored(g: &Graph, outputs: &[Id], is_factor: &dyn Fn(LeafId) -> bool) -> (Graph, Vec<Id>) {
-    let live = g.live(outputs);
-    let uses = g.uses(outputs, &live);
+    factored_live(g, outputs, &g.live(outputs), is_factor)
+}
+
+/// As [`factored`], with the nodes `outputs` need already marked in `live`.
+pub fn factored_live(g: &Graph, outputs: &[Id], live: &[bool], is_factor: &dyn Fn(LeafId) -> bool) -> (Graph, Vec<Id>) {
+    let uses = g.uses(outputs, live);
     let n = g.nodes().len();
     // The one user of each node used once.
     let mut user = vec![None; n];
@@ -66,15 +69,21 @@ pub fn factored(g: &Graph, outputs: &[Id], is_factor: &dyn Fn(LeafId) -> bool) -
         is_factor,
         uses: &uses,
         absorbed: &absorbed,
-        new: Graph::new(),
+        new: Graph::with_capacity(live.iter().filter(|l| **l).count()),
         map: vec![None; n],
+        terms: Vec::new(),
+        factors: Vec::new(),
     };
+    let mut section = None;
     for i in 0..n {
         if !live[i] || absorbed[i] {
             continue;
         }
         let id = Id(i as u32);
-        f.new.begin_section(g.section(id));
+        if section.is_none_or(|s| !g.same_section(s, id)) {
+            f.new.begin_section(g.section(id));
+            section = Some(id);
+        }
         let rebuilt = f.rebuild(id);
         f.map[i] = Some(rebuilt);
     }
@@ -92,6 +101,9 @@ struct Factoring<'a> {
     absorbed: &'a [bool],
     new: Graph,
     map: Vec<Option<Id>>,
+    /// Scratch for one sum's terms and their factors.
+    terms: Vec<(bool, Id)>,
+    factors: Vec<Option<(Factor, Id)>>,
 }
 
 impl Factoring<'_> {
@@ -185,27 +197,37 @@ impl Factoring<'_> {
 
     /// Rebuilds a flattened sum with its groups factored.
     fn sum(&mut self, id: Id) -> Id {
-        let mut terms = Vec::new();
+        let mut terms = std::mem::take(&mut self.terms);
+        terms.clear();
         self.terms(id, true, &mut terms);
-        let factors: Vec<Option<(Factor, Id)>> = terms.iter().map(|&(_, t)| self.factor_of(t)).collect();
-        // The terms of each factor, in the terms' order.
-        let mut groups: HashMap<Factor, Vec<usize>> = HashMap::new();
-        for (k, f) in factors.iter().enumerate() {
-            if let Some((factor, _)) = f {
-                groups.entry(*factor).or_default().push(k);
-            }
-        }
-        let mut parts: Vec<Option<(bool, Id)>> = vec![None; terms.len()];
+        let mut factors = std::mem::take(&mut self.factors);
+        factors.clear();
+        factors.extend(terms.iter().map(|&(_, t)| self.factor_of(t)));
+        // Each term's group: the first term with the same factor (a sum has few
+        // terms), and how many terms share it.
+        let group = |k: usize| {
+            let f = factors[k].map(|(f, _)| f);
+            f.map(|f| {
+                (0..=k)
+                    .find(|&j| factors[j].is_some_and(|(g, _)| g == f))
+                    .expect("k itself")
+            })
+        };
+        let mut acc: Option<Id> = None;
         for (k, &(positive, t)) in terms.iter().enumerate() {
-            match factors[k] {
-                Some((factor, rest)) if groups[&factor].len() > 1 => {
-                    let members = &groups[&factor];
-                    if members[0] != k {
+            let first = group(k);
+            let members = first.map_or(0, |g| (g..terms.len()).filter(|&j| group(j) == Some(g)).count());
+            let part = match factors[k] {
+                Some((factor, rest)) if members > 1 => {
+                    if first != Some(k) {
                         continue; // folded into the group's first term
                     }
                     // sum of the cofactors, signed relative to the first
                     let mut inner = self.mapped(rest);
-                    for &m in &members[1..] {
+                    for m in k + 1..terms.len() {
+                        if group(m) != Some(k) {
+                            continue;
+                        }
                         let p = terms[m].0;
                         let (_, r) = factors[m].expect("a member has the factor");
                         let r = self.mapped(r);
@@ -219,20 +241,19 @@ impl Factoring<'_> {
                         Factor::Constant(bits) => self.new.constant(f64::from_bits(bits)),
                         Factor::Leaf(leaf) => self.mapped(leaf),
                     };
-                    parts[k] = Some((positive, self.new.mul(inner, factor)));
+                    self.new.mul(inner, factor)
                 }
-                _ => parts[k] = Some((positive, self.mapped(t))),
-            }
-        }
-        let mut acc: Option<Id> = None;
-        for (positive, t) in parts.into_iter().flatten() {
+                _ => self.mapped(t),
+            };
             acc = Some(match acc {
-                None if positive => t,
-                None => self.new.neg(t),
-                Some(a) if positive => self.new.add(a, t),
-                Some(a) => self.new.sub(a, t),
+                None if positive => part,
+                None => self.new.neg(part),
+                Some(a) if positive => self.new.add(a, part),
+                Some(a) => self.new.sub(a, part),
             });
         }
+        self.terms = terms;
+        self.factors = factors;
         acc.expect("a sum has terms")
     }
 }

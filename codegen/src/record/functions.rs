@@ -9,7 +9,7 @@ use crate::recursions::kinematics::{Kinematics, kinematics, kinematics_in_frame}
 use crate::recursions::mass_matrix::{composite_mass_matrix, crba, crba_about_origins};
 use crate::recursions::{Mat3, Model, Pose, Vec3, Wrench, luh, unified};
 use crate::scalar::{Scalar, Section};
-use crate::symbolic::{Expr, Id};
+use crate::symbolic::{Expr, Graph, Id, mark, truncate, with_graph};
 
 /// The symbolic inputs of a recording.
 struct Inputs {
@@ -44,38 +44,6 @@ struct Context<'a> {
     base: &'a [OriginInertia<f64>],
 }
 
-/// Records one variant of `target` (inside an active recording).
-pub(super) fn record(
-    robot: &FramedRobot,
-    mode: Mode,
-    target: Target,
-    variant: &Variant,
-    base: &[OriginInertia<f64>],
-    leaves: &mut Leaves,
-) -> Outputs {
-    let model = super::symbolic_model(robot, mode, leaves);
-    let x = Inputs::new(model.dof(), leaves);
-    let c = Context { model, x, base };
-    let with_wrench = target != Target::InverseDynamicsWithoutWrench;
-    match (*variant, target) {
-        (Variant::Pose { halves_at }, _) => Outputs::one(Value::pose(&c.pose(halves_at))),
-        (Variant::Rates { rate, frame }, _) => c.rates(rate, frame),
-        (Variant::InverseDynamics(id), _) => {
-            let tau = c.inverse_dynamics(id, with_wrench.then_some(&c.x.wrench));
-            Outputs::one(Value::joints("tau", &tau))
-        }
-        (Variant::MassMatrix(m), _) => {
-            let kin = kinematics(&c.model, &c.x.q);
-            let jac = Jacobian::from_kinematics(&c.model, &kin);
-            Outputs::one(Value::joint_matrix("mass", &c.mass(m, &kin, &jac)))
-        }
-        (Variant::Unified { id, mass, rates_frame }, Target::Function(Function::Unified)) => {
-            c.unified(id, mass, rates_frame)
-        }
-        (Variant::Unified { .. }, _) => unreachable!("unified variants belong to the unified function"),
-    }
-}
-
 /// Luh's inverse dynamics without a tip wrench in one form (inside an active recording).
 pub(super) fn luh_without_wrench(robot: &FramedRobot, mode: Mode, form: luh::Form, leaves: &mut Leaves) -> Vec<Id> {
     let model = super::symbolic_model(robot, mode, leaves);
@@ -84,6 +52,43 @@ pub(super) fn luh_without_wrench(robot: &FramedRobot, mode: Mode, form: luh::For
         .iter()
         .map(|t| t.id())
         .collect()
+}
+
+/// Several variants of `target` recorded in one session, sharing the work
+/// their recordings have in common: a fresh recording of each variant would
+/// repeat the same prefix (the model, the inputs, for the unified function the
+/// kinematics, Jacobian and rates, then per link frame the rates there, then
+/// per algorithm the torques); here each prefix is recorded once and the
+/// graph truncated back to it ([`mark`]) for the next continuation, which
+/// gives every variant exactly the graph its own recording would give.
+/// `finish` sees each variant's graph and outputs (its index in `variants`)
+/// before the graph is truncated again; the leaves are the same for all.
+pub(super) fn branches(
+    robot: &FramedRobot,
+    mode: Mode,
+    target: Target,
+    variants: &[Variant],
+    base: &[OriginInertia<f64>],
+    finish: &mut dyn FnMut(usize, &Graph, &Leaves, Outputs),
+) {
+    let mut leaves = Leaves::default();
+    crate::symbolic::record(|| {
+        let model = super::symbolic_model(robot, mode, &mut leaves);
+        let x = Inputs::new(model.dof(), &mut leaves);
+        let c = Context { model, x, base };
+        let mut done = |k: usize, outputs: Outputs| with_graph(|g| finish(k, g, &leaves, outputs));
+        match target {
+            Target::Function(Function::Unified) => c.unified_branches(variants, &mut done),
+            _ => {
+                let start = mark();
+                for (k, v) in variants.iter().enumerate() {
+                    truncate(start);
+                    let outputs = c.variant(target, v);
+                    done(k, outputs);
+                }
+            }
+        }
+    });
 }
 
 /// Numeric inertial parameters as literals.
@@ -107,7 +112,81 @@ fn jacobian_to_world(r: &Mat3<Expr>, jac: &Jacobian<Expr>) -> Jacobian<Expr> {
     }
 }
 
+/// The kinematic terms every unified variant starts from.
+struct Shared {
+    kin: Kinematics<Expr>,
+    jac: Jacobian<Expr>,
+    rates: Rates<Expr>,
+}
+
+/// J, J qdot and Jdot qdot in world coordinates.
+type WorldRates = (Jacobian<Expr>, [Expr; 6], [Expr; 6]);
+
 impl Context<'_> {
+    /// One variant of `target` (after the model and inputs).
+    fn variant(&self, target: Target, variant: &Variant) -> Outputs {
+        let with_wrench = target != Target::InverseDynamicsWithoutWrench;
+        match (*variant, target) {
+            (Variant::Pose { halves_at }, _) => Outputs::one(Value::pose(&self.pose(halves_at))),
+            (Variant::Rates { rate, frame }, _) => self.rates(rate, frame),
+            (Variant::InverseDynamics(id), _) => {
+                let tau = self.inverse_dynamics(id, with_wrench.then_some(&self.x.wrench));
+                Outputs::one(Value::joints("tau", &tau))
+            }
+            (Variant::MassMatrix(m), _) => {
+                let kin = kinematics(&self.model, &self.x.q);
+                let jac = Jacobian::from_kinematics(&self.model, &kin);
+                Outputs::one(Value::joint_matrix("mass", &self.mass(m, &kin, &jac)))
+            }
+            (Variant::Unified { id, mass, rates_frame }, Target::Function(Function::Unified)) => {
+                let shared = self.shared();
+                let world = self.world_rates(&shared, rates_frame);
+                let tau = self.unified_torques(&shared, id);
+                self.unified_outputs(&shared, world, &tau, mass)
+            }
+            (Variant::Unified { .. }, _) => unreachable!("unified variants belong to the unified function"),
+        }
+    }
+
+    /// The unified variants, each prefix recorded once (see [`branches`]).
+    fn unified_branches(&self, variants: &[Variant], done: &mut dyn FnMut(usize, Outputs)) {
+        let key = |v: &Variant| match *v {
+            Variant::Unified { id, mass, rates_frame } => (rates_frame, id, mass),
+            _ => unreachable!("unified variants only"),
+        };
+        let shared = self.shared();
+        let after_shared = mark();
+        let mut recorded = vec![false; variants.len()];
+        for k in 0..variants.len() {
+            if recorded[k] {
+                continue;
+            }
+            let (frame, _, _) = key(&variants[k]);
+            truncate(after_shared);
+            let world = self.world_rates(&shared, frame);
+            let after_world = mark();
+            for i in k..variants.len() {
+                let (frame_i, id, _) = key(&variants[i]);
+                if recorded[i] || frame_i != frame {
+                    continue;
+                }
+                truncate(after_world);
+                let tau = self.unified_torques(&shared, id);
+                let after_tau = mark();
+                for j in i..variants.len() {
+                    let (frame_j, id_j, mass) = key(&variants[j]);
+                    if recorded[j] || frame_j != frame || id_j != id {
+                        continue;
+                    }
+                    truncate(after_tau);
+                    let outputs = self.unified_outputs(&shared, world.clone(), &tau, mass);
+                    done(j, outputs);
+                    recorded[j] = true;
+                }
+            }
+        }
+    }
+
     /// The tool pose, in one pass or in two halves meeting at link frame `j`:
     /// world <- frame j (forward from the world), frame j <- tool (forward from frame j).
     fn pose(&self, halves_at: Option<usize>) -> Pose<Expr> {
@@ -201,14 +280,20 @@ impl Context<'_> {
         }
     }
 
-    fn unified(&self, id: IdAlgorithm, mass: MassAlgorithm, rates_frame: Option<usize>) -> Outputs {
+    /// The unified function's first part: kinematics, Jacobian and rates in the world.
+    fn shared(&self) -> Shared {
+        let kin = kinematics(&self.model, &self.x.q);
+        let jac = Jacobian::from_kinematics(&self.model, &kin);
+        let rates = Rates::new(&jac, &self.x.qd);
+        Shared { kin, jac, rates }
+    }
+
+    /// J, J qdot and Jdot qdot as the unified function returns them: from the
+    /// world rates, or computed in link frame `j` and rotated into the world.
+    fn world_rates(&self, s: &Shared, rates_frame: Option<usize>) -> WorldRates {
         let (model, x) = (&self.model, &self.x);
-        let kin = kinematics(model, &x.q);
-        let jac = Jacobian::from_kinematics(model, &kin);
-        let rates = Rates::new(&jac, &x.qd);
-        // J, J qdot and Jdot qdot may come from another link frame, rotated into the world.
-        let (out_jac, out_vel, out_jdq) = match rates_frame {
-            None => (jac.clone(), rates.tip_velocity(), rates.jdot_qdot()),
+        match rates_frame {
+            None => (s.jac.clone(), s.rates.tip_velocity(), s.rates.jdot_qdot()),
             Some(j) => {
                 let (kin_j, r) = kinematics_in_frame(model, &x.q, j);
                 let jac_j = Jacobian::from_kinematics(model, &kin_j);
@@ -221,10 +306,16 @@ impl Context<'_> {
                     to_world(&r, rates_j.jdot_qdot()),
                 )
             }
-        };
+        }
+    }
+
+    /// The unified function's torques, reusing the kinematic terms.
+    fn unified_torques(&self, s: &Shared, id: IdAlgorithm) -> Vec<Expr> {
+        let (model, x) = (&self.model, &self.x);
+        let (kin, jac, rates) = (&s.kin, &s.jac, &s.rates);
         let tool_rotation = &kin.tool.rotation;
-        let tau = match id {
-            IdAlgorithm::Unified => unified::torques(model, &kin, &jac, &rates, &x.qd, &x.qdd, Some(&x.wrench)),
+        match id {
+            IdAlgorithm::Unified => unified::torques(model, kin, jac, rates, &x.qd, &x.qdd, Some(&x.wrench)),
             IdAlgorithm::Luh(form) => luh::inverse_dynamics_with_tool_rotation(
                 model,
                 None,
@@ -245,15 +336,20 @@ impl Context<'_> {
                 tool_rotation,
                 form,
             ),
-        };
-        let mm = self.mass(mass, &kin, &jac);
+        }
+    }
+
+    /// The unified function's M(q) and its outputs.
+    fn unified_outputs(&self, s: &Shared, world: WorldRates, tau: &[Expr], mass: MassAlgorithm) -> Outputs {
+        let (out_jac, out_vel, out_jdq) = world;
+        let mm = self.mass(mass, &s.kin, &s.jac);
         Outputs {
             fields: vec![
-                ("pose", Value::pose(&kin.tool)),
+                ("pose", Value::pose(&s.kin.tool)),
                 ("jacobian", Value::jacobian(&out_jac)),
                 ("velocity", Value::six("velocity", out_vel)),
                 ("jdot_qdot", Value::six("jdot_qdot", out_jdq)),
-                ("tau", Value::joints("tau", &tau)),
+                ("tau", Value::joints("tau", tau)),
                 ("mass_matrix", Value::joint_matrix("mass", &mm)),
             ],
         }

@@ -14,7 +14,7 @@ mod variants;
 
 use crate::count::OpCounts;
 use crate::frames::FramedRobot;
-use crate::passes::factor::factored;
+use crate::passes::factor::factored_live;
 use crate::recursions::base_parameters::{OriginInertia, regrouped};
 use crate::recursions::{Inertials, Model, Quantity, luh};
 use crate::symbolic::{Expr, Graph};
@@ -263,41 +263,59 @@ pub(crate) fn regrouped_parameters(robot: &FramedRobot, mode: Mode) -> Option<Ve
 
 /// The graph with its sums factored ([`crate::passes::factor`]) if that makes
 /// the whole graph cheaper, else as recorded; with the counts of the one kept.
-fn factor_if_cheaper(graph: Graph, leaves: Leaves, outputs: Outputs) -> Recording {
+/// `keep` sees the kept counts first and says whether the recording is wanted
+/// (the recorded graph is copied only then).
+fn factor_if_cheaper(
+    graph: &Graph,
+    leaves: &Leaves,
+    outputs: Outputs,
+    keep: impl FnOnce(OpCounts) -> bool,
+) -> Option<Recording> {
     let ids = outputs.ids();
-    let (factored, new_ids) = factored(&graph, &ids, &|leaf| leaves.is_param(leaf));
-    let (recorded, counts) = (OpCounts::of(&graph, &ids), OpCounts::of(&factored, &new_ids));
+    let live = graph.live(&ids);
+    let recorded = OpCounts::of_mask(graph, &live);
+    let (factored, new_ids) = factored_live(graph, &ids, &live, &|leaf| leaves.is_param(leaf));
+    let counts = OpCounts::of(&factored, &new_ids);
     if counts.cost_key() < recorded.cost_key() {
-        let mut next = new_ids.into_iter();
-        let outputs = outputs.map_ids(|_| next.next().expect("one new id per output"));
-        Recording {
-            graph: factored,
-            leaves,
-            outputs,
-            counts,
-        }
+        keep(counts).then(|| {
+            let mut next = new_ids.into_iter();
+            Recording {
+                graph: factored,
+                leaves: leaves.clone(),
+                outputs: outputs.map_ids(|_| next.next().expect("one new id per output")),
+                counts,
+            }
+        })
     } else {
-        Recording {
-            graph,
-            leaves,
+        keep(recorded).then(|| Recording {
+            graph: graph.clone(),
+            leaves: leaves.clone(),
             outputs,
             counts: recorded,
-        }
+        })
     }
 }
 
-/// Records `target` in one variant.
-fn record_variant(
+/// Records `target` in each of `variants` (sharing their common prefixes,
+/// [`functions::branches`]), each factored if that is cheaper, and keeps in
+/// `best` the cheapest (ties: the first), unless `best` is already cheaper.
+fn keep_cheapest(
     robot: &FramedRobot,
     mode: Mode,
     target: Target,
-    variant: &Variant,
+    variants: &[Variant],
     base: &[OriginInertia<f64>],
-) -> Recording {
-    let mut leaves = Leaves::default();
-    let (outputs, graph) =
-        crate::symbolic::record(|| functions::record(robot, mode, target, variant, base, &mut leaves));
-    factor_if_cheaper(graph, leaves, outputs)
+    best: &mut Option<(Variant, Recording)>,
+) {
+    functions::branches(robot, mode, target, variants, base, &mut |k, graph, leaves, outputs| {
+        let better = |counts: OpCounts| {
+            best.as_ref()
+                .is_none_or(|(_, b)| counts.cost_key() < b.counts.cost_key())
+        };
+        if let Some(recording) = factor_if_cheaper(graph, leaves, outputs, better) {
+            *best = Some((variants[k], recording));
+        }
+    });
 }
 
 /// The counts of Luh's inverse dynamics without a tip wrench in `robot`'s frames
@@ -373,26 +391,19 @@ pub(crate) fn record_target(
     let candidates = variants(robot, target, base.is_some());
     let base = base.unwrap_or_default();
     let mut best: Option<(Variant, Recording)> = None;
-    let consider = |variant: Variant, best: &mut Option<(Variant, Recording)>| {
-        let recording = record_variant(robot, mode, target, &variant, base);
-        if best
-            .as_ref()
-            .is_none_or(|(_, b)| recording.counts.cost_key() < b.counts.cost_key())
-        {
-            *best = Some((variant, recording));
-        }
-    };
-    for v in candidates {
-        consider(v, &mut best);
-    }
+    keep_cheapest(robot, mode, target, &candidates, base, &mut best);
     // For the unified function, the kinematic rates of the best combination
     // are also tried in every link frame (a second stage, not every combination).
     if let Some((Variant::Unified { id, mass, .. }, _)) = &best {
         let (id, mass) = (*id, *mass);
-        for j in 0..=robot.dof() {
-            let rates_frame = Some(j);
-            consider(Variant::Unified { id, mass, rates_frame }, &mut best);
-        }
+        let in_frames: Vec<Variant> = (0..=robot.dof())
+            .map(|j| Variant::Unified {
+                id,
+                mass,
+                rates_frame: Some(j),
+            })
+            .collect();
+        keep_cheapest(robot, mode, target, &in_frames, base, &mut best);
     }
     best.expect("at least one variant")
 }

@@ -15,11 +15,17 @@
 use std::collections::HashMap;
 use std::hash::BuildHasherDefault;
 
-use super::node::{Id, LeafId, Node, NodeHasher};
+use super::node::{Id, LeafId, Memo, Node, NodeHasher};
 use crate::scalar::Section;
 use crate::spatial::exact_sin_cos;
 
-type Memo = HashMap<Node, Id, BuildHasherDefault<NodeHasher>>;
+/// How far a graph had grown: [`Graph::truncate`] goes back there.
+#[derive(Clone, Copy, Debug)]
+pub struct Mark {
+    nodes: usize,
+    sections: usize,
+    current: u32,
+}
 
 /// An append-only arena of nodes with a memo table.
 #[derive(Clone, Debug, Default)]
@@ -33,14 +39,24 @@ pub struct Graph {
     sections: Vec<Option<Section>>,
     section_index: HashMap<Section, u32, BuildHasherDefault<NodeHasher>>,
     current: u32,
+    /// The nodes of the constants 0 and 1, once made (checked on use: after a
+    /// truncation the id may be gone or name another node).
+    units: [Option<Id>; 2],
 }
 
 impl Graph {
     /// An empty graph.
     pub fn new() -> Graph {
+        Graph::with_capacity(1 << 12)
+    }
+
+    /// An empty graph with room for about `n` nodes.
+    pub fn with_capacity(n: usize) -> Graph {
         Graph {
+            nodes: Vec::with_capacity(n),
+            section_of: Vec::with_capacity(n),
             sections: vec![None],
-            memo: Memo::with_capacity_and_hasher(1 << 12, BuildHasherDefault::default()),
+            memo: Memo::with_capacity(n),
             ..Graph::default()
         }
     }
@@ -53,6 +69,29 @@ impl Graph {
     /// All nodes, in id (topological) order.
     pub fn nodes(&self) -> &[Node] {
         &self.nodes
+    }
+
+    /// The graph's present extent, to [`truncate`](Graph::truncate) back to.
+    pub fn mark(&self) -> Mark {
+        Mark {
+            nodes: self.nodes.len(),
+            sections: self.sections.len(),
+            current: self.current,
+        }
+    }
+
+    /// Forgets every node and section created since `mark`: the graph is then
+    /// exactly what it was there (a graph is append-only, so this is the only
+    /// way back), and what is recorded next gets the ids a fresh recording
+    /// of the same operations would give.
+    pub fn truncate(&mut self, mark: Mark) {
+        self.memo.remove_newest(mark.nodes, &self.nodes[mark.nodes..]);
+        self.nodes.truncate(mark.nodes);
+        self.section_of.truncate(mark.nodes);
+        for s in self.sections.drain(mark.sections..).flatten() {
+            self.section_index.remove(&s);
+        }
+        self.current = mark.current;
     }
 
     /// The section a node was created in (`None` before any section).
@@ -68,6 +107,9 @@ impl Graph {
     /// Starts a section: nodes created from now on are labelled with it
     /// (`None`: with no section).
     pub fn begin_section(&mut self, section: Option<Section>) {
+        if self.sections[self.current as usize] == section {
+            return;
+        }
         self.current = match section {
             None => 0,
             Some(s) => match self.section_index.get(&s) {
@@ -83,15 +125,17 @@ impl Graph {
     }
 
     fn intern(&mut self, node: Node) -> Id {
-        if let Some(&id) = self.memo.get(&node) {
-            return id;
+        let (id, new) = self.memo.intern(&self.nodes, node);
+        if new {
+            self.push(node);
         }
+        id
+    }
+
+    fn push(&mut self, node: Node) {
         debug_assert!(node.children().all(|c| c.index() < self.nodes.len()));
-        let id = Id(u32::try_from(self.nodes.len()).expect("more than 2^32 nodes"));
         self.nodes.push(node);
         self.section_of.push(self.current);
-        self.memo.insert(node, id);
-        id
     }
 
     /// The value of a constant node (`Const c` or `Neg(Const c)`).
@@ -177,6 +221,23 @@ impl Graph {
     /// A constant. Non-finite values are refused (the model never has them).
     pub fn constant(&mut self, v: f64) -> Id {
         assert!(v.is_finite(), "non-finite constant {v}");
+        // 0 and 1 are most of the constants the recursions make: their ids are kept.
+        let cached = if v == 0.0 {
+            Some(0)
+        } else if v == 1.0 {
+            Some(1)
+        } else {
+            None
+        };
+        if let Some(k) = cached {
+            let node = Node::Const(v.abs().to_bits());
+            if let Some(id) = self.units[k].filter(|id| self.nodes.get(id.index()) == Some(&node)) {
+                return id;
+            }
+            let id = self.intern(node);
+            self.units[k] = Some(id);
+            return id;
+        }
         if v < 0.0 {
             // a negative constant is -(|v|), so constants are never negative
             let c = self.intern(Node::Const((-v).to_bits()));

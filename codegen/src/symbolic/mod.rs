@@ -18,7 +18,7 @@ mod tests;
 use std::cell::{Cell, RefCell};
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
-pub use graph::Graph;
+pub use graph::{Graph, Mark};
 pub use node::{Id, LeafId, Node};
 
 use crate::scalar::{Scalar, Section};
@@ -104,6 +104,31 @@ pub fn record<R>(f: impl FnOnce() -> R) -> (R, Graph) {
     let graph = RECORDING.with(|r| r.borrow_mut().last_mut().map(|(_, g)| std::mem::take(g)));
     drop(guard);
     (result, graph.expect("recording present"))
+}
+
+/// The extent of the graph being recorded. With [`truncate`], one prefix of
+/// a recording can be continued in several ways without recording the prefix
+/// again: each continuation gives exactly the graph a fresh recording of the
+/// prefix and that continuation would (same nodes, same ids), and the prefix's
+/// `Expr`s stay valid in every continuation.
+///
+/// Panics outside [`record`].
+pub fn mark() -> Mark {
+    Expr::with(|g, _| g.mark())
+}
+
+/// Takes the graph being recorded back to `mark` ([`Graph::truncate`]).
+///
+/// Panics outside [`record`].
+pub fn truncate(mark: Mark) {
+    Expr::with(|g, _| g.truncate(mark));
+}
+
+/// Runs `f` on the graph being recorded (to count or copy it).
+///
+/// Panics outside [`record`].
+pub fn with_graph<R>(f: impl FnOnce(&Graph) -> R) -> R {
+    Expr::with(|g, _| f(g))
 }
 
 impl Add for Expr {
