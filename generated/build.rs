@@ -29,7 +29,6 @@ fn main() -> Result<(), symdyn::Error> {
             .params(mode)
             .frames(frames)
             .out_dir(out.join(name))
-            .include_file("robots.rs")
             .print_warnings(false) // the published PUMA 560 and Stanford inertias warn, as they should
             .compile(&files)?;
         lib.push_str(&format!(

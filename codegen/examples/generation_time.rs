@@ -43,11 +43,11 @@ fn main() {
         let mut bytes = 0;
         for _ in 0..runs {
             let start = Instant::now();
-            let files = symdyn::Builder::new()
+            let generated = symdyn::Builder::new()
                 .generate(&[source])
                 .unwrap_or_else(|e| panic!("{e}"));
             times.push(start.elapsed().as_secs_f64() * 1e3);
-            bytes = files[0].contents.len();
+            bytes = generated.contents.len();
         }
         times.sort_by(f64::total_cmp);
         println!(

@@ -5,8 +5,7 @@
 //! fn main() -> Result<(), symdyn::Error> {
 //!     symdyn::Builder::new()
 //!         .params(symdyn::ParamMode::Runtime)
-//!         .include_file("robots.rs")
-//!         .compile(&["robots/puma560.yaml"])
+//!         .compile(&["robots/puma560.yaml", "robots/stanford.yaml"])
 //! }
 //! ```
 //!
@@ -23,29 +22,32 @@ use crate::model::Robot;
 use crate::pipeline::{self, Source};
 use crate::record::ParamMode;
 
-/// One generated file.
+/// The generated file.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct GeneratedFile {
-    /// The file name, `<robot>.rs`.
+    /// The file name ([`Builder::file_name`]).
     pub name: String,
-    /// The module it defines, `<robot>`.
-    pub module: String,
-    /// The contents: an `@generated` line, then `pub mod <robot> { ... }`.
+    /// The modules it defines, one per robot, in the order given.
+    pub modules: Vec<String>,
+    /// The contents: an `@generated` line, then the modules (with the items
+    /// they share in a `common` module beside them, or inside the one module).
     pub contents: String,
 }
 
 /// Generates Rust modules from robot descriptions, for build scripts.
 ///
 /// Options return `&mut Self` so they chain; [`compile`](Builder::compile)
-/// reads the files, generates, and writes `OUT_DIR/<robot>.rs` (only when the
-/// bytes changed); [`generate`](Builder::generate) is the same without the
-/// file system.
+/// reads the files, generates, and writes one file, `OUT_DIR/robots.rs` by
+/// default, holding a module per robot (only when the bytes changed; through
+/// a temporary file and a rename, so a build interrupted midway never leaves
+/// half a file); [`generate`](Builder::generate) is the same without the file
+/// system. Robots generated together share their types (`Pose`, `OpCounts`).
 #[derive(Clone, Debug)]
 pub struct Builder {
     params: ParamMode,
     frames: FrameChoice,
     out_dir: Option<PathBuf>,
-    include_file: Option<PathBuf>,
+    file_name: String,
     rerun_if_changed: bool,
     print_warnings: bool,
 }
@@ -57,14 +59,14 @@ impl Default for Builder {
 }
 
 impl Builder {
-    /// Folded parameters, optimal frames, output to `OUT_DIR`, no include file,
+    /// Folded parameters, optimal frames, output to `OUT_DIR/robots.rs`,
     /// `cargo:rerun-if-changed` printed for every file read.
     pub fn new() -> Builder {
         Builder {
             params: ParamMode::Folded,
             frames: FrameChoice::Optimal,
             out_dir: None,
-            include_file: None,
+            file_name: "robots.rs".to_string(),
             rerun_if_changed: true,
             print_warnings: true,
         }
@@ -77,7 +79,7 @@ impl Builder {
     ///     .params(symdyn::ParamMode::Runtime)
     ///     .generate(&[symdyn::Source { file: "arm.yaml", text: symdyn::EXAMPLE_YAML }])
     ///     .unwrap();
-    /// assert!(files[0].contents.contains("pub struct Params"));
+    /// assert!(files.contents.contains("pub struct Params"));
     /// ```
     pub fn params(&mut self, mode: ParamMode) -> &mut Self {
         self.params = mode;
@@ -94,7 +96,7 @@ impl Builder {
     ///     .frames(FrameChoice::Dh)
     ///     .generate(&[symdyn::Source { file: "arm.yaml", text: symdyn::EXAMPLE_YAML }])
     ///     .unwrap();
-    /// assert!(files[0].contents.contains("link frames: dh"));
+    /// assert!(files.contents.contains("link frames: dh"));
     /// ```
     pub fn frames(&mut self, choice: FrameChoice) -> &mut Self {
         self.frames = choice;
@@ -110,32 +112,33 @@ impl Builder {
     /// let yaml = dir.join("arm.yaml");
     /// std::fs::write(&yaml, symdyn::EXAMPLE_YAML).unwrap();
     /// symdyn::Builder::new().out_dir(&dir).emit_rerun_if_changed(false).compile(&[&yaml]).unwrap();
-    /// assert!(dir.join("arm.rs").exists());
+    /// assert!(dir.join("robots.rs").exists());
     /// ```
     pub fn out_dir(&mut self, dir: impl Into<PathBuf>) -> &mut Self {
         self.out_dir = Some(dir.into());
         self
     }
 
-    /// Also write a file of this name in the output directory that includes
-    /// every generated module, so `lib.rs` needs one `include!`.
+    /// The name of the file [`compile`](Builder::compile) writes in the
+    /// output directory (default `robots.rs`); `lib.rs` includes it with
+    /// `include!(concat!(env!("OUT_DIR"), "/robots.rs"));`.
     ///
     /// ```
-    /// let dir = std::env::temp_dir().join(format!("symdyn-doc-include-{}", std::process::id()));
+    /// let dir = std::env::temp_dir().join(format!("symdyn-doc-file-name-{}", std::process::id()));
     /// std::fs::create_dir_all(&dir).unwrap();
     /// let yaml = dir.join("arm.yaml");
     /// std::fs::write(&yaml, symdyn::EXAMPLE_YAML).unwrap();
     /// symdyn::Builder::new()
     ///     .out_dir(&dir)
-    ///     .include_file("robots.rs")
+    ///     .file_name("arms.rs")
     ///     .emit_rerun_if_changed(false)
     ///     .compile(&[&yaml])
     ///     .unwrap();
-    /// let include = std::fs::read_to_string(dir.join("robots.rs")).unwrap();
-    /// assert!(include.contains("include!(\"arm.rs\");"));
+    /// let text = std::fs::read_to_string(dir.join("arms.rs")).unwrap();
+    /// assert!(text.contains("pub mod arm {"));
     /// ```
-    pub fn include_file(&mut self, name: impl Into<PathBuf>) -> &mut Self {
-        self.include_file = Some(name.into());
+    pub fn file_name(&mut self, name: impl Into<String>) -> &mut Self {
+        self.file_name = name.into();
         self
     }
 
@@ -165,38 +168,26 @@ impl Builder {
         self
     }
 
-    /// Generates one file per robot, without touching the file system.
+    /// Generates the file for `sources`, without touching the file system.
     ///
     /// ```
-    /// let files = symdyn::Builder::new()
+    /// let file = symdyn::Builder::new()
     ///     .generate(&[symdyn::Source { file: "arm.yaml", text: symdyn::EXAMPLE_YAML }])
     ///     .unwrap();
-    /// assert_eq!(files[0].name, "arm.rs");
-    /// assert!(files[0].contents.starts_with("// @generated"));
+    /// assert_eq!((file.name.as_str(), file.modules.as_slice()), ("robots.rs", &["arm".to_string()][..]));
+    /// assert!(file.contents.starts_with("// @generated"));
     /// ```
-    pub fn generate(&self, sources: &[Source]) -> Result<Vec<GeneratedFile>, Error> {
-        let modules = pipeline::generate(sources, self.params, self.frames)?;
-        Ok(modules
-            .into_iter()
-            .map(|(robot, module)| GeneratedFile {
-                name: format!("{}.rs", robot.name),
-                module: robot.name,
-                contents: pipeline::file_text(&[module]),
-            })
-            .collect())
+    pub fn generate(&self, sources: &[Source]) -> Result<GeneratedFile, Error> {
+        let (robots, contents) = pipeline::generate(sources, self.params, self.frames)?;
+        Ok(GeneratedFile {
+            name: self.file_name.clone(),
+            modules: robots.into_iter().map(|r| r.name).collect(),
+            contents,
+        })
     }
 
-    /// The include file's contents for `files`.
-    pub fn include_contents(files: &[GeneratedFile]) -> String {
-        let mut s = format!("// @generated by symdyn {}. Do not edit.\n", env!("CARGO_PKG_VERSION"));
-        for f in files {
-            s.push_str(&format!("include!(\"{}\");\n", f.name));
-        }
-        s
-    }
-
-    /// Reads the robot descriptions, generates, and writes `<out_dir>/<robot>.rs`
-    /// (and the include file), each only if its bytes changed.
+    /// Reads the robot descriptions, generates, and writes `<out_dir>/<file name>`
+    /// if its bytes changed.
     ///
     /// On an invalid description nothing is written; every problem is printed
     /// as a `cargo::error=` line (file, line, column, field, what is accepted)
@@ -232,7 +223,7 @@ impl Builder {
             texts.push((p.display().to_string(), text));
         }
         let sources: Vec<Source> = texts.iter().map(|(file, text)| Source { file, text }).collect();
-        let files = self.generate(&sources)?;
+        let file = self.generate(&sources)?;
         if in_build_script && self.print_warnings {
             for (file, text) in &texts {
                 if let Ok(robot) = Robot::from_yaml_str(text, file) {
@@ -247,24 +238,34 @@ impl Builder {
             action: "create the output directory",
             error,
         })?;
-        for f in &files {
-            write_if_changed(&out_dir.join(&f.name), &f.contents)?;
-        }
-        if let Some(name) = &self.include_file {
-            write_if_changed(&out_dir.join(name), &Builder::include_contents(&files))?;
-        }
-        Ok(())
+        write_if_changed(&out_dir.join(&file.name), &file.contents)
     }
 }
 
+/// Writes `contents` to `path` unless it holds them already: into a temporary
+/// file beside it, then renamed over it, so that `path` always holds either
+/// its old bytes or all the new ones.
 fn write_if_changed(path: &Path, contents: &str) -> Result<(), Error> {
     if std::fs::read(path).is_ok_and(|old| old == contents.as_bytes()) {
         return Ok(());
     }
-    std::fs::write(path, contents).map_err(|error| Error::Io {
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let temporary = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
+    let io = |action, error| Error::Io {
         path: path.to_path_buf(),
-        action: "write the generated file",
+        action,
         error,
+    };
+    std::fs::write(&temporary, contents).map_err(|e| {
+        let _ = std::fs::remove_file(&temporary);
+        io("write the generated file", e)
+    })?;
+    std::fs::rename(&temporary, path).map_err(|e| {
+        let _ = std::fs::remove_file(&temporary);
+        io("replace the generated file", e)
     })
 }
 

@@ -11,7 +11,7 @@ use crate::error::Error;
 use crate::frames::FramedRobot;
 use crate::frames::enumerate::FrameChoice;
 use crate::model::Robot;
-use crate::pipeline;
+use crate::pipeline::{self, Source};
 use crate::record::{Mode, ParamMode};
 use crate::recursions::Model;
 
@@ -146,9 +146,16 @@ pub fn execute(command: &Command) -> Result<(), Error> {
         }
         Command::Emit { robot, params, frames } => {
             let file = robot.display().to_string();
-            let robot = load(robot)?;
-            let module = pipeline::module(&robot, *frames, Mode::from(ParamMode::from(*params)), &file);
-            pipeline::file_text(&[module])
+            let text = read(robot, "read the robot description")?;
+            let source = Source {
+                file: &file,
+                text: &text,
+            };
+            let (robots, generated) = pipeline::generate(&[source], (*params).into(), *frames)?;
+            for w in robots.iter().flat_map(|r| &r.warnings) {
+                eprintln!("{w}");
+            }
+            generated
         }
         Command::Frames { robot, json: as_json } => {
             let robot = load(robot)?;

@@ -18,7 +18,6 @@
 //! fn main() -> Result<(), symdyn::Error> {
 //!     symdyn::Builder::new()
 //!         .params(symdyn::ParamMode::Folded) // or Runtime: inertials, gravity, friction in a `Params` struct
-//!         .include_file("robots.rs")
 //!         .compile(&["robots/puma560.yaml"])
 //! }
 //! ```

@@ -64,7 +64,7 @@ pub fn expand(options: &MacroOptions, manifest_dir: &Path, calling_dir: Option<&
         }])?;
     let file = file.canonicalize().unwrap_or_else(|_| file.clone());
     Ok(Expansion {
-        source: files.into_iter().next().map(|f| f.contents).unwrap_or_default(),
+        source: files.contents,
         file,
     })
 }

@@ -6,7 +6,7 @@
 use std::path::Path;
 
 use crate::choose::{self, Resolved};
-use crate::emit::{self, Module};
+use crate::emit::{self, Common, Module};
 use crate::error::{Error, LoadError};
 use crate::frames::enumerate::{FrameChoice, general_candidate};
 use crate::model::Robot;
@@ -45,19 +45,20 @@ pub(crate) fn resolve(robot: &Robot, frames: FrameChoice, mode: Mode) -> Resolve
     }
 }
 
-/// The generated module of one robot.
-pub(crate) fn module(robot: &Robot, frames: FrameChoice, mode: Mode, source: &str) -> Module {
-    emit::module(robot, &resolve(robot, frames, mode), frames, mode, source)
+/// The generated module of one robot; `common` says where it finds the items
+/// a file's modules share.
+pub(crate) fn module(robot: &Robot, frames: FrameChoice, mode: Mode, source: &str, common: Common) -> Module {
+    emit::module(robot, &resolve(robot, frames, mode), frames, mode, source, common)
 }
 
-/// One generated file for the robots of `sources`: every description
-/// validated first (nothing is generated unless all are valid), then each
-/// module generated; robot names must differ.
+/// One generated file for the robots of `sources`, and the robots: every
+/// description validated first (nothing is generated unless all are valid),
+/// then each module generated; robot names must differ.
 pub(crate) fn generate(
     sources: &[Source],
     params: ParamMode,
     frames: FrameChoice,
-) -> Result<Vec<(Robot, Module)>, Error> {
+) -> Result<(Vec<Robot>, String), Error> {
     let mut robots: Vec<(&Source, Robot)> = Vec::new();
     for s in sources {
         let robot = load_source(s)?;
@@ -69,18 +70,19 @@ pub(crate) fn generate(
         }
         robots.push((s, robot));
     }
-    Ok(robots
-        .into_iter()
-        .map(|(s, robot)| {
-            let m = module(&robot, frames, params.into(), s.file);
-            (robot, m)
-        })
-        .collect())
-}
-
-/// The text of a generated file holding `modules`.
-pub(crate) fn file_text(modules: &[Module]) -> String {
-    emit::generated_file(modules)
+    let common = if robots.len() == 1 {
+        Common::Inside
+    } else {
+        Common::Beside
+    };
+    let modules: Vec<Module> = robots
+        .iter()
+        .map(|(s, robot)| module(robot, frames, params.into(), s.file, common))
+        .collect();
+    Ok((
+        robots.into_iter().map(|(_, r)| r).collect(),
+        emit::generated_file(&modules),
+    ))
 }
 
 /// The link frames the generated code for `robot` runs in, for `frames` and

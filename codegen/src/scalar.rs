@@ -126,20 +126,3 @@ pub enum Section {
         frame: usize,
     },
 }
-
-/// TEMPORARY (refactor check): the sections the string labels used to merge.
-pub(crate) fn merged(s: Section) -> Section {
-    match s {
-        Section::Link { link, part } => Section::Link {
-            link,
-            part: match part {
-                LinkPart::Frame(_) => LinkPart::Frame(Coordinates::World),
-                LinkPart::FrameWalkedBack(_) => LinkPart::FrameWalkedBack(Coordinates::World),
-                other => other,
-            },
-        },
-        Section::Tool(_) => Section::Tool(Coordinates::World),
-        Section::BaseWalkedBack(_) => Section::BaseWalkedBack(Coordinates::World),
-        other => other,
-    }
-}

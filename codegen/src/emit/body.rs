@@ -13,7 +13,7 @@
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 use proc_macro2::{Ident, Literal, Span, TokenStream};
-use quote::{ToTokens, format_ident, quote};
+use quote::{format_ident, quote};
 
 use super::labels;
 use crate::record::{Arg, Leaf, Leaves};
@@ -123,7 +123,8 @@ pub(crate) fn body(
             && same_block
             && !is_output[i];
     }
-    // Names: outputs after their label, sin/cos after the joint, the rest t1, t2, ...
+    // Names: sin/cos after the joint (or numbered pairs), outputs after their
+    // element, the rest t1, t2, ... (an output that is a sine is returned as `s_joint`).
     let mut output_label: BTreeMap<usize, &str> = BTreeMap::new();
     for (label, id) in outputs {
         output_label.entry(id.index()).or_insert(label);
@@ -136,7 +137,6 @@ pub(crate) fn body(
             continue;
         }
         let name = match (node, output_label.get(&i)) {
-            (_, Some(label)) if taken.insert(label.to_string()) => format_ident!("{}", label),
             (Node::Sin(a) | Node::Cos(a), _) => {
                 let prefix = if matches!(node, Node::Sin(_)) { "s" } else { "c" };
                 match e.joint_of(a) {
@@ -149,6 +149,7 @@ pub(crate) fn body(
                     }
                 }
             }
+            (_, Some(label)) if taken.insert(label.to_string()) => format_ident!("{}", label),
             _ => {
                 counter += 1;
                 format_ident!("t{counter}")
@@ -257,7 +258,11 @@ impl Emitter<'_> {
                 sines.push(quote!(_));
                 cosines.push(quote!(_));
             }
-            out.extend(quote! { let ([#(#sines),*], [#(#cosines),*]) = sin_cos([#(#args),*]); });
+            out.extend(quote! {
+                let (sin, cos) = sin_cos([#(#args),*]);
+                let [#(#sines),*] = sin;
+                let [#(#cosines),*] = cos;
+            });
             self.uses_batched_trig = true;
             current = Some(trig_section);
         }
@@ -342,10 +347,7 @@ impl Emitter<'_> {
             (quote!(#l #op #r), prec)
         };
         match node {
-            Node::Const(bits) => (
-                Literal::f64_unsuffixed(f64::from_bits(bits)).into_token_stream(),
-                Prec::Atom,
-            ),
+            Node::Const(bits) => (super::literal(f64::from_bits(bits)), Prec::Atom),
             Node::Leaf(k) => (self.leaf(k), Prec::Atom),
             // The right operand of + - * / keeps its grouping: a - (b - c), a * (b * c).
             Node::Add(a, b) => bin(self, a, b, quote!(+), Prec::Add, Prec::Mul),

@@ -14,32 +14,38 @@ pub(crate) enum Block {
 /// The comment over the batched `sin_cos` call.
 pub(crate) const TRIG: &str = "sin and cos of the joint angles";
 
-/// The comment over a section's block; `joints` names the links.
+/// The comment over a section's block; `joints` names the links. Where the
+/// same link's work is done in two passes (the tool pose in two halves, the
+/// rates in a link frame beside the world's), the label says which.
 pub(crate) fn label(section: Section, joints: &[String]) -> String {
     let link = |i: usize| format!("link {} ({})", i + 1, joints[i]);
+    let coordinates = |c: Coordinates| match c {
+        Coordinates::World => "world coordinates".to_string(),
+        Coordinates::LinkFrame(j) => format!("link frame {j} coordinates"),
+    };
     match section {
         Section::Base => "base".to_string(),
-        Section::BaseWalkedBack(_) => "base, walked back".to_string(),
+        Section::BaseWalkedBack(c) => format!("base steps undone: the world's axes in {}", coordinates(c)),
         Section::Link { link: i, part } => {
             let what = match part {
-                LinkPart::Frame(Coordinates::World | Coordinates::LinkFrame(_)) => "frame",
-                LinkPart::FrameWalkedBack(_) => "frame, walked back",
-                LinkPart::JacobianColumn => "Jacobian column",
-                LinkPart::ForwardRecursion => "forward recursion",
-                LinkPart::BackwardRecursion => "backward recursion",
-                LinkPart::CompositeInertia => "composite inertia",
-                LinkPart::ForwardDynamics => "forward dynamics",
-                LinkPart::JointTorque => "joint torque",
+                LinkPart::Frame(c) => format!("frame, in {}", coordinates(c)),
+                LinkPart::FrameWalkedBack(c) => format!("steps undone, in {}", coordinates(c)),
+                LinkPart::JacobianColumn => "Jacobian column".to_string(),
+                LinkPart::ForwardRecursion => "forward recursion".to_string(),
+                LinkPart::BackwardRecursion => "backward recursion".to_string(),
+                LinkPart::CompositeInertia => "composite inertia".to_string(),
+                LinkPart::ForwardDynamics => "forward dynamics".to_string(),
+                LinkPart::JointTorque => "joint torque".to_string(),
             };
             format!("{}: {what}", link(i))
         }
-        Section::Tool(_) => "tool frame".to_string(),
+        Section::Tool(c) => format!("tool frame, in {}", coordinates(c)),
         Section::TipWrenchIntoTool => "tip wrench into the tool frame".to_string(),
         Section::VelocityTerms => "velocity terms".to_string(),
         Section::JdotQdot => "Jdot qdot".to_string(),
         Section::IntoWorld => "into world coordinates".to_string(),
         Section::ToolPoseFromHalves { frame } => {
-            format!("tool pose = pose of frame {frame} * tool pose in frame {frame}")
+            format!("tool pose = link frame {frame} (first half) * tool pose in link frame {frame} (second half)")
         }
     }
 }

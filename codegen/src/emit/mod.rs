@@ -5,6 +5,12 @@
 //! The generated module depends only on nalgebra (for the output types), has no
 //! allocation, no `unsafe` and no panicking operation; it is deterministic:
 //! generating twice gives the same bytes.
+//!
+//! A generated file holds one `common` module (`OpCounts`, `Pose`, the batched
+//! `sin_cos`) that every robot module of the file re-exports, so robots
+//! generated together share their types: beside the robot modules when the
+//! file has several, inside the robot module when it has one (so that module
+//! stands alone, as the macro's expansion must).
 
 mod body;
 mod function;
@@ -25,14 +31,54 @@ use crate::record::Mode;
 
 pub(crate) use params::{field as param_field, runtime_params};
 
-/// A generated module.
+/// A generated robot module, not yet formatted.
 pub(crate) struct Module {
-    /// Formatted Rust source of `pub mod <name> { ... }`.
-    pub(crate) source: String,
+    /// `pub mod <name> { ... }` with its doc.
+    tokens: TokenStream,
+    /// Whether its functions call the batched `sin_cos`.
+    uses_batched_trig: bool,
 }
 
-/// A number as a literal token.
+/// Where a module finds the items shared by a file's modules.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Common {
+    /// In a `common` module of its own (a file with one module).
+    Inside,
+    /// In the file's `common` module beside it.
+    Beside,
+}
+
+/// At most this many ulps from a number, a decimal of at most
+/// [`READABLE_DIGITS`] significant digits is written instead of the number's
+/// shortest exact form ([`readable`]).
+pub(crate) const READABLE_ULPS: u64 = 8;
+
+/// See [`READABLE_ULPS`].
+pub(crate) const READABLE_DIGITS: usize = 12;
+
+/// The number a literal is written as: the shortest decimal of at most
+/// [`READABLE_DIGITS`] significant digits within [`READABLE_ULPS`] units in the
+/// last place of `v`, or `v` itself (written in its shortest exact form). A
+/// value re-expressed in another frame keeps rounding noise in its last bits
+/// (`0.020299999999999985` where the file says 0.0203); the literal is then
+/// the file's number, a few ulps (about 1e-15 relative) from the computed one.
+pub(crate) fn readable(v: f64) -> f64 {
+    if v == 0.0 || !v.is_finite() {
+        return v;
+    }
+    (1..=READABLE_DIGITS)
+        .map(|digits| {
+            format!("{:.*e}", digits - 1, v)
+                .parse::<f64>()
+                .expect("a formatted number parses")
+        })
+        .find(|d| d.to_bits().abs_diff(v.to_bits()) <= READABLE_ULPS && d.signum() == v.signum())
+        .unwrap_or(v)
+}
+
+/// A number as a literal token ([`readable`]).
 pub(crate) fn literal(v: f64) -> TokenStream {
+    let v = readable(v);
     let l = Literal::f64_unsuffixed(v.abs());
     if v < 0.0 { quote!(-#l) } else { quote!(#l) }
 }
@@ -47,43 +93,63 @@ fn doc(text: &str) -> TokenStream {
     quote!(#(#[doc = #lines])*)
 }
 
-/// The items every robot module carries: `DOF`, `OpCounts`, `Pose`, `Unified`.
-fn shared_items(dof: usize) -> TokenStream {
-    let dof = Literal::usize_unsuffixed(dof);
+/// The `common` module: the types and helper every robot module of a file shares.
+fn common_module(batched_trig: bool) -> TokenStream {
+    let trig = batched_trig.then(trig::helper);
     quote! {
+        /// The types every robot module of this file shares (each re-exports
+        /// them), and the batched `sin_cos` their functions call.
+        pub mod common {
+            use ::nalgebra::{Matrix3, Vector3};
+
+            /// Arithmetic operations of one generated function, as emitted: `add`
+            /// counts additions and subtractions, `trig` counts the angles whose
+            /// sine and cosine are taken (by the batched `sin_cos`, or a
+            /// `sin_cos()`, `sin()` or `cos()` call).
+            #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+            pub struct OpCounts {
+                /// Multiplications.
+                pub mul: usize,
+                /// Additions and subtractions.
+                pub add: usize,
+                /// Negations.
+                pub neg: usize,
+                /// Divisions.
+                pub div: usize,
+                /// Square roots.
+                pub sqrt: usize,
+                /// Angles whose sine and cosine are taken.
+                pub trig: usize,
+            }
+
+            /// Orientation and position of the tool frame in the world frame.
+            #[derive(Clone, Copy, Debug, PartialEq)]
+            pub struct Pose {
+                /// Rotation matrix; its columns are the tool frame's axes in world coordinates.
+                pub rotation: Matrix3<f64>,
+                /// Position of the tool point, world coordinates (m).
+                pub position: Vector3<f64>,
+            }
+
+            #trig
+        }
+    }
+}
+
+/// The items every robot module starts with: the shared items, `DOF`, `Unified`.
+fn robot_items(dof: usize, common: Common, batched_trig: bool) -> TokenStream {
+    let dof = Literal::usize_unsuffixed(dof);
+    let path = match common {
+        Common::Inside => quote!(self),
+        Common::Beside => quote!(super),
+    };
+    let trig = batched_trig.then(|| quote!(, sin_cos));
+    quote! {
+        pub use #path::common::{OpCounts, Pose #trig};
         use ::nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3, Vector6};
 
         /// Number of joints.
         pub const DOF: usize = #dof;
-
-        /// Arithmetic operations of one generated function, as emitted: `add`
-        /// counts additions and subtractions, `trig` counts the angles whose
-        /// sine and cosine are taken (by the module's batched `sin_cos`, or a
-        /// `sin_cos()`, `sin()` or `cos()` call).
-        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-        pub struct OpCounts {
-            /// Multiplications.
-            pub mul: usize,
-            /// Additions and subtractions.
-            pub add: usize,
-            /// Negations.
-            pub neg: usize,
-            /// Divisions.
-            pub div: usize,
-            /// Square roots.
-            pub sqrt: usize,
-            /// Angles whose sine and cosine are taken.
-            pub trig: usize,
-        }
-
-        /// Orientation and position of the tool frame in the world frame.
-        #[derive(Clone, Copy, Debug, PartialEq)]
-        pub struct Pose {
-            /// Rotation matrix; its columns are the tool frame's axes in world coordinates.
-            pub rotation: Matrix3<f64>,
-            /// Position of the tool point, world coordinates (m).
-            pub position: Vector3<f64>,
-        }
 
         /// Every output of [`unified`] for one state.
         #[derive(Clone, Copy, Debug, PartialEq)]
@@ -126,14 +192,21 @@ fn header(robot: &Robot, label: &str, frames: FrameChoice, mode: Mode, source: &
 
 /// Generates the module for `robot` from its resolved frames and recorded
 /// functions; `frames` and `source` are what its doc says it was made from.
-pub(crate) fn module(robot: &Robot, resolved: &Resolved, frames: FrameChoice, mode: Mode, source: &str) -> Module {
+pub(crate) fn module(
+    robot: &Robot,
+    resolved: &Resolved,
+    frames: FrameChoice,
+    mode: Mode,
+    source: &str,
+    common: Common,
+) -> Module {
     let Resolved { candidate, functions } = resolved;
     let framed = &candidate.robot;
     let joint_names: Vec<String> = framed.links.iter().map(|l| l.name.clone()).collect();
     let runtime = mode != Mode::Folded;
     let param_ident = |q| params::ident(framed, q);
 
-    let mut items = shared_items(framed.dof());
+    let mut items = TokenStream::new();
     if runtime {
         items.extend(params::params_struct(framed, &runtime_params(framed, mode)));
     }
@@ -149,19 +222,24 @@ pub(crate) fn module(robot: &Robot, resolved: &Resolved, frames: FrameChoice, mo
         items.extend(tokens);
         uses_batched_trig |= batched;
     }
-    if uses_batched_trig {
-        items.extend(trig::helper());
-    }
+    let start = robot_items(framed.dof(), common, uses_batched_trig);
+    // A module standing alone carries the shared items itself, after its API.
+    let inside = (common == Common::Inside).then(|| common_module(uses_batched_trig));
     let name = format_ident!("{}", robot.name);
     let header = header(robot, &candidate.label, frames, mode, source);
-    let file = quote! {
+    let tokens = quote! {
         #header
         #[allow(non_snake_case, clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
         pub mod #name {
+            #start
             #items
+            #inside
         }
     };
-    Module { source: format(file) }
+    Module {
+        tokens,
+        uses_batched_trig,
+    }
 }
 
 fn first_sentence(text: &str) -> String {
@@ -172,40 +250,88 @@ fn first_sentence(text: &str) -> String {
     }
 }
 
-/// The text of a generated file: an `@generated` header, then the modules.
+/// The text of a generated file: an `@generated` header, the `common` module
+/// when there are several modules (made with [`Common::Beside`]), the modules.
 pub(crate) fn generated_file(modules: &[Module]) -> String {
-    let mut out = format!(
-        "// @generated by symdyn {}. Do not edit: regenerate from the robot's YAML.\n\n",
-        env!("CARGO_PKG_VERSION")
-    );
-    for (k, m) in modules.iter().enumerate() {
-        if k > 0 {
-            out.push('\n');
-        }
-        out.push_str(&m.source);
+    let mut tokens = TokenStream::new();
+    if modules.len() > 1 {
+        tokens.extend(common_module(modules.iter().any(|m| m.uses_batched_trig)));
     }
-    out
+    for m in modules {
+        tokens.extend(m.tokens.clone());
+    }
+    format!(
+        "// @generated by symdyn {}. Do not edit: regenerate from the robot's YAML.\n\n{}",
+        env!("CARGO_PKG_VERSION"),
+        format(tokens)
+    )
 }
 
-/// prettyplease, then the section markers become comments.
+/// prettyplease, then the section markers become comments and items are
+/// separated by a blank line.
 fn format(tokens: TokenStream) -> String {
     let file: syn::File = syn::parse2(tokens).expect("generated tokens parse as a file");
     let text = prettyplease::unparse(&file);
-    let marker = format!("{}!(\"", body::SECTION_MARKER);
-    let mut out = String::with_capacity(text.len());
-    for line in text.lines() {
+    let marker = format!("{}!(", body::SECTION_MARKER);
+    // A long marker is wrapped: its string on the next line, `);` on the one after.
+    let mut lines: Vec<String> = Vec::new();
+    let mut raw = text.lines();
+    while let Some(line) = raw.next() {
+        if line.trim_start() == marker {
+            let label = raw.next().unwrap_or_default().trim();
+            let _close = raw.next();
+            lines.push(format!("{line}{label});"));
+        } else {
+            lines.push(line.to_string());
+        }
+    }
+    let mut out = String::with_capacity(text.len() + text.len() / 16);
+    let mut previous = "";
+    // For each open brace: whether it holds items (a module or an impl block).
+    let mut blocks: Vec<bool> = Vec::new();
+    for line in &lines {
         let trimmed = line.trim_start();
+        let indent = &line[..line.len() - trimmed.len()];
+        let among_items = blocks.last().is_none_or(|&items| items);
+        if trimmed.starts_with('}') {
+            blocks.pop();
+        }
+        if trimmed.ends_with('{') {
+            blocks.push(["pub mod ", "mod ", "impl "].iter().any(|p| trimmed.starts_with(p)));
+        }
         if let Some(rest) = trimmed.strip_prefix(&marker) {
-            let indent = &line[..line.len() - trimmed.len()];
-            let label = rest.trim_end_matches("\");");
+            let label = rest.trim_start_matches('"').trim_end_matches("\");");
             if !out.ends_with("{\n") {
                 out.push('\n');
             }
             out.push_str(&format!("{indent}// {label}\n"));
         } else {
+            let uses = |l: &str| ["use ", "pub use "].iter().any(|u| l.trim_start().starts_with(u));
+            if among_items && starts_item(trimmed) && ends_item(previous, indent) && !(uses(previous) && uses(trimmed))
+            {
+                out.push('\n');
+            }
             out.push_str(line);
             out.push('\n');
         }
+        previous = line;
     }
     out
+}
+
+/// Whether a line starts an item (or its doc or attributes).
+fn starts_item(trimmed: &str) -> bool {
+    ["///", "#[", "pub ", "impl ", "fn ", "const ", "mod ", "use "]
+        .iter()
+        .any(|p| trimmed.starts_with(p))
+}
+
+/// Whether `previous` ends an item at indentation `indent`: a closing brace or
+/// a semicolon there.
+fn ends_item(previous: &str, indent: &str) -> bool {
+    let Some(rest) = previous.strip_prefix(indent) else {
+        return false;
+    };
+    let continues = rest.starts_with(' ') || rest.starts_with("///") || rest.starts_with("#[");
+    !continues && (rest == "}" || rest.ends_with(';'))
 }

@@ -11,7 +11,7 @@ use syn::visit::Visit;
 
 use crate::choose::Resolved;
 use crate::count::OpCounts;
-use crate::emit::{self, Module};
+use crate::emit::{self, Common};
 use crate::frames::enumerate::FrameChoice;
 use crate::model::Robot;
 use crate::pipeline;
@@ -19,13 +19,13 @@ use crate::record::Mode;
 
 const MODES: [Mode; 4] = [Mode::Folded, Mode::Runtime, Mode::Structural, Mode::General];
 
-/// The robot's recorded functions (optimal frames) and the module emitted from them.
-fn generate(path: &std::path::Path, mode: Mode) -> (Resolved, Module) {
+/// The robot's recorded functions (optimal frames) and the file emitted from them.
+fn generate(path: &std::path::Path, mode: Mode) -> (Resolved, String) {
     let robot = Robot::from_yaml_file(path).unwrap_or_else(|e| panic!("{e}"));
     let source = format!("robots/{}", path.file_name().unwrap().to_string_lossy());
     let resolved = pipeline::resolve(&robot, FrameChoice::Optimal, mode);
-    let module = emit::module(&robot, &resolved, FrameChoice::Optimal, mode, &source);
-    (resolved, module)
+    let module = emit::module(&robot, &resolved, FrameChoice::Optimal, mode, &source, Common::Inside);
+    (resolved, emit::generated_file(&[module]))
 }
 
 /// Counts the operators of one function body.
@@ -131,8 +131,8 @@ fn emitted_count_constants(file: &syn::File) -> BTreeMap<String, OpCounts> {
 fn emitted_operators_equal_the_counts_for_every_robot() {
     for path in robot_files() {
         for mode in MODES {
-            let (resolved, module) = generate(&path, mode);
-            let file = syn::parse_file(&module.source).expect("emitted code parses");
+            let (resolved, text) = generate(&path, mode);
+            let file = syn::parse_file(&text).expect("emitted code parses");
             let constants = emitted_count_constants(&file);
             let syn::Item::Mod(m) = &file.items[0] else {
                 panic!("first item is the module")
@@ -167,15 +167,9 @@ fn emitted_operators_equal_the_counts_for_every_robot() {
 fn generation_is_deterministic() {
     for path in robot_files() {
         for mode in MODES {
-            let first = generate(&path, mode).1.source;
+            let first = generate(&path, mode).1;
             for _ in 0..3 {
-                assert_eq!(
-                    generate(&path, mode).1.source,
-                    first,
-                    "{} {}",
-                    path.display(),
-                    mode.name()
-                );
+                assert_eq!(generate(&path, mode).1, first, "{} {}", path.display(), mode.name());
             }
         }
     }
@@ -189,7 +183,7 @@ fn snapshots_are_current() {
     for robot in ["puma560", "stanford"] {
         let path = workspace_root().join(format!("robots/{robot}.yaml"));
         for mode in [Mode::Folded, Mode::Runtime] {
-            let text = emit::generated_file(&[generate(&path, mode).1]);
+            let text = generate(&path, mode).1;
             let snapshot = dir.join(format!("{robot}_{}.rs", mode.name()));
             if bless {
                 std::fs::create_dir_all(&dir).unwrap();
@@ -203,4 +197,27 @@ fn snapshots_are_current() {
         stale.is_empty(),
         "snapshots differ from the generated code: {stale:?}\nreview the change, then run SYMDYN_BLESS=1 cargo test -p symdyn --lib emit::tests"
     );
+}
+
+/// Literals are the file's numbers where a computed constant is a few ulps
+/// from one, and the exact shortest form otherwise.
+#[test]
+fn literals_snap_to_short_decimals_within_a_few_ulps() {
+    use crate::emit::{READABLE_ULPS, readable};
+    // The PUMA 560's a3 = 0.0203 re-expressed in another frame.
+    assert_eq!(readable(0.020299999999999985), 0.0203);
+    assert_eq!(readable(0.1 + 0.2), 0.3);
+    assert_eq!(readable(-(0.1 + 0.2)), -0.3);
+    // Exactly the bound, and one ulp beyond it.
+    let near = f64::from_bits(0.0203f64.to_bits() + READABLE_ULPS);
+    assert_eq!(readable(near), 0.0203);
+    let far = f64::from_bits(0.0203f64.to_bits() + READABLE_ULPS + 1);
+    assert_eq!(readable(far), far);
+    // No short decimal nearby: the number itself.
+    assert_eq!(readable(1.0 / 3.0), 1.0 / 3.0);
+    assert_eq!(readable(std::f64::consts::PI), std::f64::consts::PI);
+    // Exact decimals and zero stay as they are.
+    for v in [0.0, 1.0, -0.4318, 0.15005, 1.748114002, 9.81, 1e-300] {
+        assert_eq!(readable(v), v);
+    }
 }

@@ -1,5 +1,5 @@
-//! The batched `sin_cos` every generated module carries (when one of its
-//! functions has a joint angle): the sines and cosines of all joint angles of
+//! The batched `sin_cos` of a generated file's `common` module (when a
+//! function of the file has a joint angle): the sines and cosines of all joint angles of
 //! a function in one call, evaluated the same way for every element so the
 //! compiler packs several angles into each SIMD instruction.
 //!
@@ -63,12 +63,12 @@ pub(crate) fn helper() -> TokenStream {
         r#"
         /// Sine and cosine of every angle (rad): `(sin, cos)` element by element.
         ///
-        /// The functions of this module take the sines and cosines of their joint angles from one call of
-        /// this. Each angle is reduced by the nearest multiple k of pi/2 (pi/2 in three parts, the first two
+        /// The robot modules' functions take the sines and cosines of their joint angles from one call
+        /// of this. Each angle is reduced by the nearest multiple k of pi/2 (pi/2 in three parts, the first two
         /// of 33 significant bits, so that their products with k are exact for |k| < 2^19), fdlibm's
         /// minimax polynomials give sin and cos of the remainder on [-pi/4, pi/4], and k mod 4 picks and
         /// signs them: the same branch-free steps for every element, which the compiler evaluates two
-        /// angles per SSE2 instruction (the functions here pass an even number of angles, padding with
+        /// angles per SSE2 instruction (the generated functions pass an even number of angles, padding with
         /// 0.0, since an odd count's loop stays scalar). The results are within one unit in the last place
         /// of `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured by symdyn's tests);
         /// larger angles, infinities and NaN are passed to `f64::sin_cos`.

@@ -222,7 +222,10 @@ impl Context<'_> {
         if rate == Rate::Jacobian {
             let jac = match r {
                 None => jac,
-                Some(r) => jacobian_to_world(&r, &jac),
+                Some(r) => {
+                    Expr::section(Section::IntoWorld);
+                    jacobian_to_world(&r, &jac)
+                }
             };
             return Outputs::one(Value::jacobian(&jac));
         }

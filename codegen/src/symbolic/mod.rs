@@ -183,7 +183,7 @@ impl Scalar for Expr {
     fn section(section: Section) {
         RECORDING.with(|r| {
             if let Some((_, g)) = r.borrow_mut().last_mut() {
-                g.begin_section(Some(crate::scalar::merged(section)));
+                g.begin_section(Some(section));
             }
         });
     }

@@ -124,7 +124,7 @@ fn a_new_users_crates_with_the_macro_and_with_builder() {
     write(
         &with_builder.join("build.rs"),
         "fn main() -> Result<(), symdyn::Error> {\n    \
-         symdyn::Builder::new().include_file(\"robots.rs\").compile(&[\"robots/arm.yaml\"])\n}\n",
+         symdyn::Builder::new().compile(&[\"robots/arm.yaml\"])\n}\n",
     );
     write(
         &with_builder.join("src/main.rs"),
@@ -186,7 +186,7 @@ fn macro_and_builder_generate_the_same_bytes() {
                     text: &text,
                 }])
                 .unwrap();
-            assert_eq!(by_macro.source, by_builder[0].contents, "{rel} {}", params.name());
+            assert_eq!(by_macro.source, by_builder.contents, "{rel} {}", params.name());
             assert_eq!(by_macro.file, path.canonicalize().unwrap());
         }
     }

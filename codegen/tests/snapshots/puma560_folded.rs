@@ -12,36 +12,12 @@
     clippy::unreadable_literal
 )]
 pub mod puma560 {
+    pub use self::common::{OpCounts, Pose, sin_cos};
     use ::nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3, Vector6};
+
     /// Number of joints.
     pub const DOF: usize = 6;
-    /// Arithmetic operations of one generated function, as emitted: `add`
-    /// counts additions and subtractions, `trig` counts the angles whose
-    /// sine and cosine are taken (by the module's batched `sin_cos`, or a
-    /// `sin_cos()`, `sin()` or `cos()` call).
-    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-    pub struct OpCounts {
-        /// Multiplications.
-        pub mul: usize,
-        /// Additions and subtractions.
-        pub add: usize,
-        /// Negations.
-        pub neg: usize,
-        /// Divisions.
-        pub div: usize,
-        /// Square roots.
-        pub sqrt: usize,
-        /// Angles whose sine and cosine are taken.
-        pub trig: usize,
-    }
-    /// Orientation and position of the tool frame in the world frame.
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct Pose {
-        /// Rotation matrix; its columns are the tool frame's axes in world coordinates.
-        pub rotation: Matrix3<f64>,
-        /// Position of the tool point, world coordinates (m).
-        pub position: Vector3<f64>,
-    }
+
     /// Every output of [`unified`] for one state.
     #[derive(Clone, Copy, Debug, PartialEq)]
     pub struct Unified {
@@ -58,6 +34,7 @@ pub mod puma560 {
         /// Joint-space inertia matrix M(q).
         pub mass_matrix: SMatrix<f64, DOF, DOF>,
     }
+
     /// Operations of [`forward_kinematics`]: 50 mul, 24 add, 3 neg, 6 sin/cos.
     pub const FORWARD_KINEMATICS_COUNTS: OpCounts = OpCounts {
         mul: 50,
@@ -67,6 +44,7 @@ pub mod puma560 {
         sqrt: 0,
         trig: 6,
     };
+
     /// Operations of [`jacobian`]: 37 mul, 14 add, 8 neg, 5 sin/cos.
     pub const JACOBIAN_COUNTS: OpCounts = OpCounts {
         mul: 37,
@@ -76,6 +54,7 @@ pub mod puma560 {
         sqrt: 0,
         trig: 5,
     };
+
     /// Operations of [`tip_velocity`]: 41 mul, 23 add, 0 neg, 5 sin/cos.
     pub const TIP_VELOCITY_COUNTS: OpCounts = OpCounts {
         mul: 41,
@@ -85,6 +64,7 @@ pub mod puma560 {
         sqrt: 0,
         trig: 5,
     };
+
     /// Operations of [`jdot_qdot`]: 66 mul, 38 add, 2 neg, 5 sin/cos.
     pub const JDOT_QDOT_COUNTS: OpCounts = OpCounts {
         mul: 66,
@@ -94,6 +74,7 @@ pub mod puma560 {
         sqrt: 0,
         trig: 5,
     };
+
     /// Operations of [`inverse_dynamics`]: 233 mul, 177 add, 0 neg, 6 sin/cos.
     pub const INVERSE_DYNAMICS_COUNTS: OpCounts = OpCounts {
         mul: 233,
@@ -103,6 +84,7 @@ pub mod puma560 {
         sqrt: 0,
         trig: 6,
     };
+
     /// Operations of [`mass_matrix`]: 109 mul, 99 add, 1 neg, 4 sin/cos.
     pub const MASS_MATRIX_COUNTS: OpCounts = OpCounts {
         mul: 109,
@@ -112,6 +94,7 @@ pub mod puma560 {
         sqrt: 0,
         trig: 4,
     };
+
     /// Operations of [`unified`]: 440 mul, 348 add, 16 neg, 6 sin/cos.
     pub const UNIFIED_COUNTS: OpCounts = OpCounts {
         mul: 440,
@@ -121,66 +104,54 @@ pub mod puma560 {
         sqrt: 0,
         trig: 6,
     };
+
     /// The pose of the tool frame in the world frame.
     ///
     /// Algorithm: (7.11)-(7.13) in two halves: base to link frame 1, link frame 1 to the tool.
     /// Operations: 50 mul, 24 add, 3 neg, 6 sin/cos.
     pub fn forward_kinematics(q: &[f64; DOF]) -> Pose {
         // sin and cos of the joint angles
-        let (
-            [s_waist,
-            s_shoulder,
-            s_elbow,
-            s_wrist_roll,
-            s_wrist_bend,
-            s_wrist_swivel,
-            ],
-            [c_waist,
-            c_shoulder,
-            c_elbow,
-            c_wrist_roll,
-            c_wrist_bend,
-            c_wrist_swivel,
-            ],
-        ) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
 
-        // link 3 (elbow): frame
+        // link 3 (elbow): frame, in world coordinates
         let t1 = s_waist * 0.15005;
         let t2 = c_waist * 0.15005;
         let t3 = s_shoulder * c_elbow + c_shoulder * s_elbow;
         let t4 = c_shoulder * c_elbow - s_shoulder * s_elbow;
 
-        // link 4 (wrist_roll): frame
-        let position_z = t3 * 0.020299999999999985 + (s_shoulder + t4) * 0.4318;
+        // link 4 (wrist_roll): frame, in world coordinates
+        let position_z = t3 * 0.0203 + (s_shoulder + t4) * 0.4318;
         let t5 = t3 * c_wrist_roll;
         let t6 = t3 * s_wrist_roll;
 
-        // link 5 (wrist_bend): frame
+        // link 5 (wrist_bend): frame, in world coordinates
         let t7 = t5 * c_wrist_bend + t4 * s_wrist_bend;
         let rotation_22 = t4 * c_wrist_bend - t5 * s_wrist_bend;
 
-        // link 6 (wrist_swivel): frame
+        // link 6 (wrist_swivel): frame, in world coordinates
         let rotation_20 = t7 * c_wrist_swivel - t6 * s_wrist_swivel;
         let rotation_21 = -(t6 * c_wrist_swivel + t7 * s_wrist_swivel);
 
-        // link 4 (wrist_roll): frame
-        let t8 = t4 * 0.020299999999999985 + (c_shoulder - t3) * 0.4318;
+        // link 4 (wrist_roll): frame, in link frame 1 coordinates
+        let t8 = t4 * 0.0203 + (c_shoulder - t3) * 0.4318;
         let t9 = t4 * c_wrist_roll;
         let t10 = t4 * s_wrist_roll;
 
-        // link 5 (wrist_bend): frame
+        // link 5 (wrist_bend): frame, in link frame 1 coordinates
         let t11 = s_wrist_roll * c_wrist_bend;
         let t12 = c_wrist_bend * t9 - t3 * s_wrist_bend;
         let t13 = s_wrist_roll * s_wrist_bend;
         let t14 = t3 * c_wrist_bend + s_wrist_bend * t9;
 
-        // link 6 (wrist_swivel): frame
+        // link 6 (wrist_swivel): frame, in link frame 1 coordinates
         let t15 = c_wrist_swivel * t12 - s_wrist_swivel * t10;
         let t16 = c_wrist_swivel * t11 + c_wrist_roll * s_wrist_swivel;
         let t17 = c_wrist_swivel * t10 + s_wrist_swivel * t12;
         let t18 = c_wrist_roll * c_wrist_swivel - s_wrist_swivel * t11;
 
-        // tool pose = pose of frame 1 * tool pose in frame 1
+        // tool pose = link frame 1 (first half) * tool pose in link frame 1 (second half)
         let rotation_00 = c_waist * t15 - s_waist * t16;
         let rotation_10 = s_waist * t15 + c_waist * t16;
         let rotation_01 = -(c_waist * t17 + s_waist * t18);
@@ -204,38 +175,26 @@ pub mod puma560 {
             position: Vector3::new(position_x, position_y, position_z),
         }
     }
+
     /// The 6 x DOF Jacobian of the tool point in world coordinates: linear velocity on top, angular below.
     ///
     /// Algorithm: (7.14)-(7.16) in the coordinates of link frame 1, then rotated into the world.
     /// Operations: 37 mul, 14 add, 8 neg, 5 sin/cos.
     pub fn jacobian(q: &[f64; DOF]) -> SMatrix<f64, 6, DOF> {
         // sin and cos of the joint angles
-        let (
-            [jacobian_3_1,
-            s_shoulder,
-            s_elbow,
-            s_wrist_roll,
-            s_wrist_bend,
-            _,
-            ],
-            [c_waist,
-            c_shoulder,
-            c_elbow,
-            c_wrist_roll,
-            c_wrist_bend,
-            _,
-            ],
-        ) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, _] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, _] = cos;
 
-        // link 3 (elbow): frame
+        // link 3 (elbow): frame, in link frame 1 coordinates
         let t1 = c_shoulder * 0.4318;
         let t2 = s_shoulder * 0.4318;
         let jacobian_5_3 = c_shoulder * c_elbow - s_shoulder * s_elbow;
         let t3 = s_shoulder * c_elbow + c_shoulder * s_elbow;
 
-        // link 4 (wrist_roll): frame
-        let jacobian_2_2 = jacobian_5_3 * 0.020299999999999985 - t3 * 0.4318;
-        let t4 = t3 * 0.020299999999999985 + jacobian_5_3 * 0.4318;
+        // link 4 (wrist_roll): frame, in link frame 1 coordinates
+        let jacobian_2_2 = jacobian_5_3 * 0.0203 - t3 * 0.4318;
+        let t4 = t3 * 0.0203 + jacobian_5_3 * 0.4318;
         let jacobian_2_1 = t1 + jacobian_2_2;
         let t5 = t2 + t4;
         let t6 = jacobian_5_3 * c_wrist_roll;
@@ -243,82 +202,56 @@ pub mod puma560 {
         let t8 = jacobian_5_3 * s_wrist_roll;
         let jacobian_5_4 = t3 * s_wrist_roll;
 
-        // link 5 (wrist_bend): frame
+        // link 5 (wrist_bend): frame, in link frame 1 coordinates
         let t9 = s_wrist_roll * s_wrist_bend;
         let t10 = t3 * c_wrist_bend + t6 * s_wrist_bend;
         let jacobian_5_5 = jacobian_5_3 * c_wrist_bend - t7 * s_wrist_bend;
 
-        // link 6 (wrist_swivel): Jacobian column
-        let jacobian_0_0 = c_waist * 0.15005 - jacobian_3_1 * jacobian_2_1;
-        let jacobian_1_0 = jacobian_3_1 * 0.15005 + c_waist * jacobian_2_1;
+        // into world coordinates
+        let jacobian_0_0 = c_waist * 0.15005 - s_waist * jacobian_2_1;
+        let jacobian_1_0 = s_waist * 0.15005 + c_waist * jacobian_2_1;
         let jacobian_0_1 = -(c_waist * t5);
-        let jacobian_1_1 = -(jacobian_3_1 * t5);
+        let jacobian_1_1 = -(s_waist * t5);
         let jacobian_4_1 = -c_waist;
         let jacobian_0_2 = -(c_waist * t4);
-        let jacobian_1_2 = -(jacobian_3_1 * t4);
+        let jacobian_1_2 = -(s_waist * t4);
         let jacobian_3_3 = -(c_waist * t3);
-        let jacobian_4_3 = -(jacobian_3_1 * t3);
-        let jacobian_3_4 = c_waist * t8 + jacobian_3_1 * c_wrist_roll;
-        let jacobian_4_4 = jacobian_3_1 * t8 - c_waist * c_wrist_roll;
-        let jacobian_3_5 = jacobian_3_1 * t9 - c_waist * t10;
-        let jacobian_4_5 = -(jacobian_3_1 * t10 + c_waist * t9);
+        let jacobian_4_3 = -(s_waist * t3);
+        let jacobian_3_4 = c_waist * t8 + s_waist * c_wrist_roll;
+        let jacobian_4_4 = s_waist * t8 - c_waist * c_wrist_roll;
+        let jacobian_3_5 = s_waist * t9 - c_waist * t10;
+        let jacobian_4_5 = -(s_waist * t10 + c_waist * t9);
         SMatrix::from_array_storage(
             ArrayStorage([
                 [jacobian_0_0, jacobian_1_0, 0.0, 0.0, 0.0, 1.0],
-                [
-                    jacobian_0_1,
-                    jacobian_1_1,
-                    jacobian_2_1,
-                    jacobian_3_1,
-                    jacobian_4_1,
-                    0.0,
-                ],
-                [
-                    jacobian_0_2,
-                    jacobian_1_2,
-                    jacobian_2_2,
-                    jacobian_3_1,
-                    jacobian_4_1,
-                    0.0,
-                ],
+                [jacobian_0_1, jacobian_1_1, jacobian_2_1, s_waist, jacobian_4_1, 0.0],
+                [jacobian_0_2, jacobian_1_2, jacobian_2_2, s_waist, jacobian_4_1, 0.0],
                 [0.0, 0.0, 0.0, jacobian_3_3, jacobian_4_3, jacobian_5_3],
                 [0.0, 0.0, 0.0, jacobian_3_4, jacobian_4_4, jacobian_5_4],
                 [0.0, 0.0, 0.0, jacobian_3_5, jacobian_4_5, jacobian_5_5],
             ]),
         )
     }
+
     /// The tool velocity `J qd`: linear velocity of the tool point, then angular velocity, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.20) in the coordinates of link frame 1, then rotated into the world.
     /// Operations: 41 mul, 23 add, 0 neg, 5 sin/cos.
     pub fn tip_velocity(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
         // sin and cos of the joint angles
-        let (
-            [s_waist,
-            s_shoulder,
-            s_elbow,
-            s_wrist_roll,
-            s_wrist_bend,
-            _,
-            ],
-            [c_waist,
-            c_shoulder,
-            c_elbow,
-            c_wrist_roll,
-            c_wrist_bend,
-            _,
-            ],
-        ) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, _] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, _] = cos;
 
-        // link 3 (elbow): frame
+        // link 3 (elbow): frame, in link frame 1 coordinates
         let t1 = c_shoulder * 0.4318;
         let t2 = s_shoulder * 0.4318;
         let t3 = c_shoulder * c_elbow - s_shoulder * s_elbow;
         let t4 = s_shoulder * c_elbow + c_shoulder * s_elbow;
 
-        // link 4 (wrist_roll): frame
-        let t5 = t3 * 0.020299999999999985 - t4 * 0.4318;
-        let t6 = t4 * 0.020299999999999985 + t3 * 0.4318;
+        // link 4 (wrist_roll): frame, in link frame 1 coordinates
+        let t5 = t3 * 0.0203 - t4 * 0.4318;
+        let t6 = t4 * 0.0203 + t3 * 0.4318;
         let t7 = t1 + t5;
         let t8 = t2 + t6;
         let t9 = t3 * c_wrist_roll;
@@ -326,7 +259,7 @@ pub mod puma560 {
         let t11 = t3 * s_wrist_roll;
         let t12 = t4 * s_wrist_roll;
 
-        // link 5 (wrist_bend): frame
+        // link 5 (wrist_bend): frame, in link frame 1 coordinates
         let t13 = s_wrist_roll * s_wrist_bend;
         let t14 = t4 * c_wrist_bend + t9 * s_wrist_bend;
         let t15 = t3 * c_wrist_bend - t10 * s_wrist_bend;
@@ -353,38 +286,26 @@ pub mod puma560 {
             velocity_5,
         )
     }
+
     /// `Jdot qd`: the classical acceleration of the tool point (and the angular acceleration) at zero joint acceleration, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.24) in the coordinates of link frame 1, then rotated into the world.
     /// Operations: 66 mul, 38 add, 2 neg, 5 sin/cos.
     pub fn jdot_qdot(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
         // sin and cos of the joint angles
-        let (
-            [s_waist,
-            s_shoulder,
-            s_elbow,
-            s_wrist_roll,
-            s_wrist_bend,
-            _,
-            ],
-            [c_waist,
-            c_shoulder,
-            c_elbow,
-            c_wrist_roll,
-            c_wrist_bend,
-            _,
-            ],
-        ) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, _] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, _] = cos;
 
-        // link 3 (elbow): frame
+        // link 3 (elbow): frame, in link frame 1 coordinates
         let t1 = c_shoulder * 0.4318;
         let t2 = s_shoulder * 0.4318;
         let t3 = c_shoulder * c_elbow - s_shoulder * s_elbow;
         let t4 = s_shoulder * c_elbow + c_shoulder * s_elbow;
 
-        // link 4 (wrist_roll): frame
-        let t5 = t3 * 0.020299999999999985 - t4 * 0.4318;
-        let t6 = t4 * 0.020299999999999985 + t3 * 0.4318;
+        // link 4 (wrist_roll): frame, in link frame 1 coordinates
+        let t5 = t3 * 0.0203 - t4 * 0.4318;
+        let t6 = t4 * 0.0203 + t3 * 0.4318;
         let t7 = t1 + t5;
         let t8 = t2 + t6;
         let t9 = t3 * c_wrist_roll;
@@ -392,7 +313,7 @@ pub mod puma560 {
         let t11 = t3 * s_wrist_roll;
         let t12 = t4 * s_wrist_roll;
 
-        // link 5 (wrist_bend): frame
+        // link 5 (wrist_bend): frame, in link frame 1 coordinates
         let t13 = s_wrist_roll * s_wrist_bend;
         let t14 = t4 * c_wrist_bend + t9 * s_wrist_bend;
         let t15 = t3 * c_wrist_bend - t10 * s_wrist_bend;
@@ -457,6 +378,7 @@ pub mod puma560 {
             jdot_qdot_5,
         )
     }
+
     /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity, viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at the tool point) to the environment.
     ///
     /// Algorithm: Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
@@ -468,22 +390,9 @@ pub mod puma560 {
         wrench: &[f64; 6],
     ) -> SVector<f64, DOF> {
         // sin and cos of the joint angles
-        let (
-            [s_waist,
-            s_shoulder,
-            s_elbow,
-            s_wrist_roll,
-            s_wrist_bend,
-            s_wrist_swivel,
-            ],
-            [c_waist,
-            c_shoulder,
-            c_elbow,
-            c_wrist_roll,
-            c_wrist_bend,
-            c_wrist_swivel,
-            ],
-        ) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
 
         // link 1 (waist): forward recursion
         let t1 = wrench[0] * c_waist + wrench[1] * s_waist;
@@ -518,8 +427,8 @@ pub mod puma560 {
         let t28 = t17 + t18;
         let t29 = t22 * 1.748114002 + (t27 * 0.0070992 - t25 * 0.6903913435)
             - (t18 - t19) * 0.023751 - t13 * 1.601861202;
-        let t30 = (t20 - qdd[1]) * 0.023751 - (t13 + t22) * 0.0070992
-            - t21 * 3.3499752039999997 - (t19 - t17) * 0.6903913435;
+        let t30 = (t20 - qdd[1]) * 0.023751 - (t13 + t22) * 0.0070992 - t21 * 3.349975204
+            - (t19 - t17) * 0.6903913435;
         let t31 = c_shoulder * 37.2347379
             + (qdd[1] * 1.748114002
                 + (t20 * 1.601861202 + (t26 * 0.6903913435 - t24 * 0.023751)
@@ -563,16 +472,16 @@ pub mod puma560 {
         let t66 = t34 * 0.89133
             + (t47 * 0.3251198455
                 + (t56 * 0.3586500705 + t61 * 0.011273199 - (t52 - t53) * 0.0047376));
-        let t67 = t58 * 0.0047376 - t62 * 0.011273199 - t55 * 0.03353022499999997
+        let t67 = t58 * 0.0047376 - t62 * 0.011273199 - t55 * 0.033530225
             - t34 * 0.025375;
         let t68 = t50 * 0.025375
             + (t42 * 0.3586500705 - (t48 + t55) * 0.0047376 - t54 * 0.3251198455
                 - (t51 - t52) * 0.011273199) - t49 * 0.89133;
 
         // link 4 (wrist_roll): forward recursion
-        let t69 = t49 + t58 * 0.4318 - t57 * 0.020299999999999985;
-        let t70 = (t48 - t55) * 0.020299999999999985 + (t33 - t32) - t62 * 0.4318;
-        let t71 = t50 + t59 * 0.020299999999999985 - t60 * 0.4318;
+        let t69 = t49 + t58 * 0.4318 - t57 * 0.0203;
+        let t70 = (t48 - t55) * 0.0203 + (t33 - t32) - t62 * 0.4318;
+        let t71 = t50 + t59 * 0.0203 - t60 * 0.4318;
         let t72 = t37 * c_wrist_roll + t2 * s_wrist_roll;
         let t73 = t2 * c_wrist_roll - t37 * s_wrist_roll;
         let t74 = t39 * c_wrist_roll + t4 * s_wrist_roll;
@@ -588,7 +497,7 @@ pub mod puma560 {
         let t84 = t69 * c_wrist_roll + t70 * s_wrist_roll;
         let t85 = t70 * c_wrist_roll;
         let t86 = t69 * s_wrist_roll;
-        let t87 = t76 * t80 * 0.0013000000000000002;
+        let t87 = t76 * t80 * 0.0013;
         let t88 = t82 * 0.0003 - t76 * t81 * 0.0016;
         let t89 = t80 * t81 * 0.0003 + t77 * 0.0016;
 
@@ -655,8 +564,8 @@ pub mod puma560 {
         let t137 = s_wrist_roll * t128 + c_wrist_roll * t132;
         let t138 = c_wrist_roll * t134 - s_wrist_roll * t135 - t137 * 0.4318;
         let t139 = t136 * 0.4318 + (s_wrist_roll * t134 + c_wrist_roll * t135)
-            - t129 * 0.020299999999999985;
-        let t140 = tau_wrist_roll + t137 * 0.020299999999999985;
+            - t129 * 0.0203;
+        let t140 = tau_wrist_roll + t137 * 0.0203;
 
         // link 3 (elbow): backward recursion
         let t141 = t63 + t136;
@@ -689,24 +598,16 @@ pub mod puma560 {
             ]),
         )
     }
+
     /// The joint-space inertia matrix M(q).
     ///
     /// Algorithm: the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
     /// Operations: 109 mul, 99 add, 1 neg, 4 sin/cos.
     pub fn mass_matrix(q: &[f64; DOF]) -> SMatrix<f64, DOF, DOF> {
         // sin and cos of the joint angles
-        let (
-            [s_shoulder,
-            s_elbow,
-            s_wrist_roll,
-            s_wrist_bend,
-            ],
-            [c_shoulder,
-            c_elbow,
-            c_wrist_roll,
-            c_wrist_bend,
-            ],
-        ) = sin_cos([q[1], q[2], q[3], q[4]]);
+        let (sin, cos) = sin_cos([q[1], q[2], q[3], q[4]]);
+        let [s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend] = sin;
+        let [c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend] = cos;
 
         // link 5 (wrist_bend): composite inertia
         let t1 = (c_wrist_bend * c_wrist_bend - s_wrist_bend * s_wrist_bend)
@@ -722,7 +623,7 @@ pub mod puma560 {
         let t9 = t7 - t8;
 
         // link 4 (wrist_roll): composite inertia
-        let t10 = t1 + 0.00044107999999999994;
+        let t10 = t1 + 0.00044108;
         let mass_3_3 = t9 + 0.0016;
         let t11 = t8 + t10;
         let t12 = (t10 - t8) * 0.5;
@@ -735,19 +636,19 @@ pub mod puma560 {
         let mass_1_5 = s_wrist_roll * t6;
         let t18 = c_wrist_roll * t5;
         let t19 = s_wrist_roll * t5;
-        let t20 = t15 * 0.020299999999999985;
+        let t20 = t15 * 0.0203;
         let t21 = c_wrist_bend * 0.001243584 - t20;
         let t22 = t21 + t21;
-        let t23 = t22 + (t13 + t15 * 0.04059999999999997);
+        let t23 = t22 + (t13 + t15 * 0.0406);
         let t24 = t22 + (t11 - t13);
         let t25 = mass_3_3 + t22 - c_wrist_bend * 0.002487168;
-        let t26 = s_wrist_roll * c_wrist_roll * 2.0 * t12 + t16 * 0.020299999999999985;
+        let t26 = s_wrist_roll * c_wrist_roll * 2.0 * t12 + t16 * 0.0203;
         let t27 = t15 * 0.4318;
-        let t28 = t27 + (t14 - c_wrist_bend * 0.00005846399999999996);
+        let t28 = t27 + (t14 - c_wrist_bend * 0.000058464);
         let t29 = t16 * 0.4318;
         let t30 = s_wrist_roll * t3 + t29;
         let t31 = t19 * 0.4318;
-        let t32 = t19 * 0.020299999999999985;
+        let t32 = t19 * 0.0203;
         let t33 = s_wrist_roll * 0.00064216 + t31;
         let t34 = t14 + t27;
         let t35 = mass_3_3 - t20;
@@ -756,7 +657,7 @@ pub mod puma560 {
         let t38 = t36 - t37;
         let mass_2_3 = -t30;
         let mass_2_4 = t18 * 0.4318
-            + (c_wrist_roll * 0.00064216 - s_wrist_bend * 0.00005846399999999996);
+            + (c_wrist_roll * 0.00064216 - s_wrist_bend * 0.000058464);
 
         // link 3 (elbow): composite inertia
         let t39 = 0.025375 - t15;
@@ -825,6 +726,7 @@ pub mod puma560 {
             ]),
         )
     }
+
     /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
     ///
     /// Algorithm: inverse dynamics by Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
@@ -836,33 +738,20 @@ pub mod puma560 {
         wrench: &[f64; 6],
     ) -> Unified {
         // sin and cos of the joint angles
-        let (
-            [jacobian_3_1,
-            s_shoulder,
-            s_elbow,
-            s_wrist_roll,
-            s_wrist_bend,
-            s_wrist_swivel,
-            ],
-            [c_waist,
-            c_shoulder,
-            c_elbow,
-            c_wrist_roll,
-            c_wrist_bend,
-            c_wrist_swivel,
-            ],
-        ) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
 
-        // link 2 (shoulder): frame
+        // link 2 (shoulder): frame, in world coordinates
         let jacobian_4_1 = -c_waist;
         let t1 = c_waist * c_shoulder;
-        let t2 = jacobian_3_1 * c_shoulder;
+        let t2 = s_waist * c_shoulder;
         let t3 = c_waist * s_shoulder;
-        let t4 = jacobian_3_1 * s_shoulder;
+        let t4 = s_waist * s_shoulder;
 
-        // link 3 (elbow): frame
+        // link 3 (elbow): frame, in world coordinates
         let t5 = s_shoulder * 0.4318;
-        let t6 = t1 * 0.4318 + jacobian_3_1 * 0.15005;
+        let t6 = t1 * 0.4318 + s_waist * 0.15005;
         let t7 = t2 * 0.4318 - c_waist * 0.15005;
         let t8 = t1 * c_elbow - t3 * s_elbow;
         let t9 = t2 * c_elbow - t4 * s_elbow;
@@ -873,23 +762,23 @@ pub mod puma560 {
         let jacobian_4_3 = -t12;
         let jacobian_5_3 = c_shoulder * c_elbow - s_shoulder * s_elbow;
 
-        // link 4 (wrist_roll): frame
-        let t13 = t8 * 0.020299999999999985 - t11 * 0.4318;
-        let t14 = t9 * 0.020299999999999985 - t12 * 0.4318;
-        let t15 = t10 * 0.020299999999999985 + jacobian_5_3 * 0.4318;
+        // link 4 (wrist_roll): frame, in world coordinates
+        let t13 = t8 * 0.0203 - t11 * 0.4318;
+        let t14 = t9 * 0.0203 - t12 * 0.4318;
+        let t15 = t10 * 0.0203 + jacobian_5_3 * 0.4318;
         let position_x = t6 + t13;
         let position_y = t7 + t14;
         let position_z = t5 + t15;
         let t16 = t10 * c_wrist_roll;
-        let t17 = t8 * c_wrist_roll - jacobian_3_1 * s_wrist_roll;
+        let t17 = t8 * c_wrist_roll - s_waist * s_wrist_roll;
         let t18 = t9 * c_wrist_roll + c_waist * s_wrist_roll;
         let t19 = c_waist * c_wrist_roll;
         let t20 = t9 * s_wrist_roll;
         let jacobian_5_4 = t10 * s_wrist_roll;
-        let jacobian_3_4 = jacobian_3_1 * c_wrist_roll + t8 * s_wrist_roll;
+        let jacobian_3_4 = s_waist * c_wrist_roll + t8 * s_wrist_roll;
         let t21 = t19 - t20;
 
-        // link 5 (wrist_bend): frame
+        // link 5 (wrist_bend): frame, in world coordinates
         let jacobian_4_4 = t20 - t19;
         let t22 = t17 * c_wrist_bend - t11 * s_wrist_bend;
         let t23 = t18 * c_wrist_bend - t12 * s_wrist_bend;
@@ -900,7 +789,7 @@ pub mod puma560 {
         let rotation_12 = -t26;
         let rotation_22 = jacobian_5_3 * c_wrist_bend - t16 * s_wrist_bend;
 
-        // link 6 (wrist_swivel): frame
+        // link 6 (wrist_swivel): frame, in world coordinates
         let rotation_00 = t22 * c_wrist_swivel - jacobian_3_4 * s_wrist_swivel;
         let rotation_10 = t23 * c_wrist_swivel + t21 * s_wrist_swivel;
         let rotation_20 = t24 * c_wrist_swivel - jacobian_5_4 * s_wrist_swivel;
@@ -916,16 +805,16 @@ pub mod puma560 {
         // link 2 (shoulder): Jacobian column
         let t29 = c_waist * position_z;
         let jacobian_0_1 = -t29;
-        let t30 = jacobian_3_1 * position_z;
+        let t30 = s_waist * position_z;
         let jacobian_1_1 = -t30;
-        let jacobian_2_1 = jacobian_3_1 * position_y + c_waist * position_x;
+        let jacobian_2_1 = s_waist * position_y + c_waist * position_x;
 
         // link 3 (elbow): Jacobian column
         let t31 = c_waist * t15;
         let jacobian_0_2 = -t31;
-        let t32 = jacobian_3_1 * t15;
+        let t32 = s_waist * t15;
         let jacobian_1_2 = -t32;
-        let jacobian_2_2 = jacobian_3_1 * t14 + c_waist * t13;
+        let jacobian_2_2 = s_waist * t14 + c_waist * t13;
 
         // velocity terms
         let t33 = qd[0] * position_y;
@@ -936,9 +825,9 @@ pub mod puma560 {
         let t38 = qd[2] * t31;
         let t39 = qd[2] * t32;
         let t40 = qd[2] * jacobian_2_2;
-        let t41 = qd[1] * jacobian_3_1;
+        let t41 = qd[1] * s_waist;
         let t42 = qd[1] * c_waist;
-        let t43 = qd[2] * jacobian_3_1;
+        let t43 = qd[2] * s_waist;
         let t44 = qd[2] * c_waist;
         let t45 = qd[3] * t11;
         let t46 = qd[3] * t12;
@@ -1023,7 +912,7 @@ pub mod puma560 {
         let t107 = t100 * 1.748114002 + (t105 * 0.0070992 - t103 * 0.6903913435)
             - (t96 - t97) * 0.023751 - t91 * 1.601861202;
         let t108 = (t98 - qdd[1]) * 0.023751 - (t91 + t100) * 0.0070992
-            - t99 * 3.3499752039999997 - (t97 - t95) * 0.6903913435;
+            - t99 * 3.349975204 - (t97 - t95) * 0.6903913435;
         let t109 = c_shoulder * 37.2347379
             + (qdd[1] * 1.748114002
                 + (t98 * 1.601861202 + (t104 * 0.6903913435 - t102 * 0.023751)
@@ -1064,16 +953,16 @@ pub mod puma560 {
             + (t121 * 0.3251198455
                 + (t130 * 0.3586500705 + t135 * 0.011273199
                     - (t126 - t127) * 0.0047376));
-        let t141 = t132 * 0.0047376 - t136 * 0.011273199 - t129 * 0.03353022499999997
+        let t141 = t132 * 0.0047376 - t136 * 0.011273199 - t129 * 0.033530225
             - t112 * 0.025375;
         let t142 = t124 * 0.025375
             + (t116 * 0.3586500705 - (t122 + t129) * 0.0047376 - t128 * 0.3251198455
                 - (t125 - t126) * 0.011273199) - t123 * 0.89133;
 
         // link 4 (wrist_roll): forward recursion
-        let t143 = t123 + t132 * 0.4318 - t131 * 0.020299999999999985;
-        let t144 = (t122 - t129) * 0.020299999999999985 + (t111 - t110) - t136 * 0.4318;
-        let t145 = t124 + t133 * 0.020299999999999985 - t134 * 0.4318;
+        let t143 = t123 + t132 * 0.4318 - t131 * 0.0203;
+        let t144 = (t122 - t129) * 0.0203 + (t111 - t110) - t136 * 0.4318;
+        let t145 = t124 + t133 * 0.0203 - t134 * 0.4318;
         let t146 = qd[3] + t120;
         let t147 = qdd[3] + t122;
         let t148 = t121 - qd[3] * t115;
@@ -1085,7 +974,7 @@ pub mod puma560 {
         let t154 = c_wrist_roll * t143 + s_wrist_roll * t144;
         let t155 = c_wrist_roll * t144;
         let t156 = s_wrist_roll * t143;
-        let t157 = t146 * t150 * 0.0013000000000000002;
+        let t157 = t146 * t150 * 0.0013;
         let t158 = t152 * 0.0003 - t146 * t151 * 0.0016;
         let t159 = t150 * t151 * 0.0003 + t147 * 0.0016;
 
@@ -1154,8 +1043,8 @@ pub mod puma560 {
         let t205 = s_wrist_roll * t196 + c_wrist_roll * t200;
         let t206 = c_wrist_roll * t202 - s_wrist_roll * t203 - t205 * 0.4318;
         let t207 = t204 * 0.4318 + (s_wrist_roll * t202 + c_wrist_roll * t203)
-            - t197 * 0.020299999999999985;
-        let t208 = tau_wrist_roll + t205 * 0.020299999999999985;
+            - t197 * 0.0203;
+        let t208 = tau_wrist_roll + t205 * 0.0203;
 
         // link 3 (elbow): backward recursion
         let t209 = t137 + t204;
@@ -1190,7 +1079,7 @@ pub mod puma560 {
         let t226 = t224 - t225;
 
         // link 4 (wrist_roll): composite inertia
-        let t227 = t218 + 0.00044107999999999994;
+        let t227 = t218 + 0.00044108;
         let mass_3_3 = t226 + 0.0016;
         let t228 = t225 + t227;
         let t229 = (t227 - t225) * 0.5;
@@ -1203,20 +1092,19 @@ pub mod puma560 {
         let mass_1_5 = s_wrist_roll * t223;
         let t235 = c_wrist_roll * t222;
         let t236 = s_wrist_roll * t222;
-        let t237 = t232 * 0.020299999999999985;
+        let t237 = t232 * 0.0203;
         let t238 = c_wrist_bend * 0.001243584 - t237;
         let t239 = t238 + t238;
-        let t240 = t239 + (t230 + t232 * 0.04059999999999997);
+        let t240 = t239 + (t230 + t232 * 0.0406);
         let t241 = t239 + (t228 - t230);
         let t242 = mass_3_3 + t239 - c_wrist_bend * 0.002487168;
-        let t243 = s_wrist_roll * c_wrist_roll * 2.0 * t229
-            + t233 * 0.020299999999999985;
+        let t243 = s_wrist_roll * c_wrist_roll * 2.0 * t229 + t233 * 0.0203;
         let t244 = t232 * 0.4318;
-        let t245 = t244 + (t231 - c_wrist_bend * 0.00005846399999999996);
+        let t245 = t244 + (t231 - c_wrist_bend * 0.000058464);
         let t246 = t233 * 0.4318;
         let t247 = s_wrist_roll * t220 + t246;
         let t248 = t236 * 0.4318;
-        let t249 = t236 * 0.020299999999999985;
+        let t249 = t236 * 0.0203;
         let t250 = s_wrist_roll * 0.00064216 + t248;
         let t251 = t231 + t244;
         let t252 = mass_3_3 - t237;
@@ -1225,7 +1113,7 @@ pub mod puma560 {
         let t255 = t253 - t254;
         let mass_2_3 = -t247;
         let mass_2_4 = t235 * 0.4318
-            + (c_wrist_roll * 0.00064216 - s_wrist_bend * 0.00005846399999999996);
+            + (c_wrist_roll * 0.00064216 - s_wrist_bend * 0.000058464);
 
         // link 3 (elbow): composite inertia
         let t256 = 0.025375 - t232;
@@ -1306,7 +1194,7 @@ pub mod puma560 {
                         jacobian_0_1,
                         jacobian_1_1,
                         jacobian_2_1,
-                        jacobian_3_1,
+                        s_waist,
                         jacobian_4_1,
                         0.0,
                     ],
@@ -1314,7 +1202,7 @@ pub mod puma560 {
                         jacobian_0_2,
                         jacobian_1_2,
                         jacobian_2_2,
-                        jacobian_3_1,
+                        s_waist,
                         jacobian_4_1,
                         0.0,
                     ],
@@ -1363,70 +1251,113 @@ pub mod puma560 {
             ),
         }
     }
-    /// Sine and cosine of every angle (rad): `(sin, cos)` element by element.
-    ///
-    /// The functions of this module take the sines and cosines of their joint angles from one call of
-    /// this. Each angle is reduced by the nearest multiple k of pi/2 (pi/2 in three parts, the first two
-    /// of 33 significant bits, so that their products with k are exact for |k| < 2^19), fdlibm's
-    /// minimax polynomials give sin and cos of the remainder on [-pi/4, pi/4], and k mod 4 picks and
-    /// signs them: the same branch-free steps for every element, which the compiler evaluates two
-    /// angles per SSE2 instruction (the functions here pass an even number of angles, padding with
-    /// 0.0, since an odd count's loop stays scalar). The results are within one unit in the last place
-    /// of `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured by symdyn's tests);
-    /// larger angles, infinities and NaN are passed to `f64::sin_cos`.
-    #[inline(always)]
-    pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
-        // adding SHIFT = 1.5 * 2^52 rounds to an integer
-        const SHIFT: f64 = 6.755399441055744e15;
 
-        // beyond LIMIT, products with k are inexact
-        const LIMIT: f64 = 524288.0;
+    /// The types every robot module of this file shares (each re-exports
+    /// them), and the batched `sin_cos` their functions call.
+    pub mod common {
+        use ::nalgebra::{Matrix3, Vector3};
 
-        // pi/2 = PIO2_1 + PIO2_2 + PIO2_3
-        const PIO2_1: f64 = 1.5707963267341256e0;
-        const PIO2_2: f64 = 6.077100506303966e-11;
-        const PIO2_3: f64 = 2.0222662487959506e-21;
-
-        // fdlibm's minimax coefficients, |r| <= pi/4
-        const S1: f64 = -1.6666666666666632e-1;
-        const S2: f64 = 8.33333333332249e-3;
-        const S3: f64 = -1.984126982985795e-4;
-        const S4: f64 = 2.7557313707070068e-6;
-        const S5: f64 = -2.5050760253406863e-8;
-        const S6: f64 = 1.58969099521155e-10;
-        const C1: f64 = 4.16666666666666e-2;
-        const C2: f64 = -1.388888888887411e-3;
-        const C3: f64 = 2.480158728947673e-5;
-        const C4: f64 = -2.7557314351390663e-7;
-        const C5: f64 = 2.087572321298175e-9;
-        const C6: f64 = -1.1359647557788195e-11;
-        if !x.iter().all(|v| v.abs() <= LIMIT) {
-            return (x.map(f64::sin), x.map(f64::cos));
+        /// Arithmetic operations of one generated function, as emitted: `add`
+        /// counts additions and subtractions, `trig` counts the angles whose
+        /// sine and cosine are taken (by the batched `sin_cos`, or a
+        /// `sin_cos()`, `sin()` or `cos()` call).
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub struct OpCounts {
+            /// Multiplications.
+            pub mul: usize,
+            /// Additions and subtractions.
+            pub add: usize,
+            /// Negations.
+            pub neg: usize,
+            /// Divisions.
+            pub div: usize,
+            /// Square roots.
+            pub sqrt: usize,
+            /// Angles whose sine and cosine are taken.
+            pub trig: usize,
         }
-        let mut sin = [0.0; N];
-        let mut cos = [0.0; N];
-        for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {
-            // x = k pi/2 + r with |r| <= pi/4
-            let t = x * ::core::f64::consts::FRAC_2_PI + SHIFT;
-            let k = t - SHIFT;
-            let quadrant = t.to_bits();
-            let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
 
-            // sin r and cos r
-            let z = r * r;
-            let sin_r = r
-                + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
-            let half = 0.5 * z;
-            let w = 1.0 - half;
-            let cos_r = w
-                + (((1.0 - w) - half)
-                    + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
-
-            // k mod 4 picks and signs them
-            let (s, c) = if quadrant & 1 == 0 { (sin_r, cos_r) } else { (cos_r, sin_r) };
-            *sin = f64::from_bits(s.to_bits() ^ ((quadrant & 2) << 62));
-            *cos = f64::from_bits(c.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62));
+        /// Orientation and position of the tool frame in the world frame.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Pose {
+            /// Rotation matrix; its columns are the tool frame's axes in world coordinates.
+            pub rotation: Matrix3<f64>,
+            /// Position of the tool point, world coordinates (m).
+            pub position: Vector3<f64>,
         }
-        (sin, cos)
+
+        /// Sine and cosine of every angle (rad): `(sin, cos)` element by element.
+        ///
+        /// The robot modules' functions take the sines and cosines of their joint angles from one call
+        /// of this. Each angle is reduced by the nearest multiple k of pi/2 (pi/2 in three parts, the first two
+        /// of 33 significant bits, so that their products with k are exact for |k| < 2^19), fdlibm's
+        /// minimax polynomials give sin and cos of the remainder on [-pi/4, pi/4], and k mod 4 picks and
+        /// signs them: the same branch-free steps for every element, which the compiler evaluates two
+        /// angles per SSE2 instruction (the generated functions pass an even number of angles, padding with
+        /// 0.0, since an odd count's loop stays scalar). The results are within one unit in the last place
+        /// of `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured by symdyn's tests);
+        /// larger angles, infinities and NaN are passed to `f64::sin_cos`.
+        #[inline(always)]
+        pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+            // adding SHIFT = 1.5 * 2^52 rounds to an integer
+            const SHIFT: f64 = 6.755399441055744e15;
+
+            // beyond LIMIT, products with k are inexact
+            const LIMIT: f64 = 524288.0;
+
+            // pi/2 = PIO2_1 + PIO2_2 + PIO2_3
+            const PIO2_1: f64 = 1.5707963267341256e0;
+            const PIO2_2: f64 = 6.077100506303966e-11;
+            const PIO2_3: f64 = 2.0222662487959506e-21;
+
+            // fdlibm's minimax coefficients, |r| <= pi/4
+            const S1: f64 = -1.6666666666666632e-1;
+            const S2: f64 = 8.33333333332249e-3;
+            const S3: f64 = -1.984126982985795e-4;
+            const S4: f64 = 2.7557313707070068e-6;
+            const S5: f64 = -2.5050760253406863e-8;
+            const S6: f64 = 1.58969099521155e-10;
+            const C1: f64 = 4.16666666666666e-2;
+            const C2: f64 = -1.388888888887411e-3;
+            const C3: f64 = 2.480158728947673e-5;
+            const C4: f64 = -2.7557314351390663e-7;
+            const C5: f64 = 2.087572321298175e-9;
+            const C6: f64 = -1.1359647557788195e-11;
+            if !x.iter().all(|v| v.abs() <= LIMIT) {
+                return (x.map(f64::sin), x.map(f64::cos));
+            }
+            let mut sin = [0.0; N];
+            let mut cos = [0.0; N];
+            for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {
+                // x = k pi/2 + r with |r| <= pi/4
+                let t = x * ::core::f64::consts::FRAC_2_PI + SHIFT;
+                let k = t - SHIFT;
+                let quadrant = t.to_bits();
+                let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
+
+                // sin r and cos r
+                let z = r * r;
+                let sin_r = r
+                    + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+                let half = 0.5 * z;
+                let w = 1.0 - half;
+                let cos_r = w
+                    + (((1.0 - w) - half)
+                        + z * z
+                            * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
+
+                // k mod 4 picks and signs them
+                let (s, c) = if quadrant & 1 == 0 {
+                    (sin_r, cos_r)
+                } else {
+                    (cos_r, sin_r)
+                };
+                *sin = f64::from_bits(s.to_bits() ^ ((quadrant & 2) << 62));
+                *cos = f64::from_bits(
+                    c.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62),
+                );
+            }
+            (sin, cos)
+        }
     }
 }

@@ -12,36 +12,12 @@
     clippy::unreadable_literal
 )]
 pub mod puma560 {
+    pub use self::common::{OpCounts, Pose, sin_cos};
     use ::nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3, Vector6};
+
     /// Number of joints.
     pub const DOF: usize = 6;
-    /// Arithmetic operations of one generated function, as emitted: `add`
-    /// counts additions and subtractions, `trig` counts the angles whose
-    /// sine and cosine are taken (by the module's batched `sin_cos`, or a
-    /// `sin_cos()`, `sin()` or `cos()` call).
-    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-    pub struct OpCounts {
-        /// Multiplications.
-        pub mul: usize,
-        /// Additions and subtractions.
-        pub add: usize,
-        /// Negations.
-        pub neg: usize,
-        /// Divisions.
-        pub div: usize,
-        /// Square roots.
-        pub sqrt: usize,
-        /// Angles whose sine and cosine are taken.
-        pub trig: usize,
-    }
-    /// Orientation and position of the tool frame in the world frame.
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct Pose {
-        /// Rotation matrix; its columns are the tool frame's axes in world coordinates.
-        pub rotation: Matrix3<f64>,
-        /// Position of the tool point, world coordinates (m).
-        pub position: Vector3<f64>,
-    }
+
     /// Every output of [`unified`] for one state.
     #[derive(Clone, Copy, Debug, PartialEq)]
     pub struct Unified {
@@ -58,6 +34,7 @@ pub mod puma560 {
         /// Joint-space inertia matrix M(q).
         pub mass_matrix: SMatrix<f64, DOF, DOF>,
     }
+
     /// The runtime parameters: inertials (inertia about the centre of mass, link-frame axes),
     /// gravity (world coordinates) and viscous friction. `Params::default()` holds the YAML's values.
     ///
@@ -129,6 +106,7 @@ pub mod puma560 {
         /// Inertia of link `wrist_swivel` about its centre of mass, entry zz (kg m^2) (YAML value 4e-5).
         pub wrist_swivel_inertia_zz: f64,
     }
+
     impl Default for Params {
         fn default() -> Self {
             Params {
@@ -167,9 +145,11 @@ pub mod puma560 {
             }
         }
     }
+
     impl Params {
         /// Number of parameters.
         pub const LEN: usize = 32;
+
         /// The field names, in the order of [`Params::to_array`].
         pub const NAMES: [&'static str; 32] = [
             "gravity_x",
@@ -205,6 +185,7 @@ pub mod puma560 {
             "wrist_swivel_inertia_yy",
             "wrist_swivel_inertia_zz",
         ];
+
         /// The parameters as a vector (order of [`Params::NAMES`]).
         pub fn to_array(self) -> [f64; 32] {
             [
@@ -242,6 +223,7 @@ pub mod puma560 {
                 self.wrist_swivel_inertia_zz,
             ]
         }
+
         /// Parameters from a vector (order of [`Params::NAMES`]).
         pub fn from_array(values: [f64; 32]) -> Params {
             Params {
@@ -280,6 +262,7 @@ pub mod puma560 {
             }
         }
     }
+
     /// Operations of [`forward_kinematics`]: 50 mul, 24 add, 3 neg, 6 sin/cos.
     pub const FORWARD_KINEMATICS_COUNTS: OpCounts = OpCounts {
         mul: 50,
@@ -289,6 +272,7 @@ pub mod puma560 {
         sqrt: 0,
         trig: 6,
     };
+
     /// Operations of [`jacobian`]: 41 mul, 18 add, 7 neg, 5 sin/cos.
     pub const JACOBIAN_COUNTS: OpCounts = OpCounts {
         mul: 41,
@@ -298,6 +282,7 @@ pub mod puma560 {
         sqrt: 0,
         trig: 5,
     };
+
     /// Operations of [`tip_velocity`]: 44 mul, 28 add, 0 neg, 5 sin/cos.
     pub const TIP_VELOCITY_COUNTS: OpCounts = OpCounts {
         mul: 44,
@@ -307,6 +292,7 @@ pub mod puma560 {
         sqrt: 0,
         trig: 5,
     };
+
     /// Operations of [`jdot_qdot`]: 71 mul, 45 add, 1 neg, 5 sin/cos.
     pub const JDOT_QDOT_COUNTS: OpCounts = OpCounts {
         mul: 71,
@@ -316,6 +302,7 @@ pub mod puma560 {
         sqrt: 0,
         trig: 5,
     };
+
     /// Operations of [`inverse_dynamics`]: 282 mul, 234 add, 0 neg, 6 sin/cos.
     pub const INVERSE_DYNAMICS_COUNTS: OpCounts = OpCounts {
         mul: 282,
@@ -325,6 +312,7 @@ pub mod puma560 {
         sqrt: 0,
         trig: 6,
     };
+
     /// Operations of [`mass_matrix`]: 150 mul, 145 add, 2 neg, 5 sin/cos.
     pub const MASS_MATRIX_COUNTS: OpCounts = OpCounts {
         mul: 150,
@@ -334,6 +322,7 @@ pub mod puma560 {
         sqrt: 0,
         trig: 5,
     };
+
     /// Operations of [`unified`]: 544 mul, 450 add, 14 neg, 6 sin/cos.
     pub const UNIFIED_COUNTS: OpCounts = OpCounts {
         mul: 544,
@@ -343,6 +332,7 @@ pub mod puma560 {
         sqrt: 0,
         trig: 6,
     };
+
     /// The pose of the tool frame in the world frame.
     ///
     /// Algorithm: (7.11)-(7.13) in two halves: base to link frame 1, link frame 1 to the tool.
@@ -352,60 +342,47 @@ pub mod puma560 {
         let _ = params;
 
         // sin and cos of the joint angles
-        let (
-            [s_waist,
-            s_shoulder,
-            s_elbow,
-            s_wrist_roll,
-            s_wrist_bend,
-            s_wrist_swivel,
-            ],
-            [c_waist,
-            c_shoulder,
-            c_elbow,
-            c_wrist_roll,
-            c_wrist_bend,
-            c_wrist_swivel,
-            ],
-        ) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
 
-        // link 3 (elbow): frame
+        // link 3 (elbow): frame, in world coordinates
         let t1 = s_shoulder * c_elbow + c_shoulder * s_elbow;
         let t2 = c_shoulder * c_elbow - s_shoulder * s_elbow;
 
-        // link 4 (wrist_roll): frame
+        // link 4 (wrist_roll): frame, in world coordinates
         let t3 = s_waist * 0.15005;
         let t4 = c_waist * 0.15005;
         let t5 = t1 * c_wrist_roll;
         let t6 = t1 * s_wrist_roll;
-        let position_z = t1 * 0.020299999999999985 + (s_shoulder + t2) * 0.4318;
+        let position_z = t1 * 0.0203 + (s_shoulder + t2) * 0.4318;
 
-        // link 5 (wrist_bend): frame
+        // link 5 (wrist_bend): frame, in world coordinates
         let t7 = t5 * c_wrist_bend + t2 * s_wrist_bend;
         let rotation_22 = t2 * c_wrist_bend - t5 * s_wrist_bend;
 
-        // link 6 (wrist_swivel): frame
+        // link 6 (wrist_swivel): frame, in world coordinates
         let rotation_20 = t7 * c_wrist_swivel - t6 * s_wrist_swivel;
         let rotation_21 = -(t6 * c_wrist_swivel + t7 * s_wrist_swivel);
 
-        // link 4 (wrist_roll): frame
+        // link 4 (wrist_roll): frame, in link frame 1 coordinates
         let t8 = t2 * c_wrist_roll;
         let t9 = t2 * s_wrist_roll;
-        let t10 = t2 * 0.020299999999999985 + (c_shoulder - t1) * 0.4318;
+        let t10 = t2 * 0.0203 + (c_shoulder - t1) * 0.4318;
 
-        // link 5 (wrist_bend): frame
+        // link 5 (wrist_bend): frame, in link frame 1 coordinates
         let t11 = s_wrist_roll * c_wrist_bend;
         let t12 = c_wrist_bend * t8 - t1 * s_wrist_bend;
         let t13 = s_wrist_roll * s_wrist_bend;
         let t14 = t1 * c_wrist_bend + s_wrist_bend * t8;
 
-        // link 6 (wrist_swivel): frame
+        // link 6 (wrist_swivel): frame, in link frame 1 coordinates
         let t15 = c_wrist_swivel * t12 - s_wrist_swivel * t9;
         let t16 = c_wrist_swivel * t11 + c_wrist_roll * s_wrist_swivel;
         let t17 = c_wrist_swivel * t9 + s_wrist_swivel * t12;
         let t18 = c_wrist_roll * c_wrist_swivel - s_wrist_swivel * t11;
 
-        // tool pose = pose of frame 1 * tool pose in frame 1
+        // tool pose = link frame 1 (first half) * tool pose in link frame 1 (second half)
         let rotation_00 = c_waist * t15 - s_waist * t16;
         let rotation_10 = s_waist * t15 + c_waist * t16;
         let rotation_01 = -(c_waist * t17 + s_waist * t18);
@@ -429,6 +406,7 @@ pub mod puma560 {
             position: Vector3::new(position_x, position_y, position_z),
         }
     }
+
     /// The 6 x DOF Jacobian of the tool point in world coordinates: linear velocity on top, angular below.
     ///
     /// Algorithm: (7.14)-(7.16) in the coordinates of link frame 1, then rotated into the world.
@@ -438,40 +416,27 @@ pub mod puma560 {
         let _ = params;
 
         // sin and cos of the joint angles
-        let (
-            [jacobian_3_1,
-            s_shoulder,
-            s_elbow,
-            s_wrist_roll,
-            s_wrist_bend,
-            _,
-            ],
-            [c_waist,
-            c_shoulder,
-            c_elbow,
-            c_wrist_roll,
-            c_wrist_bend,
-            _,
-            ],
-        ) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, _] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, _] = cos;
 
-        // link 3 (elbow): frame
+        // link 3 (elbow): frame, in link frame 1 coordinates
         let t1 = c_shoulder * 0.4318;
         let t2 = s_shoulder * 0.4318;
         let jacobian_5_3 = c_shoulder * c_elbow - s_shoulder * s_elbow;
         let t3 = s_shoulder * c_elbow + c_shoulder * s_elbow;
 
-        // link 4 (wrist_roll): frame
-        let t4 = t1 + jacobian_5_3 * 0.020299999999999985;
+        // link 4 (wrist_roll): frame, in link frame 1 coordinates
+        let t4 = t1 + jacobian_5_3 * 0.0203;
         let t5 = jacobian_5_3 * c_wrist_roll;
         let t6 = t3 * c_wrist_roll;
         let t7 = jacobian_5_3 * s_wrist_roll;
         let jacobian_5_4 = t3 * s_wrist_roll;
         let t8 = jacobian_5_3 * 0.4318;
         let jacobian_2_1 = t4 - t3 * 0.4318;
-        let t9 = t2 + t3 * 0.020299999999999985 + t8;
+        let t9 = t2 + t3 * 0.0203 + t8;
 
-        // link 5 (wrist_bend): frame
+        // link 5 (wrist_bend): frame, in link frame 1 coordinates
         let t10 = s_wrist_roll * s_wrist_bend;
         let t11 = t3 * c_wrist_bend + t5 * s_wrist_bend;
         let jacobian_5_5 = jacobian_5_3 * c_wrist_bend - t6 * s_wrist_bend;
@@ -483,41 +448,27 @@ pub mod puma560 {
         // link 4 (wrist_roll): Jacobian column
         let t13 = jacobian_5_3 * (jacobian_2_1 - t4) + t3 * t8;
 
-        // link 6 (wrist_swivel): Jacobian column
-        let jacobian_0_0 = c_waist * 0.15005 - jacobian_3_1 * jacobian_2_1;
-        let jacobian_1_0 = jacobian_3_1 * 0.15005 + c_waist * jacobian_2_1;
+        // into world coordinates
+        let jacobian_0_0 = c_waist * 0.15005 - s_waist * jacobian_2_1;
+        let jacobian_1_0 = s_waist * 0.15005 + c_waist * jacobian_2_1;
         let jacobian_0_1 = -(c_waist * t9);
-        let jacobian_1_1 = -(jacobian_3_1 * t9);
+        let jacobian_1_1 = -(s_waist * t9);
         let jacobian_4_1 = -c_waist;
         let jacobian_0_2 = c_waist * t12;
-        let jacobian_1_2 = jacobian_3_1 * t12;
-        let jacobian_0_3 = -(jacobian_3_1 * t13);
+        let jacobian_1_2 = s_waist * t12;
+        let jacobian_0_3 = -(s_waist * t13);
         let jacobian_1_3 = c_waist * t13;
         let jacobian_3_3 = -(c_waist * t3);
-        let jacobian_4_3 = -(jacobian_3_1 * t3);
-        let jacobian_3_4 = c_waist * t7 + jacobian_3_1 * c_wrist_roll;
-        let jacobian_4_4 = jacobian_3_1 * t7 - c_waist * c_wrist_roll;
-        let jacobian_3_5 = jacobian_3_1 * t10 - c_waist * t11;
-        let jacobian_4_5 = -(jacobian_3_1 * t11 + c_waist * t10);
+        let jacobian_4_3 = -(s_waist * t3);
+        let jacobian_3_4 = c_waist * t7 + s_waist * c_wrist_roll;
+        let jacobian_4_4 = s_waist * t7 - c_waist * c_wrist_roll;
+        let jacobian_3_5 = s_waist * t10 - c_waist * t11;
+        let jacobian_4_5 = -(s_waist * t11 + c_waist * t10);
         SMatrix::from_array_storage(
             ArrayStorage([
                 [jacobian_0_0, jacobian_1_0, 0.0, 0.0, 0.0, 1.0],
-                [
-                    jacobian_0_1,
-                    jacobian_1_1,
-                    jacobian_2_1,
-                    jacobian_3_1,
-                    jacobian_4_1,
-                    0.0,
-                ],
-                [
-                    jacobian_0_2,
-                    jacobian_1_2,
-                    jacobian_2_2,
-                    jacobian_3_1,
-                    jacobian_4_1,
-                    0.0,
-                ],
+                [jacobian_0_1, jacobian_1_1, jacobian_2_1, s_waist, jacobian_4_1, 0.0],
+                [jacobian_0_2, jacobian_1_2, jacobian_2_2, s_waist, jacobian_4_1, 0.0],
                 [
                     jacobian_0_3,
                     jacobian_1_3,
@@ -531,6 +482,7 @@ pub mod puma560 {
             ]),
         )
     }
+
     /// The tool velocity `J qd`: linear velocity of the tool point, then angular velocity, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.20) in the coordinates of link frame 1, then rotated into the world.
@@ -544,40 +496,27 @@ pub mod puma560 {
         let _ = params;
 
         // sin and cos of the joint angles
-        let (
-            [s_waist,
-            s_shoulder,
-            s_elbow,
-            s_wrist_roll,
-            s_wrist_bend,
-            _,
-            ],
-            [c_waist,
-            c_shoulder,
-            c_elbow,
-            c_wrist_roll,
-            c_wrist_bend,
-            _,
-            ],
-        ) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, _] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, _] = cos;
 
-        // link 3 (elbow): frame
+        // link 3 (elbow): frame, in link frame 1 coordinates
         let t1 = c_shoulder * 0.4318;
         let t2 = s_shoulder * 0.4318;
         let t3 = c_shoulder * c_elbow - s_shoulder * s_elbow;
         let t4 = s_shoulder * c_elbow + c_shoulder * s_elbow;
 
-        // link 4 (wrist_roll): frame
-        let t5 = t1 + t3 * 0.020299999999999985;
+        // link 4 (wrist_roll): frame, in link frame 1 coordinates
+        let t5 = t1 + t3 * 0.0203;
         let t6 = t3 * c_wrist_roll;
         let t7 = t4 * c_wrist_roll;
         let t8 = t3 * s_wrist_roll;
         let t9 = t4 * s_wrist_roll;
         let t10 = t3 * 0.4318;
         let t11 = t5 - t4 * 0.4318;
-        let t12 = t2 + t4 * 0.020299999999999985 + t10;
+        let t12 = t2 + t4 * 0.0203 + t10;
 
-        // link 5 (wrist_bend): frame
+        // link 5 (wrist_bend): frame, in link frame 1 coordinates
         let t13 = s_wrist_roll * s_wrist_bend;
         let t14 = t4 * c_wrist_bend + t6 * s_wrist_bend;
         let t15 = t3 * c_wrist_bend - t7 * s_wrist_bend;
@@ -611,6 +550,7 @@ pub mod puma560 {
             velocity_5,
         )
     }
+
     /// `Jdot qd`: the classical acceleration of the tool point (and the angular acceleration) at zero joint acceleration, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.24) in the coordinates of link frame 1, then rotated into the world.
@@ -620,40 +560,27 @@ pub mod puma560 {
         let _ = params;
 
         // sin and cos of the joint angles
-        let (
-            [s_waist,
-            s_shoulder,
-            s_elbow,
-            s_wrist_roll,
-            s_wrist_bend,
-            _,
-            ],
-            [c_waist,
-            c_shoulder,
-            c_elbow,
-            c_wrist_roll,
-            c_wrist_bend,
-            _,
-            ],
-        ) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, _] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, _] = cos;
 
-        // link 3 (elbow): frame
+        // link 3 (elbow): frame, in link frame 1 coordinates
         let t1 = c_shoulder * 0.4318;
         let t2 = s_shoulder * 0.4318;
         let t3 = c_shoulder * c_elbow - s_shoulder * s_elbow;
         let t4 = s_shoulder * c_elbow + c_shoulder * s_elbow;
 
-        // link 4 (wrist_roll): frame
-        let t5 = t1 + t3 * 0.020299999999999985;
+        // link 4 (wrist_roll): frame, in link frame 1 coordinates
+        let t5 = t1 + t3 * 0.0203;
         let t6 = t3 * c_wrist_roll;
         let t7 = t4 * c_wrist_roll;
         let t8 = t3 * s_wrist_roll;
         let t9 = t4 * s_wrist_roll;
         let t10 = t3 * 0.4318;
         let t11 = t5 - t4 * 0.4318;
-        let t12 = t2 + t4 * 0.020299999999999985 + t10;
+        let t12 = t2 + t4 * 0.0203 + t10;
 
-        // link 5 (wrist_bend): frame
+        // link 5 (wrist_bend): frame, in link frame 1 coordinates
         let t13 = s_wrist_roll * s_wrist_bend;
         let t14 = t4 * c_wrist_bend + t6 * s_wrist_bend;
         let t15 = t3 * c_wrist_bend - t7 * s_wrist_bend;
@@ -728,6 +655,7 @@ pub mod puma560 {
             jdot_qdot_5,
         )
     }
+
     /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity, viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at the tool point) to the environment.
     ///
     /// Algorithm: Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
@@ -741,24 +669,11 @@ pub mod puma560 {
         params: &Params,
     ) -> SVector<f64, DOF> {
         // sin and cos of the joint angles
-        let (
-            [s_waist,
-            s_shoulder,
-            s_elbow,
-            s_wrist_roll,
-            s_wrist_bend,
-            s_wrist_swivel,
-            ],
-            [c_waist,
-            c_shoulder,
-            c_elbow,
-            c_wrist_roll,
-            c_wrist_bend,
-            c_wrist_swivel,
-            ],
-        ) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
         let t1 = params.shoulder_com_x + 0.4318;
-        let t2 = params.elbow_com_x + 0.020299999999999985;
+        let t2 = params.elbow_com_x + 0.0203;
         let t3 = 0.15005 - params.elbow_com_y;
 
         // link 1 (waist): forward recursion
@@ -857,8 +772,8 @@ pub mod puma560 {
             + params.elbow_inertia_yy * t47 + (t2 * t68 - params.elbow_com_z * t67);
 
         // link 4 (wrist_roll): forward recursion
-        let t73 = t54 + t63 * 0.15005 - t62 * 0.020299999999999985;
-        let t74 = t66 * 0.15005 - t41 + (t53 - t60) * 0.020299999999999985;
+        let t73 = t54 + t63 * 0.15005 - t62 * 0.0203;
+        let t74 = t66 * 0.15005 - t41 + (t53 - t60) * 0.0203;
         let t75 = t42 * c_wrist_roll + t5 * s_wrist_roll;
         let t76 = t5 * c_wrist_roll - t42 * s_wrist_roll;
         let t77 = t44 * c_wrist_roll + t7 * s_wrist_roll;
@@ -880,7 +795,7 @@ pub mod puma560 {
         let t93 = t91 * 0.4318;
         let t94 = t73 * c_wrist_roll + t74 * s_wrist_roll + t90 * 0.4318;
         let t95 = t87 - t93;
-        let t96 = t55 + t65 * 0.15005 + t64 * 0.020299999999999985 - t92 * 0.4318;
+        let t96 = t55 + t65 * 0.15005 + t64 * 0.0203 - t92 * 0.4318;
         let t97 = params.wrist_roll_mass * (t94 + params.wrist_roll_com_y * t90);
         let t98 = params.wrist_roll_mass * (t95 - params.wrist_roll_com_y * t91);
         let t99 = params.wrist_roll_mass * (t96 - params.wrist_roll_com_y * t92);
@@ -986,10 +901,9 @@ pub mod puma560 {
         let t165 = t102 + t160 + t161 * 0.4318;
         let t166 = c_wrist_roll * t161 - s_wrist_roll * t162;
         let t167 = s_wrist_roll * t161 + c_wrist_roll * t162;
-        let t168 = t163 * 0.020299999999999985
-            - (s_wrist_roll * t164 + c_wrist_roll * t165);
+        let t168 = t163 * 0.0203 - (s_wrist_roll * t164 + c_wrist_roll * t165);
         let t169 = c_wrist_roll * t164 - s_wrist_roll * t165 - t163 * 0.15005;
-        let t170 = tau_wrist_roll + t167 * 0.020299999999999985 + t166 * 0.15005;
+        let t170 = tau_wrist_roll + t167 * 0.0203 + t166 * 0.15005;
 
         // link 3 (elbow): backward recursion
         let t171 = t70 + t169;
@@ -1019,6 +933,7 @@ pub mod puma560 {
             ]),
         )
     }
+
     /// The joint-space inertia matrix M(q).
     ///
     /// Algorithm: the composite-rigid-body algorithm in link coordinates.
@@ -1026,24 +941,11 @@ pub mod puma560 {
     /// Constants marked as parameters are read from `params`.
     pub fn mass_matrix(q: &[f64; DOF], params: &Params) -> SMatrix<f64, DOF, DOF> {
         // sin and cos of the joint angles
-        let (
-            [s_shoulder,
-            s_elbow,
-            s_wrist_roll,
-            s_wrist_bend,
-            s_wrist_swivel,
-            _,
-            ],
-            [c_shoulder,
-            c_elbow,
-            c_wrist_roll,
-            c_wrist_bend,
-            c_wrist_swivel,
-            _,
-            ],
-        ) = sin_cos([q[1], q[2], q[3], q[4], q[5], 0.0]);
+        let (sin, cos) = sin_cos([q[1], q[2], q[3], q[4], q[5], 0.0]);
+        let [s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel, _] = sin;
+        let [c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel, _] = cos;
         let t1 = params.shoulder_com_x + 0.4318;
-        let t2 = params.elbow_com_x + 0.020299999999999985;
+        let t2 = params.elbow_com_x + 0.0203;
         let t3 = 0.15005 - params.elbow_com_y;
 
         // link 6 (wrist_swivel): composite inertia
@@ -1108,27 +1010,26 @@ pub mod puma560 {
         let mass_1_5 = s_wrist_roll * t28;
         let t52 = c_wrist_roll * t27;
         let t53 = s_wrist_roll * t27;
-        let t54 = t34 * 0.020299999999999985 - t49;
-        let t55 = t49 * 0.020299999999999985;
-        let t56 = t54 * 0.020299999999999985 - t55;
+        let t54 = t34 * 0.0203 - t49;
+        let t55 = t49 * 0.0203;
+        let t56 = t54 * 0.0203 - t55;
         let t57 = t56 + (t44 - t46);
         let t58 = mass_3_3 + t56;
-        let t59 = t47 - t36 * 0.020299999999999985;
+        let t59 = t47 - t36 * 0.0203;
         let t60 = t57 + t58;
         let t61 = (t60 - (t57 - t58)) * 0.5;
         let t62 = t60 - t61;
         let mass_2_3 = -t48;
-        let mass_2_4 = s_wrist_roll * t24 + c_wrist_roll * t41
-            - t26 * 0.020299999999999985;
+        let mass_2_4 = s_wrist_roll * t24 + c_wrist_roll * t41 - t26 * 0.0203;
         let t63 = t50 + t34 * 0.15005;
         let t64 = t50 * 0.15005;
         let t65 = t64 + t63 * 0.15005;
         let t66 = t46 + t65;
         let t67 = t61 + t65;
-        let t68 = t54 * 0.15005 + (t50 * 0.020299999999999985 + (t43 * t45 + t24 * t42));
+        let t68 = t54 * 0.15005 + (t50 * 0.0203 + (t43 * t45 + t24 * t42));
         let t69 = t48 + t36 * 0.15005;
         let t70 = t26 * 0.15005 + (s_wrist_roll * t41 - c_wrist_roll * t24);
-        let t71 = t52 * 0.15005 + (t25 + t53 * 0.020299999999999985);
+        let t71 = t52 * 0.15005 + (t25 + t53 * 0.0203);
         let t72 = t64 + (mass_3_3 - t55);
 
         // link 3 (elbow): composite inertia
@@ -1214,6 +1115,7 @@ pub mod puma560 {
             ]),
         )
     }
+
     /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
     ///
     /// Algorithm: inverse dynamics by Luh's recursion in link coordinates (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates; J, J qdot and Jdot qdot in link frame 1, rotated into the world.
@@ -1227,34 +1129,21 @@ pub mod puma560 {
         params: &Params,
     ) -> Unified {
         // sin and cos of the joint angles
-        let (
-            [jacobian_3_1,
-            s_shoulder,
-            s_elbow,
-            s_wrist_roll,
-            s_wrist_bend,
-            s_wrist_swivel,
-            ],
-            [c_waist,
-            c_shoulder,
-            c_elbow,
-            c_wrist_roll,
-            c_wrist_bend,
-            c_wrist_swivel,
-            ],
-        ) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
         let t1 = params.shoulder_com_x + 0.4318;
-        let t2 = params.elbow_com_x + 0.020299999999999985;
+        let t2 = params.elbow_com_x + 0.0203;
         let t3 = 0.15005 - params.elbow_com_y;
 
-        // link 2 (shoulder): frame
+        // link 2 (shoulder): frame, in world coordinates
         let jacobian_4_1 = -c_waist;
         let t4 = c_waist * c_shoulder;
-        let t5 = jacobian_3_1 * c_shoulder;
+        let t5 = s_waist * c_shoulder;
         let t6 = c_waist * s_shoulder;
-        let t7 = jacobian_3_1 * s_shoulder;
+        let t7 = s_waist * s_shoulder;
 
-        // link 3 (elbow): frame
+        // link 3 (elbow): frame, in world coordinates
         let t8 = s_shoulder * 0.4318;
         let t9 = t4 * c_elbow - t6 * s_elbow;
         let t10 = t5 * c_elbow - t7 * s_elbow;
@@ -1263,23 +1152,23 @@ pub mod puma560 {
         let t13 = t7 * c_elbow + t5 * s_elbow;
         let jacobian_5_3 = c_shoulder * c_elbow - s_shoulder * s_elbow;
 
-        // link 4 (wrist_roll): frame
-        let t14 = jacobian_3_1 * 0.15005;
+        // link 4 (wrist_roll): frame, in world coordinates
+        let t14 = s_waist * 0.15005;
         let t15 = c_waist * 0.15005;
         let t16 = t11 * c_wrist_roll;
-        let t17 = t9 * c_wrist_roll - jacobian_3_1 * s_wrist_roll;
+        let t17 = t9 * c_wrist_roll - s_waist * s_wrist_roll;
         let t18 = t10 * c_wrist_roll + c_waist * s_wrist_roll;
-        let t19 = jacobian_3_1 * c_wrist_roll;
+        let t19 = s_waist * c_wrist_roll;
         let t20 = c_waist * c_wrist_roll;
         let jacobian_5_4 = t11 * s_wrist_roll;
         let t21 = t19 + t9 * s_wrist_roll;
         let t22 = t20 - t10 * s_wrist_roll;
         let t23 = jacobian_5_3 * 0.4318;
-        let position_x = t9 * 0.020299999999999985 + (t14 + (t4 - t12) * 0.4318);
-        let position_y = t10 * 0.020299999999999985 + ((t5 - t13) * 0.4318 - t15);
-        let position_z = t23 + (t8 + t11 * 0.020299999999999985);
+        let position_x = t9 * 0.0203 + (t14 + (t4 - t12) * 0.4318);
+        let position_y = t10 * 0.0203 + ((t5 - t13) * 0.4318 - t15);
+        let position_z = t23 + (t8 + t11 * 0.0203);
 
-        // link 5 (wrist_bend): frame
+        // link 5 (wrist_bend): frame, in world coordinates
         let t24 = t17 * c_wrist_bend - t12 * s_wrist_bend;
         let t25 = t18 * c_wrist_bend - t13 * s_wrist_bend;
         let t26 = t16 * c_wrist_bend + jacobian_5_3 * s_wrist_bend;
@@ -1289,7 +1178,7 @@ pub mod puma560 {
         let rotation_12 = -t28;
         let rotation_22 = jacobian_5_3 * c_wrist_bend - t16 * s_wrist_bend;
 
-        // link 6 (wrist_swivel): frame
+        // link 6 (wrist_swivel): frame, in world coordinates
         let rotation_00 = t24 * c_wrist_swivel - t21 * s_wrist_swivel;
         let rotation_10 = t25 * c_wrist_swivel + t22 * s_wrist_swivel;
         let rotation_20 = t26 * c_wrist_swivel - jacobian_5_4 * s_wrist_swivel;
@@ -1301,7 +1190,7 @@ pub mod puma560 {
 
         // link 2 (shoulder): Jacobian column
         let jacobian_0_1 = -(c_waist * position_z);
-        let jacobian_1_1 = -(jacobian_3_1 * position_z);
+        let jacobian_1_1 = -(s_waist * position_z);
 
         // velocity terms
         let t31 = qd[3] * jacobian_5_3;
@@ -1312,16 +1201,16 @@ pub mod puma560 {
         let t36 = t32 + t35;
         let velocity_5 = t33 + t36;
 
-        // link 3 (elbow): frame
+        // link 3 (elbow): frame, in link frame 1 coordinates
         let t37 = c_shoulder * 0.4318;
 
-        // link 4 (wrist_roll): frame
-        let t38 = t37 + jacobian_5_3 * 0.020299999999999985;
+        // link 4 (wrist_roll): frame, in link frame 1 coordinates
+        let t38 = t37 + jacobian_5_3 * 0.0203;
         let t39 = jacobian_5_3 * c_wrist_roll;
         let t40 = jacobian_5_3 * s_wrist_roll;
         let jacobian_2_1 = t38 - t11 * 0.4318;
 
-        // link 5 (wrist_bend): frame
+        // link 5 (wrist_bend): frame, in link frame 1 coordinates
         let t41 = s_wrist_roll * s_wrist_bend;
         let t42 = t11 * c_wrist_bend + s_wrist_bend * t39;
 
@@ -1377,22 +1266,22 @@ pub mod puma560 {
         let t85 = t56 * t76 + t55 * t77;
 
         // into world coordinates
-        let jacobian_0_0 = t15 - jacobian_3_1 * jacobian_2_1;
+        let jacobian_0_0 = t15 - s_waist * jacobian_2_1;
         let jacobian_1_0 = t14 + c_waist * jacobian_2_1;
         let jacobian_0_2 = c_waist * t43;
-        let jacobian_1_2 = jacobian_3_1 * t43;
-        let jacobian_0_3 = -(jacobian_3_1 * t44);
+        let jacobian_1_2 = s_waist * t43;
+        let jacobian_0_3 = -(s_waist * t44);
         let jacobian_1_3 = c_waist * t44;
         let jacobian_3_3 = -(c_waist * t11);
-        let jacobian_4_3 = -(jacobian_3_1 * t11);
+        let jacobian_4_3 = -(s_waist * t11);
         let jacobian_3_4 = t19 + c_waist * t40;
-        let jacobian_4_4 = jacobian_3_1 * t40 - t20;
-        let jacobian_3_5 = jacobian_3_1 * t41 - c_waist * t42;
-        let jacobian_4_5 = -(jacobian_3_1 * t42 + c_waist * t41);
-        let velocity_0 = c_waist * t64 - jacobian_3_1 * t70;
-        let velocity_1 = jacobian_3_1 * t64 + c_waist * t70;
-        let velocity_3 = c_waist * t81 + jacobian_3_1 * t82;
-        let velocity_4 = jacobian_3_1 * t81 - c_waist * t82;
+        let jacobian_4_4 = s_waist * t40 - t20;
+        let jacobian_3_5 = s_waist * t41 - c_waist * t42;
+        let jacobian_4_5 = -(s_waist * t42 + c_waist * t41);
+        let velocity_0 = c_waist * t64 - s_waist * t70;
+        let velocity_1 = s_waist * t64 + c_waist * t70;
+        let velocity_3 = c_waist * t81 + s_waist * t82;
+        let velocity_4 = s_waist * t81 - c_waist * t82;
 
         // Jdot qdot
         let t86 = t58 + t67 - t60;
@@ -1401,15 +1290,15 @@ pub mod puma560 {
         let t88 = t69 + (t62 + (t78 + t83)) - t73;
         let t89 = t79 - t74 - t84;
         let jdot_qdot_5 = t80 - t75 - t85;
-        let jdot_qdot_0 = -(c_waist * t87 + jacobian_3_1 * t86);
-        let jdot_qdot_1 = c_waist * t86 - jacobian_3_1 * t87;
-        let jdot_qdot_3 = c_waist * t88 - jacobian_3_1 * t89;
-        let jdot_qdot_4 = jacobian_3_1 * t88 + c_waist * t89;
+        let jdot_qdot_0 = -(c_waist * t87 + s_waist * t86);
+        let jdot_qdot_1 = c_waist * t86 - s_waist * t87;
+        let jdot_qdot_3 = c_waist * t88 - s_waist * t89;
+        let jdot_qdot_4 = s_waist * t88 + c_waist * t89;
 
         // link 1 (waist): forward recursion
-        let t90 = params.gravity_x * c_waist + params.gravity_y * jacobian_3_1;
+        let t90 = params.gravity_x * c_waist + params.gravity_y * s_waist;
         let t91 = params.gravity_y * c_waist;
-        let t92 = params.gravity_x * jacobian_3_1;
+        let t92 = params.gravity_x * s_waist;
         let t93 = params.waist_inertia_yy * qdd[0];
 
         // link 2 (shoulder): forward recursion
@@ -1490,8 +1379,8 @@ pub mod puma560 {
                 + params.elbow_inertia_yy * t119) - params.elbow_com_z * t139;
 
         // link 4 (wrist_roll): forward recursion
-        let t145 = t126 + t135 * 0.15005 - t134 * 0.020299999999999985;
-        let t146 = (t125 - t132) * 0.020299999999999985 + (t138 * 0.15005 - t118);
+        let t145 = t126 + t135 * 0.15005 - t134 * 0.0203;
+        let t146 = (t125 - t132) * 0.0203 + (t138 * 0.15005 - t118);
         let t147 = qd[3] + t123;
         let t148 = qdd[3] + t125;
         let t149 = t124 - qd[3] * t63;
@@ -1509,7 +1398,7 @@ pub mod puma560 {
         let t161 = t159 * 0.4318;
         let t162 = t158 * 0.4318 + (c_wrist_roll * t145 + s_wrist_roll * t146);
         let t163 = t155 - t161;
-        let t164 = t136 * 0.020299999999999985 + (t127 + t137 * 0.15005) - t160 * 0.4318;
+        let t164 = t136 * 0.0203 + (t127 + t137 * 0.15005) - t160 * 0.4318;
         let t165 = params.wrist_roll_mass * (t162 + params.wrist_roll_com_y * t158);
         let t166 = params.wrist_roll_mass * (t163 - params.wrist_roll_com_y * t159);
         let t167 = params.wrist_roll_mass * (t164 - params.wrist_roll_com_y * t160);
@@ -1619,10 +1508,9 @@ pub mod puma560 {
         let t231 = t227 * 0.4318 + (t170 + t226);
         let t232 = c_wrist_roll * t227 - s_wrist_roll * t228;
         let t233 = s_wrist_roll * t227 + c_wrist_roll * t228;
-        let t234 = t229 * 0.020299999999999985 - s_wrist_roll * t230
-            - c_wrist_roll * t231;
+        let t234 = t229 * 0.0203 - s_wrist_roll * t230 - c_wrist_roll * t231;
         let t235 = c_wrist_roll * t230 - s_wrist_roll * t231 - t229 * 0.15005;
-        let t236 = t232 * 0.15005 + (tau_wrist_roll + t233 * 0.020299999999999985);
+        let t236 = t232 * 0.15005 + (tau_wrist_roll + t233 * 0.0203);
 
         // link 3 (elbow): backward recursion
         let t237 = t142 + t235;
@@ -1702,28 +1590,26 @@ pub mod puma560 {
         let mass_1_5 = s_wrist_roll * t267;
         let t291 = c_wrist_roll * t266;
         let t292 = s_wrist_roll * t266;
-        let t293 = t273 * 0.020299999999999985 - t288;
-        let t294 = t288 * 0.020299999999999985;
-        let t295 = t293 * 0.020299999999999985 - t294;
+        let t293 = t273 * 0.0203 - t288;
+        let t294 = t288 * 0.0203;
+        let t295 = t293 * 0.0203 - t294;
         let t296 = t295 + (t283 - t285);
         let t297 = mass_3_3 + t295;
-        let t298 = t286 - t275 * 0.020299999999999985;
+        let t298 = t286 - t275 * 0.0203;
         let t299 = t296 + t297;
         let t300 = (t299 - (t296 - t297)) * 0.5;
         let t301 = t299 - t300;
         let mass_2_3 = -t287;
-        let mass_2_4 = s_wrist_roll * t263 + c_wrist_roll * t280
-            - t265 * 0.020299999999999985;
+        let mass_2_4 = s_wrist_roll * t263 + c_wrist_roll * t280 - t265 * 0.0203;
         let t302 = t289 + t273 * 0.15005;
         let t303 = t289 * 0.15005;
         let t304 = t303 + t302 * 0.15005;
         let t305 = t285 + t304;
         let t306 = t300 + t304;
-        let t307 = t293 * 0.15005
-            + (t289 * 0.020299999999999985 + (t282 * t284 + t263 * t281));
+        let t307 = t293 * 0.15005 + (t289 * 0.0203 + (t282 * t284 + t263 * t281));
         let t308 = t287 + t275 * 0.15005;
         let t309 = t265 * 0.15005 + (s_wrist_roll * t280 - c_wrist_roll * t263);
-        let t310 = t291 * 0.15005 + (t264 + t292 * 0.020299999999999985);
+        let t310 = t291 * 0.15005 + (t264 + t292 * 0.0203);
         let t311 = t303 + (mass_3_3 - t294);
 
         // link 3 (elbow): composite inertia
@@ -1814,7 +1700,7 @@ pub mod puma560 {
                         jacobian_0_1,
                         jacobian_1_1,
                         jacobian_2_1,
-                        jacobian_3_1,
+                        s_waist,
                         jacobian_4_1,
                         0.0,
                     ],
@@ -1822,7 +1708,7 @@ pub mod puma560 {
                         jacobian_0_2,
                         jacobian_1_2,
                         jacobian_2_2,
-                        jacobian_3_1,
+                        s_waist,
                         jacobian_4_1,
                         0.0,
                     ],
@@ -1885,70 +1771,113 @@ pub mod puma560 {
             ),
         }
     }
-    /// Sine and cosine of every angle (rad): `(sin, cos)` element by element.
-    ///
-    /// The functions of this module take the sines and cosines of their joint angles from one call of
-    /// this. Each angle is reduced by the nearest multiple k of pi/2 (pi/2 in three parts, the first two
-    /// of 33 significant bits, so that their products with k are exact for |k| < 2^19), fdlibm's
-    /// minimax polynomials give sin and cos of the remainder on [-pi/4, pi/4], and k mod 4 picks and
-    /// signs them: the same branch-free steps for every element, which the compiler evaluates two
-    /// angles per SSE2 instruction (the functions here pass an even number of angles, padding with
-    /// 0.0, since an odd count's loop stays scalar). The results are within one unit in the last place
-    /// of `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured by symdyn's tests);
-    /// larger angles, infinities and NaN are passed to `f64::sin_cos`.
-    #[inline(always)]
-    pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
-        // adding SHIFT = 1.5 * 2^52 rounds to an integer
-        const SHIFT: f64 = 6.755399441055744e15;
 
-        // beyond LIMIT, products with k are inexact
-        const LIMIT: f64 = 524288.0;
+    /// The types every robot module of this file shares (each re-exports
+    /// them), and the batched `sin_cos` their functions call.
+    pub mod common {
+        use ::nalgebra::{Matrix3, Vector3};
 
-        // pi/2 = PIO2_1 + PIO2_2 + PIO2_3
-        const PIO2_1: f64 = 1.5707963267341256e0;
-        const PIO2_2: f64 = 6.077100506303966e-11;
-        const PIO2_3: f64 = 2.0222662487959506e-21;
-
-        // fdlibm's minimax coefficients, |r| <= pi/4
-        const S1: f64 = -1.6666666666666632e-1;
-        const S2: f64 = 8.33333333332249e-3;
-        const S3: f64 = -1.984126982985795e-4;
-        const S4: f64 = 2.7557313707070068e-6;
-        const S5: f64 = -2.5050760253406863e-8;
-        const S6: f64 = 1.58969099521155e-10;
-        const C1: f64 = 4.16666666666666e-2;
-        const C2: f64 = -1.388888888887411e-3;
-        const C3: f64 = 2.480158728947673e-5;
-        const C4: f64 = -2.7557314351390663e-7;
-        const C5: f64 = 2.087572321298175e-9;
-        const C6: f64 = -1.1359647557788195e-11;
-        if !x.iter().all(|v| v.abs() <= LIMIT) {
-            return (x.map(f64::sin), x.map(f64::cos));
+        /// Arithmetic operations of one generated function, as emitted: `add`
+        /// counts additions and subtractions, `trig` counts the angles whose
+        /// sine and cosine are taken (by the batched `sin_cos`, or a
+        /// `sin_cos()`, `sin()` or `cos()` call).
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub struct OpCounts {
+            /// Multiplications.
+            pub mul: usize,
+            /// Additions and subtractions.
+            pub add: usize,
+            /// Negations.
+            pub neg: usize,
+            /// Divisions.
+            pub div: usize,
+            /// Square roots.
+            pub sqrt: usize,
+            /// Angles whose sine and cosine are taken.
+            pub trig: usize,
         }
-        let mut sin = [0.0; N];
-        let mut cos = [0.0; N];
-        for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {
-            // x = k pi/2 + r with |r| <= pi/4
-            let t = x * ::core::f64::consts::FRAC_2_PI + SHIFT;
-            let k = t - SHIFT;
-            let quadrant = t.to_bits();
-            let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
 
-            // sin r and cos r
-            let z = r * r;
-            let sin_r = r
-                + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
-            let half = 0.5 * z;
-            let w = 1.0 - half;
-            let cos_r = w
-                + (((1.0 - w) - half)
-                    + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
-
-            // k mod 4 picks and signs them
-            let (s, c) = if quadrant & 1 == 0 { (sin_r, cos_r) } else { (cos_r, sin_r) };
-            *sin = f64::from_bits(s.to_bits() ^ ((quadrant & 2) << 62));
-            *cos = f64::from_bits(c.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62));
+        /// Orientation and position of the tool frame in the world frame.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Pose {
+            /// Rotation matrix; its columns are the tool frame's axes in world coordinates.
+            pub rotation: Matrix3<f64>,
+            /// Position of the tool point, world coordinates (m).
+            pub position: Vector3<f64>,
         }
-        (sin, cos)
+
+        /// Sine and cosine of every angle (rad): `(sin, cos)` element by element.
+        ///
+        /// The robot modules' functions take the sines and cosines of their joint angles from one call
+        /// of this. Each angle is reduced by the nearest multiple k of pi/2 (pi/2 in three parts, the first two
+        /// of 33 significant bits, so that their products with k are exact for |k| < 2^19), fdlibm's
+        /// minimax polynomials give sin and cos of the remainder on [-pi/4, pi/4], and k mod 4 picks and
+        /// signs them: the same branch-free steps for every element, which the compiler evaluates two
+        /// angles per SSE2 instruction (the generated functions pass an even number of angles, padding with
+        /// 0.0, since an odd count's loop stays scalar). The results are within one unit in the last place
+        /// of `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured by symdyn's tests);
+        /// larger angles, infinities and NaN are passed to `f64::sin_cos`.
+        #[inline(always)]
+        pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+            // adding SHIFT = 1.5 * 2^52 rounds to an integer
+            const SHIFT: f64 = 6.755399441055744e15;
+
+            // beyond LIMIT, products with k are inexact
+            const LIMIT: f64 = 524288.0;
+
+            // pi/2 = PIO2_1 + PIO2_2 + PIO2_3
+            const PIO2_1: f64 = 1.5707963267341256e0;
+            const PIO2_2: f64 = 6.077100506303966e-11;
+            const PIO2_3: f64 = 2.0222662487959506e-21;
+
+            // fdlibm's minimax coefficients, |r| <= pi/4
+            const S1: f64 = -1.6666666666666632e-1;
+            const S2: f64 = 8.33333333332249e-3;
+            const S3: f64 = -1.984126982985795e-4;
+            const S4: f64 = 2.7557313707070068e-6;
+            const S5: f64 = -2.5050760253406863e-8;
+            const S6: f64 = 1.58969099521155e-10;
+            const C1: f64 = 4.16666666666666e-2;
+            const C2: f64 = -1.388888888887411e-3;
+            const C3: f64 = 2.480158728947673e-5;
+            const C4: f64 = -2.7557314351390663e-7;
+            const C5: f64 = 2.087572321298175e-9;
+            const C6: f64 = -1.1359647557788195e-11;
+            if !x.iter().all(|v| v.abs() <= LIMIT) {
+                return (x.map(f64::sin), x.map(f64::cos));
+            }
+            let mut sin = [0.0; N];
+            let mut cos = [0.0; N];
+            for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {
+                // x = k pi/2 + r with |r| <= pi/4
+                let t = x * ::core::f64::consts::FRAC_2_PI + SHIFT;
+                let k = t - SHIFT;
+                let quadrant = t.to_bits();
+                let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
+
+                // sin r and cos r
+                let z = r * r;
+                let sin_r = r
+                    + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+                let half = 0.5 * z;
+                let w = 1.0 - half;
+                let cos_r = w
+                    + (((1.0 - w) - half)
+                        + z * z
+                            * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
+
+                // k mod 4 picks and signs them
+                let (s, c) = if quadrant & 1 == 0 {
+                    (sin_r, cos_r)
+                } else {
+                    (cos_r, sin_r)
+                };
+                *sin = f64::from_bits(s.to_bits() ^ ((quadrant & 2) << 62));
+                *cos = f64::from_bits(
+                    c.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62),
+                );
+            }
+            (sin, cos)
+        }
     }
 }

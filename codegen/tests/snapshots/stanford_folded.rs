@@ -12,36 +12,12 @@
     clippy::unreadable_literal
 )]
 pub mod stanford {
+    pub use self::common::{OpCounts, Pose, sin_cos};
     use ::nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3, Vector6};
+
     /// Number of joints.
     pub const DOF: usize = 6;
-    /// Arithmetic operations of one generated function, as emitted: `add`
-    /// counts additions and subtractions, `trig` counts the angles whose
-    /// sine and cosine are taken (by the module's batched `sin_cos`, or a
-    /// `sin_cos()`, `sin()` or `cos()` call).
-    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-    pub struct OpCounts {
-        /// Multiplications.
-        pub mul: usize,
-        /// Additions and subtractions.
-        pub add: usize,
-        /// Negations.
-        pub neg: usize,
-        /// Divisions.
-        pub div: usize,
-        /// Square roots.
-        pub sqrt: usize,
-        /// Angles whose sine and cosine are taken.
-        pub trig: usize,
-    }
-    /// Orientation and position of the tool frame in the world frame.
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct Pose {
-        /// Rotation matrix; its columns are the tool frame's axes in world coordinates.
-        pub rotation: Matrix3<f64>,
-        /// Position of the tool point, world coordinates (m).
-        pub position: Vector3<f64>,
-    }
+
     /// Every output of [`unified`] for one state.
     #[derive(Clone, Copy, Debug, PartialEq)]
     pub struct Unified {
@@ -58,6 +34,7 @@ pub mod stanford {
         /// Joint-space inertia matrix M(q).
         pub mass_matrix: SMatrix<f64, DOF, DOF>,
     }
+
     /// Operations of [`forward_kinematics`]: 43 mul, 19 add, 1 neg, 5 sin/cos.
     pub const FORWARD_KINEMATICS_COUNTS: OpCounts = OpCounts {
         mul: 43,
@@ -67,6 +44,7 @@ pub mod stanford {
         sqrt: 0,
         trig: 5,
     };
+
     /// Operations of [`jacobian`]: 27 mul, 8 add, 4 neg, 4 sin/cos.
     pub const JACOBIAN_COUNTS: OpCounts = OpCounts {
         mul: 27,
@@ -76,6 +54,7 @@ pub mod stanford {
         sqrt: 0,
         trig: 4,
     };
+
     /// Operations of [`tip_velocity`]: 33 mul, 16 add, 0 neg, 4 sin/cos.
     pub const TIP_VELOCITY_COUNTS: OpCounts = OpCounts {
         mul: 33,
@@ -85,6 +64,7 @@ pub mod stanford {
         sqrt: 0,
         trig: 4,
     };
+
     /// Operations of [`jdot_qdot`]: 57 mul, 30 add, 2 neg, 4 sin/cos.
     pub const JDOT_QDOT_COUNTS: OpCounts = OpCounts {
         mul: 57,
@@ -94,6 +74,7 @@ pub mod stanford {
         sqrt: 0,
         trig: 4,
     };
+
     /// Operations of [`inverse_dynamics`]: 177 mul, 130 add, 1 neg, 5 sin/cos.
     pub const INVERSE_DYNAMICS_COUNTS: OpCounts = OpCounts {
         mul: 177,
@@ -103,6 +84,7 @@ pub mod stanford {
         sqrt: 0,
         trig: 5,
     };
+
     /// Operations of [`mass_matrix`]: 71 mul, 66 add, 7 neg, 3 sin/cos.
     pub const MASS_MATRIX_COUNTS: OpCounts = OpCounts {
         mul: 71,
@@ -112,6 +94,7 @@ pub mod stanford {
         sqrt: 0,
         trig: 3,
     };
+
     /// Operations of [`unified`]: 326 mul, 253 add, 14 neg, 5 sin/cos.
     pub const UNIFIED_COUNTS: OpCounts = OpCounts {
         mul: 326,
@@ -121,35 +104,31 @@ pub mod stanford {
         sqrt: 0,
         trig: 5,
     };
+
     /// The pose of the tool frame in the world frame.
     ///
     /// Algorithm: (7.11)-(7.13).
     /// Operations: 43 mul, 19 add, 1 neg, 5 sin/cos.
     pub fn forward_kinematics(q: &[f64; DOF]) -> Pose {
         // sin and cos of the joint angles
-        let ([s_j1, s_j2, s_j4, s_j5, s_j6, _], [c_j1, c_j2, c_j4, c_j5, c_j6, _]) = sin_cos([
-            q[0],
-            q[1],
-            q[3],
-            q[4],
-            q[5],
-            0.0,
-        ]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
 
-        // link 2 (j2): frame
+        // link 2 (j2): frame, in world coordinates
         let t1 = c_j1 * c_j2;
         let t2 = s_j1 * c_j2;
         let t3 = c_j1 * s_j2;
         let t4 = s_j1 * s_j2;
-        let t5 = s_j1 * 0.13369999999999999;
-        let t6 = c_j1 * 0.13369999999999999;
+        let t5 = s_j1 * 0.1337;
+        let t6 = c_j1 * 0.1337;
 
-        // link 3 (j3): frame
+        // link 3 (j3): frame, in world coordinates
         let position_x = q[2] * t3 - t5;
         let position_y = t6 + q[2] * t4;
         let position_z = q[2] * c_j2 + 0.412;
 
-        // link 4 (j4): frame
+        // link 4 (j4): frame, in world coordinates
         let t7 = s_j2 * s_j4;
         let t8 = s_j1 * c_j4 + t1 * s_j4;
         let t9 = t2 * s_j4 - c_j1 * c_j4;
@@ -157,7 +136,7 @@ pub mod stanford {
         let t11 = t1 * c_j4 - s_j1 * s_j4;
         let t12 = t2 * c_j4 + c_j1 * s_j4;
 
-        // link 5 (j5): frame
+        // link 5 (j5): frame, in world coordinates
         let t13 = t8 * c_j5 - t3 * s_j5;
         let t14 = t9 * c_j5 - t4 * s_j5;
         let t15 = t7 * c_j5 + c_j2 * s_j5;
@@ -165,7 +144,7 @@ pub mod stanford {
         let rotation_12 = t4 * c_j5 + t9 * s_j5;
         let rotation_22 = c_j2 * c_j5 - t7 * s_j5;
 
-        // link 6 (j6): frame
+        // link 6 (j6): frame, in world coordinates
         let rotation_00 = t13 * c_j6 + t11 * s_j6;
         let rotation_10 = t14 * c_j6 + t12 * s_j6;
         let rotation_20 = -(t15 * c_j6 + t10 * s_j6);
@@ -187,93 +166,82 @@ pub mod stanford {
             position: Vector3::new(position_x, position_y, position_z),
         }
     }
+
     /// The 6 x DOF Jacobian of the tool point in world coordinates: linear velocity on top, angular below.
     ///
     /// Algorithm: (7.14)-(7.16) in the coordinates of link frame 1, then rotated into the world.
     /// Operations: 27 mul, 8 add, 4 neg, 4 sin/cos.
     pub fn jacobian(q: &[f64; DOF]) -> SMatrix<f64, 6, DOF> {
         // sin and cos of the joint angles
-        let ([s_j1, s_j2, s_j4, s_j5], [jacobian_4_1, jacobian_2_2, c_j4, c_j5]) = sin_cos([
-            q[0],
-            q[1],
-            q[3],
-            q[4],
-        ]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4]]);
+        let [s_j1, s_j2, s_j4, s_j5] = sin;
+        let [c_j1, c_j2, c_j4, c_j5] = cos;
 
-        // link 1 (j1): frame, walked back
+        // link 1 (j1): steps undone, in link frame 1 coordinates
         let jacobian_3_1 = -s_j1;
 
-        // link 3 (j3): frame
+        // link 3 (j3): frame, in link frame 1 coordinates
         let t1 = q[2] * s_j2;
-        let t2 = q[2] * jacobian_2_2;
+        let t2 = q[2] * c_j2;
 
-        // link 4 (j4): frame
-        let t3 = jacobian_2_2 * s_j4;
+        // link 4 (j4): frame, in link frame 1 coordinates
+        let t3 = c_j2 * s_j4;
         let t4 = s_j2 * s_j4;
-        let t5 = jacobian_2_2 * c_j4;
+        let t5 = c_j2 * c_j4;
         let jacobian_5_4 = -(s_j2 * c_j4);
 
-        // link 5 (j5): frame
+        // link 5 (j5): frame, in link frame 1 coordinates
         let t6 = c_j4 * s_j5;
         let t7 = s_j2 * c_j5 + t3 * s_j5;
-        let jacobian_5_5 = jacobian_2_2 * c_j5 - t4 * s_j5;
+        let jacobian_5_5 = c_j2 * c_j5 - t4 * s_j5;
 
         // link 1 (j1): Jacobian column
         let jacobian_2_1 = -t1;
 
-        // link 6 (j6): Jacobian column
-        let jacobian_0_0 = -(jacobian_4_1 * 0.13369999999999999 + s_j1 * t1);
-        let jacobian_1_0 = jacobian_4_1 * t1 - s_j1 * 0.13369999999999999;
-        let jacobian_0_1 = jacobian_4_1 * t2;
+        // into world coordinates
+        let jacobian_0_0 = -(c_j1 * 0.1337 + s_j1 * t1);
+        let jacobian_1_0 = c_j1 * t1 - s_j1 * 0.1337;
+        let jacobian_0_1 = c_j1 * t2;
         let jacobian_1_1 = s_j1 * t2;
-        let jacobian_0_2 = jacobian_4_1 * s_j2;
+        let jacobian_0_2 = c_j1 * s_j2;
         let jacobian_1_2 = s_j1 * s_j2;
-        let jacobian_3_4 = jacobian_4_1 * t5 - s_j1 * s_j4;
-        let jacobian_4_4 = s_j1 * t5 + jacobian_4_1 * s_j4;
-        let jacobian_3_5 = jacobian_4_1 * t7 + s_j1 * t6;
-        let jacobian_4_5 = s_j1 * t7 - jacobian_4_1 * t6;
+        let jacobian_3_4 = c_j1 * t5 - s_j1 * s_j4;
+        let jacobian_4_4 = s_j1 * t5 + c_j1 * s_j4;
+        let jacobian_3_5 = c_j1 * t7 + s_j1 * t6;
+        let jacobian_4_5 = s_j1 * t7 - c_j1 * t6;
         SMatrix::from_array_storage(
             ArrayStorage([
                 [jacobian_0_0, jacobian_1_0, 0.0, 0.0, 0.0, 1.0],
-                [
-                    jacobian_0_1,
-                    jacobian_1_1,
-                    jacobian_2_1,
-                    jacobian_3_1,
-                    jacobian_4_1,
-                    0.0,
-                ],
-                [jacobian_0_2, jacobian_1_2, jacobian_2_2, 0.0, 0.0, 0.0],
-                [0.0, 0.0, 0.0, jacobian_0_2, jacobian_1_2, jacobian_2_2],
+                [jacobian_0_1, jacobian_1_1, jacobian_2_1, jacobian_3_1, c_j1, 0.0],
+                [jacobian_0_2, jacobian_1_2, c_j2, 0.0, 0.0, 0.0],
+                [0.0, 0.0, 0.0, jacobian_0_2, jacobian_1_2, c_j2],
                 [0.0, 0.0, 0.0, jacobian_3_4, jacobian_4_4, jacobian_5_4],
                 [0.0, 0.0, 0.0, jacobian_3_5, jacobian_4_5, jacobian_5_5],
             ]),
         )
     }
+
     /// The tool velocity `J qd`: linear velocity of the tool point, then angular velocity, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.20) in the coordinates of link frame 1, then rotated into the world.
     /// Operations: 33 mul, 16 add, 0 neg, 4 sin/cos.
     pub fn tip_velocity(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
         // sin and cos of the joint angles
-        let ([s_j1, s_j2, s_j4, s_j5], [c_j1, c_j2, c_j4, c_j5]) = sin_cos([
-            q[0],
-            q[1],
-            q[3],
-            q[4],
-        ]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4]]);
+        let [s_j1, s_j2, s_j4, s_j5] = sin;
+        let [c_j1, c_j2, c_j4, c_j5] = cos;
 
-        // link 3 (j3): frame
+        // link 3 (j3): frame, in link frame 1 coordinates
         let t1 = q[2] * s_j2;
         let t2 = q[2] * c_j2;
 
-        // link 4 (j4): frame
+        // link 4 (j4): frame, in link frame 1 coordinates
         let t3 = c_j2 * s_j4;
         let t4 = s_j2 * s_j4;
         let t5 = c_j2 * c_j4;
         let t6 = s_j2 * c_j4;
 
-        // link 5 (j5): frame
+        // link 5 (j5): frame, in link frame 1 coordinates
         let t7 = c_j4 * s_j5;
         let t8 = s_j2 * c_j5 + t3 * s_j5;
         let t9 = t4 * s_j5 - c_j2 * c_j5;
@@ -283,7 +251,7 @@ pub mod stanford {
         let t11 = qd[1] * t1;
         let t12 = qd[2] * c_j2;
         let t13 = qd[3] * c_j2;
-        let t14 = qd[1] * t2 + qd[2] * s_j2 - qd[0] * 0.13369999999999999;
+        let t14 = qd[1] * t2 + qd[2] * s_j2 - qd[0] * 0.1337;
         let t15 = qd[4] * t5 + (qd[3] * s_j2 + qd[5] * t8);
         let t16 = qd[4] * t6 + qd[5] * t9 - qd[0];
         let t17 = qd[1] + qd[4] * s_j4 - qd[5] * t7;
@@ -304,30 +272,28 @@ pub mod stanford {
             velocity_5,
         )
     }
+
     /// `Jdot qd`: the classical acceleration of the tool point (and the angular acceleration) at zero joint acceleration, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.24) in the coordinates of link frame 1, then rotated into the world.
     /// Operations: 57 mul, 30 add, 2 neg, 4 sin/cos.
     pub fn jdot_qdot(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
         // sin and cos of the joint angles
-        let ([s_j1, s_j2, s_j4, s_j5], [c_j1, c_j2, c_j4, c_j5]) = sin_cos([
-            q[0],
-            q[1],
-            q[3],
-            q[4],
-        ]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4]]);
+        let [s_j1, s_j2, s_j4, s_j5] = sin;
+        let [c_j1, c_j2, c_j4, c_j5] = cos;
 
-        // link 3 (j3): frame
+        // link 3 (j3): frame, in link frame 1 coordinates
         let t1 = q[2] * s_j2;
         let t2 = q[2] * c_j2;
 
-        // link 4 (j4): frame
+        // link 4 (j4): frame, in link frame 1 coordinates
         let t3 = c_j2 * s_j4;
         let t4 = s_j2 * s_j4;
         let t5 = c_j2 * c_j4;
         let t6 = s_j2 * c_j4;
 
-        // link 5 (j5): frame
+        // link 5 (j5): frame, in link frame 1 coordinates
         let t7 = c_j4 * s_j5;
         let t8 = s_j2 * c_j5 + t3 * s_j5;
         let t9 = t4 * s_j5 - c_j2 * c_j5;
@@ -344,7 +310,7 @@ pub mod stanford {
         let t18 = qd[5] * t9;
         let t19 = qd[5] * t7;
         let t20 = qd[0] * (qd[0] * t1);
-        let t21 = qd[0] * (qd[0] * 0.13369999999999999);
+        let t21 = qd[0] * (qd[0] * 0.1337);
         let t22 = qd[0] + qd[0];
         let t23 = qd[1] * (qd[1] * t1);
         let t24 = qd[1] * t10;
@@ -392,6 +358,7 @@ pub mod stanford {
             jdot_qdot_5,
         )
     }
+
     /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity, viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at the tool point) to the environment.
     ///
     /// Algorithm: Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
@@ -403,14 +370,9 @@ pub mod stanford {
         wrench: &[f64; 6],
     ) -> SVector<f64, DOF> {
         // sin and cos of the joint angles
-        let ([s_j1, s_j2, s_j4, s_j5, s_j6, _], [c_j1, c_j2, c_j4, c_j5, c_j6, _]) = sin_cos([
-            q[0],
-            q[1],
-            q[3],
-            q[4],
-            q[5],
-            0.0,
-        ]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
 
         // link 1 (j1): forward recursion
         let t1 = wrench[0] * c_j1 + wrench[1] * s_j1;
@@ -436,10 +398,10 @@ pub mod stanford {
         let t19 = qd[1] * t12;
         let t20 = t16 + qd[1] * qd[1];
         let t21 = t13 + t19;
-        let t22 = (t16 + t12 * t12) * 0.13369999999999999;
-        let t23 = (t15 - t14 - t18) * 0.13369999999999999 - s_j2 * 9.81;
+        let t22 = (t16 + t12 * t12) * 0.1337;
+        let t23 = (t15 - t14 - t18) * 0.1337 - s_j2 * 9.81;
         let t24 = t14 - t15;
-        let t25 = c_j2 * 9.81 - (t13 - t19) * 0.13369999999999999;
+        let t25 = c_j2 * 9.81 - (t13 - t19) * 0.1337;
         let t26 = qdd[1] - t17;
         let t27 = t18 * 0.015999999999991132;
         let t28 = t19 * 179.18432937 + t13 * 179.16832937;
@@ -560,8 +522,8 @@ pub mod stanford {
 
         // link 2 (j2): backward recursion
         let tau_j2 = t29 + t120;
-        let t121 = s_j2 * (tau_j3 * 0.13369999999999999 + (t119 - t28))
-            + c_j2 * (t118 * 0.13369999999999999 + (t27 + t111));
+        let t121 = s_j2 * (tau_j3 * 0.1337 + (t119 - t28))
+            + c_j2 * (t118 * 0.1337 + (t27 + t111));
 
         // link 1 (j1): backward recursion
         let tau_j1 = t5 - t121;
@@ -569,18 +531,16 @@ pub mod stanford {
             ArrayStorage([[tau_j1, tau_j2, tau_j3, tau_j4, tau_j5, tau_j6]]),
         )
     }
+
     /// The joint-space inertia matrix M(q).
     ///
     /// Algorithm: the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
     /// Operations: 71 mul, 66 add, 7 neg, 3 sin/cos.
     pub fn mass_matrix(q: &[f64; DOF]) -> SMatrix<f64, DOF, DOF> {
         // sin and cos of the joint angles
-        let ([s_j2, s_j4, s_j5, _], [c_j2, c_j4, c_j5, _]) = sin_cos([
-            q[1],
-            q[3],
-            q[4],
-            0.0,
-        ]);
+        let (sin, cos) = sin_cos([q[1], q[3], q[4], 0.0]);
+        let [s_j2, s_j4, s_j5, _] = sin;
+        let [c_j2, c_j4, c_j5, _] = cos;
 
         // link 5 (j5): composite inertia
         let t1 = (c_j5 * c_j5 - s_j5 * s_j5) * 0.623656415;
@@ -597,7 +557,7 @@ pub mod stanford {
         // link 4 (j4): composite inertia
         let t9 = t1 + 0.829929975;
         let t10 = t5 + 0.00536544;
-        let t11 = t2 + 1.4509863900000002;
+        let t11 = t2 + 1.45098639;
         let t12 = (t11 - (t2 - 1.03903927)) * 0.5;
         let mass_3_3 = t11 - t12;
         let mass_3_4 = -t5;
@@ -647,20 +607,18 @@ pub mod stanford {
         let t48 = mass_3_3 + t47;
         let t49 = (t48 - (t47 - mass_3_3)) * 0.5;
         let mass_1_1 = t48 - t49;
-        let t50 = t34 + 0.8650389999999999;
-        let t51 = (t34 + t50) * 0.13369999999999999;
+        let t50 = t34 + 0.865039;
+        let t51 = (t34 + t50) * 0.1337;
         let t52 = t51 + (t44 + 179.16832937);
         let t53 = t49 + t51;
         let t54 = t41 * (s_j2 * c_j2 * 2.0)
             + ((t52 + t53) * 0.5 - (c_j2 * c_j2 - s_j2 * s_j2) * ((t52 - t53) * 0.5));
-        let t55 = s_j2 * (t46 - t26 * 0.13369999999999999)
-            + c_j2 * (t40 + t35 * 0.13369999999999999);
+        let t55 = s_j2 * (t46 - t26 * 0.1337) + c_j2 * (t40 + t35 * 0.1337);
         let t56 = s_j2 * t28;
         let t57 = c_j2 * mass_3_5;
-        let t58 = s_j2 * (t42 - s_j5 * 0.10621529099999999)
-            + c_j2 * (t5 + t30 * 0.13369999999999999);
+        let t58 = s_j2 * (t42 - s_j5 * 0.106215291) + c_j2 * (t5 + t30 * 0.1337);
         let t59 = s_j2 * t41;
-        let t60 = c_j2 * (t25 * 0.13369999999999999 + (t12 - t11));
+        let t60 = c_j2 * (t25 * 0.1337 + (t12 - t11));
         let t61 = s_j2 * t50;
 
         // link 1 (j1): composite inertia
@@ -683,6 +641,7 @@ pub mod stanford {
             ]),
         )
     }
+
     /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
     ///
     /// Algorithm: inverse dynamics by Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
@@ -694,58 +653,45 @@ pub mod stanford {
         wrench: &[f64; 6],
     ) -> Unified {
         // sin and cos of the joint angles
-        let (
-            [s_j1,
-            s_j2,
-            s_j4,
-            s_j5,
-            s_j6,
-            _,
-            ],
-            [jacobian_4_1,
-            jacobian_2_2,
-            c_j4,
-            c_j5,
-            c_j6,
-            _,
-            ],
-        ) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
 
-        // link 1 (j1): frame
+        // link 1 (j1): frame, in world coordinates
         let jacobian_3_1 = -s_j1;
 
-        // link 2 (j2): frame
-        let t1 = jacobian_4_1 * jacobian_2_2;
-        let t2 = s_j1 * jacobian_2_2;
-        let jacobian_0_2 = jacobian_4_1 * s_j2;
+        // link 2 (j2): frame, in world coordinates
+        let t1 = c_j1 * c_j2;
+        let t2 = s_j1 * c_j2;
+        let jacobian_0_2 = c_j1 * s_j2;
         let jacobian_1_2 = s_j1 * s_j2;
-        let t3 = s_j1 * 0.13369999999999999;
-        let t4 = jacobian_4_1 * 0.13369999999999999;
+        let t3 = s_j1 * 0.1337;
+        let t4 = c_j1 * 0.1337;
 
-        // link 3 (j3): frame
-        let t5 = q[2] * jacobian_2_2;
+        // link 3 (j3): frame, in world coordinates
+        let t5 = q[2] * c_j2;
         let position_x = q[2] * jacobian_0_2 - t3;
         let position_y = t4 + q[2] * jacobian_1_2;
         let position_z = t5 + 0.412;
 
-        // link 4 (j4): frame
+        // link 4 (j4): frame, in world coordinates
         let t6 = s_j2 * s_j4;
         let t7 = s_j1 * c_j4 + t1 * s_j4;
-        let t8 = t2 * s_j4 - jacobian_4_1 * c_j4;
+        let t8 = t2 * s_j4 - c_j1 * c_j4;
         let t9 = s_j2 * c_j4;
         let jacobian_5_4 = -t9;
         let jacobian_3_4 = t1 * c_j4 - s_j1 * s_j4;
-        let jacobian_4_4 = t2 * c_j4 + jacobian_4_1 * s_j4;
+        let jacobian_4_4 = t2 * c_j4 + c_j1 * s_j4;
 
-        // link 5 (j5): frame
+        // link 5 (j5): frame, in world coordinates
         let t10 = t7 * c_j5 - jacobian_0_2 * s_j5;
         let t11 = t8 * c_j5 - jacobian_1_2 * s_j5;
-        let t12 = t6 * c_j5 + jacobian_2_2 * s_j5;
+        let t12 = t6 * c_j5 + c_j2 * s_j5;
         let rotation_02 = jacobian_0_2 * c_j5 + t7 * s_j5;
         let rotation_12 = jacobian_1_2 * c_j5 + t8 * s_j5;
-        let rotation_22 = jacobian_2_2 * c_j5 - t6 * s_j5;
+        let rotation_22 = c_j2 * c_j5 - t6 * s_j5;
 
-        // link 6 (j6): frame
+        // link 6 (j6): frame, in world coordinates
         let rotation_00 = t10 * c_j6 + jacobian_3_4 * s_j6;
         let rotation_10 = t11 * c_j6 + jacobian_4_4 * s_j6;
         let t13 = t12 * c_j6 + t9 * s_j6;
@@ -758,9 +704,9 @@ pub mod stanford {
         let jacobian_0_0 = -position_y;
 
         // link 2 (j2): Jacobian column
-        let jacobian_0_1 = jacobian_4_1 * t5;
+        let jacobian_0_1 = c_j1 * t5;
         let jacobian_1_1 = s_j1 * t5;
-        let t14 = s_j1 * position_y + jacobian_4_1 * position_x;
+        let t14 = s_j1 * position_y + c_j1 * position_x;
         let jacobian_2_1 = -t14;
 
         // velocity terms
@@ -771,12 +717,12 @@ pub mod stanford {
         let t19 = qd[1] * t14;
         let t20 = qd[2] * jacobian_0_2;
         let t21 = qd[2] * jacobian_1_2;
-        let t22 = qd[2] * jacobian_2_2;
+        let t22 = qd[2] * c_j2;
         let t23 = qd[1] * s_j1;
-        let t24 = qd[1] * jacobian_4_1;
+        let t24 = qd[1] * c_j1;
         let t25 = qd[3] * jacobian_0_2;
         let t26 = qd[3] * jacobian_1_2;
-        let t27 = qd[3] * jacobian_2_2;
+        let t27 = qd[3] * c_j2;
         let t28 = qd[4] * jacobian_3_4;
         let t29 = qd[4] * jacobian_4_4;
         let t30 = qd[4] * t9;
@@ -832,9 +778,9 @@ pub mod stanford {
         // link 2 (j2): forward recursion
         let t63 = qd[0] * qd[1];
         let t64 = qd[0] * s_j2;
-        let t65 = qd[0] * jacobian_2_2;
-        let t66 = jacobian_2_2 * t63 + qdd[0] * s_j2;
-        let t67 = qdd[0] * jacobian_2_2;
+        let t65 = qd[0] * c_j2;
+        let t66 = c_j2 * t63 + qdd[0] * s_j2;
+        let t67 = qdd[0] * c_j2;
         let t68 = s_j2 * t63;
         let t69 = t64 * t64;
         let t70 = t64 * t65;
@@ -842,10 +788,10 @@ pub mod stanford {
         let t72 = qd[1] * t65;
         let t73 = t69 + qd[1] * qd[1];
         let t74 = t66 + t72;
-        let t75 = (t69 + t65 * t65) * 0.13369999999999999;
-        let t76 = (t68 - t67 - t71) * 0.13369999999999999 - s_j2 * 9.81;
+        let t75 = (t69 + t65 * t65) * 0.1337;
+        let t76 = (t68 - t67 - t71) * 0.1337 - s_j2 * 9.81;
         let t77 = t67 - t68;
-        let t78 = jacobian_2_2 * 9.81 - (t66 - t72) * 0.13369999999999999;
+        let t78 = c_j2 * 9.81 - (t66 - t72) * 0.1337;
         let t79 = qdd[1] - t70;
         let t80 = t71 * 0.015999999999991132;
         let t81 = t72 * 179.18432937 + t66 * 179.16832937;
@@ -967,8 +913,8 @@ pub mod stanford {
 
         // link 2 (j2): backward recursion
         let tau_j2 = t82 + t167;
-        let t168 = s_j2 * (tau_j3 * 0.13369999999999999 + (t166 - t81))
-            + jacobian_2_2 * (t165 * 0.13369999999999999 + (t80 + t158));
+        let t168 = s_j2 * (tau_j3 * 0.1337 + (t166 - t81))
+            + c_j2 * (t165 * 0.1337 + (t80 + t158));
 
         // link 1 (j1): backward recursion
         let tau_j1 = t62 - t168;
@@ -988,7 +934,7 @@ pub mod stanford {
         // link 4 (j4): composite inertia
         let t177 = t169 + 0.829929975;
         let t178 = t173 + 0.00536544;
-        let t179 = t170 + 1.4509863900000002;
+        let t179 = t170 + 1.45098639;
         let t180 = (t179 - (t170 - 1.03903927)) * 0.5;
         let mass_3_3 = t179 - t180;
         let mass_3_4 = -t173;
@@ -1038,21 +984,19 @@ pub mod stanford {
         let t216 = mass_3_3 + t215;
         let t217 = (t216 - (t215 - mass_3_3)) * 0.5;
         let mass_1_1 = t216 - t217;
-        let t218 = t202 + 0.8650389999999999;
-        let t219 = (t202 + t218) * 0.13369999999999999;
+        let t218 = t202 + 0.865039;
+        let t219 = (t202 + t218) * 0.1337;
         let t220 = t219 + (t212 + 179.16832937);
         let t221 = t217 + t219;
-        let t222 = t209 * (s_j2 * jacobian_2_2 * 2.0)
+        let t222 = t209 * (s_j2 * c_j2 * 2.0)
             + ((t220 + t221) * 0.5
-                - (jacobian_2_2 * jacobian_2_2 - s_j2 * s_j2) * ((t220 - t221) * 0.5));
-        let t223 = s_j2 * (t214 - t194 * 0.13369999999999999)
-            + jacobian_2_2 * (t208 + t203 * 0.13369999999999999);
+                - (c_j2 * c_j2 - s_j2 * s_j2) * ((t220 - t221) * 0.5));
+        let t223 = s_j2 * (t214 - t194 * 0.1337) + c_j2 * (t208 + t203 * 0.1337);
         let t224 = s_j2 * t196;
-        let t225 = jacobian_2_2 * mass_3_5;
-        let t226 = s_j2 * (t210 - s_j5 * 0.10621529099999999)
-            + jacobian_2_2 * (t173 + t198 * 0.13369999999999999);
+        let t225 = c_j2 * mass_3_5;
+        let t226 = s_j2 * (t210 - s_j5 * 0.106215291) + c_j2 * (t173 + t198 * 0.1337);
         let t227 = s_j2 * t209;
-        let t228 = jacobian_2_2 * (t193 * 0.13369999999999999 + (t180 - t179));
+        let t228 = c_j2 * (t193 * 0.1337 + (t180 - t179));
         let t229 = s_j2 * t218;
 
         // link 1 (j1): composite inertia
@@ -1082,16 +1026,9 @@ pub mod stanford {
             jacobian: SMatrix::from_array_storage(
                 ArrayStorage([
                     [jacobian_0_0, position_x, 0.0, 0.0, 0.0, 1.0],
-                    [
-                        jacobian_0_1,
-                        jacobian_1_1,
-                        jacobian_2_1,
-                        jacobian_3_1,
-                        jacobian_4_1,
-                        0.0,
-                    ],
-                    [jacobian_0_2, jacobian_1_2, jacobian_2_2, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, jacobian_0_2, jacobian_1_2, jacobian_2_2],
+                    [jacobian_0_1, jacobian_1_1, jacobian_2_1, jacobian_3_1, c_j1, 0.0],
+                    [jacobian_0_2, jacobian_1_2, c_j2, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, jacobian_0_2, jacobian_1_2, c_j2],
                     [0.0, 0.0, 0.0, jacobian_3_4, jacobian_4_4, jacobian_5_4],
                     [0.0, 0.0, 0.0, rotation_02, rotation_12, rotation_22],
                 ]),
@@ -1127,70 +1064,113 @@ pub mod stanford {
             ),
         }
     }
-    /// Sine and cosine of every angle (rad): `(sin, cos)` element by element.
-    ///
-    /// The functions of this module take the sines and cosines of their joint angles from one call of
-    /// this. Each angle is reduced by the nearest multiple k of pi/2 (pi/2 in three parts, the first two
-    /// of 33 significant bits, so that their products with k are exact for |k| < 2^19), fdlibm's
-    /// minimax polynomials give sin and cos of the remainder on [-pi/4, pi/4], and k mod 4 picks and
-    /// signs them: the same branch-free steps for every element, which the compiler evaluates two
-    /// angles per SSE2 instruction (the functions here pass an even number of angles, padding with
-    /// 0.0, since an odd count's loop stays scalar). The results are within one unit in the last place
-    /// of `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured by symdyn's tests);
-    /// larger angles, infinities and NaN are passed to `f64::sin_cos`.
-    #[inline(always)]
-    pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
-        // adding SHIFT = 1.5 * 2^52 rounds to an integer
-        const SHIFT: f64 = 6.755399441055744e15;
 
-        // beyond LIMIT, products with k are inexact
-        const LIMIT: f64 = 524288.0;
+    /// The types every robot module of this file shares (each re-exports
+    /// them), and the batched `sin_cos` their functions call.
+    pub mod common {
+        use ::nalgebra::{Matrix3, Vector3};
 
-        // pi/2 = PIO2_1 + PIO2_2 + PIO2_3
-        const PIO2_1: f64 = 1.5707963267341256e0;
-        const PIO2_2: f64 = 6.077100506303966e-11;
-        const PIO2_3: f64 = 2.0222662487959506e-21;
-
-        // fdlibm's minimax coefficients, |r| <= pi/4
-        const S1: f64 = -1.6666666666666632e-1;
-        const S2: f64 = 8.33333333332249e-3;
-        const S3: f64 = -1.984126982985795e-4;
-        const S4: f64 = 2.7557313707070068e-6;
-        const S5: f64 = -2.5050760253406863e-8;
-        const S6: f64 = 1.58969099521155e-10;
-        const C1: f64 = 4.16666666666666e-2;
-        const C2: f64 = -1.388888888887411e-3;
-        const C3: f64 = 2.480158728947673e-5;
-        const C4: f64 = -2.7557314351390663e-7;
-        const C5: f64 = 2.087572321298175e-9;
-        const C6: f64 = -1.1359647557788195e-11;
-        if !x.iter().all(|v| v.abs() <= LIMIT) {
-            return (x.map(f64::sin), x.map(f64::cos));
+        /// Arithmetic operations of one generated function, as emitted: `add`
+        /// counts additions and subtractions, `trig` counts the angles whose
+        /// sine and cosine are taken (by the batched `sin_cos`, or a
+        /// `sin_cos()`, `sin()` or `cos()` call).
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub struct OpCounts {
+            /// Multiplications.
+            pub mul: usize,
+            /// Additions and subtractions.
+            pub add: usize,
+            /// Negations.
+            pub neg: usize,
+            /// Divisions.
+            pub div: usize,
+            /// Square roots.
+            pub sqrt: usize,
+            /// Angles whose sine and cosine are taken.
+            pub trig: usize,
         }
-        let mut sin = [0.0; N];
-        let mut cos = [0.0; N];
-        for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {
-            // x = k pi/2 + r with |r| <= pi/4
-            let t = x * ::core::f64::consts::FRAC_2_PI + SHIFT;
-            let k = t - SHIFT;
-            let quadrant = t.to_bits();
-            let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
 
-            // sin r and cos r
-            let z = r * r;
-            let sin_r = r
-                + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
-            let half = 0.5 * z;
-            let w = 1.0 - half;
-            let cos_r = w
-                + (((1.0 - w) - half)
-                    + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
-
-            // k mod 4 picks and signs them
-            let (s, c) = if quadrant & 1 == 0 { (sin_r, cos_r) } else { (cos_r, sin_r) };
-            *sin = f64::from_bits(s.to_bits() ^ ((quadrant & 2) << 62));
-            *cos = f64::from_bits(c.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62));
+        /// Orientation and position of the tool frame in the world frame.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Pose {
+            /// Rotation matrix; its columns are the tool frame's axes in world coordinates.
+            pub rotation: Matrix3<f64>,
+            /// Position of the tool point, world coordinates (m).
+            pub position: Vector3<f64>,
         }
-        (sin, cos)
+
+        /// Sine and cosine of every angle (rad): `(sin, cos)` element by element.
+        ///
+        /// The robot modules' functions take the sines and cosines of their joint angles from one call
+        /// of this. Each angle is reduced by the nearest multiple k of pi/2 (pi/2 in three parts, the first two
+        /// of 33 significant bits, so that their products with k are exact for |k| < 2^19), fdlibm's
+        /// minimax polynomials give sin and cos of the remainder on [-pi/4, pi/4], and k mod 4 picks and
+        /// signs them: the same branch-free steps for every element, which the compiler evaluates two
+        /// angles per SSE2 instruction (the generated functions pass an even number of angles, padding with
+        /// 0.0, since an odd count's loop stays scalar). The results are within one unit in the last place
+        /// of `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured by symdyn's tests);
+        /// larger angles, infinities and NaN are passed to `f64::sin_cos`.
+        #[inline(always)]
+        pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+            // adding SHIFT = 1.5 * 2^52 rounds to an integer
+            const SHIFT: f64 = 6.755399441055744e15;
+
+            // beyond LIMIT, products with k are inexact
+            const LIMIT: f64 = 524288.0;
+
+            // pi/2 = PIO2_1 + PIO2_2 + PIO2_3
+            const PIO2_1: f64 = 1.5707963267341256e0;
+            const PIO2_2: f64 = 6.077100506303966e-11;
+            const PIO2_3: f64 = 2.0222662487959506e-21;
+
+            // fdlibm's minimax coefficients, |r| <= pi/4
+            const S1: f64 = -1.6666666666666632e-1;
+            const S2: f64 = 8.33333333332249e-3;
+            const S3: f64 = -1.984126982985795e-4;
+            const S4: f64 = 2.7557313707070068e-6;
+            const S5: f64 = -2.5050760253406863e-8;
+            const S6: f64 = 1.58969099521155e-10;
+            const C1: f64 = 4.16666666666666e-2;
+            const C2: f64 = -1.388888888887411e-3;
+            const C3: f64 = 2.480158728947673e-5;
+            const C4: f64 = -2.7557314351390663e-7;
+            const C5: f64 = 2.087572321298175e-9;
+            const C6: f64 = -1.1359647557788195e-11;
+            if !x.iter().all(|v| v.abs() <= LIMIT) {
+                return (x.map(f64::sin), x.map(f64::cos));
+            }
+            let mut sin = [0.0; N];
+            let mut cos = [0.0; N];
+            for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {
+                // x = k pi/2 + r with |r| <= pi/4
+                let t = x * ::core::f64::consts::FRAC_2_PI + SHIFT;
+                let k = t - SHIFT;
+                let quadrant = t.to_bits();
+                let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
+
+                // sin r and cos r
+                let z = r * r;
+                let sin_r = r
+                    + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+                let half = 0.5 * z;
+                let w = 1.0 - half;
+                let cos_r = w
+                    + (((1.0 - w) - half)
+                        + z * z
+                            * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
+
+                // k mod 4 picks and signs them
+                let (s, c) = if quadrant & 1 == 0 {
+                    (sin_r, cos_r)
+                } else {
+                    (cos_r, sin_r)
+                };
+                *sin = f64::from_bits(s.to_bits() ^ ((quadrant & 2) << 62));
+                *cos = f64::from_bits(
+                    c.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62),
+                );
+            }
+            (sin, cos)
+        }
     }
 }

@@ -12,36 +12,12 @@
     clippy::unreadable_literal
 )]
 pub mod stanford {
+    pub use self::common::{OpCounts, Pose, sin_cos};
     use ::nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3, Vector6};
+
     /// Number of joints.
     pub const DOF: usize = 6;
-    /// Arithmetic operations of one generated function, as emitted: `add`
-    /// counts additions and subtractions, `trig` counts the angles whose
-    /// sine and cosine are taken (by the module's batched `sin_cos`, or a
-    /// `sin_cos()`, `sin()` or `cos()` call).
-    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-    pub struct OpCounts {
-        /// Multiplications.
-        pub mul: usize,
-        /// Additions and subtractions.
-        pub add: usize,
-        /// Negations.
-        pub neg: usize,
-        /// Divisions.
-        pub div: usize,
-        /// Square roots.
-        pub sqrt: usize,
-        /// Angles whose sine and cosine are taken.
-        pub trig: usize,
-    }
-    /// Orientation and position of the tool frame in the world frame.
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct Pose {
-        /// Rotation matrix; its columns are the tool frame's axes in world coordinates.
-        pub rotation: Matrix3<f64>,
-        /// Position of the tool point, world coordinates (m).
-        pub position: Vector3<f64>,
-    }
+
     /// Every output of [`unified`] for one state.
     #[derive(Clone, Copy, Debug, PartialEq)]
     pub struct Unified {
@@ -58,6 +34,7 @@ pub mod stanford {
         /// Joint-space inertia matrix M(q).
         pub mass_matrix: SMatrix<f64, DOF, DOF>,
     }
+
     /// The runtime parameters: inertials (inertia about the centre of mass, link-frame axes),
     /// gravity (world coordinates) and viscous friction. `Params::default()` holds the YAML's values.
     ///
@@ -135,6 +112,7 @@ pub mod stanford {
         /// Inertia of link `j6` about its centre of mass, entry zz (kg m^2) (YAML value 0.0003).
         pub j6_inertia_zz: f64,
     }
+
     impl Default for Params {
         fn default() -> Self {
             Params {
@@ -176,9 +154,11 @@ pub mod stanford {
             }
         }
     }
+
     impl Params {
         /// Number of parameters.
         pub const LEN: usize = 35;
+
         /// The field names, in the order of [`Params::to_array`].
         pub const NAMES: [&'static str; 35] = [
             "gravity_x",
@@ -217,6 +197,7 @@ pub mod stanford {
             "j6_inertia_yy",
             "j6_inertia_zz",
         ];
+
         /// The parameters as a vector (order of [`Params::NAMES`]).
         pub fn to_array(self) -> [f64; 35] {
             [
@@ -257,6 +238,7 @@ pub mod stanford {
                 self.j6_inertia_zz,
             ]
         }
+
         /// Parameters from a vector (order of [`Params::NAMES`]).
         pub fn from_array(values: [f64; 35]) -> Params {
             Params {
@@ -298,6 +280,7 @@ pub mod stanford {
             }
         }
     }
+
     /// Operations of [`forward_kinematics`]: 43 mul, 19 add, 1 neg, 5 sin/cos.
     pub const FORWARD_KINEMATICS_COUNTS: OpCounts = OpCounts {
         mul: 43,
@@ -307,6 +290,7 @@ pub mod stanford {
         sqrt: 0,
         trig: 5,
     };
+
     /// Operations of [`jacobian`]: 27 mul, 8 add, 4 neg, 4 sin/cos.
     pub const JACOBIAN_COUNTS: OpCounts = OpCounts {
         mul: 27,
@@ -316,6 +300,7 @@ pub mod stanford {
         sqrt: 0,
         trig: 4,
     };
+
     /// Operations of [`tip_velocity`]: 33 mul, 16 add, 0 neg, 4 sin/cos.
     pub const TIP_VELOCITY_COUNTS: OpCounts = OpCounts {
         mul: 33,
@@ -325,6 +310,7 @@ pub mod stanford {
         sqrt: 0,
         trig: 4,
     };
+
     /// Operations of [`jdot_qdot`]: 57 mul, 30 add, 1 neg, 4 sin/cos.
     pub const JDOT_QDOT_COUNTS: OpCounts = OpCounts {
         mul: 57,
@@ -334,6 +320,7 @@ pub mod stanford {
         sqrt: 0,
         trig: 4,
     };
+
     /// Operations of [`inverse_dynamics`]: 239 mul, 202 add, 0 neg, 5 sin/cos.
     pub const INVERSE_DYNAMICS_COUNTS: OpCounts = OpCounts {
         mul: 239,
@@ -343,6 +330,7 @@ pub mod stanford {
         sqrt: 0,
         trig: 5,
     };
+
     /// Operations of [`mass_matrix`]: 104 mul, 109 add, 7 neg, 4 sin/cos.
     pub const MASS_MATRIX_COUNTS: OpCounts = OpCounts {
         mul: 104,
@@ -352,6 +340,7 @@ pub mod stanford {
         sqrt: 0,
         trig: 4,
     };
+
     /// Operations of [`unified`]: 421 mul, 367 add, 13 neg, 5 sin/cos.
     pub const UNIFIED_COUNTS: OpCounts = OpCounts {
         mul: 421,
@@ -361,6 +350,7 @@ pub mod stanford {
         sqrt: 0,
         trig: 5,
     };
+
     /// The pose of the tool frame in the world frame.
     ///
     /// Algorithm: (7.11)-(7.13).
@@ -370,27 +360,22 @@ pub mod stanford {
         let _ = params;
 
         // sin and cos of the joint angles
-        let ([s_j1, s_j2, s_j4, s_j5, s_j6, _], [c_j1, c_j2, c_j4, c_j5, c_j6, _]) = sin_cos([
-            q[0],
-            q[1],
-            q[3],
-            q[4],
-            q[5],
-            0.0,
-        ]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
 
-        // link 2 (j2): frame
+        // link 2 (j2): frame, in world coordinates
         let t1 = c_j1 * c_j2;
         let t2 = s_j1 * c_j2;
         let t3 = c_j1 * s_j2;
         let t4 = s_j1 * s_j2;
 
-        // link 3 (j3): frame
-        let position_x = q[2] * t3 - s_j1 * 0.13369999999999999;
-        let position_y = c_j1 * 0.13369999999999999 + q[2] * t4;
+        // link 3 (j3): frame, in world coordinates
+        let position_x = q[2] * t3 - s_j1 * 0.1337;
+        let position_y = c_j1 * 0.1337 + q[2] * t4;
         let position_z = q[2] * c_j2 + 0.412;
 
-        // link 4 (j4): frame
+        // link 4 (j4): frame, in world coordinates
         let t5 = s_j2 * s_j4;
         let t6 = s_j1 * c_j4 + t1 * s_j4;
         let t7 = t2 * s_j4 - c_j1 * c_j4;
@@ -398,7 +383,7 @@ pub mod stanford {
         let t9 = t1 * c_j4 - s_j1 * s_j4;
         let t10 = t2 * c_j4 + c_j1 * s_j4;
 
-        // link 5 (j5): frame
+        // link 5 (j5): frame, in world coordinates
         let t11 = t6 * c_j5 - t3 * s_j5;
         let t12 = t7 * c_j5 - t4 * s_j5;
         let t13 = t5 * c_j5 + c_j2 * s_j5;
@@ -407,7 +392,7 @@ pub mod stanford {
         let rotation_02 = t3 * c_j5 + t6 * s_j5;
         let rotation_12 = t4 * c_j5 + t7 * s_j5;
 
-        // link 6 (j6): frame
+        // link 6 (j6): frame, in world coordinates
         let rotation_22 = t14 - t15;
         let rotation_00 = t11 * c_j6 + t9 * s_j6;
         let rotation_10 = t12 * c_j6 + t10 * s_j6;
@@ -430,6 +415,7 @@ pub mod stanford {
             position: Vector3::new(position_x, position_y, position_z),
         }
     }
+
     /// The 6 x DOF Jacobian of the tool point in world coordinates: linear velocity on top, angular below.
     ///
     /// Algorithm: (7.14)-(7.16) in the coordinates of link frame 1, then rotated into the world.
@@ -439,67 +425,58 @@ pub mod stanford {
         let _ = params;
 
         // sin and cos of the joint angles
-        let ([s_j1, s_j2, s_j4, s_j5], [jacobian_4_1, jacobian_2_2, c_j4, c_j5]) = sin_cos([
-            q[0],
-            q[1],
-            q[3],
-            q[4],
-        ]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4]]);
+        let [s_j1, s_j2, s_j4, s_j5] = sin;
+        let [c_j1, c_j2, c_j4, c_j5] = cos;
 
-        // link 1 (j1): frame, walked back
+        // link 1 (j1): steps undone, in link frame 1 coordinates
         let jacobian_3_1 = -s_j1;
 
-        // link 3 (j3): frame
+        // link 3 (j3): frame, in link frame 1 coordinates
         let t1 = q[2] * s_j2;
-        let t2 = q[2] * jacobian_2_2;
+        let t2 = q[2] * c_j2;
 
-        // link 4 (j4): frame
-        let t3 = jacobian_2_2 * s_j4;
+        // link 4 (j4): frame, in link frame 1 coordinates
+        let t3 = c_j2 * s_j4;
         let t4 = s_j2 * s_j4;
-        let t5 = jacobian_2_2 * c_j4;
+        let t5 = c_j2 * c_j4;
         let jacobian_5_4 = -(s_j2 * c_j4);
 
-        // link 5 (j5): frame
-        let t6 = jacobian_2_2 * c_j5;
+        // link 5 (j5): frame, in link frame 1 coordinates
+        let t6 = c_j2 * c_j5;
         let t7 = c_j4 * s_j5;
         let t8 = t4 * s_j5;
         let t9 = s_j2 * c_j5 + t3 * s_j5;
 
-        // link 6 (j6): frame
+        // link 6 (j6): frame, in link frame 1 coordinates
         let jacobian_5_5 = t6 - t8;
 
         // link 2 (j2): Jacobian column
         let jacobian_2_1 = -t1;
 
-        // link 6 (j6): Jacobian column
-        let jacobian_0_0 = -(jacobian_4_1 * 0.13369999999999999 + s_j1 * t1);
-        let jacobian_1_0 = jacobian_4_1 * t1 - s_j1 * 0.13369999999999999;
-        let jacobian_0_1 = jacobian_4_1 * t2;
+        // into world coordinates
+        let jacobian_0_0 = -(c_j1 * 0.1337 + s_j1 * t1);
+        let jacobian_1_0 = c_j1 * t1 - s_j1 * 0.1337;
+        let jacobian_0_1 = c_j1 * t2;
         let jacobian_1_1 = s_j1 * t2;
-        let jacobian_0_2 = jacobian_4_1 * s_j2;
+        let jacobian_0_2 = c_j1 * s_j2;
         let jacobian_1_2 = s_j1 * s_j2;
-        let jacobian_3_4 = jacobian_4_1 * t5 - s_j1 * s_j4;
-        let jacobian_4_4 = s_j1 * t5 + jacobian_4_1 * s_j4;
-        let jacobian_3_5 = jacobian_4_1 * t9 + s_j1 * t7;
-        let jacobian_4_5 = s_j1 * t9 - jacobian_4_1 * t7;
+        let jacobian_3_4 = c_j1 * t5 - s_j1 * s_j4;
+        let jacobian_4_4 = s_j1 * t5 + c_j1 * s_j4;
+        let jacobian_3_5 = c_j1 * t9 + s_j1 * t7;
+        let jacobian_4_5 = s_j1 * t9 - c_j1 * t7;
         SMatrix::from_array_storage(
             ArrayStorage([
                 [jacobian_0_0, jacobian_1_0, 0.0, 0.0, 0.0, 1.0],
-                [
-                    jacobian_0_1,
-                    jacobian_1_1,
-                    jacobian_2_1,
-                    jacobian_3_1,
-                    jacobian_4_1,
-                    0.0,
-                ],
-                [jacobian_0_2, jacobian_1_2, jacobian_2_2, 0.0, 0.0, 0.0],
-                [0.0, 0.0, 0.0, jacobian_0_2, jacobian_1_2, jacobian_2_2],
+                [jacobian_0_1, jacobian_1_1, jacobian_2_1, jacobian_3_1, c_j1, 0.0],
+                [jacobian_0_2, jacobian_1_2, c_j2, 0.0, 0.0, 0.0],
+                [0.0, 0.0, 0.0, jacobian_0_2, jacobian_1_2, c_j2],
                 [0.0, 0.0, 0.0, jacobian_3_4, jacobian_4_4, jacobian_5_4],
                 [0.0, 0.0, 0.0, jacobian_3_5, jacobian_4_5, jacobian_5_5],
             ]),
         )
     }
+
     /// The tool velocity `J qd`: linear velocity of the tool point, then angular velocity, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.20) in the coordinates of link frame 1, then rotated into the world.
@@ -513,35 +490,32 @@ pub mod stanford {
         let _ = params;
 
         // sin and cos of the joint angles
-        let ([s_j1, s_j2, s_j4, s_j5], [c_j1, c_j2, c_j4, c_j5]) = sin_cos([
-            q[0],
-            q[1],
-            q[3],
-            q[4],
-        ]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4]]);
+        let [s_j1, s_j2, s_j4, s_j5] = sin;
+        let [c_j1, c_j2, c_j4, c_j5] = cos;
 
-        // link 3 (j3): frame
+        // link 3 (j3): frame, in link frame 1 coordinates
         let t1 = q[2] * s_j2;
         let t2 = q[2] * c_j2;
 
-        // link 4 (j4): frame
+        // link 4 (j4): frame, in link frame 1 coordinates
         let t3 = c_j2 * s_j4;
         let t4 = s_j2 * s_j4;
         let t5 = c_j2 * c_j4;
         let t6 = s_j2 * c_j4;
 
-        // link 5 (j5): frame
+        // link 5 (j5): frame, in link frame 1 coordinates
         let t7 = c_j2 * c_j5;
         let t8 = c_j4 * s_j5;
         let t9 = t4 * s_j5;
         let t10 = s_j2 * c_j5 + t3 * s_j5;
 
-        // link 6 (j6): frame
+        // link 6 (j6): frame, in link frame 1 coordinates
         let t11 = t7 - t9;
 
         // velocity terms
         let t12 = qd[0] * t1;
-        let t13 = qd[2] * s_j2 + (qd[1] * t2 - qd[0] * 0.13369999999999999);
+        let t13 = qd[2] * s_j2 + (qd[1] * t2 - qd[0] * 0.1337);
         let velocity_2 = qd[2] * c_j2 - qd[1] * t1;
         let t14 = qd[5] * t10 + (qd[3] * s_j2 + qd[4] * t5);
         let t15 = qd[1] + qd[4] * s_j4 - qd[5] * t8;
@@ -561,6 +535,7 @@ pub mod stanford {
             velocity_5,
         )
     }
+
     /// `Jdot qd`: the classical acceleration of the tool point (and the angular acceleration) at zero joint acceleration, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.24) in the coordinates of link frame 1, then rotated into the world.
@@ -570,30 +545,27 @@ pub mod stanford {
         let _ = params;
 
         // sin and cos of the joint angles
-        let ([s_j1, s_j2, s_j4, s_j5], [c_j1, c_j2, c_j4, c_j5]) = sin_cos([
-            q[0],
-            q[1],
-            q[3],
-            q[4],
-        ]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4]]);
+        let [s_j1, s_j2, s_j4, s_j5] = sin;
+        let [c_j1, c_j2, c_j4, c_j5] = cos;
 
-        // link 3 (j3): frame
+        // link 3 (j3): frame, in link frame 1 coordinates
         let t1 = q[2] * s_j2;
         let t2 = q[2] * c_j2;
 
-        // link 4 (j4): frame
+        // link 4 (j4): frame, in link frame 1 coordinates
         let t3 = c_j2 * s_j4;
         let t4 = s_j2 * s_j4;
         let t5 = c_j2 * c_j4;
         let t6 = s_j2 * c_j4;
 
-        // link 5 (j5): frame
+        // link 5 (j5): frame, in link frame 1 coordinates
         let t7 = c_j2 * c_j5;
         let t8 = c_j4 * s_j5;
         let t9 = t4 * s_j5;
         let t10 = s_j2 * c_j5 + t3 * s_j5;
 
-        // link 6 (j6): frame
+        // link 6 (j6): frame, in link frame 1 coordinates
         let t11 = t7 - t9;
 
         // velocity terms
@@ -608,7 +580,7 @@ pub mod stanford {
         let t20 = qd[5] * t8;
         let t21 = qd[5] * t11;
         let t22 = qd[0] * (qd[0] * t1);
-        let t23 = qd[0] * (qd[0] * 0.13369999999999999);
+        let t23 = qd[0] * (qd[0] * 0.1337);
         let t24 = qd[0] + qd[0];
         let t25 = qd[1] * (qd[1] * t1);
         let t26 = t12 * t24;
@@ -654,6 +626,7 @@ pub mod stanford {
             jdot_qdot_5,
         )
     }
+
     /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity, viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at the tool point) to the environment.
     ///
     /// Algorithm: Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
@@ -667,14 +640,9 @@ pub mod stanford {
         params: &Params,
     ) -> SVector<f64, DOF> {
         // sin and cos of the joint angles
-        let ([s_j1, s_j2, s_j4, s_j5, s_j6, _], [c_j1, c_j2, c_j4, c_j5, c_j6, _]) = sin_cos([
-            q[0],
-            q[1],
-            q[3],
-            q[4],
-            q[5],
-            0.0,
-        ]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
         let t1 = params.j2_com_y + 0.154;
 
         // link 1 (j1): forward recursion
@@ -725,11 +693,11 @@ pub mod stanford {
         // link 3 (j3): forward recursion
         let t38 = t21 - t22;
         let t39 = qdd[1] - t27;
-        let t40 = t25 + t32 * 0.13369999999999999 + q[2] * t31;
+        let t40 = t25 + t32 * 0.1337 + q[2] * t31;
         let t41 = qd[2] * t18;
         let t42 = qd[1] * qd[2];
-        let t43 = t34 * 0.13369999999999999 - t9 - q[2] * t33 - t41 - t41;
-        let t44 = t42 + (t24 + t30 * 0.13369999999999999 + q[2] * t39 + t42);
+        let t43 = t34 * 0.1337 - t9 - q[2] * t33 - t41 - t41;
+        let t44 = t42 + (t24 + t30 * 0.1337 + q[2] * t39 + t42);
         let t45 = qdd[2] - t40;
         let t46 = params.j3_mass * (t43 - params.j3_com_z * t33);
         let t47 = params.j3_mass * (t44 + params.j3_com_z * t39);
@@ -886,8 +854,8 @@ pub mod stanford {
         let t151 = t47 + t148;
         let tau_j3 = t48 + t144;
         let t152 = q[2] * t151 - (t149 - t50);
-        let t153 = t51 + t150 + q[2] * (t46 + t147) + tau_j3 * 0.13369999999999999;
-        let t154 = t151 * 0.13369999999999999 - (t49 + tau_j4);
+        let t153 = t51 + t150 + q[2] * (t46 + t147) + tau_j3 * 0.1337;
+        let t154 = t151 * 0.1337 - (t49 + tau_j4);
 
         // link 2 (j2): backward recursion
         let tau_j2 = t35 + t152;
@@ -899,6 +867,7 @@ pub mod stanford {
             ArrayStorage([[tau_j1, tau_j2, tau_j3, tau_j4, tau_j5, tau_j6]]),
         )
     }
+
     /// The joint-space inertia matrix M(q).
     ///
     /// Algorithm: the composite-rigid-body algorithm in link coordinates.
@@ -906,12 +875,9 @@ pub mod stanford {
     /// Constants marked as parameters are read from `params`.
     pub fn mass_matrix(q: &[f64; DOF], params: &Params) -> SMatrix<f64, DOF, DOF> {
         // sin and cos of the joint angles
-        let ([s_j2, s_j4, s_j5, s_j6], [c_j2, c_j4, c_j5, c_j6]) = sin_cos([
-            q[1],
-            q[3],
-            q[4],
-            q[5],
-        ]);
+        let (sin, cos) = sin_cos([q[1], q[3], q[4], q[5]]);
+        let [s_j2, s_j4, s_j5, s_j6] = sin;
+        let [c_j2, c_j4, c_j5, c_j6] = cos;
         let t1 = params.j2_com_y + 0.154;
 
         // link 6 (j6): composite inertia
@@ -1012,15 +978,15 @@ pub mod stanford {
         let t80 = t68 + t78;
         let t81 = (t80 - (t78 - t68)) * 0.5;
         let t82 = t80 - t81;
-        let t83 = t69 + mass_2_2 * 0.13369999999999999;
-        let t84 = (t69 + t83) * 0.13369999999999999;
+        let t83 = t69 + mass_2_2 * 0.1337;
+        let t84 = (t69 + t83) * 0.1337;
         let t85 = t77 + t84;
         let t86 = t81 + t84;
-        let t87 = t52 + t58 * 0.13369999999999999;
-        let t88 = t70 * 0.13369999999999999 - mass_1_3;
-        let t89 = t64 + q[2] * t61 - t30 * 0.13369999999999999;
-        let t90 = t29 + t62 * 0.13369999999999999;
-        let t91 = t57 * 0.13369999999999999 - mass_3_3;
+        let t87 = t52 + t58 * 0.1337;
+        let t88 = t70 * 0.1337 - mass_1_3;
+        let t89 = t64 + q[2] * t61 - t30 * 0.1337;
+        let t90 = t29 + t62 * 0.1337;
+        let t91 = t57 * 0.1337 - mass_3_3;
 
         // link 2 (j2): composite inertia
         let t92 = t1 * (params.j2_mass * t1);
@@ -1051,6 +1017,7 @@ pub mod stanford {
             ]),
         )
     }
+
     /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
     ///
     /// Algorithm: inverse dynamics by Luh's recursion in link coordinates (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates.
@@ -1064,58 +1031,45 @@ pub mod stanford {
         params: &Params,
     ) -> Unified {
         // sin and cos of the joint angles
-        let (
-            [s_j1,
-            s_j2,
-            s_j4,
-            s_j5,
-            s_j6,
-            _,
-            ],
-            [jacobian_4_1,
-            jacobian_2_2,
-            c_j4,
-            c_j5,
-            c_j6,
-            _,
-            ],
-        ) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
         let t1 = params.j2_com_y + 0.154;
 
-        // link 1 (j1): frame
+        // link 1 (j1): frame, in world coordinates
         let jacobian_3_1 = -s_j1;
 
-        // link 2 (j2): frame
-        let t2 = jacobian_4_1 * jacobian_2_2;
-        let t3 = s_j1 * jacobian_2_2;
-        let jacobian_0_2 = jacobian_4_1 * s_j2;
+        // link 2 (j2): frame, in world coordinates
+        let t2 = c_j1 * c_j2;
+        let t3 = s_j1 * c_j2;
+        let jacobian_0_2 = c_j1 * s_j2;
         let jacobian_1_2 = s_j1 * s_j2;
 
-        // link 3 (j3): frame
-        let t4 = q[2] * jacobian_2_2;
-        let position_x = q[2] * jacobian_0_2 - s_j1 * 0.13369999999999999;
-        let position_y = jacobian_4_1 * 0.13369999999999999 + q[2] * jacobian_1_2;
+        // link 3 (j3): frame, in world coordinates
+        let t4 = q[2] * c_j2;
+        let position_x = q[2] * jacobian_0_2 - s_j1 * 0.1337;
+        let position_y = c_j1 * 0.1337 + q[2] * jacobian_1_2;
         let position_z = t4 + 0.412;
 
-        // link 4 (j4): frame
+        // link 4 (j4): frame, in world coordinates
         let t5 = s_j2 * s_j4;
         let t6 = s_j1 * c_j4 + t2 * s_j4;
-        let t7 = t3 * s_j4 - jacobian_4_1 * c_j4;
+        let t7 = t3 * s_j4 - c_j1 * c_j4;
         let t8 = s_j2 * c_j4;
         let jacobian_5_4 = -t8;
         let jacobian_3_4 = t2 * c_j4 - s_j1 * s_j4;
-        let jacobian_4_4 = t3 * c_j4 + jacobian_4_1 * s_j4;
+        let jacobian_4_4 = t3 * c_j4 + c_j1 * s_j4;
 
-        // link 5 (j5): frame
+        // link 5 (j5): frame, in world coordinates
         let t9 = t6 * c_j5 - jacobian_0_2 * s_j5;
         let t10 = t7 * c_j5 - jacobian_1_2 * s_j5;
-        let t11 = t5 * c_j5 + jacobian_2_2 * s_j5;
-        let t12 = jacobian_2_2 * c_j5;
+        let t11 = t5 * c_j5 + c_j2 * s_j5;
+        let t12 = c_j2 * c_j5;
         let t13 = t5 * s_j5;
         let rotation_02 = jacobian_0_2 * c_j5 + t6 * s_j5;
         let rotation_12 = jacobian_1_2 * c_j5 + t7 * s_j5;
 
-        // link 6 (j6): frame
+        // link 6 (j6): frame, in world coordinates
         let rotation_22 = t12 - t13;
         let rotation_00 = t9 * c_j6 + jacobian_3_4 * s_j6;
         let rotation_10 = t10 * c_j6 + jacobian_4_4 * s_j6;
@@ -1129,9 +1083,9 @@ pub mod stanford {
         let jacobian_0_0 = -position_y;
 
         // link 2 (j2): Jacobian column
-        let jacobian_0_1 = jacobian_4_1 * t4;
+        let jacobian_0_1 = c_j1 * t4;
         let jacobian_1_1 = s_j1 * t4;
-        let t15 = s_j1 * position_y + jacobian_4_1 * position_x;
+        let t15 = s_j1 * position_y + c_j1 * position_x;
         let jacobian_2_1 = -t15;
 
         // velocity terms
@@ -1142,12 +1096,12 @@ pub mod stanford {
         let t20 = qd[1] * t15;
         let t21 = qd[2] * jacobian_0_2;
         let t22 = qd[2] * jacobian_1_2;
-        let t23 = qd[2] * jacobian_2_2;
+        let t23 = qd[2] * c_j2;
         let t24 = qd[1] * s_j1;
-        let t25 = qd[1] * jacobian_4_1;
+        let t25 = qd[1] * c_j1;
         let t26 = qd[3] * jacobian_0_2;
         let t27 = qd[3] * jacobian_1_2;
-        let t28 = qd[3] * jacobian_2_2;
+        let t28 = qd[3] * c_j2;
         let t29 = qd[4] * jacobian_3_4;
         let t30 = qd[4] * jacobian_4_4;
         let t31 = qd[4] * t8;
@@ -1198,21 +1152,21 @@ pub mod stanford {
         let jdot_qdot_5 = t59 + t62 - t53;
 
         // link 1 (j1): forward recursion
-        let t63 = params.gravity_x * jacobian_4_1 + params.gravity_y * s_j1;
-        let t64 = params.gravity_x * s_j1 - params.gravity_y * jacobian_4_1;
+        let t63 = params.gravity_x * c_j1 + params.gravity_y * s_j1;
+        let t64 = params.gravity_x * s_j1 - params.gravity_y * c_j1;
         let t65 = params.j1_inertia_yy * qdd[0]
             + params.j1_com_z * (params.j1_mass * (t63 + params.j1_com_z * qdd[0]));
 
         // link 2 (j2): forward recursion
         let t66 = qd[0] * qd[1];
         let t67 = qd[0] * s_j2;
-        let t68 = qd[0] * jacobian_2_2;
-        let t69 = jacobian_2_2 * t66 + qdd[0] * s_j2;
-        let t70 = qdd[0] * jacobian_2_2;
+        let t68 = qd[0] * c_j2;
+        let t69 = c_j2 * t66 + qdd[0] * s_j2;
+        let t70 = qdd[0] * c_j2;
         let t71 = s_j2 * t66;
         let t72 = t71 - t70;
-        let t73 = params.gravity_z * s_j2 - jacobian_2_2 * t63;
-        let t74 = params.gravity_z * jacobian_2_2 + s_j2 * t63;
+        let t73 = params.gravity_z * s_j2 - c_j2 * t63;
+        let t74 = params.gravity_z * c_j2 + s_j2 * t63;
         let t75 = t67 * t67;
         let t76 = t67 * t68;
         let t77 = qd[1] * t67;
@@ -1234,11 +1188,11 @@ pub mod stanford {
         // link 3 (j3): forward recursion
         let t87 = t70 - t71;
         let t88 = qdd[1] - t76;
-        let t89 = q[2] * t80 + (t74 + t81 * 0.13369999999999999);
+        let t89 = q[2] * t80 + (t74 + t81 * 0.1337);
         let t90 = qd[2] * t67;
         let t91 = qd[1] * qd[2];
-        let t92 = t83 * 0.13369999999999999 - t64 - q[2] * t82 - t90 - t90;
-        let t93 = t91 + (q[2] * t88 + (t79 * 0.13369999999999999 + (t73 + t91)));
+        let t92 = t83 * 0.1337 - t64 - q[2] * t82 - t90 - t90;
+        let t93 = t91 + (q[2] * t88 + (t79 * 0.1337 + (t73 + t91)));
         let t94 = qdd[2] - t89;
         let t95 = params.j3_mass * (t92 - params.j3_com_z * t82);
         let t96 = params.j3_mass * (t93 + params.j3_com_z * t88);
@@ -1398,12 +1352,12 @@ pub mod stanford {
         let t194 = t96 + t191;
         let tau_j3 = t97 + t187;
         let t195 = t99 + (q[2] * t194 - t192);
-        let t196 = tau_j3 * 0.13369999999999999 + (q[2] * (t95 + t190) + (t100 + t193));
-        let t197 = t194 * 0.13369999999999999 - t98 - tau_j4;
+        let t196 = tau_j3 * 0.1337 + (q[2] * (t95 + t190) + (t100 + t193));
+        let t197 = t194 * 0.1337 - t98 - tau_j4;
 
         // link 2 (j2): backward recursion
         let tau_j2 = t84 + t195;
-        let t198 = s_j2 * (t196 - t85) + jacobian_2_2 * (t86 + t197);
+        let t198 = s_j2 * (t196 - t85) + c_j2 * (t86 + t197);
 
         // link 1 (j1): backward recursion
         let tau_j1 = t65 - t198;
@@ -1506,30 +1460,30 @@ pub mod stanford {
         let t277 = t265 + t275;
         let t278 = (t277 - (t275 - t265)) * 0.5;
         let t279 = t277 - t278;
-        let t280 = t266 + mass_2_2 * 0.13369999999999999;
-        let t281 = (t266 + t280) * 0.13369999999999999;
+        let t280 = t266 + mass_2_2 * 0.1337;
+        let t281 = (t266 + t280) * 0.1337;
         let t282 = t274 + t281;
         let t283 = t278 + t281;
-        let t284 = t249 + t255 * 0.13369999999999999;
-        let t285 = t267 * 0.13369999999999999 - mass_1_3;
-        let t286 = t261 + q[2] * t258 - t227 * 0.13369999999999999;
-        let t287 = t226 + t259 * 0.13369999999999999;
-        let t288 = t254 * 0.13369999999999999 - mass_3_3;
+        let t284 = t249 + t255 * 0.1337;
+        let t285 = t267 * 0.1337 - mass_1_3;
+        let t286 = t261 + q[2] * t258 - t227 * 0.1337;
+        let t287 = t226 + t259 * 0.1337;
+        let t288 = t254 * 0.1337 - mass_3_3;
 
         // link 2 (j2): composite inertia
         let t289 = t1 * (params.j2_mass * t1);
         let t290 = t289 + (params.j2_inertia_xx + t282);
         let t291 = t289 + (params.j2_inertia_zz + t283);
         let mass_1_1 = params.j2_inertia_yy + t279;
-        let t292 = t276 * (s_j2 * jacobian_2_2 * 2.0)
+        let t292 = t276 * (s_j2 * c_j2 * 2.0)
             + ((t290 + t291) * 0.5
-                - (jacobian_2_2 * jacobian_2_2 - s_j2 * s_j2) * ((t290 - t291) * 0.5));
+                - (c_j2 * c_j2 - s_j2 * s_j2) * ((t290 - t291) * 0.5));
         let t293 = mass_1_1 + t292;
         let t294 = t293 - (t293 - (t292 - mass_1_1)) * 0.5;
-        let mass_0_1 = s_j2 * t284 - jacobian_2_2 * t285;
-        let mass_0_5 = jacobian_2_2 * mass_3_5 - s_j2 * t257;
-        let mass_0_4 = -(s_j2 * t286 + jacobian_2_2 * t287);
-        let mass_0_3 = -(s_j2 * t272 + jacobian_2_2 * t288);
+        let mass_0_1 = s_j2 * t284 - c_j2 * t285;
+        let mass_0_5 = c_j2 * mass_3_5 - s_j2 * t257;
+        let mass_0_4 = -(s_j2 * t286 + c_j2 * t287);
+        let mass_0_3 = -(s_j2 * t272 + c_j2 * t288);
         let mass_0_2 = -(s_j2 * t280);
 
         // link 1 (j1): composite inertia
@@ -1553,16 +1507,9 @@ pub mod stanford {
             jacobian: SMatrix::from_array_storage(
                 ArrayStorage([
                     [jacobian_0_0, position_x, 0.0, 0.0, 0.0, 1.0],
-                    [
-                        jacobian_0_1,
-                        jacobian_1_1,
-                        jacobian_2_1,
-                        jacobian_3_1,
-                        jacobian_4_1,
-                        0.0,
-                    ],
-                    [jacobian_0_2, jacobian_1_2, jacobian_2_2, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, jacobian_0_2, jacobian_1_2, jacobian_2_2],
+                    [jacobian_0_1, jacobian_1_1, jacobian_2_1, jacobian_3_1, c_j1, 0.0],
+                    [jacobian_0_2, jacobian_1_2, c_j2, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, jacobian_0_2, jacobian_1_2, c_j2],
                     [0.0, 0.0, 0.0, jacobian_3_4, jacobian_4_4, jacobian_5_4],
                     [0.0, 0.0, 0.0, rotation_02, rotation_12, rotation_22],
                 ]),
@@ -1598,70 +1545,113 @@ pub mod stanford {
             ),
         }
     }
-    /// Sine and cosine of every angle (rad): `(sin, cos)` element by element.
-    ///
-    /// The functions of this module take the sines and cosines of their joint angles from one call of
-    /// this. Each angle is reduced by the nearest multiple k of pi/2 (pi/2 in three parts, the first two
-    /// of 33 significant bits, so that their products with k are exact for |k| < 2^19), fdlibm's
-    /// minimax polynomials give sin and cos of the remainder on [-pi/4, pi/4], and k mod 4 picks and
-    /// signs them: the same branch-free steps for every element, which the compiler evaluates two
-    /// angles per SSE2 instruction (the functions here pass an even number of angles, padding with
-    /// 0.0, since an odd count's loop stays scalar). The results are within one unit in the last place
-    /// of `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured by symdyn's tests);
-    /// larger angles, infinities and NaN are passed to `f64::sin_cos`.
-    #[inline(always)]
-    pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
-        // adding SHIFT = 1.5 * 2^52 rounds to an integer
-        const SHIFT: f64 = 6.755399441055744e15;
 
-        // beyond LIMIT, products with k are inexact
-        const LIMIT: f64 = 524288.0;
+    /// The types every robot module of this file shares (each re-exports
+    /// them), and the batched `sin_cos` their functions call.
+    pub mod common {
+        use ::nalgebra::{Matrix3, Vector3};
 
-        // pi/2 = PIO2_1 + PIO2_2 + PIO2_3
-        const PIO2_1: f64 = 1.5707963267341256e0;
-        const PIO2_2: f64 = 6.077100506303966e-11;
-        const PIO2_3: f64 = 2.0222662487959506e-21;
-
-        // fdlibm's minimax coefficients, |r| <= pi/4
-        const S1: f64 = -1.6666666666666632e-1;
-        const S2: f64 = 8.33333333332249e-3;
-        const S3: f64 = -1.984126982985795e-4;
-        const S4: f64 = 2.7557313707070068e-6;
-        const S5: f64 = -2.5050760253406863e-8;
-        const S6: f64 = 1.58969099521155e-10;
-        const C1: f64 = 4.16666666666666e-2;
-        const C2: f64 = -1.388888888887411e-3;
-        const C3: f64 = 2.480158728947673e-5;
-        const C4: f64 = -2.7557314351390663e-7;
-        const C5: f64 = 2.087572321298175e-9;
-        const C6: f64 = -1.1359647557788195e-11;
-        if !x.iter().all(|v| v.abs() <= LIMIT) {
-            return (x.map(f64::sin), x.map(f64::cos));
+        /// Arithmetic operations of one generated function, as emitted: `add`
+        /// counts additions and subtractions, `trig` counts the angles whose
+        /// sine and cosine are taken (by the batched `sin_cos`, or a
+        /// `sin_cos()`, `sin()` or `cos()` call).
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub struct OpCounts {
+            /// Multiplications.
+            pub mul: usize,
+            /// Additions and subtractions.
+            pub add: usize,
+            /// Negations.
+            pub neg: usize,
+            /// Divisions.
+            pub div: usize,
+            /// Square roots.
+            pub sqrt: usize,
+            /// Angles whose sine and cosine are taken.
+            pub trig: usize,
         }
-        let mut sin = [0.0; N];
-        let mut cos = [0.0; N];
-        for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {
-            // x = k pi/2 + r with |r| <= pi/4
-            let t = x * ::core::f64::consts::FRAC_2_PI + SHIFT;
-            let k = t - SHIFT;
-            let quadrant = t.to_bits();
-            let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
 
-            // sin r and cos r
-            let z = r * r;
-            let sin_r = r
-                + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
-            let half = 0.5 * z;
-            let w = 1.0 - half;
-            let cos_r = w
-                + (((1.0 - w) - half)
-                    + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
-
-            // k mod 4 picks and signs them
-            let (s, c) = if quadrant & 1 == 0 { (sin_r, cos_r) } else { (cos_r, sin_r) };
-            *sin = f64::from_bits(s.to_bits() ^ ((quadrant & 2) << 62));
-            *cos = f64::from_bits(c.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62));
+        /// Orientation and position of the tool frame in the world frame.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Pose {
+            /// Rotation matrix; its columns are the tool frame's axes in world coordinates.
+            pub rotation: Matrix3<f64>,
+            /// Position of the tool point, world coordinates (m).
+            pub position: Vector3<f64>,
         }
-        (sin, cos)
+
+        /// Sine and cosine of every angle (rad): `(sin, cos)` element by element.
+        ///
+        /// The robot modules' functions take the sines and cosines of their joint angles from one call
+        /// of this. Each angle is reduced by the nearest multiple k of pi/2 (pi/2 in three parts, the first two
+        /// of 33 significant bits, so that their products with k are exact for |k| < 2^19), fdlibm's
+        /// minimax polynomials give sin and cos of the remainder on [-pi/4, pi/4], and k mod 4 picks and
+        /// signs them: the same branch-free steps for every element, which the compiler evaluates two
+        /// angles per SSE2 instruction (the generated functions pass an even number of angles, padding with
+        /// 0.0, since an odd count's loop stays scalar). The results are within one unit in the last place
+        /// of `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured by symdyn's tests);
+        /// larger angles, infinities and NaN are passed to `f64::sin_cos`.
+        #[inline(always)]
+        pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+            // adding SHIFT = 1.5 * 2^52 rounds to an integer
+            const SHIFT: f64 = 6.755399441055744e15;
+
+            // beyond LIMIT, products with k are inexact
+            const LIMIT: f64 = 524288.0;
+
+            // pi/2 = PIO2_1 + PIO2_2 + PIO2_3
+            const PIO2_1: f64 = 1.5707963267341256e0;
+            const PIO2_2: f64 = 6.077100506303966e-11;
+            const PIO2_3: f64 = 2.0222662487959506e-21;
+
+            // fdlibm's minimax coefficients, |r| <= pi/4
+            const S1: f64 = -1.6666666666666632e-1;
+            const S2: f64 = 8.33333333332249e-3;
+            const S3: f64 = -1.984126982985795e-4;
+            const S4: f64 = 2.7557313707070068e-6;
+            const S5: f64 = -2.5050760253406863e-8;
+            const S6: f64 = 1.58969099521155e-10;
+            const C1: f64 = 4.16666666666666e-2;
+            const C2: f64 = -1.388888888887411e-3;
+            const C3: f64 = 2.480158728947673e-5;
+            const C4: f64 = -2.7557314351390663e-7;
+            const C5: f64 = 2.087572321298175e-9;
+            const C6: f64 = -1.1359647557788195e-11;
+            if !x.iter().all(|v| v.abs() <= LIMIT) {
+                return (x.map(f64::sin), x.map(f64::cos));
+            }
+            let mut sin = [0.0; N];
+            let mut cos = [0.0; N];
+            for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {
+                // x = k pi/2 + r with |r| <= pi/4
+                let t = x * ::core::f64::consts::FRAC_2_PI + SHIFT;
+                let k = t - SHIFT;
+                let quadrant = t.to_bits();
+                let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
+
+                // sin r and cos r
+                let z = r * r;
+                let sin_r = r
+                    + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+                let half = 0.5 * z;
+                let w = 1.0 - half;
+                let cos_r = w
+                    + (((1.0 - w) - half)
+                        + z * z
+                            * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
+
+                // k mod 4 picks and signs them
+                let (s, c) = if quadrant & 1 == 0 {
+                    (sin_r, cos_r)
+                } else {
+                    (cos_r, sin_r)
+                };
+                *sin = f64::from_bits(s.to_bits() ^ ((quadrant & 2) << 62));
+                *cos = f64::from_bits(
+                    c.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62),
+                );
+            }
+            (sin, cos)
+        }
     }
 }
