@@ -22,7 +22,7 @@
 
 use super::base_parameters::OriginInertia;
 use super::kinematics::joint_rotation;
-use super::{Model, ModelStep, Wrench};
+use super::{Model, ModelLink, ModelStep, Wrench};
 use crate::model::JointKind;
 use crate::scalar::{LinkPart, Scalar, Section};
 use crate::spatial::{Axis, Mat3, Rotation, Vec3, acceleration_operator, gyroscopic};
@@ -144,6 +144,42 @@ impl<S: Scalar> Force<S> {
     }
 }
 
+/// The joint state a recursion runs at.
+#[derive(Clone, Copy)]
+struct JointState<'a, S> {
+    q: &'a [S],
+    qd: &'a [S],
+    qdd: &'a [S],
+}
+
+/// Whose inertial parameters the links have.
+#[derive(Clone, Copy)]
+enum LinkInertials<'a, S> {
+    /// The model's (mass, centre of mass, inertia about it).
+    Model,
+    /// One set per link about its frame origin.
+    AboutOrigins(&'a [OriginInertia<S>]),
+}
+
+/// How the tip wrench enters.
+#[derive(Clone, Copy)]
+enum TipWrench<'a, S> {
+    /// No tip wrench.
+    None,
+    /// A world-frame wrench, carried into each frame's coordinates along the
+    /// forward pass (its rotations only).
+    World(&'a Wrench<S>),
+    /// A world-frame wrench rotated into the tool frame by the tool
+    /// orientation, already known.
+    ByToolRotation(&'a Wrench<S>, &'a Mat3<S>),
+}
+
+impl<'a, S> TipWrench<'a, S> {
+    fn of(wrench: Option<&'a Wrench<S>>) -> Self {
+        wrench.map_or(TipWrench::None, TipWrench::World)
+    }
+}
+
 /// Joint torques (forces) for `qdd` at `(q, qd)` with the tool applying `wrench`.
 ///
 /// The world-frame wrench is carried into each frame's coordinates along the
@@ -156,7 +192,7 @@ pub fn inverse_dynamics<S: Scalar>(
     qdd: &[S],
     wrench: Option<&Wrench<S>>,
 ) -> Vec<S> {
-    recursion(model, None, q, qd, qdd, wrench, None, Form::REFINED)
+    inverse_dynamics_in_form(model, q, qd, qdd, wrench, Form::REFINED)
 }
 
 /// As [`inverse_dynamics`], in a chosen [`Form`].
@@ -168,7 +204,8 @@ pub fn inverse_dynamics_in_form<S: Scalar>(
     wrench: Option<&Wrench<S>>,
     form: Form,
 ) -> Vec<S> {
-    recursion(model, None, q, qd, qdd, wrench, None, form)
+    let state = JointState { q, qd, qdd };
+    recursion(model, state, LinkInertials::Model, TipWrench::of(wrench), form)
 }
 
 /// As [`inverse_dynamics_in_form`], with each link's inertial parameters
@@ -186,7 +223,14 @@ pub fn inverse_dynamics_about_origins<S: Scalar>(
     wrench: Option<&Wrench<S>>,
     form: Form,
 ) -> Vec<S> {
-    recursion(model, Some(inertials), q, qd, qdd, wrench, None, form)
+    let state = JointState { q, qd, qdd };
+    recursion(
+        model,
+        state,
+        LinkInertials::AboutOrigins(inertials),
+        TipWrench::of(wrench),
+        form,
+    )
 }
 
 /// As [`inverse_dynamics`], with the tool orientation already known (as in the
@@ -203,7 +247,15 @@ pub fn inverse_dynamics_with_tool_rotation<S: Scalar>(
     tool_rotation: &Mat3<S>,
     form: Form,
 ) -> Vec<S> {
-    recursion(model, inertials, q, qd, qdd, Some(wrench), Some(tool_rotation), form)
+    let state = JointState { q, qd, qdd };
+    let inertials = inertials.map_or(LinkInertials::Model, LinkInertials::AboutOrigins);
+    recursion(
+        model,
+        state,
+        inertials,
+        TipWrench::ByToolRotation(wrench, tool_rotation),
+        form,
+    )
 }
 
 /// Rotates a free wrench (coordinates only) into the frame after `r`.
@@ -214,26 +266,37 @@ fn rotate_into<S: Scalar>(w: Force<S>, r: &Rotation<S>) -> Force<S> {
     }
 }
 
-#[allow(clippy::too_many_arguments)]
 fn recursion<S: Scalar>(
     model: &Model<S>,
-    inertials: Option<&[OriginInertia<S>]>,
-    q: &[S],
-    qd: &[S],
-    qdd: &[S],
-    wrench: Option<&Wrench<S>>,
-    tool_rotation: Option<&Mat3<S>>,
+    state: JointState<'_, S>,
+    inertials: LinkInertials<'_, S>,
+    tip: TipWrench<'_, S>,
     form: Form,
 ) -> Vec<S> {
     let n = model.dof();
     assert!(
-        q.len() == n && qd.len() == n && qdd.len() == n,
+        state.q.len() == n && state.qd.len() == n && state.qdd.len() == n,
         "state has the wrong length"
     );
-    assert!(
-        inertials.is_none_or(|p| p.len() == n),
-        "one set of inertial parameters per link"
-    );
+    if let LinkInertials::AboutOrigins(p) = inertials {
+        assert_eq!(p.len(), n, "one set of inertial parameters per link");
+    }
+    let (inertial, carried) = forward(model, state, inertials, tip, form);
+    let at_frame_n = tip_wrench_at_frame_n(model, tip, carried);
+    backward(model, state, &inertial, at_frame_n)
+}
+
+/// The forward recursion: the motion of every link frame and the link's
+/// inertial wrench there, and a [`TipWrench::World`] carried along into the
+/// last link frame's coordinates.
+fn forward<S: Scalar>(
+    model: &Model<S>,
+    state: JointState<'_, S>,
+    inertials: LinkInertials<'_, S>,
+    tip: TipWrench<'_, S>,
+    form: Form,
+) -> (Vec<Force<S>>, Option<Force<S>>) {
+    let JointState { q, qd, qdd } = state;
     let z = Vec3::unit(Axis::Z);
     let mut m = Motion {
         w: Vec3::zero(),
@@ -241,8 +304,8 @@ fn recursion<S: Scalar>(
         vd: -model.gravity,
     };
     // The tip wrench, in the coordinates of the current frame (moment about the tool point).
-    let mut ext = match (wrench, tool_rotation) {
-        (Some(w), None) => Some(Force {
+    let mut ext = match tip {
+        TipWrench::World(w) => Some(Force {
             f: w.force,
             n: w.moment,
         }),
@@ -255,8 +318,7 @@ fn recursion<S: Scalar>(
             *e = rotate_into(*e, r);
         }
     }
-    // Forward: the motion of every link frame, and the link's inertial wrench there.
-    let mut inertial = Vec::with_capacity(n);
+    let mut inertial = Vec::with_capacity(model.dof());
     for (i, link) in model.links.iter().enumerate() {
         S::section(Section::Link {
             link: i,
@@ -295,36 +357,52 @@ fn recursion<S: Scalar>(
                 }
             };
         }
-        inertial.push(match inertials {
-            None => {
-                let c = link.com;
-                let f = (m.vd + m.point(c, form)) * link.mass;
-                let g = m.gyroscopic(&link.inertia, form);
-                let n_com = link.inertia.mul_vec(m.wd) + g;
-                Force {
-                    f,
-                    n: n_com + c.cross(f),
-                }
-            }
-            Some(p) => {
-                let p = &p[i];
-                let f = m.vd * p.mass + m.point(p.first_moment, form);
-                let g = m.gyroscopic(&p.inertia, form);
-                Force {
-                    f,
-                    n: p.inertia.mul_vec(m.wd) + g + p.first_moment.cross(m.vd),
-                }
-            }
-        });
+        inertial.push(inertial_wrench(&m, link, inertials, i, form));
     }
-    // The tip wrench in the tool frame, then moved back to frame n.
+    (inertial, ext)
+}
+
+/// Link `i`'s inertial wrench about its frame origin, in its coordinates.
+fn inertial_wrench<S: Scalar>(
+    m: &Motion<S>,
+    link: &ModelLink<S>,
+    inertials: LinkInertials<'_, S>,
+    i: usize,
+    form: Form,
+) -> Force<S> {
+    match inertials {
+        LinkInertials::Model => {
+            let c = link.com;
+            let f = (m.vd + m.point(c, form)) * link.mass;
+            let g = m.gyroscopic(&link.inertia, form);
+            let n_com = link.inertia.mul_vec(m.wd) + g;
+            Force {
+                f,
+                n: n_com + c.cross(f),
+            }
+        }
+        LinkInertials::AboutOrigins(p) => {
+            let p = &p[i];
+            let f = m.vd * p.mass + m.point(p.first_moment, form);
+            let g = m.gyroscopic(&p.inertia, form);
+            Force {
+                f,
+                n: p.inertia.mul_vec(m.wd) + g + p.first_moment.cross(m.vd),
+            }
+        }
+    }
+}
+
+/// The tip wrench in the tool frame (rotated there by the tool orientation,
+/// or carried on from the last link frame), moved back to the last link frame.
+fn tip_wrench_at_frame_n<S: Scalar>(model: &Model<S>, tip: TipWrench<'_, S>, carried: Option<Force<S>>) -> Force<S> {
     S::section(Section::TipWrenchIntoTool);
-    let at_tool = match (wrench, tool_rotation, ext) {
-        (Some(w), Some(r), _) => Some(Force {
+    let at_tool = match (tip, carried) {
+        (TipWrench::ByToolRotation(w, r), _) => Some(Force {
             f: r.tr_mul_vec(w.force),
             n: r.tr_mul_vec(w.moment),
         }),
-        (_, None, Some(mut e)) => {
+        (_, Some(mut e)) => {
             for step in &model.tool {
                 if let ModelStep::Rotate(r) = step {
                     e = rotate_into(e, r);
@@ -334,7 +412,7 @@ fn recursion<S: Scalar>(
         }
         _ => None,
     };
-    let mut child = match at_tool {
+    match at_tool {
         Some(mut w) => {
             for step in model.tool.iter().rev() {
                 w = w.unstep(step);
@@ -345,8 +423,21 @@ fn recursion<S: Scalar>(
             f: Vec3::zero(),
             n: Vec3::zero(),
         },
-    };
-    let mut tau = vec![S::zero(); n];
+    }
+}
+
+/// The backward recursion: the wrench each link exerts on the next, carried
+/// back through its steps, and the joint torques.
+fn backward<S: Scalar>(
+    model: &Model<S>,
+    state: JointState<'_, S>,
+    inertial: &[Force<S>],
+    at_frame_n: Force<S>,
+) -> Vec<S> {
+    let JointState { q, qd, .. } = state;
+    let z = Vec3::unit(Axis::Z);
+    let mut child = at_frame_n;
+    let mut tau = vec![S::zero(); model.dof()];
     for (i, link) in model.links.iter().enumerate().rev() {
         S::section(Section::Link {
             link: i,
