@@ -95,6 +95,7 @@
 #![deny(missing_docs)]
 
 pub mod algorithms;
+pub mod analysis;
 pub mod builder;
 #[cfg(feature = "cli")]
 pub mod cli;
