@@ -12,7 +12,7 @@ use super::AnalysisError;
 use super::complex::Complex;
 use super::law::IntervenientParams;
 use super::polynomial::DEFAULT_TOLERANCE;
-use super::two_port::TwoPort;
+use super::two_port::{MARGINAL_DAMPING, TwoPort};
 
 /// The tolerance of the passivity verdict: passive when `max sigma_max <= 1 + 1e-9`. Laws built
 /// to be lossless ((3.17)-(3.18), `b^ = 0` or `lambda = 0` in (3.22)-(3.23)) have
@@ -115,6 +115,9 @@ fn dlas2(f: f64, g: f64, h: f64) -> [f64; 2] {
 #[derive(Clone, Debug, PartialEq)]
 pub struct PassivityReport {
     /// The largest `sigma_max(S(jw))` on the grid (`inf` if `S` is not finite at a grid point).
+    /// Where the denominator of (2.59) vanishes on the axis (a pole on it, cancelled by the
+    /// numerators or not) `S` is `0/0` or infinite and the value there means nothing; such a
+    /// two-port has `stable_poles == false`.
     pub max_singular_value: f64,
     /// The grid frequency (rad/s) where it occurs.
     pub at_frequency: f64,
@@ -124,7 +127,11 @@ pub struct PassivityReport {
     /// The largest real part of a pole of `S` (a root, other than `s = 0`, of
     /// `D_Y + N11 + N22 + D_Z`; see the module docs); `None` when it has none.
     pub max_pole_real_part: Option<f64>,
-    /// `max_singular_value <= 1 + tolerance` and every pole in the open left half-plane.
+    /// Every pole in the open left half-plane, with a damping ratio `-Re p/abs(p)` above
+    /// [`MARGINAL_DAMPING`] (a pole closer to the axis is taken as on it, as in
+    /// [`TwoPort::stability`]).
+    pub stable_poles: bool,
+    /// `max_singular_value <= 1 + tolerance` and `stable_poles`.
     pub passive: bool,
 }
 
@@ -158,12 +165,14 @@ pub fn passivity(two_port: &TwoPort, grid: &FrequencyGrid, tolerance: f64) -> Re
         .then(|| golden_section_max(&sigma, grid.points[imax - 1], grid.points[imax + 1]));
     let poles = tp.scattering_denominator().nonzero_roots(DEFAULT_TOLERANCE);
     let max_pole_real_part = poles.iter().map(|r| r.re).reduce(f64::max);
-    let passive = max_singular_value <= 1.0 + tolerance && max_pole_real_part.is_none_or(|re| re < 0.0);
+    let stable_poles = poles.iter().all(|r| r.re < -MARGINAL_DAMPING * r.abs());
+    let passive = max_singular_value <= 1.0 + tolerance && stable_poles;
     Ok(PassivityReport {
         max_singular_value,
         at_frequency,
         refined_maximum,
         max_pole_real_part,
+        stable_poles,
         passive,
     })
 }
@@ -191,21 +200,6 @@ fn golden_section_max(f: &impl Fn(f64) -> f64, lo: f64, hi: f64) -> (f64, f64) {
         }
     }
     if f1 >= f2 { (x1.exp(), f1) } else { (x2.exp(), f2) }
-}
-
-impl TwoPort {
-    /// The same two-port with round-off coefficients of each polynomial set to zero
-    /// ([`super::polynomial::Laurent::trimmed`]).
-    pub fn trimmed(&self, tol: f64) -> TwoPort {
-        TwoPort {
-            d_z: self.d_z.trimmed(tol),
-            n11: self.n11.trimmed(tol),
-            n12: self.n12.trimmed(tol),
-            n21: self.n21.trimmed(tol),
-            n22: self.n22.trimmed(tol),
-            d_y: self.d_y.trimmed(tol),
-        }
-    }
 }
 
 /// `A(s) = s + k1 + k2/s` and `B(s) = m^ s + b^ + c^/s` of (3.30).

@@ -209,6 +209,19 @@ impl TwoPort {
         }
     }
 
+    /// The same two-port with the round-off coefficients of each polynomial set to zero
+    /// ([`Laurent::trimmed`]).
+    pub fn trimmed(&self, tol: f64) -> TwoPort {
+        TwoPort {
+            d_z: self.d_z.trimmed(tol),
+            n11: self.n11.trimmed(tol),
+            n12: self.n12.trimmed(tol),
+            n21: self.n21.trimmed(tol),
+            n22: self.n22.trimmed(tol),
+            d_y: self.d_y.trimmed(tol),
+        }
+    }
+
     /// Conditions (A)-(D), with the relative tolerance `tol` of [`Laurent::approx_eq`]
     /// ([`super::DEFAULT_TOLERANCE`] is a good value).
     pub fn conditions(&self, tol: f64) -> Conditions {
