@@ -582,13 +582,31 @@ fn sigma_max_of_the_conventional_schemes_reproduces_control_4_6() {
     assert_rounds_to(frs.at_frequency, "7.447", "FRS grid frequency");
     let (w, refined) = frs.refined_maximum.unwrap();
     assert_rounds_to(w, "7.44", "FRS refined frequency");
-    // CONTROL.md's 1.369592601 agrees to 9 digits; the refined maximum is 2.2e-9 higher (see the
-    // report: the reference is a lower bound, e.g. a finer grid). Evaluated independently by the
-    // wave solve at the refined frequency, sigma_max exceeds the reference's value:
-    assert!((refined - 1.369592601).abs() < 5e-9, "FRS refined {refined}");
+    // CONTROL.md's 1.369592601 is the maximum on the finer grid logspace(-3, 5, 40001); the
+    // maximum between grid points is 2.2e-9 higher, 1.3695926032 at 7.43639 rad/s. Evaluated
+    // independently there (wave solve, and the textbook 2 x 2 formula
+    // sigma^2 = (F + sqrt(F^2 - 4 abs(det)^2))/2), sigma_max exceeds 1.369592601.
+    let finer = passivity(
+        &chapter2_two_port(ConventionalScheme::ForceReflectingServo),
+        &FrequencyGrid::logspace(-3.0, 5.0, 40001),
+        PASSIVITY_TOLERANCE,
+    )
+    .unwrap();
+    assert_rounds_to(
+        finer.max_singular_value,
+        "1.369592601",
+        "FRS sigma_max on logspace(-3, 5, 40001)",
+    );
+    assert_rounds_to(refined, "1.3695926032", "FRS sigma_max refined");
     let law = GeneralLaw::chapter2(ConventionalScheme::ForceReflectingServo);
-    let direct = singular_values(&direct_scattering(&law, &Arms::THESIS, Complex::on_axis(w)))[0];
-    assert!((direct - refined).abs() < 1e-12 && direct > 1.369592601);
+    let m = direct_scattering(&law, &Arms::THESIS, Complex::on_axis(w));
+    let f: f64 = m.iter().flatten().map(|z| z.norm_sqr()).sum();
+    let det = (m[0][0] * m[1][1] - m[0][1] * m[1][0]).abs();
+    let textbook = ((f + (f * f - 4.0 * det * det).sqrt()) / 2.0).sqrt();
+    assert!(
+        (textbook - refined).abs() < 1e-11 && textbook > 1.369592601 + 2e-9,
+        "{textbook}"
+    );
     assert!(!frs.passive);
     // The poles of S are in the left half-plane for all three: FR and FRS fail on sigma alone.
     for r in [&sps, &fr, &frs] {
