@@ -95,7 +95,7 @@
 #![deny(missing_docs)]
 
 // Layers, each importing only those above it in this list (checked by the
-// test `layers` in this file):
+// test `layers` in tests.rs):
 //   scalar, spatial, error       the scalar algebra, small vectors, errors
 //   parallel                     work over the cores, in a fixed order
 //   model                        YAML in, physical arm out
@@ -108,6 +108,8 @@
 //   emit                         Rust from recorded functions
 //   pipeline                     load -> frames -> record -> choose -> emit
 //   builder, macro_support, commands, cli   the entry points
+//   analysis                     chapter 2's analyses of 1-DOF laws (numeric)
+pub mod analysis;
 mod builder;
 mod choose;
 #[cfg(feature = "cli")]

@@ -22,6 +22,7 @@ const LAYERS: &[(&str, usize)] = &[
     ("commands", 10),
     ("macro_support", 11),
     ("cli", 11),
+    ("analysis", 10),
 ];
 
 /// Modules whose imports are narrower than their layer: the graph and the

@@ -2,12 +2,14 @@
 //! binary, its modules sharing [`helpers`].
 //!
 //! - [`physics`]: independent physics checks of the generic recursion;
+//! - [`analysis`]: chapter 2's analyses of 1-DOF laws against the control specification;
 //! - [`toolbox`]: the generic recursion against Robotics Toolbox for Python;
 //! - [`base_parameters`]: the regrouped inertial parameters;
 //! - [`yaml_errors`]: one test per kind of bad input, each message whole;
 //! - [`cli`]: the command line as a user runs it;
 //! - [`as_a_user`]: crates that use the macro and the Builder, built by cargo.
 
+mod analysis;
 mod as_a_user;
 mod base_parameters;
 mod cli;
