@@ -1,7 +1,10 @@
-//! A C ABI over the generated PUMA 560 `inverse_dynamics` and the generic Luh
-//! recursion, so that programs in other languages can time them side by side
-//! with their own code in one process (`generated/pinocchio/run.sh` links it
-//! with Pinocchio's RNEA and a hand-written C++ recursion).
+//! A C ABI over the generated PUMA 560 `forward_kinematics`,
+//! `inverse_dynamics`, `mass_matrix` and `sin_cos`, the functions' operation
+//! counts, and the generic Luh recursion, so that programs in other languages
+//! can time them side by side with their own code in one process
+//! (`generated/pinocchio/run.sh` links it with Pinocchio's numeric algorithms,
+//! the C that Pinocchio's CasADi code generation writes, and a hand-written
+//! C++ recursion).
 //!
 //! Built as a static library:
 //! `cargo build --release -p symdyn-generated --example c_abi` gives
@@ -43,8 +46,8 @@ fn model() -> Option<&'static Model<f64>> {
 /// (3 x 3, row by row)`, in SI units and in standard D-H link frames. Returns 0;
 /// 1 if the file cannot be read, 2 if the robot is not what the C++ programs
 /// model: six revolute joints in standard D-H with zero joint offsets and no
-/// viscous friction, an identity base and the gravity `[0, 0, -9.81]` (nothing
-/// is written then).
+/// viscous friction, an identity base and tool and the gravity `[0, 0, -9.81]`
+/// (nothing is written then).
 ///
 /// # Safety
 /// `out` must be non-null, aligned for `f64` and valid for writing
@@ -58,6 +61,8 @@ pub unsafe extern "C" fn symdyn_puma560_links(out: *mut f64) -> i32 {
         && robot.gravity == [0.0, 0.0, -9.81]
         && robot.base.xyz == [0.0; 3]
         && robot.base.rpy.iter().all(|a| a.rad == 0.0)
+        && robot.tool.xyz == [0.0; 3]
+        && robot.tool.rpy.iter().all(|a| a.rad == 0.0)
         && robot
             .joints
             .iter()
@@ -78,19 +83,24 @@ pub unsafe extern "C" fn symdyn_puma560_links(out: *mut f64) -> i32 {
     0
 }
 
-/// The states and torques of one batch: `n` rows of 6 doubles each.
+/// The inputs and outputs of one batch: `n` rows of `IN` doubles each for
+/// every input, `n` rows of `OUT` doubles for the output.
 ///
 /// # Safety
 /// `n > 0`; each pointer non-null and aligned for `f64`; each input valid for
-/// reading and `tau` for writing `6 * n` initialised doubles; `tau` overlapping
-/// no input; nothing else writing to any of them (or reading `tau`) during the
-/// call.
-unsafe fn rows<'a>(n: usize, inputs: [*const f64; 4], tau: *mut f64) -> ([&'a [[f64; 6]]; 4], &'a mut [[f64; 6]]) {
-    // SAFETY: as the caller promises; [f64; 6] has the alignment of f64.
+/// reading `IN * n` and `out` for writing `OUT * n` initialised doubles; `out`
+/// overlapping no input; nothing else writing to any of them (or reading `out`)
+/// during the call.
+unsafe fn rows<'a, const K: usize, const IN: usize, const OUT: usize>(
+    n: usize,
+    inputs: [*const f64; K],
+    out: *mut f64,
+) -> ([&'a [[f64; IN]]; K], &'a mut [[f64; OUT]]) {
+    // SAFETY: as the caller promises; [f64; N] has the alignment of f64.
     unsafe {
         (
-            inputs.map(|p| std::slice::from_raw_parts(p.cast::<[f64; 6]>(), n)),
-            std::slice::from_raw_parts_mut(tau.cast::<[f64; 6]>(), n),
+            inputs.map(|p| std::slice::from_raw_parts(p.cast::<[f64; IN]>(), n)),
+            std::slice::from_raw_parts_mut(out.cast::<[f64; OUT]>(), n),
         )
     }
 }
@@ -100,7 +110,7 @@ unsafe fn rows<'a>(n: usize, inputs: [*const f64; 4], tau: *mut f64) -> ([&'a [[
 /// is read or written if `n == 0`.
 ///
 /// # Safety
-/// For `n > 0`, as for [`rows`].
+/// For `n > 0`, as for [`rows`] with rows of 6 doubles in and out.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn symdyn_puma560_inverse_dynamics(
     n: usize,
@@ -114,7 +124,7 @@ pub unsafe extern "C" fn symdyn_puma560_inverse_dynamics(
         return;
     }
     // SAFETY: forwarded from the caller, n > 0.
-    let ([q, qd, qdd, w], tau) = unsafe { rows(n, [q, qd, qdd, wrench], tau) };
+    let ([q, qd, qdd, w], tau) = unsafe { rows::<4, 6, 6>(n, [q, qd, qdd, wrench], tau) };
     for k in 0..n {
         tau[k] = folded::inverse_dynamics(&q[k], &qd[k], &qdd[k], &w[k]).into();
     }
@@ -125,7 +135,7 @@ pub unsafe extern "C" fn symdyn_puma560_inverse_dynamics(
 /// cannot be read (then nothing is written).
 ///
 /// # Safety
-/// For `n > 0`, as for [`rows`].
+/// For `n > 0`, as for [`rows`] with rows of 6 doubles in and out.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn symdyn_puma560_generic_luh(
     n: usize,
@@ -140,10 +150,100 @@ pub unsafe extern "C" fn symdyn_puma560_generic_luh(
         return 0;
     }
     // SAFETY: forwarded from the caller, n > 0.
-    let ([q, qd, qdd, w], tau) = unsafe { rows(n, [q, qd, qdd, wrench], tau) };
+    let ([q, qd, qdd, w], tau) = unsafe { rows::<4, 6, 6>(n, [q, qd, qdd, wrench], tau) };
     for k in 0..n {
         let t = luh::inverse_dynamics(model, &q[k], &qd[k], &qdd[k], Some(&Wrench::from_array(w[k])));
         tau[k].copy_from_slice(&t);
+    }
+    0
+}
+
+/// Values per state written by [`symdyn_puma560_forward_kinematics`]: the
+/// rotation (9, column by column) and the position (3).
+pub const POSE_VALUES: usize = 12;
+
+/// Values per state written by [`symdyn_puma560_mass_matrix`]: M, 6 x 6.
+pub const MASS_MATRIX_VALUES: usize = 36;
+
+/// `pose[k] = forward_kinematics(q[k])` for `k < n` by the generated code:
+/// rows of 6 doubles in, of [`POSE_VALUES`] out (the tool frame's rotation in
+/// the world, column by column, that is its x, y and z axes, then the tool
+/// point); nothing is read or written if `n == 0`.
+///
+/// # Safety
+/// For `n > 0`, as for [`rows`] with rows of 6 doubles in and 12 out.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn symdyn_puma560_forward_kinematics(n: usize, q: *const f64, pose: *mut f64) {
+    if n == 0 {
+        return;
+    }
+    // SAFETY: forwarded from the caller, n > 0.
+    let ([q], pose) = unsafe { rows::<1, 6, POSE_VALUES>(n, [q], pose) };
+    for k in 0..n {
+        let p = folded::forward_kinematics(&q[k]);
+        pose[k][..9].copy_from_slice(p.rotation.as_slice());
+        pose[k][9..].copy_from_slice(p.position.as_slice());
+    }
+}
+
+/// `m[k] = mass_matrix(q[k])` for `k < n` by the generated code: rows of 6
+/// doubles in, of [`MASS_MATRIX_VALUES`] out (the whole symmetric matrix,
+/// column by column); nothing is read or written if `n == 0`.
+///
+/// # Safety
+/// For `n > 0`, as for [`rows`] with rows of 6 doubles in and 36 out.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn symdyn_puma560_mass_matrix(n: usize, q: *const f64, m: *mut f64) {
+    if n == 0 {
+        return;
+    }
+    // SAFETY: forwarded from the caller, n > 0.
+    let ([q], m) = unsafe { rows::<1, 6, MASS_MATRIX_VALUES>(n, [q], m) };
+    for k in 0..n {
+        m[k].copy_from_slice(folded::mass_matrix(&q[k]).as_slice());
+    }
+}
+
+/// `out[k] = [sin q[k], cos q[k]]` (6 sines, then 6 cosines) for `k < n` by
+/// the generated module's batched `sin_cos`, which its functions call for the
+/// joint angles: for scale beside the C library's `sin` and `cos`. Rows of 6
+/// doubles in, 12 out; nothing is read or written if `n == 0`.
+///
+/// # Safety
+/// For `n > 0`, as for [`rows`] with rows of 6 doubles in and 12 out.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn symdyn_puma560_sin_cos(n: usize, q: *const f64, out: *mut f64) {
+    if n == 0 {
+        return;
+    }
+    // SAFETY: forwarded from the caller, n > 0.
+    let ([q], out) = unsafe { rows::<1, 6, 12>(n, [q], out) };
+    for k in 0..n {
+        let (s, c) = folded::sin_cos(q[k]);
+        out[k][..6].copy_from_slice(&s);
+        out[k][6..].copy_from_slice(&c);
+    }
+}
+
+/// Writes the operation counts of one generated function, `mul, add, neg,
+/// div, sqrt, trig` (its `OpCounts`, as emitted), into `out[0 .. 6]`:
+/// `which` 0 is `forward_kinematics`, 1 `inverse_dynamics` (with its wrench),
+/// 2 `mass_matrix`. Returns 0; 1 for any other `which` (nothing is written).
+///
+/// # Safety
+/// `out` must be non-null, aligned for `usize` and valid for writing 6 values
+/// (it may be uninitialised), and nothing else may access them during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn symdyn_puma560_op_counts(which: u32, out: *mut usize) -> i32 {
+    let c = match which {
+        0 => folded::FORWARD_KINEMATICS_COUNTS,
+        1 => folded::INVERSE_DYNAMICS_COUNTS,
+        2 => folded::MASS_MATRIX_COUNTS,
+        _ => return 1,
+    };
+    for (i, v) in [c.mul, c.add, c.neg, c.div, c.sqrt, c.trig].into_iter().enumerate() {
+        // SAFETY: i < 6, which the caller provides for writing.
+        unsafe { out.add(i).write(v) };
     }
     0
 }

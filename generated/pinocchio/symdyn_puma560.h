@@ -1,12 +1,15 @@
 // C declarations of generated/examples/c_abi.rs (the static library
-// target/release/examples/libc_abi.a): the generated PUMA 560 inverse dynamics
-// and symdyn's generic Luh recursion over batches of states, and the robot's
-// parameters as robots/puma560.yaml gives them.
+// target/release/examples/libc_abi.a): the generated PUMA 560 forward
+// kinematics, inverse dynamics, mass matrix and batched sin_cos and symdyn's
+// generic Luh recursion over batches of states, the generated functions' operation counts,
+// and the robot's parameters as robots/puma560.yaml gives them.
 //
-// Batches are n rows of 6 doubles each (q, qd, qdd, wrench in, tau out). For
-// n > 0 every pointer must be non-null, aligned for double and valid for 6 n
-// doubles, tau must not overlap the inputs, and no other thread may write to
-// any of them (or read tau) during the call; for n = 0 nothing is accessed.
+// Batches are n rows of 6 doubles each for every input (q, qd, qdd, wrench)
+// and n rows of the output's width (6 for tau, SYMDYN_POSE_VALUES for a pose,
+// SYMDYN_MASS_MATRIX_VALUES for M, 12 for sin_cos). For n > 0 every pointer must be non-null,
+// aligned for double and valid for n rows, the output must not overlap the
+// inputs, and no other thread may write to any of them (or read the output)
+// during the call; for n = 0 nothing is accessed.
 // The YAML's path is fixed when the library is built (its checkout).
 #pragma once
 #include <stddef.h>
@@ -21,8 +24,8 @@ size_t symdyn_link_values(void);
 // [3][3] (row by row) of each of the 6 joints into out[0 .. 6 * 17] (non-null,
 // aligned, may be uninitialised). Returns 0; 1 if the YAML cannot be read, 2
 // if the robot is not the plain arm these programs model (six revolute joints,
-// standard D-H, zero offsets, no viscous friction, identity base, gravity
-// [0, 0, -9.81]); nothing is written then.
+// standard D-H, zero offsets, no viscous friction, identity base and tool,
+// gravity [0, 0, -9.81]); nothing is written then.
 int symdyn_puma560_links(double *out);
 // tau[k] = generated inverse_dynamics(q[k], qd[k], qdd[k], wrench[k]), k < n.
 void symdyn_puma560_inverse_dynamics(size_t n, const double *q, const double *qd, const double *qdd,
@@ -31,6 +34,22 @@ void symdyn_puma560_inverse_dynamics(size_t n, const double *q, const double *qd
 // read (nothing is written then).
 int symdyn_puma560_generic_luh(size_t n, const double *q, const double *qd, const double *qdd,
                                const double *wrench, double *tau);
+// Values per state of a pose (the tool frame's rotation in the world, column by
+// column, then the tool point) and of a mass matrix (6 x 6, column by column).
+enum { SYMDYN_POSE_VALUES = 12, SYMDYN_MASS_MATRIX_VALUES = 36 };
+// pose[k] = generated forward_kinematics(q[k]), k < n.
+void symdyn_puma560_forward_kinematics(size_t n, const double *q, double *pose);
+// m[k] = generated mass_matrix(q[k]), k < n.
+void symdyn_puma560_mass_matrix(size_t n, const double *q, double *m);
+// out[k] = sin of the 6 values of q[k], then their cos, by the generated
+// module's batched sin_cos (what its functions call for the joint angles);
+// rows of 6 in, 12 out.
+void symdyn_puma560_sin_cos(size_t n, const double *q, double *out);
+// Writes mul, add, neg, div, sqrt, trig of one generated function (its
+// OpCounts) into out[0 .. 6] (non-null, aligned, may be uninitialised): which
+// 0 = forward_kinematics, 1 = inverse_dynamics (with its wrench), 2 =
+// mass_matrix. Returns 0; 1 for any other which (nothing is written then).
+int symdyn_puma560_op_counts(unsigned which, size_t *out);
 #ifdef __cplusplus
 }
 #endif
