@@ -1,17 +1,38 @@
-// PUMA 560 inverse dynamics timed side by side in one process: symdyn's
-// generated code and its generic Luh recursion (through the C ABI of
-// generated/examples/c_abi.rs), Pinocchio's RNEA, and a hand-written C++
-// recursion (Luh, Walker and Paul, in link coordinates). All four get the same
-// 1,000 random states with zero tip wrench (Pinocchio's rnea takes external
-// forces per joint in local frames, symdyn a world-frame tool wrench; zero is
-// the same for both) and must agree to 1e-9 before anything is timed. Built and run by run.sh beside this.
+// The PUMA 560's forward kinematics, inverse dynamics (without and with a tool
+// wrench) and mass matrix timed side by side in one process: symdyn's
+// generated code (and, for the inverse dynamics, its generic Luh recursion)
+// through the C ABI of generated/examples/c_abi.rs; the C that Pinocchio's
+// CasADi code generation writes for rnea, forwardKinematics and crba
+// (casadi_gen.cpp), with CasADi's default options and with its option cse, each
+// compiled by gcc at two sets of flags (two objects, distinct symbol prefixes);
+// Pinocchio's numeric rnea, forwardKinematics and crba; and, for the inverse
+// dynamics without wrench, a hand-written C++ recursion (Luh, Walker and Paul,
+// in link coordinates); and, for scale, symdyn's batched sin_cos of the joint
+// angles beside the C library's sin and cos. Every code gets the same 1,000 random states and must
+// agree with symdyn's generated code to 1e-9 of its largest output value before
+// anything is timed. Built and run by run.sh beside this.
+//
+// Conventions, as symdyn's: the wrench [f, n] is what the tool applies to the
+// environment, world coordinates, moment about the tool point (Pinocchio gets it
+// as fext on the last joint, puma560_model.hpp); a pose is the tool frame's
+// rotation in the world column by column, then the tool point; M is the whole
+// symmetric matrix (Pinocchio's crba fills the upper triangle; the lower one is
+// copied from it).
 //
 // Usage: puma560 [ROUNDS]   (default 400 rounds after 40 warm-up rounds)
 
-#include "symdyn_puma560.h"
-
+#include <pinocchio/algorithm/crba.hpp>
+#include <pinocchio/algorithm/frames.hpp>
+#include <pinocchio/algorithm/kinematics.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
-#include <pinocchio/multibody.hpp>
+
+#include "puma560_model.hpp"
+
+// Written by casadi_gen (run.sh): the same Functions under four prefixes.
+#include "base_cse_puma560.h"
+#include "base_puma560.h"
+#include "native_cse_puma560.h"
+#include "native_puma560.h"
 
 #include <algorithm>
 #include <array>
@@ -24,18 +45,21 @@
 #include <string>
 #include <vector>
 
+// The gcc flags of the two objects of CasADi's C (run.sh sets them).
+#ifndef PUMA560_CASADI_BASE_FLAGS
+#define PUMA560_CASADI_BASE_FLAGS "?"
+#endif
+#ifndef PUMA560_CASADI_NATIVE_FLAGS
+#define PUMA560_CASADI_NATIVE_FLAGS "?"
+#endif
+
 namespace {
 
-constexpr int kDof = 6;
+using puma560::kDof;
+using puma560::Link;
+using puma560::Vec3;
 constexpr size_t kStates = 1000;
 using Row = std::array<double, kDof>;
-using Vec3 = std::array<double, 3>;
-
-struct Link {
-  double a, ca, sa, d, m;
-  Vec3 c;
-  std::array<Vec3, 3> inertia;  // about the com, row by row
-};
 
 Vec3 add(const Vec3 &x, const Vec3 &y) { return {x[0] + y[0], x[1] + y[1], x[2] + y[2]}; }
 Vec3 scale(double s, const Vec3 &x) { return {s * x[0], s * x[1], s * x[2]}; }
@@ -92,30 +116,6 @@ struct HandWritten {
   }
 };
 
-// Pinocchio's model of the same arm: joint i turns about z of D-H frame i-1;
-// link i's inertia sits in D-H frame i = joint frame * Tz(d) Tx(a) Rx(alpha).
-pinocchio::Model pinocchio_model(const std::array<Link, kDof> &links) {
-  pinocchio::Model model;
-  auto dh = [](const Link &l) {
-    Eigen::Matrix3d rx;
-    rx << 1, 0, 0, 0, l.ca, -l.sa, 0, l.sa, l.ca;
-    return pinocchio::SE3(rx, Eigen::Vector3d(l.a, 0, l.d));
-  };
-  pinocchio::JointIndex parent = 0;
-  for (int i = 0; i < kDof; ++i) {
-    const Link &l = links[i];
-    pinocchio::SE3 placement = i == 0 ? pinocchio::SE3::Identity() : dh(links[i - 1]);
-    parent = model.addJoint(parent, pinocchio::JointModelRZ(), placement, "joint" + std::to_string(i + 1));
-    Eigen::Matrix3d inertia;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) inertia(r, c) = l.inertia[r][c];
-    pinocchio::Inertia body(l.m, Eigen::Vector3d(l.c[0], l.c[1], l.c[2]), pinocchio::Symmetric3(inertia));
-    model.appendBodyToJoint(parent, body, dh(l));
-  }
-  model.gravity.linear(Eigen::Vector3d(0, 0, -9.81));
-  return model;
-}
-
 // SplitMix64, uniform in [lo, hi).
 struct Rng {
   uint64_t s;
@@ -128,17 +128,77 @@ struct Rng {
   }
 };
 
-double sum(const std::vector<Row> &rows) {
-  double s = 0;
-  for (const Row &r : rows)
-    for (double v : r) s += v;
-  return s;
+// The value at fraction p of the sorted values (nearest rank).
+double quantile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(p * static_cast<double>(v.size() - 1) + 0.5)];
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+// One of CasADi's generated functions over a batch, called as its generated
+// header says: pointers to the inputs (rows of 6) and to the output row, and
+// the work vectors its _work function asks for (none, for these).
+using CasadiFn = int (*)(const casadi_real **, casadi_real **, casadi_int *, casadi_real *, int);
+using CasadiWork = int (*)(casadi_int *, casadi_int *, casadi_int *, casadi_int *);
+
+class CasadiBatch {
+ public:
+  CasadiBatch(const char *name, CasadiFn f, CasadiWork work, std::vector<const Row *> inputs, double *out, size_t width)
+      : name_(name), f_(f), inputs_(std::move(inputs)), out_(out), width_(width) {
+    casadi_int n_arg = 0, n_res = 0, n_iw = 0, n_w = 0;
+    work(&n_arg, &n_res, &n_iw, &n_w);
+    if (n_arg < static_cast<casadi_int>(inputs_.size()) || n_res < 1) {
+      std::fprintf(stderr, "%s: %lld inputs and %lld outputs, not %zu and 1\n", name, static_cast<long long>(n_arg),
+                   static_cast<long long>(n_res), inputs_.size());
+      std::exit(1);
+    }
+    arg_.assign(n_arg, nullptr);
+    res_.assign(n_res, nullptr);
+    iw_.assign(n_iw, 0);
+    w_.assign(n_w, 0.0);
+  }
+  void operator()() {
+    int failed = 0;
+    for (size_t k = 0; k < kStates; ++k) {
+      for (size_t i = 0; i < inputs_.size(); ++i) arg_[i] = inputs_[i][k].data();
+      res_[0] = out_ + k * width_;
+      failed |= f_(arg_.data(), res_.data(), iw_.data(), w_.data(), 0);
+    }
+    if (failed) {
+      std::fprintf(stderr, "%s returned an error\n", name_);
+      std::exit(1);
+    }
+  }
+
+ private:
+  const char *name_;
+  CasadiFn f_;
+  std::vector<const Row *> inputs_;
+  double *out_;
+  size_t width_;
+  std::vector<const casadi_real *> arg_;
+  std::vector<casadi_real *> res_;
+  std::vector<casadi_int> iw_;
+  std::vector<casadi_real> w_;
+};
+
+struct CasadiSet {
+  std::string label;
+  CasadiFn rnea, rnea_fext, fk, crba;
+  CasadiWork rnea_work, rnea_fext_work, fk_work, crba_work;
+};
+#define PUMA560_CASADI_SET(P, LABEL) \
+  CasadiSet { LABEL, P##_rnea, P##_rnea_fext, P##_fk, P##_crba, P##_rnea_work, P##_rnea_fext_work, P##_fk_work, P##_crba_work }
+
+struct Code {
+  std::string name;
+  std::function<void()> batch;  // writes kStates rows of the suite's width into out
+};
+
+struct Suite {
+  std::string title;
+  size_t width;
+  std::vector<Code> codes;  // the first is symdyn's generated code, the reference
+};
 
 }  // namespace
 
@@ -148,127 +208,234 @@ int main(int argc, char **argv) {
     std::fprintf(stderr, "ROUNDS: a positive number of rounds, not '%s'\n", argv[1]);
     return 2;
   }
-  if (symdyn_link_values() != SYMDYN_LINK_VALUES) {
-    std::fprintf(stderr, "symdyn_puma560.h and libc_abi.a disagree on the values per joint (%d, %zu)\n",
-                 static_cast<int>(SYMDYN_LINK_VALUES), symdyn_link_values());
-    return 1;
-  }
-  std::array<double, kDof * SYMDYN_LINK_VALUES> raw;
-  if (int status = symdyn_puma560_links(raw.data())) {
-    std::fprintf(stderr, "symdyn_puma560_links failed (%d): robots/puma560.yaml unreadable or not plain D-H\n", status);
-    return 1;
-  }
-  std::array<Link, kDof> links;
-  for (int i = 0; i < kDof; ++i) {
-    const double *v = raw.data() + i * SYMDYN_LINK_VALUES;
-    links[i] = {v[0], v[1], v[2], v[3], v[4], {v[5], v[6], v[7]}, {{{v[8], v[9], v[10]}, {v[11], v[12], v[13]}, {v[14], v[15], v[16]}}}};
-  }
+  puma560::Links links;
+  if (!puma560::load_links(links)) return 1;
   const HandWritten hand{links};
-  const pinocchio::Model model = pinocchio_model(links);
+  const pinocchio::Model model = puma560::model(links);
   pinocchio::Data data(model);
+  const pinocchio::FrameIndex tool = model.getFrameId("tool");
+  const pinocchio::JointIndex last = model.frames[tool].parentJoint;
+  const Eigen::Vector3d tool_point = model.frames[tool].placement.translation();
+  std::vector<pinocchio::Force> fext(model.njoints, pinocchio::Force::Zero());
 
   // The states of symdyn's benchmarks' ranges (not the same draws).
   Rng rng{0x1234567890abcdefULL};
-  std::vector<Row> q(kStates), qd(kStates), qdd(kStates), wrench(kStates, Row{});
+  std::vector<Row> q(kStates), qd(kStates), qdd(kStates), wrench(kStates), zero(kStates, Row{});
   for (size_t k = 0; k < kStates; ++k)
     for (int i = 0; i < kDof; ++i) {
       q[k][i] = rng.uniform(-3, 3);
       qd[k][i] = rng.uniform(-2, 2);
       qdd[k][i] = rng.uniform(-5, 5);
+      wrench[k][i] = rng.uniform(-20, 20);
     }
-  std::vector<Row> tau(kStates);
+  std::vector<double> out(kStates * SYMDYN_MASS_MATRIX_VALUES);
   Eigen::Matrix<double, kDof, 1> eq, eqd, eqdd;
-
-  // name, one batch writing tau
-  const std::vector<std::pair<const char *, std::function<void()>>> codes = {
-      {"symdyn generated inverse_dynamics",
-       [&] { symdyn_puma560_inverse_dynamics(kStates, q[0].data(), qd[0].data(), qdd[0].data(), wrench[0].data(), tau[0].data()); }},
-      {"symdyn generic Luh recursion",
-       [&] {
-         if (symdyn_puma560_generic_luh(kStates, q[0].data(), qd[0].data(), qdd[0].data(), wrench[0].data(), tau[0].data())) {
-           std::fprintf(stderr, "symdyn_puma560_generic_luh: robots/puma560.yaml unreadable\n");
-           std::exit(1);
-         }
-       }},
-      {"Pinocchio 4.1.0 rnea",
-       [&] {
-         for (size_t k = 0; k < kStates; ++k) {
-           eq = Eigen::Map<const Eigen::Matrix<double, kDof, 1>>(q[k].data());
-           eqd = Eigen::Map<const Eigen::Matrix<double, kDof, 1>>(qd[k].data());
-           eqdd = Eigen::Map<const Eigen::Matrix<double, kDof, 1>>(qdd[k].data());
-           const Eigen::VectorXd &t = pinocchio::rnea(model, data, eq, eqd, eqdd);
-           for (int i = 0; i < kDof; ++i) tau[k][i] = t[i];
-         }
-       }},
-      {"hand-written C++ recursion",
-       [&] {
-         for (size_t k = 0; k < kStates; ++k) tau[k] = hand(q[k], qd[k], qdd[k]);
-       }},
+  auto load = [&](size_t k) {
+    eq = Eigen::Map<const Eigen::Matrix<double, kDof, 1>>(q[k].data());
+    eqd = Eigen::Map<const Eigen::Matrix<double, kDof, 1>>(qd[k].data());
+    eqdd = Eigen::Map<const Eigen::Matrix<double, kDof, 1>>(qdd[k].data());
+  };
+  auto tau_out = [&](size_t k, const Eigen::VectorXd &t) {
+    for (int i = 0; i < kDof; ++i) out[k * kDof + i] = t[i];
   };
 
-  // Agreement first: every code against the generated one, 1e-9 of the largest
-  // torque. tau is filled with NaN before each code, so a code that writes
-  // nothing, or writes NaN or infinity, fails.
-  auto run_fresh = [&](size_t c) {
-    for (Row &r : tau) r.fill(std::nan(""));
-    codes[c].second();
+  const std::vector<CasadiSet> sets = {
+      PUMA560_CASADI_SET(base, "CasADi C, gcc " PUMA560_CASADI_BASE_FLAGS),
+      PUMA560_CASADI_SET(native, "CasADi C, gcc " PUMA560_CASADI_NATIVE_FLAGS),
+      PUMA560_CASADI_SET(base_cse, "CasADi C (option cse), gcc " PUMA560_CASADI_BASE_FLAGS),
+      PUMA560_CASADI_SET(native_cse, "CasADi C (option cse), gcc " PUMA560_CASADI_NATIVE_FLAGS),
   };
-  run_fresh(0);
-  const std::vector<Row> reference = tau;
-  double largest = 0;
-  bool finite = true;
-  for (const Row &r : reference)
-    for (double v : r) {
+  auto casadi = [&](const CasadiSet &s, const char *which, CasadiFn f, CasadiWork work, std::vector<const Row *> in,
+                    size_t width) {
+    return Code{s.label + " " + which, CasadiBatch(which, f, work, std::move(in), out.data(), width)};
+  };
+
+  std::vector<Suite> suites;
+  {
+    Suite id{"inverse dynamics without wrench (symdyn's functions get a zero wrench)", kDof, {}};
+    id.codes.push_back({"symdyn generated inverse_dynamics",
+                        [&] { symdyn_puma560_inverse_dynamics(kStates, q[0].data(), qd[0].data(), qdd[0].data(), zero[0].data(), out.data()); }});
+    id.codes.push_back({"symdyn generic Luh recursion", [&] {
+                          if (symdyn_puma560_generic_luh(kStates, q[0].data(), qd[0].data(), qdd[0].data(), zero[0].data(), out.data())) {
+                            std::fprintf(stderr, "symdyn_puma560_generic_luh: robots/puma560.yaml unreadable\n");
+                            std::exit(1);
+                          }
+                        }});
+    for (const CasadiSet &s : sets) id.codes.push_back(casadi(s, "rnea", s.rnea, s.rnea_work, {q.data(), qd.data(), qdd.data()}, kDof));
+    id.codes.push_back({"Pinocchio numeric rnea", [&] {
+                          for (size_t k = 0; k < kStates; ++k) {
+                            load(k);
+                            tau_out(k, pinocchio::rnea(model, data, eq, eqd, eqdd));
+                          }
+                        }});
+    id.codes.push_back({"hand-written C++ recursion", [&] {
+                          for (size_t k = 0; k < kStates; ++k) {
+                            const Row t = hand(q[k], qd[k], qdd[k]);
+                            std::copy(t.begin(), t.end(), out.begin() + k * kDof);
+                          }
+                        }});
+    suites.push_back(std::move(id));
+  }
+  {
+    Suite id{"inverse dynamics with a tool wrench", kDof, {}};
+    id.codes.push_back({"symdyn generated inverse_dynamics", [&] {
+                          symdyn_puma560_inverse_dynamics(kStates, q[0].data(), qd[0].data(), qdd[0].data(), wrench[0].data(), out.data());
+                        }});
+    id.codes.push_back({"symdyn generic Luh recursion", [&] {
+                          if (symdyn_puma560_generic_luh(kStates, q[0].data(), qd[0].data(), qdd[0].data(), wrench[0].data(), out.data())) {
+                            std::fprintf(stderr, "symdyn_puma560_generic_luh: robots/puma560.yaml unreadable\n");
+                            std::exit(1);
+                          }
+                        }});
+    for (const CasadiSet &s : sets)
+      id.codes.push_back(casadi(s, "rnea_fext", s.rnea_fext, s.rnea_fext_work, {q.data(), qd.data(), qdd.data(), wrench.data()}, kDof));
+    id.codes.push_back({"Pinocchio numeric forwardKinematics, fext, rnea", [&] {
+                          for (size_t k = 0; k < kStates; ++k) {
+                            load(k);
+                            pinocchio::forwardKinematics(model, data, eq);
+                            fext[last] = puma560::tool_force<double>(data.oMi[last].rotation(), tool_point,
+                                                                     Eigen::Map<const Eigen::Matrix<double, 6, 1>>(wrench[k].data()));
+                            tau_out(k, pinocchio::rnea(model, data, eq, eqd, eqdd, fext));
+                          }
+                        }});
+    suites.push_back(std::move(id));
+  }
+  {
+    Suite fk{"forward kinematics (tool pose)", SYMDYN_POSE_VALUES, {}};
+    fk.codes.push_back({"symdyn generated forward_kinematics",
+                        [&] { symdyn_puma560_forward_kinematics(kStates, q[0].data(), out.data()); }});
+    for (const CasadiSet &s : sets) fk.codes.push_back(casadi(s, "fk", s.fk, s.fk_work, {q.data()}, SYMDYN_POSE_VALUES));
+    fk.codes.push_back({"Pinocchio numeric forwardKinematics, updateFramePlacement", [&] {
+                          for (size_t k = 0; k < kStates; ++k) {
+                            eq = Eigen::Map<const Eigen::Matrix<double, kDof, 1>>(q[k].data());
+                            pinocchio::forwardKinematics(model, data, eq);
+                            const pinocchio::SE3 &pose = pinocchio::updateFramePlacement(model, data, tool);
+                            double *o = out.data() + k * SYMDYN_POSE_VALUES;
+                            Eigen::Map<Eigen::Matrix3d> rotation(o);
+                            Eigen::Map<Eigen::Vector3d> position(o + 9);
+                            rotation = pose.rotation();
+                            position = pose.translation();
+                          }
+                        }});
+    suites.push_back(std::move(fk));
+  }
+  {
+    Suite mm{"mass matrix", SYMDYN_MASS_MATRIX_VALUES, {}};
+    mm.codes.push_back({"symdyn generated mass_matrix", [&] { symdyn_puma560_mass_matrix(kStates, q[0].data(), out.data()); }});
+    for (const CasadiSet &s : sets) mm.codes.push_back(casadi(s, "crba", s.crba, s.crba_work, {q.data()}, SYMDYN_MASS_MATRIX_VALUES));
+    mm.codes.push_back({"Pinocchio numeric crba (LOCAL), lower triangle copied", [&] {
+                          for (size_t k = 0; k < kStates; ++k) {
+                            eq = Eigen::Map<const Eigen::Matrix<double, kDof, 1>>(q[k].data());
+                            const Eigen::MatrixXd &m = pinocchio::crba(model, data, eq, pinocchio::Convention::LOCAL);
+                            double *o = out.data() + k * SYMDYN_MASS_MATRIX_VALUES;
+                            for (int c = 0; c < kDof; ++c)
+                              for (int r = 0; r < kDof; ++r) o[c * kDof + r] = r <= c ? m(r, c) : m(c, r);
+                          }
+                        }});
+    suites.push_back(std::move(mm));
+  }
+  {
+    // For scale: what the sines and cosines of the joint angles cost. CasADi's
+    // C and the hand-written recursion call the C library's (gcc merges each
+    // sin and cos of one angle into one sincos call, as it does here).
+    Suite trig{"for scale: sine and cosine of the 6 joint angles", 12, {}};
+    trig.codes.push_back({"symdyn generated sin_cos (batched, 6 angles)",
+                          [&] { symdyn_puma560_sin_cos(kStates, q[0].data(), out.data()); }});
+    trig.codes.push_back({"C library std::sin, std::cos (6 angles)", [&] {
+                            for (size_t k = 0; k < kStates; ++k)
+                              for (int i = 0; i < kDof; ++i) {
+                                const double x = q[k][i];  // so that no store in between can change it
+                                out[k * 12 + i] = std::sin(x);
+                                out[k * 12 + kDof + i] = std::cos(x);
+                              }
+                          }});
+    suites.push_back(std::move(trig));
+  }
+
+  // Agreement first: every code against symdyn's generated one, 1e-9 of the
+  // largest absolute output value of the suite. The output is filled with NaN
+  // before each code, so a code that writes nothing, or writes NaN or
+  // infinity, fails.
+  bool agree = true;
+  for (const Suite &s : suites) {
+    const size_t n = kStates * s.width;
+    auto run_fresh = [&](size_t c) {
+      std::fill(out.begin(), out.begin() + n, std::nan(""));
+      s.codes[c].batch();
+    };
+    run_fresh(0);
+    const std::vector<double> reference(out.begin(), out.begin() + n);
+    double largest = 0;
+    bool finite = true;
+    for (double v : reference) {
       finite = finite && std::isfinite(v);
       largest = std::max(largest, std::fabs(v));
     }
-  if (!finite || !(largest > 0)) {
-    std::fprintf(stderr, "the generated code gave a non-finite or all-zero torque\n");
-    return 1;
-  }
-  std::printf("agreement with the generated code on %zu states (largest torque %.3g N m):\n", kStates, largest);
-  bool agree = true;
-  for (size_t c = 1; c < codes.size(); ++c) {
-    run_fresh(c);
-    double worst = 0;
-    for (size_t k = 0; k < kStates; ++k)
-      for (int i = 0; i < kDof; ++i) {
-        const double e = std::fabs(tau[k][i] - reference[k][i]);
+    if (!finite || !(largest > 0)) {
+      std::fprintf(stderr, "%s: symdyn's generated code gave a non-finite or all-zero output\n", s.title.c_str());
+      return 1;
+    }
+    std::printf("%s: agreement with symdyn's generated code on %zu states (largest output value %.3g):\n", s.title.c_str(), kStates,
+                largest);
+    for (size_t c = 1; c < s.codes.size(); ++c) {
+      run_fresh(c);
+      double worst = 0;
+      for (size_t i = 0; i < n; ++i) {
+        const double e = std::fabs(out[i] - reference[i]);
         worst = std::isnan(e) ? e : std::max(worst, e);  // NaN sticks
         if (std::isnan(worst)) break;
       }
-    std::printf("  %s: largest difference %.2e N m (%.1e of the largest torque)\n", codes[c].first, worst, worst / largest);
-    agree = agree && worst <= 1e-9 * largest;  // false for NaN
+      std::printf("  %s: largest difference %.2e (%.1e of the largest value)\n", s.codes[c].name.c_str(), worst, worst / largest);
+      agree = agree && worst <= 1e-9 * largest;  // false for NaN
+    }
   }
   if (!agree) {
-    std::fprintf(stderr, "the codes disagree by more than 1e-9 of the largest torque\n");
+    std::fprintf(stderr, "some code disagrees with symdyn's by more than 1e-9 of the largest value\n");
     return 1;
   }
 
-  // Interleaved rounds: each round times one batch of every code, starting
-  // with a different one each round; per-round ratios to the generated code.
+  // Interleaved rounds: each round times one batch of every code of every
+  // suite, starting with a different one each round; per-round ratios to
+  // symdyn's generated code of the same suite.
   using Clock = std::chrono::steady_clock;
-  const size_t n = codes.size();
-  std::vector<std::vector<double>> ns(n), ratio(n);
+  std::vector<std::pair<size_t, size_t>> all;  // (suite, code)
+  for (size_t s = 0; s < suites.size(); ++s)
+    for (size_t c = 0; c < suites[s].codes.size(); ++c) all.push_back({s, c});
+  std::vector<std::vector<std::vector<double>>> ns(suites.size()), ratio(suites.size());
+  for (size_t s = 0; s < suites.size(); ++s) {
+    ns[s].resize(suites[s].codes.size());
+    ratio[s].resize(suites[s].codes.size());
+  }
   volatile double sink = 0;
   const int warm_up = rounds / 10;
   for (int round = 0; round < warm_up + rounds; ++round) {
-    std::vector<double> t(n);
-    for (size_t j = 0; j < n; ++j) {
-      const size_t c = (j + round) % n;
+    std::vector<std::vector<double>> t(suites.size());
+    for (size_t s = 0; s < suites.size(); ++s) t[s].resize(suites[s].codes.size());
+    for (size_t j = 0; j < all.size(); ++j) {
+      const auto [s, c] = all[(j + round) % all.size()];
       const auto start = Clock::now();
-      codes[c].second();
-      t[c] = std::chrono::duration<double, std::nano>(Clock::now() - start).count() / kStates;
-      sink = sink + sum(tau);  // consumed, outside the timing
+      suites[s].codes[c].batch();
+      t[s][c] = std::chrono::duration<double, std::nano>(Clock::now() - start).count() / kStates;
+      double total = 0;  // consumed, outside the timing
+      for (size_t i = 0; i < kStates * suites[s].width; ++i) total += out[i];
+      sink = sink + total;
     }
     if (round >= warm_up)
-      for (size_t c = 0; c < n; ++c) {
-        ns[c].push_back(t[c]);
-        ratio[c].push_back(t[c] / t[0]);
-      }
+      for (size_t s = 0; s < suites.size(); ++s)
+        for (size_t c = 0; c < suites[s].codes.size(); ++c) {
+          ns[s][c].push_back(t[s][c]);
+          ratio[s][c].push_back(t[s][c] / t[s][0]);
+        }
   }
-  std::printf("\n%d rounds of %zu states, interleaved; medians\n\n", rounds, kStates);
-  std::printf("| code | ns/call | time / generated (median of rounds) |\n| --- | --- | --- |\n");
-  for (size_t c = 0; c < n; ++c) std::printf("| %s | %.1f | %.2fx |\n", codes[c].first, median(ns[c]), median(ratio[c]));
+  std::printf("\n%d rounds of %zu states, every code of every table once per round, interleaved; medians, and the\n"
+              "quartiles of the per-round ratios\n",
+              rounds, kStates);
+  for (size_t s = 0; s < suites.size(); ++s) {
+    std::printf("\n%s\n\n| code | ns/call | time / symdyn (median of rounds) | quartiles of the ratio |\n| --- | ---: | ---: | --- |\n",
+                suites[s].title.c_str());
+    for (size_t c = 0; c < suites[s].codes.size(); ++c)
+      std::printf("| %s | %.1f | %.2fx | %.2fx - %.2fx |\n", suites[s].codes[c].name.c_str(), quantile(ns[s][c], 0.5),
+                  quantile(ratio[s][c], 0.5), quantile(ratio[s][c], 0.25), quantile(ratio[s][c], 0.75));
+  }
   return 0;
 }
