@@ -58,13 +58,13 @@ SX to_sx(const Eigen::MatrixBase<Derived> &m) {
 }
 
 // Operations of one SXFunction from its instruction list. x*x (OP_SQ) counts
-// as a multiplication and 2*x (OP_TWICE) as an addition (x + x), as the
-// generated C computes them; sin and cos are counted as the instructions are,
+// as a multiplication and 2*x (OP_TWICE) as an addition (x + x), and each is
+// also shown on its own; sin and cos are counted as the instructions are,
 // and trig is the number of distinct arguments whose sine or cosine is taken
 // (symdyn's trig: the angles). Constants, inputs, outputs and assignments are
 // not operations; any other operation is listed by name.
 struct Counts {
-  long mul = 0, add = 0, neg = 0, div = 0, sqrt = 0, sin = 0, cos = 0, trig = 0, instructions = 0;
+  long mul = 0, sq = 0, add = 0, twice = 0, neg = 0, div = 0, sqrt = 0, sin = 0, cos = 0, trig = 0, instructions = 0;
   std::map<std::string, long> other;
 };
 
@@ -77,8 +77,10 @@ Counts count(const casadi::Function &f) {
     const casadi_int op = f.instruction_id(k);
     const std::vector<casadi_int> in = f.instruction_input(k), out = f.instruction_output(k);
     switch (op) {
-      case casadi::OP_MUL: case casadi::OP_SQ: ++c.mul; break;
-      case casadi::OP_ADD: case casadi::OP_SUB: case casadi::OP_TWICE: ++c.add; break;
+      case casadi::OP_MUL: ++c.mul; break;
+      case casadi::OP_SQ: ++c.mul, ++c.sq; break;
+      case casadi::OP_ADD: case casadi::OP_SUB: ++c.add; break;
+      case casadi::OP_TWICE: ++c.add, ++c.twice; break;
       case casadi::OP_NEG: ++c.neg; break;
       case casadi::OP_DIV: ++c.div; break;
       case casadi::OP_SQRT: ++c.sqrt; break;
@@ -111,9 +113,9 @@ Symdyn symdyn_counts(int which) {
 void print_row(const char *what, const Counts &c, const Symdyn &s) {
   std::string other;
   for (const auto &[name, n] : c.other) other += (other.empty() ? "" : ", ") + std::to_string(n) + " " + name;
-  std::printf("| %s | %ld | %ld | %ld | %ld | %ld | %ld / %ld | %ld | %ld | %s | %ld | %ld | %ld | %ld | %ld | %ld |\n", what,
-              c.instructions, c.mul, c.add, c.neg, c.div, c.sin, c.cos, c.trig, c.sqrt, other.empty() ? "-" : other.c_str(),
-              s.mul, s.add, s.neg, s.div, s.sqrt, s.trig);
+  std::printf("| %s | %ld | %ld (%ld) | %ld (%ld) | %ld | %ld | %ld / %ld | %ld | %ld | %s | %ld | %ld | %ld | %ld | %ld | %ld |\n",
+              what, c.instructions, c.mul, c.sq, c.add, c.twice, c.neg, c.div, c.sin, c.cos, c.trig, c.sqrt,
+              other.empty() ? "-" : other.c_str(), s.mul, s.add, s.neg, s.div, s.sqrt, s.trig);
 }
 
 }  // namespace
@@ -178,9 +180,10 @@ int main(int argc, char **argv) {
         // The counts do not depend on the names: once per set of options.
         // symdyn's: 0 = forward_kinematics, 1 = inverse_dynamics (with its
         // wrench), 2 = mass_matrix.
-        std::printf("\nOperations of CasADi's Functions (%s), from their instruction lists, beside symdyn's:\n\n",
+        std::printf("\nOperations of CasADi's Functions (%s), from their instruction lists, beside symdyn's (add:\n"
+                    "additions and subtractions; trig: the angles whose sine or cosine is taken):\n\n",
                     cse ? "option cse" : "default options");
-        std::printf("| CasADi Function / symdyn function | CasADi instructions | mul | add | neg | div | sin / cos | trig | sqrt | other | symdyn mul | add | neg | div | sqrt | trig |\n");
+        std::printf("| CasADi Function / symdyn function | CasADi instructions | mul (of which x*x) | add (of which 2x) | neg | div | sin / cos | trig | sqrt | other | symdyn mul | add | neg | div | sqrt | trig |\n");
         std::printf("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n");
         print_row("rnea without wrench / inverse_dynamics without wrench (counted, not emitted)", count(functions[0]), id_without_wrench);
         print_row("rnea with fext from the tool wrench / inverse_dynamics", count(functions[1]), symdyn_counts(1));
