@@ -23,3 +23,29 @@ fn markdown_from_the_json_alone() {
         "the thesis's formulas as the thesis writes them"
     );
 }
+
+/// `docs/operation-counts.md` holds what `symdyn table` prints (after its
+/// introduction): regenerate it with `SYMDYN_BLESS=1 cargo test -p symdyn --lib table`.
+#[test]
+fn the_operation_counts_document_is_current() {
+    const MARKER: &str = "<!-- The rest of this file is the output of `cargo run --release -p symdyn -- table`. -->\n";
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../");
+    let robots: Vec<(String, Robot)> = ["robots/puma560.yaml", "robots/stanford.yaml"]
+        .iter()
+        .map(|f| (f.to_string(), Robot::from_yaml_file(format!("{root}{f}")).unwrap()))
+        .collect();
+    let table = markdown(&tables(&robots));
+    let path = format!("{root}docs/operation-counts.md");
+    let doc = std::fs::read_to_string(&path).unwrap();
+    let (intro, rest) = doc.split_once(MARKER).expect("the marker line");
+    if std::env::var_os("SYMDYN_BLESS").is_some() {
+        std::fs::write(&path, format!("{intro}{MARKER}\n{table}")).unwrap();
+    } else {
+        assert_eq!(
+            rest.strip_prefix('\n').unwrap_or(rest),
+            table,
+            "docs/operation-counts.md is not what symdyn table prints; \
+             review, then SYMDYN_BLESS=1 cargo test -p symdyn --lib table"
+        );
+    }
+}
