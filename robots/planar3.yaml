@@ -39,6 +39,7 @@ description: >-
 convention: standard
 angle_unit: deg
 gravity: [0, 0, -9.81]
+task: [x, y, rz]                     # the tool components a task-space controller controls
 joints:
   - name: shoulder
     type: revolute

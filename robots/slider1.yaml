@@ -19,6 +19,7 @@ description: >-
 convention: standard
 angle_unit: deg
 gravity: [0, 0, -9.81]
+task: [x]                     # the tool components a task-space controller controls
 base: { xyz: [0, 0, 0], rpy: [0, 90, 0] }
 joints:
   - name: x

@@ -50,9 +50,35 @@ macro_rules! same {
             (s::MASS_MATRIX_COUNTS, g::MASS_MATRIX_COUNTS),
             (s::UNIFIED_COUNTS, g::UNIFIED_COUNTS),
         ];
-        for (a, b) in counts {
+        let (sr, gr) = (s::RAC_COUNTS, g::RAC_COUNTS);
+        let parts = [
+            (sr.kinematics, gr.kinematics),
+            (sr.error, gr.error),
+            (sr.solve, gr.solve),
+            (sr.damped_solve, gr.damped_solve),
+            (sr.dynamics, gr.dynamics),
+            (sr.total, gr.total),
+        ];
+        for (a, b) in counts.into_iter().chain(parts) {
             assert_eq!([a.mul, a.add, a.neg, a.div, a.sqrt, a.trig], [b.mul, b.add, b.neg, b.div, b.sqrt, b.trig]);
         }
+        // The control cycle, from a target off the pose at Q, with and without damping.
+        let (st, gt) = (s::Target::at_rest(&sp), g::Target::at_rest(&gp));
+        let shift = nalgebra::Vector3::new(0.05, -0.02, 0.01);
+        let (st, gt) = (s::Target { position: st.position + shift, ..st }, g::Target { position: gt.position + shift, ..gt });
+        let (sg, gg) = (s::Gains::critically_damped(10.0), g::Gains::critically_damped(10.0));
+        let (a, b) = (s::rac(&Q, &QD, &W, &st, &sg $(, $sp)?), g::rac(&Q, &QD, &W, &gt, &gg $(, $gp)?));
+        assert_eq!((a.tau, a.qdd, a.acceleration, a.error, a.manipulability, a.damping), (b.tau, b.qdd, b.acceleration, b.error, b.manipulability, b.damping));
+        let (sd, gd) = (s::Damping { w0: 1e6, k0: 0.1 }, g::Damping { w0: 1e6, k0: 0.1 });
+        let (a, b) = (
+            s::rac_with_damping(&Q, &QD, &W, &st, &sg, &sd $(, $sp)?),
+            g::rac_with_damping(&Q, &QD, &W, &gt, &gg, &gd $(, $gp)?),
+        );
+        assert!(a.damping > 0.0, "the damped solve");
+        assert_eq!((a.tau, a.qdd, a.damping), (b.tau, b.qdd, b.damping));
+        let j = [[2.0, 1.0], [0.5, 3.0]];
+        let x: s::Solution<2> = s::solve(&j, &[1.0, 2.0], &s::Damping::NONE);
+        assert_eq!(x.x, g::solve(&j, &[1.0, 2.0], &g::Damping::NONE).x);
     }};
 }
 

@@ -6,13 +6,14 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use crate::commands::{eval, frames, table};
+use crate::commands::{eval, frames, rac, table};
+use crate::control::Task;
+use crate::control::solve::Damping;
 use crate::error::Error;
-use crate::frames::FramedRobot;
 use crate::frames::enumerate::FrameChoice;
-use crate::model::Robot;
+use crate::model::{Robot, TaskComponent};
 use crate::pipeline::{self, Source};
-use crate::record::{Mode, ParamMode};
+use crate::record::ParamMode;
 use crate::recursions::Model;
 
 /// symdyn: D-H robot arms in YAML to kinematics and dynamics.
@@ -67,6 +68,36 @@ pub enum Command {
         #[arg(long, default_value = "as_written", value_parser = parse_frames)]
         frames: FrameChoice,
     },
+    /// Run the generic resolved acceleration control cycle on each state of a JSON file.
+    Rac {
+        /// Robot description.
+        robot: PathBuf,
+        /// JSON array of {"q", "qd", "wrench"?, "target", "gains"} states.
+        #[arg(long)]
+        states: PathBuf,
+        /// Link frames the cycle runs in (the outputs do not depend on them):
+        /// as_written (default), optimal, thesis, dh or craig.
+        #[arg(long, default_value = "as_written", value_parser = parse_frames)]
+        frames: FrameChoice,
+        /// The controlled components, e.g. `x,y,rz` (default: the robot file's
+        /// `task`, else all six for an arm of six or more joints).
+        #[arg(long, value_delimiter = ',', value_parser = parse_component)]
+        task: Option<Vec<TaskComponent>>,
+        /// The manipulability below which the singularity-robust inverse damps.
+        #[arg(long, default_value_t = Damping::DEFAULT.w0)]
+        w0: f64,
+        /// The largest damping k^2 of the singularity-robust inverse (at manipulability 0).
+        #[arg(long, default_value_t = Damping::DEFAULT.k0)]
+        k0: f64,
+    },
+}
+
+fn parse_component(s: &str) -> Result<TaskComponent, String> {
+    TaskComponent::ALL
+        .iter()
+        .copied()
+        .find(|c| c.name() == s)
+        .ok_or_else(|| format!("unknown task component `{s}`; expected x, y, z, rx, ry or rz"))
 }
 
 /// `--params`.
@@ -171,12 +202,63 @@ pub fn execute(command: &Command) -> Result<(), Error> {
             let file = states.display().to_string();
             let text = read(states, "read the file")?;
             let states = eval::parse_states(&text, &file, robot.dof())?;
-            let framed = match frames {
-                FrameChoice::AsWritten => FramedRobot::as_written(&robot),
-                choice => pipeline::resolve(&robot, *choice, Mode::Folded).candidate.robot,
-            };
-            let model = Model::numeric(&framed);
+            let model = Model::numeric(&pipeline::framed(&robot, *frames, ParamMode::Folded));
             let results: Vec<_> = states.iter().map(|s| eval::evaluate(&model, s)).collect();
+            json(&results)
+        }
+        Command::Rac {
+            robot: path,
+            states,
+            frames,
+            task,
+            w0,
+            k0,
+        } => {
+            let robot = load(path)?;
+            let task = match task {
+                Some(components) => Task::of(components),
+                None => Task::of_robot(&robot).ok_or_else(|| Error::Usage {
+                    message: format!(
+                        "{}: the robot has {} joints and its file names no `task`; give one there \
+                         (`task: [x, y]`) or with --task x,y",
+                        path.display(),
+                        robot.dof()
+                    ),
+                })?,
+            };
+            if robot.dof() > crate::control::MAX_JOINTS {
+                return Err(Error::Usage {
+                    message: format!(
+                        "{}: {} joints; the control cycle is made for arms of up to {} joints",
+                        path.display(),
+                        robot.dof(),
+                        crate::control::MAX_JOINTS
+                    ),
+                });
+            }
+            if task.len() > robot.dof() {
+                return Err(Error::Usage {
+                    message: format!(
+                        "--task: {} components for an arm with {} joints; a task has at most as many components as joints",
+                        task.len(),
+                        robot.dof()
+                    ),
+                });
+            }
+            if !(*w0 >= 0.0 && *k0 >= 0.0 && w0.is_finite() && k0.is_finite()) {
+                return Err(Error::Usage {
+                    message: format!("--w0 {w0} --k0 {k0}: both must be finite and non-negative"),
+                });
+            }
+            let damping = Damping { w0: *w0, k0: *k0 };
+            let file = states.display().to_string();
+            let text = read(states, "read the file")?;
+            let states = rac::parse_states(&text, &file, robot.dof())?;
+            let model = Model::numeric(&pipeline::framed(&robot, *frames, ParamMode::Folded));
+            let results: Vec<_> = states
+                .iter()
+                .map(|s| rac::evaluate(&model, &task, &damping, s))
+                .collect();
             json(&results)
         }
     };

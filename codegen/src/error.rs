@@ -175,6 +175,11 @@ pub enum Error {
     },
     /// A build script's output directory is unknown.
     NoOutputDirectory,
+    /// A command's arguments do not fit together (the message says how).
+    Usage {
+        /// What is wrong and what is accepted.
+        message: String,
+    },
     /// A file named by the macro was not found.
     NotFound {
         /// The path as written.
@@ -214,6 +219,7 @@ impl fmt::Display for Error {
                 f,
                 "symdyn::Builder: no output directory: OUT_DIR is not set (not in a build script); call .out_dir(..)"
             ),
+            Error::Usage { message } => write!(f, "error: {message}"),
             Error::NotFound { path, looked_in } => {
                 write!(f, "cannot read `{path}`: no such file (looked relative to {looked_in})")
             }

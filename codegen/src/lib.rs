@@ -101,6 +101,7 @@
 //   model                        YAML in, physical arm out
 //   frames                       geometry and assignment of link frames
 //   recursions                   the algorithms, generic over Scalar
+//   control                      control cycles and laws, generic over Scalar
 //   symbolic                     the expression graph (knows no robot)
 //   passes, count                factoring; operation counts
 //   record                       the recursions recorded, variants kept
@@ -116,6 +117,7 @@ mod choose;
 pub mod cli;
 #[cfg(feature = "cli")]
 mod commands;
+pub mod control;
 mod count;
 mod emit;
 mod error;
@@ -138,6 +140,6 @@ pub use builder::{Builder, EXAMPLE_YAML, GeneratedFile};
 pub use error::{Diagnostic, Error, LoadError, Severity, StateProblem};
 pub use frames::FramedRobot;
 pub use frames::enumerate::FrameChoice;
-pub use model::{Angle, Convention, Inertial, Joint, JointKind, Robot, Transform};
+pub use model::{Angle, Convention, Inertial, Joint, JointKind, Robot, TaskComponent, Transform};
 pub use pipeline::{Source, framed, load, runtime_parameters};
 pub use record::ParamMode;

@@ -6,11 +6,12 @@
 use std::path::Path;
 
 use crate::choose::{self, Resolved};
+use crate::control::Task;
 use crate::emit::{self, Common, Module};
 use crate::error::{Error, LoadError};
 use crate::frames::enumerate::{FrameChoice, general_candidate};
 use crate::model::Robot;
-use crate::record::{Mode, ParamMode, record_all};
+use crate::record::{Mode, ParamMode, record_all, record_rac, regrouped_parameters};
 
 /// A robot description given as text.
 #[derive(Clone, Copy, Debug)]
@@ -33,8 +34,23 @@ pub(crate) fn load_source(source: &Source) -> Result<Robot, LoadError> {
 
 /// The link frames and recorded functions for `robot` in `mode`: general mode
 /// runs in the file's own D-H structure with every step kept; the others
-/// resolve `frames` (recording each candidate they must compare).
+/// resolve `frames` (recording each candidate they must compare). A robot
+/// with a task ([`Task::of_robot`]) also gets its control cycle, recorded in
+/// the frames chosen by the other functions.
 pub(crate) fn resolve(robot: &Robot, frames: FrameChoice, mode: Mode) -> Resolved {
+    let mut resolved = resolve_frames(robot, frames, mode);
+    if let Some(task) = Task::of_robot(robot) {
+        let framed = &resolved.candidate.robot;
+        let base = regrouped_parameters(framed, mode);
+        resolved
+            .functions
+            .push(record_rac(framed, mode, &task, base.as_deref()));
+    }
+    resolved
+}
+
+/// [`resolve`] without the control cycle.
+fn resolve_frames(robot: &Robot, frames: FrameChoice, mode: Mode) -> Resolved {
     match mode {
         Mode::General | Mode::AlphaFolded => {
             let candidate = general_candidate(robot);
@@ -93,7 +109,7 @@ pub fn framed(robot: &Robot, frames: FrameChoice, params: ParamMode) -> crate::f
     match frames {
         // The file's own frames need no recording.
         FrameChoice::AsWritten if params != ParamMode::General => crate::frames::FramedRobot::as_written(robot),
-        _ => resolve(robot, frames, params.into()).candidate.robot,
+        _ => resolve_frames(robot, frames, params.into()).candidate.robot,
     }
 }
 

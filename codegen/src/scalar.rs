@@ -125,4 +125,8 @@ pub enum Section {
         /// The link frame where the two halves meet.
         frame: usize,
     },
+    /// A control cycle's error: position difference and orientation error (7.9)-(7.10).
+    OrientationError,
+    /// A control cycle's adjusted acceleration (7.4) and the right-hand side of (7.8).
+    AdjustedAcceleration,
 }

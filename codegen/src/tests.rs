@@ -13,6 +13,7 @@ const LAYERS: &[(&str, usize)] = &[
     ("recursions", 4),
     ("symbolic", 4),
     ("passes", 5),
+    ("control", 5),
     ("count", 5),
     ("record", 6),
     ("choose", 7),
@@ -31,6 +32,8 @@ const ONLY: &[(&str, &[&str])] = &[
     ("symbolic", &["scalar", "spatial"]),
     ("passes", &["symbolic"]),
     ("count", &["symbolic"]),
+    // DESIGN.md: control code depends on the recursions only.
+    ("control", &["scalar", "spatial", "model", "recursions"]),
 ];
 
 fn layer(module: &str) -> usize {

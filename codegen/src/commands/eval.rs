@@ -57,7 +57,8 @@ pub(crate) fn parse_states(text: &str, file: &str, dof: usize) -> Result<Vec<Sta
             position: Some((e.line(), e.column())),
             field: String::new(),
             message: format!(
-                "{e}; expected a JSON array of states {{\"q\": [..], \"qd\": [..], \"qdd\": [..], \"wrench\": [6 numbers, optional]}}"
+                "{}; expected a JSON array of states {{\"q\": [..], \"qd\": [..], \"qdd\": [..], \"wrench\": [6 numbers, optional]}}",
+                super::json_message(&e)
             ),
         }])
     })?;

@@ -16,12 +16,25 @@ use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
 use super::labels;
-use crate::record::{Arg, Leaf, Leaves};
+use crate::record::{Arg, Input, Leaf, Leaves};
 use crate::recursions::Quantity;
 use crate::symbolic::{Graph, Id, LeafId, Node};
 
 /// Marker macro that the formatter turns into a `// comment` line.
 pub(crate) const SECTION_MARKER: &str = "symdyn_section";
+
+/// A control cycle's numeric solve in the middle of a body:
+/// `let solution = solve(&J, &b, damping);`, emitted after every value it
+/// needs and before every value that reads its solution (the
+/// [`Input::Solution`] leaves). `J` and `b` must be among the named outputs.
+pub(crate) struct SolveCall<'a> {
+    /// `J`'s elements, row-major, `rows` rows.
+    pub(crate) jacobian: &'a [Id],
+    /// The number of rows.
+    pub(crate) rows: usize,
+    /// `b`.
+    pub(crate) rhs: &'a [Id],
+}
 
 /// How a parameter leaf is written (`params.elbow_mass`).
 pub(crate) type ParamName<'a> = &'a dyn Fn(Quantity) -> Ident;
@@ -62,16 +75,19 @@ struct Emitter<'a> {
     uses_arg: BTreeSet<Arg>,
     uses_params: bool,
     uses_batched_trig: bool,
+    /// The solve's statement, and for each node whether it reads the solution.
+    solve: Option<(TokenStream, Vec<bool>)>,
 }
 
 /// Builds the body computing `outputs` (each with the name of the variable
-/// that holds it).
+/// that holds it), with a numeric solve in the middle if `solve` is given.
 pub(crate) fn body(
     g: &Graph,
     leaves: &Leaves,
     outputs: &[(String, Id)],
     joint_names: &[String],
     param_name: ParamName,
+    solve: Option<SolveCall>,
 ) -> Body {
     let ids: Vec<Id> = outputs.iter().map(|o| o.1).collect();
     let live = g.live(&ids);
@@ -112,6 +128,7 @@ pub(crate) fn body(
         uses_arg: BTreeSet::new(),
         uses_params: false,
         uses_batched_trig: false,
+        solve: None,
     };
     for i in 0..n {
         let node = g.nodes()[i];
@@ -157,6 +174,27 @@ pub(crate) fn body(
         };
         e.names[i] = Some(name);
     }
+    if let Some(call) = solve {
+        let mut reads = vec![false; n];
+        for (i, node) in g.nodes().iter().enumerate() {
+            reads[i] = match *node {
+                Node::Leaf(k) => matches!(leaves.get(k), Leaf::Input(Input::Solution, _)),
+                _ => node.children().any(|c| reads[c.index()]),
+            };
+        }
+        let cols = call.jacobian.len() / call.rows.max(1);
+        let rows: Vec<TokenStream> = call
+            .jacobian
+            .chunks(cols.max(1))
+            .map(|row| {
+                let row: Vec<TokenStream> = row.iter().map(|&id| e.atom(id)).collect();
+                quote!([#(#row),*])
+            })
+            .collect();
+        let rhs: Vec<TokenStream> = call.rhs.iter().map(|&id| e.atom(id)).collect();
+        let statement = quote! { let solution = solve(&[#(#rows),*], &[#(#rhs),*], damping); };
+        e.solve = Some((statement, reads));
+    }
     let statements = e.statements();
     let outputs = ids.iter().map(|&id| e.atom(id)).collect();
     Body {
@@ -168,12 +206,33 @@ pub(crate) fn body(
     }
 }
 
+/// How the generated code reads element `i` of an input.
+fn access(input: Input, i: usize) -> TokenStream {
+    let k = Literal::usize_unsuffixed(i);
+    match input {
+        Input::Q => quote!(q[#k]),
+        Input::Qd => quote!(qd[#k]),
+        Input::Qdd => quote!(qdd[#k]),
+        Input::Wrench => quote!(wrench[#k]),
+        Input::TargetPosition => quote!(target.position[#k]),
+        Input::TargetRotation => {
+            let (r, c) = (Literal::usize_unsuffixed(i / 3), Literal::usize_unsuffixed(i % 3));
+            quote!(target.rotation[(#r, #c)])
+        }
+        Input::TargetVelocity => quote!(target.velocity[#k]),
+        Input::TargetAcceleration => quote!(target.acceleration[#k]),
+        Input::K1 => quote!(gains.k1[#k]),
+        Input::K2 => quote!(gains.k2[#k]),
+        Input::Solution => quote!(solution.x[#k]),
+    }
+}
+
 impl Emitter<'_> {
     /// The joint `j` if `a` is `q[j]` or `q[j] + constant`.
     fn joint_of(&self, a: Id) -> Option<usize> {
         let joint = |id: Id| match self.g.node(id) {
             Node::Leaf(k) => match self.leaves.get(k) {
-                Leaf::Input(Arg::Q, j) => Some(j),
+                Leaf::Input(Input::Q, j) => Some(j),
                 _ => None,
             },
             _ => None,
@@ -188,11 +247,11 @@ impl Emitter<'_> {
     /// A leaf as the generated code reads it.
     fn leaf(&mut self, k: LeafId) -> TokenStream {
         match self.leaves.get(k) {
-            Leaf::Input(arg, i) => {
-                self.uses_arg.insert(arg);
-                let v = Ident::new(arg.name(), Span::call_site());
-                let i = Literal::usize_unsuffixed(i);
-                quote!(#v[#i])
+            Leaf::Input(input, i) => {
+                if let Some(arg) = input.arg() {
+                    self.uses_arg.insert(arg);
+                }
+                access(input, i)
             }
             Leaf::Param(q) => {
                 self.uses_params = true;
@@ -266,58 +325,75 @@ impl Emitter<'_> {
             self.uses_batched_trig = true;
             current = Some(trig_section);
         }
-        for i in (0..n).filter(|i| !hoisted.contains(i)) {
-            let id = Id(i as u32);
-            let node = self.g.node(id);
-            if self.names[i].is_none() {
-                continue;
-            }
-            if let Some(section) = self.g.section(id)
-                && current != Some(labels::Block::Section(section))
+        // Without a solve, one pass; with one, the values it needs, the solve,
+        // then the values that read its solution (a stable partition of the
+        // topological order, so still topological).
+        let reads = self.solve.as_ref().map(|(_, reads)| reads.clone());
+        let after = |i: usize| reads.as_ref().is_some_and(|r| r[i]);
+        let rest: Vec<usize> = (0..n).filter(|i| !hoisted.contains(i)).collect();
+        let (first, second): (Vec<usize>, Vec<usize>) = rest.into_iter().partition(|&i| !after(i));
+        for (pass, indices) in [first, second].into_iter().enumerate() {
+            if pass == 1
+                && let Some((statement, _)) = self.solve.take()
             {
-                let text = labels::label(section, self.joint_names);
+                let text = labels::SOLVE;
                 out.extend(quote! { #marker!(#text); });
-                current = Some(labels::Block::Section(section));
+                out.extend(statement);
+                current = Some(labels::Block::Solve);
             }
-            let name = self.names[i].clone().expect("named");
-            match node {
-                Node::Sin(a) | Node::Cos(a) => {
-                    if done_trig[i] {
-                        continue;
-                    }
-                    let partner = self.g.nodes().iter().enumerate().position(|(k, other)| {
-                        k != i
-                            && self.live[k]
-                            && match (node, other) {
-                                (Node::Sin(_), Node::Cos(x)) | (Node::Cos(_), Node::Sin(x)) => *x == a,
-                                _ => false,
-                            }
-                    });
-                    let arg = self.operand(a, Prec::Atom);
-                    match partner {
-                        Some(k) => {
-                            done_trig[k] = true;
-                            let other = self.names[k].clone().expect("named");
-                            let (s, c) = if matches!(node, Node::Sin(_)) {
-                                (name, other)
-                            } else {
-                                (other, name)
-                            };
-                            out.extend(quote! { let (#s, #c) = #arg.sin_cos(); });
-                        }
-                        None => {
-                            let f = if matches!(node, Node::Sin(_)) {
-                                quote!(sin)
-                            } else {
-                                quote!(cos)
-                            };
-                            out.extend(quote! { let #name = #arg.#f(); });
-                        }
-                    }
+            for i in indices {
+                let id = Id(i as u32);
+                let node = self.g.node(id);
+                if self.names[i].is_none() {
+                    continue;
                 }
-                _ => {
-                    let (value, _) = self.expr(id);
-                    out.extend(quote! { let #name = #value; });
+                if let Some(section) = self.g.section(id)
+                    && current != Some(labels::Block::Section(section))
+                {
+                    let text = labels::label(section, self.joint_names);
+                    out.extend(quote! { #marker!(#text); });
+                    current = Some(labels::Block::Section(section));
+                }
+                let name = self.names[i].clone().expect("named");
+                match node {
+                    Node::Sin(a) | Node::Cos(a) => {
+                        if done_trig[i] {
+                            continue;
+                        }
+                        let partner = self.g.nodes().iter().enumerate().position(|(k, other)| {
+                            k != i
+                                && self.live[k]
+                                && match (node, other) {
+                                    (Node::Sin(_), Node::Cos(x)) | (Node::Cos(_), Node::Sin(x)) => *x == a,
+                                    _ => false,
+                                }
+                        });
+                        let arg = self.operand(a, Prec::Atom);
+                        match partner {
+                            Some(k) => {
+                                done_trig[k] = true;
+                                let other = self.names[k].clone().expect("named");
+                                let (s, c) = if matches!(node, Node::Sin(_)) {
+                                    (name, other)
+                                } else {
+                                    (other, name)
+                                };
+                                out.extend(quote! { let (#s, #c) = #arg.sin_cos(); });
+                            }
+                            None => {
+                                let f = if matches!(node, Node::Sin(_)) {
+                                    quote!(sin)
+                                } else {
+                                    quote!(cos)
+                                };
+                                out.extend(quote! { let #name = #arg.#f(); });
+                            }
+                        }
+                    }
+                    _ => {
+                        let (value, _) = self.expr(id);
+                        out.extend(quote! { let #name = #value; });
+                    }
                 }
             }
         }

@@ -4,9 +4,9 @@
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::{format_ident, quote};
 
-use super::body::{self, ParamName};
+use super::body::{self, ParamName, SolveCall};
 use super::doc;
-use crate::record::{Dim, Function, Recorded, Value};
+use crate::record::{Arg, Dim, Function, Recorded, Value};
 
 /// What each function computes, for its doc comment.
 fn what(f: Function) -> &'static str {
@@ -33,6 +33,14 @@ fn what(f: Function) -> &'static str {
              unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as \
              [`inverse_dynamics`]) and M(q)."
         }
+        Function::Rac => {
+            "One cycle of resolved acceleration control (thesis (7.4)-(7.10), (8.1)-(8.2)), with the \
+             singularity-robust inverse as `damping` says: the error `e = [p_d - p; e_o]`, the adjusted \
+             acceleration `rdd_adj = rdd_d + K1 (rdot_d - J qd) + K2 e`, `qdd` from `J qdd = rdd_adj - \
+             Jdot qd` on the task rows (the numeric [`solve`]), and the torques at `qdd` with the tool \
+             applying `wrench` (as [`inverse_dynamics`]). With an exact model the tool's error obeys \
+             `e'' + K1 e' + K2 e = 0`."
+        }
     }
 }
 
@@ -40,7 +48,8 @@ fn what(f: Function) -> &'static str {
 fn struct_name(f: Function) -> &'static str {
     match f {
         Function::Unified => "Unified",
-        _ => unreachable!("only unified returns a struct"),
+        Function::Rac => "Rac",
+        _ => unreachable!("only unified and rac return a struct"),
     }
 }
 
@@ -78,6 +87,10 @@ fn value(v: &Value, o: &[TokenStream], dof: usize) -> (TokenStream, TokenStream)
             )
         }
         Value::Six { .. } => (quote!(Vector6<f64>), quote!(Vector6::new(#(#o),*))),
+        Value::Labelled { ids, .. } => {
+            let n = proc_macro2::Literal::usize_unsuffixed(ids.len());
+            (quote!([f64; #n]), quote!([#(#o),*]))
+        }
         Value::Joints { .. } => (
             quote!(SVector<f64, DOF>),
             quote!(SVector::from_array_storage(ArrayStorage([[#(#o),*]]))),
@@ -85,7 +98,20 @@ fn value(v: &Value, o: &[TokenStream], dof: usize) -> (TokenStream, TokenStream)
     }
 }
 
+/// An argument's type.
+fn arg_type(arg: Arg) -> TokenStream {
+    match arg {
+        Arg::Q | Arg::Qd | Arg::Qdd => quote!(&[f64; DOF]),
+        Arg::Wrench => quote!(&[f64; 6]),
+        Arg::Target => quote!(&Target),
+        Arg::Gains => quote!(&Gains),
+        Arg::Damping => quote!(&Damping),
+    }
+}
+
 /// The function `rec` as tokens, and whether it calls the batched `sin_cos`.
+/// The control cycle is `rac_with_damping` (its body) and `rac` (the same
+/// with [`Damping::DEFAULT`](crate::control::solve::Damping::DEFAULT)).
 pub(crate) fn function(
     rec: &Recorded,
     joint_names: &[String],
@@ -94,29 +120,42 @@ pub(crate) fn function(
 ) -> (TokenStream, bool) {
     let r = &rec.recording;
     let dof = joint_names.len();
-    // Every output element with the name of its variable.
+    // Every value the body computes with the names of its variables.
     let named: Vec<(String, crate::symbolic::Id)> = r
         .outputs
-        .fields
-        .iter()
-        .flat_map(|(_, v)| v.element_names(joint_names).into_iter().zip(v.ids()))
+        .values()
+        .flat_map(|v| v.element_names(joint_names).into_iter().zip(v.ids()))
         .collect();
-    let b = body::body(&r.graph, &r.leaves, &named, joint_names, param_name);
-    let name = format_ident!("{}", rec.function.name());
-    let args = rec.function.args().iter().map(|arg| {
-        let v = Ident::new(arg.name(), Span::call_site());
-        if arg.per_joint() {
-            quote!(#v: &[f64; DOF])
-        } else {
-            quote!(#v: &[f64; 6])
-        }
+    let system_ids = r
+        .outputs
+        .system
+        .as_ref()
+        .map(|s| (s.jacobian.ids(), s.rhs.ids(), s.rows));
+    let solve = system_ids.as_ref().map(|(jacobian, rhs, rows)| SolveCall {
+        jacobian,
+        rows: *rows,
+        rhs,
     });
-    let unused = rec
-        .function
-        .args()
-        .iter()
-        .filter(|arg| !b.uses_arg.contains(arg))
-        .map(|arg| Ident::new(arg.name(), Span::call_site()));
+    let b = body::body(&r.graph, &r.leaves, &named, joint_names, param_name, solve);
+    let is_rac = rec.function == Function::Rac;
+    let name = match is_rac {
+        true => format_ident!("rac_with_damping"),
+        false => format_ident!("{}", rec.function.name()),
+    };
+    let arg_names =
+        |args: &[Arg]| -> Vec<Ident> { args.iter().map(|a| Ident::new(a.name(), Span::call_site())).collect() };
+    let args = rec.function.args().iter().map(|&arg| {
+        let (v, ty) = (Ident::new(arg.name(), Span::call_site()), arg_type(arg));
+        quote!(#v: #ty)
+    });
+    let unused = arg_names(
+        &rec.function
+            .args()
+            .iter()
+            .copied()
+            .filter(|arg| !b.uses_arg.contains(arg) && *arg != Arg::Damping)
+            .collect::<Vec<_>>(),
+    );
     let (params_arg, params_unused) = if runtime {
         (
             quote!(, params: &Params),
@@ -127,7 +166,7 @@ pub(crate) fn function(
     };
     // The atoms of each output value, in layout order.
     let mut atoms = b.outputs.iter().cloned();
-    let values: Vec<(&str, TokenStream, TokenStream)> = r
+    let mut values: Vec<(&str, TokenStream, TokenStream)> = r
         .outputs
         .fields
         .iter()
@@ -137,6 +176,10 @@ pub(crate) fn function(
             (*field, ty, ctor)
         })
         .collect();
+    if is_rac {
+        values.push(("manipulability", quote!(f64), quote!(solution.manipulability)));
+        values.push(("damping", quote!(f64), quote!(solution.damping)));
+    }
     let (ret, result) = match values.as_slice() {
         [(_, ty, ctor)] => (ty.clone(), ctor.clone()),
         fields => {
@@ -148,11 +191,14 @@ pub(crate) fn function(
             (quote!(#s), quote!(#s { #(#inits),* }))
         }
     };
+    let counts = match is_rac {
+        true => format!("{} here; the numeric solve adds its own (`RAC_COUNTS`)", r.counts),
+        false => r.counts.to_string(),
+    };
     let docs = doc(&format!(
-        "{}\n\nAlgorithm: {}.\nOperations: {}.{}",
+        "{}\n\nAlgorithm: {}.\nOperations: {counts}.{}",
         what(rec.function),
         rec.variant,
-        r.counts,
         if runtime {
             "\nConstants marked as parameters are read from `params`."
         } else {
@@ -160,7 +206,7 @@ pub(crate) fn function(
         }
     ));
     let statements = &b.statements;
-    let tokens = quote! {
+    let mut tokens = quote! {
         #docs
         pub fn #name(#(#args),* #params_arg) -> #ret {
             #(let _ = #unused;)*
@@ -169,5 +215,31 @@ pub(crate) fn function(
             #result
         }
     };
+    if is_rac {
+        // `rac`: the same arguments but the damping, which is the default.
+        let short: Vec<Arg> = rec
+            .function
+            .args()
+            .iter()
+            .copied()
+            .filter(|a| *a != Arg::Damping)
+            .collect();
+        let sig = short.iter().map(|&arg| {
+            let (v, ty) = (Ident::new(arg.name(), Span::call_site()), arg_type(arg));
+            quote!(#v: #ty)
+        });
+        let pass = arg_names(&short);
+        let params_pass = runtime.then(|| quote!(, params));
+        let d = doc(
+            "[`rac_with_damping`] with [`Damping::DEFAULT`]: the singularity-robust inverse below a \
+             manipulability of 0.01.",
+        );
+        tokens.extend(quote! {
+            #d
+            pub fn rac(#(#sig),* #params_arg) -> Rac {
+                rac_with_damping(#(#pass),*, &Damping::DEFAULT #params_pass)
+            }
+        });
+    }
     (tokens, b.uses_batched_trig)
 }

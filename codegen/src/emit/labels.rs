@@ -9,10 +9,15 @@ pub(crate) enum Block {
     Trig,
     /// A section of the recursions.
     Section(Section),
+    /// A control cycle's numeric solve.
+    Solve,
 }
 
 /// The comment over the batched `sin_cos` call.
 pub(crate) const TRIG: &str = "sin and cos of the joint angles";
+
+/// The comment over a control cycle's numeric solve.
+pub(crate) const SOLVE: &str = "the numeric solve of (7.8): J qdd = rhs on the task rows";
 
 /// The comment over a section's block; `joints` names the links. Where the
 /// same link's work is done in two passes (the tool pose in two halves, the
@@ -44,6 +49,8 @@ pub(crate) fn label(section: Section, joints: &[String]) -> String {
         Section::VelocityTerms => "velocity terms".to_string(),
         Section::JdotQdot => "Jdot qdot".to_string(),
         Section::IntoWorld => "into world coordinates".to_string(),
+        Section::OrientationError => "error: position difference, orientation error (7.9)-(7.10)".to_string(),
+        Section::AdjustedAcceleration => "adjusted acceleration (7.4) and the right-hand side of (7.8)".to_string(),
         Section::ToolPoseFromHalves { frame } => {
             format!("tool pose = link frame {frame} (first half) * tool pose in link frame {frame} (second half)")
         }

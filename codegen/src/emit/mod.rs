@@ -27,7 +27,7 @@ use crate::choose::Resolved;
 use crate::count::OpCounts;
 use crate::frames::enumerate::FrameChoice;
 use crate::model::{Convention, Robot};
-use crate::record::Mode;
+use crate::record::{CycleCounts, Function, Mode, cycle_counts};
 
 pub(crate) use params::{field as param_field, runtime_params};
 
@@ -37,6 +37,8 @@ pub(crate) struct Module {
     tokens: TokenStream,
     /// Whether its functions call the batched `sin_cos`.
     uses_batched_trig: bool,
+    /// Whether it has a control cycle (and so uses the shared control items).
+    has_control: bool,
 }
 
 /// Where a module finds the items shared by a file's modules.
@@ -88,19 +90,114 @@ fn counts_tokens(c: &OpCounts) -> TokenStream {
     quote!(OpCounts { mul: #mul, add: #add, neg: #neg, div: #div, sqrt: #sqrt, trig: #trig })
 }
 
+fn cycle_counts_tokens(c: &CycleCounts) -> TokenStream {
+    let [kinematics, error, solve, damped_solve, dynamics, total] =
+        [c.kinematics, c.error, c.solve, c.damped_solve, c.dynamics, c.total()].map(|c| counts_tokens(&c));
+    quote!(RacCounts { kinematics: #kinematics, error: #error, solve: #solve, damped_solve: #damped_solve, dynamics: #dynamics, total: #total })
+}
+
 fn doc(text: &str) -> TokenStream {
     let lines = text.lines().map(|l| format!(" {l}").trim_end().to_string());
     quote!(#(#[doc = #lines])*)
 }
 
+/// The control items of the `common` module: the control cycle's inputs and
+/// counts, and the numeric solve (the text of [`crate::control::solve`]).
+fn control_items() -> TokenStream {
+    let solve: syn::File = syn::parse_str(include_str!("../control/solve.rs")).expect("the solver's source parses");
+    let solve = solve.items;
+    quote! {
+        /// The desired motion of the tool frame, world coordinates (a control cycle's input).
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Target {
+            /// Position of the tool point (m).
+            pub position: Vector3<f64>,
+            /// Orientation of the tool frame (its columns are the tool's axes).
+            pub rotation: Matrix3<f64>,
+            /// Velocity: linear (m/s) then angular (rad/s).
+            pub velocity: Vector6<f64>,
+            /// Acceleration: the tool point's linear acceleration (m/s^2), then
+            /// the angular acceleration (rad/s^2).
+            pub acceleration: Vector6<f64>,
+        }
+
+        impl Target {
+            /// Holding `pose` still.
+            pub fn at_rest(pose: &Pose) -> Target {
+                Target {
+                    position: pose.position,
+                    rotation: pose.rotation,
+                    velocity: Vector6::zeros(),
+                    acceleration: Vector6::zeros(),
+                }
+            }
+        }
+
+        /// The diagonals of the gains `K1` (1/s) and `K2` (1/s^2) of the
+        /// adjusted acceleration (7.4), in the order x, y, z, rx, ry, rz.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Gains {
+            /// Velocity gains.
+            pub k1: [f64; 6],
+            /// Position gains.
+            pub k2: [f64; 6],
+        }
+
+        impl Gains {
+            /// `K1 = 2 omega`, `K2 = omega^2` on every component: each error
+            /// component then follows `e'' + 2 omega e' + omega^2 e = 0`,
+            /// critically damped with natural frequency `omega` (rad/s).
+            pub fn critically_damped(omega: f64) -> Gains {
+                Gains {
+                    k1: [2.0 * omega; 6],
+                    k2: [omega * omega; 6],
+                }
+            }
+        }
+
+        /// Operations of a control cycle, by part: the kinematics it needs (pose,
+        /// J, J qd, Jdot qd), the error and adjusted acceleration, the numeric
+        /// solve (away from singularities, and below `w0` with the
+        /// singularity-robust inverse; the pivot search's comparisons are not
+        /// counted), and the inverse dynamics' own work. `total` is the cycle
+        /// away from singularities.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub struct RacCounts {
+            /// Pose, J, J qd and Jdot qd.
+            pub kinematics: OpCounts,
+            /// The error (7.9)-(7.10), the adjusted acceleration (7.4) and the right-hand side of (7.8).
+            pub error: OpCounts,
+            /// The solve of (7.8) away from singularities.
+            pub solve: OpCounts,
+            /// The solve of (7.8) with the singularity-robust inverse.
+            pub damped_solve: OpCounts,
+            /// The inverse dynamics' work beyond the kinematics.
+            pub dynamics: OpCounts,
+            /// `kinematics + error + solve + dynamics`.
+            pub total: OpCounts,
+        }
+
+        #(#solve)*
+    }
+}
+
 /// The `common` module: the types and helper every robot module of a file shares.
-fn common_module(batched_trig: bool) -> TokenStream {
+fn common_module(batched_trig: bool, control: bool) -> TokenStream {
     let trig = batched_trig.then(trig::helper);
+    let control = control.then(control_items);
+    let nalgebra = match control {
+        Some(_) => quote!(
+            use ::nalgebra::{Matrix3, Vector3, Vector6};
+        ),
+        None => quote!(
+            use ::nalgebra::{Matrix3, Vector3};
+        ),
+    };
     quote! {
         /// The types every robot module of this file shares (each re-exports
         /// them), and the batched `sin_cos` their functions call.
         pub mod common {
-            use ::nalgebra::{Matrix3, Vector3};
+            #nalgebra
 
             /// Arithmetic operations of one generated function, as emitted: `add`
             /// counts additions and subtractions, `trig` counts the angles whose
@@ -132,20 +229,43 @@ fn common_module(batched_trig: bool) -> TokenStream {
             }
 
             #trig
+
+            #control
         }
     }
 }
 
 /// The items every robot module starts with: the shared items, `DOF`, `Unified`.
-fn robot_items(dof: usize, common: Common, batched_trig: bool) -> TokenStream {
+fn robot_items(dof: usize, common: Common, batched_trig: bool, control: bool) -> TokenStream {
     let dof = Literal::usize_unsuffixed(dof);
     let path = match common {
         Common::Inside => quote!(self),
         Common::Beside => quote!(super),
     };
     let trig = batched_trig.then(|| quote!(, sin_cos));
+    let shared_control = control.then(|| quote!(, Damping, Gains, RacCounts, Solution, Target, solve));
+    let rac = control.then(|| {
+        quote! {
+            /// One cycle of [`rac`].
+            #[derive(Clone, Copy, Debug, PartialEq)]
+            pub struct Rac {
+                /// Joint torques (N m) or forces (N).
+                pub tau: SVector<f64, DOF>,
+                /// The joint accelerations of (7.8).
+                pub qdd: SVector<f64, DOF>,
+                /// The adjusted acceleration `rdd_adj` (7.4).
+                pub acceleration: Vector6<f64>,
+                /// The error `[p_d - p; e_o]` (7.9)-(7.10).
+                pub error: Vector6<f64>,
+                /// Yoshikawa's manipulability `sqrt(det(J J^T))` of the task rows.
+                pub manipulability: f64,
+                /// The damping `k^2` of the singularity-robust inverse (0 away from singularities).
+                pub damping: f64,
+            }
+        }
+    });
     quote! {
-        pub use #path::common::{OpCounts, Pose #trig};
+        pub use #path::common::{OpCounts, Pose #trig #shared_control};
         use ::nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3, Vector6};
 
         /// Number of joints.
@@ -167,6 +287,8 @@ fn robot_items(dof: usize, common: Common, batched_trig: bool) -> TokenStream {
             /// Joint-space inertia matrix M(q).
             pub mass_matrix: SMatrix<f64, DOF, DOF>,
         }
+
+        #rac
     }
 }
 
@@ -212,19 +334,30 @@ pub(crate) fn module(
     }
     for rec in functions {
         let counts_name = format_ident!("{}_COUNTS", rec.function.name().to_uppercase());
+        if rec.function == Function::Rac {
+            let c = cycle_counts(rec);
+            let counts = cycle_counts_tokens(&c);
+            let d = format!(
+                " Operations of [`rac`], by part: {} in all away from singularities.",
+                c.total()
+            );
+            items.extend(quote! { #[doc = #d] pub const #counts_name: RacCounts = #counts; });
+            continue;
+        }
         let counts = counts_tokens(&rec.counts());
         let d = format!(" Operations of [`{}`]: {}.", rec.function.name(), rec.counts());
         items.extend(quote! { #[doc = #d] pub const #counts_name: OpCounts = #counts; });
     }
+    let has_control = functions.iter().any(|f| f.function == Function::Rac);
     let mut uses_batched_trig = false;
     for rec in functions {
         let (tokens, batched) = function::function(rec, &joint_names, runtime, &param_ident);
         items.extend(tokens);
         uses_batched_trig |= batched;
     }
-    let start = robot_items(framed.dof(), common, uses_batched_trig);
+    let start = robot_items(framed.dof(), common, uses_batched_trig, has_control);
     // A module standing alone carries the shared items itself, after its API.
-    let inside = (common == Common::Inside).then(|| common_module(uses_batched_trig));
+    let inside = (common == Common::Inside).then(|| common_module(uses_batched_trig, has_control));
     let name = format_ident!("{}", robot.name);
     let header = header(robot, &candidate.label, frames, mode, source);
     let tokens = quote! {
@@ -239,6 +372,7 @@ pub(crate) fn module(
     Module {
         tokens,
         uses_batched_trig,
+        has_control,
     }
 }
 
@@ -255,7 +389,10 @@ fn first_sentence(text: &str) -> String {
 pub(crate) fn generated_file(modules: &[Module]) -> String {
     let mut tokens = TokenStream::new();
     if modules.len() > 1 {
-        tokens.extend(common_module(modules.iter().any(|m| m.uses_batched_trig)));
+        tokens.extend(common_module(
+            modules.iter().any(|m| m.uses_batched_trig),
+            modules.iter().any(|m| m.has_control),
+        ));
     }
     for m in modules {
         tokens.extend(m.tokens.clone());

@@ -33,6 +33,8 @@ fn generate(path: &std::path::Path, mode: Mode) -> (Resolved, String) {
 struct Operators {
     counts: OpCounts,
     other: Vec<String>,
+    /// Calls of the generated functions or the numeric solve.
+    calls: Vec<String>,
 }
 
 impl<'ast> Visit<'ast> for Operators {
@@ -76,6 +78,9 @@ impl<'ast> Visit<'ast> for Operators {
         };
         match path.as_str() {
             p if CONSTRUCTORS.contains(&p) => {}
+            // The control cycle's numeric solve, counted on its own (RAC_COUNTS.solve),
+            // and `rac`'s call of `rac_with_damping`.
+            "solve" | "rac_with_damping" => self.calls.push(path.clone()),
             // The module's batched sin_cos: one trig operation per angle (a
             // literal is the padding to an even count, not an angle).
             "sin_cos" => match e.args.first() {
@@ -90,7 +95,33 @@ impl<'ast> Visit<'ast> for Operators {
     }
 }
 
-/// `NAME_COUNTS` constants of the emitted module, parsed from their struct literals.
+/// Counts from an `OpCounts { .. }` struct literal.
+fn counts_literal(s: &syn::ExprStruct) -> OpCounts {
+    let mut counts = OpCounts::default();
+    for f in &s.fields {
+        let syn::Member::Named(name) = &f.member else { panic!() };
+        let syn::Expr::Lit(syn::ExprLit {
+            lit: syn::Lit::Int(v), ..
+        }) = &f.expr
+        else {
+            panic!("{name}: not an integer")
+        };
+        let v: usize = v.base10_parse().unwrap();
+        match name.to_string().as_str() {
+            "mul" => counts.mul = v,
+            "add" => counts.add = v,
+            "neg" => counts.neg = v,
+            "div" => counts.div = v,
+            "sqrt" => counts.sqrt = v,
+            "trig" => counts.trig = v,
+            other => panic!("unknown count field {other}"),
+        }
+    }
+    counts
+}
+
+/// `NAME_COUNTS` constants of the emitted module, parsed from their struct
+/// literals: `name` for an `OpCounts`, `name.part` for each part of `RAC_COUNTS`.
 fn emitted_count_constants(file: &syn::File) -> BTreeMap<String, OpCounts> {
     let syn::Item::Mod(m) = file.items.iter().find(|i| matches!(i, syn::Item::Mod(_))).unwrap() else {
         unreachable!()
@@ -101,27 +132,17 @@ fn emitted_count_constants(file: &syn::File) -> BTreeMap<String, OpCounts> {
             && let Some(function) = c.ident.to_string().strip_suffix("_COUNTS")
             && let syn::Expr::Struct(s) = &*c.expr
         {
-            let mut counts = OpCounts::default();
-            for f in &s.fields {
-                let syn::Member::Named(name) = &f.member else { panic!() };
-                let syn::Expr::Lit(syn::ExprLit {
-                    lit: syn::Lit::Int(v), ..
-                }) = &f.expr
-                else {
-                    panic!()
-                };
-                let v: usize = v.base10_parse().unwrap();
-                match name.to_string().as_str() {
-                    "mul" => counts.mul = v,
-                    "add" => counts.add = v,
-                    "neg" => counts.neg = v,
-                    "div" => counts.div = v,
-                    "sqrt" => counts.sqrt = v,
-                    "trig" => counts.trig = v,
-                    other => panic!("unknown count field {other}"),
+            let function = function.to_lowercase();
+            if function == "rac" {
+                for f in &s.fields {
+                    let (syn::Member::Named(part), syn::Expr::Struct(inner)) = (&f.member, &f.expr) else {
+                        panic!("RAC_COUNTS: parts are OpCounts literals")
+                    };
+                    out.insert(format!("rac.{part}"), counts_literal(inner));
                 }
+            } else {
+                out.insert(function, counts_literal(s));
             }
-            out.insert(function.to_lowercase(), counts);
         }
     }
     out
@@ -149,16 +170,43 @@ fn emitted_operators_equal_the_counts_for_every_robot() {
                 ops.visit_block(&f.block);
                 let what = format!("{} {} {name}", path.display(), mode.name());
                 assert!(ops.other.is_empty(), "{what}: unexpected operations {:?}", ops.other);
-                let recorded = resolved.functions.iter().find(|r| r.function.name() == name).unwrap();
+                if name == "rac" {
+                    // The default damping's wrapper: one call, no arithmetic.
+                    assert_eq!(
+                        (ops.counts, ops.calls.as_slice()),
+                        (OpCounts::default(), &["rac_with_damping".to_string()][..]),
+                        "{what}"
+                    );
+                    continue;
+                }
+                let function = if name == "rac_with_damping" {
+                    "rac"
+                } else {
+                    name.as_str()
+                };
+                let recorded = resolved
+                    .functions
+                    .iter()
+                    .find(|r| r.function.name() == function)
+                    .unwrap();
                 assert_eq!(
                     ops.counts,
                     recorded.counts(),
                     "{what}: emitted operators vs the graph's counts"
                 );
-                assert_eq!(constants[&name], recorded.counts(), "{what}: the _COUNTS constant");
+                if function == "rac" {
+                    assert_eq!(ops.calls, ["solve"], "{what}: one numeric solve");
+                    let part = |p: &str| constants[&format!("rac.{p}")];
+                    let body = part("kinematics").plus(&part("error")).plus(&part("dynamics"));
+                    assert_eq!(body, recorded.counts(), "{what}: RAC_COUNTS' parts outside the solve");
+                    assert_eq!(part("total"), body.plus(&part("solve")), "{what}: RAC_COUNTS.total");
+                } else {
+                    assert!(ops.calls.is_empty(), "{what}: calls {:?}", ops.calls);
+                    assert_eq!(constants[&name], recorded.counts(), "{what}: the _COUNTS constant");
+                }
                 seen += 1;
             }
-            assert_eq!(seen, 7, "{}: seven functions", path.display());
+            assert_eq!(seen, 8, "{}: seven functions and the control cycle", path.display());
         }
     }
 }

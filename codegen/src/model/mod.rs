@@ -150,8 +150,52 @@ pub struct Robot {
     pub tool: Transform,
     /// Joints from base to tip.
     pub joints: Vec<Joint>,
+    /// The components of the tool's motion a task-space controller controls
+    /// (`task: [x, y, rz]`), in the order x, y, z, rx, ry, rz; `None` if the
+    /// file gives none.
+    pub task: Option<Vec<TaskComponent>>,
     /// Warnings found while loading (physically dubious but accepted input).
     pub warnings: Vec<Diagnostic>,
+}
+
+/// One component of the tool's motion in world coordinates: a row of the
+/// 6 x n Jacobian.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum TaskComponent {
+    /// Position along x.
+    X,
+    /// Position along y.
+    Y,
+    /// Position along z.
+    Z,
+    /// Rotation about x.
+    Rx,
+    /// Rotation about y.
+    Ry,
+    /// Rotation about z.
+    Rz,
+}
+
+impl TaskComponent {
+    /// All six, in row order.
+    pub const ALL: [TaskComponent; 6] = [
+        TaskComponent::X,
+        TaskComponent::Y,
+        TaskComponent::Z,
+        TaskComponent::Rx,
+        TaskComponent::Ry,
+        TaskComponent::Rz,
+    ];
+
+    /// Its row of the Jacobian (0 to 5).
+    pub fn row(self) -> usize {
+        self as usize
+    }
+
+    /// The name in YAML: `x`, `y`, `z`, `rx`, `ry`, `rz`.
+    pub fn name(self) -> &'static str {
+        ["x", "y", "z", "rx", "ry", "rz"][self.row()]
+    }
 }
 
 impl Robot {

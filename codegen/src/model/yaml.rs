@@ -13,7 +13,7 @@ use serde::de::{self, Deserialize, Deserializer, MapAccess, SeqAccess, Visitor};
 use serde_saphyr::Spanned;
 
 use super::validate;
-use super::{Angle, Convention, Inertial, Joint, JointKind, Robot, Transform};
+use super::{Angle, Convention, Inertial, Joint, JointKind, Robot, TaskComponent, Transform};
 use crate::error::{Diagnostic, LoadError, Severity};
 
 /// Default gravity, world coordinates.
@@ -387,6 +387,7 @@ const TOP_FIELDS: &[&str] = &[
     "base",
     "tool",
     "joints",
+    "task",
 ];
 const TRANSFORM_FIELDS: &[&str] = &["xyz", "rpy"];
 const JOINT_FIELDS: &[&str] = &["name", "type", "a", "alpha", "d", "theta", "limits", "viscous", "link"];
@@ -426,6 +427,8 @@ pub(super) fn load(source: &str, file: &str) -> Result<Robot, LoadError> {
     let mut options = serde_saphyr::Options::default();
     options.duplicate_keys = serde_saphyr::DuplicateKeyPolicy::PassThrough;
     options.non_finite_float_policy = serde_saphyr::NonFiniteFloatPolicy::PassThrough;
+    // YAML 1.2 booleans (true, false) only: `task: [x, y]` means the string y.
+    options.strict_booleans = true;
     options.with_snippet = false;
     let root: Node = match serde_saphyr::from_str_with_options(source, options) {
         Ok(Some(root)) => root,
@@ -511,6 +514,10 @@ fn robot(cx: &mut Cx, root: &Node) -> Option<Robot> {
     let joints = top
         .required(cx, "joints", "a list of joints from base to tip")
         .and_then(|n| joints(cx, n, unit_or_deg));
+    let task = match top.get("task") {
+        None => Some(None),
+        Some(n) => task(cx, n, joints.as_ref().map(Vec::len)).map(Some),
+    };
     Some(Robot {
         name: name?,
         description: description?,
@@ -519,9 +526,57 @@ fn robot(cx: &mut Cx, root: &Node) -> Option<Robot> {
         base: base?,
         tool: tool?,
         joints: joints?,
+        task: task?,
         warnings: Vec::new(),
     })
     .filter(|_| unit.is_some())
+}
+
+/// `task: [x, y, rz]`: distinct components, at most as many as the joints.
+fn task(cx: &mut Cx, node: &Node, dof: Option<usize>) -> Option<Vec<TaskComponent>> {
+    const ACCEPTED: &str = "a list of distinct components among x, y, z, rx, ry, rz";
+    let Value::Seq(items) = &node.value else {
+        cx.error(
+            node.loc,
+            "task",
+            format!("expected {ACCEPTED}, found {}", node.value.kind()),
+        );
+        return None;
+    };
+    let choices: Vec<(&str, TaskComponent)> = TaskComponent::ALL.iter().map(|c| (c.name(), *c)).collect();
+    let mut out: Vec<TaskComponent> = Vec::new();
+    let mut ok = true;
+    for (k, item) in items.iter().enumerate() {
+        let field = format!("task[{k}]");
+        match cx.keyword(item, &field, &choices) {
+            Some(c) if out.contains(&c) => {
+                cx.error(item.loc, &field, format!("`{}` is given twice; {ACCEPTED}", c.name()));
+                ok = false;
+            }
+            Some(c) => out.push(c),
+            None => ok = false,
+        }
+    }
+    if items.is_empty() {
+        cx.error(node.loc, "task", format!("the task is empty; expected {ACCEPTED}"));
+        ok = false;
+    }
+    if let Some(n) = dof
+        && out.len() > n
+    {
+        cx.error(
+            node.loc,
+            "task",
+            format!(
+                "{} components for an arm with {n} joint{}; a task has at most as many components as joints",
+                out.len(),
+                if n == 1 { "" } else { "s" }
+            ),
+        );
+        ok = false;
+    }
+    out.sort();
+    ok.then_some(out)
 }
 
 fn transform(cx: &mut Cx, node: Option<&Node>, path: &str, unit: AngleUnit) -> Option<Transform> {

@@ -1,7 +1,10 @@
 //! One variant of one function, recorded: the recursions called with symbolic
 //! inputs, their results typed as [`Outputs`].
 
-use super::{Arg, Function, IdAlgorithm, Leaves, MassAlgorithm, Mode, Outputs, Rate, Target, Value, Variant};
+use super::outputs::System;
+use super::{Function, IdAlgorithm, Input, Leaves, MassAlgorithm, Mode, Outputs, Rate, Target, Value, Variant};
+use crate::control::Task;
+use crate::control::rac::{self, Gains, Target as Desired};
 use crate::frames::FramedRobot;
 use crate::recursions::base_parameters::OriginInertia;
 use crate::recursions::jacobian::{Jacobian, Rates};
@@ -9,7 +12,7 @@ use crate::recursions::kinematics::{Kinematics, kinematics, kinematics_in_frame}
 use crate::recursions::mass_matrix::{composite_mass_matrix, crba, crba_about_origins};
 use crate::recursions::{Mat3, Model, Pose, Vec3, Wrench, luh, unified};
 use crate::scalar::{Scalar, Section};
-use crate::symbolic::{Expr, Graph, Id, mark, truncate, with_graph};
+use crate::symbolic::{Expr, Id, mark, truncate, with_graph};
 
 /// The symbolic inputs of a recording.
 struct Inputs {
@@ -21,12 +24,18 @@ struct Inputs {
 
 impl Inputs {
     fn new(n: usize, leaves: &mut Leaves) -> Inputs {
+        Inputs::with_accelerations(n, leaves, Input::Qdd)
+    }
+
+    /// With the joint accelerations read from `qdd` (an argument, or a control
+    /// cycle's solution).
+    fn with_accelerations(n: usize, leaves: &mut Leaves, qdd: Input) -> Inputs {
         // (The wrench first: the leaves' order decides the operands' canonical order.)
-        let w = leaves.inputs(Arg::Wrench, 6);
+        let w = leaves.inputs(Input::Wrench, 6);
         let (q, qd, qdd) = (
-            leaves.inputs(Arg::Q, n),
-            leaves.inputs(Arg::Qd, n),
-            leaves.inputs(Arg::Qdd, n),
+            leaves.inputs(Input::Q, n),
+            leaves.inputs(Input::Qd, n),
+            leaves.inputs(qdd, n),
         );
         Inputs {
             q,
@@ -69,7 +78,7 @@ pub(super) fn branches(
     target: Target,
     variants: &[Variant],
     base: &[OriginInertia<f64>],
-    finish: &mut dyn FnMut(usize, &Graph, &Leaves, Outputs),
+    finish: &mut super::Branches,
 ) {
     let mut leaves = Leaves::default();
     crate::symbolic::record(|| {
@@ -87,6 +96,87 @@ pub(super) fn branches(
                     done(k, outputs);
                 }
             }
+        }
+    });
+}
+
+/// The control cycle's variants (one per inverse dynamics algorithm),
+/// recorded in one session: the cycle up to the solve once, then the torques
+/// of each algorithm from it ([`branches`]).
+pub(super) fn rac_branches(
+    robot: &FramedRobot,
+    mode: Mode,
+    task: &Task,
+    variants: &[Variant],
+    base: &[OriginInertia<f64>],
+    finish: &mut super::Branches,
+) {
+    let mut leaves = Leaves::default();
+    crate::symbolic::record(|| {
+        let model = super::symbolic_model(robot, mode, &mut leaves);
+        let x = Inputs::with_accelerations(model.dof(), &mut leaves, Input::Solution);
+        let c = Context { model, x, base };
+        let target = {
+            let p = leaves.inputs(Input::TargetPosition, 3);
+            let r = leaves.inputs(Input::TargetRotation, 9);
+            let six = |input, leaves: &mut Leaves| -> [Expr; 6] {
+                let v = leaves.inputs(input, 6);
+                std::array::from_fn(|k| v[k])
+            };
+            Desired {
+                position: Vec3::new(p[0], p[1], p[2]),
+                rotation: Mat3::from_rows([[r[0], r[1], r[2]], [r[3], r[4], r[5]], [r[6], r[7], r[8]]]),
+                velocity: six(Input::TargetVelocity, &mut leaves),
+                acceleration: six(Input::TargetAcceleration, &mut leaves),
+            }
+        };
+        let gains = {
+            let (k1, k2) = (leaves.inputs(Input::K1, 6), leaves.inputs(Input::K2, 6));
+            Gains {
+                k1: std::array::from_fn(|k| k1[k]),
+                k2: std::array::from_fn(|k| k2[k]),
+            }
+        };
+        let prepared = rac::prepare(&c.model, task, &c.x.q, &c.x.qd, &target, &gains);
+        // The system named by task component: jacobian_rz_0, rhs_rz.
+        let components = task.components();
+        let n = c.model.dof();
+        let system = System {
+            jacobian: Value::labelled(
+                components
+                    .iter()
+                    .flat_map(|t| (0..n).map(move |j| format!("jacobian_{}_{j}", t.name())))
+                    .collect(),
+                &prepared.task_jacobian.concat(),
+            ),
+            rhs: Value::labelled(
+                components.iter().map(|t| format!("rhs_{}", t.name())).collect(),
+                &prepared.rhs,
+            ),
+            rows: task.len(),
+        };
+        let shared = Shared {
+            kin: prepared.kinematics.clone(),
+            jac: prepared.jacobian.clone(),
+            rates: prepared.rates.clone(),
+        };
+        let start = mark();
+        for (k, v) in variants.iter().enumerate() {
+            let Variant::Rac { id } = *v else {
+                unreachable!("control cycle variants only")
+            };
+            truncate(start);
+            let tau = c.unified_torques(&shared, id);
+            let outputs = Outputs {
+                fields: vec![
+                    ("tau", Value::joints("tau", &tau)),
+                    ("qdd", Value::joints("qdd", &c.x.qdd)),
+                    ("acceleration", Value::six("acceleration", prepared.acceleration)),
+                    ("error", Value::six("error", prepared.error)),
+                ],
+                system: Some(system.clone()),
+            };
+            with_graph(|g| finish(k, g, &leaves, outputs));
         }
     });
 }
@@ -145,6 +235,7 @@ impl Context<'_> {
                 self.unified_outputs(&shared, world, &tau, mass)
             }
             (Variant::Unified { .. }, _) => unreachable!("unified variants belong to the unified function"),
+            (Variant::Rac { .. }, _) => unreachable!("control cycle variants are recorded by rac_branches"),
         }
     }
 
@@ -346,15 +437,13 @@ impl Context<'_> {
     fn unified_outputs(&self, s: &Shared, world: WorldRates, tau: &[Expr], mass: MassAlgorithm) -> Outputs {
         let (out_jac, out_vel, out_jdq) = world;
         let mm = self.mass(mass, &s.kin, &s.jac);
-        Outputs {
-            fields: vec![
-                ("pose", Value::pose(&s.kin.tool)),
-                ("jacobian", Value::jacobian(&out_jac)),
-                ("velocity", Value::six("velocity", out_vel)),
-                ("jdot_qdot", Value::six("jdot_qdot", out_jdq)),
-                ("tau", Value::joints("tau", tau)),
-                ("mass_matrix", Value::joint_matrix("mass", &mm)),
-            ],
-        }
+        Outputs::fields(vec![
+            ("pose", Value::pose(&s.kin.tool)),
+            ("jacobian", Value::jacobian(&out_jac)),
+            ("velocity", Value::six("velocity", out_vel)),
+            ("jdot_qdot", Value::six("jdot_qdot", out_jdq)),
+            ("tau", Value::joints("tau", tau)),
+            ("mass_matrix", Value::joint_matrix("mass", &mm)),
+        ])
     }
 }

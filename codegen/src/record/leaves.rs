@@ -1,5 +1,5 @@
 //! What the leaves of a recorded graph stand for: an element of one of the
-//! generated function's arguments, or a runtime parameter of the model.
+//! generated function's inputs, or a runtime parameter of the model.
 
 use std::collections::HashMap;
 
@@ -17,6 +17,13 @@ pub(crate) enum Arg {
     Qdd,
     /// Tip wrench `[fx, fy, fz, nx, ny, nz]`.
     Wrench,
+    /// A control cycle's desired motion of the tool.
+    Target,
+    /// A control cycle's gains.
+    Gains,
+    /// A control cycle's damping of the singularity-robust inverse (read by
+    /// its numeric solve, never by a leaf).
+    Damping,
 }
 
 impl Arg {
@@ -27,20 +34,63 @@ impl Arg {
             Arg::Qd => "qd",
             Arg::Qdd => "qdd",
             Arg::Wrench => "wrench",
+            Arg::Target => "target",
+            Arg::Gains => "gains",
+            Arg::Damping => "damping",
         }
     }
+}
 
-    /// Whether the argument has one element per joint (else it has six).
-    pub(crate) fn per_joint(self) -> bool {
-        !matches!(self, Arg::Wrench)
+/// What an input leaf reads: an element of an argument, or of the solution
+/// of a control cycle's numeric solve.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub(crate) enum Input {
+    /// `q[i]`.
+    Q,
+    /// `qd[i]`.
+    Qd,
+    /// `qdd[i]`.
+    Qdd,
+    /// `wrench[i]`.
+    Wrench,
+    /// `target.position[i]`.
+    TargetPosition,
+    /// `target.rotation[(i / 3, i % 3)]`.
+    TargetRotation,
+    /// `target.velocity[i]`.
+    TargetVelocity,
+    /// `target.acceleration[i]`.
+    TargetAcceleration,
+    /// `gains.k1[i]`.
+    K1,
+    /// `gains.k2[i]`.
+    K2,
+    /// `solution.x[i]`: the joint accelerations a control cycle solved for.
+    Solution,
+}
+
+impl Input {
+    /// The argument it is read from (`None`: a value the body computes).
+    pub(crate) fn arg(self) -> Option<Arg> {
+        match self {
+            Input::Q => Some(Arg::Q),
+            Input::Qd => Some(Arg::Qd),
+            Input::Qdd => Some(Arg::Qdd),
+            Input::Wrench => Some(Arg::Wrench),
+            Input::TargetPosition | Input::TargetRotation | Input::TargetVelocity | Input::TargetAcceleration => {
+                Some(Arg::Target)
+            }
+            Input::K1 | Input::K2 => Some(Arg::Gains),
+            Input::Solution => None,
+        }
     }
 }
 
 /// What a leaf stands for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub(crate) enum Leaf {
-    /// Element `index` of argument `arg`.
-    Input(Arg, usize),
+    /// Element `index` of an input.
+    Input(Input, usize),
     /// A constant of the model that is a field of `Params`.
     Param(Quantity),
 }
@@ -63,9 +113,9 @@ impl Leaves {
         Expr::leaf(id)
     }
 
-    /// The elements `0..len` of an argument.
-    pub(crate) fn inputs(&mut self, arg: Arg, len: usize) -> Vec<Expr> {
-        (0..len).map(|i| self.expr(Leaf::Input(arg, i))).collect()
+    /// The elements `0..len` of an input.
+    pub(crate) fn inputs(&mut self, input: Input, len: usize) -> Vec<Expr> {
+        (0..len).map(|i| self.expr(Leaf::Input(input, i))).collect()
     }
 
     /// What leaf `id` stands for.

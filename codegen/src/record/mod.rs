@@ -7,11 +7,13 @@
 //! dynamics for M), each is recorded and the one with the fewest operations
 //! after folding is kept (ties: fewer multiplications, then the first tried).
 
+mod cycle;
 mod functions;
 mod leaves;
 mod outputs;
 mod variants;
 
+use crate::control::Task;
 use crate::count::OpCounts;
 use crate::frames::FramedRobot;
 use crate::passes::factor::factored_live;
@@ -19,7 +21,8 @@ use crate::recursions::base_parameters::{OriginInertia, regrouped};
 use crate::recursions::{Inertials, Model, Quantity, luh};
 use crate::symbolic::{Expr, Graph};
 
-pub(crate) use leaves::{Arg, Leaf, Leaves};
+pub(crate) use cycle::{CycleCounts, cycle_counts};
+pub(crate) use leaves::{Arg, Input, Leaf, Leaves};
 pub(crate) use outputs::{Dim, Outputs, Value};
 pub(crate) use variants::{IdAlgorithm, MassAlgorithm, Rate, Variant};
 
@@ -142,6 +145,10 @@ pub(crate) enum Function {
     MassMatrix,
     /// Everything of one state, sharing work.
     Unified,
+    /// Resolved acceleration control: one cycle, torques from the state and
+    /// the desired motion (recorded for robots with a task, after the frames
+    /// are chosen).
+    Rac,
 }
 
 impl Function {
@@ -166,6 +173,7 @@ impl Function {
             Function::InverseDynamics => "inverse_dynamics",
             Function::MassMatrix => "mass_matrix",
             Function::Unified => "unified",
+            Function::Rac => "rac",
         }
     }
 
@@ -176,6 +184,7 @@ impl Function {
             Function::ForwardKinematics | Function::Jacobian | Function::MassMatrix => &[Q],
             Function::TipVelocity | Function::JdotQdot => &[Q, Qd],
             Function::InverseDynamics | Function::Unified => &[Q, Qd, Qdd, Wrench],
+            Function::Rac => &[Q, Qd, Wrench, Target, Gains, Damping],
         }
     }
 
@@ -183,7 +192,7 @@ impl Function {
     fn is_dynamics(self) -> bool {
         matches!(
             self,
-            Function::InverseDynamics | Function::MassMatrix | Function::Unified
+            Function::InverseDynamics | Function::MassMatrix | Function::Unified | Function::Rac
         )
     }
 }
@@ -296,18 +305,15 @@ fn factor_if_cheaper(
     }
 }
 
-/// Records `target` in each of `variants` (sharing their common prefixes,
-/// [`functions::branches`]), each factored if that is cheaper, and keeps in
-/// `best` the cheapest (ties: the first), unless `best` is already cheaper.
-fn keep_cheapest(
-    robot: &FramedRobot,
-    mode: Mode,
-    target: Target,
-    variants: &[Variant],
-    base: &[OriginInertia<f64>],
-    best: &mut Option<(Variant, Recording)>,
-) {
-    functions::branches(robot, mode, target, variants, base, &mut |k, graph, leaves, outputs| {
+/// What records several variants in one session, handing each variant's
+/// graph, leaves and outputs (with its index) to the callback.
+type Branches<'a> = dyn FnMut(usize, &Graph, &Leaves, Outputs) + 'a;
+
+/// Records each of `variants` with `record` (which shares their common
+/// prefixes, [`functions::branches`]), each factored if that is cheaper, and
+/// keeps in `best` the cheapest (ties: the first), unless `best` is already cheaper.
+fn keep_cheapest(variants: &[Variant], best: &mut Option<(Variant, Recording)>, record: impl FnOnce(&mut Branches)) {
+    record(&mut |k, graph, leaves, outputs| {
         let better = |counts: OpCounts| {
             best.as_ref()
                 .is_none_or(|(_, b)| counts.cost_key() < b.counts.cost_key())
@@ -375,6 +381,10 @@ fn variants(robot: &FramedRobot, target: Target, regrouped: bool) -> Vec<Variant
                     })
             })
             .collect(),
+        Target::Function(Function::Rac) => variants::id_algorithms(regrouped)
+            .into_iter()
+            .map(|id| Variant::Rac { id })
+            .collect(),
     }
 }
 
@@ -391,7 +401,9 @@ pub(crate) fn record_target(
     let candidates = variants(robot, target, base.is_some());
     let base = base.unwrap_or_default();
     let mut best: Option<(Variant, Recording)> = None;
-    keep_cheapest(robot, mode, target, &candidates, base, &mut best);
+    keep_cheapest(&candidates, &mut best, |finish| {
+        functions::branches(robot, mode, target, &candidates, base, finish)
+    });
     // For the unified function, the kinematic rates of the best combination
     // are also tried in every link frame (a second stage, not every combination).
     if let Some((Variant::Unified { id, mass, .. }, _)) = &best {
@@ -403,7 +415,9 @@ pub(crate) fn record_target(
                 rates_frame: Some(j),
             })
             .collect();
-        keep_cheapest(robot, mode, target, &in_frames, base, &mut best);
+        keep_cheapest(&in_frames, &mut best, |finish| {
+            functions::branches(robot, mode, target, &in_frames, base, finish)
+        });
     }
     best.expect("at least one variant")
 }
@@ -418,6 +432,29 @@ pub(crate) fn record_function(
     let (variant, recording) = record_target(robot, mode, Target::Function(f), base);
     Recorded {
         function: f,
+        variant,
+        recording,
+    }
+}
+
+/// The control cycle for `task`, keeping its cheapest variant (`base` as for
+/// [`record_target`]).
+pub(crate) fn record_rac(
+    robot: &FramedRobot,
+    mode: Mode,
+    task: &Task,
+    base: Option<&[OriginInertia<f64>]>,
+) -> Recorded {
+    let target = Target::Function(Function::Rac);
+    let candidates = variants(robot, target, base.is_some());
+    let base = base.unwrap_or_default();
+    let mut best: Option<(Variant, Recording)> = None;
+    keep_cheapest(&candidates, &mut best, |finish| {
+        functions::rac_branches(robot, mode, task, &candidates, base, finish)
+    });
+    let (variant, recording) = best.expect("at least one variant");
+    Recorded {
+        function: Function::Rac,
         variant,
         recording,
     }

@@ -53,6 +53,14 @@ pub(crate) enum Value {
         /// The elements.
         ids: [Id; 6],
     },
+    /// Elements with names of their own (a control cycle's system, named by
+    /// task component: `jacobian_rz_0`, `rhs_rz`).
+    Labelled {
+        /// The elements' names.
+        names: Vec<String>,
+        /// The elements.
+        ids: Vec<Id>,
+    },
     /// One element per joint, named `<element>_<joint>`.
     Joints {
         /// Prefix of the element names.
@@ -99,6 +107,14 @@ impl Value {
         }
     }
 
+    /// Elements with the names given.
+    pub(crate) fn labelled(names: Vec<String>, v: &[Expr]) -> Value {
+        Value::Labelled {
+            names,
+            ids: v.iter().map(|x| x.id()).collect(),
+        }
+    }
+
     /// A vector with one element per joint.
     pub(crate) fn joints(element: &'static str, v: &[Expr]) -> Value {
         Value::Joints {
@@ -111,7 +127,7 @@ impl Value {
     pub(crate) fn ids(&self) -> Vec<Id> {
         match self {
             Value::Pose { rotation, position } => rotation.concat().into_iter().chain(*position).collect(),
-            Value::Matrix { ids, .. } | Value::Joints { ids, .. } => ids.clone(),
+            Value::Matrix { ids, .. } | Value::Labelled { ids, .. } | Value::Joints { ids, .. } => ids.clone(),
             Value::Six { ids, .. } => ids.to_vec(),
         }
     }
@@ -133,6 +149,7 @@ impl Value {
                     .collect()
             }
             Value::Six { element, .. } => (0..6).map(|k| format!("{element}_{k}")).collect(),
+            Value::Labelled { names, .. } => names.clone(),
             Value::Joints { element, .. } => joints.iter().map(|j| format!("{element}_{j}")).collect(),
         }
     }
@@ -159,6 +176,10 @@ impl Value {
                 element,
                 ids: ids.map(&mut *f),
             },
+            Value::Labelled { names, ids } => Value::Labelled {
+                names: names.clone(),
+                ids: ids.iter().map(|&i| f(i)).collect(),
+            },
             Value::Joints { element, ids } => Value::Joints {
                 element,
                 ids: ids.iter().map(|&i| f(i)).collect(),
@@ -167,31 +188,61 @@ impl Value {
     }
 }
 
-/// Every output of one function: one value, or the named fields of a struct.
+/// The linear system `J x = b` a control cycle hands to its numeric solve:
+/// computed before the solve, whose solution `x` the rest of the body reads
+/// as [`Input::Solution`](super::Input::Solution) leaves.
+#[derive(Clone, Debug)]
+pub(crate) struct System {
+    /// `J`: the task rows, row-major.
+    pub(crate) jacobian: Value,
+    /// `b`, one element per task row.
+    pub(crate) rhs: Value,
+    /// The number of task rows.
+    pub(crate) rows: usize,
+}
+
+/// Every output of one function: one value, or the named fields of a struct;
+/// and for a control cycle the system its solve is given.
 #[derive(Clone, Debug)]
 pub(crate) struct Outputs {
     /// `(field name, value)` in layout order; one unnamed value for a function
     /// that returns it directly.
     pub(crate) fields: Vec<(&'static str, Value)>,
+    /// A control cycle's system (computed by the body like an output).
+    pub(crate) system: Option<System>,
 }
 
 impl Outputs {
     /// A function that returns one value.
     pub(crate) fn one(value: Value) -> Outputs {
-        Outputs {
-            fields: vec![("", value)],
-        }
+        Outputs::fields(vec![("", value)])
     }
 
-    /// Every element id, in layout order.
+    /// A function that returns a struct.
+    pub(crate) fn fields(fields: Vec<(&'static str, Value)>) -> Outputs {
+        Outputs { fields, system: None }
+    }
+
+    /// The values the body computes, in layout order: the fields, then the system.
+    pub(crate) fn values(&self) -> impl Iterator<Item = &Value> {
+        let system = self.system.iter().flat_map(|s| [&s.jacobian, &s.rhs]);
+        self.fields.iter().map(|(_, v)| v).chain(system)
+    }
+
+    /// Every element id, in layout order (as [`Outputs::values`]).
     pub(crate) fn ids(&self) -> Vec<Id> {
-        self.fields.iter().flat_map(|(_, v)| v.ids()).collect()
+        self.values().flat_map(Value::ids).collect()
     }
 
     /// The same outputs with every id mapped.
     pub(crate) fn map_ids(&self, mut f: impl FnMut(Id) -> Id) -> Outputs {
         Outputs {
             fields: self.fields.iter().map(|(n, v)| (*n, v.map_ids(&mut f))).collect(),
+            system: self.system.as_ref().map(|s| System {
+                jacobian: s.jacobian.map_ids(&mut f),
+                rhs: s.rhs.map_ids(&mut f),
+                rows: s.rows,
+            }),
         }
     }
 }

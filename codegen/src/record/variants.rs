@@ -69,6 +69,12 @@ pub(crate) enum Variant {
         /// The link frame J, J qdot and Jdot qdot are computed in (`None`: with the pose, in the world).
         rates_frame: Option<usize>,
     },
+    /// A resolved acceleration control cycle: (7.4)-(7.10), the numeric solve
+    /// of (7.8), the torques (8.2).
+    Rac {
+        /// The inverse dynamics of (8.2), reusing the cycle's kinematics.
+        id: IdAlgorithm,
+    },
 }
 
 /// The inverse dynamics algorithms, in the order they are tried (ties keep the first).
@@ -154,6 +160,10 @@ impl fmt::Display for Variant {
                     Some(j) => write!(f, "; J, J qdot and Jdot qdot in link frame {j}, rotated into the world"),
                 }
             }
+            Variant::Rac { id } => write!(
+                f,
+                "error and adjusted acceleration (7.4)-(7.10), the numeric solve of (7.8), torques (8.2) by {id}"
+            ),
         }
     }
 }

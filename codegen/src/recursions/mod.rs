@@ -18,6 +18,7 @@
 //! | [`mass_matrix`] | M(q) by composite inertias, h(q, qdot) | |
 
 pub mod base_parameters;
+pub mod forward;
 pub mod jacobian;
 pub mod kinematics;
 pub mod luh;

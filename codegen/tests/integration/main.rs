@@ -3,6 +3,7 @@
 //!
 //! - [`physics`]: independent physics checks of the generic recursion;
 //! - [`analysis`]: chapter 2's analyses of 1-DOF laws against the control specification;
+//! - [`control`]: the control cycle's pieces against independent references, and `symdyn rac`;
 //! - [`toolbox`]: the generic recursion against Robotics Toolbox for Python;
 //! - [`base_parameters`]: the regrouped inertial parameters;
 //! - [`yaml_errors`]: one test per kind of bad input, each message whole;
@@ -13,6 +14,7 @@ mod analysis;
 mod as_a_user;
 mod base_parameters;
 mod cli;
+mod control;
 mod helpers;
 mod physics;
 mod toolbox;

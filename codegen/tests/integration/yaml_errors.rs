@@ -85,7 +85,7 @@ fn unknown_field_with_suggestion() {
 fn unknown_top_level_field() {
     assert_error(
         &with("convention: standard\n", "convention: standard\ncolour: red\n"),
-        "bad.yaml:3:1: error: colour: unknown field `colour`; accepted fields here: name, description, convention, angle_unit, gravity, base, tool, joints",
+        "bad.yaml:3:1: error: colour: unknown field `colour`; accepted fields here: name, description, convention, angle_unit, gravity, base, tool, joints, task",
     );
 }
 

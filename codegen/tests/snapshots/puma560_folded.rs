@@ -12,7 +12,10 @@
     clippy::unreadable_literal
 )]
 pub mod puma560 {
-    pub use self::common::{OpCounts, Pose, sin_cos};
+    pub use self::common::{
+        OpCounts, Pose, sin_cos, Damping, Gains, RacCounts, Solution, Target, solve,
+    };
+
     use ::nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3, Vector6};
 
     /// Number of joints.
@@ -33,6 +36,23 @@ pub mod puma560 {
         pub tau: SVector<f64, DOF>,
         /// Joint-space inertia matrix M(q).
         pub mass_matrix: SMatrix<f64, DOF, DOF>,
+    }
+
+    /// One cycle of [`rac`].
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Rac {
+        /// Joint torques (N m) or forces (N).
+        pub tau: SVector<f64, DOF>,
+        /// The joint accelerations of (7.8).
+        pub qdd: SVector<f64, DOF>,
+        /// The adjusted acceleration `rdd_adj` (7.4).
+        pub acceleration: Vector6<f64>,
+        /// The error `[p_d - p; e_o]` (7.9)-(7.10).
+        pub error: Vector6<f64>,
+        /// Yoshikawa's manipulability `sqrt(det(J J^T))` of the task rows.
+        pub manipulability: f64,
+        /// The damping `k^2` of the singularity-robust inverse (0 away from singularities).
+        pub damping: f64,
     }
 
     /// Operations of [`forward_kinematics`]: 50 mul, 24 add, 3 neg, 6 sin/cos.
@@ -103,6 +123,58 @@ pub mod puma560 {
         div: 0,
         sqrt: 0,
         trig: 6,
+    };
+
+    /// Operations of [`rac`], by part: 476 mul, 376 add, 10 neg, 6 div, 6 sin/cos in all away from singularities.
+    pub const RAC_COUNTS: RacCounts = RacCounts {
+        kinematics: OpCounts {
+            mul: 128,
+            add: 84,
+            neg: 10,
+            div: 0,
+            sqrt: 0,
+            trig: 6,
+        },
+        error: OpCounts {
+            mul: 33,
+            add: 42,
+            neg: 0,
+            div: 0,
+            sqrt: 0,
+            trig: 0,
+        },
+        solve: OpCounts {
+            mul: 112,
+            add: 85,
+            neg: 0,
+            div: 6,
+            sqrt: 0,
+            trig: 0,
+        },
+        damped_solve: OpCounts {
+            mul: 347,
+            add: 292,
+            neg: 0,
+            div: 34,
+            sqrt: 6,
+            trig: 0,
+        },
+        dynamics: OpCounts {
+            mul: 203,
+            add: 165,
+            neg: 0,
+            div: 0,
+            sqrt: 0,
+            trig: 0,
+        },
+        total: OpCounts {
+            mul: 476,
+            add: 376,
+            neg: 10,
+            div: 6,
+            sqrt: 0,
+            trig: 6,
+        },
     };
 
     /// The pose of the tool frame in the world frame.
@@ -1252,10 +1324,468 @@ pub mod puma560 {
         }
     }
 
+    /// One cycle of resolved acceleration control (thesis (7.4)-(7.10), (8.1)-(8.2)), with the singularity-robust inverse as `damping` says: the error `e = [p_d - p; e_o]`, the adjusted acceleration `rdd_adj = rdd_d + K1 (rdot_d - J qd) + K2 e`, `qdd` from `J qdd = rdd_adj - Jdot qd` on the task rows (the numeric [`solve`]), and the torques at `qdd` with the tool applying `wrench` (as [`inverse_dynamics`]). With an exact model the tool's error obeys `e'' + K1 e' + K2 e = 0`.
+    ///
+    /// Algorithm: error and adjusted acceleration (7.4)-(7.10), the numeric solve of (7.8), torques (8.2) by Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
+    /// Operations: 364 mul, 291 add, 10 neg, 6 sin/cos here; the numeric solve adds its own (`RAC_COUNTS`).
+    pub fn rac_with_damping(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        wrench: &[f64; 6],
+        target: &Target,
+        gains: &Gains,
+        damping: &Damping,
+    ) -> Rac {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
+
+        // link 2 (shoulder): frame, in world coordinates
+        let jacobian_ry_1 = -c_waist;
+        let t1 = c_waist * c_shoulder;
+        let t2 = s_waist * c_shoulder;
+        let t3 = c_waist * s_shoulder;
+        let t4 = s_waist * s_shoulder;
+
+        // link 3 (elbow): frame, in world coordinates
+        let t5 = s_shoulder * 0.4318;
+        let t6 = t1 * 0.4318 + s_waist * 0.15005;
+        let t7 = t2 * 0.4318 - c_waist * 0.15005;
+        let t8 = t1 * c_elbow - t3 * s_elbow;
+        let t9 = t2 * c_elbow - t4 * s_elbow;
+        let t10 = s_shoulder * c_elbow + c_shoulder * s_elbow;
+        let t11 = t3 * c_elbow + t1 * s_elbow;
+        let jacobian_rx_3 = -t11;
+        let t12 = t4 * c_elbow + t2 * s_elbow;
+        let jacobian_ry_3 = -t12;
+        let jacobian_rz_3 = c_shoulder * c_elbow - s_shoulder * s_elbow;
+
+        // link 4 (wrist_roll): frame, in world coordinates
+        let t13 = t8 * 0.0203 - t11 * 0.4318;
+        let t14 = t9 * 0.0203 - t12 * 0.4318;
+        let t15 = t10 * 0.0203 + jacobian_rz_3 * 0.4318;
+        let jacobian_y_0 = t6 + t13;
+        let t16 = t7 + t14;
+        let t17 = t5 + t15;
+        let t18 = t10 * c_wrist_roll;
+        let t19 = t8 * c_wrist_roll - s_waist * s_wrist_roll;
+        let t20 = t9 * c_wrist_roll + c_waist * s_wrist_roll;
+        let t21 = c_waist * c_wrist_roll;
+        let t22 = t9 * s_wrist_roll;
+        let jacobian_rz_4 = t10 * s_wrist_roll;
+        let jacobian_rx_4 = s_waist * c_wrist_roll + t8 * s_wrist_roll;
+        let t23 = t21 - t22;
+
+        // link 5 (wrist_bend): frame, in world coordinates
+        let jacobian_ry_4 = t22 - t21;
+        let t24 = t19 * c_wrist_bend - t11 * s_wrist_bend;
+        let t25 = t20 * c_wrist_bend - t12 * s_wrist_bend;
+        let t26 = t18 * c_wrist_bend + jacobian_rz_3 * s_wrist_bend;
+        let t27 = t11 * c_wrist_bend + t19 * s_wrist_bend;
+        let jacobian_rx_5 = -t27;
+        let t28 = t12 * c_wrist_bend + t20 * s_wrist_bend;
+        let jacobian_ry_5 = -t28;
+        let jacobian_rz_5 = jacobian_rz_3 * c_wrist_bend - t18 * s_wrist_bend;
+
+        // link 6 (wrist_swivel): frame, in world coordinates
+        let t29 = t24 * c_wrist_swivel - jacobian_rx_4 * s_wrist_swivel;
+        let t30 = t25 * c_wrist_swivel + t23 * s_wrist_swivel;
+        let t31 = t26 * c_wrist_swivel - jacobian_rz_4 * s_wrist_swivel;
+        let t32 = jacobian_rx_4 * c_wrist_swivel + t24 * s_wrist_swivel;
+        let t33 = t23 * c_wrist_swivel - t25 * s_wrist_swivel;
+        let t34 = jacobian_rz_4 * c_wrist_swivel + t26 * s_wrist_swivel;
+
+        // link 1 (waist): Jacobian column
+        let jacobian_x_0 = -t16;
+
+        // link 2 (shoulder): Jacobian column
+        let t35 = c_waist * t17;
+        let jacobian_x_1 = -t35;
+        let t36 = s_waist * t17;
+        let jacobian_y_1 = -t36;
+        let jacobian_z_1 = s_waist * t16 + c_waist * jacobian_y_0;
+
+        // link 3 (elbow): Jacobian column
+        let t37 = c_waist * t15;
+        let jacobian_x_2 = -t37;
+        let t38 = s_waist * t15;
+        let jacobian_y_2 = -t38;
+        let jacobian_z_2 = s_waist * t14 + c_waist * t13;
+
+        // velocity terms
+        let t39 = qd[0] * t16;
+        let t40 = qd[0] * jacobian_y_0;
+        let t41 = qd[1] * t35;
+        let t42 = qd[1] * t36;
+        let t43 = qd[1] * jacobian_z_1;
+        let t44 = qd[2] * t37;
+        let t45 = qd[2] * t38;
+        let t46 = qd[2] * jacobian_z_2;
+        let t47 = qd[1] * s_waist;
+        let t48 = qd[1] * c_waist;
+        let t49 = qd[2] * s_waist;
+        let t50 = qd[2] * c_waist;
+        let t51 = qd[3] * t11;
+        let t52 = qd[3] * t12;
+        let t53 = qd[3] * jacobian_rz_3;
+        let t54 = qd[4] * jacobian_rx_4;
+        let t55 = qd[4] * jacobian_ry_4;
+        let t56 = qd[4] * jacobian_rz_4;
+        let t57 = qd[5] * t27;
+        let t58 = qd[5] * t28;
+        let t59 = qd[5] * jacobian_rz_5;
+        let t60 = qd[0] * t40;
+        let t61 = qd[0] * t39;
+        let t62 = qd[0] + qd[0];
+        let t63 = t42 * t62 - t43 * t48;
+        let t64 = t41 * t62 + t43 * t47;
+        let t65 = t42 * t47 + t41 * t48;
+        let t66 = qd[0] * t48;
+        let t67 = qd[0] * t47;
+        let t68 = t47 + t49;
+        let t69 = t48 + t50;
+        let t70 = t41 + (t39 + t44);
+        let t71 = t40 - t42 - t45;
+        let t72 = t43 + t46;
+        let t73 = t47 + t68;
+        let t74 = t48 + t69;
+        let t75 = t45 * t62 - t46 * t74;
+        let t76 = t44 * t62 + t46 * t73;
+        let t77 = t45 * t73 + t44 * t74;
+        let t78 = qd[0] * t50;
+        let t79 = qd[0] * t49;
+        let t80 = t48 * t49 - t47 * t50;
+        let t81 = t68 - t51;
+        let t82 = t52 + t69;
+        let t83 = qd[0] + t53;
+        let t84 = qd[0] * t52 - t53 * t69;
+        let t85 = qd[0] * t51 + t53 * t68;
+        let t86 = t52 * t68 + t51 * t69;
+        let t87 = t54 + t81;
+        let t88 = t55 - t82;
+        let t89 = t56 + t83;
+        let t90 = t56 * t82 + t55 * t83;
+        let t91 = t54 * t83 - t56 * t81;
+        let t92 = t55 * t81 + t54 * t82;
+        let t93 = t87 - t57;
+        let t94 = t88 - t58;
+        let t95 = t59 + t89;
+        let t96 = t59 * t88 + t58 * t89;
+        let t97 = t57 * t89 + t59 * t87;
+        let t98 = t57 * t88 - t58 * t87;
+
+        // Jdot qdot
+        let t99 = t63 + t75 - t60;
+        let t100 = t64 + (t61 + t76);
+        let t101 = t65 + t77;
+        let t102 = t78 + (t66 + (t84 + t96)) - t90;
+        let t103 = t79 + (t67 + t91) - t85 - t97;
+        let t104 = t80 + (t92 + t98) - t86;
+
+        // error: position difference, orientation error (7.9)-(7.10)
+        let error_3 = (target.rotation[(1, 1)] * t34
+            + (target.rotation[(2, 0)] * t30 + target.rotation[(2, 1)] * t33
+                - target.rotation[(2, 2)] * t28 - target.rotation[(1, 0)] * t31)
+            - target.rotation[(1, 2)] * jacobian_rz_5) * 0.5;
+        let error_4 = (target.rotation[(2, 2)] * t27
+            + (target.rotation[(2, 1)] * t32
+                + (target.rotation[(0, 2)] * jacobian_rz_5
+                    + (target.rotation[(0, 0)] * t31 - target.rotation[(0, 1)] * t34)
+                    - target.rotation[(2, 0)] * t29))) * 0.5;
+        let error_5 = (target.rotation[(0, 2)] * t28
+            + (target.rotation[(1, 0)] * t29 - target.rotation[(1, 1)] * t32
+                - target.rotation[(1, 2)] * t27 - target.rotation[(0, 0)] * t30
+                - target.rotation[(0, 1)] * t33)) * 0.5;
+        let error_0 = target.position[0] - jacobian_y_0;
+        let error_1 = target.position[1] - t16;
+        let error_2 = target.position[2] - t17;
+
+        // adjusted acceleration (7.4) and the right-hand side of (7.8)
+        let acceleration_0 = gains.k2[0] * error_0
+            + (target.acceleration[0] + gains.k1[0] * (target.velocity[0] + t70));
+        let acceleration_1 = gains.k2[1] * error_1
+            + (target.acceleration[1] + gains.k1[1] * (target.velocity[1] - t71));
+        let acceleration_2 = gains.k2[2] * error_2
+            + (target.acceleration[2] + gains.k1[2] * (target.velocity[2] - t72));
+        let acceleration_3 = gains.k2[3] * error_3
+            + (target.acceleration[3] + gains.k1[3] * (target.velocity[3] - t93));
+        let acceleration_4 = gains.k2[4] * error_4
+            + (target.acceleration[4] + gains.k1[4] * (target.velocity[4] - t94));
+        let acceleration_5 = gains.k2[5] * error_5
+            + (target.acceleration[5] + gains.k1[5] * (target.velocity[5] - t95));
+        let rhs_x = acceleration_0 - t99;
+        let rhs_y = t100 + acceleration_1;
+        let rhs_z = t101 + acceleration_2;
+        let rhs_rx = acceleration_3 - t102;
+        let rhs_ry = acceleration_4 - t103;
+        let rhs_rz = acceleration_5 - t104;
+
+        // link 2 (shoulder): forward recursion
+        let t106 = qd[0] * qd[1];
+        let t107 = qd[0] * s_shoulder;
+        let t108 = qd[0] * c_shoulder;
+        let t111 = s_shoulder * 9.81;
+        let t112 = c_shoulder * 9.81;
+        let t113 = t107 * t107;
+        let t114 = t108 * t108;
+        let t115 = qd[1] * qd[1];
+        let t116 = t107 * t108;
+        let t117 = qd[1] * t107;
+        let t118 = qd[1] * t108;
+        let t119 = t114 + t115;
+        let t124 = t113 + t114;
+
+        // link 3 (elbow): forward recursion
+        let t129 = t124 * 0.15005;
+        let t133 = qd[1] + qd[2];
+        let t137 = c_elbow * t107 + s_elbow * t108;
+        let t138 = c_elbow * t108 - s_elbow * t107;
+        let t143 = t137 * t137;
+        let t144 = t138 * t138;
+        let t145 = t133 * t133;
+        let t146 = t137 * t138;
+        let t147 = t133 * t137;
+        let t148 = t133 * t138;
+        let t149 = t144 + t145;
+        let t152 = t143 + t145;
+
+        // link 4 (wrist_roll): forward recursion
+        let t164 = qd[3] + t138;
+        let t168 = c_wrist_roll * t137 - s_wrist_roll * t133;
+        let t169 = c_wrist_roll * t133 + s_wrist_roll * t137;
+        let t175 = t164 * t168 * 0.0013;
+
+        // link 5 (wrist_bend): forward recursion
+        let t178 = qd[4] + t169;
+        let t182 = c_wrist_bend * t168 + s_wrist_bend * t164;
+        let t183 = c_wrist_bend * t164 - s_wrist_bend * t168;
+        let t186 = t182 * t183;
+        let t187 = t178 * t183;
+        let t189 = (t182 * t182 + t178 * t178) * 0.00288;
+        let t191 = t178 * t182 * 0.0004;
+
+        // link 6 (wrist_swivel): forward recursion
+        let t194 = qd[5] + t183;
+        let t195 = t194 * (c_wrist_swivel * t178 + s_wrist_swivel * t182) * 0.00004;
+        let t196 = t194 * (c_wrist_swivel * t182 - s_wrist_swivel * t178) * 0.00004;
+
+        // tip wrench into the tool frame
+        let t198 = wrench[2] * t31 + (wrench[0] * t29 + wrench[1] * t30);
+        let t199 = wrench[1] * t33 - wrench[0] * t32 - wrench[2] * t34;
+        let t200 = wrench[2] * jacobian_rz_5 - wrench[0] * t27 - wrench[1] * t28;
+        let t201 = wrench[5] * t31 + (wrench[3] * t29 + wrench[4] * t30);
+        let t202 = wrench[4] * t33 - wrench[3] * t32 - wrench[5] * t34;
+        let t203 = wrench[5] * jacobian_rz_5 - wrench[3] * t27 - wrench[4] * t28;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t204 = t201 - t195;
+        let t205 = t202 - t196;
+        let t206 = c_wrist_swivel * t198 - s_wrist_swivel * t199;
+        let t207 = s_wrist_swivel * t198 + c_wrist_swivel * t199;
+        let t208 = c_wrist_swivel * t204 - s_wrist_swivel * t205;
+        let t209 = s_wrist_swivel * t204 + c_wrist_swivel * t205;
+
+        // link 5 (wrist_bend): backward recursion
+        let t211 = t200 - t189;
+
+        // the numeric solve of (7.8): J qdd = rhs on the task rows
+        let solution = solve(
+            &[
+                [jacobian_x_0, jacobian_x_1, jacobian_x_2, 0.0, 0.0, 0.0],
+                [jacobian_y_0, jacobian_y_1, jacobian_y_2, 0.0, 0.0, 0.0],
+                [0.0, jacobian_z_1, jacobian_z_2, 0.0, 0.0, 0.0],
+                [0.0, s_waist, s_waist, jacobian_rx_3, jacobian_rx_4, jacobian_rx_5],
+                [
+                    0.0,
+                    jacobian_ry_1,
+                    jacobian_ry_1,
+                    jacobian_ry_3,
+                    jacobian_ry_4,
+                    jacobian_ry_5,
+                ],
+                [1.0, 0.0, 0.0, jacobian_rz_3, jacobian_rz_4, jacobian_rz_5],
+            ],
+            &[rhs_x, rhs_y, rhs_z, rhs_rx, rhs_ry, rhs_rz],
+            damping,
+        );
+
+        // link 1 (waist): forward recursion
+        let t105 = solution.x[0] * 3.153542285625;
+
+        // link 2 (shoulder): forward recursion
+        let t109 = c_shoulder * t106 + solution.x[0] * s_shoulder;
+        let t110 = solution.x[0] * c_shoulder - s_shoulder * t106;
+        let t120 = t110 + t117;
+        let t121 = solution.x[1] + t116;
+        let t122 = t118 - t109;
+        let t123 = t117 - t110;
+        let t125 = t118 * 1.748114002 + (t123 * 0.0070992 - t121 * 0.6903913435)
+            - (t114 - t115) * 0.023751 - t109 * 1.601861202;
+        let t126 = (t116 - solution.x[1]) * 0.023751 - (t109 + t118) * 0.0070992
+            - t117 * 3.349975204 - (t115 - t113) * 0.6903913435;
+        let t127 = c_shoulder * 37.2347379
+            + (solution.x[1] * 1.748114002
+                + (t116 * 1.601861202 + (t122 * 0.6903913435 - t120 * 0.023751)
+                    - (t113 - t114) * 0.0070992)) - s_shoulder * 1.024164;
+
+        // link 3 (elbow): forward recursion
+        let t128 = t123 * 0.4318;
+        let t130 = t128 - t129;
+        let t131 = t111 + t120 * 0.15005 - t119 * 0.4318;
+        let t132 = t122 * 0.15005 + (t112 + t121 * 0.4318);
+        let t134 = solution.x[1] + solution.x[2];
+        let t135 = t109 + qd[2] * t108;
+        let t136 = t110 - qd[2] * t107;
+        let t139 = c_elbow * t135 + s_elbow * t136;
+        let t140 = c_elbow * t136 - s_elbow * t135;
+        let t141 = c_elbow * t131 + s_elbow * t132;
+        let t142 = c_elbow * t132 - s_elbow * t131;
+        let t150 = t146 - t134;
+        let t151 = t134 + t146;
+        let t153 = t147 - t140;
+        let t154 = t139 + t148;
+        let t155 = t150 * 0.89133 - t149 * 0.025375;
+        let t156 = t151 * 0.025375 - t152 * 0.89133;
+        let t157 = t153 * 0.025375 + t154 * 0.89133;
+        let t158 = t130 * 0.89133
+            + (t139 * 0.3251198455
+                + (t148 * 0.3586500705 + t153 * 0.011273199
+                    - (t144 - t145) * 0.0047376));
+        let t159 = t150 * 0.0047376 - t154 * 0.011273199 - t147 * 0.033530225
+            - t130 * 0.025375;
+        let t160 = t142 * 0.025375
+            + (t134 * 0.3586500705 - (t140 + t147) * 0.0047376 - t146 * 0.3251198455
+                - (t143 - t144) * 0.011273199) - t141 * 0.89133;
+
+        // link 4 (wrist_roll): forward recursion
+        let t161 = t141 + t150 * 0.4318 - t149 * 0.0203;
+        let t162 = (t140 - t147) * 0.0203 + (t129 - t128) - t154 * 0.4318;
+        let t163 = t142 + t151 * 0.0203 - t152 * 0.4318;
+        let t165 = solution.x[3] + t140;
+        let t166 = t139 - qd[3] * t133;
+        let t167 = t134 + qd[3] * t137;
+        let t170 = c_wrist_roll * t166 - s_wrist_roll * t167;
+        let t171 = c_wrist_roll * t167 + s_wrist_roll * t166;
+        let t172 = c_wrist_roll * t161 + s_wrist_roll * t162;
+        let t173 = c_wrist_roll * t162;
+        let t174 = s_wrist_roll * t161;
+        let t176 = t170 * 0.0003 - t164 * t169 * 0.0016;
+        let t177 = t168 * t169 * 0.0003 + t165 * 0.0016;
+
+        // link 5 (wrist_bend): forward recursion
+        let t179 = solution.x[4] + t171;
+        let t180 = t170 + qd[4] * t164;
+        let t181 = t165 - qd[4] * t168;
+        let t184 = c_wrist_bend * t180 + s_wrist_bend * t181;
+        let t185 = c_wrist_bend * t181 - s_wrist_bend * t180;
+        let t188 = (t186 - t179) * 0.00288;
+        let t190 = (t184 + t187) * 0.00288;
+        let t192 = (t174 - t173) * 0.00288 + (t187 * 0.00064216 + t184 * 0.00024216);
+        let t193 = t179 * 0.00064216 - t186 * 0.00024216
+            - (c_wrist_bend * t172 + s_wrist_bend * t163) * 0.00288;
+
+        // link 6 (wrist_swivel): forward recursion
+        let t197 = (solution.x[5] + t185) * 0.00004;
+
+        // link 6 (wrist_swivel): backward recursion
+        let tau_wrist_swivel = t197 + t203;
+
+        // link 5 (wrist_bend): backward recursion
+        let t210 = t188 + t206;
+        let t212 = t192 + t208;
+        let t213 = tau_wrist_swivel - t191;
+        let tau_wrist_bend = t193 - t209;
+        let t214 = c_wrist_bend * t210 - s_wrist_bend * t211;
+        let t215 = s_wrist_bend * t210 + c_wrist_bend * t211;
+        let t216 = c_wrist_bend * t212 - s_wrist_bend * t213;
+        let t217 = s_wrist_bend * t212 + c_wrist_bend * t213;
+        let t218 = t207 - t190;
+        let t219 = t209 - t193;
+
+        // link 4 (wrist_roll): backward recursion
+        let t220 = t176 + t216;
+        let t221 = t219 - t175;
+        let tau_wrist_roll = t177 + t217;
+        let t222 = c_wrist_roll * t214 - s_wrist_roll * t218;
+        let t223 = s_wrist_roll * t214 + c_wrist_roll * t218;
+        let t224 = c_wrist_roll * t220 - s_wrist_roll * t221 - t223 * 0.4318;
+        let t225 = t222 * 0.4318 + (s_wrist_roll * t220 + c_wrist_roll * t221)
+            - t215 * 0.0203;
+        let t226 = tau_wrist_roll + t223 * 0.0203;
+
+        // link 3 (elbow): backward recursion
+        let t227 = t155 + t222;
+        let t228 = t156 + t215;
+        let t229 = t158 + t224;
+        let t230 = t159 + t226;
+        let tau_elbow = t160 - t225;
+        let t231 = s_elbow * t227 + c_elbow * t228;
+        let t232 = c_elbow * t229 - s_elbow * t230 - t231 * 0.15005;
+        let t233 = (c_elbow * t227 - s_elbow * t228) * 0.15005
+            + (s_elbow * t229 + c_elbow * t230) - (t157 - t223) * 0.4318;
+        let t234 = tau_elbow + t231 * 0.4318;
+
+        // link 2 (shoulder): backward recursion
+        let tau_shoulder = t127 + t234;
+        let t235 = s_shoulder * (t125 + t232) + c_shoulder * (t126 + t233);
+
+        // link 1 (waist): backward recursion
+        let tau_waist = t105 + t235;
+        Rac {
+            tau: SVector::from_array_storage(
+                ArrayStorage([
+                    [
+                        tau_waist,
+                        tau_shoulder,
+                        tau_elbow,
+                        tau_wrist_roll,
+                        tau_wrist_bend,
+                        tau_wrist_swivel,
+                    ],
+                ]),
+            ),
+            qdd: SVector::from_array_storage(
+                ArrayStorage([
+                    [
+                        solution.x[0],
+                        solution.x[1],
+                        solution.x[2],
+                        solution.x[3],
+                        solution.x[4],
+                        solution.x[5],
+                    ],
+                ]),
+            ),
+            acceleration: Vector6::new(
+                acceleration_0,
+                acceleration_1,
+                acceleration_2,
+                acceleration_3,
+                acceleration_4,
+                acceleration_5,
+            ),
+            error: Vector6::new(error_0, error_1, error_2, error_3, error_4, error_5),
+            manipulability: solution.manipulability,
+            damping: solution.damping,
+        }
+    }
+
+    /// [`rac_with_damping`] with [`Damping::DEFAULT`]: the singularity-robust inverse below a manipulability of 0.01.
+    pub fn rac(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        wrench: &[f64; 6],
+        target: &Target,
+        gains: &Gains,
+    ) -> Rac {
+        rac_with_damping(q, qd, wrench, target, gains, &Damping::DEFAULT)
+    }
+
     /// The types every robot module of this file shares (each re-exports
     /// them), and the batched `sin_cos` their functions call.
     pub mod common {
-        use ::nalgebra::{Matrix3, Vector3};
+        use ::nalgebra::{Matrix3, Vector3, Vector6};
 
         /// Arithmetic operations of one generated function, as emitted: `add`
         /// counts additions and subtractions, `trig` counts the angles whose
@@ -1358,6 +1888,345 @@ pub mod puma560 {
                 );
             }
             (sin, cos)
+        }
+
+        /// The desired motion of the tool frame, world coordinates (a control cycle's input).
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Target {
+            /// Position of the tool point (m).
+            pub position: Vector3<f64>,
+            /// Orientation of the tool frame (its columns are the tool's axes).
+            pub rotation: Matrix3<f64>,
+            /// Velocity: linear (m/s) then angular (rad/s).
+            pub velocity: Vector6<f64>,
+            /// Acceleration: the tool point's linear acceleration (m/s^2), then
+            /// the angular acceleration (rad/s^2).
+            pub acceleration: Vector6<f64>,
+        }
+
+        impl Target {
+            /// Holding `pose` still.
+            pub fn at_rest(pose: &Pose) -> Target {
+                Target {
+                    position: pose.position,
+                    rotation: pose.rotation,
+                    velocity: Vector6::zeros(),
+                    acceleration: Vector6::zeros(),
+                }
+            }
+        }
+
+        /// The diagonals of the gains `K1` (1/s) and `K2` (1/s^2) of the
+        /// adjusted acceleration (7.4), in the order x, y, z, rx, ry, rz.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Gains {
+            /// Velocity gains.
+            pub k1: [f64; 6],
+            /// Position gains.
+            pub k2: [f64; 6],
+        }
+
+        impl Gains {
+            /// `K1 = 2 omega`, `K2 = omega^2` on every component: each error
+            /// component then follows `e'' + 2 omega e' + omega^2 e = 0`,
+            /// critically damped with natural frequency `omega` (rad/s).
+            pub fn critically_damped(omega: f64) -> Gains {
+                Gains {
+                    k1: [2.0 * omega; 6],
+                    k2: [omega * omega; 6],
+                }
+            }
+        }
+
+        /// Operations of a control cycle, by part: the kinematics it needs (pose,
+        /// J, J qd, Jdot qd), the error and adjusted acceleration, the numeric
+        /// solve (away from singularities, and below `w0` with the
+        /// singularity-robust inverse; the pivot search's comparisons are not
+        /// counted), and the inverse dynamics' own work. `total` is the cycle
+        /// away from singularities.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub struct RacCounts {
+            /// Pose, J, J qd and Jdot qd.
+            pub kinematics: OpCounts,
+            /// The error (7.9)-(7.10), the adjusted acceleration (7.4) and the right-hand side of (7.8).
+            pub error: OpCounts,
+            /// The solve of (7.8) away from singularities.
+            pub solve: OpCounts,
+            /// The solve of (7.8) with the singularity-robust inverse.
+            pub damped_solve: OpCounts,
+            /// The inverse dynamics' work beyond the kinematics.
+            pub dynamics: OpCounts,
+            /// `kinematics + error + solve + dynamics`.
+            pub total: OpCounts,
+        }
+
+        /// A real number as the solver sees it: `f64`, or a counting wrapper that
+        /// tallies the solver's operations.
+        pub trait Real: Copy + PartialOrd + core::ops::Add<
+                Output = Self,
+            > + core::ops::Sub<
+                Output = Self,
+            > + core::ops::Mul<
+                Output = Self,
+            > + core::ops::Div<Output = Self> + core::ops::Neg<Output = Self> {
+            /// A constant.
+            fn of(value: f64) -> Self;
+            /// Square root.
+            fn sqrt(self) -> Self;
+            /// Absolute value.
+            fn abs(self) -> Self;
+        }
+
+        impl Real for f64 {
+            #[inline(always)]
+            fn of(value: f64) -> Self {
+                value
+            }
+
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                f64::sqrt(self)
+            }
+
+            #[inline(always)]
+            fn abs(self) -> Self {
+                f64::abs(self)
+            }
+        }
+
+        /// When and how much the singularity-robust inverse of Nakamura and Hanafusa
+        /// (1986) damps: below the manipulability `w0` (Yoshikawa's `w = sqrt(det(J
+        /// J^T))`) the solve is `x = J^T (J J^T + k^2 I)^-1 b` with `k^2 = k0 (1 -
+        /// w / w0)^2`; at or above it, the plain solve. `w` is in the units of `J`'s
+        /// rows (m for the linear ones). `k0 = 0` never damps: at an exactly singular
+        /// posture the plain solve then gives non-finite values.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Damping {
+            /// The manipulability below which the solve is damped.
+            pub w0: f64,
+            /// The largest damping `k^2`, reached at `w = 0`.
+            pub k0: f64,
+        }
+
+        impl Damping {
+            /// `w0 = 0.01`, `k0 = 0.01` (a damping of up to 0.1 in the units of `J`'s rows).
+            pub const DEFAULT: Damping = Damping { w0: 0.01, k0: 0.01 };
+
+            /// No damping: always the plain solve.
+            pub const NONE: Damping = Damping { w0: 0.0, k0: 0.0 };
+        }
+
+        /// The solution of `J x = b` and what the solver saw.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Solution<const N: usize> {
+            /// `x`: the joint accelerations.
+            pub x: [f64; N],
+            /// Yoshikawa's manipulability `sqrt(det(J J^T))` of the task rows.
+            pub manipulability: f64,
+            /// The damping `k^2` used (0 away from singularities).
+            pub damping: f64,
+        }
+
+        /// Solves `J x = b` for the `M` task rows of a Jacobian with `N` joints,
+        /// `M <= N`: for `M = N` by Gaussian elimination with partial pivoting, for
+        /// `M < N` the minimum-norm solution `J^T (J J^T)^-1 b` by a Cholesky
+        /// factorization of `J J^T`; below `damping.w0` the singularity-robust
+        /// inverse ([`Damping`]). Never panics; an exactly singular `J` without
+        /// damping gives non-finite values.
+        pub fn solve<const M: usize, const N: usize>(
+            j: &[[f64; N]; M],
+            b: &[f64; M],
+            damping: &Damping,
+        ) -> Solution<N> {
+            let (x, manipulability, damping) = solve_in::<f64, M, N>(j, b, damping);
+            Solution {
+                x,
+                manipulability,
+                damping,
+            }
+        }
+
+        /// [`solve`] in any [`Real`]: `(x, manipulability, k^2)`.
+        pub fn solve_in<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            b: &[R; M],
+            damping: &Damping,
+        ) -> ([R; N], R, R) {
+            let (zero, w0) = (R::of(0.0), R::of(damping.w0));
+            if M == N {
+                let (x, w) = eliminate(j, b);
+                if w >= w0 {
+                    return (x, w, zero);
+                }
+                let k2 = damping_at(w, damping);
+                return (damped(j, b, k2), w, k2);
+            }
+            let a = gram(j);
+            let w = match cholesky(&a, zero) {
+                Some((l, w)) if w >= w0 => {
+                    return (transpose_times(j, &substitute(&l, b)), w, zero);
+                }
+                Some((_, w)) => w,
+                None => zero,
+            };
+            let k2 = damping_at(w, damping);
+            (damped_from_gram(j, a, b, k2), w, k2)
+        }
+
+        /// `k^2 = k0 (1 - w / w0)^2` for `w < w0`.
+        fn damping_at<R: Real>(w: R, damping: &Damping) -> R {
+            let s = R::of(1.0) - w / R::of(damping.w0);
+            R::of(damping.k0) * s * s
+        }
+
+        /// `J^T (J J^T + k^2 I)^-1 b`; non-finite where `J J^T + k^2 I` is singular.
+        fn damped<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            b: &[R; M],
+            k2: R,
+        ) -> [R; N] {
+            damped_from_gram(j, gram(j), b, k2)
+        }
+
+        /// [`damped`] with `a = J J^T` already formed.
+        fn damped_from_gram<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            mut a: [[R; M]; M],
+            b: &[R; M],
+            k2: R,
+        ) -> [R; N] {
+            for (i, row) in a.iter_mut().enumerate() {
+                row[i] = row[i] + k2;
+            }
+            match cholesky(&a, R::of(0.0)) {
+                Some((l, _)) => transpose_times(j, &substitute(&l, b)),
+                None => [R::of(f64::NAN); N],
+            }
+        }
+
+        /// `J J^T`.
+        fn gram<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+        ) -> [[R; M]; M] {
+            let mut a = [[R::of(0.0); M]; M];
+            for r in 0..M {
+                for c in 0..=r {
+                    let mut s = j[r][0] * j[c][0];
+                    for k in 1..N {
+                        s = s + j[r][k] * j[c][k];
+                    }
+                    a[r][c] = s;
+                    a[c][r] = s;
+                }
+            }
+            a
+        }
+
+        /// `J^T y`.
+        fn transpose_times<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            y: &[R; M],
+        ) -> [R; N] {
+            let mut x = [R::of(0.0); N];
+            for (k, xk) in x.iter_mut().enumerate() {
+                let mut s = j[0][k] * y[0];
+                for r in 1..M {
+                    s = s + j[r][k] * y[r];
+                }
+                *xk = s;
+            }
+            x
+        }
+
+        /// The lower Cholesky factor of a symmetric positive definite `a` and the
+        /// product of its diagonal (`sqrt(det a)`); `None` if a pivot is not above
+        /// `floor`.
+        fn cholesky<R: Real, const M: usize>(
+            a: &[[R; M]; M],
+            floor: R,
+        ) -> Option<([[R; M]; M], R)> {
+            let mut l = [[R::of(0.0); M]; M];
+            let mut product = R::of(1.0);
+            for i in 0..M {
+                for k in 0..=i {
+                    let mut s = a[i][k];
+                    for p in 0..k {
+                        s = s - l[i][p] * l[k][p];
+                    }
+                    if i == k {
+                        if s.partial_cmp(&floor) != Some(core::cmp::Ordering::Greater) {
+                            return None;
+                        }
+                        l[i][i] = s.sqrt();
+                        product = product * l[i][i];
+                    } else {
+                        l[i][k] = s / l[k][k];
+                    }
+                }
+            }
+            Some((l, product))
+        }
+
+        /// `(L L^T)^-1 b` by forward and back substitution.
+        fn substitute<R: Real, const M: usize>(l: &[[R; M]; M], b: &[R; M]) -> [R; M] {
+            let mut y = *b;
+            for i in 0..M {
+                for p in 0..i {
+                    y[i] = y[i] - l[i][p] * y[p];
+                }
+                y[i] = y[i] / l[i][i];
+            }
+            for i in (0..M).rev() {
+                for p in i + 1..M {
+                    y[i] = y[i] - l[p][i] * y[p];
+                }
+                y[i] = y[i] / l[i][i];
+            }
+            y
+        }
+
+        /// `x` with `J x = b` (square `J`) by Gaussian elimination with partial
+        /// pivoting, and `|det J|` (the product of the pivots' magnitudes). Each
+        /// pivot is inverted once; the back substitution multiplies by the inverses.
+        fn eliminate<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            b: &[R; M],
+        ) -> ([R; N], R) {
+            let zero = R::of(0.0);
+            let mut a = *j;
+            let mut rhs = *b;
+            let mut inverses = [zero; M];
+            let mut det = R::of(1.0);
+            for col in 0..M {
+                let mut pivot = col;
+                for r in col + 1..M {
+                    if a[r][col].abs() > a[pivot][col].abs() {
+                        pivot = r;
+                    }
+                }
+                a.swap(pivot, col);
+                rhs.swap(pivot, col);
+                let p = a[col][col];
+                det = det * p;
+                let inverse = R::of(1.0) / p;
+                inverses[col] = inverse;
+                for r in col + 1..M {
+                    let factor = a[r][col] * inverse;
+                    for c in col + 1..N {
+                        a[r][c] = a[r][c] - factor * a[col][c];
+                    }
+                    rhs[r] = rhs[r] - factor * rhs[col];
+                }
+            }
+            let mut x = [zero; N];
+            for r in (0..M).rev() {
+                let mut s = rhs[r];
+                for c in r + 1..N {
+                    s = s - a[r][c] * x[c];
+                }
+                x[r] = s * inverses[r];
+            }
+            (x, det.abs())
         }
     }
 }

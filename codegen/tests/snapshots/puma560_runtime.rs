@@ -12,7 +12,10 @@
     clippy::unreadable_literal
 )]
 pub mod puma560 {
-    pub use self::common::{OpCounts, Pose, sin_cos};
+    pub use self::common::{
+        OpCounts, Pose, sin_cos, Damping, Gains, RacCounts, Solution, Target, solve,
+    };
+
     use ::nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3, Vector6};
 
     /// Number of joints.
@@ -33,6 +36,23 @@ pub mod puma560 {
         pub tau: SVector<f64, DOF>,
         /// Joint-space inertia matrix M(q).
         pub mass_matrix: SMatrix<f64, DOF, DOF>,
+    }
+
+    /// One cycle of [`rac`].
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Rac {
+        /// Joint torques (N m) or forces (N).
+        pub tau: SVector<f64, DOF>,
+        /// The joint accelerations of (7.8).
+        pub qdd: SVector<f64, DOF>,
+        /// The adjusted acceleration `rdd_adj` (7.4).
+        pub acceleration: Vector6<f64>,
+        /// The error `[p_d - p; e_o]` (7.9)-(7.10).
+        pub error: Vector6<f64>,
+        /// Yoshikawa's manipulability `sqrt(det(J J^T))` of the task rows.
+        pub manipulability: f64,
+        /// The damping `k^2` of the singularity-robust inverse (0 away from singularities).
+        pub damping: f64,
     }
 
     /// The runtime parameters: inertials (inertia about the centre of mass, link-frame axes),
@@ -331,6 +351,58 @@ pub mod puma560 {
         div: 0,
         sqrt: 0,
         trig: 6,
+    };
+
+    /// Operations of [`rac`], by part: 540 mul, 454 add, 10 neg, 6 div, 6 sin/cos in all away from singularities.
+    pub const RAC_COUNTS: RacCounts = RacCounts {
+        kinematics: OpCounts {
+            mul: 143,
+            add: 105,
+            neg: 10,
+            div: 0,
+            sqrt: 0,
+            trig: 6,
+        },
+        error: OpCounts {
+            mul: 33,
+            add: 42,
+            neg: 0,
+            div: 0,
+            sqrt: 0,
+            trig: 0,
+        },
+        solve: OpCounts {
+            mul: 112,
+            add: 85,
+            neg: 0,
+            div: 6,
+            sqrt: 0,
+            trig: 0,
+        },
+        damped_solve: OpCounts {
+            mul: 347,
+            add: 292,
+            neg: 0,
+            div: 34,
+            sqrt: 6,
+            trig: 0,
+        },
+        dynamics: OpCounts {
+            mul: 252,
+            add: 222,
+            neg: 0,
+            div: 0,
+            sqrt: 0,
+            trig: 0,
+        },
+        total: OpCounts {
+            mul: 540,
+            add: 454,
+            neg: 10,
+            div: 6,
+            sqrt: 0,
+            trig: 6,
+        },
     };
 
     /// The pose of the tool frame in the world frame.
@@ -1772,10 +1844,544 @@ pub mod puma560 {
         }
     }
 
+    /// One cycle of resolved acceleration control (thesis (7.4)-(7.10), (8.1)-(8.2)), with the singularity-robust inverse as `damping` says: the error `e = [p_d - p; e_o]`, the adjusted acceleration `rdd_adj = rdd_d + K1 (rdot_d - J qd) + K2 e`, `qdd` from `J qdd = rdd_adj - Jdot qd` on the task rows (the numeric [`solve`]), and the torques at `qdd` with the tool applying `wrench` (as [`inverse_dynamics`]). With an exact model the tool's error obeys `e'' + K1 e' + K2 e = 0`.
+    ///
+    /// Algorithm: error and adjusted acceleration (7.4)-(7.10), the numeric solve of (7.8), torques (8.2) by Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
+    /// Operations: 428 mul, 369 add, 10 neg, 6 sin/cos here; the numeric solve adds its own (`RAC_COUNTS`).
+    /// Constants marked as parameters are read from `params`.
+    pub fn rac_with_damping(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        wrench: &[f64; 6],
+        target: &Target,
+        gains: &Gains,
+        damping: &Damping,
+        params: &Params,
+    ) -> Rac {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
+        let t1 = params.shoulder_com_x + 0.4318;
+        let t2 = params.elbow_com_x + 0.0203;
+        let t3 = 0.15005 - params.elbow_com_y;
+
+        // link 2 (shoulder): frame, in world coordinates
+        let jacobian_ry_1 = -c_waist;
+        let t4 = c_waist * c_shoulder;
+        let t5 = s_waist * c_shoulder;
+        let t6 = c_waist * s_shoulder;
+        let t7 = s_waist * s_shoulder;
+
+        // link 3 (elbow): frame, in world coordinates
+        let t8 = t4 * 0.4318;
+        let t9 = t5 * 0.4318;
+        let t10 = s_shoulder * 0.4318;
+        let t11 = t4 * c_elbow - t6 * s_elbow;
+        let t12 = t5 * c_elbow - t7 * s_elbow;
+        let t13 = s_shoulder * c_elbow + c_shoulder * s_elbow;
+        let t14 = t6 * c_elbow + t4 * s_elbow;
+        let jacobian_rx_3 = -t14;
+        let t15 = t7 * c_elbow + t5 * s_elbow;
+        let jacobian_ry_3 = -t15;
+        let jacobian_rz_3 = c_shoulder * c_elbow - s_shoulder * s_elbow;
+
+        // link 4 (wrist_roll): frame, in world coordinates
+        let t16 = t8 + s_waist * 0.15005 + t11 * 0.0203;
+        let t17 = t9 - c_waist * 0.15005 + t12 * 0.0203;
+        let t18 = t13 * c_wrist_roll;
+        let t19 = t11 * c_wrist_roll - s_waist * s_wrist_roll;
+        let t20 = t12 * c_wrist_roll + c_waist * s_wrist_roll;
+        let t21 = c_waist * c_wrist_roll;
+        let t22 = t12 * s_wrist_roll;
+        let jacobian_rz_4 = t13 * s_wrist_roll;
+        let jacobian_rx_4 = s_waist * c_wrist_roll + t11 * s_wrist_roll;
+        let t23 = t21 - t22;
+        let t24 = t15 * 0.4318;
+        let t25 = jacobian_rz_3 * 0.4318;
+        let jacobian_y_0 = t16 - t14 * 0.4318;
+        let t26 = t17 - t24;
+        let t27 = t10 + t13 * 0.0203 + t25;
+
+        // link 5 (wrist_bend): frame, in world coordinates
+        let jacobian_ry_4 = t22 - t21;
+        let t28 = t19 * c_wrist_bend - t14 * s_wrist_bend;
+        let t29 = t20 * c_wrist_bend - t15 * s_wrist_bend;
+        let t30 = t18 * c_wrist_bend + jacobian_rz_3 * s_wrist_bend;
+        let t31 = t14 * c_wrist_bend + t19 * s_wrist_bend;
+        let jacobian_rx_5 = -t31;
+        let t32 = t15 * c_wrist_bend + t20 * s_wrist_bend;
+        let jacobian_ry_5 = -t32;
+        let jacobian_rz_5 = jacobian_rz_3 * c_wrist_bend - t18 * s_wrist_bend;
+
+        // link 6 (wrist_swivel): frame, in world coordinates
+        let t33 = t28 * c_wrist_swivel - jacobian_rx_4 * s_wrist_swivel;
+        let t34 = t29 * c_wrist_swivel + t23 * s_wrist_swivel;
+        let t35 = t30 * c_wrist_swivel - jacobian_rz_4 * s_wrist_swivel;
+        let t36 = jacobian_rx_4 * c_wrist_swivel + t28 * s_wrist_swivel;
+        let t37 = t23 * c_wrist_swivel - t29 * s_wrist_swivel;
+        let t38 = jacobian_rz_4 * c_wrist_swivel + t30 * s_wrist_swivel;
+
+        // link 1 (waist): Jacobian column
+        let jacobian_x_0 = t24 - t17;
+
+        // link 2 (shoulder): Jacobian column
+        let t39 = c_waist * t27;
+        let jacobian_x_1 = -t39;
+        let t40 = s_waist * t27;
+        let jacobian_y_1 = -t40;
+        let jacobian_z_1 = s_waist * t26 + c_waist * jacobian_y_0;
+
+        // link 3 (elbow): Jacobian column
+        let t41 = t27 - t10;
+        let t42 = c_waist * t41;
+        let jacobian_x_2 = -t42;
+        let t43 = s_waist * t41;
+        let jacobian_y_2 = -t43;
+        let jacobian_z_2 = s_waist * (t26 - t9) + c_waist * (jacobian_y_0 - t8);
+
+        // link 4 (wrist_roll): Jacobian column
+        let t44 = jacobian_y_0 - t16;
+        let t45 = t26 - t17;
+        let t46 = t15 * t25 + jacobian_rz_3 * t45;
+        let jacobian_x_3 = -t46;
+        let jacobian_y_3 = jacobian_rz_3 * t44 + t14 * t25;
+        let jacobian_z_3 = t15 * t44 - t14 * t45;
+
+        // velocity terms
+        let t47 = qd[0] * jacobian_x_0;
+        let t48 = qd[0] * jacobian_y_0;
+        let t49 = qd[1] * t39;
+        let t50 = qd[1] * t40;
+        let t51 = qd[1] * jacobian_z_1;
+        let t52 = qd[2] * t42;
+        let t53 = qd[2] * t43;
+        let t54 = qd[2] * jacobian_z_2;
+        let t55 = qd[3] * t46;
+        let t56 = qd[3] * jacobian_y_3;
+        let t57 = qd[3] * jacobian_z_3;
+        let t58 = qd[1] * s_waist;
+        let t59 = qd[1] * c_waist;
+        let t60 = qd[2] * s_waist;
+        let t61 = qd[2] * c_waist;
+        let t62 = qd[3] * t14;
+        let t63 = qd[3] * t15;
+        let t64 = qd[3] * jacobian_rz_3;
+        let t65 = qd[4] * jacobian_rx_4;
+        let t66 = qd[4] * jacobian_ry_4;
+        let t67 = qd[4] * jacobian_rz_4;
+        let t68 = qd[5] * t31;
+        let t69 = qd[5] * t32;
+        let t70 = qd[5] * jacobian_rz_5;
+        let t71 = qd[0] * t48;
+        let t72 = qd[0] * t47;
+        let t73 = qd[0] + qd[0];
+        let t74 = t50 * t73 - t51 * t59;
+        let t75 = t49 * t73 + t51 * t58;
+        let t76 = t50 * t58 + t49 * t59;
+        let t77 = qd[0] * t59;
+        let t78 = qd[0] * t58;
+        let t79 = t58 + t60;
+        let t80 = t59 + t61;
+        let t81 = t58 + t79;
+        let t82 = t59 + t80;
+        let t83 = t53 * t73 - t54 * t82;
+        let t84 = t52 * t73 + t54 * t81;
+        let t85 = t53 * t81 + t52 * t82;
+        let t86 = qd[0] * t61;
+        let t87 = qd[0] * t60;
+        let t88 = t59 * t60 - t58 * t61;
+        let t89 = t79 - t62;
+        let t90 = t63 + t80;
+        let t91 = qd[0] + t64;
+        let t92 = t47 - t49 - t52 - t55;
+        let t93 = t56 + (t48 - t50 - t53);
+        let t94 = t57 + (t51 + t54);
+        let t95 = t79 + t89;
+        let t96 = t80 + t90;
+        let t97 = qd[0] + t91;
+        let t98 = t57 * t96 + t56 * t97;
+        let t99 = t55 * t97 + t57 * t95;
+        let t100 = t56 * t95 - t55 * t96;
+        let t101 = qd[0] * t63 - t64 * t80;
+        let t102 = qd[0] * t62 + t64 * t79;
+        let t103 = t63 * t79 + t62 * t80;
+        let t104 = t65 + t89;
+        let t105 = t66 - t90;
+        let t106 = t67 + t91;
+        let t107 = t67 * t90 + t66 * t91;
+        let t108 = t65 * t91 - t67 * t89;
+        let t109 = t66 * t89 + t65 * t90;
+        let t110 = t104 - t68;
+        let t111 = t105 - t69;
+        let t112 = t70 + t106;
+        let t113 = t70 * t105 + t69 * t106;
+        let t114 = t68 * t106 + t70 * t104;
+        let t115 = t68 * t105 - t69 * t104;
+
+        // Jdot qdot
+        let t116 = t83 + (t74 - t71) - t98;
+        let t117 = t72 - t75 - t84 - t99;
+        let t118 = t100 - (t76 + t85);
+        let t119 = t113 + (t101 + (t77 + t86) - t107);
+        let t120 = t108 + (t78 + t87 - t102) - t114;
+        let t121 = t115 + (t109 + (t88 - t103));
+
+        // error: position difference, orientation error (7.9)-(7.10)
+        let error_3 = (target.rotation[(2, 0)] * t34 + target.rotation[(2, 1)] * t37
+            - target.rotation[(2, 2)] * t32
+            - (target.rotation[(1, 0)] * t35 - target.rotation[(1, 1)] * t38
+                + target.rotation[(1, 2)] * jacobian_rz_5)) * 0.5;
+        let error_4 = (target.rotation[(0, 0)] * t35 - target.rotation[(0, 1)] * t38
+            + target.rotation[(0, 2)] * jacobian_rz_5
+            - (target.rotation[(2, 0)] * t33 - target.rotation[(2, 1)] * t36
+                - target.rotation[(2, 2)] * t31)) * 0.5;
+        let error_5 = (target.rotation[(1, 0)] * t33 - target.rotation[(1, 1)] * t36
+            - target.rotation[(1, 2)] * t31
+            - (target.rotation[(0, 0)] * t34 + target.rotation[(0, 1)] * t37
+                - target.rotation[(0, 2)] * t32)) * 0.5;
+        let error_0 = target.position[0] - jacobian_y_0;
+        let error_1 = target.position[1] - t26;
+        let error_2 = target.position[2] - t27;
+
+        // adjusted acceleration (7.4) and the right-hand side of (7.8)
+        let acceleration_0 = target.acceleration[0]
+            + gains.k1[0] * (target.velocity[0] - t92) + gains.k2[0] * error_0;
+        let acceleration_1 = target.acceleration[1]
+            + gains.k1[1] * (target.velocity[1] - t93) + gains.k2[1] * error_1;
+        let acceleration_2 = target.acceleration[2]
+            + gains.k1[2] * (target.velocity[2] - t94) + gains.k2[2] * error_2;
+        let acceleration_3 = target.acceleration[3]
+            + gains.k1[3] * (target.velocity[3] - t110) + gains.k2[3] * error_3;
+        let acceleration_4 = target.acceleration[4]
+            + gains.k1[4] * (target.velocity[4] - t111) + gains.k2[4] * error_4;
+        let acceleration_5 = target.acceleration[5]
+            + gains.k1[5] * (target.velocity[5] - t112) + gains.k2[5] * error_5;
+        let rhs_x = acceleration_0 - t116;
+        let rhs_y = acceleration_1 - t117;
+        let rhs_z = acceleration_2 - t118;
+        let rhs_rx = acceleration_3 - t119;
+        let rhs_ry = acceleration_4 - t120;
+        let rhs_rz = acceleration_5 - t121;
+
+        // link 1 (waist): forward recursion
+        let t122 = params.gravity_x * c_waist + params.gravity_y * s_waist;
+        let t123 = params.gravity_y * c_waist;
+        let t124 = params.gravity_x * s_waist;
+
+        // link 2 (shoulder): forward recursion
+        let t126 = t123 - t124;
+        let t127 = qd[0] * qd[1];
+        let t128 = qd[0] * s_shoulder;
+        let t129 = qd[0] * c_shoulder;
+        let t132 = c_shoulder * t122 + params.gravity_z * s_shoulder;
+        let t133 = s_shoulder * t122 - params.gravity_z * c_shoulder;
+        let t134 = t128 * t128;
+        let t135 = t129 * t129;
+        let t136 = qd[1] * qd[1];
+        let t137 = t128 * t129;
+        let t138 = qd[1] * t128;
+        let t139 = qd[1] * t129;
+        let t140 = t135 + t136;
+
+        // link 3 (elbow): forward recursion
+        let t149 = t132 + t140 * 0.4318;
+        let t152 = qd[1] + qd[2];
+        let t156 = c_elbow * t128 + s_elbow * t129;
+        let t157 = c_elbow * t129 - s_elbow * t128;
+        let t162 = t156 * t156;
+        let t163 = t157 * t157;
+        let t164 = t152 * t152;
+        let t165 = t156 * t157;
+        let t166 = t152 * t156;
+        let t167 = t152 * t157;
+        let t168 = t163 + t164;
+        let t172 = t162 + t163;
+
+        // link 4 (wrist_roll): forward recursion
+        let t181 = qd[3] + t157;
+        let t185 = c_wrist_roll * t156 - s_wrist_roll * t152;
+        let t186 = c_wrist_roll * t152 + s_wrist_roll * t156;
+        let t190 = t181 * t185;
+        let t191 = t181 * t186;
+        let t194 = t185 * t185 + t186 * t186;
+
+        // link 5 (wrist_bend): forward recursion
+        let t205 = qd[4] + t186;
+        let t209 = c_wrist_bend * t185 + s_wrist_bend * t181;
+        let t210 = c_wrist_bend * t181 - s_wrist_bend * t185;
+
+        // link 6 (wrist_swivel): forward recursion
+        let t221 = qd[5] + t210;
+        let t224 = c_wrist_swivel * t209 - s_wrist_swivel * t205;
+        let t225 = c_wrist_swivel * t205 + s_wrist_swivel * t209;
+        let t228 = t221 * t224;
+        let t229 = t221 * t225;
+
+        // tip wrench into the tool frame
+        let t236 = wrench[0] * t33 + wrench[1] * t34 + wrench[2] * t35;
+        let t237 = wrench[1] * t37 - wrench[0] * t36 - wrench[2] * t38;
+        let t238 = wrench[2] * jacobian_rz_5 - (wrench[0] * t31 + wrench[1] * t32);
+        let t239 = wrench[3] * t33 + wrench[4] * t34 + wrench[5] * t35;
+        let t240 = wrench[4] * t37 - wrench[3] * t36 - wrench[5] * t38;
+        let t241 = wrench[5] * jacobian_rz_5 - (wrench[3] * t31 + wrench[4] * t32);
+
+        // the numeric solve of (7.8): J qdd = rhs on the task rows
+        let solution = solve(
+            &[
+                [jacobian_x_0, jacobian_x_1, jacobian_x_2, jacobian_x_3, 0.0, 0.0],
+                [jacobian_y_0, jacobian_y_1, jacobian_y_2, jacobian_y_3, 0.0, 0.0],
+                [0.0, jacobian_z_1, jacobian_z_2, jacobian_z_3, 0.0, 0.0],
+                [0.0, s_waist, s_waist, jacobian_rx_3, jacobian_rx_4, jacobian_rx_5],
+                [
+                    0.0,
+                    jacobian_ry_1,
+                    jacobian_ry_1,
+                    jacobian_ry_3,
+                    jacobian_ry_4,
+                    jacobian_ry_5,
+                ],
+                [1.0, 0.0, 0.0, jacobian_rz_3, jacobian_rz_4, jacobian_rz_5],
+            ],
+            &[rhs_x, rhs_y, rhs_z, rhs_rx, rhs_ry, rhs_rz],
+            damping,
+        );
+
+        // link 1 (waist): forward recursion
+        let t125 = params.waist_inertia_yy * solution.x[0];
+
+        // link 2 (shoulder): forward recursion
+        let t130 = c_shoulder * t127 + solution.x[0] * s_shoulder;
+        let t131 = solution.x[0] * c_shoulder - s_shoulder * t127;
+        let t141 = solution.x[1] + t137;
+        let t142 = t138 - t131;
+        let t143 = params.shoulder_mass
+            * (params.shoulder_com_y * (t137 - solution.x[1]) - t1 * t140
+                + params.shoulder_com_z * (t131 + t138) - t132);
+        let t144 = params.shoulder_mass
+            * (t133
+                + (t1 * t141 - params.shoulder_com_y * (t134 + t136)
+                    + params.shoulder_com_z * (t139 - t130)));
+        let t145 = params.shoulder_mass
+            * (t126
+                + (t1 * t142 + params.shoulder_com_y * (t130 + t139)
+                    - params.shoulder_com_z * (t134 + t135)));
+        let t146 = t139 * (params.shoulder_inertia_zz - params.shoulder_inertia_yy)
+            + params.shoulder_inertia_xx * t130
+            + (params.shoulder_com_y * t145 - params.shoulder_com_z * t144);
+        let t147 = t138 * (params.shoulder_inertia_xx - params.shoulder_inertia_zz)
+            + params.shoulder_inertia_yy * t131
+            + (params.shoulder_com_z * t143 - t1 * t145);
+        let t148 = t137 * (params.shoulder_inertia_yy - params.shoulder_inertia_xx)
+            + params.shoulder_inertia_zz * solution.x[1]
+            + (t1 * t144 - params.shoulder_com_y * t143);
+
+        // link 3 (elbow): forward recursion
+        let t150 = t133 + t141 * 0.4318;
+        let t151 = t126 + t142 * 0.4318;
+        let t153 = solution.x[1] + solution.x[2];
+        let t154 = t130 + qd[2] * t129;
+        let t155 = t131 - qd[2] * t128;
+        let t158 = c_elbow * t154 + s_elbow * t155;
+        let t159 = c_elbow * t155 - s_elbow * t154;
+        let t160 = s_elbow * t150 - c_elbow * t149;
+        let t161 = c_elbow * t150 + s_elbow * t149;
+        let t169 = t159 + t166;
+        let t170 = t153 + t165;
+        let t171 = t167 - t158;
+        let t173 = params.elbow_mass
+            * (t160 + (params.elbow_com_z * (t165 - t153) - t2 * t168 + t3 * t169));
+        let t174 = params.elbow_mass
+            * (t161 + (t2 * t170 - params.elbow_com_z * (t162 + t164) + t3 * t171));
+        let t175 = params.elbow_mass
+            * (t151
+                + (t2 * (t166 - t159) + params.elbow_com_z * (t158 + t167) - t3 * t172));
+        let t176 = t167 * (params.elbow_inertia_yy - params.elbow_inertia_zz)
+            + params.elbow_inertia_xx * t158 + (params.elbow_com_z * t175 - t3 * t174);
+        let t177 = t166 * (params.elbow_inertia_xx - params.elbow_inertia_yy)
+            + params.elbow_inertia_zz * t159 + (t3 * t173 - t2 * t175);
+        let t178 = t165 * (params.elbow_inertia_zz - params.elbow_inertia_xx)
+            + params.elbow_inertia_yy * t153 + (t2 * t174 - params.elbow_com_z * t173);
+
+        // link 4 (wrist_roll): forward recursion
+        let t179 = t160 + t169 * 0.15005 - t168 * 0.0203;
+        let t180 = t172 * 0.15005 - t151 + (t159 - t166) * 0.0203;
+        let t182 = solution.x[3] + t159;
+        let t183 = t158 - qd[3] * t152;
+        let t184 = t153 + qd[3] * t156;
+        let t187 = c_wrist_roll * t183 - s_wrist_roll * t184;
+        let t188 = c_wrist_roll * t184 + s_wrist_roll * t183;
+        let t189 = c_wrist_roll * t180 - s_wrist_roll * t179;
+        let t192 = t190 - t188;
+        let t193 = t187 + t191;
+        let t195 = t193 * 0.4318;
+        let t196 = c_wrist_roll * t179 + s_wrist_roll * t180 + t192 * 0.4318;
+        let t197 = t189 - t195;
+        let t198 = t161 + t171 * 0.15005 + t170 * 0.0203 - t194 * 0.4318;
+        let t199 = params.wrist_roll_mass * (t196 + params.wrist_roll_com_y * t192);
+        let t200 = params.wrist_roll_mass * (t197 - params.wrist_roll_com_y * t193);
+        let t201 = params.wrist_roll_mass * (t198 - params.wrist_roll_com_y * t194);
+        let t202 = params.wrist_roll_inertia_yy * t182
+            - t185 * t186
+                * (params.wrist_roll_inertia_zz - params.wrist_roll_inertia_xx);
+        let t203 = params.wrist_roll_inertia_xx * t187
+            - t191 * (params.wrist_roll_inertia_yy - params.wrist_roll_inertia_zz)
+            - params.wrist_roll_com_y * t200;
+        let t204 = t190 * (params.wrist_roll_inertia_xx - params.wrist_roll_inertia_yy)
+            - params.wrist_roll_inertia_zz * t188 + params.wrist_roll_com_y * t199;
+
+        // link 5 (wrist_bend): forward recursion
+        let t206 = solution.x[4] + t188;
+        let t207 = t187 + qd[4] * t181;
+        let t208 = t182 - qd[4] * t185;
+        let t211 = c_wrist_bend * t207 + s_wrist_bend * t208;
+        let t212 = c_wrist_bend * t208 - s_wrist_bend * t207;
+        let t213 = c_wrist_bend * t196 + s_wrist_bend * t198;
+        let t214 = c_wrist_bend * t198 - s_wrist_bend * t196;
+        let t215 = params.wrist_bend_mass * t213;
+        let t216 = params.wrist_bend_mass * t214;
+        let t217 = params.wrist_bend_mass * (t195 - t189);
+        let t218 = t205 * t210
+            * (params.wrist_bend_inertia_yy - params.wrist_bend_inertia_zz)
+            + params.wrist_bend_inertia_xx * t211;
+        let t219 = t205 * t209
+            * (params.wrist_bend_inertia_xx - params.wrist_bend_inertia_yy)
+            + params.wrist_bend_inertia_zz * t212;
+        let t220 = t209 * t210
+            * (params.wrist_bend_inertia_zz - params.wrist_bend_inertia_xx)
+            + params.wrist_bend_inertia_yy * t206;
+
+        // link 6 (wrist_swivel): forward recursion
+        let t222 = t211 - qd[5] * t205;
+        let t223 = t206 + qd[5] * t209;
+        let t226 = c_wrist_swivel * t222 - s_wrist_swivel * t223;
+        let t227 = c_wrist_swivel * t223 + s_wrist_swivel * t222;
+        let t230 = params.wrist_swivel_mass
+            * (c_wrist_swivel * t213 + s_wrist_swivel * t197
+                + params.wrist_swivel_com_z * (t228 - t227));
+        let t231 = params.wrist_swivel_mass
+            * (c_wrist_swivel * t197 - s_wrist_swivel * t213
+                - params.wrist_swivel_com_z * (t226 + t229));
+        let t232 = params.wrist_swivel_mass
+            * (t214 - params.wrist_swivel_com_z * (t224 * t224 + t225 * t225));
+        let t233 = params.wrist_swivel_inertia_zz * (solution.x[5] + t212)
+            - t224 * t225
+                * (params.wrist_swivel_inertia_yy - params.wrist_swivel_inertia_xx);
+        let t234 = params.wrist_swivel_inertia_xx * t226
+            - t229 * (params.wrist_swivel_inertia_zz - params.wrist_swivel_inertia_yy)
+            - params.wrist_swivel_com_z * t231;
+        let t235 = t228
+            * (params.wrist_swivel_inertia_xx - params.wrist_swivel_inertia_zz)
+            - params.wrist_swivel_inertia_yy * t227 + params.wrist_swivel_com_z * t230;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t242 = t230 + t236;
+        let t243 = t231 + t237;
+        let t244 = t232 + t238;
+        let t245 = t234 + t239;
+        let t246 = t235 + t240;
+        let tau_wrist_swivel = t233 + t241;
+        let t247 = c_wrist_swivel * t242 - s_wrist_swivel * t243;
+        let t248 = s_wrist_swivel * t242 + c_wrist_swivel * t243;
+        let t249 = c_wrist_swivel * t245 - s_wrist_swivel * t246;
+        let t250 = s_wrist_swivel * t245 + c_wrist_swivel * t246;
+
+        // link 5 (wrist_bend): backward recursion
+        let t251 = t215 + t247;
+        let t252 = t216 + t244;
+        let t253 = t218 + t249;
+        let t254 = t219 + tau_wrist_swivel;
+        let tau_wrist_bend = t220 - t250;
+        let t255 = c_wrist_bend * t251 - s_wrist_bend * t252;
+        let t256 = s_wrist_bend * t251 + c_wrist_bend * t252;
+        let t257 = c_wrist_bend * t253 - s_wrist_bend * t254;
+        let t258 = s_wrist_bend * t253 + c_wrist_bend * t254;
+        let t259 = t248 - t217;
+        let t260 = t250 - t220;
+
+        // link 4 (wrist_roll): backward recursion
+        let t261 = t199 + t255;
+        let t262 = t200 + t259;
+        let t263 = t201 + t256;
+        let tau_wrist_roll = t202 + t258;
+        let t264 = t203 + t257 - t262 * 0.4318;
+        let t265 = t204 + t260 + t261 * 0.4318;
+        let t266 = c_wrist_roll * t261 - s_wrist_roll * t262;
+        let t267 = s_wrist_roll * t261 + c_wrist_roll * t262;
+        let t268 = t263 * 0.0203 - (s_wrist_roll * t264 + c_wrist_roll * t265);
+        let t269 = c_wrist_roll * t264 - s_wrist_roll * t265 - t263 * 0.15005;
+        let t270 = tau_wrist_roll + t267 * 0.0203 + t266 * 0.15005;
+
+        // link 3 (elbow): backward recursion
+        let t271 = t176 + t269;
+        let t272 = t177 + t270;
+        let tau_elbow = t178 + t268;
+        let t273 = c_elbow * t271 - s_elbow * t272;
+        let t274 = s_elbow * t271 + c_elbow * t272 - (t175 - t267) * 0.4318;
+        let t275 = tau_elbow
+            + (s_elbow * (t173 + t266) + c_elbow * (t174 + t263)) * 0.4318;
+
+        // link 2 (shoulder): backward recursion
+        let tau_shoulder = t148 + t275;
+        let t276 = s_shoulder * (t146 + t273) + c_shoulder * (t147 + t274);
+
+        // link 1 (waist): backward recursion
+        let tau_waist = t125 + t276;
+        Rac {
+            tau: SVector::from_array_storage(
+                ArrayStorage([
+                    [
+                        tau_waist,
+                        tau_shoulder,
+                        tau_elbow,
+                        tau_wrist_roll,
+                        tau_wrist_bend,
+                        tau_wrist_swivel,
+                    ],
+                ]),
+            ),
+            qdd: SVector::from_array_storage(
+                ArrayStorage([
+                    [
+                        solution.x[0],
+                        solution.x[1],
+                        solution.x[2],
+                        solution.x[3],
+                        solution.x[4],
+                        solution.x[5],
+                    ],
+                ]),
+            ),
+            acceleration: Vector6::new(
+                acceleration_0,
+                acceleration_1,
+                acceleration_2,
+                acceleration_3,
+                acceleration_4,
+                acceleration_5,
+            ),
+            error: Vector6::new(error_0, error_1, error_2, error_3, error_4, error_5),
+            manipulability: solution.manipulability,
+            damping: solution.damping,
+        }
+    }
+
+    /// [`rac_with_damping`] with [`Damping::DEFAULT`]: the singularity-robust inverse below a manipulability of 0.01.
+    pub fn rac(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        wrench: &[f64; 6],
+        target: &Target,
+        gains: &Gains,
+        params: &Params,
+    ) -> Rac {
+        rac_with_damping(q, qd, wrench, target, gains, &Damping::DEFAULT, params)
+    }
+
     /// The types every robot module of this file shares (each re-exports
     /// them), and the batched `sin_cos` their functions call.
     pub mod common {
-        use ::nalgebra::{Matrix3, Vector3};
+        use ::nalgebra::{Matrix3, Vector3, Vector6};
 
         /// Arithmetic operations of one generated function, as emitted: `add`
         /// counts additions and subtractions, `trig` counts the angles whose
@@ -1878,6 +2484,345 @@ pub mod puma560 {
                 );
             }
             (sin, cos)
+        }
+
+        /// The desired motion of the tool frame, world coordinates (a control cycle's input).
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Target {
+            /// Position of the tool point (m).
+            pub position: Vector3<f64>,
+            /// Orientation of the tool frame (its columns are the tool's axes).
+            pub rotation: Matrix3<f64>,
+            /// Velocity: linear (m/s) then angular (rad/s).
+            pub velocity: Vector6<f64>,
+            /// Acceleration: the tool point's linear acceleration (m/s^2), then
+            /// the angular acceleration (rad/s^2).
+            pub acceleration: Vector6<f64>,
+        }
+
+        impl Target {
+            /// Holding `pose` still.
+            pub fn at_rest(pose: &Pose) -> Target {
+                Target {
+                    position: pose.position,
+                    rotation: pose.rotation,
+                    velocity: Vector6::zeros(),
+                    acceleration: Vector6::zeros(),
+                }
+            }
+        }
+
+        /// The diagonals of the gains `K1` (1/s) and `K2` (1/s^2) of the
+        /// adjusted acceleration (7.4), in the order x, y, z, rx, ry, rz.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Gains {
+            /// Velocity gains.
+            pub k1: [f64; 6],
+            /// Position gains.
+            pub k2: [f64; 6],
+        }
+
+        impl Gains {
+            /// `K1 = 2 omega`, `K2 = omega^2` on every component: each error
+            /// component then follows `e'' + 2 omega e' + omega^2 e = 0`,
+            /// critically damped with natural frequency `omega` (rad/s).
+            pub fn critically_damped(omega: f64) -> Gains {
+                Gains {
+                    k1: [2.0 * omega; 6],
+                    k2: [omega * omega; 6],
+                }
+            }
+        }
+
+        /// Operations of a control cycle, by part: the kinematics it needs (pose,
+        /// J, J qd, Jdot qd), the error and adjusted acceleration, the numeric
+        /// solve (away from singularities, and below `w0` with the
+        /// singularity-robust inverse; the pivot search's comparisons are not
+        /// counted), and the inverse dynamics' own work. `total` is the cycle
+        /// away from singularities.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub struct RacCounts {
+            /// Pose, J, J qd and Jdot qd.
+            pub kinematics: OpCounts,
+            /// The error (7.9)-(7.10), the adjusted acceleration (7.4) and the right-hand side of (7.8).
+            pub error: OpCounts,
+            /// The solve of (7.8) away from singularities.
+            pub solve: OpCounts,
+            /// The solve of (7.8) with the singularity-robust inverse.
+            pub damped_solve: OpCounts,
+            /// The inverse dynamics' work beyond the kinematics.
+            pub dynamics: OpCounts,
+            /// `kinematics + error + solve + dynamics`.
+            pub total: OpCounts,
+        }
+
+        /// A real number as the solver sees it: `f64`, or a counting wrapper that
+        /// tallies the solver's operations.
+        pub trait Real: Copy + PartialOrd + core::ops::Add<
+                Output = Self,
+            > + core::ops::Sub<
+                Output = Self,
+            > + core::ops::Mul<
+                Output = Self,
+            > + core::ops::Div<Output = Self> + core::ops::Neg<Output = Self> {
+            /// A constant.
+            fn of(value: f64) -> Self;
+            /// Square root.
+            fn sqrt(self) -> Self;
+            /// Absolute value.
+            fn abs(self) -> Self;
+        }
+
+        impl Real for f64 {
+            #[inline(always)]
+            fn of(value: f64) -> Self {
+                value
+            }
+
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                f64::sqrt(self)
+            }
+
+            #[inline(always)]
+            fn abs(self) -> Self {
+                f64::abs(self)
+            }
+        }
+
+        /// When and how much the singularity-robust inverse of Nakamura and Hanafusa
+        /// (1986) damps: below the manipulability `w0` (Yoshikawa's `w = sqrt(det(J
+        /// J^T))`) the solve is `x = J^T (J J^T + k^2 I)^-1 b` with `k^2 = k0 (1 -
+        /// w / w0)^2`; at or above it, the plain solve. `w` is in the units of `J`'s
+        /// rows (m for the linear ones). `k0 = 0` never damps: at an exactly singular
+        /// posture the plain solve then gives non-finite values.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Damping {
+            /// The manipulability below which the solve is damped.
+            pub w0: f64,
+            /// The largest damping `k^2`, reached at `w = 0`.
+            pub k0: f64,
+        }
+
+        impl Damping {
+            /// `w0 = 0.01`, `k0 = 0.01` (a damping of up to 0.1 in the units of `J`'s rows).
+            pub const DEFAULT: Damping = Damping { w0: 0.01, k0: 0.01 };
+
+            /// No damping: always the plain solve.
+            pub const NONE: Damping = Damping { w0: 0.0, k0: 0.0 };
+        }
+
+        /// The solution of `J x = b` and what the solver saw.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Solution<const N: usize> {
+            /// `x`: the joint accelerations.
+            pub x: [f64; N],
+            /// Yoshikawa's manipulability `sqrt(det(J J^T))` of the task rows.
+            pub manipulability: f64,
+            /// The damping `k^2` used (0 away from singularities).
+            pub damping: f64,
+        }
+
+        /// Solves `J x = b` for the `M` task rows of a Jacobian with `N` joints,
+        /// `M <= N`: for `M = N` by Gaussian elimination with partial pivoting, for
+        /// `M < N` the minimum-norm solution `J^T (J J^T)^-1 b` by a Cholesky
+        /// factorization of `J J^T`; below `damping.w0` the singularity-robust
+        /// inverse ([`Damping`]). Never panics; an exactly singular `J` without
+        /// damping gives non-finite values.
+        pub fn solve<const M: usize, const N: usize>(
+            j: &[[f64; N]; M],
+            b: &[f64; M],
+            damping: &Damping,
+        ) -> Solution<N> {
+            let (x, manipulability, damping) = solve_in::<f64, M, N>(j, b, damping);
+            Solution {
+                x,
+                manipulability,
+                damping,
+            }
+        }
+
+        /// [`solve`] in any [`Real`]: `(x, manipulability, k^2)`.
+        pub fn solve_in<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            b: &[R; M],
+            damping: &Damping,
+        ) -> ([R; N], R, R) {
+            let (zero, w0) = (R::of(0.0), R::of(damping.w0));
+            if M == N {
+                let (x, w) = eliminate(j, b);
+                if w >= w0 {
+                    return (x, w, zero);
+                }
+                let k2 = damping_at(w, damping);
+                return (damped(j, b, k2), w, k2);
+            }
+            let a = gram(j);
+            let w = match cholesky(&a, zero) {
+                Some((l, w)) if w >= w0 => {
+                    return (transpose_times(j, &substitute(&l, b)), w, zero);
+                }
+                Some((_, w)) => w,
+                None => zero,
+            };
+            let k2 = damping_at(w, damping);
+            (damped_from_gram(j, a, b, k2), w, k2)
+        }
+
+        /// `k^2 = k0 (1 - w / w0)^2` for `w < w0`.
+        fn damping_at<R: Real>(w: R, damping: &Damping) -> R {
+            let s = R::of(1.0) - w / R::of(damping.w0);
+            R::of(damping.k0) * s * s
+        }
+
+        /// `J^T (J J^T + k^2 I)^-1 b`; non-finite where `J J^T + k^2 I` is singular.
+        fn damped<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            b: &[R; M],
+            k2: R,
+        ) -> [R; N] {
+            damped_from_gram(j, gram(j), b, k2)
+        }
+
+        /// [`damped`] with `a = J J^T` already formed.
+        fn damped_from_gram<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            mut a: [[R; M]; M],
+            b: &[R; M],
+            k2: R,
+        ) -> [R; N] {
+            for (i, row) in a.iter_mut().enumerate() {
+                row[i] = row[i] + k2;
+            }
+            match cholesky(&a, R::of(0.0)) {
+                Some((l, _)) => transpose_times(j, &substitute(&l, b)),
+                None => [R::of(f64::NAN); N],
+            }
+        }
+
+        /// `J J^T`.
+        fn gram<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+        ) -> [[R; M]; M] {
+            let mut a = [[R::of(0.0); M]; M];
+            for r in 0..M {
+                for c in 0..=r {
+                    let mut s = j[r][0] * j[c][0];
+                    for k in 1..N {
+                        s = s + j[r][k] * j[c][k];
+                    }
+                    a[r][c] = s;
+                    a[c][r] = s;
+                }
+            }
+            a
+        }
+
+        /// `J^T y`.
+        fn transpose_times<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            y: &[R; M],
+        ) -> [R; N] {
+            let mut x = [R::of(0.0); N];
+            for (k, xk) in x.iter_mut().enumerate() {
+                let mut s = j[0][k] * y[0];
+                for r in 1..M {
+                    s = s + j[r][k] * y[r];
+                }
+                *xk = s;
+            }
+            x
+        }
+
+        /// The lower Cholesky factor of a symmetric positive definite `a` and the
+        /// product of its diagonal (`sqrt(det a)`); `None` if a pivot is not above
+        /// `floor`.
+        fn cholesky<R: Real, const M: usize>(
+            a: &[[R; M]; M],
+            floor: R,
+        ) -> Option<([[R; M]; M], R)> {
+            let mut l = [[R::of(0.0); M]; M];
+            let mut product = R::of(1.0);
+            for i in 0..M {
+                for k in 0..=i {
+                    let mut s = a[i][k];
+                    for p in 0..k {
+                        s = s - l[i][p] * l[k][p];
+                    }
+                    if i == k {
+                        if s.partial_cmp(&floor) != Some(core::cmp::Ordering::Greater) {
+                            return None;
+                        }
+                        l[i][i] = s.sqrt();
+                        product = product * l[i][i];
+                    } else {
+                        l[i][k] = s / l[k][k];
+                    }
+                }
+            }
+            Some((l, product))
+        }
+
+        /// `(L L^T)^-1 b` by forward and back substitution.
+        fn substitute<R: Real, const M: usize>(l: &[[R; M]; M], b: &[R; M]) -> [R; M] {
+            let mut y = *b;
+            for i in 0..M {
+                for p in 0..i {
+                    y[i] = y[i] - l[i][p] * y[p];
+                }
+                y[i] = y[i] / l[i][i];
+            }
+            for i in (0..M).rev() {
+                for p in i + 1..M {
+                    y[i] = y[i] - l[p][i] * y[p];
+                }
+                y[i] = y[i] / l[i][i];
+            }
+            y
+        }
+
+        /// `x` with `J x = b` (square `J`) by Gaussian elimination with partial
+        /// pivoting, and `|det J|` (the product of the pivots' magnitudes). Each
+        /// pivot is inverted once; the back substitution multiplies by the inverses.
+        fn eliminate<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            b: &[R; M],
+        ) -> ([R; N], R) {
+            let zero = R::of(0.0);
+            let mut a = *j;
+            let mut rhs = *b;
+            let mut inverses = [zero; M];
+            let mut det = R::of(1.0);
+            for col in 0..M {
+                let mut pivot = col;
+                for r in col + 1..M {
+                    if a[r][col].abs() > a[pivot][col].abs() {
+                        pivot = r;
+                    }
+                }
+                a.swap(pivot, col);
+                rhs.swap(pivot, col);
+                let p = a[col][col];
+                det = det * p;
+                let inverse = R::of(1.0) / p;
+                inverses[col] = inverse;
+                for r in col + 1..M {
+                    let factor = a[r][col] * inverse;
+                    for c in col + 1..N {
+                        a[r][c] = a[r][c] - factor * a[col][c];
+                    }
+                    rhs[r] = rhs[r] - factor * rhs[col];
+                }
+            }
+            let mut x = [zero; N];
+            for r in (0..M).rev() {
+                let mut s = rhs[r];
+                for c in r + 1..N {
+                    s = s - a[r][c] * x[c];
+                }
+                x[r] = s * inverses[r];
+            }
+            (x, det.abs())
         }
     }
 }

@@ -12,7 +12,10 @@
     clippy::unreadable_literal
 )]
 pub mod stanford {
-    pub use self::common::{OpCounts, Pose, sin_cos};
+    pub use self::common::{
+        OpCounts, Pose, sin_cos, Damping, Gains, RacCounts, Solution, Target, solve,
+    };
+
     use ::nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3, Vector6};
 
     /// Number of joints.
@@ -33,6 +36,23 @@ pub mod stanford {
         pub tau: SVector<f64, DOF>,
         /// Joint-space inertia matrix M(q).
         pub mass_matrix: SMatrix<f64, DOF, DOF>,
+    }
+
+    /// One cycle of [`rac`].
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Rac {
+        /// Joint torques (N m) or forces (N).
+        pub tau: SVector<f64, DOF>,
+        /// The joint accelerations of (7.8).
+        pub qdd: SVector<f64, DOF>,
+        /// The adjusted acceleration `rdd_adj` (7.4).
+        pub acceleration: Vector6<f64>,
+        /// The error `[p_d - p; e_o]` (7.9)-(7.10).
+        pub error: Vector6<f64>,
+        /// Yoshikawa's manipulability `sqrt(det(J J^T))` of the task rows.
+        pub manipulability: f64,
+        /// The damping `k^2` of the singularity-robust inverse (0 away from singularities).
+        pub damping: f64,
     }
 
     /// Operations of [`forward_kinematics`]: 43 mul, 19 add, 1 neg, 5 sin/cos.
@@ -103,6 +123,58 @@ pub mod stanford {
         div: 0,
         sqrt: 0,
         trig: 5,
+    };
+
+    /// Operations of [`rac`], by part: 400 mul, 314 add, 5 neg, 6 div, 5 sin/cos in all away from singularities.
+    pub const RAC_COUNTS: RacCounts = RacCounts {
+        kinematics: OpCounts {
+            mul: 100,
+            add: 65,
+            neg: 4,
+            div: 0,
+            sqrt: 0,
+            trig: 5,
+        },
+        error: OpCounts {
+            mul: 33,
+            add: 42,
+            neg: 0,
+            div: 0,
+            sqrt: 0,
+            trig: 0,
+        },
+        solve: OpCounts {
+            mul: 112,
+            add: 85,
+            neg: 0,
+            div: 6,
+            sqrt: 0,
+            trig: 0,
+        },
+        damped_solve: OpCounts {
+            mul: 347,
+            add: 292,
+            neg: 0,
+            div: 34,
+            sqrt: 6,
+            trig: 0,
+        },
+        dynamics: OpCounts {
+            mul: 155,
+            add: 122,
+            neg: 1,
+            div: 0,
+            sqrt: 0,
+            trig: 0,
+        },
+        total: OpCounts {
+            mul: 400,
+            add: 314,
+            neg: 5,
+            div: 6,
+            sqrt: 0,
+            trig: 5,
+        },
     };
 
     /// The pose of the tool frame in the world frame.
@@ -1065,10 +1137,393 @@ pub mod stanford {
         }
     }
 
+    /// One cycle of resolved acceleration control (thesis (7.4)-(7.10), (8.1)-(8.2)), with the singularity-robust inverse as `damping` says: the error `e = [p_d - p; e_o]`, the adjusted acceleration `rdd_adj = rdd_d + K1 (rdot_d - J qd) + K2 e`, `qdd` from `J qdd = rdd_adj - Jdot qd` on the task rows (the numeric [`solve`]), and the torques at `qdd` with the tool applying `wrench` (as [`inverse_dynamics`]). With an exact model the tool's error obeys `e'' + K1 e' + K2 e = 0`.
+    ///
+    /// Algorithm: error and adjusted acceleration (7.4)-(7.10), the numeric solve of (7.8), torques (8.2) by Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
+    /// Operations: 288 mul, 229 add, 5 neg, 5 sin/cos here; the numeric solve adds its own (`RAC_COUNTS`).
+    pub fn rac_with_damping(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        wrench: &[f64; 6],
+        target: &Target,
+        gains: &Gains,
+        damping: &Damping,
+    ) -> Rac {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
+
+        // link 1 (j1): frame, in world coordinates
+        let jacobian_rx_1 = -s_j1;
+
+        // link 2 (j2): frame, in world coordinates
+        let t1 = c_j1 * c_j2;
+        let t2 = s_j1 * c_j2;
+        let jacobian_x_2 = c_j1 * s_j2;
+        let jacobian_y_2 = s_j1 * s_j2;
+        let t3 = s_j1 * 0.1337;
+        let t4 = c_j1 * 0.1337;
+
+        // link 3 (j3): frame, in world coordinates
+        let t5 = q[2] * c_j2;
+        let jacobian_y_0 = q[2] * jacobian_x_2 - t3;
+        let t6 = t4 + q[2] * jacobian_y_2;
+        let t7 = t5 + 0.412;
+
+        // link 4 (j4): frame, in world coordinates
+        let t8 = s_j2 * s_j4;
+        let t9 = s_j1 * c_j4 + t1 * s_j4;
+        let t10 = t2 * s_j4 - c_j1 * c_j4;
+        let t11 = s_j2 * c_j4;
+        let jacobian_rz_4 = -t11;
+        let jacobian_rx_4 = t1 * c_j4 - s_j1 * s_j4;
+        let jacobian_ry_4 = t2 * c_j4 + c_j1 * s_j4;
+
+        // link 5 (j5): frame, in world coordinates
+        let t12 = t9 * c_j5 - jacobian_x_2 * s_j5;
+        let t13 = t10 * c_j5 - jacobian_y_2 * s_j5;
+        let t14 = t8 * c_j5 + c_j2 * s_j5;
+        let jacobian_rx_5 = jacobian_x_2 * c_j5 + t9 * s_j5;
+        let jacobian_ry_5 = jacobian_y_2 * c_j5 + t10 * s_j5;
+        let jacobian_rz_5 = c_j2 * c_j5 - t8 * s_j5;
+
+        // link 6 (j6): frame, in world coordinates
+        let t15 = t12 * c_j6 + jacobian_rx_4 * s_j6;
+        let t16 = t13 * c_j6 + jacobian_ry_4 * s_j6;
+        let t17 = t14 * c_j6 + t11 * s_j6;
+        let t18 = jacobian_rx_4 * c_j6 - t12 * s_j6;
+        let t19 = jacobian_ry_4 * c_j6 - t13 * s_j6;
+        let t20 = t14 * s_j6 - t11 * c_j6;
+
+        // link 1 (j1): Jacobian column
+        let jacobian_x_0 = -t6;
+
+        // link 2 (j2): Jacobian column
+        let jacobian_x_1 = c_j1 * t5;
+        let jacobian_y_1 = s_j1 * t5;
+        let t21 = s_j1 * t6 + c_j1 * jacobian_y_0;
+        let jacobian_z_1 = -t21;
+
+        // velocity terms
+        let t22 = qd[0] * t6;
+        let t23 = qd[0] * jacobian_y_0;
+        let t24 = qd[1] * jacobian_x_1;
+        let t25 = qd[1] * jacobian_y_1;
+        let t26 = qd[1] * t21;
+        let t27 = qd[2] * jacobian_x_2;
+        let t28 = qd[2] * jacobian_y_2;
+        let t29 = qd[2] * c_j2;
+        let t30 = qd[1] * s_j1;
+        let t31 = qd[1] * c_j1;
+        let t32 = qd[3] * jacobian_x_2;
+        let t33 = qd[3] * jacobian_y_2;
+        let t34 = qd[3] * c_j2;
+        let t35 = qd[4] * jacobian_rx_4;
+        let t36 = qd[4] * jacobian_ry_4;
+        let t37 = qd[4] * t11;
+        let t38 = qd[5] * jacobian_rx_5;
+        let t39 = qd[5] * jacobian_ry_5;
+        let t40 = qd[5] * jacobian_rz_5;
+        let t41 = qd[0] * t23;
+        let t42 = qd[0] * t22;
+        let t43 = qd[0] + qd[0];
+        let t44 = t26 * t31 + t25 * t43;
+        let t45 = t24 * t43 - t26 * t30;
+        let t46 = t25 * t30 + t24 * t31;
+        let t47 = qd[0] * t31;
+        let t48 = qd[0] * t30;
+        let t49 = t24 + t27 - t22;
+        let t50 = t25 + (t23 + t28);
+        let t51 = t29 - t26;
+        let t52 = t30 + t30;
+        let t53 = t31 + t31;
+        let t54 = t29 * t53 - t28 * t43;
+        let t55 = t27 * t43 + t29 * t52;
+        let t56 = t28 * t52 + t27 * t53;
+        let t57 = t32 - t30;
+        let t58 = t31 + t33;
+        let t59 = qd[0] + t34;
+        let t60 = t31 * t34 - qd[0] * t33;
+        let t61 = qd[0] * t32 + t30 * t34;
+        let t62 = t30 * t33 + t31 * t32;
+        let t63 = t35 + t57;
+        let t64 = t36 + t58;
+        let t65 = t59 - t37;
+        let t66 = t37 * t58 + t36 * t59;
+        let t67 = t35 * t59 + t37 * t57;
+        let t68 = t36 * t57 - t35 * t58;
+        let t69 = t38 + t63;
+        let t70 = t39 + t64;
+        let t71 = t40 + t65;
+        let t72 = t40 * t64 - t39 * t65;
+        let t73 = t38 * t65 - t40 * t63;
+        let t74 = t39 * t63 - t38 * t64;
+
+        // Jdot qdot
+        let t75 = t54 - t41 - t44;
+        let t76 = t45 + t55 - t42;
+        let t77 = t46 + t56;
+        let t78 = t60 + t72 - t47 - t66;
+        let t79 = t61 + (t67 + t73) - t48;
+        let t80 = t68 + t74 - t62;
+
+        // error: position difference, orientation error (7.9)-(7.10)
+        let error_3 = (target.rotation[(1, 0)] * t17
+            + (target.rotation[(2, 2)] * jacobian_ry_5
+                + (target.rotation[(2, 0)] * t16 + target.rotation[(2, 1)] * t19)
+                - target.rotation[(1, 1)] * t20)
+            - target.rotation[(1, 2)] * jacobian_rz_5) * 0.5;
+        let error_4 = (target.rotation[(0, 2)] * jacobian_rz_5
+            + (target.rotation[(0, 1)] * t20 - target.rotation[(0, 0)] * t17)
+            - target.rotation[(2, 0)] * t15 - target.rotation[(2, 1)] * t18
+            - target.rotation[(2, 2)] * jacobian_rx_5) * 0.5;
+        let error_5 = (target.rotation[(1, 2)] * jacobian_rx_5
+            + (target.rotation[(1, 0)] * t15 + target.rotation[(1, 1)] * t18)
+            - target.rotation[(0, 0)] * t16 - target.rotation[(0, 1)] * t19
+            - target.rotation[(0, 2)] * jacobian_ry_5) * 0.5;
+        let error_0 = target.position[0] - jacobian_y_0;
+        let error_1 = target.position[1] - t6;
+        let error_2 = target.position[2] - t7;
+
+        // adjusted acceleration (7.4) and the right-hand side of (7.8)
+        let acceleration_0 = gains.k2[0] * error_0
+            + (target.acceleration[0] + gains.k1[0] * (target.velocity[0] - t49));
+        let acceleration_1 = gains.k2[1] * error_1
+            + (target.acceleration[1] + gains.k1[1] * (target.velocity[1] - t50));
+        let acceleration_2 = gains.k2[2] * error_2
+            + (target.acceleration[2] + gains.k1[2] * (target.velocity[2] - t51));
+        let acceleration_3 = gains.k2[3] * error_3
+            + (target.acceleration[3] + gains.k1[3] * (target.velocity[3] - t69));
+        let acceleration_4 = gains.k2[4] * error_4
+            + (target.acceleration[4] + gains.k1[4] * (target.velocity[4] - t70));
+        let acceleration_5 = gains.k2[5] * error_5
+            + (target.acceleration[5] + gains.k1[5] * (target.velocity[5] - t71));
+        let rhs_x = acceleration_0 - t75;
+        let rhs_y = acceleration_1 - t76;
+        let rhs_z = t77 + acceleration_2;
+        let rhs_rx = acceleration_3 - t78;
+        let rhs_ry = acceleration_4 - t79;
+        let rhs_rz = acceleration_5 - t80;
+
+        // link 2 (j2): forward recursion
+        let t82 = qd[0] * qd[1];
+        let t83 = qd[0] * s_j2;
+        let t84 = qd[0] * c_j2;
+        let t87 = s_j2 * t82;
+        let t88 = t83 * t83;
+        let t89 = t83 * t84;
+        let t90 = qd[1] * t83;
+        let t91 = qd[1] * t84;
+        let t92 = t88 + qd[1] * qd[1];
+        let t94 = (t88 + t84 * t84) * 0.1337;
+        let t99 = t90 * 0.015999999999991132;
+
+        // link 3 (j3): forward recursion
+        let t102 = qd[2] * t83;
+        let t103 = qd[1] * qd[2];
+
+        // link 4 (j4): forward recursion
+        let t112 = qd[3] + t84;
+        let t116 = qd[1] * c_j4 + s_j4 * t83;
+        let t117 = qd[1] * s_j4 - c_j4 * t83;
+        let t122 = t112 * t112;
+        let t127 = (t116 * t116 + t122) * 0.29826;
+
+        // link 5 (j5): forward recursion
+        let t131 = qd[4] + t117;
+        let t135 = c_j5 * t116 + s_j5 * t112;
+        let t137 = c_j5 * t112 - s_j5 * t116;
+        let t139 = t131 * t131;
+        let t140 = t131 * t135;
+        let t141 = t135 * t137;
+        let t142 = t131 * t137;
+        let t145 = (t135 * t135 + t139) * 0.79443;
+
+        // link 6 (j6): forward recursion
+        let t149 = qd[5] + t137;
+        let t150 = t149 * (c_j6 * t131 + s_j6 * t135) * 0.0003;
+        let t151 = t149 * (s_j6 * t131 - c_j6 * t135) * 0.0003;
+
+        // tip wrench into the tool frame
+        let t153 = wrench[0] * t15 + wrench[1] * t16 - wrench[2] * t17;
+        let t154 = wrench[2] * t20 + (wrench[0] * t18 + wrench[1] * t19);
+        let t155 = wrench[2] * jacobian_rz_5
+            + (wrench[0] * jacobian_rx_5 + wrench[1] * jacobian_ry_5);
+        let t156 = wrench[3] * t15 + wrench[4] * t16 - wrench[5] * t17;
+        let t157 = wrench[5] * t20 + (wrench[3] * t18 + wrench[4] * t19);
+        let t158 = wrench[5] * jacobian_rz_5
+            + (wrench[3] * jacobian_rx_5 + wrench[4] * jacobian_ry_5);
+
+        // link 6 (j6): backward recursion
+        let t159 = t150 + t156;
+        let t160 = t157 - t151;
+        let t161 = c_j6 * t153 - s_j6 * t154;
+        let t162 = s_j6 * t153 + c_j6 * t154;
+        let t163 = c_j6 * t159 - s_j6 * t160;
+        let t164 = s_j6 * t159 + c_j6 * t160;
+
+        // link 5 (j5): backward recursion
+        let t169 = t145 - t155;
+
+        // the numeric solve of (7.8): J qdd = rhs on the task rows
+        let solution = solve(
+            &[
+                [jacobian_x_0, jacobian_x_1, jacobian_x_2, 0.0, 0.0, 0.0],
+                [jacobian_y_0, jacobian_y_1, jacobian_y_2, 0.0, 0.0, 0.0],
+                [0.0, jacobian_z_1, c_j2, 0.0, 0.0, 0.0],
+                [0.0, jacobian_rx_1, 0.0, jacobian_x_2, jacobian_rx_4, jacobian_rx_5],
+                [0.0, c_j1, 0.0, jacobian_y_2, jacobian_ry_4, jacobian_ry_5],
+                [1.0, 0.0, 0.0, c_j2, jacobian_rz_4, jacobian_rz_5],
+            ],
+            &[rhs_x, rhs_y, rhs_z, rhs_rx, rhs_ry, rhs_rz],
+            damping,
+        );
+
+        // link 1 (j1): forward recursion
+        let t81 = solution.x[0] * 4.5325332225;
+
+        // link 2 (j2): forward recursion
+        let t85 = c_j2 * t82 + solution.x[0] * s_j2;
+        let t86 = solution.x[0] * c_j2;
+        let t93 = t85 + t91;
+        let t95 = (t87 - t86 - t90) * 0.1337 - s_j2 * 9.81;
+        let t96 = t86 - t87;
+        let t97 = c_j2 * 9.81 - (t85 - t91) * 0.1337;
+        let t98 = solution.x[1] - t89;
+        let t100 = t91 * 179.18432937 + t85 * 179.16832937;
+        let t101 = solution.x[1] * 179.18432937 - t89 * 179.16832937;
+
+        // link 3 (j3): forward recursion
+        let t104 = t94 - q[2] * t93 - t102 - t102;
+        let t105 = t103 + (q[2] * t98 + (t95 + t103));
+        let t106 = solution.x[2] + t97 - q[2] * t92;
+        let t107 = t104 * 6.47 + t93 * 27.49911;
+        let t108 = t105 * 6.47 - t98 * 27.49911;
+        let t109 = t106 * 6.47 + t92 * 27.49911;
+        let t110 = t105 * 27.49911;
+        let t111 = t104 * 27.49911;
+
+        // link 4 (j4): forward recursion
+        let t113 = solution.x[3] + t96;
+        let t114 = solution.x[1] + qd[3] * t83;
+        let t115 = qd[1] * qd[3] - t85;
+        let t118 = s_j4 * t115 - c_j4 * t114;
+        let t119 = c_j4 * t115 + s_j4 * t114;
+        let t120 = c_j4 * t104 + s_j4 * t105;
+        let t121 = c_j4 * t105 - s_j4 * t104;
+        let t123 = t113 + t116 * t117;
+        let t124 = t118 + t112 * t117;
+        let t125 = t123 * 0.29826;
+        let t126 = t124 * 0.29826;
+        let t128 = t123 * 0.00536544;
+        let t129 = t106 * 0.29826
+            + ((t122 - t117 * t117) * 0.00536544 + t124 * 0.20597356);
+        let t130 = t120 * 0.29826
+            + ((t119 - t112 * t116) * 0.00536544 - t123 * 0.20597356);
+
+        // link 5 (j5): forward recursion
+        let t132 = solution.x[4] + t119;
+        let t133 = t118 - qd[4] * t112;
+        let t134 = qd[4] * t116 - t113;
+        let t136 = c_j5 * t133 + s_j5 * t134;
+        let t138 = s_j5 * t133 - c_j5 * t134;
+        let t143 = (t132 - t141) * 0.79443;
+        let t144 = (t142 - t136) * 0.79443;
+        let t146 = t140 * 0.0025999999999999357 + (t141 - t132) * 0.00106974;
+        let t147 = t136 * 1.24761283 - t142 * 1.24501283
+            - (t139 - t137 * t137) * 0.00106974 - t121 * 0.79443;
+        let t148 = (c_j5 * t120 - s_j5 * t106) * 0.79443
+            + (t132 * 1.24501283 - (t138 + t140) * 0.00106974 - t141 * 1.24761283);
+
+        // link 6 (j6): forward recursion
+        let t152 = (solution.x[5] + t138) * 0.0003;
+
+        // link 6 (j6): backward recursion
+        let tau_j6 = t152 + t158;
+
+        // link 5 (j5): backward recursion
+        let t165 = t143 + t161;
+        let t166 = t144 + t162;
+        let t167 = t147 + t163;
+        let tau_j5 = t148 + t164;
+        let t168 = t146 + tau_j6;
+        let t170 = c_j5 * t165 - s_j5 * t169;
+        let t171 = s_j5 * t165 + c_j5 * t169;
+        let t172 = c_j5 * t167 + s_j5 * t168;
+        let t173 = s_j5 * t167 - c_j5 * t168;
+
+        // link 4 (j4): backward recursion
+        let t174 = t170 - t125;
+        let t175 = t166 - t127;
+        let t176 = t129 + t172;
+        let t177 = t130 + t173;
+        let t178 = tau_j5 - t128;
+        let t179 = t126 - t171;
+        let tau_j4 = -t177;
+        let t180 = c_j4 * t174 - s_j4 * t175;
+        let t181 = s_j4 * t174 + c_j4 * t175;
+        let t182 = c_j4 * t176 - s_j4 * t178;
+        let t183 = s_j4 * t176 + c_j4 * t178;
+
+        // link 3 (j3): backward recursion
+        let t184 = t108 + t181;
+        let tau_j3 = t109 + t179;
+        let t185 = q[2] * (t107 + t180) + (t183 - t111);
+        let t186 = q[2] * t184 - t110 - t182;
+
+        // link 2 (j2): backward recursion
+        let tau_j2 = t101 + t186;
+        let t187 = s_j2 * (tau_j3 * 0.1337 + (t185 - t100))
+            + c_j2 * (t184 * 0.1337 + (t99 + t177));
+
+        // link 1 (j1): backward recursion
+        let tau_j1 = t81 - t187;
+        Rac {
+            tau: SVector::from_array_storage(
+                ArrayStorage([[tau_j1, tau_j2, tau_j3, tau_j4, tau_j5, tau_j6]]),
+            ),
+            qdd: SVector::from_array_storage(
+                ArrayStorage([
+                    [
+                        solution.x[0],
+                        solution.x[1],
+                        solution.x[2],
+                        solution.x[3],
+                        solution.x[4],
+                        solution.x[5],
+                    ],
+                ]),
+            ),
+            acceleration: Vector6::new(
+                acceleration_0,
+                acceleration_1,
+                acceleration_2,
+                acceleration_3,
+                acceleration_4,
+                acceleration_5,
+            ),
+            error: Vector6::new(error_0, error_1, error_2, error_3, error_4, error_5),
+            manipulability: solution.manipulability,
+            damping: solution.damping,
+        }
+    }
+
+    /// [`rac_with_damping`] with [`Damping::DEFAULT`]: the singularity-robust inverse below a manipulability of 0.01.
+    pub fn rac(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        wrench: &[f64; 6],
+        target: &Target,
+        gains: &Gains,
+    ) -> Rac {
+        rac_with_damping(q, qd, wrench, target, gains, &Damping::DEFAULT)
+    }
+
     /// The types every robot module of this file shares (each re-exports
     /// them), and the batched `sin_cos` their functions call.
     pub mod common {
-        use ::nalgebra::{Matrix3, Vector3};
+        use ::nalgebra::{Matrix3, Vector3, Vector6};
 
         /// Arithmetic operations of one generated function, as emitted: `add`
         /// counts additions and subtractions, `trig` counts the angles whose
@@ -1171,6 +1626,345 @@ pub mod stanford {
                 );
             }
             (sin, cos)
+        }
+
+        /// The desired motion of the tool frame, world coordinates (a control cycle's input).
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Target {
+            /// Position of the tool point (m).
+            pub position: Vector3<f64>,
+            /// Orientation of the tool frame (its columns are the tool's axes).
+            pub rotation: Matrix3<f64>,
+            /// Velocity: linear (m/s) then angular (rad/s).
+            pub velocity: Vector6<f64>,
+            /// Acceleration: the tool point's linear acceleration (m/s^2), then
+            /// the angular acceleration (rad/s^2).
+            pub acceleration: Vector6<f64>,
+        }
+
+        impl Target {
+            /// Holding `pose` still.
+            pub fn at_rest(pose: &Pose) -> Target {
+                Target {
+                    position: pose.position,
+                    rotation: pose.rotation,
+                    velocity: Vector6::zeros(),
+                    acceleration: Vector6::zeros(),
+                }
+            }
+        }
+
+        /// The diagonals of the gains `K1` (1/s) and `K2` (1/s^2) of the
+        /// adjusted acceleration (7.4), in the order x, y, z, rx, ry, rz.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Gains {
+            /// Velocity gains.
+            pub k1: [f64; 6],
+            /// Position gains.
+            pub k2: [f64; 6],
+        }
+
+        impl Gains {
+            /// `K1 = 2 omega`, `K2 = omega^2` on every component: each error
+            /// component then follows `e'' + 2 omega e' + omega^2 e = 0`,
+            /// critically damped with natural frequency `omega` (rad/s).
+            pub fn critically_damped(omega: f64) -> Gains {
+                Gains {
+                    k1: [2.0 * omega; 6],
+                    k2: [omega * omega; 6],
+                }
+            }
+        }
+
+        /// Operations of a control cycle, by part: the kinematics it needs (pose,
+        /// J, J qd, Jdot qd), the error and adjusted acceleration, the numeric
+        /// solve (away from singularities, and below `w0` with the
+        /// singularity-robust inverse; the pivot search's comparisons are not
+        /// counted), and the inverse dynamics' own work. `total` is the cycle
+        /// away from singularities.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub struct RacCounts {
+            /// Pose, J, J qd and Jdot qd.
+            pub kinematics: OpCounts,
+            /// The error (7.9)-(7.10), the adjusted acceleration (7.4) and the right-hand side of (7.8).
+            pub error: OpCounts,
+            /// The solve of (7.8) away from singularities.
+            pub solve: OpCounts,
+            /// The solve of (7.8) with the singularity-robust inverse.
+            pub damped_solve: OpCounts,
+            /// The inverse dynamics' work beyond the kinematics.
+            pub dynamics: OpCounts,
+            /// `kinematics + error + solve + dynamics`.
+            pub total: OpCounts,
+        }
+
+        /// A real number as the solver sees it: `f64`, or a counting wrapper that
+        /// tallies the solver's operations.
+        pub trait Real: Copy + PartialOrd + core::ops::Add<
+                Output = Self,
+            > + core::ops::Sub<
+                Output = Self,
+            > + core::ops::Mul<
+                Output = Self,
+            > + core::ops::Div<Output = Self> + core::ops::Neg<Output = Self> {
+            /// A constant.
+            fn of(value: f64) -> Self;
+            /// Square root.
+            fn sqrt(self) -> Self;
+            /// Absolute value.
+            fn abs(self) -> Self;
+        }
+
+        impl Real for f64 {
+            #[inline(always)]
+            fn of(value: f64) -> Self {
+                value
+            }
+
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                f64::sqrt(self)
+            }
+
+            #[inline(always)]
+            fn abs(self) -> Self {
+                f64::abs(self)
+            }
+        }
+
+        /// When and how much the singularity-robust inverse of Nakamura and Hanafusa
+        /// (1986) damps: below the manipulability `w0` (Yoshikawa's `w = sqrt(det(J
+        /// J^T))`) the solve is `x = J^T (J J^T + k^2 I)^-1 b` with `k^2 = k0 (1 -
+        /// w / w0)^2`; at or above it, the plain solve. `w` is in the units of `J`'s
+        /// rows (m for the linear ones). `k0 = 0` never damps: at an exactly singular
+        /// posture the plain solve then gives non-finite values.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Damping {
+            /// The manipulability below which the solve is damped.
+            pub w0: f64,
+            /// The largest damping `k^2`, reached at `w = 0`.
+            pub k0: f64,
+        }
+
+        impl Damping {
+            /// `w0 = 0.01`, `k0 = 0.01` (a damping of up to 0.1 in the units of `J`'s rows).
+            pub const DEFAULT: Damping = Damping { w0: 0.01, k0: 0.01 };
+
+            /// No damping: always the plain solve.
+            pub const NONE: Damping = Damping { w0: 0.0, k0: 0.0 };
+        }
+
+        /// The solution of `J x = b` and what the solver saw.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Solution<const N: usize> {
+            /// `x`: the joint accelerations.
+            pub x: [f64; N],
+            /// Yoshikawa's manipulability `sqrt(det(J J^T))` of the task rows.
+            pub manipulability: f64,
+            /// The damping `k^2` used (0 away from singularities).
+            pub damping: f64,
+        }
+
+        /// Solves `J x = b` for the `M` task rows of a Jacobian with `N` joints,
+        /// `M <= N`: for `M = N` by Gaussian elimination with partial pivoting, for
+        /// `M < N` the minimum-norm solution `J^T (J J^T)^-1 b` by a Cholesky
+        /// factorization of `J J^T`; below `damping.w0` the singularity-robust
+        /// inverse ([`Damping`]). Never panics; an exactly singular `J` without
+        /// damping gives non-finite values.
+        pub fn solve<const M: usize, const N: usize>(
+            j: &[[f64; N]; M],
+            b: &[f64; M],
+            damping: &Damping,
+        ) -> Solution<N> {
+            let (x, manipulability, damping) = solve_in::<f64, M, N>(j, b, damping);
+            Solution {
+                x,
+                manipulability,
+                damping,
+            }
+        }
+
+        /// [`solve`] in any [`Real`]: `(x, manipulability, k^2)`.
+        pub fn solve_in<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            b: &[R; M],
+            damping: &Damping,
+        ) -> ([R; N], R, R) {
+            let (zero, w0) = (R::of(0.0), R::of(damping.w0));
+            if M == N {
+                let (x, w) = eliminate(j, b);
+                if w >= w0 {
+                    return (x, w, zero);
+                }
+                let k2 = damping_at(w, damping);
+                return (damped(j, b, k2), w, k2);
+            }
+            let a = gram(j);
+            let w = match cholesky(&a, zero) {
+                Some((l, w)) if w >= w0 => {
+                    return (transpose_times(j, &substitute(&l, b)), w, zero);
+                }
+                Some((_, w)) => w,
+                None => zero,
+            };
+            let k2 = damping_at(w, damping);
+            (damped_from_gram(j, a, b, k2), w, k2)
+        }
+
+        /// `k^2 = k0 (1 - w / w0)^2` for `w < w0`.
+        fn damping_at<R: Real>(w: R, damping: &Damping) -> R {
+            let s = R::of(1.0) - w / R::of(damping.w0);
+            R::of(damping.k0) * s * s
+        }
+
+        /// `J^T (J J^T + k^2 I)^-1 b`; non-finite where `J J^T + k^2 I` is singular.
+        fn damped<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            b: &[R; M],
+            k2: R,
+        ) -> [R; N] {
+            damped_from_gram(j, gram(j), b, k2)
+        }
+
+        /// [`damped`] with `a = J J^T` already formed.
+        fn damped_from_gram<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            mut a: [[R; M]; M],
+            b: &[R; M],
+            k2: R,
+        ) -> [R; N] {
+            for (i, row) in a.iter_mut().enumerate() {
+                row[i] = row[i] + k2;
+            }
+            match cholesky(&a, R::of(0.0)) {
+                Some((l, _)) => transpose_times(j, &substitute(&l, b)),
+                None => [R::of(f64::NAN); N],
+            }
+        }
+
+        /// `J J^T`.
+        fn gram<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+        ) -> [[R; M]; M] {
+            let mut a = [[R::of(0.0); M]; M];
+            for r in 0..M {
+                for c in 0..=r {
+                    let mut s = j[r][0] * j[c][0];
+                    for k in 1..N {
+                        s = s + j[r][k] * j[c][k];
+                    }
+                    a[r][c] = s;
+                    a[c][r] = s;
+                }
+            }
+            a
+        }
+
+        /// `J^T y`.
+        fn transpose_times<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            y: &[R; M],
+        ) -> [R; N] {
+            let mut x = [R::of(0.0); N];
+            for (k, xk) in x.iter_mut().enumerate() {
+                let mut s = j[0][k] * y[0];
+                for r in 1..M {
+                    s = s + j[r][k] * y[r];
+                }
+                *xk = s;
+            }
+            x
+        }
+
+        /// The lower Cholesky factor of a symmetric positive definite `a` and the
+        /// product of its diagonal (`sqrt(det a)`); `None` if a pivot is not above
+        /// `floor`.
+        fn cholesky<R: Real, const M: usize>(
+            a: &[[R; M]; M],
+            floor: R,
+        ) -> Option<([[R; M]; M], R)> {
+            let mut l = [[R::of(0.0); M]; M];
+            let mut product = R::of(1.0);
+            for i in 0..M {
+                for k in 0..=i {
+                    let mut s = a[i][k];
+                    for p in 0..k {
+                        s = s - l[i][p] * l[k][p];
+                    }
+                    if i == k {
+                        if s.partial_cmp(&floor) != Some(core::cmp::Ordering::Greater) {
+                            return None;
+                        }
+                        l[i][i] = s.sqrt();
+                        product = product * l[i][i];
+                    } else {
+                        l[i][k] = s / l[k][k];
+                    }
+                }
+            }
+            Some((l, product))
+        }
+
+        /// `(L L^T)^-1 b` by forward and back substitution.
+        fn substitute<R: Real, const M: usize>(l: &[[R; M]; M], b: &[R; M]) -> [R; M] {
+            let mut y = *b;
+            for i in 0..M {
+                for p in 0..i {
+                    y[i] = y[i] - l[i][p] * y[p];
+                }
+                y[i] = y[i] / l[i][i];
+            }
+            for i in (0..M).rev() {
+                for p in i + 1..M {
+                    y[i] = y[i] - l[p][i] * y[p];
+                }
+                y[i] = y[i] / l[i][i];
+            }
+            y
+        }
+
+        /// `x` with `J x = b` (square `J`) by Gaussian elimination with partial
+        /// pivoting, and `|det J|` (the product of the pivots' magnitudes). Each
+        /// pivot is inverted once; the back substitution multiplies by the inverses.
+        fn eliminate<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            b: &[R; M],
+        ) -> ([R; N], R) {
+            let zero = R::of(0.0);
+            let mut a = *j;
+            let mut rhs = *b;
+            let mut inverses = [zero; M];
+            let mut det = R::of(1.0);
+            for col in 0..M {
+                let mut pivot = col;
+                for r in col + 1..M {
+                    if a[r][col].abs() > a[pivot][col].abs() {
+                        pivot = r;
+                    }
+                }
+                a.swap(pivot, col);
+                rhs.swap(pivot, col);
+                let p = a[col][col];
+                det = det * p;
+                let inverse = R::of(1.0) / p;
+                inverses[col] = inverse;
+                for r in col + 1..M {
+                    let factor = a[r][col] * inverse;
+                    for c in col + 1..N {
+                        a[r][c] = a[r][c] - factor * a[col][c];
+                    }
+                    rhs[r] = rhs[r] - factor * rhs[col];
+                }
+            }
+            let mut x = [zero; N];
+            for r in (0..M).rev() {
+                let mut s = rhs[r];
+                for c in r + 1..N {
+                    s = s - a[r][c] * x[c];
+                }
+                x[r] = s * inverses[r];
+            }
+            (x, det.abs())
         }
     }
 }

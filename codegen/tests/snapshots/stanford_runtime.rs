@@ -12,7 +12,10 @@
     clippy::unreadable_literal
 )]
 pub mod stanford {
-    pub use self::common::{OpCounts, Pose, sin_cos};
+    pub use self::common::{
+        OpCounts, Pose, sin_cos, Damping, Gains, RacCounts, Solution, Target, solve,
+    };
+
     use ::nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3, Vector6};
 
     /// Number of joints.
@@ -33,6 +36,23 @@ pub mod stanford {
         pub tau: SVector<f64, DOF>,
         /// Joint-space inertia matrix M(q).
         pub mass_matrix: SMatrix<f64, DOF, DOF>,
+    }
+
+    /// One cycle of [`rac`].
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Rac {
+        /// Joint torques (N m) or forces (N).
+        pub tau: SVector<f64, DOF>,
+        /// The joint accelerations of (7.8).
+        pub qdd: SVector<f64, DOF>,
+        /// The adjusted acceleration `rdd_adj` (7.4).
+        pub acceleration: Vector6<f64>,
+        /// The error `[p_d - p; e_o]` (7.9)-(7.10).
+        pub error: Vector6<f64>,
+        /// Yoshikawa's manipulability `sqrt(det(J J^T))` of the task rows.
+        pub manipulability: f64,
+        /// The damping `k^2` of the singularity-robust inverse (0 away from singularities).
+        pub damping: f64,
     }
 
     /// The runtime parameters: inertials (inertia about the centre of mass, link-frame axes),
@@ -349,6 +369,58 @@ pub mod stanford {
         div: 0,
         sqrt: 0,
         trig: 5,
+    };
+
+    /// Operations of [`rac`], by part: 462 mul, 386 add, 4 neg, 6 div, 5 sin/cos in all away from singularities.
+    pub const RAC_COUNTS: RacCounts = RacCounts {
+        kinematics: OpCounts {
+            mul: 100,
+            add: 65,
+            neg: 4,
+            div: 0,
+            sqrt: 0,
+            trig: 5,
+        },
+        error: OpCounts {
+            mul: 33,
+            add: 42,
+            neg: 0,
+            div: 0,
+            sqrt: 0,
+            trig: 0,
+        },
+        solve: OpCounts {
+            mul: 112,
+            add: 85,
+            neg: 0,
+            div: 6,
+            sqrt: 0,
+            trig: 0,
+        },
+        damped_solve: OpCounts {
+            mul: 347,
+            add: 292,
+            neg: 0,
+            div: 34,
+            sqrt: 6,
+            trig: 0,
+        },
+        dynamics: OpCounts {
+            mul: 217,
+            add: 194,
+            neg: 0,
+            div: 0,
+            sqrt: 0,
+            trig: 0,
+        },
+        total: OpCounts {
+            mul: 462,
+            add: 386,
+            neg: 4,
+            div: 6,
+            sqrt: 0,
+            trig: 5,
+        },
     };
 
     /// The pose of the tool frame in the world frame.
@@ -1546,10 +1618,460 @@ pub mod stanford {
         }
     }
 
+    /// One cycle of resolved acceleration control (thesis (7.4)-(7.10), (8.1)-(8.2)), with the singularity-robust inverse as `damping` says: the error `e = [p_d - p; e_o]`, the adjusted acceleration `rdd_adj = rdd_d + K1 (rdot_d - J qd) + K2 e`, `qdd` from `J qdd = rdd_adj - Jdot qd` on the task rows (the numeric [`solve`]), and the torques at `qdd` with the tool applying `wrench` (as [`inverse_dynamics`]). With an exact model the tool's error obeys `e'' + K1 e' + K2 e = 0`.
+    ///
+    /// Algorithm: error and adjusted acceleration (7.4)-(7.10), the numeric solve of (7.8), torques (8.2) by Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
+    /// Operations: 350 mul, 301 add, 4 neg, 5 sin/cos here; the numeric solve adds its own (`RAC_COUNTS`).
+    /// Constants marked as parameters are read from `params`.
+    pub fn rac_with_damping(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        wrench: &[f64; 6],
+        target: &Target,
+        gains: &Gains,
+        damping: &Damping,
+        params: &Params,
+    ) -> Rac {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
+        let t1 = params.j2_com_y + 0.154;
+
+        // link 1 (j1): frame, in world coordinates
+        let jacobian_rx_1 = -s_j1;
+
+        // link 2 (j2): frame, in world coordinates
+        let t2 = c_j1 * c_j2;
+        let t3 = s_j1 * c_j2;
+        let jacobian_x_2 = c_j1 * s_j2;
+        let jacobian_y_2 = s_j1 * s_j2;
+
+        // link 3 (j3): frame, in world coordinates
+        let t4 = q[2] * c_j2;
+        let jacobian_y_0 = q[2] * jacobian_x_2 - s_j1 * 0.1337;
+        let t5 = c_j1 * 0.1337 + q[2] * jacobian_y_2;
+        let t6 = t4 + 0.412;
+
+        // link 4 (j4): frame, in world coordinates
+        let t7 = s_j2 * s_j4;
+        let t8 = s_j1 * c_j4 + t2 * s_j4;
+        let t9 = t3 * s_j4 - c_j1 * c_j4;
+        let t10 = s_j2 * c_j4;
+        let jacobian_rz_4 = -t10;
+        let jacobian_rx_4 = t2 * c_j4 - s_j1 * s_j4;
+        let jacobian_ry_4 = t3 * c_j4 + c_j1 * s_j4;
+
+        // link 5 (j5): frame, in world coordinates
+        let t11 = t8 * c_j5 - jacobian_x_2 * s_j5;
+        let t12 = t9 * c_j5 - jacobian_y_2 * s_j5;
+        let t13 = t7 * c_j5 + c_j2 * s_j5;
+        let t14 = c_j2 * c_j5;
+        let t15 = t7 * s_j5;
+        let jacobian_rx_5 = jacobian_x_2 * c_j5 + t8 * s_j5;
+        let jacobian_ry_5 = jacobian_y_2 * c_j5 + t9 * s_j5;
+
+        // link 6 (j6): frame, in world coordinates
+        let jacobian_rz_5 = t14 - t15;
+        let t16 = t11 * c_j6 + jacobian_rx_4 * s_j6;
+        let t17 = t12 * c_j6 + jacobian_ry_4 * s_j6;
+        let t18 = t13 * c_j6 + t10 * s_j6;
+        let t19 = jacobian_rx_4 * c_j6 - t11 * s_j6;
+        let t20 = jacobian_ry_4 * c_j6 - t12 * s_j6;
+        let t21 = t13 * s_j6 - t10 * c_j6;
+
+        // link 1 (j1): Jacobian column
+        let jacobian_x_0 = -t5;
+
+        // link 2 (j2): Jacobian column
+        let jacobian_x_1 = c_j1 * t4;
+        let jacobian_y_1 = s_j1 * t4;
+        let t22 = s_j1 * t5 + c_j1 * jacobian_y_0;
+        let jacobian_z_1 = -t22;
+
+        // velocity terms
+        let t23 = qd[0] * t5;
+        let t24 = qd[0] * jacobian_y_0;
+        let t25 = qd[1] * jacobian_x_1;
+        let t26 = qd[1] * jacobian_y_1;
+        let t27 = qd[1] * t22;
+        let t28 = qd[2] * jacobian_x_2;
+        let t29 = qd[2] * jacobian_y_2;
+        let t30 = qd[2] * c_j2;
+        let t31 = qd[1] * s_j1;
+        let t32 = qd[1] * c_j1;
+        let t33 = qd[3] * jacobian_x_2;
+        let t34 = qd[3] * jacobian_y_2;
+        let t35 = qd[3] * c_j2;
+        let t36 = qd[4] * jacobian_rx_4;
+        let t37 = qd[4] * jacobian_ry_4;
+        let t38 = qd[4] * t10;
+        let t39 = qd[5] * jacobian_rx_5;
+        let t40 = qd[5] * jacobian_ry_5;
+        let t41 = qd[5] * jacobian_rz_5;
+        let t42 = qd[0] * t24;
+        let t43 = qd[0] * t23;
+        let t44 = qd[0] + qd[0];
+        let t45 = t27 * t32 + t26 * t44;
+        let t46 = t25 * t44 - t27 * t31;
+        let t47 = t26 * t31 + t25 * t32;
+        let t48 = qd[0] * t32;
+        let t49 = qd[0] * t31;
+        let t50 = t28 + (t25 - t23);
+        let t51 = t29 + (t24 + t26);
+        let t52 = t30 - t27;
+        let t53 = t31 + t31;
+        let t54 = t32 + t32;
+        let t55 = t30 * t54 - t29 * t44;
+        let t56 = t28 * t44 + t30 * t53;
+        let t57 = t29 * t53 + t28 * t54;
+        let t58 = t33 - t31;
+        let t59 = t32 + t34;
+        let t60 = qd[0] + t35;
+        let t61 = t32 * t35 - qd[0] * t34;
+        let t62 = qd[0] * t33 + t31 * t35;
+        let t63 = t31 * t34 + t32 * t33;
+        let t64 = t36 + t58;
+        let t65 = t37 + t59;
+        let t66 = t60 - t38;
+        let t67 = t38 * t59 + t37 * t60;
+        let t68 = t36 * t60 + t38 * t58;
+        let t69 = t37 * t58 - t36 * t59;
+        let t70 = t39 + t64;
+        let t71 = t40 + t65;
+        let t72 = t41 + t66;
+        let t73 = t41 * t65 - t40 * t66;
+        let t74 = t39 * t66 - t41 * t64;
+        let t75 = t40 * t64 - t39 * t65;
+
+        // Jdot qdot
+        let t76 = t55 - (t42 + t45);
+        let t77 = t56 + (t46 - t43);
+        let t78 = t47 + t57;
+        let t79 = t73 + (t61 - t48 - t67);
+        let t80 = t74 + (t68 + (t62 - t49));
+        let t81 = t75 + (t69 - t63);
+
+        // error: position difference, orientation error (7.9)-(7.10)
+        let error_3 = (target.rotation[(2, 0)] * t17 + target.rotation[(2, 1)] * t20
+            + target.rotation[(2, 2)] * jacobian_ry_5
+            - (target.rotation[(1, 1)] * t21 - target.rotation[(1, 0)] * t18
+                + target.rotation[(1, 2)] * jacobian_rz_5)) * 0.5;
+        let error_4 = (target.rotation[(0, 1)] * t21 - target.rotation[(0, 0)] * t18
+            + target.rotation[(0, 2)] * jacobian_rz_5
+            - (target.rotation[(2, 0)] * t16 + target.rotation[(2, 1)] * t19
+                + target.rotation[(2, 2)] * jacobian_rx_5)) * 0.5;
+        let error_5 = (target.rotation[(1, 0)] * t16 + target.rotation[(1, 1)] * t19
+            + target.rotation[(1, 2)] * jacobian_rx_5
+            - (target.rotation[(0, 0)] * t17 + target.rotation[(0, 1)] * t20
+                + target.rotation[(0, 2)] * jacobian_ry_5)) * 0.5;
+        let error_0 = target.position[0] - jacobian_y_0;
+        let error_1 = target.position[1] - t5;
+        let error_2 = target.position[2] - t6;
+
+        // adjusted acceleration (7.4) and the right-hand side of (7.8)
+        let acceleration_0 = target.acceleration[0]
+            + gains.k1[0] * (target.velocity[0] - t50) + gains.k2[0] * error_0;
+        let acceleration_1 = target.acceleration[1]
+            + gains.k1[1] * (target.velocity[1] - t51) + gains.k2[1] * error_1;
+        let acceleration_2 = target.acceleration[2]
+            + gains.k1[2] * (target.velocity[2] - t52) + gains.k2[2] * error_2;
+        let acceleration_3 = target.acceleration[3]
+            + gains.k1[3] * (target.velocity[3] - t70) + gains.k2[3] * error_3;
+        let acceleration_4 = target.acceleration[4]
+            + gains.k1[4] * (target.velocity[4] - t71) + gains.k2[4] * error_4;
+        let acceleration_5 = target.acceleration[5]
+            + gains.k1[5] * (target.velocity[5] - t72) + gains.k2[5] * error_5;
+        let rhs_x = acceleration_0 - t76;
+        let rhs_y = acceleration_1 - t77;
+        let rhs_z = t78 + acceleration_2;
+        let rhs_rx = acceleration_3 - t79;
+        let rhs_ry = acceleration_4 - t80;
+        let rhs_rz = acceleration_5 - t81;
+
+        // link 1 (j1): forward recursion
+        let t82 = params.gravity_x * c_j1 + params.gravity_y * s_j1;
+        let t83 = params.gravity_x * s_j1 - params.gravity_y * c_j1;
+
+        // link 2 (j2): forward recursion
+        let t85 = qd[0] * qd[1];
+        let t86 = qd[0] * s_j2;
+        let t87 = qd[0] * c_j2;
+        let t90 = s_j2 * t85;
+        let t92 = params.gravity_z * s_j2 - c_j2 * t82;
+        let t93 = params.gravity_z * c_j2 + s_j2 * t82;
+        let t94 = t86 * t86;
+        let t95 = t86 * t87;
+        let t96 = qd[1] * t86;
+        let t97 = qd[1] * t87;
+        let t99 = t94 + qd[1] * qd[1];
+        let t102 = t94 + t87 * t87;
+
+        // link 3 (j3): forward recursion
+        let t109 = qd[2] * t86;
+        let t110 = qd[1] * qd[2];
+
+        // link 4 (j4): forward recursion
+        let t120 = qd[3] + t87;
+        let t124 = qd[1] * c_j4 + s_j4 * t86;
+        let t125 = qd[1] * s_j4 - c_j4 * t86;
+        let t130 = t124 * t124;
+        let t131 = t124 * t125;
+        let t132 = t120 * t124;
+        let t133 = t120 * t125;
+
+        // link 5 (j5): forward recursion
+        let t141 = qd[4] + t125;
+        let t145 = c_j5 * t124 + s_j5 * t120;
+        let t146 = c_j5 * t120;
+        let t147 = s_j5 * t124;
+        let t148 = t147 - t146;
+        let t155 = t145 * t145;
+        let t156 = t145 * t148;
+        let t157 = t141 * t145;
+        let t158 = t141 * t148;
+
+        // link 6 (j6): forward recursion
+        let t165 = qd[5] + (t146 - t147);
+        let t168 = s_j6 * t141 - c_j6 * t145;
+        let t169 = c_j6 * t141 + s_j6 * t145;
+        let t172 = t165 * t168;
+        let t173 = t165 * t169;
+
+        // tip wrench into the tool frame
+        let t180 = wrench[0] * t16 + wrench[1] * t17 - wrench[2] * t18;
+        let t181 = wrench[0] * t19 + wrench[1] * t20 + wrench[2] * t21;
+        let t182 = wrench[0] * jacobian_rx_5 + wrench[1] * jacobian_ry_5
+            + wrench[2] * jacobian_rz_5;
+        let t183 = wrench[3] * t16 + wrench[4] * t17 - wrench[5] * t18;
+        let t184 = wrench[3] * t19 + wrench[4] * t20 + wrench[5] * t21;
+        let t185 = wrench[3] * jacobian_rx_5 + wrench[4] * jacobian_ry_5
+            + wrench[5] * jacobian_rz_5;
+
+        // the numeric solve of (7.8): J qdd = rhs on the task rows
+        let solution = solve(
+            &[
+                [jacobian_x_0, jacobian_x_1, jacobian_x_2, 0.0, 0.0, 0.0],
+                [jacobian_y_0, jacobian_y_1, jacobian_y_2, 0.0, 0.0, 0.0],
+                [0.0, jacobian_z_1, c_j2, 0.0, 0.0, 0.0],
+                [0.0, jacobian_rx_1, 0.0, jacobian_x_2, jacobian_rx_4, jacobian_rx_5],
+                [0.0, c_j1, 0.0, jacobian_y_2, jacobian_ry_4, jacobian_ry_5],
+                [1.0, 0.0, 0.0, c_j2, jacobian_rz_4, jacobian_rz_5],
+            ],
+            &[rhs_x, rhs_y, rhs_z, rhs_rx, rhs_ry, rhs_rz],
+            damping,
+        );
+
+        // link 1 (j1): forward recursion
+        let t84 = params.j1_inertia_yy * solution.x[0]
+            + params.j1_com_z
+                * (params.j1_mass * (t82 + params.j1_com_z * solution.x[0]));
+
+        // link 2 (j2): forward recursion
+        let t88 = c_j2 * t85 + solution.x[0] * s_j2;
+        let t89 = solution.x[0] * c_j2;
+        let t91 = t90 - t89;
+        let t98 = t91 - t96;
+        let t100 = t88 - t97;
+        let t101 = t88 + t97;
+        let t103 = t95 * (params.j2_inertia_zz - params.j2_inertia_xx)
+            + params.j2_inertia_yy * solution.x[1];
+        let t104 = t97 * (params.j2_inertia_yy - params.j2_inertia_zz)
+            + params.j2_inertia_xx * t88 + t1 * (params.j2_mass * (t93 + t1 * t100));
+        let t105 = params.j2_inertia_zz * t91
+            - t96 * (params.j2_inertia_xx - params.j2_inertia_yy)
+            + t1 * (params.j2_mass * (t92 + t1 * t98));
+
+        // link 3 (j3): forward recursion
+        let t106 = t89 - t90;
+        let t107 = solution.x[1] - t95;
+        let t108 = t93 + t100 * 0.1337 + q[2] * t99;
+        let t111 = t102 * 0.1337 - t83 - q[2] * t101 - t109 - t109;
+        let t112 = t110 + (t92 + t98 * 0.1337 + q[2] * t107 + t110);
+        let t113 = solution.x[2] - t108;
+        let t114 = params.j3_mass * (t111 - params.j3_com_z * t101);
+        let t115 = params.j3_mass * (t112 + params.j3_com_z * t107);
+        let t116 = params.j3_mass * (t113 - params.j3_com_z * t99);
+        let t117 = t96 * (params.j3_inertia_yy - params.j3_inertia_xx)
+            + params.j3_inertia_zz * t106;
+        let t118 = t95 * (params.j3_inertia_zz - params.j3_inertia_yy)
+            + params.j3_inertia_xx * solution.x[1] + params.j3_com_z * t115;
+        let t119 = params.j3_com_z * t114
+            - (t97 * (params.j3_inertia_xx - params.j3_inertia_zz)
+                + params.j3_inertia_yy * t88);
+
+        // link 4 (j4): forward recursion
+        let t121 = solution.x[3] + t106;
+        let t122 = solution.x[1] + qd[3] * t86;
+        let t123 = qd[1] * qd[3] - t88;
+        let t126 = s_j4 * t123 - c_j4 * t122;
+        let t127 = c_j4 * t123 + s_j4 * t122;
+        let t128 = c_j4 * t111 + s_j4 * t112;
+        let t129 = c_j4 * t112 - s_j4 * t111;
+        let t134 = params.j4_mass
+            * (t128
+                - (params.j4_com_z * (t121 + t131) + params.j4_com_y * (t127 - t132)));
+        let t135 = params.j4_mass
+            * (t129
+                - (params.j4_com_z * (t130 + t120 * t120)
+                    + params.j4_com_y * (t133 - t126)));
+        let t136 = params.j4_mass
+            * (t113
+                + (params.j4_com_z * (t126 + t133)
+                    + params.j4_com_y * (t130 + t125 * t125)));
+        let t137 = t133 * (params.j4_inertia_yy - params.j4_inertia_zz)
+            + params.j4_inertia_xx * t126
+            + (params.j4_com_z * t136 + params.j4_com_y * t135);
+        let t138 = params.j4_inertia_zz * t127
+            - t132 * (params.j4_inertia_xx - params.j4_inertia_yy)
+            - params.j4_com_y * t134;
+        let t139 = params.j4_inertia_yy * t121
+            - t131 * (params.j4_inertia_zz - params.j4_inertia_xx)
+            - params.j4_com_z * t134;
+
+        // link 5 (j5): forward recursion
+        let t140 = t108 - solution.x[2];
+        let t142 = solution.x[4] + t127;
+        let t143 = t126 - qd[4] * t120;
+        let t144 = qd[4] * t124 - t121;
+        let t149 = c_j5 * t143 + s_j5 * t144;
+        let t150 = c_j5 * t144;
+        let t151 = s_j5 * t143;
+        let t152 = c_j5 * t128 + s_j5 * t140;
+        let t153 = c_j5 * t140;
+        let t154 = s_j5 * t128;
+        let t159 = params.j5_mass
+            * (t152
+                + (params.j5_com_z * (t142 + t156)
+                    + params.j5_com_y * (t150 - t151 - t157)));
+        let t160 = params.j5_mass
+            * (t153 - t154
+                + (params.j5_com_z * (t155 + t141 * t141)
+                    + params.j5_com_y * (t158 - t149)));
+        let t161 = params.j5_mass
+            * (t129
+                - (params.j5_com_z * (t149 + t158)
+                    + params.j5_com_y * (t155 + t148 * t148)));
+        let t162 = params.j5_inertia_yy * t158 + params.j5_inertia_xx * t149
+            - (params.j5_com_z * t161 + params.j5_com_y * t160);
+        let t163 = params.j5_com_y * t159
+            - t157 * (params.j5_inertia_xx - params.j5_inertia_yy);
+        let t164 = params.j5_inertia_xx * t156 + params.j5_inertia_yy * t142
+            + params.j5_com_z * t159;
+
+        // link 6 (j6): forward recursion
+        let t166 = t149 + qd[5] * t141;
+        let t167 = t142 + qd[5] * t145;
+        let t170 = c_j6 * t166 + s_j6 * t167;
+        let t171 = c_j6 * t167 - s_j6 * t166;
+        let t174 = params.j6_mass
+            * (c_j6 * t152 + s_j6 * t129 + params.j6_com_z * (t171 + t172));
+        let t175 = params.j6_mass
+            * (c_j6 * t129 - s_j6 * t152 + params.j6_com_z * (t173 - t170));
+        let t176 = params.j6_mass
+            * (t154 - t153 - params.j6_com_z * (t168 * t168 + t169 * t169));
+        let t177 = t168 * t169 * (params.j6_inertia_yy - params.j6_inertia_xx)
+            + params.j6_inertia_zz * (solution.x[5] + (t151 - t150));
+        let t178 = t173 * (params.j6_inertia_zz - params.j6_inertia_yy)
+            + params.j6_inertia_xx * t170 - params.j6_com_z * t175;
+        let t179 = t172 * (params.j6_inertia_xx - params.j6_inertia_zz)
+            + params.j6_inertia_yy * t171 + params.j6_com_z * t174;
+
+        // link 6 (j6): backward recursion
+        let t186 = t174 + t180;
+        let t187 = t175 + t181;
+        let t188 = t176 + t182;
+        let t189 = t178 + t183;
+        let t190 = t179 + t184;
+        let tau_j6 = t177 + t185;
+        let t191 = c_j6 * t186 - s_j6 * t187;
+        let t192 = s_j6 * t186 + c_j6 * t187;
+        let t193 = c_j6 * t189 - s_j6 * t190;
+        let t194 = s_j6 * t189 + c_j6 * t190;
+
+        // link 5 (j5): backward recursion
+        let t195 = t159 + t191;
+        let t196 = t160 - t188;
+        let t197 = t161 + t192;
+        let t198 = t162 + t193;
+        let t199 = t163 - tau_j6;
+        let tau_j5 = t164 + t194;
+        let t200 = c_j5 * t195 - s_j5 * t196;
+        let t201 = s_j5 * t195 + c_j5 * t196;
+        let t202 = c_j5 * t198 - s_j5 * t199;
+        let t203 = s_j5 * t198 + c_j5 * t199;
+
+        // link 4 (j4): backward recursion
+        let t204 = t134 + t200;
+        let t205 = t135 + t197;
+        let t206 = t136 - t201;
+        let t207 = t137 + t202;
+        let t208 = t138 + tau_j5;
+        let tau_j4 = t139 - t203;
+        let t209 = c_j4 * t204 - s_j4 * t205;
+        let t210 = s_j4 * t204 + c_j4 * t205;
+        let t211 = c_j4 * t207 - s_j4 * t208;
+        let t212 = s_j4 * t207 + c_j4 * t208;
+
+        // link 3 (j3): backward recursion
+        let t213 = t115 + t210;
+        let tau_j3 = t116 + t206;
+        let t214 = q[2] * t213 - (t211 - t118);
+        let t215 = t119 + t212 + q[2] * (t114 + t209) + tau_j3 * 0.1337;
+        let t216 = t213 * 0.1337 - (t117 + tau_j4);
+
+        // link 2 (j2): backward recursion
+        let tau_j2 = t103 + t214;
+        let t217 = s_j2 * (t215 - t104) + c_j2 * (t105 + t216);
+
+        // link 1 (j1): backward recursion
+        let tau_j1 = t84 - t217;
+        Rac {
+            tau: SVector::from_array_storage(
+                ArrayStorage([[tau_j1, tau_j2, tau_j3, tau_j4, tau_j5, tau_j6]]),
+            ),
+            qdd: SVector::from_array_storage(
+                ArrayStorage([
+                    [
+                        solution.x[0],
+                        solution.x[1],
+                        solution.x[2],
+                        solution.x[3],
+                        solution.x[4],
+                        solution.x[5],
+                    ],
+                ]),
+            ),
+            acceleration: Vector6::new(
+                acceleration_0,
+                acceleration_1,
+                acceleration_2,
+                acceleration_3,
+                acceleration_4,
+                acceleration_5,
+            ),
+            error: Vector6::new(error_0, error_1, error_2, error_3, error_4, error_5),
+            manipulability: solution.manipulability,
+            damping: solution.damping,
+        }
+    }
+
+    /// [`rac_with_damping`] with [`Damping::DEFAULT`]: the singularity-robust inverse below a manipulability of 0.01.
+    pub fn rac(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        wrench: &[f64; 6],
+        target: &Target,
+        gains: &Gains,
+        params: &Params,
+    ) -> Rac {
+        rac_with_damping(q, qd, wrench, target, gains, &Damping::DEFAULT, params)
+    }
+
     /// The types every robot module of this file shares (each re-exports
     /// them), and the batched `sin_cos` their functions call.
     pub mod common {
-        use ::nalgebra::{Matrix3, Vector3};
+        use ::nalgebra::{Matrix3, Vector3, Vector6};
 
         /// Arithmetic operations of one generated function, as emitted: `add`
         /// counts additions and subtractions, `trig` counts the angles whose
@@ -1652,6 +2174,345 @@ pub mod stanford {
                 );
             }
             (sin, cos)
+        }
+
+        /// The desired motion of the tool frame, world coordinates (a control cycle's input).
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Target {
+            /// Position of the tool point (m).
+            pub position: Vector3<f64>,
+            /// Orientation of the tool frame (its columns are the tool's axes).
+            pub rotation: Matrix3<f64>,
+            /// Velocity: linear (m/s) then angular (rad/s).
+            pub velocity: Vector6<f64>,
+            /// Acceleration: the tool point's linear acceleration (m/s^2), then
+            /// the angular acceleration (rad/s^2).
+            pub acceleration: Vector6<f64>,
+        }
+
+        impl Target {
+            /// Holding `pose` still.
+            pub fn at_rest(pose: &Pose) -> Target {
+                Target {
+                    position: pose.position,
+                    rotation: pose.rotation,
+                    velocity: Vector6::zeros(),
+                    acceleration: Vector6::zeros(),
+                }
+            }
+        }
+
+        /// The diagonals of the gains `K1` (1/s) and `K2` (1/s^2) of the
+        /// adjusted acceleration (7.4), in the order x, y, z, rx, ry, rz.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Gains {
+            /// Velocity gains.
+            pub k1: [f64; 6],
+            /// Position gains.
+            pub k2: [f64; 6],
+        }
+
+        impl Gains {
+            /// `K1 = 2 omega`, `K2 = omega^2` on every component: each error
+            /// component then follows `e'' + 2 omega e' + omega^2 e = 0`,
+            /// critically damped with natural frequency `omega` (rad/s).
+            pub fn critically_damped(omega: f64) -> Gains {
+                Gains {
+                    k1: [2.0 * omega; 6],
+                    k2: [omega * omega; 6],
+                }
+            }
+        }
+
+        /// Operations of a control cycle, by part: the kinematics it needs (pose,
+        /// J, J qd, Jdot qd), the error and adjusted acceleration, the numeric
+        /// solve (away from singularities, and below `w0` with the
+        /// singularity-robust inverse; the pivot search's comparisons are not
+        /// counted), and the inverse dynamics' own work. `total` is the cycle
+        /// away from singularities.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub struct RacCounts {
+            /// Pose, J, J qd and Jdot qd.
+            pub kinematics: OpCounts,
+            /// The error (7.9)-(7.10), the adjusted acceleration (7.4) and the right-hand side of (7.8).
+            pub error: OpCounts,
+            /// The solve of (7.8) away from singularities.
+            pub solve: OpCounts,
+            /// The solve of (7.8) with the singularity-robust inverse.
+            pub damped_solve: OpCounts,
+            /// The inverse dynamics' work beyond the kinematics.
+            pub dynamics: OpCounts,
+            /// `kinematics + error + solve + dynamics`.
+            pub total: OpCounts,
+        }
+
+        /// A real number as the solver sees it: `f64`, or a counting wrapper that
+        /// tallies the solver's operations.
+        pub trait Real: Copy + PartialOrd + core::ops::Add<
+                Output = Self,
+            > + core::ops::Sub<
+                Output = Self,
+            > + core::ops::Mul<
+                Output = Self,
+            > + core::ops::Div<Output = Self> + core::ops::Neg<Output = Self> {
+            /// A constant.
+            fn of(value: f64) -> Self;
+            /// Square root.
+            fn sqrt(self) -> Self;
+            /// Absolute value.
+            fn abs(self) -> Self;
+        }
+
+        impl Real for f64 {
+            #[inline(always)]
+            fn of(value: f64) -> Self {
+                value
+            }
+
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                f64::sqrt(self)
+            }
+
+            #[inline(always)]
+            fn abs(self) -> Self {
+                f64::abs(self)
+            }
+        }
+
+        /// When and how much the singularity-robust inverse of Nakamura and Hanafusa
+        /// (1986) damps: below the manipulability `w0` (Yoshikawa's `w = sqrt(det(J
+        /// J^T))`) the solve is `x = J^T (J J^T + k^2 I)^-1 b` with `k^2 = k0 (1 -
+        /// w / w0)^2`; at or above it, the plain solve. `w` is in the units of `J`'s
+        /// rows (m for the linear ones). `k0 = 0` never damps: at an exactly singular
+        /// posture the plain solve then gives non-finite values.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Damping {
+            /// The manipulability below which the solve is damped.
+            pub w0: f64,
+            /// The largest damping `k^2`, reached at `w = 0`.
+            pub k0: f64,
+        }
+
+        impl Damping {
+            /// `w0 = 0.01`, `k0 = 0.01` (a damping of up to 0.1 in the units of `J`'s rows).
+            pub const DEFAULT: Damping = Damping { w0: 0.01, k0: 0.01 };
+
+            /// No damping: always the plain solve.
+            pub const NONE: Damping = Damping { w0: 0.0, k0: 0.0 };
+        }
+
+        /// The solution of `J x = b` and what the solver saw.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Solution<const N: usize> {
+            /// `x`: the joint accelerations.
+            pub x: [f64; N],
+            /// Yoshikawa's manipulability `sqrt(det(J J^T))` of the task rows.
+            pub manipulability: f64,
+            /// The damping `k^2` used (0 away from singularities).
+            pub damping: f64,
+        }
+
+        /// Solves `J x = b` for the `M` task rows of a Jacobian with `N` joints,
+        /// `M <= N`: for `M = N` by Gaussian elimination with partial pivoting, for
+        /// `M < N` the minimum-norm solution `J^T (J J^T)^-1 b` by a Cholesky
+        /// factorization of `J J^T`; below `damping.w0` the singularity-robust
+        /// inverse ([`Damping`]). Never panics; an exactly singular `J` without
+        /// damping gives non-finite values.
+        pub fn solve<const M: usize, const N: usize>(
+            j: &[[f64; N]; M],
+            b: &[f64; M],
+            damping: &Damping,
+        ) -> Solution<N> {
+            let (x, manipulability, damping) = solve_in::<f64, M, N>(j, b, damping);
+            Solution {
+                x,
+                manipulability,
+                damping,
+            }
+        }
+
+        /// [`solve`] in any [`Real`]: `(x, manipulability, k^2)`.
+        pub fn solve_in<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            b: &[R; M],
+            damping: &Damping,
+        ) -> ([R; N], R, R) {
+            let (zero, w0) = (R::of(0.0), R::of(damping.w0));
+            if M == N {
+                let (x, w) = eliminate(j, b);
+                if w >= w0 {
+                    return (x, w, zero);
+                }
+                let k2 = damping_at(w, damping);
+                return (damped(j, b, k2), w, k2);
+            }
+            let a = gram(j);
+            let w = match cholesky(&a, zero) {
+                Some((l, w)) if w >= w0 => {
+                    return (transpose_times(j, &substitute(&l, b)), w, zero);
+                }
+                Some((_, w)) => w,
+                None => zero,
+            };
+            let k2 = damping_at(w, damping);
+            (damped_from_gram(j, a, b, k2), w, k2)
+        }
+
+        /// `k^2 = k0 (1 - w / w0)^2` for `w < w0`.
+        fn damping_at<R: Real>(w: R, damping: &Damping) -> R {
+            let s = R::of(1.0) - w / R::of(damping.w0);
+            R::of(damping.k0) * s * s
+        }
+
+        /// `J^T (J J^T + k^2 I)^-1 b`; non-finite where `J J^T + k^2 I` is singular.
+        fn damped<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            b: &[R; M],
+            k2: R,
+        ) -> [R; N] {
+            damped_from_gram(j, gram(j), b, k2)
+        }
+
+        /// [`damped`] with `a = J J^T` already formed.
+        fn damped_from_gram<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            mut a: [[R; M]; M],
+            b: &[R; M],
+            k2: R,
+        ) -> [R; N] {
+            for (i, row) in a.iter_mut().enumerate() {
+                row[i] = row[i] + k2;
+            }
+            match cholesky(&a, R::of(0.0)) {
+                Some((l, _)) => transpose_times(j, &substitute(&l, b)),
+                None => [R::of(f64::NAN); N],
+            }
+        }
+
+        /// `J J^T`.
+        fn gram<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+        ) -> [[R; M]; M] {
+            let mut a = [[R::of(0.0); M]; M];
+            for r in 0..M {
+                for c in 0..=r {
+                    let mut s = j[r][0] * j[c][0];
+                    for k in 1..N {
+                        s = s + j[r][k] * j[c][k];
+                    }
+                    a[r][c] = s;
+                    a[c][r] = s;
+                }
+            }
+            a
+        }
+
+        /// `J^T y`.
+        fn transpose_times<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            y: &[R; M],
+        ) -> [R; N] {
+            let mut x = [R::of(0.0); N];
+            for (k, xk) in x.iter_mut().enumerate() {
+                let mut s = j[0][k] * y[0];
+                for r in 1..M {
+                    s = s + j[r][k] * y[r];
+                }
+                *xk = s;
+            }
+            x
+        }
+
+        /// The lower Cholesky factor of a symmetric positive definite `a` and the
+        /// product of its diagonal (`sqrt(det a)`); `None` if a pivot is not above
+        /// `floor`.
+        fn cholesky<R: Real, const M: usize>(
+            a: &[[R; M]; M],
+            floor: R,
+        ) -> Option<([[R; M]; M], R)> {
+            let mut l = [[R::of(0.0); M]; M];
+            let mut product = R::of(1.0);
+            for i in 0..M {
+                for k in 0..=i {
+                    let mut s = a[i][k];
+                    for p in 0..k {
+                        s = s - l[i][p] * l[k][p];
+                    }
+                    if i == k {
+                        if s.partial_cmp(&floor) != Some(core::cmp::Ordering::Greater) {
+                            return None;
+                        }
+                        l[i][i] = s.sqrt();
+                        product = product * l[i][i];
+                    } else {
+                        l[i][k] = s / l[k][k];
+                    }
+                }
+            }
+            Some((l, product))
+        }
+
+        /// `(L L^T)^-1 b` by forward and back substitution.
+        fn substitute<R: Real, const M: usize>(l: &[[R; M]; M], b: &[R; M]) -> [R; M] {
+            let mut y = *b;
+            for i in 0..M {
+                for p in 0..i {
+                    y[i] = y[i] - l[i][p] * y[p];
+                }
+                y[i] = y[i] / l[i][i];
+            }
+            for i in (0..M).rev() {
+                for p in i + 1..M {
+                    y[i] = y[i] - l[p][i] * y[p];
+                }
+                y[i] = y[i] / l[i][i];
+            }
+            y
+        }
+
+        /// `x` with `J x = b` (square `J`) by Gaussian elimination with partial
+        /// pivoting, and `|det J|` (the product of the pivots' magnitudes). Each
+        /// pivot is inverted once; the back substitution multiplies by the inverses.
+        fn eliminate<R: Real, const M: usize, const N: usize>(
+            j: &[[R; N]; M],
+            b: &[R; M],
+        ) -> ([R; N], R) {
+            let zero = R::of(0.0);
+            let mut a = *j;
+            let mut rhs = *b;
+            let mut inverses = [zero; M];
+            let mut det = R::of(1.0);
+            for col in 0..M {
+                let mut pivot = col;
+                for r in col + 1..M {
+                    if a[r][col].abs() > a[pivot][col].abs() {
+                        pivot = r;
+                    }
+                }
+                a.swap(pivot, col);
+                rhs.swap(pivot, col);
+                let p = a[col][col];
+                det = det * p;
+                let inverse = R::of(1.0) / p;
+                inverses[col] = inverse;
+                for r in col + 1..M {
+                    let factor = a[r][col] * inverse;
+                    for c in col + 1..N {
+                        a[r][c] = a[r][c] - factor * a[col][c];
+                    }
+                    rhs[r] = rhs[r] - factor * rhs[col];
+                }
+            }
+            let mut x = [zero; N];
+            for r in (0..M).rev() {
+                let mut s = rhs[r];
+                for c in r + 1..N {
+                    s = s - a[r][c] * x[c];
+                }
+                x[r] = s * inverses[r];
+            }
+            (x, det.abs())
         }
     }
 }

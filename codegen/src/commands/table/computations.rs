@@ -6,7 +6,7 @@ use super::Fit;
 use crate::count::OpCounts;
 use crate::frames::FramedRobot;
 use crate::model::{Angle, Convention, Inertial, Joint, JointKind, Robot, Transform};
-use crate::record::{Arg, Leaves, Mode, symbolic_model};
+use crate::record::{Input, Leaves, Mode, symbolic_model};
 use crate::recursions::jacobian::{Jacobian, Rates};
 use crate::recursions::kinematics::kinematics;
 use crate::recursions::{luh, unified};
@@ -20,9 +20,9 @@ pub(crate) fn record_computations(robot: &FramedRobot, mode: Mode, textbook: boo
         let model = symbolic_model(robot, mode, &mut leaves);
         let n = model.dof();
         let (q, qd, qdd) = (
-            leaves.inputs(Arg::Q, n),
-            leaves.inputs(Arg::Qd, n),
-            leaves.inputs(Arg::Qdd, n),
+            leaves.inputs(Input::Q, n),
+            leaves.inputs(Input::Qd, n),
+            leaves.inputs(Input::Qdd, n),
         );
         let ids = |v: &[Expr]| v.iter().map(|e| e.id()).collect::<Vec<_>>();
         let kin = kinematics(&model, &q);
@@ -126,6 +126,7 @@ pub(crate) fn general_chain(n: usize) -> Robot {
         base: Transform::IDENTITY,
         tool: Transform::IDENTITY,
         joints,
+        task: None,
         warnings: Vec::new(),
     }
 }
