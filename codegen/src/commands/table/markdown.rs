@@ -3,7 +3,7 @@
 use std::fmt::Write;
 
 use super::published::Linear;
-use super::{Anchor, Fit, RobotTables, Tables, TypeTable};
+use super::{Anchor, CycleTable, Fit, RobotTables, Tables, TypeTable};
 use crate::count::OpCounts;
 
 pub(super) fn ma(c: &OpCounts) -> String {
@@ -73,6 +73,37 @@ fn functions_table(s: &mut String, r: &RobotTables) {
     s.push_str("\nAlgorithms kept (folded):\n\n");
     for f in &r.functions {
         let _ = writeln!(s, "- `{}`: {}", f.function, f.algorithm);
+    }
+}
+
+fn rac_text(s: &mut String, c: &CycleTable) {
+    let _ = write!(
+        s,
+        "\n### Control cycle `rac` (resolved acceleration control, (7.4)-(7.10), (8.1)-(8.2))\n\n\
+         Task: {}. Torques by {}. The solve's pivot search compares but does not compute; \
+         its comparisons are not counted.\n\n",
+        c.task.join(", "),
+        c.algorithm
+    );
+    s.push_str("| part | folded mul / add | neg | div | sqrt | trig | all | runtime mul / add | all |\n");
+    s.push_str("| --- | --- | ---: | ---: | ---: | ---: | ---: | --- | ---: |\n");
+    for p in &c.parts {
+        let (f, r) = (&p.folded, &p.runtime);
+        let _ = writeln!(
+            s,
+            "| {} | {} / {} | {} | {} | {} | {} | {} | {} / {} | {} |",
+            p.part,
+            f.mul,
+            f.add,
+            f.neg,
+            f.div,
+            f.sqrt,
+            f.trig,
+            f.total(),
+            r.mul,
+            r.add,
+            r.total()
+        );
     }
 }
 
@@ -178,6 +209,31 @@ pub(crate) fn markdown(t: &Tables) -> String {
         if let Some(t9) = &r.table_9 {
             table_9_text(&mut s, t9);
         }
+        if let Some(c) = &r.rac {
+            rac_text(&mut s, c);
+        }
+    }
+    s.push_str(
+        "\n## The control cycle of a general 6-DOF arm (general mode) beside the thesis's\n\n\
+         The thesis counts, for a general 6-DOF arm, 912 mul / 761 add = 1,673 operations for DK, J, J qd, \
+         Jdot qd and the unified ID with duplication removed (Table 7.2, Case B), and 139 mul, 6 div, 127 add \
+         for (7.8) with the orientation error (7.10) and Gaussian elimination: 1,945 in all.\n\n",
+    );
+    s.push_str(
+        "| part | mul / add | neg | div | sqrt | trig | all |\n| --- | --- | ---: | ---: | ---: | ---: | ---: |\n",
+    );
+    for (part, c) in &t.general_rac {
+        let _ = writeln!(
+            s,
+            "| {part} | {} / {} | {} | {} | {} | {} | {} |",
+            c.mul,
+            c.add,
+            c.neg,
+            c.div,
+            c.sqrt,
+            c.trig,
+            c.total()
+        );
     }
     s.push_str("\n## Table 7.1 fitted over all-revolute chains, n = 3..8 (general mode, textbook forms)\n\n");
     s.push_str("| computation | mul new | (dup) | thesis | add new | (dup) | thesis |\n");

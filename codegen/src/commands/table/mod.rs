@@ -18,16 +18,17 @@ use serde::{Deserialize, Serialize};
 
 use computations::{general_chain, record_computations};
 use published::{Linear, general_anchors};
-use rows::{functions, table_7_1, table_7_1_fit, table_7_2, table_9, table_9_1};
+use rows::{cycle_parts, functions, rac_table, table_7_1, table_7_1_fit, table_7_2, table_9, table_9_1};
 
 pub(crate) use markdown::markdown;
 
 use crate::choose;
+use crate::control::Task;
 use crate::count::OpCounts;
 use crate::frames::FramedRobot;
 use crate::frames::enumerate::FrameChoice;
 use crate::model::Robot;
-use crate::record::{Mode, luh_without_wrench, luh_without_wrench_in_form};
+use crate::record::{Mode, luh_without_wrench, luh_without_wrench_in_form, record_rac};
 use crate::recursions::luh;
 
 /// A published count.
@@ -142,6 +143,28 @@ pub(crate) struct TypeTable {
     pub chosen: [String; 2],
 }
 
+/// One part of a control cycle's operations, in both modes.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub(crate) struct CyclePart {
+    /// The part.
+    pub part: String,
+    /// Folded mode.
+    pub folded: OpCounts,
+    /// Runtime mode.
+    pub runtime: OpCounts,
+}
+
+/// The control cycle `rac` of one robot, by part (`RAC_COUNTS`).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub(crate) struct CycleTable {
+    /// The controlled components.
+    pub task: Vec<String>,
+    /// The inverse dynamics kept (folded).
+    pub algorithm: String,
+    /// kinematics, error, solve, damped solve, dynamics, total.
+    pub parts: Vec<CyclePart>,
+}
+
 /// One robot's tables.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub(crate) struct RobotTables {
@@ -161,6 +184,8 @@ pub(crate) struct RobotTables {
     pub table_7_2: Vec<CaseRow>,
     /// Table 9.2 / 9.3 analogue, for the PUMA and Stanford arms.
     pub table_9: Option<TypeTable>,
+    /// The control cycle, for a robot with a task.
+    pub rac: Option<CycleTable>,
 }
 
 /// A Table 9.1 row: Luh's ID for an n-link all-revolute arm with general
@@ -188,6 +213,8 @@ pub(crate) struct Tables {
     pub table_9_1: Vec<UniformRow>,
     /// General-mode Luh ID for n = 6 beside the classical general counts.
     pub general_id: Vec<(String, OpCounts)>,
+    /// The control cycle of a general 6-DOF arm (general mode), by part, beside the thesis's.
+    pub general_rac: Vec<(String, OpCounts)>,
     /// Published counts for comparison, with what they count.
     pub anchors: Vec<Anchor>,
 }
@@ -210,6 +237,7 @@ pub(crate) fn tables(robots: &[(String, Robot)]) -> Tables {
                 table_7_1: table_7_1(robot),
                 table_7_2: table_7_2(robot, &folded, &runtime),
                 table_9: table_9(robot, &folded),
+                rac: rac_table(robot, &folded, &runtime),
             }
         })
         .collect();
@@ -228,11 +256,13 @@ pub(crate) fn tables(robots: &[(String, Robot)]) -> Tables {
             OpCounts::of(&g, &rows[4])
         }),
     ];
+    let general_rac = cycle_parts(&record_rac(&chain6, Mode::General, &Task::full(), None));
     Tables {
         robots,
         table_7_1_fit: table_7_1_fit(),
         table_9_1: table_9_1(),
         general_id,
+        general_rac,
         anchors: general_anchors(),
     }
 }

@@ -5,14 +5,16 @@ use super::published::{
     COMPUTATIONS, Row, TABLE_9_1, TABLE_9_2, TABLE_9_3, THESIS_7_1, THESIS_7_2_CASE_A, THESIS_7_2_CASE_B,
     THESIS_7_2_CASE_C, anchors_for,
 };
-use super::{CaseRow, ComputationRow, FittedRow, FunctionRow, TypeRow, TypeTable, UniformRow};
+use super::{CaseRow, ComputationRow, CyclePart, CycleTable, FittedRow, FunctionRow, TypeRow, TypeTable, UniformRow};
 use crate::choose::{self, Resolved};
+use crate::control::Task;
 use crate::count::OpCounts;
 use crate::frames::FramedRobot;
 use crate::frames::enumerate::{FrameChoice, enumerate, uniform};
 use crate::model::Robot;
 use crate::record::{
-    Mode, Target, luh_without_wrench, luh_without_wrench_in_form, record_target, regrouped_parameters,
+    Mode, Recorded, Target, Variant, cycle_counts, luh_without_wrench, luh_without_wrench_in_form, record_rac,
+    record_target, regrouped_parameters,
 };
 use crate::recursions::luh;
 
@@ -267,4 +269,43 @@ pub(super) fn functions(robot: &Robot, folded: &Resolved, runtime: &Resolved) ->
         },
     );
     (folded.candidate.label.clone(), rows)
+}
+
+/// The parts of a recorded control cycle, named as in `RAC_COUNTS`.
+pub(super) fn cycle_parts(rec: &Recorded) -> Vec<(String, OpCounts)> {
+    let c = cycle_counts(rec);
+    [
+        ("kinematics: pose, J, J qd, Jdot qd", c.kinematics),
+        ("error (7.9)-(7.10) and adjusted acceleration (7.4)", c.error),
+        ("solve of (7.8)", c.solve),
+        ("solve of (7.8), singularity-robust", c.damped_solve),
+        ("inverse dynamics (8.2), beyond the kinematics", c.dynamics),
+        ("cycle (away from singularities)", c.total()),
+    ]
+    .into_iter()
+    .map(|(p, c)| (p.to_string(), c))
+    .collect()
+}
+
+/// The control cycle of `robot` in its optimal frames, both modes.
+pub(super) fn rac_table(robot: &Robot, folded: &Resolved, runtime: &Resolved) -> Option<CycleTable> {
+    let task = Task::of_robot(robot)?;
+    let record = |r: &Resolved, mode: Mode| {
+        let framed = &r.candidate.robot;
+        record_rac(framed, mode, &task, regrouped_parameters(framed, mode).as_deref())
+    };
+    let (f, r) = (record(folded, Mode::Folded), record(runtime, Mode::Runtime));
+    let parts = cycle_parts(&f)
+        .into_iter()
+        .zip(cycle_parts(&r))
+        .map(|((part, folded), (_, runtime))| CyclePart { part, folded, runtime })
+        .collect();
+    Some(CycleTable {
+        task: task.components().iter().map(|c| c.name().to_string()).collect(),
+        algorithm: match f.variant {
+            Variant::Rac { id } => id.to_string(),
+            other => other.to_string(),
+        },
+        parts,
+    })
 }
