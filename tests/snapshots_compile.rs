@@ -79,6 +79,11 @@ macro_rules! same {
         let j = [[2.0, 1.0], [0.5, 3.0]];
         let x: s::Solution<2> = s::solve(&j, &[1.0, 2.0], &s::Damping::NONE);
         assert_eq!(x.x, g::solve(&j, &[1.0, 2.0], &g::Damping::NONE).x);
+        // By blocks: [[2, 0], [0.5, 3]] as two 1 x 1 blocks.
+        let (b1, b2): (s::Block<1>, s::Block<1>) = (s::solve_block(&[[2.0]], &[1.0]), s::solve_block(&[[3.0]], &[2.0 - 0.5 * 0.5]));
+        let lower = [[2.0, 0.0], [0.5, 3.0]];
+        let y = s::solve_blocks([b1.x[0], b2.x[0]], b1.det * b2.det, &lower, &[1.0, 2.0], &s::Damping::DEFAULT);
+        assert_eq!((y.x, y.manipulability), (g::solve(&lower, &[1.0, 2.0], &g::Damping::DEFAULT).x, 6.0));
     }};
 }
 

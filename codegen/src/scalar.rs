@@ -129,4 +129,7 @@ pub enum Section {
     OrientationError,
     /// A control cycle's adjusted acceleration (7.4) and the right-hand side of (7.8).
     AdjustedAcceleration,
+    /// A control cycle's solve of (7.8) by blocks: the right-hand sides of the
+    /// later blocks less the columns already solved, and `|det J|`.
+    SolveByBlocks,
 }

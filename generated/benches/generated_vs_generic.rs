@@ -1,6 +1,7 @@
 //! Generated code against the generic recursion, PUMA 560, side by side in one
-//! run: `inverse_dynamics`, `jacobian`, `jdot_qdot` and `unified`, each over the
-//! same pre-generated array of 1,000 random states; every result is consumed
+//! run: `inverse_dynamics`, `jacobian`, `jdot_qdot`, `unified` and the control
+//! cycle `rac`, each over the same pre-generated array of 1,000 random states
+//! (for `rac` each with a target and gains); every result is consumed
 //! (summed into a black box) so nothing is optimised away.
 //!
 //! Run: `cargo bench -p symdyn-generated --bench generated_vs_generic`; the
@@ -19,7 +20,7 @@ use common::{Batch, Workload};
 
 fn bench(c: &mut Criterion) {
     let w = Workload::new();
-    let groups: [(&str, &[(&str, Batch)]); 5] = [
+    let groups: [(&str, &[(&str, Batch)]); 6] = [
         (
             "inverse_dynamics",
             &[
@@ -57,6 +58,15 @@ fn bench(c: &mut Criterion) {
             &[
                 ("generated_folded", &|| w.batch(Workload::unified_generated)),
                 ("generic", &|| w.batch(Workload::unified_generic)),
+            ],
+        ),
+        // The control cycle: each state with its own target and gains.
+        (
+            "rac",
+            &[
+                ("generated_folded", &|| w.batch(Workload::rac_folded)),
+                ("generated_runtime", &|| w.batch(Workload::rac_runtime)),
+                ("generic", &|| w.batch(Workload::rac_generic)),
             ],
         ),
     ];

@@ -7,7 +7,8 @@
 //!
 //! Run: `cargo run --release -p symdyn-generated --example bench_interleaved [ROUNDS [FILTER]]`
 //! (default 400 rounds after 40 warm-up rounds; FILTER keeps the rows whose
-//! function or baseline contains it).
+//! function or baseline contains it). The `rac` rows first check that the
+//! generated, generic and composed cycles agree on every state.
 
 mod common;
 use common::{Batch, STATES, Workload, ns_per_state as time, quantile};
@@ -18,7 +19,7 @@ fn main() {
         .map_or(400, |a| a.parse().expect("ROUNDS: a number"));
     let w = Workload::new();
     type Pair<'a> = (&'a str, &'a str, Batch<'a>, &'a str, Batch<'a>);
-    let pairs: [Pair; 7] = [
+    let pairs: [Pair; 11] = [
         (
             "inverse_dynamics",
             "folded",
@@ -62,6 +63,37 @@ fn main() {
             &|| w.batch(Workload::unified_generic),
         ),
         (
+            "rac",
+            "folded",
+            &|| w.batch(Workload::rac_folded),
+            "generic cycle",
+            &|| w.batch(Workload::rac_generic),
+        ),
+        (
+            "rac",
+            "runtime",
+            &|| w.batch(Workload::rac_runtime),
+            "generic cycle",
+            &|| w.batch(Workload::rac_generic),
+        ),
+        (
+            "rac, no damping",
+            "folded",
+            &|| w.batch(Workload::rac_folded_undamped),
+            "generic cycle",
+            &|| w.batch(Workload::rac_generic_undamped),
+        ),
+        // What fusing the cycle into one body saves over composing it of the
+        // generated functions there were before it (`unified` computes M(q),
+        // which `rac` does not need).
+        (
+            "rac",
+            "folded",
+            &|| w.batch(Workload::rac_folded),
+            "folded unified + solve",
+            &|| w.batch(Workload::rac_composed_sum),
+        ),
+        (
             "sin and cos of 6 angles",
             "batched sin_cos",
             &|| w.batch(Workload::trig_batched),
@@ -74,6 +106,12 @@ fn main() {
         .into_iter()
         .filter(|p| p.0.contains(&filter) || p.3.contains(&filter))
         .collect();
+    if pairs.iter().any(|p| p.0.starts_with("rac")) {
+        let damped = w.check_rac();
+        let total = symdyn_generated::folded::puma560::RAC_COUNTS.total;
+        println!("rac: the four cycles agree on all {STATES} states; {damped} took the damped solve");
+        println!("rac: folded puma560 RAC_COUNTS.total = {total:?}\n");
+    }
     let warm_up = rounds / 10;
     let mut samples = vec![(Vec::new(), Vec::new(), Vec::new()); pairs.len()];
     // Pair by pair: the two functions of a pair alternate with each other only,

@@ -114,6 +114,63 @@ pub fn solve_in<R: Real, const M: usize, const N: usize>(
     (damped_from_gram(j, a, b, k2), w, k2)
 }
 
+/// One diagonal block of a block lower-triangular `J` solved: `x` and `|det|`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Block<const M: usize> {
+    /// The block's unknowns.
+    pub x: [f64; M],
+    /// The magnitude of the block's determinant.
+    pub det: f64,
+}
+
+/// Solves one square diagonal block of a block lower-triangular `J` (its
+/// right-hand side already less the columns of the blocks solved before) by
+/// Gaussian elimination with partial pivoting. Never panics; a singular block
+/// gives non-finite values (and `det` 0), which [`solve_blocks`] replaces.
+pub fn solve_block<const M: usize>(j: &[[f64; M]; M], b: &[f64; M]) -> Block<M> {
+    let (x, det) = solve_block_in(j, b);
+    Block { x, det }
+}
+
+/// The solution of a square `J x = b` solved by blocks: `x` from the blocks
+/// and `w = |det J|` (the product of the blocks' `det`), kept at or above
+/// `damping.w0`; below it, the singularity-robust inverse of the whole `J`,
+/// as [`solve`] gives it.
+pub fn solve_blocks<const N: usize>(
+    x: [f64; N],
+    w: f64,
+    j: &[[f64; N]; N],
+    b: &[f64; N],
+    damping: &Damping,
+) -> Solution<N> {
+    let (x, manipulability, damping) = solve_blocks_in::<f64, N>(x, w, j, b, damping);
+    Solution {
+        x,
+        manipulability,
+        damping,
+    }
+}
+
+/// [`solve_blocks`] in any [`Real`]: `(x, manipulability, k^2)`.
+pub fn solve_blocks_in<R: Real, const N: usize>(
+    x: [R; N],
+    w: R,
+    j: &[[R; N]; N],
+    b: &[R; N],
+    damping: &Damping,
+) -> ([R; N], R, R) {
+    if w >= R::of(damping.w0) {
+        return (x, w, R::of(0.0));
+    }
+    let k2 = damping_at(w, damping);
+    (damped(j, b, k2), w, k2)
+}
+
+/// [`solve_block`] in any [`Real`]: `(x, |det|)`.
+pub fn solve_block_in<R: Real, const M: usize>(j: &[[R; M]; M], b: &[R; M]) -> ([R; M], R) {
+    eliminate(j, b)
+}
+
 /// `k^2 = k0 (1 - w / w0)^2` for `w < w0`.
 fn damping_at<R: Real>(w: R, damping: &Damping) -> R {
     let s = R::of(1.0) - w / R::of(damping.w0);
@@ -255,5 +312,8 @@ fn eliminate<R: Real, const M: usize, const N: usize>(j: &[[R; N]; M], b: &[R; M
         }
         x[r] = s * inverses[r];
     }
-    (x, det.abs())
+    // A zero pivot makes the later ones non-finite, and so the product; the
+    // determinant is then 0 (partial pivoting took the largest entry left).
+    let det = det.abs();
+    (x, if det >= zero { det } else { zero })
 }

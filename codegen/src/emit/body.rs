@@ -23,17 +23,19 @@ use crate::symbolic::{Graph, Id, LeafId, Node};
 /// Marker macro that the formatter turns into a `// comment` line.
 pub(crate) const SECTION_MARKER: &str = "symdyn_section";
 
-/// A control cycle's numeric solve in the middle of a body:
-/// `let solution = solve(&J, &b, damping);`, emitted after every value it
-/// needs and before every value that reads its solution (the
-/// [`Input::Solution`] leaves). `J` and `b` must be among the named outputs.
-pub(crate) struct SolveCall<'a> {
-    /// `J`'s elements, row-major, `rows` rows.
-    pub(crate) jacobian: &'a [Id],
-    /// The number of rows.
-    pub(crate) rows: usize,
-    /// `b`.
-    pub(crate) rhs: &'a [Id],
+/// Writes a call's statement from the atoms of what it reads.
+pub(crate) type Statement = Box<dyn Fn(&[TokenStream]) -> TokenStream>;
+
+/// A numeric call in the middle of a body (a control cycle's solve, or one
+/// block of it): emitted after every value it reads and before every value
+/// that reads what it returns. What it reads must be among the named outputs.
+pub(crate) struct Call {
+    /// The values it reads, in the order `statement` takes their atoms.
+    pub(crate) reads: Vec<Id>,
+    /// The statement, from the atoms of `reads`.
+    pub(crate) statement: Statement,
+    /// Whether an input leaf (which element) is what it returns.
+    pub(crate) returns: Box<dyn Fn(Input, usize) -> bool>,
 }
 
 /// How a parameter leaf is written (`params.elbow_mass`).
@@ -75,19 +77,19 @@ struct Emitter<'a> {
     uses_arg: BTreeSet<Arg>,
     uses_params: bool,
     uses_batched_trig: bool,
-    /// The solve's statement, and for each node whether it reads the solution.
-    solve: Option<(TokenStream, Vec<bool>)>,
+    /// The calls' statements, and for each node the number of calls it comes after.
+    calls: Option<(Vec<TokenStream>, Vec<usize>)>,
 }
 
 /// Builds the body computing `outputs` (each with the name of the variable
-/// that holds it), with a numeric solve in the middle if `solve` is given.
+/// that holds it), with the numeric `calls` in the middle, in order.
 pub(crate) fn body(
     g: &Graph,
     leaves: &Leaves,
     outputs: &[(String, Id)],
     joint_names: &[String],
     param_name: ParamName,
-    solve: Option<SolveCall>,
+    calls: Vec<Call>,
 ) -> Body {
     let ids: Vec<Id> = outputs.iter().map(|o| o.1).collect();
     let live = g.live(&ids);
@@ -128,7 +130,7 @@ pub(crate) fn body(
         uses_arg: BTreeSet::new(),
         uses_params: false,
         uses_batched_trig: false,
-        solve: None,
+        calls: None,
     };
     for i in 0..n {
         let node = g.nodes()[i];
@@ -174,26 +176,26 @@ pub(crate) fn body(
         };
         e.names[i] = Some(name);
     }
-    if let Some(call) = solve {
-        let mut reads = vec![false; n];
+    if !calls.is_empty() {
+        // Each node comes after the calls whose results it reads.
+        let mut level = vec![0usize; n];
         for (i, node) in g.nodes().iter().enumerate() {
-            reads[i] = match *node {
-                Node::Leaf(k) => matches!(leaves.get(k), Leaf::Input(Input::Solution, _)),
-                _ => node.children().any(|c| reads[c.index()]),
+            level[i] = match *node {
+                Node::Leaf(k) => match leaves.get(k) {
+                    Leaf::Input(input, i) => calls.iter().position(|c| (c.returns)(input, i)).map_or(0, |k| k + 1),
+                    Leaf::Param(_) => 0,
+                },
+                _ => node.children().map(|c| level[c.index()]).max().unwrap_or(0),
             };
         }
-        let cols = call.jacobian.len() / call.rows.max(1);
-        let rows: Vec<TokenStream> = call
-            .jacobian
-            .chunks(cols.max(1))
-            .map(|row| {
-                let row: Vec<TokenStream> = row.iter().map(|&id| e.atom(id)).collect();
-                quote!([#(#row),*])
+        let statements = calls
+            .iter()
+            .map(|call| {
+                let atoms: Vec<TokenStream> = call.reads.iter().map(|&id| e.atom(id)).collect();
+                (call.statement)(&atoms)
             })
             .collect();
-        let rhs: Vec<TokenStream> = call.rhs.iter().map(|&id| e.atom(id)).collect();
-        let statement = quote! { let solution = solve(&[#(#rows),*], &[#(#rhs),*], damping); };
-        e.solve = Some((statement, reads));
+        e.calls = Some((statements, level));
     }
     let statements = e.statements();
     let outputs = ids.iter().map(|&id| e.atom(id)).collect();
@@ -224,6 +226,14 @@ fn access(input: Input, i: usize) -> TokenStream {
         Input::K1 => quote!(gains.k1[#k]),
         Input::K2 => quote!(gains.k2[#k]),
         Input::Solution => quote!(solution.x[#k]),
+        Input::Block(b) => {
+            let block = format_ident!("block_{}", b + 1);
+            quote!(#block.x[#k])
+        }
+        Input::BlockDet => {
+            let block = format_ident!("block_{}", i + 1);
+            quote!(#block.det)
+        }
     }
 }
 
@@ -325,20 +335,22 @@ impl Emitter<'_> {
             self.uses_batched_trig = true;
             current = Some(trig_section);
         }
-        // Without a solve, one pass; with one, the values it needs, the solve,
-        // then the values that read its solution (a stable partition of the
-        // topological order, so still topological).
-        let reads = self.solve.as_ref().map(|(_, reads)| reads.clone());
-        let after = |i: usize| reads.as_ref().is_some_and(|r| r[i]);
-        let rest: Vec<usize> = (0..n).filter(|i| !hoisted.contains(i)).collect();
-        let (first, second): (Vec<usize>, Vec<usize>) = rest.into_iter().partition(|&i| !after(i));
-        for (pass, indices) in [first, second].into_iter().enumerate() {
-            if pass == 1
-                && let Some((statement, _)) = self.solve.take()
-            {
-                let text = labels::SOLVE;
-                out.extend(quote! { #marker!(#text); });
-                out.extend(statement);
+        // Without calls, one pass; with them, the values the first needs, the
+        // first call, the values that read its results, and so on (a stable
+        // partition of the topological order, so still topological).
+        let (statements, level) = self.calls.take().unwrap_or_default();
+        let level_of = |i: usize| level.get(i).copied().unwrap_or(0);
+        let mut passes: Vec<Vec<usize>> = vec![Vec::new(); statements.len() + 1];
+        for i in (0..n).filter(|i| !hoisted.contains(i)) {
+            passes[level_of(i)].push(i);
+        }
+        for (pass, indices) in passes.into_iter().enumerate() {
+            if pass > 0 {
+                if pass == 1 {
+                    let text = labels::SOLVE;
+                    out.extend(quote! { #marker!(#text); });
+                }
+                out.extend(statements[pass - 1].clone());
                 current = Some(labels::Block::Solve);
             }
             for i in indices {

@@ -4,9 +4,9 @@
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::{format_ident, quote};
 
-use super::body::{self, ParamName, SolveCall};
+use super::body::{self, Call, ParamName};
 use super::doc;
-use crate::record::{Arg, Dim, Function, Recorded, Value};
+use crate::record::{Arg, Dim, Function, Input, Recorded, System, Value};
 
 /// What each function computes, for its doc comment.
 fn what(f: Function) -> &'static str {
@@ -98,6 +98,61 @@ fn value(v: &Value, o: &[TokenStream], dof: usize) -> (TokenStream, TokenStream)
     }
 }
 
+/// `[[a, b], [c, d]]` from row-major atoms, `cols` per row.
+fn rows(atoms: &[TokenStream], cols: usize) -> TokenStream {
+    let rows = atoms.chunks(cols.max(1)).map(|row| quote!([#(#row),*]));
+    quote!([#(#rows),*])
+}
+
+/// The numeric calls of a control cycle's solve: one `solve`, or one
+/// `solve_block` per diagonal block and `solve_blocks` to assemble (or damp).
+fn solve_calls(system: &System) -> Vec<Call> {
+    let (j, b) = (system.jacobian.ids(), system.rhs.ids());
+    let m = system.rows;
+    let cols = j.len() / m.max(1);
+    let Some(blocks) = &system.blocks else {
+        let reads = [j, b].concat();
+        return vec![Call {
+            reads,
+            statement: Box::new(move |a: &[TokenStream]| {
+                let (jt, bt) = (rows(&a[..m * cols], cols), &a[m * cols..]);
+                quote! { let solution = solve(&#jt, &[#(#bt),*], damping); }
+            }),
+            returns: Box::new(|input, _| input == Input::Solution),
+        }];
+    };
+    let mut calls: Vec<Call> = blocks
+        .diagonal
+        .iter()
+        .enumerate()
+        .map(|(k, d)| {
+            let size = d.size;
+            let name = format_ident!("block_{}", k + 1);
+            Call {
+                reads: [d.jacobian.ids(), d.rhs.ids()].concat(),
+                statement: Box::new(move |a: &[TokenStream]| {
+                    let (jt, bt) = (rows(&a[..size * size], size), &a[size * size..]);
+                    quote! { let #name = solve_block(&#jt, &[#(#bt),*]); }
+                }),
+                returns: Box::new(move |input, i| input == Input::Block(k) || (input == Input::BlockDet && i == k)),
+            }
+        })
+        .collect();
+    let (x, det) = (blocks.x.ids(), blocks.det.ids());
+    let n = x.len();
+    calls.push(Call {
+        reads: [x, det, j, b].concat(),
+        statement: Box::new(move |a: &[TokenStream]| {
+            let (xt, w) = (&a[..n], &a[n]);
+            let jt = rows(&a[n + 1..n + 1 + m * cols], cols);
+            let bt = &a[n + 1 + m * cols..];
+            quote! { let solution = solve_blocks([#(#xt),*], #w, &#jt, &[#(#bt),*], damping); }
+        }),
+        returns: Box::new(|input, _| input == Input::Solution),
+    });
+    calls
+}
+
 /// An argument's type.
 fn arg_type(arg: Arg) -> TokenStream {
     match arg {
@@ -126,17 +181,8 @@ pub(crate) fn function(
         .values()
         .flat_map(|v| v.element_names(joint_names).into_iter().zip(v.ids()))
         .collect();
-    let system_ids = r
-        .outputs
-        .system
-        .as_ref()
-        .map(|s| (s.jacobian.ids(), s.rhs.ids(), s.rows));
-    let solve = system_ids.as_ref().map(|(jacobian, rhs, rows)| SolveCall {
-        jacobian,
-        rows: *rows,
-        rhs,
-    });
-    let b = body::body(&r.graph, &r.leaves, &named, joint_names, param_name, solve);
+    let calls = r.outputs.system.as_ref().map(solve_calls).unwrap_or_default();
+    let b = body::body(&r.graph, &r.leaves, &named, joint_names, param_name, calls);
     let is_rac = rec.function == Function::Rac;
     let name = match is_rac {
         true => format_ident!("rac_with_damping"),

@@ -51,6 +51,9 @@ pub(crate) fn label(section: Section, joints: &[String]) -> String {
         Section::IntoWorld => "into world coordinates".to_string(),
         Section::OrientationError => "error: position difference, orientation error (7.9)-(7.10)".to_string(),
         Section::AdjustedAcceleration => "adjusted acceleration (7.4) and the right-hand side of (7.8)".to_string(),
+        Section::SolveByBlocks => {
+            "(7.8) by blocks: the next block's right-hand side less the joints solved; |det J|".to_string()
+        }
         Section::ToolPoseFromHalves { frame } => {
             format!("tool pose = link frame {frame} (first half) * tool pose in link frame {frame} (second half)")
         }

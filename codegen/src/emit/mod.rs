@@ -243,7 +243,8 @@ fn robot_items(dof: usize, common: Common, batched_trig: bool, control: bool) ->
         Common::Beside => quote!(super),
     };
     let trig = batched_trig.then(|| quote!(, sin_cos));
-    let shared_control = control.then(|| quote!(, Damping, Gains, RacCounts, Solution, Target, solve));
+    let shared_control =
+        control.then(|| quote!(, Block, Damping, Gains, RacCounts, Solution, Target, solve, solve_block, solve_blocks));
     let rac = control.then(|| {
         quote! {
             /// One cycle of [`rac`].

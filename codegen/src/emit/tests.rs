@@ -80,7 +80,7 @@ impl<'ast> Visit<'ast> for Operators {
             p if CONSTRUCTORS.contains(&p) => {}
             // The control cycle's numeric solve, counted on its own (RAC_COUNTS.solve),
             // and `rac`'s call of `rac_with_damping`.
-            "solve" | "rac_with_damping" => self.calls.push(path.clone()),
+            "solve" | "solve_block" | "solve_blocks" | "rac_with_damping" => self.calls.push(path.clone()),
             // The module's batched sin_cos: one trig operation per angle (a
             // literal is the padding to an even count, not an angle).
             "sin_cos" => match e.args.first() {
@@ -195,11 +195,31 @@ fn emitted_operators_equal_the_counts_for_every_robot() {
                     "{what}: emitted operators vs the graph's counts"
                 );
                 if function == "rac" {
-                    assert_eq!(ops.calls, ["solve"], "{what}: one numeric solve");
                     let part = |p: &str| constants[&format!("rac.{p}")];
                     let body = part("kinematics").plus(&part("error")).plus(&part("dynamics"));
-                    assert_eq!(body, recorded.counts(), "{what}: RAC_COUNTS' parts outside the solve");
                     assert_eq!(part("total"), body.plus(&part("solve")), "{what}: RAC_COUNTS.total");
+                    let system = recorded.recording.outputs.system.as_ref().unwrap();
+                    match &system.blocks {
+                        None => {
+                            assert_eq!(ops.calls, ["solve"], "{what}: one numeric solve");
+                            assert_eq!(body, recorded.counts(), "{what}: RAC_COUNTS' parts outside the solve");
+                        }
+                        Some(blocks) => {
+                            // One call per block and one to assemble; the
+                            // solve's part is theirs and the recorded updates.
+                            let k = blocks.diagonal.len();
+                            let mut want = vec!["solve_block".to_string(); k];
+                            want.push("solve_blocks".to_string());
+                            assert_eq!(ops.calls, want, "{what}: the calls of a solve by blocks");
+                            let sizes: Vec<usize> = blocks.diagonal.iter().map(|d| d.size).collect();
+                            let numeric = crate::record::block_solve_counts(&sizes).0;
+                            assert_eq!(
+                                body.plus(&part("solve")),
+                                recorded.counts().plus(&numeric),
+                                "{what}: RAC_COUNTS' parts, the recorded updates and the calls"
+                            );
+                        }
+                    }
                 } else {
                     assert!(ops.calls.is_empty(), "{what}: calls {:?}", ops.calls);
                     assert_eq!(constants[&name], recorded.counts(), "{what}: the _COUNTS constant");

@@ -6,7 +6,7 @@
 use std::cell::Cell;
 
 use super::Recorded;
-use crate::control::solve::{Damping, Real};
+use crate::control::solve::{Damping, Real, solve_block_in, solve_blocks_in};
 use crate::control::solve_sized;
 use crate::count::OpCounts;
 use crate::scalar::Section;
@@ -55,11 +55,22 @@ pub(crate) fn cycle_counts(rec: &Recorded) -> CycleCounts {
         )
     };
     let mask = |f: &dyn Fn(usize) -> bool| -> Vec<bool> { (0..all.len()).map(f).collect() };
+    let by_blocks = |i: usize| g.section(crate::symbolic::Id(i as u32)) == Some(Section::SolveByBlocks);
     let kinematics = OpCounts::of_mask(g, &mask(&|i| cycle[i] && !is_error(i)));
     let error = OpCounts::of_mask(g, &mask(&|i| cycle[i] && is_error(i)));
-    let dynamics = OpCounts::of_mask(g, &mask(&|i| all[i] && !cycle[i]));
+    let dynamics = OpCounts::of_mask(g, &mask(&|i| all[i] && !cycle[i] && !by_blocks(i)));
     let n = system.jacobian.ids().len() / system.rows;
-    let (solve, damped_solve) = solve_counts(system.rows, n);
+    let (solve, damped_solve) = match &system.blocks {
+        None => solve_counts(system.rows, n),
+        Some(blocks) => {
+            // The recorded updates of the right-hand sides and |det J|, then
+            // the numeric calls.
+            let updates = OpCounts::of_mask(g, &mask(&|i| all[i] && by_blocks(i)));
+            let sizes: Vec<usize> = blocks.diagonal.iter().map(|d| d.size).collect();
+            let (plain, damped) = block_solve_counts(&sizes);
+            (updates.plus(&plain), updates.plus(&damped))
+        }
+    };
     CycleCounts {
         kinematics,
         error,
@@ -146,9 +157,57 @@ pub(crate) fn solve_counts(rows: usize, n: usize) -> (OpCounts, OpCounts) {
     (plain, damped)
 }
 
+/// The operations of the numeric calls of a solve by blocks of `sizes`
+/// (`solve_block` per block, then `solve_blocks`): away from singularities,
+/// and with the singularity-robust inverse of the whole square `J`.
+pub(crate) fn block_solve_counts(sizes: &[usize]) -> (OpCounts, OpCounts) {
+    fn block<const M: usize>() {
+        let (j, b) = system::<M>();
+        let _ = solve_block_in::<Counted, M>(&j, &b);
+    }
+    fn assemble<const N: usize>(damping: Damping) {
+        let (j, b) = system::<N>();
+        let _ = solve_blocks_in::<Counted, N>(b, Counted(1.0), &j, &b, &damping);
+    }
+    macro_rules! sized {
+        ($f:ident, $size:expr $(, $arg:expr)?) => {
+            match $size {
+                1 => $f::<1>($($arg)?),
+                2 => $f::<2>($($arg)?),
+                3 => $f::<3>($($arg)?),
+                4 => $f::<4>($($arg)?),
+                5 => $f::<5>($($arg)?),
+                6 => $f::<6>($($arg)?),
+                size => panic!("a block of {size} rows: six at most"),
+            }
+        };
+    }
+    let counted = |f: &dyn Fn()| {
+        TALLY.with(|t| t.set(OpCounts::default()));
+        f();
+        TALLY.with(|t| t.get())
+    };
+    let n: usize = sizes.iter().sum();
+    let blocks = sizes
+        .iter()
+        .fold(OpCounts::default(), |sum, &m| sum.plus(&counted(&|| sized!(block, m))));
+    let plain = blocks.plus(&counted(&|| sized!(assemble, n, Damping { w0: 0.0, k0: 0.0 })));
+    let damped = blocks.plus(&counted(&|| sized!(assemble, n, Damping { w0: f64::MAX, k0: 0.01 })));
+    (plain, damped)
+}
+
+/// A well-conditioned `M x M` system of counting numbers (any values give
+/// the same operations).
+fn system<const M: usize>() -> ([[Counted; M]; M], [Counted; M]) {
+    let j = std::array::from_fn(|r| {
+        std::array::from_fn(|c| Counted(1.0 / (1.0 + r as f64 + c as f64) + if r == c { 2.0 } else { 0.0 }))
+    });
+    (j, std::array::from_fn(|r| Counted(1.0 + r as f64)))
+}
+
 #[cfg(test)]
 mod tests {
-    use super::solve_counts;
+    use super::{block_solve_counts, solve_counts};
     use crate::count::OpCounts;
 
     /// The solver's operations as derived by hand from its loops.
@@ -243,6 +302,23 @@ mod tests {
                 assert_eq!(plain, want, "{m} x {n} plain");
                 assert_eq!(with_damping, damped(m, n), "{m} x {n} damped");
             }
+        }
+        // By blocks: each block's elimination; assembling costs nothing away
+        // from singularities (one comparison), and with damping it is the
+        // damped path of the whole system without its elimination.
+        for sizes in [&[3, 3][..], &[1, 2, 3], &[2, 2], &[1, 1, 1, 1, 1, 1]] {
+            let n: usize = sizes.iter().sum();
+            let blocks = sizes.iter().fold(OpCounts::default(), |s, &m| s.plus(&square(m)));
+            let (plain, with_damping) = block_solve_counts(sizes);
+            assert_eq!(plain, blocks, "{sizes:?} plain");
+            let without_elimination = OpCounts {
+                mul: damped(n, n).mul - square(n).mul,
+                add: damped(n, n).add - square(n).add,
+                div: damped(n, n).div - square(n).div,
+                sqrt: damped(n, n).sqrt,
+                ..OpCounts::default()
+            };
+            assert_eq!(with_damping, blocks.plus(&without_elimination), "{sizes:?} damped");
         }
         // The PUMA 560's: 112 mul, 85 add, 6 div (the thesis counts 139 mul,
         // 6 div, 127 add for its elimination with the orientation error).

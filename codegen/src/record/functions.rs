@@ -1,8 +1,8 @@
 //! One variant of one function, recorded: the recursions called with symbolic
 //! inputs, their results typed as [`Outputs`].
 
-use super::outputs::System;
-use super::{Function, IdAlgorithm, Input, Leaves, MassAlgorithm, Mode, Outputs, Rate, Target, Value, Variant};
+use super::outputs::{Blocks, DiagonalBlock, System};
+use super::{Function, IdAlgorithm, Input, Leaf, Leaves, MassAlgorithm, Mode, Outputs, Rate, Target, Value, Variant};
 use crate::control::Task;
 use crate::control::rac::{self, Gains, Target as Desired};
 use crate::frames::FramedRobot;
@@ -154,6 +154,7 @@ pub(super) fn rac_branches(
                 &prepared.rhs,
             ),
             rows: task.len(),
+            blocks: by_blocks(&prepared.task_jacobian, &prepared.rhs, task, &mut leaves),
         };
         let shared = Shared {
             kin: prepared.kinematics.clone(),
@@ -179,6 +180,66 @@ pub(super) fn rac_branches(
             with_graph(|g| finish(k, g, &leaves, outputs));
         }
     });
+}
+
+/// For a square task Jacobian whose zeros make it block lower triangular
+/// ([`super::blocks::block_triangular`], more than one block): the blocks,
+/// the right-hand side of each less the columns of the blocks before it
+/// (recorded here, in [`Section::SolveByBlocks`]), the solution assembled from
+/// the blocks' leaves, and `|det J|` as the product of theirs.
+fn by_blocks(j: &[Vec<Expr>], rhs: &[Expr], task: &Task, leaves: &mut Leaves) -> Option<Blocks> {
+    let n = j.first()?.len();
+    if j.len() != n {
+        return None;
+    }
+    let is_zero = |e: &Expr| with_graph(|g| g.value(e.id()) == Some(0.0));
+    let pattern: Vec<Vec<bool>> = j.iter().map(|row| row.iter().map(|e| !is_zero(e)).collect()).collect();
+    let order = super::blocks::block_triangular(&pattern).filter(|b| b.len() > 1)?;
+    let components = task.components();
+    Expr::section(Section::SolveByBlocks);
+    let mut x: Vec<Option<Expr>> = vec![None; n];
+    let mut diagonal = Vec::new();
+    let mut det: Option<Expr> = None;
+    for (k, (rows, cols)) in order.iter().enumerate() {
+        let block_rhs: Vec<Expr> = rows
+            .iter()
+            .map(|&r| {
+                (0..n).fold(rhs[r], |s, c| match x[c] {
+                    Some(xc) if pattern[r][c] => s - j[r][c] * xc,
+                    _ => s,
+                })
+            })
+            .collect();
+        let entries: Vec<Expr> = rows.iter().flat_map(|&r| cols.iter().map(move |&c| j[r][c])).collect();
+        let names = |what: &str| -> Vec<String> {
+            rows.iter()
+                .flat_map(|&r| cols.iter().map(move |&c| (r, c)))
+                .map(|(r, c)| format!("{what}_{}_{c}", components[r].name()))
+                .collect()
+        };
+        diagonal.push(DiagonalBlock {
+            jacobian: Value::labelled(names("jacobian"), &entries),
+            rhs: Value::labelled(
+                rows.iter()
+                    .map(|&r| format!("block_rhs_{}", components[r].name()))
+                    .collect(),
+                &block_rhs,
+            ),
+            size: rows.len(),
+        });
+        let unknowns = leaves.inputs(Input::Block(k), cols.len());
+        for (i, &c) in cols.iter().enumerate() {
+            x[c] = Some(unknowns[i]);
+        }
+        let det_k = leaves.expr(Leaf::Input(Input::BlockDet, k));
+        det = Some(det.map_or(det_k, |d| d * det_k));
+    }
+    let x: Vec<Expr> = x.into_iter().map(|e| e.expect("every column in a block")).collect();
+    Some(Blocks {
+        diagonal,
+        x: Value::labelled((0..n).map(|c| format!("x_{c}")).collect(), &x),
+        det: Value::labelled(vec!["det_j".to_string()], &[det.expect("blocks")]),
+    })
 }
 
 /// Numeric inertial parameters as literals.

@@ -67,6 +67,11 @@ pub(crate) enum Input {
     K2,
     /// `solution.x[i]`: the joint accelerations a control cycle solved for.
     Solution,
+    /// `block_<k + 1>.x[i]`: the unknowns of diagonal block `k` of a
+    /// block-triangular solve.
+    Block(usize),
+    /// `block_<i + 1>.det`: the magnitude of block `i`'s determinant.
+    BlockDet,
 }
 
 impl Input {
@@ -81,7 +86,7 @@ impl Input {
                 Some(Arg::Target)
             }
             Input::K1 | Input::K2 => Some(Arg::Gains),
-            Input::Solution => None,
+            Input::Solution | Input::Block(_) | Input::BlockDet => None,
         }
     }
 }

@@ -7,6 +7,7 @@
 //! dynamics for M), each is recorded and the one with the fewest operations
 //! after folding is kept (ties: fewer multiplications, then the first tried).
 
+mod blocks;
 mod cycle;
 mod functions;
 mod leaves;
@@ -21,9 +22,11 @@ use crate::recursions::base_parameters::{OriginInertia, regrouped};
 use crate::recursions::{Inertials, Model, Quantity, luh};
 use crate::symbolic::{Expr, Graph};
 
+#[cfg(test)]
+pub(crate) use cycle::block_solve_counts;
 pub(crate) use cycle::{CycleCounts, cycle_counts};
 pub(crate) use leaves::{Arg, Input, Leaf, Leaves};
-pub(crate) use outputs::{Dim, Outputs, Value};
+pub(crate) use outputs::{Dim, Outputs, System, Value};
 pub(crate) use variants::{IdAlgorithm, MassAlgorithm, Rate, Variant};
 
 /// How the robot's constants enter the generated code.

@@ -199,6 +199,64 @@ pub(crate) struct System {
     pub(crate) rhs: Value,
     /// The number of task rows.
     pub(crate) rows: usize,
+    /// For a square `J` that is block lower triangular: solved block by block.
+    pub(crate) blocks: Option<Blocks>,
+}
+
+/// A block lower-triangular system solved by blocks.
+#[derive(Clone, Debug)]
+pub(crate) struct Blocks {
+    /// The diagonal blocks in the order they are solved.
+    pub(crate) diagonal: Vec<DiagonalBlock>,
+    /// The solution assembled in joint order ([`Input::Block`](super::Input::Block) leaves).
+    pub(crate) x: Value,
+    /// `|det J|`, the product of the blocks'.
+    pub(crate) det: Value,
+}
+
+/// One diagonal block: its rows of `J` on its columns, and its right-hand
+/// side less the columns of the blocks before it.
+#[derive(Clone, Debug)]
+pub(crate) struct DiagonalBlock {
+    /// The block, row-major.
+    pub(crate) jacobian: Value,
+    /// Its right-hand side.
+    pub(crate) rhs: Value,
+    /// Its size.
+    pub(crate) size: usize,
+}
+
+impl System {
+    /// Its values, in layout order.
+    fn values(&self) -> Vec<&Value> {
+        let mut out = vec![&self.jacobian, &self.rhs];
+        if let Some(b) = &self.blocks {
+            out.extend(b.diagonal.iter().flat_map(|d| [&d.jacobian, &d.rhs]));
+            out.extend([&b.x, &b.det]);
+        }
+        out
+    }
+
+    fn map_ids(&self, f: &mut impl FnMut(Id) -> Id) -> System {
+        System {
+            jacobian: self.jacobian.map_ids(f),
+            rhs: self.rhs.map_ids(f),
+            rows: self.rows,
+            blocks: self.blocks.as_ref().map(|b| Blocks {
+                diagonal: b
+                    .diagonal
+                    .iter()
+                    .map(|d| DiagonalBlock {
+                        jacobian: d.jacobian.map_ids(f),
+                        rhs: d.rhs.map_ids(f),
+                        size: d.size,
+                    })
+                    .collect(),
+                x: b.x.map_ids(f),
+                det: b.det.map_ids(f),
+            }),
+        }
+    }
 }
 
 /// Every output of one function: one value, or the named fields of a struct;
@@ -225,7 +283,7 @@ impl Outputs {
 
     /// The values the body computes, in layout order: the fields, then the system.
     pub(crate) fn values(&self) -> impl Iterator<Item = &Value> {
-        let system = self.system.iter().flat_map(|s| [&s.jacobian, &s.rhs]);
+        let system = self.system.iter().flat_map(System::values);
         self.fields.iter().map(|(_, v)| v).chain(system)
     }
 
@@ -238,11 +296,7 @@ impl Outputs {
     pub(crate) fn map_ids(&self, mut f: impl FnMut(Id) -> Id) -> Outputs {
         Outputs {
             fields: self.fields.iter().map(|(n, v)| (*n, v.map_ids(&mut f))).collect(),
-            system: self.system.as_ref().map(|s| System {
-                jacobian: s.jacobian.map_ids(&mut f),
-                rhs: s.rhs.map_ids(&mut f),
-                rows: s.rows,
-            }),
+            system: self.system.as_ref().map(|s| s.map_ids(&mut f)),
         }
     }
 }

@@ -13,7 +13,8 @@
 )]
 pub mod puma560 {
     pub use self::common::{
-        OpCounts, Pose, sin_cos, Damping, Gains, RacCounts, Solution, Target, solve,
+        OpCounts, Pose, sin_cos, Block, Damping, Gains, RacCounts, Solution, Target,
+        solve, solve_block, solve_blocks,
     };
 
     use ::nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3, Vector6};
@@ -125,7 +126,7 @@ pub mod puma560 {
         trig: 6,
     };
 
-    /// Operations of [`rac`], by part: 476 mul, 376 add, 10 neg, 6 div, 6 sin/cos in all away from singularities.
+    /// Operations of [`rac`], by part: 409 mul, 318 add, 10 neg, 6 div, 6 sin/cos in all away from singularities.
     pub const RAC_COUNTS: RacCounts = RacCounts {
         kinematics: OpCounts {
             mul: 128,
@@ -144,16 +145,16 @@ pub mod puma560 {
             trig: 0,
         },
         solve: OpCounts {
-            mul: 112,
-            add: 85,
+            mul: 45,
+            add: 27,
             neg: 0,
             div: 6,
             sqrt: 0,
             trig: 0,
         },
         damped_solve: OpCounts {
-            mul: 347,
-            add: 292,
+            mul: 280,
+            add: 234,
             neg: 0,
             div: 34,
             sqrt: 6,
@@ -168,8 +169,8 @@ pub mod puma560 {
             trig: 0,
         },
         total: OpCounts {
-            mul: 476,
-            add: 376,
+            mul: 409,
+            add: 318,
             neg: 10,
             div: 6,
             sqrt: 0,
@@ -1327,7 +1328,7 @@ pub mod puma560 {
     /// One cycle of resolved acceleration control (thesis (7.4)-(7.10), (8.1)-(8.2)), with the singularity-robust inverse as `damping` says: the error `e = [p_d - p; e_o]`, the adjusted acceleration `rdd_adj = rdd_d + K1 (rdot_d - J qd) + K2 e`, `qdd` from `J qdd = rdd_adj - Jdot qd` on the task rows (the numeric [`solve`]), and the torques at `qdd` with the tool applying `wrench` (as [`inverse_dynamics`]). With an exact model the tool's error obeys `e'' + K1 e' + K2 e = 0`.
     ///
     /// Algorithm: error and adjusted acceleration (7.4)-(7.10), the numeric solve of (7.8), torques (8.2) by Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
-    /// Operations: 364 mul, 291 add, 10 neg, 6 sin/cos here; the numeric solve adds its own (`RAC_COUNTS`).
+    /// Operations: 369 mul, 296 add, 10 neg, 6 sin/cos here; the numeric solve adds its own (`RAC_COUNTS`).
     pub fn rac_with_damping(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -1590,7 +1591,40 @@ pub mod puma560 {
         let t211 = t200 - t189;
 
         // the numeric solve of (7.8): J qdd = rhs on the task rows
-        let solution = solve(
+        let block_1 = solve_block(
+            &[
+                [jacobian_x_0, jacobian_x_1, jacobian_x_2],
+                [jacobian_y_0, jacobian_y_1, jacobian_y_2],
+                [0.0, jacobian_z_1, jacobian_z_2],
+            ],
+            &[rhs_x, rhs_y, rhs_z],
+        );
+
+        // (7.8) by blocks: the next block's right-hand side less the joints solved; |det J|
+        let block_rhs_rx = rhs_rx - s_waist * block_1.x[1] - s_waist * block_1.x[2];
+        let block_rhs_ry = c_waist * block_1.x[2] + (rhs_ry + c_waist * block_1.x[1]);
+        let block_rhs_rz = rhs_rz - block_1.x[0];
+        let block_2 = solve_block(
+            &[
+                [jacobian_rx_3, jacobian_rx_4, jacobian_rx_5],
+                [jacobian_ry_3, jacobian_ry_4, jacobian_ry_5],
+                [jacobian_rz_3, jacobian_rz_4, jacobian_rz_5],
+            ],
+            &[block_rhs_rx, block_rhs_ry, block_rhs_rz],
+        );
+
+        // (7.8) by blocks: the next block's right-hand side less the joints solved; |det J|
+        let det_j = block_1.det * block_2.det;
+        let solution = solve_blocks(
+            [
+                block_1.x[0],
+                block_1.x[1],
+                block_1.x[2],
+                block_2.x[0],
+                block_2.x[1],
+                block_2.x[2],
+            ],
+            det_j,
             &[
                 [jacobian_x_0, jacobian_x_1, jacobian_x_2, 0.0, 0.0, 0.0],
                 [jacobian_y_0, jacobian_y_1, jacobian_y_2, 0.0, 0.0, 0.0],
@@ -2073,6 +2107,69 @@ pub mod puma560 {
             (damped_from_gram(j, a, b, k2), w, k2)
         }
 
+        /// One diagonal block of a block lower-triangular `J` solved: `x` and `|det|`.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Block<const M: usize> {
+            /// The block's unknowns.
+            pub x: [f64; M],
+            /// The magnitude of the block's determinant.
+            pub det: f64,
+        }
+
+        /// Solves one square diagonal block of a block lower-triangular `J` (its
+        /// right-hand side already less the columns of the blocks solved before) by
+        /// Gaussian elimination with partial pivoting. Never panics; a singular block
+        /// gives non-finite values (and `det` 0), which [`solve_blocks`] replaces.
+        pub fn solve_block<const M: usize>(j: &[[f64; M]; M], b: &[f64; M]) -> Block<M> {
+            let (x, det) = solve_block_in(j, b);
+            Block { x, det }
+        }
+
+        /// The solution of a square `J x = b` solved by blocks: `x` from the blocks
+        /// and `w = |det J|` (the product of the blocks' `det`), kept at or above
+        /// `damping.w0`; below it, the singularity-robust inverse of the whole `J`,
+        /// as [`solve`] gives it.
+        pub fn solve_blocks<const N: usize>(
+            x: [f64; N],
+            w: f64,
+            j: &[[f64; N]; N],
+            b: &[f64; N],
+            damping: &Damping,
+        ) -> Solution<N> {
+            let (x, manipulability, damping) = solve_blocks_in::<
+                f64,
+                N,
+            >(x, w, j, b, damping);
+            Solution {
+                x,
+                manipulability,
+                damping,
+            }
+        }
+
+        /// [`solve_blocks`] in any [`Real`]: `(x, manipulability, k^2)`.
+        pub fn solve_blocks_in<R: Real, const N: usize>(
+            x: [R; N],
+            w: R,
+            j: &[[R; N]; N],
+            b: &[R; N],
+            damping: &Damping,
+        ) -> ([R; N], R, R) {
+            if w >= R::of(damping.w0) {
+                return (x, w, R::of(0.0));
+            }
+            let k2 = damping_at(w, damping);
+            (damped(j, b, k2), w, k2)
+        }
+
+        /// [`solve_block`] in any [`Real`]: `(x, |det|)`.
+        pub fn solve_block_in<R: Real, const M: usize>(
+            j: &[[R; M]; M],
+            b: &[R; M],
+        ) -> ([R; M], R) {
+            eliminate(j, b)
+        }
+
         /// `k^2 = k0 (1 - w / w0)^2` for `w < w0`.
         fn damping_at<R: Real>(w: R, damping: &Damping) -> R {
             let s = R::of(1.0) - w / R::of(damping.w0);
@@ -2226,7 +2323,8 @@ pub mod puma560 {
                 }
                 x[r] = s * inverses[r];
             }
-            (x, det.abs())
+            let det = det.abs();
+            (x, if det >= zero { det } else { zero })
         }
     }
 }
