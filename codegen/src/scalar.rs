@@ -132,4 +132,8 @@ pub enum Section {
     /// A control cycle's solve of (7.8) by blocks: the right-hand sides of the
     /// later blocks less the columns already solved, and `|det J|`.
     SolveByBlocks,
+    /// A bilateral law's algebra: both arms' signals into references.
+    BilateralLaw,
+    /// A bilateral law's inverse dynamics calls.
+    BilateralTorques,
 }

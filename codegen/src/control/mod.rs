@@ -5,11 +5,13 @@
 //! emitter).
 //!
 //! - [`rac`]: resolved acceleration control, chapters 7 and 8;
+//! - [`bilateral`]: the master-slave laws of chapters 2, 3, 5 and 6;
 //! - [`solve`]: the numeric solve of `J qdd = b` the cycle needs (Gaussian
 //!   elimination with partial pivoting, the minimum-norm solution, the
 //!   singularity-robust inverse), the same code in symdyn and in generated modules;
 //! - [`Task`]: which components of the tool's motion a cycle controls.
 
+pub mod bilateral;
 pub mod integrate;
 pub mod rac;
 /// The numeric solve of `J x = b` (thesis (7.8)): the one step of a control

@@ -54,6 +54,8 @@ pub(crate) fn label(section: Section, joints: &[String]) -> String {
         Section::SolveByBlocks => {
             "(7.8) by blocks: the next block's right-hand side less the joints solved; |det J|".to_string()
         }
+        Section::BilateralLaw => "the bilateral law: both arms' signals into references".to_string(),
+        Section::BilateralTorques => "the bilateral law: inverse dynamics at the reference".to_string(),
         Section::ToolPoseFromHalves { frame } => {
             format!("tool pose = link frame {frame} (first half) * tool pose in link frame {frame} (second half)")
         }
