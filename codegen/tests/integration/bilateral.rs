@@ -1,0 +1,1 @@
+//! The designed closed-loop properties of the master-slave laws (CONTROL.md 3).

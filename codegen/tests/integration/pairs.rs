@@ -1,0 +1,1 @@
+//! Pair files, their located errors, and `symdyn control`.
