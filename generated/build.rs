@@ -37,6 +37,20 @@ fn main() -> Result<(), symdyn::Error> {
             frames.name()
         ));
     }
+    // Every master-slave pair of robots/pairs/, generated with its controller.
+    let pairs_dir = robots.join("pairs");
+    println!("cargo:rerun-if-changed={}", pairs_dir.display());
+    let mut pairs: Vec<PathBuf> = std::fs::read_dir(&pairs_dir)
+        .expect("../robots/pairs")
+        .map(|e| e.expect("directory entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
+        .collect();
+    pairs.sort();
+    Builder::new()
+        .out_dir(out.join("pairs"))
+        .print_warnings(false)
+        .compile_pairs(&pairs)?;
+    lib.push_str("/// Every master-slave pair of robots/pairs/, with its controller.\npub mod pairs { include!(\"pairs/pairs.rs\"); }\n");
     if std::fs::read_to_string(out.join("lib.rs")).ok() != Some(lib.clone()) {
         std::fs::write(out.join("lib.rs"), lib).expect("write OUT_DIR/lib.rs");
     }

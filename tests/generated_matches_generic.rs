@@ -135,7 +135,20 @@ macro_rules! robot_tests {
     };
 }
 
-robot_tests!(operator2, panda, planar2, planar3, puma560, scara, slider1, stanford);
+robot_tests!(
+    operator2,
+    panda,
+    planar2,
+    planar2_ch5_master,
+    planar2_ch5_slave,
+    planar2_virtual,
+    planar3,
+    planar3_bent,
+    puma560,
+    scara,
+    slider1,
+    stanford
+);
 
 /// A payload on the last link (mass, centre of mass and inertia changed) and a
 /// tilted gravity, applied to `Params` by field name and to the robot itself.
@@ -199,7 +212,20 @@ macro_rules! payload_tests {
     };
 }
 
-payload_tests!(operator2, panda, planar2, planar3, puma560, scara, slider1, stanford);
+payload_tests!(
+    operator2,
+    panda,
+    planar2,
+    planar2_ch5_master,
+    planar2_ch5_slave,
+    planar2_virtual,
+    planar3,
+    planar3_bent,
+    puma560,
+    scara,
+    slider1,
+    stanford
+);
 
 /// A robot of the same joint structure with random values: twists, lengths,
 /// inertials, gravity and friction (the joint-variable offsets, which general
@@ -254,4 +280,17 @@ macro_rules! general_tests {
     };
 }
 
-general_tests!(operator2, panda, planar2, planar3, puma560, scara, slider1, stanford);
+general_tests!(
+    operator2,
+    panda,
+    planar2,
+    planar2_ch5_master,
+    planar2_ch5_slave,
+    planar2_virtual,
+    planar3,
+    planar3_bent,
+    puma560,
+    scara,
+    slider1,
+    stanford
+);

@@ -160,4 +160,17 @@ macro_rules! robot_tests {
     };
 }
 
-robot_tests!(operator2, panda, planar2, planar3, puma560, scara, slider1, stanford);
+robot_tests!(
+    operator2,
+    panda,
+    planar2,
+    planar2_ch5_master,
+    planar2_ch5_slave,
+    planar2_virtual,
+    planar3,
+    planar3_bent,
+    puma560,
+    scara,
+    slider1,
+    stanford
+);

@@ -242,6 +242,56 @@ impl Builder {
     }
 }
 
+impl Builder {
+    /// Reads the master-slave pair files at `paths` (and the robot files
+    /// each names), generates one module per pair, and writes
+    /// `<out_dir>/pairs.rs` if its bytes changed. Pairs are generated folded
+    /// with the optimal frames (the law's gains are literals, so every zero
+    /// of both arms and of the gains folds); the mode and frame options do
+    /// not apply. Errors and rebuild tracking as [`compile`](Builder::compile),
+    /// every file a pair reads tracked.
+    pub fn compile_pairs(&self, paths: &[impl AsRef<Path>]) -> Result<(), Error> {
+        let in_build_script = std::env::var_os("OUT_DIR").is_some();
+        let result = self.compile_pairs_inner(paths, in_build_script);
+        if let (Err(e), true) = (&result, in_build_script) {
+            for line in e.to_string().lines() {
+                println!("cargo::error={line}");
+            }
+        }
+        result
+    }
+
+    fn compile_pairs_inner(&self, paths: &[impl AsRef<Path>], in_build_script: bool) -> Result<(), Error> {
+        let out_dir = match (&self.out_dir, std::env::var_os("OUT_DIR")) {
+            (Some(d), _) => d.clone(),
+            (None, Some(d)) => PathBuf::from(d),
+            (None, None) => return Err(Error::NoOutputDirectory),
+        };
+        let paths: Vec<&Path> = paths.iter().map(|p| p.as_ref()).collect();
+        let (specs, contents) = pipeline::generate_pairs(&paths)?;
+        if in_build_script {
+            for spec in &specs {
+                if self.rerun_if_changed {
+                    for f in &spec.files {
+                        println!("cargo:rerun-if-changed={}", f.display());
+                    }
+                }
+                if self.print_warnings {
+                    for w in spec.warnings.iter().filter(|d| d.severity == Severity::Warning) {
+                        println!("cargo::warning={}", w.headline());
+                    }
+                }
+            }
+        }
+        std::fs::create_dir_all(&out_dir).map_err(|error| Error::Io {
+            path: out_dir.clone(),
+            action: "create the output directory",
+            error,
+        })?;
+        write_if_changed(&out_dir.join("pairs.rs"), &contents)
+    }
+}
+
 /// Writes `contents` to `path` unless it holds them already: into a temporary
 /// file beside it, then renamed over it, so that `path` always holds either
 /// its old bytes or all the new ones.

@@ -6,12 +6,13 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use crate::commands::{eval, frames, rac, table};
+use crate::commands::{control, eval, frames, rac, table};
 use crate::control::Task;
 use crate::control::solve::Damping;
 use crate::error::Error;
 use crate::frames::enumerate::FrameChoice;
 use crate::model::{Robot, TaskComponent};
+use crate::pair::PairSpec;
 use crate::pipeline::{self, Source};
 use crate::record::ParamMode;
 use crate::recursions::Model;
@@ -90,6 +91,14 @@ pub enum Command {
         #[arg(long, default_value_t = Damping::DEFAULT.k0)]
         k0: f64,
     },
+    /// Run a master-slave pair's generic law on each state of a JSON file.
+    Control {
+        /// Pair file (robots/pairs/*.yaml).
+        pair: PathBuf,
+        /// JSON array of {"master": {"q", "qd", "qdd", "wrench"?}, "slave": {...}} states.
+        #[arg(long)]
+        states: PathBuf,
+    },
 }
 
 fn parse_component(s: &str) -> Result<TaskComponent, String> {
@@ -146,6 +155,20 @@ fn load(path: &std::path::Path) -> Result<Robot, Error> {
     Ok(robot)
 }
 
+/// Whether a description is a master-slave pair file: its top level names
+/// a `master` (a robot file never has that key).
+fn is_pair_file(text: &str) -> bool {
+    text.lines().any(|l| l.starts_with("master:"))
+}
+
+fn load_pair(path: &std::path::Path) -> Result<PairSpec, Error> {
+    let spec = PairSpec::from_yaml_file(path)?;
+    for w in &spec.warnings {
+        eprintln!("{w}");
+    }
+    Ok(spec)
+}
+
 fn read(path: &std::path::Path, what: &'static str) -> Result<String, Error> {
     std::fs::read_to_string(path).map_err(|error| Error::Io {
         path: path.to_path_buf(),
@@ -164,11 +187,16 @@ fn json(value: &impl serde::Serialize) -> String {
 pub fn execute(command: &Command) -> Result<(), Error> {
     let text = match command {
         Command::Table { robots, json: as_json } => {
-            let mut loaded = Vec::new();
+            let (mut loaded, mut pairs) = (Vec::new(), Vec::new());
             for path in robots {
-                loaded.push((path.display().to_string(), load(path)?));
+                let file = path.display().to_string();
+                if is_pair_file(&read(path, "read the description")?) {
+                    pairs.push((file, load_pair(path)?));
+                } else {
+                    loaded.push((file, load(path)?));
+                }
             }
-            let tables = table::tables(&loaded);
+            let tables = table::tables(&loaded, &pairs);
             if *as_json {
                 json(&tables)
             } else {
@@ -178,15 +206,24 @@ pub fn execute(command: &Command) -> Result<(), Error> {
         Command::Emit { robot, params, frames } => {
             let file = robot.display().to_string();
             let text = read(robot, "read the robot description")?;
-            let source = Source {
-                file: &file,
-                text: &text,
-            };
-            let (robots, generated) = pipeline::generate(&[source], (*params).into(), *frames)?;
-            for w in robots.iter().flat_map(|r| &r.warnings) {
-                eprintln!("{w}");
+            if is_pair_file(&text) {
+                // A pair: folded, optimal frames (the options apply to robots).
+                let (specs, generated) = pipeline::generate_pairs(&[robot.as_path()])?;
+                for w in specs.iter().flat_map(|s| &s.warnings) {
+                    eprintln!("{w}");
+                }
+                generated
+            } else {
+                let source = Source {
+                    file: &file,
+                    text: &text,
+                };
+                let (robots, generated) = pipeline::generate(&[source], (*params).into(), *frames)?;
+                for w in robots.iter().flat_map(|r| &r.warnings) {
+                    eprintln!("{w}");
+                }
+                generated
             }
-            generated
         }
         Command::Frames { robot, json: as_json } => {
             let robot = load(robot)?;
@@ -260,6 +297,16 @@ pub fn execute(command: &Command) -> Result<(), Error> {
                 .map(|s| rac::evaluate(&model, &task, &damping, s))
                 .collect();
             json(&results)
+        }
+        Command::Control { pair, states } => {
+            let pair = PairSpec::from_yaml_file(pair)?;
+            for w in &pair.warnings {
+                eprintln!("{w}");
+            }
+            let file = states.display().to_string();
+            let text = read(states, "read the file")?;
+            let parsed = control::parse_states(&text, &file, [pair.master.dof(), pair.slave.dof()])?;
+            json(&control::evaluate(&pair.generic(), &parsed, &text, &file)?)
         }
     };
     std::io::stdout()

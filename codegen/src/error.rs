@@ -133,6 +133,64 @@ impl fmt::Display for LoadError {
 
 impl std::error::Error for LoadError {}
 
+/// Why a master-slave pair file could not be loaded (`crate::pair`).
+#[derive(Debug)]
+pub enum PairError {
+    /// The pair file itself could not be read.
+    Io {
+        /// The file, as the user named it.
+        file: String,
+        /// The operating system's error.
+        error: std::io::Error,
+    },
+    /// The pair file was read but is not a valid pair.
+    Invalid {
+        /// The pair file, as the user named it.
+        file: String,
+        /// Every problem found, in document order; a robot file the pair
+        /// names that cannot be read or is invalid is reported at the pair
+        /// file's line that names it, followed by the robot file's own
+        /// diagnostics (errors and warnings).
+        diagnostics: Vec<Diagnostic>,
+    },
+}
+
+impl PairError {
+    /// The errors (not the warnings), the robot files' included, in order.
+    pub fn errors(&self) -> Vec<&Diagnostic> {
+        match self {
+            PairError::Io { .. } => Vec::new(),
+            PairError::Invalid { diagnostics, .. } => {
+                diagnostics.iter().filter(|d| d.severity == Severity::Error).collect()
+            }
+        }
+    }
+}
+
+impl fmt::Display for PairError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PairError::Io { file, error } => write!(f, "{file}: cannot read the file: {error}"),
+            PairError::Invalid { file, diagnostics } => {
+                let n = diagnostics.iter().filter(|d| d.severity == Severity::Error).count();
+                for (k, d) in diagnostics.iter().enumerate() {
+                    if k > 0 {
+                        writeln!(f)?;
+                    }
+                    writeln!(f, "{d}")?;
+                }
+                write!(
+                    f,
+                    "{file}: {n} error{} in the master-slave pair",
+                    if n == 1 { "" } else { "s" }
+                )
+            }
+        }
+    }
+}
+
+impl std::error::Error for PairError {}
+
 /// One problem in a states file (`symdyn eval` and the other commands that read states).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct StateProblem {
@@ -150,6 +208,8 @@ pub struct StateProblem {
 pub enum Error {
     /// A robot description is invalid (every problem, located).
     Load(LoadError),
+    /// A master-slave pair file is invalid (every problem, located).
+    Pair(PairError),
     /// A states file is invalid (every problem, located).
     States {
         /// The file, as the user named it.
@@ -193,6 +253,7 @@ impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Error::Load(e) => write!(f, "{e}"),
+            Error::Pair(e) => write!(f, "{e}"),
             Error::States { file, problems } => {
                 for (k, p) in problems.iter().enumerate() {
                     if k > 0 {
@@ -237,9 +298,16 @@ impl std::error::Error for Error {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             Error::Load(e) => Some(e),
+            Error::Pair(e) => Some(e),
             Error::Io { error, .. } => Some(error),
             _ => None,
         }
+    }
+}
+
+impl From<PairError> for Error {
+    fn from(e: PairError) -> Error {
+        Error::Pair(e)
     }
 }
 

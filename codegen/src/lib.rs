@@ -102,6 +102,7 @@
 //   frames                       geometry and assignment of link frames
 //   recursions                   the algorithms, generic over Scalar
 //   control                      control cycles and laws, generic over Scalar
+//   pair                         master-slave pair files in, checked laws out
 //   symbolic                     the expression graph (knows no robot)
 //   passes, count                factoring; operation counts
 //   record                       the recursions recorded, variants kept
@@ -125,6 +126,7 @@ mod frames;
 #[doc(hidden)]
 pub mod macro_support;
 mod model;
+mod pair;
 mod parallel;
 mod passes;
 mod pipeline;
@@ -137,9 +139,10 @@ mod symbolic;
 mod tests;
 
 pub use builder::{Builder, EXAMPLE_YAML, GeneratedFile};
-pub use error::{Diagnostic, Error, LoadError, Severity, StateProblem};
+pub use error::{Diagnostic, Error, LoadError, PairError, Severity, StateProblem};
 pub use frames::FramedRobot;
 pub use frames::enumerate::FrameChoice;
 pub use model::{Angle, Convention, Inertial, Joint, JointKind, Robot, TaskComponent, Transform};
+pub use pair::PairSpec;
 pub use pipeline::{Source, framed, load, runtime_parameters};
 pub use record::ParamMode;

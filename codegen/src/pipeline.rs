@@ -11,6 +11,7 @@ use crate::emit::{self, Common, Module};
 use crate::error::{Error, LoadError};
 use crate::frames::enumerate::{FrameChoice, general_candidate};
 use crate::model::Robot;
+use crate::pair::PairSpec;
 use crate::record::{Mode, ParamMode, record_all, record_rac, regrouped_parameters};
 
 /// A robot description given as text.
@@ -128,4 +129,67 @@ pub fn runtime_parameters(robot: &Robot, params: ParamMode) -> Vec<(String, f64)
         .into_iter()
         .map(|(q, v)| (emit::param_field(&framed, q), v))
         .collect()
+}
+
+/// The generated module of a pair (folded, optimal frames): the arms'
+/// modules as `master` and `slave`, and the controller recorded in each
+/// arm's optimal frames (the law's outputs do not depend on them).
+pub(crate) fn pair_module(spec: &PairSpec, source: &str) -> proc_macro2::TokenStream {
+    let mode = Mode::Folded;
+    let arm = |robot: &Robot, name: &str| {
+        let mut renamed = robot.clone();
+        renamed.name = name.to_string();
+        let resolved = resolve(&renamed, FrameChoice::Optimal, mode);
+        let module = emit::module(&renamed, &resolved, FrameChoice::Optimal, mode, source, Common::Beside);
+        (resolved.candidate.robot, module)
+    };
+    let (master_frames, master) = arm(&spec.master, "master");
+    let (slave_frames, slave) = arm(&spec.slave, "slave");
+    let virtual_frames = spec.virtual_arm.as_ref().map(crate::frames::FramedRobot::as_written);
+    let recording = crate::record::record_pair(
+        &master_frames,
+        &slave_frames,
+        &spec.task,
+        &spec.law,
+        virtual_frames.as_ref(),
+    );
+    let counts = crate::record::pair_counts(&recording);
+    let header = emit::PairHeader {
+        name: &spec.name,
+        description: &spec.description,
+        law: spec.law_name,
+        source,
+        damping: spec.damping,
+    };
+    emit::pair_module(
+        &header,
+        [&master, &slave],
+        &recording,
+        &counts,
+        &spec.task,
+        [spec.master.dof(), spec.slave.dof()],
+    )
+}
+
+/// One generated file for the pair files at `paths` (each loaded and
+/// checked first: nothing is generated unless all are valid; names must
+/// differ), and the pairs.
+pub(crate) fn generate_pairs(paths: &[&Path]) -> Result<(Vec<PairSpec>, String), Error> {
+    let mut specs: Vec<PairSpec> = Vec::new();
+    for p in paths {
+        let spec = PairSpec::from_yaml_file(p)?;
+        if specs.iter().any(|s| s.name == spec.name) {
+            return Err(Error::DuplicateRobot {
+                file: p.display().to_string(),
+                name: spec.name,
+            });
+        }
+        specs.push(spec);
+    }
+    let modules: Vec<_> = specs
+        .iter()
+        .zip(paths)
+        .map(|(spec, p)| pair_module(spec, &p.display().to_string()))
+        .collect();
+    Ok((specs, emit::pairs_file(&modules)))
 }

@@ -16,6 +16,7 @@ const LAYERS: &[(&str, usize)] = &[
     ("control", 5),
     ("count", 5),
     ("record", 6),
+    ("pair", 6),
     ("choose", 7),
     ("emit", 8),
     ("pipeline", 9),

@@ -2,6 +2,7 @@
 //! output as text: each loads its input through the [`pipeline`](crate::pipeline)
 //! and calls the layers below the same way the Builder and the macro do.
 
+pub(crate) mod control;
 pub(crate) mod eval;
 pub(crate) mod frames;
 mod json_path;

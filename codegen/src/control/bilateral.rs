@@ -117,8 +117,8 @@ pub type GeneralGains<S> = [S; 16];
 /// The names of [`GeneralGains`]' entries, as pair files write them (`Kd`:
 /// the thesis's `K'`, a velocity gain; `Kdd`: `K''`, an acceleration gain).
 pub const GENERAL_GAIN_NAMES: [&str; 16] = [
-    "K_mpm", "Kd_mpm", "Kdd_mpm", "K_mfm", "K_mps", "Kd_mps", "Kdd_mps", "K_mfs", "K_spm", "Kd_spm", "Kdd_spm", "K_sfm",
-    "K_sps", "Kd_sps", "Kdd_sps", "K_sfs",
+    "K_mpm", "Kd_mpm", "Kdd_mpm", "K_mfm", "K_mps", "Kd_mps", "Kdd_mps", "K_mfs", "K_spm", "Kd_spm", "Kdd_spm",
+    "K_sfm", "K_sps", "Kd_sps", "Kdd_sps", "K_sfs",
 ];
 
 /// A 1-DOF law: on arms of one joint each, it reads `x = q`, `v = qd`, `a =
@@ -174,7 +174,8 @@ pub fn one_dof_torques<S: Scalar>(
     let (tau_m, tau_s) = match law {
         OneDofLaw::General(k) => {
             let m = k[0] * xm + k[1] * vm + k[2] * am + k[3] * fm - (k[4] * xs + k[5] * vs + k[6] * as_ + k[7] * fs);
-            let s = k[8] * xm + k[9] * vm + k[10] * am + k[11] * fm - (k[12] * xs + k[13] * vs + k[14] * as_ + k[15] * fs);
+            let s =
+                k[8] * xm + k[9] * vm + k[10] * am + k[11] * fm - (k[12] * xs + k[13] * vs + k[14] * as_ + k[15] * fs);
             (m, s)
         }
         &OneDofLaw::Kappa { kappa, mass, kv, kp } => {
@@ -485,6 +486,7 @@ pub fn isomorphic_references<S: Scalar>(
         Some(v) => {
             let (q_ms, qd_ms) = (mid(&sm.q, &ss.q), mid(&sm.qd, &ss.qd));
             let inertial = unified::inverse_dynamics(&v.model, &q_ms, &qd_ms, &qdd_ms, None);
+            S::section(Section::BilateralLaw);
             let psi = (0..n)
                 .map(|i| inertial[i] + v.b[i] * qd_ms[i] + v.c[i] * (q_ms[i] - v.rest[i]))
                 .collect();
@@ -511,10 +513,24 @@ pub fn isomorphic_references<S: Scalar>(
 
 /// The torques `ID(q, qd, qdd, w)` of an arm whose kinematics at `(q, qd)`
 /// are `motion`.
-pub fn arm_torques<S: Scalar>(model: &Model<S>, motion: &Motion<S>, qd: &[S], qdd: &[S], wrench: Option<&[S; 6]>) -> Vec<S> {
+pub fn arm_torques<S: Scalar>(
+    model: &Model<S>,
+    motion: &Motion<S>,
+    qd: &[S],
+    qdd: &[S],
+    wrench: Option<&[S; 6]>,
+) -> Vec<S> {
     S::section(Section::BilateralTorques);
     let w = wrench.map(|w| Wrench::from_array(*w));
-    unified::torques(model, &motion.kinematics, &motion.jacobian, &motion.rates, qd, qdd, w.as_ref())
+    unified::torques(
+        model,
+        &motion.kinematics,
+        &motion.jacobian,
+        &motion.rates,
+        qd,
+        qdd,
+        w.as_ref(),
+    )
 }
 
 /// A pair's law, any of the thesis's.
@@ -576,7 +592,12 @@ pub fn control(pair: &Pair, master: &Signals<f64>, slave: &Signals<f64>) -> Opti
         }
         Law::Task(law) => {
             let motions = [motion(models[0], master), motion(models[1], slave)];
-            let refs = task_references(law, &pair.task, [&motions[0], &motions[1]], [&master.wrench, &slave.wrench]);
+            let refs = task_references(
+                law,
+                &pair.task,
+                [&motions[0], &motions[1]],
+                [&master.wrench, &slave.wrench],
+            );
             let mut tau = Vec::with_capacity(2);
             for k in 0..2 {
                 let rows = motions[k].jacobian.rows();
@@ -589,7 +610,13 @@ pub fn control(pair: &Pair, master: &Signals<f64>, slave: &Signals<f64>) -> Opti
                     .map(|(&r, a)| a - motions[k].jdot_qdot[r])
                     .collect();
                 let (qdd, _, _) = solve_sized(&j, &rhs, &pair.damping)?;
-                tau.push(arm_torques(models[k], &motions[k], &signals[k].qd, &qdd, Some(&refs[k].wrench)));
+                tau.push(arm_torques(
+                    models[k],
+                    &motions[k],
+                    &signals[k].qd,
+                    &qdd,
+                    Some(&refs[k].wrench),
+                ));
             }
             let slave = tau.pop()?;
             Some(Torques {

@@ -234,6 +234,14 @@ fn access(input: Input, i: usize) -> TokenStream {
             let block = format_ident!("block_{}", i + 1);
             quote!(#block.det)
         }
+        Input::Signal(arm, signal) => {
+            let (arm, signal) = (format_ident!("{}", arm.name()), format_ident!("{}", signal.name()));
+            quote!(#arm.#signal[#k])
+        }
+        Input::ArmSolution(arm) => {
+            let solution = format_ident!("{}_solution", arm.name());
+            quote!(#solution.x[#k])
+        }
     }
 }
 

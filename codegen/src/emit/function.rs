@@ -161,6 +161,7 @@ fn arg_type(arg: Arg) -> TokenStream {
         Arg::Target => quote!(&Target),
         Arg::Gains => quote!(&Gains),
         Arg::Damping => quote!(&Damping),
+        Arg::Arm(_) => quote!(&ArmSignals),
     }
 }
 

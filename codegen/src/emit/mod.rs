@@ -15,6 +15,7 @@
 mod body;
 mod function;
 mod labels;
+mod pair;
 mod params;
 #[cfg(test)]
 mod tests;
@@ -29,6 +30,7 @@ use crate::frames::enumerate::FrameChoice;
 use crate::model::{Convention, Robot};
 use crate::record::{CycleCounts, Function, Mode, cycle_counts};
 
+pub(crate) use pair::{PairHeader, pair_module, pairs_file};
 pub(crate) use params::{field as param_field, runtime_params};
 
 /// A generated robot module, not yet formatted.

@@ -7,7 +7,7 @@
 //! cosine and sine (multiples of 90 degrees give exactly 0 and +-1).
 
 mod validate;
-mod yaml;
+pub(crate) mod yaml;
 
 use std::path::Path;
 

@@ -6,6 +6,10 @@
 //! missing fields, wrong types, non-finite numbers, semantic errors such as a
 //! negative mass), each at its own position, instead of stopping at the first
 //! one as a derived `Deserialize` would.
+//!
+//! The tree and its walker ([`parse`], [`Cx`], [`Node`]) are also what the
+//! pair files of `crate::pair` are read with, so that serde-saphyr stays in
+//! this one file and both kinds of file report their problems alike.
 
 use std::fmt;
 
@@ -21,21 +25,22 @@ pub const DEFAULT_GRAVITY: [f64; 3] = [0.0, 0.0, -9.81];
 
 /// Position of a node in the source.
 #[derive(Clone, Copy, Debug, Default)]
-struct Loc {
-    line: usize,
-    column: usize,
-    width: usize,
+pub(crate) struct Loc {
+    pub(crate) line: usize,
+    pub(crate) column: usize,
+    pub(crate) width: usize,
 }
 
 /// A YAML node and where it is.
 #[derive(Debug)]
-struct Node {
-    value: Value,
-    loc: Loc,
+pub(crate) struct Node {
+    pub(crate) value: Value,
+    pub(crate) loc: Loc,
 }
 
+/// A YAML value (numbers as f64).
 #[derive(Debug)]
-enum Value {
+pub(crate) enum Value {
     Null,
     Bool(bool),
     Number(f64),
@@ -45,7 +50,8 @@ enum Value {
 }
 
 impl Value {
-    fn kind(&self) -> String {
+    /// How a message names the value: "the number 3", "a list of 2 items".
+    pub(crate) fn kind(&self) -> String {
         match self {
             Value::Null => "nothing (null)".into(),
             Value::Bool(b) => format!("the boolean {b}"),
@@ -137,13 +143,23 @@ impl<'de> Visitor<'de> for ValueVisitor {
 }
 
 /// Collects diagnostics while the schema is walked.
-struct Cx<'s> {
+pub(crate) struct Cx<'s> {
     file: &'s str,
     lines: Vec<&'s str>,
-    diags: Vec<Diagnostic>,
+    /// The diagnostics so far, in the order found.
+    pub(crate) diags: Vec<Diagnostic>,
 }
 
 impl<'s> Cx<'s> {
+    /// Collects the diagnostics of `source`, named `file` in messages.
+    pub(crate) fn new(source: &'s str, file: &'s str) -> Cx<'s> {
+        Cx {
+            file,
+            lines: source.lines().collect(),
+            diags: Vec::new(),
+        }
+    }
+
     fn push(&mut self, severity: Severity, loc: Loc, field: &str, message: String) {
         let source_line = loc
             .line
@@ -167,21 +183,21 @@ impl<'s> Cx<'s> {
         });
     }
 
-    fn error(&mut self, loc: Loc, field: &str, message: impl Into<String>) {
+    pub(crate) fn error(&mut self, loc: Loc, field: &str, message: impl Into<String>) {
         self.push(Severity::Error, loc, field, message.into());
     }
 
-    fn warn(&mut self, loc: Loc, field: &str, message: impl Into<String>) {
+    pub(crate) fn warn(&mut self, loc: Loc, field: &str, message: impl Into<String>) {
         self.push(Severity::Warning, loc, field, message.into());
     }
 
-    fn has_errors(&self) -> bool {
+    pub(crate) fn has_errors(&self) -> bool {
         self.diags.iter().any(|d| d.severity == Severity::Error)
     }
 
     /// Views `node` as a mapping with the given accepted fields; reports every
     /// unknown or duplicated field. `None` (with an error) if it is not a mapping.
-    fn map<'n>(&mut self, node: &'n Node, path: &str, accepted: &'static [&'static str]) -> Option<Map<'n>> {
+    pub(crate) fn map<'n>(&mut self, node: &'n Node, path: &str, accepted: &'static [&'static str]) -> Option<Map<'n>> {
         let Value::Map(entries) = &node.value else {
             self.error(
                 node.loc,
@@ -231,7 +247,7 @@ impl<'s> Cx<'s> {
         })
     }
 
-    fn string<'n>(&mut self, node: &'n Node, field: &str, what: &str) -> Option<&'n str> {
+    pub(crate) fn string<'n>(&mut self, node: &'n Node, field: &str, what: &str) -> Option<&'n str> {
         match &node.value {
             Value::Str(s) => Some(s),
             other => {
@@ -241,7 +257,7 @@ impl<'s> Cx<'s> {
         }
     }
 
-    fn number(&mut self, node: &Node, field: &str) -> Option<f64> {
+    pub(crate) fn number(&mut self, node: &Node, field: &str) -> Option<f64> {
         match node.value {
             Value::Number(x) if x.is_finite() => Some(x),
             Value::Number(x) => {
@@ -255,7 +271,7 @@ impl<'s> Cx<'s> {
         }
     }
 
-    fn vector<const N: usize>(&mut self, node: &Node, field: &str) -> Option<[f64; N]> {
+    pub(crate) fn vector<const N: usize>(&mut self, node: &Node, field: &str) -> Option<[f64; N]> {
         let Value::Seq(items) = &node.value else {
             self.error(
                 node.loc,
@@ -287,7 +303,7 @@ impl<'s> Cx<'s> {
         ok.then_some(out)
     }
 
-    fn keyword<T: Copy>(&mut self, node: &Node, field: &str, choices: &[(&str, T)]) -> Option<T> {
+    pub(crate) fn keyword<T: Copy>(&mut self, node: &Node, field: &str, choices: &[(&str, T)]) -> Option<T> {
         let names: Vec<&str> = choices.iter().map(|c| c.0).collect();
         let what = format!("one of {}", names.join(", "));
         let s = self.string(node, field, &what)?;
@@ -300,7 +316,7 @@ impl<'s> Cx<'s> {
         }
     }
 
-    fn identifier(&mut self, node: &Node, field: &str) -> Option<String> {
+    pub(crate) fn identifier(&mut self, node: &Node, field: &str) -> Option<String> {
         let s = self.string(node, field, "a Rust identifier")?;
         match validate::identifier(s) {
             Ok(()) => Some(s.to_string()),
@@ -313,22 +329,30 @@ impl<'s> Cx<'s> {
 }
 
 /// A mapping's accepted fields, with the position of the mapping itself.
-struct Map<'n> {
+pub(crate) struct Map<'n> {
     fields: Vec<(&'n str, &'n Node, Loc)>,
     path: String,
-    loc: Loc,
+    pub(crate) loc: Loc,
 }
 
 impl<'n> Map<'n> {
-    fn get(&self, name: &str) -> Option<&'n Node> {
+    /// The field's value, if given.
+    pub(crate) fn get(&self, name: &str) -> Option<&'n Node> {
         self.fields.iter().find(|f| f.0 == name).map(|f| f.1)
     }
 
-    fn field(&self, name: &str) -> String {
+    /// The position of the field's key, if given.
+    pub(crate) fn key_loc(&self, name: &str) -> Option<Loc> {
+        self.fields.iter().find(|f| f.0 == name).map(|f| f.2)
+    }
+
+    /// The path of a field of this mapping, e.g. `gains.k1`.
+    pub(crate) fn field(&self, name: &str) -> String {
         join(&self.path, name)
     }
 
-    fn required(&self, cx: &mut Cx, name: &str, what: &str) -> Option<&'n Node> {
+    /// The field's value; an error (at the mapping) if it is missing.
+    pub(crate) fn required(&self, cx: &mut Cx, name: &str, what: &str) -> Option<&'n Node> {
         let node = self.get(name);
         if node.is_none() {
             let here = if self.path.is_empty() {
@@ -346,7 +370,8 @@ impl<'n> Map<'n> {
     }
 }
 
-fn join(path: &str, name: &str) -> String {
+/// `path.name` (`name` alone at the top).
+pub(crate) fn join(path: &str, name: &str) -> String {
     if path.is_empty() {
         name.to_string()
     } else {
@@ -394,20 +419,25 @@ const JOINT_FIELDS: &[&str] = &["name", "type", "a", "alpha", "d", "theta", "lim
 const LINK_FIELDS: &[&str] = &["mass", "com", "inertia"];
 const INERTIA_FIELDS: &[&str] = &["xx", "yy", "zz", "xy", "xz", "yz"];
 
-#[derive(Clone, Copy)]
-enum AngleUnit {
+/// The unit a file writes its angles in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum AngleUnit {
+    /// Degrees (the default).
     Deg,
+    /// Radians.
     Rad,
 }
 
 impl AngleUnit {
-    fn angle(self, x: f64) -> Angle {
+    /// An angle written in this unit.
+    pub(crate) fn angle(self, x: f64) -> Angle {
         match self {
             AngleUnit::Deg => Angle::from_degrees(x),
             AngleUnit::Rad => Angle::from_radians(x),
         }
     }
-    fn to_rad(self, x: f64) -> f64 {
+    /// A value written in this unit, in radians.
+    pub(crate) fn to_rad(self, x: f64) -> f64 {
         match self {
             AngleUnit::Deg => x.to_radians(),
             AngleUnit::Rad => x,
@@ -417,43 +447,13 @@ impl AngleUnit {
 
 /// Parses and validates a robot description.
 pub(super) fn load(source: &str, file: &str) -> Result<Robot, LoadError> {
-    let mut cx = Cx {
-        file,
-        lines: source.lines().collect(),
-        diags: Vec::new(),
-    };
-    // Duplicate keys and non-finite numbers reach the schema walker, which
-    // reports them with every other problem instead of stopping the parse.
-    let mut options = serde_saphyr::Options::default();
-    options.duplicate_keys = serde_saphyr::DuplicateKeyPolicy::PassThrough;
-    options.non_finite_float_policy = serde_saphyr::NonFiniteFloatPolicy::PassThrough;
-    // YAML 1.2 booleans (true, false) only: `task: [x, y]` means the string y.
-    options.strict_booleans = true;
-    options.with_snippet = false;
-    let root: Node = match serde_saphyr::from_str_with_options(source, options) {
-        Ok(Some(root)) => root,
-        Ok(None) => {
-            cx.error(
-                Loc {
-                    line: 1,
-                    column: 1,
-                    width: 1,
-                },
-                "",
-                "the file is empty; expected a robot description (a mapping with name, convention, joints, ...)",
-            );
-            return Err(LoadError::Invalid(cx.diags));
-        }
-        Err(e) => {
-            let loc = e.location().map(|l| Loc {
-                line: l.line() as usize,
-                column: l.column() as usize,
-                width: 1,
-            });
-            let message = syntax_message(&e);
-            cx.error(loc.unwrap_or_default(), "", format!("YAML syntax error: {message}"));
-            return Err(LoadError::Invalid(cx.diags));
-        }
+    let mut cx = Cx::new(source, file);
+    let Some(root) = parse(
+        &mut cx,
+        source,
+        "the file is empty; expected a robot description (a mapping with name, convention, joints, ...)",
+    ) else {
+        return Err(LoadError::Invalid(cx.diags));
     };
     let robot = robot(&mut cx, &root);
     cx.diags.sort_by_key(|d| (d.line, d.column));
@@ -463,6 +463,44 @@ pub(super) fn load(source: &str, file: &str) -> Result<Robot, LoadError> {
             ..robot
         }),
         _ => Err(LoadError::Invalid(cx.diags)),
+    }
+}
+
+/// The located tree of `source`; `None`, with the error in `cx`, for a
+/// syntax error or an empty document (reported with the message `empty`).
+pub(crate) fn parse(cx: &mut Cx, source: &str, empty: &str) -> Option<Node> {
+    // Duplicate keys and non-finite numbers reach the schema walker, which
+    // reports them with every other problem instead of stopping the parse.
+    let mut options = serde_saphyr::Options::default();
+    options.duplicate_keys = serde_saphyr::DuplicateKeyPolicy::PassThrough;
+    options.non_finite_float_policy = serde_saphyr::NonFiniteFloatPolicy::PassThrough;
+    // YAML 1.2 booleans (true, false) only: `task: [x, y]` means the string y.
+    options.strict_booleans = true;
+    options.with_snippet = false;
+    match serde_saphyr::from_str_with_options(source, options) {
+        Ok(Some(root)) => Some(root),
+        Ok(None) => {
+            cx.error(
+                Loc {
+                    line: 1,
+                    column: 1,
+                    width: 1,
+                },
+                "",
+                empty,
+            );
+            None
+        }
+        Err(e) => {
+            let loc = e.location().map(|l| Loc {
+                line: l.line() as usize,
+                column: l.column() as usize,
+                width: 1,
+            });
+            let message = syntax_message(&e);
+            cx.error(loc.unwrap_or_default(), "", format!("YAML syntax error: {message}"));
+            None
+        }
     }
 }
 
@@ -532,8 +570,9 @@ fn robot(cx: &mut Cx, root: &Node) -> Option<Robot> {
     .filter(|_| unit.is_some())
 }
 
-/// `task: [x, y, rz]`: distinct components, at most as many as the joints.
-fn task(cx: &mut Cx, node: &Node, dof: Option<usize>) -> Option<Vec<TaskComponent>> {
+/// `task: [x, y, rz]`: distinct components, at most as many as the joints
+/// (when `dof` is known).
+pub(crate) fn task(cx: &mut Cx, node: &Node, dof: Option<usize>) -> Option<Vec<TaskComponent>> {
     const ACCEPTED: &str = "a list of distinct components among x, y, z, rx, ry, rz";
     let Value::Seq(items) = &node.value else {
         cx.error(

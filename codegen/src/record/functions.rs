@@ -243,7 +243,7 @@ fn by_blocks(j: &[Vec<Expr>], rhs: &[Expr], task: &Task, leaves: &mut Leaves) ->
 }
 
 /// Numeric inertial parameters as literals.
-fn as_literals(base: &[OriginInertia<f64>]) -> Vec<OriginInertia<Expr>> {
+pub(super) fn as_literals(base: &[OriginInertia<f64>]) -> Vec<OriginInertia<Expr>> {
     base.iter().map(|p| p.map(Expr::constant)).collect()
 }
 

@@ -3,6 +3,7 @@
 
 use std::collections::HashMap;
 
+use super::pair::{Arm, Signal};
 use crate::recursions::Quantity;
 use crate::symbolic::{Expr, LeafId};
 
@@ -24,6 +25,8 @@ pub(crate) enum Arg {
     /// A control cycle's damping of the singularity-robust inverse (read by
     /// its numeric solve, never by a leaf).
     Damping,
+    /// One arm's signals, of a master-slave pair.
+    Arm(Arm),
 }
 
 impl Arg {
@@ -37,6 +40,7 @@ impl Arg {
             Arg::Target => "target",
             Arg::Gains => "gains",
             Arg::Damping => "damping",
+            Arg::Arm(arm) => arm.name(),
         }
     }
 }
@@ -72,6 +76,11 @@ pub(crate) enum Input {
     Block(usize),
     /// `block_<i + 1>.det`: the magnitude of block `i`'s determinant.
     BlockDet,
+    /// `<arm>.<signal>[i]`: a signal of one arm of a master-slave pair.
+    Signal(Arm, Signal),
+    /// `<arm>_solution.x[i]`: one arm's joint accelerations a pair's
+    /// controller solved for.
+    ArmSolution(Arm),
 }
 
 impl Input {
@@ -86,7 +95,8 @@ impl Input {
                 Some(Arg::Target)
             }
             Input::K1 | Input::K2 => Some(Arg::Gains),
-            Input::Solution | Input::Block(_) | Input::BlockDet => None,
+            Input::Signal(arm, _) => Some(Arg::Arm(arm)),
+            Input::Solution | Input::Block(_) | Input::BlockDet | Input::ArmSolution(_) => None,
         }
     }
 }

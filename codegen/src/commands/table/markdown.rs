@@ -3,7 +3,7 @@
 use std::fmt::Write;
 
 use super::published::Linear;
-use super::{Anchor, CycleTable, Fit, RobotTables, Tables, TypeTable};
+use super::{Anchor, CycleTable, Fit, PairTable, RobotTables, Tables, TypeTable};
 use crate::count::OpCounts;
 
 pub(super) fn ma(c: &OpCounts) -> String {
@@ -103,6 +103,36 @@ fn rac_text(s: &mut String, c: &CycleTable) {
             r.mul,
             r.add,
             r.total()
+        );
+    }
+}
+
+fn pair_text(s: &mut String, p: &PairTable) {
+    let [(master, nm), (slave, ns)] = &p.arms;
+    let _ = write!(
+        s,
+        "\n## Pair {} ({}): law `{}`, master {master} ({nm} DOF), slave {slave} ({ns} DOF)\n\n\
+         The controller `control` (folded, each arm in its optimal frames); task {}. The solves' \
+         pivot searches compare but do not compute.\n\n",
+        p.pair,
+        p.file,
+        p.law,
+        p.task.join(", "),
+    );
+    s.push_str(
+        "| part | mul / add | neg | div | sqrt | trig | all |\n| --- | --- | ---: | ---: | ---: | ---: | ---: |\n",
+    );
+    for (part, c) in &p.parts {
+        let _ = writeln!(
+            s,
+            "| {part} | {} / {} | {} | {} | {} | {} | {} |",
+            c.mul,
+            c.add,
+            c.neg,
+            c.div,
+            c.sqrt,
+            c.trig,
+            c.total()
         );
     }
 }
@@ -212,6 +242,9 @@ pub(crate) fn markdown(t: &Tables) -> String {
         if let Some(c) = &r.rac {
             rac_text(&mut s, c);
         }
+    }
+    for p in &t.pairs {
+        pair_text(&mut s, p);
     }
     s.push_str(
         "\n## The control cycle of a general 6-DOF arm (general mode) beside the thesis's\n\n\

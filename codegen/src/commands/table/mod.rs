@@ -28,7 +28,7 @@ use crate::count::OpCounts;
 use crate::frames::FramedRobot;
 use crate::frames::enumerate::FrameChoice;
 use crate::model::Robot;
-use crate::record::{Mode, luh_without_wrench, luh_without_wrench_in_form, record_rac};
+use crate::record::{Mode, luh_without_wrench, luh_without_wrench_in_form, pair_counts, record_pair, record_rac};
 use crate::recursions::luh;
 
 /// A published count.
@@ -202,11 +202,70 @@ pub(crate) struct UniformRow {
     pub thesis: ([Linear; 2], [usize; 2]),
 }
 
+/// The controller of a master-slave pair, by part (folded, optimal frames).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub(crate) struct PairTable {
+    /// The pair's name.
+    pub pair: String,
+    /// The pair file, as given.
+    pub file: String,
+    /// The law.
+    pub law: String,
+    /// The master's and the slave's robot names and joints.
+    pub arms: [(String, usize); 2],
+    /// The controlled components (task-space laws).
+    pub task: Vec<String>,
+    /// `(part, counts)`.
+    pub parts: Vec<(String, OpCounts)>,
+}
+
+/// The table of the pair `spec` (file as given).
+pub(crate) fn pair_table(file: &str, spec: &crate::pair::PairSpec) -> PairTable {
+    let arm = |robot: &Robot| {
+        choose::resolve(robot, FrameChoice::Optimal, Mode::Folded)
+            .candidate
+            .robot
+    };
+    let virtual_arm = spec.virtual_arm.as_ref().map(FramedRobot::as_written);
+    let recording = record_pair(
+        &arm(&spec.master),
+        &arm(&spec.slave),
+        &spec.task,
+        &spec.law,
+        virtual_arm.as_ref(),
+    );
+    let c = pair_counts(&recording);
+    let parts = [
+        ("both arms' kinematics: pose, J, J qd, Jdot qd, J qdd", c.kinematics),
+        ("the law: errors, references, wrenches", c.law),
+        ("both solves of J qdd = a_ref - Jdot qd", c.solve),
+        ("both solves, singularity-robust", c.damped_solve),
+        ("both inverse dynamics, beyond the kinematics", c.dynamics),
+        ("controller (away from singularities)", c.total()),
+    ]
+    .into_iter()
+    .map(|(p, c)| (p.to_string(), c))
+    .collect();
+    PairTable {
+        pair: spec.name.clone(),
+        file: file.to_string(),
+        law: spec.law_name.to_string(),
+        arms: [
+            (spec.master.name.clone(), spec.master.dof()),
+            (spec.slave.name.clone(), spec.slave.dof()),
+        ],
+        task: spec.task.components().iter().map(|t| t.name().to_string()).collect(),
+        parts,
+    }
+}
+
 /// Everything `symdyn table` prints.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub(crate) struct Tables {
     /// Per robot.
     pub robots: Vec<RobotTables>,
+    /// Per pair given.
+    pub pairs: Vec<PairTable>,
     /// Table 7.1 fitted over all-revolute chains, n = 3..8.
     pub table_7_1_fit: Vec<FittedRow>,
     /// Table 9.1 analogue.
@@ -219,8 +278,9 @@ pub(crate) struct Tables {
     pub anchors: Vec<Anchor>,
 }
 
-/// Every table for `robots` (path as given, robot).
-pub(crate) fn tables(robots: &[(String, Robot)]) -> Tables {
+/// Every table for `robots` and `pairs` (path as given, robot or pair).
+pub(crate) fn tables(robots: &[(String, Robot)], pairs: &[(String, crate::pair::PairSpec)]) -> Tables {
+    let pairs = pairs.iter().map(|(file, spec)| pair_table(file, spec)).collect();
     let robots = robots
         .iter()
         .map(|(file, robot)| {
@@ -259,6 +319,7 @@ pub(crate) fn tables(robots: &[(String, Robot)]) -> Tables {
     let general_rac = cycle_parts(&record_rac(&chain6, Mode::General, &Task::full(), None));
     Tables {
         robots,
+        pairs,
         table_7_1_fit: table_7_1_fit(),
         table_9_1: table_9_1(),
         general_id,

@@ -14,7 +14,7 @@ fn markdown_from_the_json_alone() {
             (f.to_string(), Robot::from_yaml_file(&path).unwrap())
         })
         .collect();
-    let t = tables(&robots);
+    let t = tables(&robots, &[]);
     let json = serde_json::to_string(&t).unwrap();
     let back: Tables = serde_json::from_str(&json).unwrap();
     assert_eq!(markdown(&back), markdown(&t));
@@ -34,7 +34,7 @@ fn the_operation_counts_document_is_current() {
         .iter()
         .map(|f| (f.to_string(), Robot::from_yaml_file(format!("{root}{f}")).unwrap()))
         .collect();
-    let table = markdown(&tables(&robots));
+    let table = markdown(&tables(&robots, &[]));
     let path = format!("{root}docs/operation-counts.md");
     let doc = std::fs::read_to_string(&path).unwrap();
     let (intro, rest) = doc.split_once(MARKER).expect("the marker line");

@@ -1,0 +1,261 @@
+//! A master-slave pair's generated file: `pub mod <pair>` holding the
+//! shared `common` module, the master's and the slave's robot modules (as
+//! `master` and `slave`), and the controller `control` recorded as one body
+//! ([`crate::record::record_pair`]).
+
+use proc_macro2::{Ident, Literal, TokenStream};
+use quote::{format_ident, quote};
+
+use super::body::{self, Call};
+use super::{Module, common_module, counts_tokens, doc, format};
+use crate::control::Task;
+use crate::record::{Arm, Input, PairCounts, PairRecording};
+use crate::symbolic::Id;
+
+/// What the pair's file says of itself, for the module's doc.
+pub(crate) struct PairHeader<'a> {
+    /// The module's name.
+    pub(crate) name: &'a str,
+    /// The pair file's description.
+    pub(crate) description: &'a str,
+    /// The law, as the pair file names it.
+    pub(crate) law: &'a str,
+    /// The pair file, as the user named it.
+    pub(crate) source: &'a str,
+    /// The damping of the task-space laws' solves, as the pair file sets it.
+    pub(crate) damping: crate::control::solve::Damping,
+}
+
+/// `[[a, b], [c, d]]` from row-major atoms.
+fn rows(atoms: &[TokenStream], cols: usize) -> TokenStream {
+    let rows = atoms.chunks(cols.max(1)).map(|row| quote!([#(#row),*]));
+    quote!([#(#rows),*])
+}
+
+/// The `control_with_damping` function and `CONTROL_COUNTS`, and whether
+/// the body calls the batched `sin_cos`.
+fn controller(r: &PairRecording, counts: &PairCounts, task: &Task, law: &str, dofs: [usize; 2]) -> (TokenStream, bool) {
+    let components = task.components();
+    let arms = [Arm::Master, Arm::Slave];
+    let mut named: Vec<(String, Id)> = Vec::new();
+    for (arm, tau) in arms.iter().zip([&r.tau_master, &r.tau_slave]) {
+        named.extend(
+            tau.iter()
+                .enumerate()
+                .map(|(j, &id)| (format!("tau_{}_{}", arm.name(), j + 1), id)),
+        );
+    }
+    let mut calls = Vec::new();
+    for (arm, system) in arms.iter().zip(&r.systems) {
+        let a = arm.name();
+        for (k, c) in components.iter().enumerate() {
+            for j in 0..system.dof {
+                named.push((
+                    format!("jacobian_{a}_{}_{j}", c.name()),
+                    system.jacobian[k * system.dof + j],
+                ));
+            }
+        }
+        for (k, c) in components.iter().enumerate() {
+            named.push((format!("rhs_{a}_{}", c.name()), system.rhs[k]));
+        }
+        let (m, n) = (system.rows, system.dof);
+        let solution = format_ident!("{a}_solution");
+        let arm = *arm;
+        calls.push(Call {
+            reads: system.jacobian.iter().chain(&system.rhs).copied().collect(),
+            statement: Box::new(move |atoms: &[TokenStream]| {
+                let (j, b) = (rows(&atoms[..m * n], n), &atoms[m * n..]);
+                quote! { let #solution = solve(&#j, &[#(#b),*], damping); }
+            }),
+            returns: Box::new(move |input, _| input == Input::ArmSolution(arm)),
+        });
+    }
+    // Section labels name links by number: the two arms' joints differ.
+    let most = dofs[0].max(dofs[1]);
+    let joint_names: Vec<String> = (1..=most).map(|i| format!("joint {i}")).collect();
+    let no_params = |_| -> Ident { unreachable!("a folded pair has no parameters") };
+    let b = body::body(&r.graph, &r.leaves, &named, &joint_names, &no_params, calls);
+    let statements = &b.statements;
+    let (tm, rest) = b.outputs.split_at(dofs[0]);
+    let ts = &rest[..dofs[1]];
+    let unused = arms
+        .iter()
+        .filter(|a| !b.uses_arg.contains(&crate::record::Arg::Arm(**a)))
+        .map(|a| format_ident!("{}", a.name()));
+    let damping_unused = r.systems.is_empty().then(|| quote!(let _ = damping;));
+    let total = counts.total();
+    let what = format!(
+        "One cycle of the bilateral law `{law}`: from both arms' measured signals, both arms' torques \
+         (the thesis's master-slave laws; the numeric solves of the task-space laws with the \
+         singularity-robust inverse as `damping` says).\n\nOperations: {total} away from singularities \
+         (`CONTROL_COUNTS`)."
+    );
+    let docs = doc(&what);
+    let [kinematics, law_counts, solve, damped_solve, dynamics, total] = [
+        counts.kinematics,
+        counts.law,
+        counts.solve,
+        counts.damped_solve,
+        counts.dynamics,
+        total,
+    ]
+    .map(|c| counts_tokens(&c));
+    let counts_doc = format!(
+        " Operations of [`control`], by part: {} in all away from singularities.",
+        counts.total()
+    );
+    let trig = b.uses_batched_trig.then(|| {
+        quote!(
+            use self::common::sin_cos;
+        )
+    });
+    let tokens = quote! {
+        #trig
+
+        #[doc = #counts_doc]
+        pub const CONTROL_COUNTS: ControlCounts = ControlCounts {
+            kinematics: #kinematics,
+            law: #law_counts,
+            solve: #solve,
+            damped_solve: #damped_solve,
+            dynamics: #dynamics,
+            total: #total,
+        };
+
+        #docs
+        pub fn control_with_damping(
+            master: &ArmSignals<MASTER_DOF>,
+            slave: &ArmSignals<SLAVE_DOF>,
+            damping: &Damping,
+        ) -> Control {
+            #(let _ = #unused;)*
+            #damping_unused
+            #statements
+            Control {
+                tau_master: SVector::from([#(#tm),*]),
+                tau_slave: SVector::from([#(#ts),*]),
+            }
+        }
+
+        /// [`control_with_damping`] with the pair file's [`DAMPING`].
+        pub fn control(master: &ArmSignals<MASTER_DOF>, slave: &ArmSignals<SLAVE_DOF>) -> Control {
+            control_with_damping(master, slave, &DAMPING)
+        }
+    };
+    (tokens, b.uses_batched_trig)
+}
+
+/// The generated module of a pair, not yet formatted: `arms` are the
+/// master's and the slave's robot modules, made with
+/// [`super::Common::Beside`] and named `master` and `slave`.
+pub(crate) fn pair_module(
+    header: &PairHeader,
+    arms: [&Module; 2],
+    r: &PairRecording,
+    counts: &PairCounts,
+    task: &Task,
+    dofs: [usize; 2],
+) -> TokenStream {
+    let (control, trig) = controller(r, counts, task, header.law, dofs);
+    let (w0, k0) = (super::literal(header.damping.w0), super::literal(header.damping.k0));
+    let common = common_module(trig || arms.iter().any(|m| m.uses_batched_trig), true);
+    let (master, slave) = (&arms[0].tokens, &arms[1].tokens);
+    let name = format_ident!("{}", header.name);
+    let (nm, ns) = (Literal::usize_unsuffixed(dofs[0]), Literal::usize_unsuffixed(dofs[1]));
+    let module_doc = doc(&format!(
+        "The master-slave pair `{}`, generated by symdyn {} from `{}`.\n\n{}\n\nLaw: `{}`. `master` and \
+         `slave` are the arms' modules; `control` is the controller.",
+        header.name,
+        env!("CARGO_PKG_VERSION"),
+        header.source,
+        // Free text: brackets are not links.
+        header
+            .description
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ")
+            .replace('[', "\\[")
+            .replace(']', "\\]"),
+        header.law,
+    ));
+    quote! {
+        #module_doc
+        #[allow(non_snake_case, clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
+        pub mod #name {
+            pub use self::common::{Damping, OpCounts, solve};
+
+            use ::nalgebra::SVector;
+
+            /// The master's joints.
+            pub const MASTER_DOF: usize = #nm;
+
+            /// The slave's joints.
+            pub const SLAVE_DOF: usize = #ns;
+
+            /// The singularity-robust inverse of the pair file (`damping`, else
+            /// [`Damping::DEFAULT`]), as [`control`] uses it.
+            pub const DAMPING: Damping = Damping { w0: #w0, k0: #k0 };
+
+            /// What the controller reads of one arm per cycle.
+            #[derive(Clone, Copy, Debug, PartialEq)]
+            pub struct ArmSignals<const N: usize> {
+                /// Joint positions (rad or m).
+                pub q: [f64; N],
+                /// Joint velocities.
+                pub qd: [f64; N],
+                /// Joint accelerations, measured or estimated (the laws need them).
+                pub qdd: [f64; N],
+                /// The measured wrench `[f; n]`, world coordinates at the tool point:
+                /// for the master what the operator applies to it, for the slave what
+                /// it applies to the object.
+                pub wrench: [f64; 6],
+            }
+
+            /// Both arms' torques (N m) or forces (N).
+            #[derive(Clone, Copy, Debug, PartialEq)]
+            pub struct Control {
+                /// The master's.
+                pub tau_master: SVector<f64, MASTER_DOF>,
+                /// The slave's.
+                pub tau_slave: SVector<f64, SLAVE_DOF>,
+            }
+
+            /// The operations of [`control`] by part.
+            #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+            pub struct ControlCounts {
+                /// Both arms' kinematics: pose, J, J qd, Jdot qd, J qdd (and a
+                /// virtual arm's inverse dynamics).
+                pub kinematics: OpCounts,
+                /// The law's algebra.
+                pub law: OpCounts,
+                /// Both numeric solves away from singularities.
+                pub solve: OpCounts,
+                /// Both with the singularity-robust inverse.
+                pub damped_solve: OpCounts,
+                /// Both inverse dynamics beyond the kinematics.
+                pub dynamics: OpCounts,
+                /// The cycle away from singularities.
+                pub total: OpCounts,
+            }
+
+            #control
+
+            #common
+
+            #master
+
+            #slave
+        }
+    }
+}
+
+/// The text of a generated file of pairs: an `@generated` header, then each
+/// pair's module (each holding its own shared items).
+pub(crate) fn pairs_file(modules: &[TokenStream]) -> String {
+    format!(
+        "// @generated by symdyn {}. Do not edit: regenerate from the pairs' YAML.\n\n{}",
+        env!("CARGO_PKG_VERSION"),
+        format(quote!(#(#modules)*))
+    )
+}
