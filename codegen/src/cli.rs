@@ -31,8 +31,9 @@ pub struct Cli {
 pub enum Command {
     /// Operation counts of the generated functions beside published counts.
     Table {
-        /// Robot descriptions.
-        #[arg(default_values = ["robots/puma560.yaml", "robots/stanford.yaml"])]
+        /// Robot descriptions, and master-slave pair files (a file whose top
+        /// level names a `master`).
+        #[arg(default_values = ["robots/puma560.yaml", "robots/stanford.yaml", "robots/pairs/puma560_stanford.yaml"])]
         robots: Vec<PathBuf>,
         /// The same numbers as JSON.
         #[arg(long)]

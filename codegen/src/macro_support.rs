@@ -1,13 +1,14 @@
-//! What the `robot!()` macro calls: everything but the token parsing, so the
-//! macro stays a thin shell and its output is the [`Builder`](crate::Builder)'s,
-//! byte for byte. Not an API for other uses.
+//! What the `robot!()` and `pair!()` macros call: everything but the token
+//! parsing, so the macros stay thin shells and their output is the
+//! [`Builder`](crate::Builder)'s, byte for byte. Not an API for other uses.
 
 use std::path::{Path, PathBuf};
 
 use crate::builder::Builder;
-use crate::error::Error;
+use crate::error::{Error, PairError};
 use crate::frames::enumerate::FrameChoice;
-use crate::pipeline::Source;
+use crate::pair::PairSpec;
+use crate::pipeline::{self, Source};
 use crate::record::ParamMode;
 
 /// The macro's options, parsed from its arguments.
@@ -37,20 +38,8 @@ pub struct Expansion {
 /// The error's text is the full message for `compile_error!`: for an invalid
 /// description every problem with its file, line, column and field.
 pub fn expand(options: &MacroOptions, manifest_dir: &Path, calling_dir: Option<&Path>) -> Result<Expansion, Error> {
-    let candidates: Vec<PathBuf> = std::iter::once(manifest_dir.join(&options.path))
-        .chain(calling_dir.map(|d| d.join(&options.path)))
-        .collect();
-    let Some(file) = candidates.iter().find(|p| p.is_file()) else {
-        return Err(Error::NotFound {
-            path: options.path.clone(),
-            looked_in: if calling_dir.is_some() {
-                "CARGO_MANIFEST_DIR and to the calling file"
-            } else {
-                "CARGO_MANIFEST_DIR"
-            },
-        });
-    };
-    let text = std::fs::read_to_string(file).map_err(|error| Error::Io {
+    let (_, file) = find(&options.path, manifest_dir, calling_dir)?;
+    let text = std::fs::read_to_string(&file).map_err(|error| Error::Io {
         path: PathBuf::from(&options.path),
         action: "read the robot description",
         error,
@@ -62,9 +51,88 @@ pub fn expand(options: &MacroOptions, manifest_dir: &Path, calling_dir: Option<&
             file: &options.path,
             text: &text,
         }])?;
-    let file = file.canonicalize().unwrap_or_else(|_| file.clone());
+    let file = file.canonicalize().unwrap_or(file);
     Ok(Expansion {
         source: files.contents,
         file,
     })
+}
+
+/// The result of a successful [`expand_pair`].
+#[derive(Clone, Debug)]
+pub struct PairExpansion {
+    /// The generated file's text: what [`Builder::compile_pairs`] writes for
+    /// this one pair file named as written in the macro call.
+    pub source: String,
+    /// Every file the pair read ([`PairSpec::files`]: the pair file, then
+    /// each robot file once), absolute, for `include_str!` rebuild tracking.
+    pub files: Vec<PathBuf>,
+}
+
+/// Resolves the pair file's path as [`expand`] resolves a robot file's,
+/// loads it (the robot files it names are relative to it) and generates its
+/// module.
+///
+/// The error's text is the full message for `compile_error!`: for an invalid
+/// pair every problem, the robot files' included, with its file, line,
+/// column and field, the files named relative to the directory the path was
+/// resolved against (so the pair file as written).
+pub fn expand_pair(path: &str, manifest_dir: &Path, calling_dir: Option<&Path>) -> Result<PairExpansion, Error> {
+    let (base, file) = find(path, manifest_dir, calling_dir)?;
+    let spec = PairSpec::from_yaml_file(&file).map_err(|e| Error::Pair(relative_to(e, base)))?;
+    let source = pipeline::pair_file(&spec, path);
+    let files = spec
+        .files
+        .iter()
+        .map(|f| f.canonicalize().unwrap_or_else(|_| f.clone()))
+        .collect();
+    Ok(PairExpansion { source, files })
+}
+
+/// The file `path` names: relative to `manifest_dir`, or if no file is
+/// there, to `calling_dir`; with the directory it was found relative to.
+fn find<'a>(path: &str, manifest_dir: &'a Path, calling_dir: Option<&'a Path>) -> Result<(&'a Path, PathBuf), Error> {
+    std::iter::once(manifest_dir)
+        .chain(calling_dir)
+        .map(|base| (base, base.join(path)))
+        .find(|(_, p)| p.is_file())
+        .ok_or_else(|| Error::NotFound {
+            path: path.to_string(),
+            looked_in: if calling_dir.is_some() {
+                "CARGO_MANIFEST_DIR and to the calling file"
+            } else {
+                "CARGO_MANIFEST_DIR"
+            },
+        })
+}
+
+/// `error` with the files under `base` named relative to it, as the macro
+/// call names the pair file (the loader names them by the resolved path).
+fn relative_to(error: PairError, base: &Path) -> PairError {
+    if base.as_os_str().is_empty() {
+        return error;
+    }
+    // `base/`, one separator whether `base` ends with one or not.
+    let prefix = base.join("").display().to_string();
+    let strip = |file: String| match file.strip_prefix(&prefix) {
+        Some(rest) => rest.to_string(),
+        None => file,
+    };
+    match error {
+        PairError::Io { file, error } => PairError::Io {
+            file: strip(file),
+            error,
+        },
+        PairError::Invalid { file, diagnostics } => PairError::Invalid {
+            file: strip(file),
+            diagnostics: diagnostics
+                .into_iter()
+                .map(|mut d| {
+                    d.file = strip(d.file);
+                    d.message = d.message.replace(&prefix, "");
+                    d
+                })
+                .collect(),
+        },
+    }
 }

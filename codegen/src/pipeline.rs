@@ -193,3 +193,10 @@ pub(crate) fn generate_pairs(paths: &[&Path]) -> Result<(Vec<PairSpec>, String),
         .collect();
     Ok((specs, emit::pairs_file(&modules)))
 }
+
+/// The generated file of one loaded pair, named `source` in its docs:
+/// what [`generate_pairs`] makes of that one pair file named so (the
+/// `pair!()` macro's expansion).
+pub(crate) fn pair_file(spec: &PairSpec, source: &str) -> String {
+    emit::pairs_file(&[pair_module(spec, source)])
+}

@@ -1,4 +1,4 @@
-//! `symdyn-macros`: the `robot!()` procedural macro.
+//! `symdyn-macros`: the `robot!()` and `pair!()` procedural macros.
 //!
 //! ```text
 //! symdyn_macros::robot!("robots/puma560.yaml");
@@ -14,7 +14,12 @@
 //! `thesis`, `dh`, `craig` or `as_written`; default `optimal`), `params`
 //! (`folded` or `runtime`; default `folded`).
 //!
-//! This crate only parses the arguments; the work is `symdyn::macro_support::expand`.
+//! `pair!(path = "robots/pairs/planar2_task.yaml")` (or `pair!("...")`) expands
+//! likewise to a master-slave pair's `pub mod <pair>` (as `Builder::compile_pairs`
+//! writes it), tracking the pair file and every robot file it names.
+//!
+//! This crate only parses the arguments; the work is `symdyn::macro_support::expand`
+//! (and `expand_pair`).
 
 use proc_macro::TokenStream;
 use proc_macro2::Span;
@@ -22,7 +27,7 @@ use quote::quote;
 use syn::parse::{Parse, ParseStream};
 use syn::{Ident, LitStr, Token};
 
-use symdyn::macro_support::{MacroOptions, expand};
+use symdyn::macro_support::{MacroOptions, expand, expand_pair};
 use symdyn::{FrameChoice, ParamMode};
 
 struct Args {
@@ -91,19 +96,60 @@ impl Parse for Args {
     }
 }
 
-/// Generates a robot's module from its YAML description at compile time.
-#[proc_macro]
-pub fn robot(input: TokenStream) -> TokenStream {
-    let args = syn::parse_macro_input!(input as Args);
+/// `pair!()`'s arguments: the path alone, or `path = "..."` (no other options).
+struct PairArgs {
+    path: LitStr,
+}
+
+impl Parse for PairArgs {
+    fn parse(input: ParseStream) -> syn::Result<PairArgs> {
+        if input.peek(LitStr) {
+            let path: LitStr = input.parse()?;
+            if !input.is_empty() {
+                return Err(input.error("expected only the path, or `path = \"...\"`"));
+            }
+            return Ok(PairArgs { path });
+        }
+        let mut path = None;
+        while !input.is_empty() {
+            let key: Ident = input.parse()?;
+            input.parse::<Token![=]>()?;
+            match key.to_string().as_str() {
+                "path" => path = Some(input.parse::<LitStr>()?),
+                other => {
+                    return Err(syn::Error::new(
+                        key.span(),
+                        format!("unknown option `{other}`; expected `path`"),
+                    ));
+                }
+            }
+            if !input.is_empty() {
+                input.parse::<Token![,]>()?;
+            }
+        }
+        let path = path.ok_or_else(|| syn::Error::new(Span::call_site(), "missing `path = \"...\"`"))?;
+        Ok(PairArgs { path })
+    }
+}
+
+/// `CARGO_MANIFEST_DIR`, and the directory of the file holding `path`.
+fn directories(path: &LitStr) -> (std::path::PathBuf, Option<std::path::PathBuf>) {
     let manifest_dir = std::env::var_os("CARGO_MANIFEST_DIR")
         .map(std::path::PathBuf::from)
         .unwrap_or_default();
-    let calling_dir = args
-        .path
+    let calling_dir = path
         .span()
         .unwrap()
         .local_file()
         .and_then(|f| f.parent().map(|p| p.to_path_buf()));
+    (manifest_dir, calling_dir)
+}
+
+/// Generates a robot's module from its YAML description at compile time.
+#[proc_macro]
+pub fn robot(input: TokenStream) -> TokenStream {
+    let args = syn::parse_macro_input!(input as Args);
+    let (manifest_dir, calling_dir) = directories(&args.path);
     let options = MacroOptions {
         path: args.path.value(),
         params: args.params,
@@ -125,6 +171,35 @@ pub fn robot(input: TokenStream) -> TokenStream {
             };
             quote! {
                 const _: &str = include_str!(#tracked);
+                #module
+            }
+            .into()
+        }
+    }
+}
+
+/// Generates a master-slave pair's module (`control`, `master`, `slave`, ...)
+/// from its pair file at compile time; every file the pair reads is tracked.
+#[proc_macro]
+pub fn pair(input: TokenStream) -> TokenStream {
+    let args = syn::parse_macro_input!(input as PairArgs);
+    let (manifest_dir, calling_dir) = directories(&args.path);
+    match expand_pair(&args.path.value(), &manifest_dir, calling_dir.as_deref()) {
+        Err(error) => syn::Error::new(args.path.span(), error.to_string())
+            .to_compile_error()
+            .into(),
+        Ok(expansion) => {
+            let tracked = expansion.files.iter().map(|f| f.display().to_string());
+            let module: proc_macro2::TokenStream = match expansion.source.parse() {
+                Ok(m) => m,
+                Err(e) => {
+                    return syn::Error::new(args.path.span(), e.to_string())
+                        .to_compile_error()
+                        .into();
+                }
+            };
+            quote! {
+                #(const _: &str = include_str!(#tracked);)*
                 #module
             }
             .into()

@@ -34,7 +34,9 @@ fn the_operation_counts_document_is_current() {
         .iter()
         .map(|f| (f.to_string(), Robot::from_yaml_file(format!("{root}{f}")).unwrap()))
         .collect();
-    let table = markdown(&tables(&robots, &[]));
+    let pair = "robots/pairs/puma560_stanford.yaml";
+    let pairs = [(pair.to_string(), crate::pair::PairSpec::from_yaml_file(format!("{root}{pair}")).unwrap())];
+    let table = markdown(&tables(&robots, &pairs));
     let path = format!("{root}docs/operation-counts.md");
     let doc = std::fs::read_to_string(&path).unwrap();
     let (intro, rest) = doc.split_once(MARKER).expect("the marker line");

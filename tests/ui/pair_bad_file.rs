@@ -1,0 +1,3 @@
+symdyn_macros::pair!("bad_pair.yaml");
+
+fn main() {}

@@ -1,0 +1,3 @@
+symdyn_macros::pair!(path = "no_such_pair.yaml");
+
+fn main() {}

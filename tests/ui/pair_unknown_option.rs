@@ -1,0 +1,3 @@
+symdyn_macros::pair!(path = "bad_pair.yaml", params = runtime);
+
+fn main() {}
