@@ -46,11 +46,17 @@ fn main() -> Result<(), symdyn::Error> {
         .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
         .collect();
     pairs.sort();
-    Builder::new()
-        .out_dir(out.join("pairs"))
-        .print_warnings(false)
-        .compile_pairs(&pairs)?;
-    lib.push_str("/// Every master-slave pair of robots/pairs/, with its controller.\npub mod pairs { include!(\"pairs/pairs.rs\"); }\n");
+    for (name, mode) in [("pairs", ParamMode::Folded), ("pairs_runtime", ParamMode::Runtime)] {
+        Builder::new()
+            .params(mode)
+            .out_dir(out.join(name))
+            .print_warnings(false)
+            .compile_pairs(&pairs)?;
+        lib.push_str(&format!(
+            "/// Every master-slave pair of robots/pairs/ with its controller: {} gains and parameters.\npub mod {name} {{ include!(\"{name}/pairs.rs\"); }}\n",
+            mode.name()
+        ));
+    }
     if std::fs::read_to_string(out.join("lib.rs")).ok() != Some(lib.clone()) {
         std::fs::write(out.join("lib.rs"), lib).expect("write OUT_DIR/lib.rs");
     }

@@ -2,12 +2,14 @@
 //! robots/pairs/ equals the generic law `symdyn::control::bilateral::control`
 //! on 1,000 random states of both arms plus the zero state (singular for
 //! most task Jacobians, so the damped solve is exercised), with the pair
-//! file's damping; and `control` is `control_with_damping` with it.
+//! file's damping; and `control` is `control_with_damping` with it. The
+//! runtime modules equal it with the file's gains and parameters, and with
+//! changed ones (every gain scaled, a heavier last link on both arms).
 
 use symdyn::PairSpec;
-use symdyn::control::bilateral::{Signals, control};
+use symdyn::control::bilateral::{GENERAL_GAIN_NAMES, Law, OneDofLaw, Signals, control};
 use symdyn::{JointKind, Robot};
-use symdyn_generated::pairs;
+use symdyn_generated::{pairs, pairs_runtime};
 use symdyn_test_support::{Rng, assert_close, joint_range, random_state, workspace_root};
 
 /// As the control cycle's check: the solves amplify rounding by the task
@@ -37,6 +39,69 @@ fn signals(rng: &mut Rng, robot: &Robot) -> Signals<f64> {
         qdd,
         wrench: std::array::from_fn(|k| w[k]),
     }
+}
+
+/// `law` with the gain values of a generated `Gains` (by the names of its
+/// `NAMES`, `field[i]`).
+fn with_gains(law: &Law<f64>, names: &[&str], values: &[f64]) -> Law<f64> {
+    let mut law = law.clone();
+    for (name, &v) in names.iter().zip(values) {
+        let (field, index) = name.trim_end_matches(']').split_once('[').expect("field[i]");
+        let i: usize = index.parse().expect("an index");
+        let slot: &mut f64 = match &mut law {
+            Law::OneDof(OneDofLaw::General(k), _) => {
+                let at = GENERAL_GAIN_NAMES
+                    .iter()
+                    .position(|g| g.to_lowercase() == field)
+                    .expect("a gain of the general law");
+                &mut k[at]
+            }
+            Law::OneDof(OneDofLaw::Kappa { kappa, mass, kv, kp }, _) => match field {
+                "kappa" => kappa,
+                "mass" => mass,
+                "kv" => kv,
+                "kp" => kp,
+                other => panic!("no kappa gain {other}"),
+            },
+            Law::Task(t) => match field {
+                "k1" => &mut t.gains.k1[i],
+                "k2" => &mut t.gains.k2[i],
+                "k_mf" => &mut t.gains.k_mf[i],
+                "k_sf" => &mut t.gains.k_sf[i],
+                "m" => &mut t.impedance.as_mut().expect("an impedance").m[i],
+                "b" => &mut t.impedance.as_mut().expect("an impedance").b[i],
+                "c" => &mut t.impedance.as_mut().expect("an impedance").c[i],
+                "lambda" => &mut t.impedance.as_mut().expect("an impedance").lambda[i],
+                other => panic!("no task gain {other}"),
+            },
+            Law::Isomorphic(l) => match field {
+                "g1" => &mut l.gains.g1[i],
+                "g2" => &mut l.gains.g2[i],
+                "g_mf" => &mut l.gains.g_mf[i],
+                "g_sf" => &mut l.gains.g_sf[i],
+                "b" => &mut l.virtual_arm.as_mut().expect("a virtual arm").b[i],
+                "c" => &mut l.virtual_arm.as_mut().expect("a virtual arm").c[i],
+                "lambda" => &mut l.virtual_arm.as_mut().expect("a virtual arm").lambda[i],
+                other => panic!("no isomorphic gain {other}"),
+            },
+        };
+        *slot = v;
+    }
+    law
+}
+
+/// `robot` with its last link's mass (a `Params` field where it is nonzero)
+/// increased by half, in `names`/`values` and in the robot.
+fn heavier(robot: &Robot, names: &[&str], values: &mut [f64]) -> Robot {
+    let mut changed = robot.clone();
+    let last = robot.joints.last().expect("a joint").name.clone();
+    for (name, value) in names.iter().zip(values.iter_mut()) {
+        if *name == format!("{last}_mass") {
+            *value *= 1.5;
+            changed.joints.last_mut().expect("a joint").link.mass = *value;
+        }
+    }
+    changed
 }
 
 macro_rules! pair_test {
@@ -90,6 +155,82 @@ macro_rules! pair_test {
                     &format!("{what}: slave"),
                 );
                 assert_eq!(generated::control(&gm, &gs), got, "{what}: control uses DAMPING");
+            }
+            // Runtime gains and parameters: the file's give the same torques;
+            // changed gains (every one 1.3 times) and a heavier last link of
+            // both arms give the generic law's for the changed pair.
+            use pairs_runtime::$name as runtime;
+            let (gains, mp, sp) = (
+                runtime::Gains::default(),
+                runtime::master::Params::default(),
+                runtime::slave::Params::default(),
+            );
+            let scaled: Vec<f64> = gains.to_array().iter().map(|g| g * 1.3).collect();
+            let mut mv = mp.to_array();
+            let mut sv = sp.to_array();
+            let mut changed = spec.clone();
+            changed.law = with_gains(&spec.law, &runtime::Gains::NAMES, &scaled);
+            changed.master = heavier(&spec.master, &runtime::master::Params::NAMES, &mut mv);
+            changed.slave = heavier(&spec.slave, &runtime::slave::Params::NAMES, &mut sv);
+            if let Law::Isomorphic(l) = &mut changed.law
+                && let (Some(v), Law::Isomorphic(original)) = (&mut l.virtual_arm, &spec.law)
+            {
+                // The virtual arm's model stays the file's (it has no parameters).
+                v.model = original
+                    .virtual_arm
+                    .as_ref()
+                    .expect("a virtual arm")
+                    .model
+                    .clone();
+            }
+            let changed_pair = changed.generic();
+            let new_gains = runtime::Gains::from_array(scaled.clone().try_into().expect("the gains' length"));
+            let (new_mp, new_sp) = (
+                runtime::master::Params::from_array(mv),
+                runtime::slave::Params::from_array(sv),
+            );
+            let rd = runtime::Damping { w0: d.w0, k0: d.k0 };
+            for (k, (m, s)) in cases.iter().enumerate().take(200) {
+                let arm = |x: &Signals<f64>| runtime::ArmSignals {
+                    q: x.q.clone().try_into().expect("the arm's joints"),
+                    qd: x.qd.clone().try_into().expect("the arm's joints"),
+                    qdd: x.qdd.clone().try_into().expect("the arm's joints"),
+                    wrench: x.wrench,
+                };
+                let (gm, gs) = (arm(m), arm(s));
+                let what = format!("{} runtime case {k}", stringify!($name));
+                let want = control(&pair, m, s).expect("fits");
+                let got = runtime::control_with_damping(&gm, &gs, &gains, &mp, &sp, &rd);
+                assert_close(
+                    got.tau_master.as_slice(),
+                    &want.master,
+                    REL,
+                    FLOOR,
+                    &format!("{what}: master"),
+                );
+                assert_close(
+                    got.tau_slave.as_slice(),
+                    &want.slave,
+                    REL,
+                    FLOOR,
+                    &format!("{what}: slave"),
+                );
+                let want = control(&changed_pair, m, s).expect("fits");
+                let got = runtime::control_with_damping(&gm, &gs, &new_gains, &new_mp, &new_sp, &rd);
+                assert_close(
+                    got.tau_master.as_slice(),
+                    &want.master,
+                    REL,
+                    FLOOR,
+                    &format!("{what}, changed: master"),
+                );
+                assert_close(
+                    got.tau_slave.as_slice(),
+                    &want.slave,
+                    REL,
+                    FLOOR,
+                    &format!("{what}, changed: slave"),
+                );
             }
         }
     };

@@ -245,10 +245,11 @@ impl Builder {
 impl Builder {
     /// Reads the master-slave pair files at `paths` (and the robot files
     /// each names), generates one module per pair, and writes
-    /// `<out_dir>/pairs.rs` if its bytes changed. Pairs are generated folded
-    /// with the optimal frames (the law's gains are literals, so every zero
-    /// of both arms and of the gains folds); the mode and frame options do
-    /// not apply. Errors and rebuild tracking as [`compile`](Builder::compile),
+    /// `<out_dir>/pairs.rs` if its bytes changed, with the optimal frames:
+    /// folded (the law's gains and both arms' numbers literals, so every zero
+    /// folds; the default), or with [`ParamMode::Runtime`] the gains a
+    /// `Gains` argument and both arms' inertial parameters `Params`
+    /// arguments (defaults: the files'). The frame option does not apply. Errors and rebuild tracking as [`compile`](Builder::compile),
     /// every file a pair reads tracked.
     pub fn compile_pairs(&self, paths: &[impl AsRef<Path>]) -> Result<(), Error> {
         let in_build_script = std::env::var_os("OUT_DIR").is_some();
@@ -268,7 +269,7 @@ impl Builder {
             (None, None) => return Err(Error::NoOutputDirectory),
         };
         let paths: Vec<&Path> = paths.iter().map(|p| p.as_ref()).collect();
-        let (specs, contents) = pipeline::generate_pairs(&paths)?;
+        let (specs, contents) = pipeline::generate_pairs(&paths, self.params)?;
         if in_build_script {
             for spec in &specs {
                 if self.rerun_if_changed {

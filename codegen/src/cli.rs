@@ -208,8 +208,8 @@ pub fn execute(command: &Command) -> Result<(), Error> {
             let file = robot.display().to_string();
             let text = read(robot, "read the robot description")?;
             if is_pair_file(&text) {
-                // A pair: folded, optimal frames (the options apply to robots).
-                let (specs, generated) = pipeline::generate_pairs(&[robot.as_path()])?;
+                // A pair: optimal frames, folded or runtime.
+                let (specs, generated) = pipeline::generate_pairs(&[robot.as_path()], (*params).into())?;
                 for w in specs.iter().flat_map(|s| &s.warnings) {
                     eprintln!("{w}");
                 }

@@ -131,11 +131,11 @@ pub fn runtime_parameters(robot: &Robot, params: ParamMode) -> Vec<(String, f64)
         .collect()
 }
 
-/// The generated module of a pair (folded, optimal frames): the arms'
+/// The generated module of a pair (optimal frames; folded, or with the
+/// gains and both arms' inertial parameters runtime values): the arms'
 /// modules as `master` and `slave`, and the controller recorded in each
 /// arm's optimal frames (the law's outputs do not depend on them).
-pub(crate) fn pair_module(spec: &PairSpec, source: &str) -> proc_macro2::TokenStream {
-    let mode = Mode::Folded;
+pub(crate) fn pair_module(spec: &PairSpec, source: &str, mode: Mode) -> proc_macro2::TokenStream {
     let arm = |robot: &Robot, name: &str| {
         let mut renamed = robot.clone();
         renamed.name = name.to_string();
@@ -152,6 +152,7 @@ pub(crate) fn pair_module(spec: &PairSpec, source: &str) -> proc_macro2::TokenSt
         &spec.task,
         &spec.law,
         virtual_frames.as_ref(),
+        mode,
     );
     let counts = crate::record::pair_counts(&recording);
     let header = emit::PairHeader {
@@ -161,20 +162,29 @@ pub(crate) fn pair_module(spec: &PairSpec, source: &str) -> proc_macro2::TokenSt
         source,
         damping: spec.damping,
     };
+    let gains = (mode == Mode::Runtime).then(|| crate::record::gain_fields(&spec.law));
     emit::pair_module(
         &header,
         [&master, &slave],
+        [&master_frames, &slave_frames],
         &recording,
         &counts,
         &spec.task,
-        [spec.master.dof(), spec.slave.dof()],
+        gains.as_deref(),
     )
 }
 
 /// One generated file for the pair files at `paths` (each loaded and
 /// checked first: nothing is generated unless all are valid; names must
-/// differ), and the pairs.
-pub(crate) fn generate_pairs(paths: &[&Path]) -> Result<(Vec<PairSpec>, String), Error> {
+/// differ), and the pairs. `params`: folded, or runtime gains and inertial
+/// parameters (general mode is for single robots only: a usage error).
+pub(crate) fn generate_pairs(paths: &[&Path], params: ParamMode) -> Result<(Vec<PairSpec>, String), Error> {
+    let mode: Mode = params.into();
+    if mode == Mode::General {
+        return Err(Error::Usage {
+            message: "pairs are generated folded or runtime; general mode is for single robots".to_string(),
+        });
+    }
     let mut specs: Vec<PairSpec> = Vec::new();
     for p in paths {
         let spec = PairSpec::from_yaml_file(p)?;
@@ -189,7 +199,7 @@ pub(crate) fn generate_pairs(paths: &[&Path]) -> Result<(Vec<PairSpec>, String),
     let modules: Vec<_> = specs
         .iter()
         .zip(paths)
-        .map(|(spec, p)| pair_module(spec, &p.display().to_string()))
+        .map(|(spec, p)| pair_module(spec, &p.display().to_string(), mode))
         .collect();
     Ok((specs, emit::pairs_file(&modules)))
 }
@@ -198,5 +208,5 @@ pub(crate) fn generate_pairs(paths: &[&Path]) -> Result<(Vec<PairSpec>, String),
 /// what [`generate_pairs`] makes of that one pair file named so (the
 /// `pair!()` macro's expansion).
 pub(crate) fn pair_file(spec: &PairSpec, source: &str) -> String {
-    emit::pairs_file(&[pair_module(spec, source)])
+    emit::pairs_file(&[pair_module(spec, source, Mode::Folded)])
 }

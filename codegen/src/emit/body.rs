@@ -16,7 +16,7 @@ use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
 use super::labels;
-use crate::record::{Arg, Input, Leaf, Leaves};
+use crate::record::{Arg, Arm, Input, Leaf, Leaves};
 use crate::recursions::Quantity;
 use crate::symbolic::{Graph, Id, LeafId, Node};
 
@@ -39,7 +39,8 @@ pub(crate) struct Call {
 }
 
 /// How a parameter leaf is written (`params.elbow_mass`).
-pub(crate) type ParamName<'a> = &'a dyn Fn(Quantity) -> Ident;
+/// (`None`: the robot's own; `Some(arm)`: a pair's arm's, `master_params.x`.)
+pub(crate) type ParamName<'a> = &'a dyn Fn(Option<Arm>, Quantity) -> Ident;
 
 /// The emitted statements and, for each output, an expression naming it.
 pub(crate) struct Body {
@@ -183,7 +184,7 @@ pub(crate) fn body(
             level[i] = match *node {
                 Node::Leaf(k) => match leaves.get(k) {
                     Leaf::Input(input, i) => calls.iter().position(|c| (c.returns)(input, i)).map_or(0, |k| k + 1),
-                    Leaf::Param(_) => 0,
+                    Leaf::Param(_) | Leaf::ArmParam(..) => 0,
                 },
                 _ => node.children().map(|c| level[c.index()]).max().unwrap_or(0),
             };
@@ -238,6 +239,10 @@ fn access(input: Input, i: usize) -> TokenStream {
             let (arm, signal) = (format_ident!("{}", arm.name()), format_ident!("{}", signal.name()));
             quote!(#arm.#signal[#k])
         }
+        Input::LawGain(name) => {
+            let name = format_ident!("{name}");
+            quote!(gains.#name[#k])
+        }
         Input::ArmSolution(arm) => {
             let solution = format_ident!("{}_solution", arm.name());
             quote!(#solution.x[#k])
@@ -273,8 +278,13 @@ impl Emitter<'_> {
             }
             Leaf::Param(q) => {
                 self.uses_params = true;
-                let f = (self.param_name)(q);
+                let f = (self.param_name)(None, q);
                 quote!(params.#f)
+            }
+            Leaf::ArmParam(arm, q) => {
+                self.uses_params = true;
+                let (params, f) = (format_ident!("{}_params", arm.name()), (self.param_name)(Some(arm), q));
+                quote!(#params.#f)
             }
         }
     }

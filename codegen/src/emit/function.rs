@@ -162,6 +162,7 @@ fn arg_type(arg: Arg) -> TokenStream {
         Arg::Gains => quote!(&Gains),
         Arg::Damping => quote!(&Damping),
         Arg::Arm(_) => quote!(&ArmSignals),
+        Arg::LawGains => quote!(&Gains),
     }
 }
 

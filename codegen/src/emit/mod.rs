@@ -329,7 +329,7 @@ pub(crate) fn module(
     let framed = &candidate.robot;
     let joint_names: Vec<String> = framed.links.iter().map(|l| l.name.clone()).collect();
     let runtime = mode != Mode::Folded;
-    let param_ident = |q| params::ident(framed, q);
+    let param_ident = |_: Option<crate::record::Arm>, q| params::ident(framed, q);
 
     let mut items = TokenStream::new();
     if runtime {

@@ -9,7 +9,8 @@ use quote::{format_ident, quote};
 use super::body::{self, Call};
 use super::{Module, common_module, counts_tokens, doc, format};
 use crate::control::Task;
-use crate::record::{Arm, Input, PairCounts, PairRecording};
+use crate::frames::FramedRobot;
+use crate::record::{Arm, GainField, Input, PairCounts, PairRecording};
 use crate::symbolic::Id;
 
 /// What the pair's file says of itself, for the module's doc.
@@ -34,7 +35,15 @@ fn rows(atoms: &[TokenStream], cols: usize) -> TokenStream {
 
 /// The `control_with_damping` function and `CONTROL_COUNTS`, and whether
 /// the body calls the batched `sin_cos`.
-fn controller(r: &PairRecording, counts: &PairCounts, task: &Task, law: &str, dofs: [usize; 2]) -> (TokenStream, bool) {
+fn controller(
+    r: &PairRecording,
+    counts: &PairCounts,
+    task: &Task,
+    law: &str,
+    frames: [&FramedRobot; 2],
+    runtime: bool,
+) -> (TokenStream, bool) {
+    let dofs = [frames[0].dof(), frames[1].dof()];
     let components = task.components();
     let arms = [Arm::Master, Arm::Slave];
     let mut named: Vec<(String, Id)> = Vec::new();
@@ -74,8 +83,11 @@ fn controller(r: &PairRecording, counts: &PairCounts, task: &Task, law: &str, do
     // Section labels name links by number: the two arms' joints differ.
     let most = dofs[0].max(dofs[1]);
     let joint_names: Vec<String> = (1..=most).map(|i| format!("joint {i}")).collect();
-    let no_params = |_| -> Ident { unreachable!("a folded pair has no parameters") };
-    let b = body::body(&r.graph, &r.leaves, &named, &joint_names, &no_params, calls);
+    let param_name = |arm: Option<Arm>, q| -> Ident {
+        let robot = if arm == Some(Arm::Slave) { frames[1] } else { frames[0] };
+        super::params::ident(robot, q)
+    };
+    let b = body::body(&r.graph, &r.leaves, &named, &joint_names, &param_name, calls);
     let statements = &b.statements;
     let (tm, rest) = b.outputs.split_at(dofs[0]);
     let ts = &rest[..dofs[1]];
@@ -84,6 +96,15 @@ fn controller(r: &PairRecording, counts: &PairCounts, task: &Task, law: &str, do
         .filter(|a| !b.uses_arg.contains(&crate::record::Arg::Arm(**a)))
         .map(|a| format_ident!("{}", a.name()));
     let damping_unused = r.systems.is_empty().then(|| quote!(let _ = damping;));
+    // Runtime: the gains and both arms' parameters, read where the body needs them.
+    let (runtime_args, runtime_pass, runtime_unused) = match runtime {
+        true => (
+            quote!(gains: &Gains, master_params: &master::Params, slave_params: &slave::Params,),
+            quote!(gains, master_params, slave_params,),
+            quote!(let _ = (gains, master_params, slave_params);),
+        ),
+        false => (quote!(), quote!(), quote!()),
+    };
     let total = counts.total();
     let what = format!(
         "One cycle of the bilateral law `{law}`: from both arms' measured signals, both arms' torques \
@@ -127,10 +148,12 @@ fn controller(r: &PairRecording, counts: &PairCounts, task: &Task, law: &str, do
         pub fn control_with_damping(
             master: &ArmSignals<MASTER_DOF>,
             slave: &ArmSignals<SLAVE_DOF>,
+            #runtime_args
             damping: &Damping,
         ) -> Control {
             #(let _ = #unused;)*
             #damping_unused
+            #runtime_unused
             #statements
             Control {
                 tau_master: SVector::from([#(#tm),*]),
@@ -139,8 +162,8 @@ fn controller(r: &PairRecording, counts: &PairCounts, task: &Task, law: &str, do
         }
 
         /// [`control_with_damping`] with the pair file's [`DAMPING`].
-        pub fn control(master: &ArmSignals<MASTER_DOF>, slave: &ArmSignals<SLAVE_DOF>) -> Control {
-            control_with_damping(master, slave, &DAMPING)
+        pub fn control(master: &ArmSignals<MASTER_DOF>, slave: &ArmSignals<SLAVE_DOF>, #runtime_args) -> Control {
+            control_with_damping(master, slave, #runtime_pass &DAMPING)
         }
     };
     (tokens, b.uses_batched_trig)
@@ -152,12 +175,15 @@ fn controller(r: &PairRecording, counts: &PairCounts, task: &Task, law: &str, do
 pub(crate) fn pair_module(
     header: &PairHeader,
     arms: [&Module; 2],
+    frames: [&FramedRobot; 2],
     r: &PairRecording,
     counts: &PairCounts,
     task: &Task,
-    dofs: [usize; 2],
+    gains: Option<&[GainField]>,
 ) -> TokenStream {
-    let (control, trig) = controller(r, counts, task, header.law, dofs);
+    let dofs = [frames[0].dof(), frames[1].dof()];
+    let (control, trig) = controller(r, counts, task, header.law, frames, gains.is_some());
+    let gains_struct = gains.map(gains_struct);
     let (w0, k0) = (super::literal(header.damping.w0), super::literal(header.damping.k0));
     let common = common_module(trig || arms.iter().any(|m| m.uses_batched_trig), true);
     let (master, slave) = (&arms[0].tokens, &arms[1].tokens);
@@ -239,6 +265,8 @@ pub(crate) fn pair_module(
                 pub total: OpCounts,
             }
 
+            #gains_struct
+
             #control
 
             #common
@@ -246,6 +274,72 @@ pub(crate) fn pair_module(
             #master
 
             #slave
+        }
+    }
+}
+
+/// `Gains` (runtime mode): one array field per gain vector of the law, and
+/// the pair file's values as `Gains::FILE` and `Default`.
+fn gains_struct(fields: &[GainField]) -> TokenStream {
+    let decl = fields.iter().map(|g| {
+        let (name, n) = (format_ident!("{}", g.name), Literal::usize_unsuffixed(g.values.len()));
+        let d = format!(" {}.", g.what);
+        quote!(#[doc = #d] pub #name: [f64; #n],)
+    });
+    let values = fields.iter().map(|g| {
+        let name = format_ident!("{}", g.name);
+        let v = g.values.iter().map(|&x| super::literal(x));
+        quote!(#name: [#(#v),*],)
+    });
+    let len = Literal::usize_unsuffixed(fields.iter().map(|g| g.values.len()).sum());
+    let mut names = Vec::new();
+    let mut reads = Vec::new();
+    let mut writes = Vec::new();
+    let mut at = 0usize;
+    for g in fields {
+        let name = format_ident!("{}", g.name);
+        let mut slots = Vec::new();
+        for i in 0..g.values.len() {
+            names.push(format!("{}[{i}]", g.name));
+            let (k, j) = (Literal::usize_unsuffixed(i), Literal::usize_unsuffixed(at));
+            reads.push(quote!(self.#name[#k]));
+            slots.push(quote!(v[#j]));
+            at += 1;
+        }
+        writes.push(quote!(#name: [#(#slots),*],));
+    }
+    quote! {
+        /// The law's gains, read by [`control`] each cycle.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct Gains {
+            #(#decl)*
+        }
+
+        impl Gains {
+            /// The pair file's gains.
+            pub const FILE: Gains = Gains { #(#values)* };
+
+            /// The number of gain values.
+            pub const LEN: usize = #len;
+
+            /// Every gain value's name (`k1[0]`, ...), in [`to_array`](Gains::to_array)'s order.
+            pub const NAMES: [&'static str; #len] = [#(#names),*];
+
+            /// Every gain value, in [`NAMES`](Gains::NAMES)' order.
+            pub fn to_array(&self) -> [f64; #len] {
+                [#(#reads),*]
+            }
+
+            /// The gains from [`to_array`](Gains::to_array)'s layout.
+            pub fn from_array(v: [f64; #len]) -> Gains {
+                Gains { #(#writes)* }
+            }
+        }
+
+        impl Default for Gains {
+            fn default() -> Gains {
+                Gains::FILE
+            }
         }
     }
 }

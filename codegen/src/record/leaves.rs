@@ -27,6 +27,8 @@ pub(crate) enum Arg {
     Damping,
     /// One arm's signals, of a master-slave pair.
     Arm(Arm),
+    /// A pair's law's gains (runtime gains).
+    LawGains,
 }
 
 impl Arg {
@@ -41,6 +43,7 @@ impl Arg {
             Arg::Gains => "gains",
             Arg::Damping => "damping",
             Arg::Arm(arm) => arm.name(),
+            Arg::LawGains => "gains",
         }
     }
 }
@@ -81,6 +84,8 @@ pub(crate) enum Input {
     /// `<arm>_solution.x[i]`: one arm's joint accelerations a pair's
     /// controller solved for.
     ArmSolution(Arm),
+    /// `gains.<name>[i]`: a pair's law's gain (runtime gains).
+    LawGain(&'static str),
 }
 
 impl Input {
@@ -96,6 +101,7 @@ impl Input {
             }
             Input::K1 | Input::K2 => Some(Arg::Gains),
             Input::Signal(arm, _) => Some(Arg::Arm(arm)),
+            Input::LawGain(_) => Some(Arg::LawGains),
             Input::Solution | Input::Block(_) | Input::BlockDet | Input::ArmSolution(_) => None,
         }
     }
@@ -108,6 +114,8 @@ pub(crate) enum Leaf {
     Input(Input, usize),
     /// A constant of the model that is a field of `Params`.
     Param(Quantity),
+    /// A constant of one arm of a pair that is a field of its `Params`.
+    ArmParam(Arm, Quantity),
 }
 
 /// The leaves of one recording, numbered in the order they were first used.
@@ -140,6 +148,6 @@ impl Leaves {
 
     /// Whether leaf `id` is a runtime parameter.
     pub(crate) fn is_param(&self, id: LeafId) -> bool {
-        matches!(self.get(id), Leaf::Param(_))
+        matches!(self.get(id), Leaf::Param(_) | Leaf::ArmParam(..))
     }
 }

@@ -6,11 +6,9 @@
 //! between, as in the control cycle `rac`; their operations are counted by
 //! running them on a counting number ([`super::cycle::solve_counts`]).
 
-#[cfg(test)]
-use super::Leaf;
 use super::cycle::solve_counts;
 use super::variants::{self, IdAlgorithm};
-use super::{Input, Leaves, Mode};
+use super::{Input, Leaf, Leaves, Mode};
 use crate::control::Task;
 use crate::control::bilateral::Motion;
 use crate::control::bilateral::{
@@ -94,60 +92,178 @@ impl PairCounts {
     }
 }
 
-/// A law's numbers as constants of the recording.
-fn constant_law(law: &Law<f64>, virtual_arm: Option<&FramedRobot>, leaves: &mut Leaves) -> Law<Expr> {
+/// One gain vector of a law: its field name in a generated `Gains`, what it
+/// is, and its values as the pair file gives them.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct GainField {
+    /// The field's name.
+    pub(crate) name: &'static str,
+    /// What it is, for the field's doc.
+    pub(crate) what: &'static str,
+    /// The file's values.
+    pub(crate) values: Vec<f64>,
+}
+
+/// Every gain of `law` in the order a generated `Gains` holds them (the
+/// rest pose, the correspondence and a virtual arm stay constants).
+pub(crate) fn gain_fields(law: &Law<f64>) -> Vec<GainField> {
+    let f = |name, what, values: &[f64]| GainField {
+        name,
+        what,
+        values: values.to_vec(),
+    };
+    match law {
+        Law::OneDof(OneDofLaw::General(k), _) => {
+            const WHAT: [&str; 16] = [
+                "K_mpm (N/m)",
+                "K'_mpm (N s/m)",
+                "K''_mpm (kg)",
+                "K_mfm",
+                "K_mps (N/m)",
+                "K'_mps (N s/m)",
+                "K''_mps (kg)",
+                "K_mfs",
+                "K_spm (N/m)",
+                "K'_spm (N s/m)",
+                "K''_spm (kg)",
+                "K_sfm",
+                "K_sps (N/m)",
+                "K'_sps (N s/m)",
+                "K''_sps (kg)",
+                "K_sfs",
+            ];
+            const NAMES: [&str; 16] = [
+                "k_mpm", "kd_mpm", "kdd_mpm", "k_mfm", "k_mps", "kd_mps", "kdd_mps", "k_mfs", "k_spm", "kd_spm",
+                "kdd_spm", "k_sfm", "k_sps", "kd_sps", "kdd_sps", "k_sfs",
+            ];
+            (0..16).map(|i| f(NAMES[i], WHAT[i], &k[i..=i])).collect()
+        }
+        &Law::OneDof(OneDofLaw::Kappa { kappa, mass, kv, kp }, _) => vec![
+            f("kappa", "the dynamics-compensation coefficient kappa", &[kappa]),
+            f("mass", "the equivalent mass Mbar (kg)", &[mass]),
+            f("kv", "K_v (N s/m)", &[kv]),
+            f("kp", "K_p (N/m)", &[kp]),
+        ],
+        Law::Task(t) => {
+            let mut v = vec![
+                f("k1", "K1 (1/s), per task component", &t.gains.k1),
+                f("k2", "K2 (1/s^2), per task component", &t.gains.k2),
+                f(
+                    "k_mf",
+                    "the master's force gain K_mf, per task component",
+                    &t.gains.k_mf,
+                ),
+                f("k_sf", "the slave's force gain K_sf, per task component", &t.gains.k_sf),
+            ];
+            if let Some(z) = &t.impedance {
+                v.extend([
+                    f("m", "the intervenient mass M^, per task component", &z.m),
+                    f("b", "the intervenient viscosity B^, per task component", &z.b),
+                    f("c", "the intervenient stiffness C^, per task component", &z.c),
+                    f("lambda", "A_lambda, per task component", &z.lambda),
+                ]);
+            }
+            v
+        }
+        Law::Isomorphic(i) => {
+            let mut v = vec![
+                f("g1", "Gamma_1 (1/s), per joint", &i.gains.g1),
+                f("g2", "Gamma_2 (1/s^2), per joint", &i.gains.g2),
+                f("g_mf", "Gamma_mf, per joint", &i.gains.g_mf),
+                f("g_sf", "Gamma_sf, per joint", &i.gains.g_sf),
+            ];
+            if let Some(a) = &i.virtual_arm {
+                v.extend([
+                    f("b", "B~, per joint", &a.b),
+                    f("c", "C~, per joint", &a.c),
+                    f("lambda", "A~, per joint", &a.lambda),
+                ]);
+            }
+            v
+        }
+    }
+}
+
+/// A law with its gains from `gain` (field name, values: constants in
+/// folded mode, `gains.<name>[i]` leaves in runtime mode), the rest pose,
+/// the correspondence and the virtual arm's numbers as constants.
+fn symbolic_law(law: &Law<f64>, virtual_arm: Option<&FramedRobot>, leaves: &mut Leaves, runtime: bool) -> Law<Expr> {
+    let mut gain = |name: &'static str, values: &[f64]| -> Vec<Expr> {
+        match runtime {
+            true => leaves.inputs(Input::LawGain(name), values.len()),
+            false => values.iter().map(|&x| Expr::constant(x)).collect(),
+        }
+    };
     let c = |v: &[f64]| -> Vec<Expr> { v.iter().map(|&x| Expr::constant(x)).collect() };
     let pose = |p: &Pose<f64>| Pose {
         rotation: p.rotation.map(Expr::constant),
         position: p.position.map(Expr::constant),
     };
     match law {
-        Law::OneDof(OneDofLaw::General(k), scale) => Law::OneDof(OneDofLaw::General(k.map(Expr::constant)), *scale),
+        Law::OneDof(OneDofLaw::General(_), scale) => {
+            let fields = gain_fields(law);
+            let k: Vec<Expr> = fields.iter().map(|g| gain(g.name, &g.values)[0]).collect();
+            Law::OneDof(OneDofLaw::General(std::array::from_fn(|i| k[i])), *scale)
+        }
         &Law::OneDof(OneDofLaw::Kappa { kappa, mass, kv, kp }, scale) => Law::OneDof(
             OneDofLaw::Kappa {
-                kappa: Expr::constant(kappa),
-                mass: Expr::constant(mass),
-                kv: Expr::constant(kv),
-                kp: Expr::constant(kp),
+                kappa: gain("kappa", &[kappa])[0],
+                mass: gain("mass", &[mass])[0],
+                kv: gain("kv", &[kv])[0],
+                kp: gain("kp", &[kp])[0],
             },
             scale,
         ),
         Law::Task(t) => Law::Task(TaskLaw {
             gains: TaskGains {
-                k1: c(&t.gains.k1),
-                k2: c(&t.gains.k2),
-                k_mf: c(&t.gains.k_mf),
-                k_sf: c(&t.gains.k_sf),
+                k1: gain("k1", &t.gains.k1),
+                k2: gain("k2", &t.gains.k2),
+                k_mf: gain("k_mf", &t.gains.k_mf),
+                k_sf: gain("k_sf", &t.gains.k_sf),
             },
             impedance: t.impedance.as_ref().map(|z| Impedance {
-                m: c(&z.m),
-                b: c(&z.b),
-                c: c(&z.c),
-                lambda: c(&z.lambda),
+                m: gain("m", &z.m),
+                b: gain("b", &z.b),
+                c: gain("c", &z.c),
+                lambda: gain("lambda", &z.lambda),
                 rest: pose(&z.rest),
             }),
             correspondence: t.correspondence,
         }),
-        Law::Isomorphic(i) => Law::Isomorphic(IsomorphicLaw {
-            gains: JointGains {
-                g1: c(&i.gains.g1),
-                g2: c(&i.gains.g2),
-                g_mf: c(&i.gains.g_mf),
-                g_sf: c(&i.gains.g_sf),
-            },
-            virtual_arm: i.virtual_arm.as_ref().map(|v| VirtualArm {
-                model: super::symbolic_model(
-                    virtual_arm.expect("a virtual arm's robot for its law"),
-                    Mode::Folded,
-                    leaves,
-                ),
-                b: c(&v.b),
-                c: c(&v.c),
-                lambda: c(&v.lambda),
+        Law::Isomorphic(i) => {
+            let gains = JointGains {
+                g1: gain("g1", &i.gains.g1),
+                g2: gain("g2", &i.gains.g2),
+                g_mf: gain("g_mf", &i.gains.g_mf),
+                g_sf: gain("g_sf", &i.gains.g_sf),
+            };
+            let virtual_arm = i.virtual_arm.as_ref().map(|v| VirtualArm {
+                b: gain("b", &v.b),
+                c: gain("c", &v.c),
+                lambda: gain("lambda", &v.lambda),
                 rest: c(&v.rest),
-            }),
-        }),
+                // The virtual arm's numbers are constants: it has no parameter leaf.
+                model: Model::cast(
+                    virtual_arm.expect("a virtual arm's robot for its law"),
+                    Mode::Folded.inertials(),
+                    |_, v| Expr::constant(v),
+                ),
+            });
+            Law::Isomorphic(IsomorphicLaw { gains, virtual_arm })
+        }
     }
+}
+
+/// One arm's model: its constants folded, or in runtime mode those
+/// [`Mode::is_param`] says as its own parameter leaves.
+fn arm_model(robot: &FramedRobot, arm: Arm, mode: Mode, leaves: &mut Leaves) -> Model<Expr> {
+    Model::cast(robot, mode.inertials(), |q, v| {
+        if mode.is_param(q, v) {
+            leaves.expr(Leaf::ArmParam(arm, q))
+        } else {
+            Expr::constant(v)
+        }
+    })
 }
 
 /// One arm's signals as leaves.
@@ -247,17 +363,18 @@ pub(crate) fn record_pair(
     task: &Task,
     law: &Law<f64>,
     virtual_arm: Option<&FramedRobot>,
+    mode: Mode,
 ) -> PairRecording {
     let mut leaves = Leaves::default();
     let ((tau_master, tau_slave, systems), graph) = crate::symbolic::record(|| {
         let models = [
-            super::symbolic_model(master, Mode::Folded, &mut leaves),
-            super::symbolic_model(slave, Mode::Folded, &mut leaves),
+            arm_model(master, Arm::Master, mode, &mut leaves),
+            arm_model(slave, Arm::Slave, mode, &mut leaves),
         ];
-        let law = constant_law(law, virtual_arm, &mut leaves);
+        let law = symbolic_law(law, virtual_arm, &mut leaves, mode == Mode::Runtime);
         let bases = [
-            super::regrouped_parameters(master, Mode::Folded),
-            super::regrouped_parameters(slave, Mode::Folded),
+            super::regrouped_parameters(master, mode),
+            super::regrouped_parameters(slave, mode),
         ];
         let sm = signals(Arm::Master, models[0].dof(), &mut leaves);
         let ss = signals(Arm::Slave, models[1].dof(), &mut leaves);
@@ -415,7 +532,7 @@ pub(crate) fn evaluate(g: &Graph, leaf: impl Fn(Leaf) -> f64, leaves: &Leaves) -
 
 #[cfg(test)]
 mod tests {
-    use super::{Arm, Input, Leaf, PairRecording, Signal, evaluate, pair_counts, record_pair};
+    use super::{Arm, Input, Leaf, Mode, PairRecording, Signal, evaluate, pair_counts, record_pair};
     use crate::control::bilateral::{
         self, Correspondence, Impedance, IsomorphicLaw, JointGains, Law, OneDofLaw, Pair, Scale, Signals, TaskGains,
         TaskLaw, VirtualArm,
@@ -652,7 +769,7 @@ mod tests {
         ];
         let mut rng = Rng(7);
         for (what, m, s, task, law, virtual_arm) in cases {
-            let r = record_pair(m, s, &task, &law, virtual_arm);
+            let r = record_pair(m, s, &task, &law, virtual_arm, Mode::Folded);
             let pair = Pair {
                 master: model(m),
                 slave: model(s),
@@ -709,11 +826,11 @@ mod tests {
             }
             Law::OneDof(OneDofLaw::General(k), Scale::ONE)
         };
-        let general = record_pair(&slider, &slider, &x, &gains(1.0, 1.0), None);
+        let general = record_pair(&slider, &slider, &x, &gains(1.0, 1.0), None, Mode::Folded);
         assert!(reads(&general, Signal::Qdd) && reads(&general, Signal::Wrench));
-        let no_acceleration = record_pair(&slider, &slider, &x, &gains(0.0, 1.0), None);
+        let no_acceleration = record_pair(&slider, &slider, &x, &gains(0.0, 1.0), None, Mode::Folded);
         assert!(!reads(&no_acceleration, Signal::Qdd) && reads(&no_acceleration, Signal::Wrench));
-        let no_force = record_pair(&slider, &slider, &x, &gains(1.0, 0.0), None);
+        let no_force = record_pair(&slider, &slider, &x, &gains(1.0, 0.0), None, Mode::Folded);
         assert!(!reads(&no_force, Signal::Wrench) && reads(&no_force, Signal::Qdd));
     }
 }

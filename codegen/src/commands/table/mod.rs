@@ -233,6 +233,7 @@ pub(crate) fn pair_table(file: &str, spec: &crate::pair::PairSpec) -> PairTable 
         &spec.task,
         &spec.law,
         virtual_arm.as_ref(),
+        Mode::Folded,
     );
     let c = pair_counts(&recording);
     let parts = [

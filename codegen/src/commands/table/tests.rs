@@ -35,7 +35,10 @@ fn the_operation_counts_document_is_current() {
         .map(|f| (f.to_string(), Robot::from_yaml_file(format!("{root}{f}")).unwrap()))
         .collect();
     let pair = "robots/pairs/puma560_stanford.yaml";
-    let pairs = [(pair.to_string(), crate::pair::PairSpec::from_yaml_file(format!("{root}{pair}")).unwrap())];
+    let pairs = [(
+        pair.to_string(),
+        crate::pair::PairSpec::from_yaml_file(format!("{root}{pair}")).unwrap(),
+    )];
     let table = markdown(&tables(&robots, &pairs));
     let path = format!("{root}docs/operation-counts.md");
     let doc = std::fs::read_to_string(&path).unwrap();
