@@ -1033,6 +1033,8 @@ pair_test!(slider1_general);
 pair_test!(slider1_ideal_iii);
 pair_test!(slider1_intervenient);
 pair_test!(slider1_kappa);
+pair_test!(slider1_no_acceleration);
+pair_test!(slider1_no_force);
 pair_test!(slider1_position_servo);
 
 /// Every shipped pair file has a test above.

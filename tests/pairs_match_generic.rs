@@ -247,6 +247,8 @@ pair_test!(slider1_general);
 pair_test!(slider1_ideal_iii);
 pair_test!(slider1_intervenient);
 pair_test!(slider1_kappa);
+pair_test!(slider1_no_acceleration);
+pair_test!(slider1_no_force);
 pair_test!(slider1_position_servo);
 
 /// Every shipped pair file has a test above.
@@ -266,4 +268,49 @@ fn every_pair_is_checked() {
             "robots/pairs/{name}.yaml has no test"
         );
     }
+}
+
+/// Whether a generated controller's source reads a signal of either arm
+/// (`master.qdd[`, `slave.wrench[`, ...).
+fn reads(source: &str, pair: &str, signal: &str) -> bool {
+    let start = source.find(&format!("pub mod {pair} {{")).expect("the pair's module");
+    let body = &source[start..];
+    let end = body.find("pub fn control(").expect("its control function");
+    let body = &body[..end];
+    body.contains(&format!("master.{signal}[")) || body.contains(&format!("slave.{signal}["))
+}
+
+/// CONTROL.md 2.4's special cases, shipped as pair files: the generated
+/// controller of `slider1_no_acceleration` reads no acceleration, that of
+/// `slider1_no_force` no force, the general intervenient law both; their
+/// counts say the same.
+#[test]
+fn the_special_cases_generate_no_such_term() {
+    let source = symdyn::Builder::new()
+        .generate_pairs(&[
+            workspace_root().join("robots/pairs/slider1_intervenient.yaml"),
+            workspace_root().join("robots/pairs/slider1_no_acceleration.yaml"),
+            workspace_root().join("robots/pairs/slider1_no_force.yaml"),
+        ])
+        .expect("the pairs generate");
+    assert!(reads(&source, "slider1_intervenient", "qdd") && reads(&source, "slider1_intervenient", "wrench"));
+    assert!(!reads(&source, "slider1_no_acceleration", "qdd"));
+    assert!(reads(&source, "slider1_no_acceleration", "wrench"));
+    assert!(!reads(&source, "slider1_no_force", "wrench"));
+    assert!(reads(&source, "slider1_no_force", "qdd"));
+    macro_rules! total {
+        ($pair:ident) => {{
+            let c = pairs::$pair::CONTROL_COUNTS.total;
+            c.mul + c.add + c.neg
+        }};
+    }
+    let general = total!(slider1_intervenient);
+    assert!(
+        total!(slider1_no_acceleration) < general,
+        "fewer operations without the acceleration terms"
+    );
+    assert!(
+        total!(slider1_no_force) < general,
+        "fewer operations without the force terms"
+    );
 }

@@ -262,6 +262,13 @@ impl Builder {
         result
     }
 
+    /// The file [`compile_pairs`](Builder::compile_pairs) writes, for the
+    /// pair files at `paths`, as text.
+    pub fn generate_pairs(&self, paths: &[impl AsRef<Path>]) -> Result<String, Error> {
+        let paths: Vec<&Path> = paths.iter().map(|p| p.as_ref()).collect();
+        Ok(pipeline::generate_pairs(&paths, self.params)?.1)
+    }
+
     fn compile_pairs_inner(&self, paths: &[impl AsRef<Path>], in_build_script: bool) -> Result<(), Error> {
         let out_dir = match (&self.out_dir, std::env::var_os("OUT_DIR")) {
             (Some(d), _) => d.clone(),

@@ -12,7 +12,7 @@ use super::{Input, Leaf, Leaves, Mode};
 use crate::control::Task;
 use crate::control::bilateral::Motion;
 use crate::control::bilateral::{
-    self, Impedance, IsomorphicLaw, JointGains, Law, OneDofLaw, Signals, TaskGains, TaskLaw, VirtualArm,
+    self, Impedance, IsomorphicLaw, JointGains, Law, OneDofLaw, Scale, Signals, TaskGains, TaskLaw, VirtualArm,
 };
 use crate::count::OpCounts;
 use crate::frames::FramedRobot;
@@ -355,6 +355,111 @@ fn cheapest_torques(
     record(best.expect("at least one algorithm").1)
 }
 
+/// For a task-space law on two 1-DOF arms in folded mode whose torques are
+/// affine in the eight signals `(x, v, a, f)` of the arms (`f = J^T w`; a
+/// slider along a fixed axis, for one): its 16 gains of (2.5)-(2.6) and the
+/// torques at zero signals, read off the generic law at unit signals.
+/// Recorded in that form, a gain that is zero (CONTROL.md 2.4's special
+/// cases: no acceleration term for `m^ = 2 m / (1 + k_mf)`, no force term for
+/// `lambda = 2 / m` without force gains) folds away, which the form with a
+/// numeric solve cannot show. Gains below 1e-12 of the largest are taken as
+/// rounding and zeroed. `None` where the law is not of that kind, or where
+/// ten random states (6-D wrenches included) do not confirm the affine form
+/// to 1e-10.
+fn one_dof_gain_form(
+    master: &FramedRobot,
+    slave: &FramedRobot,
+    task: &Task,
+    law: &Law<f64>,
+    mode: Mode,
+) -> Option<([f64; 16], [f64; 2])> {
+    if mode != Mode::Folded || master.dof() != 1 || slave.dof() != 1 || !matches!(law, Law::Task(_)) {
+        return None;
+    }
+    let pair = bilateral::Pair {
+        master: Model::numeric(master),
+        slave: Model::numeric(slave),
+        task: task.clone(),
+        law: law.clone(),
+        damping: crate::control::solve::Damping::NONE,
+    };
+    // The wrench along each arm's joint direction that gives f = 1.
+    let column = |model: &Model<f64>| crate::recursions::jacobian::jacobian(model, &[0.0]).column(0);
+    let unit_wrench = |c: [f64; 6]| -> Option<[f64; 6]> {
+        let norm2: f64 = c.iter().map(|x| x * x).sum();
+        (norm2 > 0.0).then(|| c.map(|x| x / norm2))
+    };
+    let (cm, cs) = (column(&pair.master), column(&pair.slave));
+    let (wm, ws) = (unit_wrench(cm)?, unit_wrench(cs)?);
+    // signals: [x, v, a, f] of the master, then of the slave
+    let torques = |x: [f64; 8], extra: [[f64; 6]; 2]| -> Option<[f64; 2]> {
+        let arm = |o: usize, w: [f64; 6], e: [f64; 6]| Signals {
+            q: vec![x[o]],
+            qd: vec![x[o + 1]],
+            qdd: vec![x[o + 2]],
+            wrench: std::array::from_fn(|k| w[k] * x[o + 3] + e[k]),
+        };
+        let t = bilateral::control(&pair, &arm(0, wm, extra[0]), &arm(4, ws, extra[1]))?;
+        Some([t.master[0], t.slave[0]])
+    };
+    let none = [[0.0; 6]; 2];
+    let offset = torques([0.0; 8], none)?;
+    let mut read = [[0.0; 8]; 2];
+    for i in 0..8 {
+        let mut x = [0.0; 8];
+        x[i] = 1.0;
+        let t = torques(x, none)?;
+        for arm in 0..2 {
+            read[arm][i] = t[arm] - offset[arm];
+        }
+    }
+    // (2.5)-(2.6): tau = K_pm x_m + K'_pm v_m + K''_pm a_m + K_fm f_m - (slave terms)
+    let mut gains = [0.0; 16];
+    for arm in 0..2 {
+        for i in 0..4 {
+            gains[8 * arm + i] = read[arm][i];
+            gains[8 * arm + 4 + i] = -read[arm][4 + i];
+        }
+    }
+    let largest = gains.iter().fold(0.0_f64, |m, g| m.max(g.abs()));
+    for g in &mut gains {
+        if g.abs() <= 1e-12 * largest {
+            *g = 0.0;
+        }
+    }
+    // The affine form must hold at other states, wrenches off the joint's
+    // direction included.
+    let mut seed = 0x5eed_u64;
+    let mut next = || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    };
+    for _ in 0..10 {
+        let x: [f64; 8] = std::array::from_fn(|_| next());
+        let extra: [[f64; 6]; 2] = std::array::from_fn(|_| std::array::from_fn(|_| next()));
+        let t = torques(x, extra)?;
+        let f = |c: &[f64; 6], e: &[f64; 6], fx: f64| fx + c.iter().zip(e).map(|(a, b)| a * b).sum::<f64>();
+        let s = [
+            x[0],
+            x[1],
+            x[2],
+            f(&cm, &extra[0], x[3]),
+            x[4],
+            x[5],
+            x[6],
+            f(&cs, &extra[1], x[7]),
+        ];
+        for arm in 0..2 {
+            let k = &gains[8 * arm..8 * arm + 8];
+            let want = offset[arm] + (0..4).map(|i| k[i] * s[i] - k[4 + i] * s[4 + i]).sum::<f64>();
+            if (t[arm] - want).abs() > 1e-10 * (1.0 + want.abs()) {
+                return None;
+            }
+        }
+    }
+    Some((gains, offset))
+}
+
 /// Records the controller of a pair (folded mode). `virtual_arm` is the
 /// robot of an isomorphic law's virtual arm.
 pub(crate) fn record_pair(
@@ -365,6 +470,7 @@ pub(crate) fn record_pair(
     virtual_arm: Option<&FramedRobot>,
     mode: Mode,
 ) -> PairRecording {
+    let numeric_law = law;
     let mut leaves = Leaves::default();
     let ((tau_master, tau_slave, systems), graph) = crate::symbolic::record(|| {
         let models = [
@@ -379,6 +485,14 @@ pub(crate) fn record_pair(
         let sm = signals(Arm::Master, models[0].dof(), &mut leaves);
         let ss = signals(Arm::Slave, models[1].dof(), &mut leaves);
         let ids = |v: &[Expr]| -> Vec<Id> { v.iter().map(|e| e.id()).collect() };
+        if let Some((gains, offset)) = one_dof_gain_form(master, slave, task, numeric_law, mode) {
+            // The law as the 16 gains of (2.5)-(2.6): its zero gains fold.
+            let k = gains.map(Expr::constant);
+            let one = OneDofLaw::General(k);
+            let (m, s) = bilateral::one_dof_torques(&one, [&models[0], &models[1]], &sm, &ss, &Scale::ONE);
+            let (m, s) = (m + Expr::constant(offset[0]), s + Expr::constant(offset[1]));
+            return (vec![m.id()], vec![s.id()], Vec::new());
+        }
         match &law {
             Law::OneDof(one, scale) => {
                 let (m, s) = bilateral::one_dof_torques(one, [&models[0], &models[1]], &sm, &ss, scale);
@@ -832,5 +946,67 @@ mod tests {
         assert!(!reads(&no_acceleration, Signal::Qdd) && reads(&no_acceleration, Signal::Wrench));
         let no_force = record_pair(&slider, &slider, &x, &gains(1.0, 0.0), None, Mode::Folded);
         assert!(!reads(&no_force, Signal::Wrench) && reads(&no_force, Signal::Qdd));
+    }
+}
+
+#[cfg(test)]
+mod special_cases {
+    use super::{Input, Leaf, Mode, Signal, record_pair};
+    use crate::control::Task;
+    use crate::control::bilateral::{Correspondence, Impedance, Law, TaskGains, TaskLaw};
+    use crate::frames::FramedRobot;
+    use crate::model::{Robot, TaskComponent};
+    use crate::recursions::{Model, Pose};
+
+    /// CONTROL.md 2.4's special cases of the intervenient law (3.22)-(3.23)
+    /// on two sliders of mass m: with `m^ = 2 m / (1 + k_mf)` (`k_mf = k_sf`)
+    /// the folded controller reads neither arm's acceleration; with `lambda
+    /// = 2 / m` and no force gains it reads neither arm's force; in general
+    /// it reads both.
+    #[test]
+    fn the_intervenient_laws_special_cases_read_no_acceleration_or_no_force() {
+        let path = format!("{}/../robots/slider1.yaml", env!("CARGO_MANIFEST_DIR"));
+        let slider = FramedRobot::as_written(&Robot::from_yaml_file(&path).unwrap_or_else(|e| panic!("{e}")));
+        let m = crate::recursions::mass_matrix::mass_matrix(&Model::numeric(&slider), &[0.0])[0][0];
+        let law = |m_hat: f64, lambda: f64, k_f: f64| {
+            Law::Task(TaskLaw {
+                gains: TaskGains {
+                    k1: vec![20.0],
+                    k2: vec![100.0],
+                    k_mf: vec![k_f],
+                    k_sf: vec![k_f],
+                },
+                impedance: Some(Impedance {
+                    m: vec![m_hat],
+                    b: vec![1.0],
+                    c: vec![3.0],
+                    lambda: vec![lambda],
+                    rest: Pose::identity(),
+                }),
+                correspondence: Correspondence::IDENTITY,
+            })
+        };
+        let x = Task::of(&[TaskComponent::X]);
+        let reads = |law: &Law<f64>, signal: Signal| {
+            let r = record_pair(&slider, &slider, &x, law, None, Mode::Folded);
+            assert!(r.systems.is_empty(), "recorded as the 16 gains, without a solve");
+            let outputs: Vec<_> = r.tau_master.iter().chain(&r.tau_slave).copied().collect();
+            let live = r.graph.live(&outputs);
+            r.graph.nodes().iter().zip(&live).any(|(node, &l)| {
+                l && matches!(node, crate::symbolic::Node::Leaf(k)
+                    if matches!(r.leaves.get(*k), Leaf::Input(Input::Signal(_, s), _) if s == signal))
+            })
+        };
+        let general = law(1.0, 0.1, 0.5);
+        assert!(reads(&general, Signal::Qdd) && reads(&general, Signal::Wrench));
+        let no_acceleration = law(2.0 * m / (1.0 + 0.5), 0.1, 0.5);
+        assert!(
+            !reads(&no_acceleration, Signal::Qdd),
+            "m^ = 2 m / (1 + k_mf): no acceleration"
+        );
+        assert!(reads(&no_acceleration, Signal::Wrench));
+        let no_force = law(1.0, 2.0 / m, 0.0);
+        assert!(!reads(&no_force, Signal::Wrench), "lambda = 2 / m, k_f = 0: no force");
+        assert!(reads(&no_force, Signal::Qdd));
     }
 }
