@@ -1096,3 +1096,39 @@ fn control_reports_a_bad_pair_file_and_writes_nothing() {
     );
     assert!(err.trim_end().ends_with("1 error in the master-slave pair"), "{err}");
 }
+
+/// The kappa file's generic law is the analysis module's chapter 6 law
+/// ([`KappaLaw`], which the chapter 2 analyses read its network off) with
+/// the file's numbers, on the slider's signals (x = q, v = qd, a = qdd, f =
+/// J^T w).
+#[test]
+fn the_kappa_file_is_the_analysis_modules_kappa_law() {
+    let pair = load_shipped("slider1_kappa");
+    let Law::OneDof(OneDofLaw::Kappa { kappa, mass, kv, kp }, _) = pair.law else {
+        panic!("slider1_kappa: a kappa law")
+    };
+    let law = symdyn::analysis::KappaLaw {
+        mbar: mass,
+        k_v: kv,
+        k_p: kp,
+        kappa,
+    };
+    let generic = pair.generic();
+    let column =
+        |model: &symdyn::recursions::Model<f64>| symdyn::recursions::jacobian::jacobian(model, &[0.0]).column(0);
+    let (cm, cs) = (column(&generic.master), column(&generic.slave));
+    let mut rng = Rng::new(61);
+    for _ in 0..50 {
+        let m = random_signals(&mut rng, &pair.master);
+        let s = random_signals(&mut rng, &pair.slave);
+        let signals = |x: &Signals<f64>, c: &[f64; 6]| symdyn::analysis::ArmSignals {
+            x: x.q[0],
+            v: x.qd[0],
+            a: x.qdd[0],
+            f: c.iter().zip(&x.wrench).map(|(a, b)| a * b).sum(),
+        };
+        let (tm, ts) = law.torques(&signals(&m, &cm), &signals(&s, &cs));
+        let got = bilateral::control(&generic, &m, &s).unwrap();
+        assert_close(&[got.master[0], got.slave[0]], &[tm, ts], 1e-12, 1e-9, "kappa torques");
+    }
+}
