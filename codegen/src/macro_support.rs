@@ -75,11 +75,14 @@ pub struct PairExpansion {
 ///
 /// The error's text is the full message for `compile_error!`: for an invalid
 /// pair every problem, the robot files' included, with its file, line,
-/// column and field, the files named relative to the directory the path was
-/// resolved against (so the pair file as written).
+/// column and field; for a relative `path`, the files named relative to the
+/// directory it was resolved against (so the pair file as written).
 pub fn expand_pair(path: &str, manifest_dir: &Path, calling_dir: Option<&Path>) -> Result<PairExpansion, Error> {
     let (base, file) = find(path, manifest_dir, calling_dir)?;
-    let spec = PairSpec::from_yaml_file(&file).map_err(|e| Error::Pair(relative_to(e, base)))?;
+    let spec = PairSpec::from_yaml_file(&file).map_err(|e| {
+        let relative = Path::new(path).is_relative();
+        Error::Pair(if relative { relative_to(e, base) } else { e })
+    })?;
     let source = pipeline::pair_file(&spec, path);
     let files = spec
         .files

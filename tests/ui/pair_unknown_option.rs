@@ -1,3 +1,3 @@
-symdyn_macros::pair!(path = "bad_pair.yaml", params = runtime);
+symdyn_macros::pair!(path = "bad_pair.yaml", parms = runtime);
 
 fn main() {}

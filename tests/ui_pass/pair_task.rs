@@ -10,41 +10,42 @@ mod plain {
 
 use symdyn_generated::pairs::planar2_task as built;
 
+type Arm = ([f64; 2], [f64; 2], [f64; 2], [f64; 6]);
+
+/// Both arms' torques, master's first, by the `control` of the module `$m`.
+macro_rules! control {
+    ($($m:ident)::+, $master:expr, $slave:expr) => {{
+        let arm = |(q, qd, qdd, wrench): Arm| $($m)::+::ArmSignals { q, qd, qdd, wrench };
+        let tau = $($m)::+::control(&arm($master), &arm($slave));
+        [tau.tau_master.as_slice(), tau.tau_slave.as_slice()].concat()
+    }};
+}
+
 fn main() {
-    let zero = planar2_task::ArmSignals {
-        q: [0.0; 2],
-        qd: [0.0; 2],
-        qdd: [0.0; 2],
-        wrench: [0.0; 6],
-    };
-    let tau = planar2_task::control(&zero, &zero);
-    assert!(tau.tau_master.iter().chain(tau.tau_slave.iter()).all(|t| t.is_finite()));
-    assert_eq!(planar2_task::CONTROL_COUNTS, plain::planar2_task::CONTROL_COUNTS);
     assert_eq!((planar2_task::MASTER_DOF, planar2_task::SLAVE_DOF), (2, 2));
-    let states = [
-        ([0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [0.0; 6]),
+    let zero: Arm = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0; 6]);
+    let tau = control!(planar2_task, zero, zero);
+    assert!(tau.iter().all(|t| t.is_finite()), "{tau:?}");
+    // Each module has its own types: compare what they print.
+    let counts = format!("{:?}", planar2_task::CONTROL_COUNTS);
+    assert_eq!(counts, format!("{:?}", built::CONTROL_COUNTS));
+    assert_eq!(counts, format!("{:?}", plain::planar2_task::CONTROL_COUNTS));
+    let masters: [Arm; 4] = [
+        zero,
         ([0.3, -0.2], [0.5, 1.0], [-1.0, 2.0], [1.0, -2.0, 0.0, 0.0, 0.0, 0.5]),
         ([1.2, 0.7], [-0.4, 0.1], [0.2, 0.3], [0.0, 3.0, 0.0, 0.0, 0.0, -1.0]),
         ([-0.8, 2.1], [2.0, -1.5], [4.0, -3.0], [-5.0, 0.5, 0.0, 0.0, 0.0, 0.2]),
     ];
-    for (k, (q, qd, qdd, wrench)) in states.iter().enumerate() {
+    for (k, master) in masters.into_iter().enumerate() {
         // The slave a little off the master, with the opposite wrench.
-        let slave_q = [q[0] + 0.05, q[1] - 0.1];
-        let slave_wrench = wrench.map(|w| -w);
-        let ours = planar2_task::control(
-            &planar2_task::ArmSignals { q: *q, qd: *qd, qdd: *qdd, wrench: *wrench },
-            &planar2_task::ArmSignals { q: slave_q, qd: *qd, qdd: *qdd, wrench: slave_wrench },
+        let (q, qd, qdd, wrench) = master;
+        let slave: Arm = ([q[0] + 0.05, q[1] - 0.1], qd, qdd, wrench.map(|w| -w));
+        let ours = control!(planar2_task, master, slave);
+        assert_eq!(ours, control!(built, master, slave), "state {k}");
+        assert_eq!(
+            ours,
+            control!(plain::planar2_task, master, slave),
+            "state {k}: plain form"
         );
-        let theirs = built::control(
-            &built::ArmSignals { q: *q, qd: *qd, qdd: *qdd, wrench: *wrench },
-            &built::ArmSignals { q: slave_q, qd: *qd, qdd: *qdd, wrench: slave_wrench },
-        );
-        assert_eq!(ours.tau_master.as_slice(), theirs.tau_master.as_slice(), "state {k}: master");
-        assert_eq!(ours.tau_slave.as_slice(), theirs.tau_slave.as_slice(), "state {k}: slave");
-        let again = plain::planar2_task::control(
-            &plain::planar2_task::ArmSignals { q: *q, qd: *qd, qdd: *qdd, wrench: *wrench },
-            &plain::planar2_task::ArmSignals { q: slave_q, qd: *qd, qdd: *qdd, wrench: slave_wrench },
-        );
-        assert_eq!(again.tau_master.as_slice(), ours.tau_master.as_slice(), "state {k}: plain form");
     }
 }

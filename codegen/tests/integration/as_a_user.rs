@@ -5,6 +5,11 @@
 //! YAML is edited (a heavier link) and the crates rebuilt: the torques change
 //! and equal `symdyn eval` on the edited file.
 //!
+//! Likewise a crate with `pair!()` on a pair file of its own naming two robot
+//! files of its own: its controller equals `symdyn control` on a state, and
+//! after an edit of a robot file (not of the pair file) the rebuilt crate
+//! equals `symdyn control` on the edited pair.
+//!
 //! The crates build with `--offline` into `target/as-a-user`, so they reuse the
 //! registry cache and do not contend with the outer cargo's lock.
 
@@ -190,4 +195,187 @@ fn macro_and_builder_generate_the_same_bytes() {
             assert_eq!(by_macro.file, path.canonicalize().unwrap());
         }
     }
+}
+
+// ---------------------------------------------------------------------------
+// `pair!()`.
+
+/// The user's master-slave pair: robots/pairs/planar2_task.yaml with its
+/// robot files beside each other in the user's `arms/`.
+fn user_pair(root: &Path) -> (String, String, String) {
+    let pair = std::fs::read_to_string(root.join("robots/pairs/planar2_task.yaml")).unwrap();
+    let pair = pair
+        .replace("master: ../planar2_ch5_master.yaml", "master: ../arms/master.yaml")
+        .replace("slave: ../planar2_ch5_slave.yaml", "slave: ../arms/slave.yaml");
+    assert!(pair.contains("../arms/master.yaml") && pair.contains("../arms/slave.yaml"));
+    let master = std::fs::read_to_string(root.join("robots/planar2_ch5_master.yaml")).unwrap();
+    let slave = std::fs::read_to_string(root.join("robots/planar2_ch5_slave.yaml")).unwrap();
+    (pair, master, slave)
+}
+
+const PAIR_STATE: &str = r#"{"master": {"q": [0.3, -0.2], "qd": [0.5, 1.0], "qdd": [-1.0, 2.0], "wrench": [1, -2, 0, 0, 0, 0.5]},
+  "slave": {"q": [0.35, -0.3], "qd": [0.4, 1.1], "qdd": [-0.5, 1.5], "wrench": [-1, 2, 0, 0, 0, -0.5]}}"#;
+
+const PAIR_MAIN: &str = r#"
+fn main() {
+    let master = planar2_task::ArmSignals { q: [0.3, -0.2], qd: [0.5, 1.0], qdd: [-1.0, 2.0], wrench: [1.0, -2.0, 0.0, 0.0, 0.0, 0.5] };
+    let slave = planar2_task::ArmSignals { q: [0.35, -0.3], qd: [0.4, 1.1], qdd: [-0.5, 1.5], wrench: [-1.0, 2.0, 0.0, 0.0, 0.0, -0.5] };
+    let tau = planar2_task::control(&master, &slave);
+    let v: Vec<String> = tau.tau_master.iter().chain(tau.tau_slave.iter()).map(|x| format!("{x:?}")).collect();
+    println!("[{}]", v.join(", "));
+}
+"#;
+
+/// `symdyn control` on the pair file and [`PAIR_STATE`]: both arms' torques, master's first.
+fn control(pair: &Path) -> Vec<f64> {
+    let states = pair.with_file_name("pair_state.json");
+    std::fs::write(&states, format!("[{PAIR_STATE}]")).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_symdyn"))
+        .args(["control", pair.to_str().unwrap(), "--states", states.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    ["tau_master", "tau_slave"]
+        .iter()
+        .flat_map(|k| v[0][k].as_array().unwrap().clone())
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+/// As the generated pairs' check against the generic law: the solves
+/// amplify rounding by the task Jacobians' condition numbers.
+fn assert_pair_close(a: &[f64], b: &[f64], what: &str) {
+    super::helpers::assert_close(a, b, 1e-8, 1e-8, what);
+}
+
+#[test]
+fn a_new_users_crate_with_the_pair_macro() {
+    let root = super::helpers::workspace_root();
+    let base: PathBuf = std::env::temp_dir().join(format!("symdyn-as-a-user-pair-{}", std::process::id()));
+    let target = root.join("target/as-a-user");
+    let _ = std::fs::remove_dir_all(&base);
+
+    let (pair, master, slave) = user_pair(&root);
+    let with_pair = base.join("with_pair");
+    write(&with_pair.join("Cargo.toml"), &manifest("with_pair", &root, false));
+    write(&with_pair.join("pairs/task.yaml"), &pair);
+    write(&with_pair.join("arms/master.yaml"), &master);
+    write(&with_pair.join("arms/slave.yaml"), &slave);
+    write(
+        &with_pair.join("src/main.rs"),
+        &format!("symdyn_macros::pair!(path = \"pairs/task.yaml\");\n{PAIR_MAIN}"),
+    );
+    let expected = control(&with_pair.join("pairs/task.yaml"));
+    assert_eq!(expected.len(), 4);
+    assert_pair_close(&run(&with_pair, &target), &expected, "pair!() vs symdyn control");
+
+    // Edit a robot file the pair names (a heavier slave), not the pair file,
+    // and rebuild: the macro tracks it, so the code is regenerated.
+    let heavier = slave.replacen("mass: 2.0", "mass: 3.0", 1);
+    assert_ne!(heavier, slave);
+    write(&with_pair.join("arms/slave.yaml"), &heavier);
+    let expected_heavier = control(&with_pair.join("pairs/task.yaml"));
+    assert!(
+        (expected_heavier[2] - expected[2]).abs() + (expected_heavier[3] - expected[3]).abs() > 1e-3,
+        "the edit changes the slave's torques: {expected:?} {expected_heavier:?}"
+    );
+    assert_pair_close(
+        &run(&with_pair, &target),
+        &expected_heavier,
+        "pair!() after editing the slave's robot file",
+    );
+
+    let _ = std::fs::remove_dir_all(&base);
+}
+
+#[test]
+fn pair_macro_and_builder_generate_the_same_bytes() {
+    use symdyn::macro_support::expand_pair;
+    use symdyn::{Builder, PairSpec};
+    let root = super::helpers::workspace_root();
+    let out = std::env::temp_dir().join(format!("symdyn-pair-bytes-{}", std::process::id()));
+    let mut pairs: Vec<PathBuf> = std::fs::read_dir(root.join("robots/pairs"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
+        .collect();
+    pairs.sort();
+    assert!(pairs.len() >= 12);
+    for path in &pairs {
+        // The macro's path as the Builder's, so that the modules' docs name
+        // the same file.
+        let written = path.to_str().unwrap();
+        let by_macro = expand_pair(written, &root, None).unwrap_or_else(|e| panic!("{e}"));
+        Builder::new()
+            .out_dir(&out)
+            .emit_rerun_if_changed(false)
+            .print_warnings(false)
+            .compile_pairs(&[path])
+            .unwrap();
+        let by_builder = std::fs::read_to_string(out.join("pairs.rs")).unwrap();
+        assert_eq!(by_macro.source, by_builder, "{written}");
+        // Every file the pair reads is tracked: the pair file and its robot files.
+        let spec = PairSpec::from_yaml_file(path).unwrap();
+        let files: Vec<PathBuf> = spec.files.iter().map(|f| f.canonicalize().unwrap()).collect();
+        assert_eq!(by_macro.files, files, "{written}");
+        assert!(by_macro.files.len() >= 2, "{written}: the pair file and a robot file");
+    }
+    // Relative to CARGO_MANIFEST_DIR, the module's doc names the file as written.
+    let by_macro = expand_pair("robots/pairs/planar2_task.yaml", &root, None).unwrap();
+    assert!(
+        by_macro.source.contains("from `robots/pairs/planar2_task.yaml`"),
+        "{}",
+        &by_macro.source[..400]
+    );
+    assert_eq!(
+        by_macro.files,
+        [
+            root.join("robots/pairs/planar2_task.yaml"),
+            root.join("robots/planar2_ch5_master.yaml"),
+            root.join("robots/planar2_ch5_slave.yaml"),
+        ]
+        .map(|f| f.canonicalize().unwrap())
+    );
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn pair_macro_errors_name_the_files_as_written() {
+    use symdyn::macro_support::expand_pair;
+    let root = super::helpers::workspace_root();
+    let dir = std::env::temp_dir().join(format!("symdyn-pair-macro-errors-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let (pair, master, _) = user_pair(&root);
+    write(
+        &dir.join("pairs/task.yaml"),
+        &pair.replace("law: ideal_iii", "law: ideal_ii"),
+    );
+    write(&dir.join("arms/master.yaml"), &master);
+    // The slave's file is missing.
+    let err = expand_pair("pairs/task.yaml", &dir, None).unwrap_err().to_string();
+    let lines: Vec<&str> = err.lines().filter(|l| l.starts_with("pairs/")).collect();
+    assert_eq!(lines.len(), 3, "{err}");
+    assert!(
+        lines[0].starts_with(
+            "pairs/task.yaml:21:8: error: slave: cannot read the robot file \"../arms/slave.yaml\" \
+             (pairs/../arms/slave.yaml): "
+        ),
+        "{err}"
+    );
+    assert!(
+        lines[1].starts_with("pairs/task.yaml:23:6: error: law: unknown value \"ideal_ii\""),
+        "{err}"
+    );
+    assert_eq!(lines[2], "pairs/task.yaml: 2 errors in the master-slave pair", "{err}");
+    assert!(!err.contains(&*dir.to_string_lossy()), "{err}");
+    // Not found: where it was looked for.
+    let err = expand_pair("pairs/none.yaml", &dir, Some(&root))
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        err,
+        "cannot read `pairs/none.yaml`: no such file (looked relative to CARGO_MANIFEST_DIR and to the calling file)"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -66,6 +66,8 @@ fn every_shipped_pair_loads() {
             "slider1_ideal_iii",
             "slider1_intervenient",
             "slider1_kappa",
+            "slider1_no_acceleration",
+            "slider1_no_force",
             "slider1_position_servo",
         ]
     );
