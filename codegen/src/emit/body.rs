@@ -210,6 +210,15 @@ pub(crate) fn body(
 }
 
 /// How the generated code reads element `i` of an input.
+/// The variable holding diagonal block `k`'s solution: `block_<k + 1>`, or
+/// `<arm>_block_<k + 1>` in a pair's controller.
+pub(crate) fn block_name(arm: Option<Arm>, k: usize) -> Ident {
+    match arm {
+        None => format_ident!("block_{}", k + 1),
+        Some(arm) => format_ident!("{}_block_{}", arm.name(), k + 1),
+    }
+}
+
 fn access(input: Input, i: usize) -> TokenStream {
     let k = Literal::usize_unsuffixed(i);
     match input {
@@ -227,12 +236,12 @@ fn access(input: Input, i: usize) -> TokenStream {
         Input::K1 => quote!(gains.k1[#k]),
         Input::K2 => quote!(gains.k2[#k]),
         Input::Solution => quote!(solution.x[#k]),
-        Input::Block(b) => {
-            let block = format_ident!("block_{}", b + 1);
+        Input::Block(arm, b) => {
+            let block = block_name(arm, b);
             quote!(#block.x[#k])
         }
-        Input::BlockDet => {
-            let block = format_ident!("block_{}", i + 1);
+        Input::BlockDet(arm) => {
+            let block = block_name(arm, i);
             quote!(#block.det)
         }
         Input::Signal(arm, signal) => {

@@ -134,7 +134,9 @@ fn solve_calls(system: &System) -> Vec<Call> {
                     let (jt, bt) = (rows(&a[..size * size], size), &a[size * size..]);
                     quote! { let #name = solve_block(&#jt, &[#(#bt),*]); }
                 }),
-                returns: Box::new(move |input, i| input == Input::Block(k) || (input == Input::BlockDet && i == k)),
+                returns: Box::new(move |input, i| {
+                    input == Input::Block(None, k) || (input == Input::BlockDet(None) && i == k)
+                }),
             }
         })
         .collect();

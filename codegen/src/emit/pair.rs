@@ -71,11 +71,47 @@ fn controller(
         let (m, n) = (system.rows, system.dof);
         let solution = format_ident!("{a}_solution");
         let arm = *arm;
+        let Some(blocks) = &system.blocks else {
+            calls.push(Call {
+                reads: system.jacobian.iter().chain(&system.rhs).copied().collect(),
+                statement: Box::new(move |atoms: &[TokenStream]| {
+                    let (j, b) = (rows(&atoms[..m * n], n), &atoms[m * n..]);
+                    quote! { let #solution = solve(&#j, &[#(#b),*], damping); }
+                }),
+                returns: Box::new(move |input, _| input == Input::ArmSolution(arm)),
+            });
+            continue;
+        };
+        // By blocks: one elimination per diagonal block, then the assembly
+        // (or the singularity-robust inverse of the whole J).
+        for d in &blocks.diagonal {
+            named.extend(d.jacobian.element_names(&[]).into_iter().zip(d.jacobian.ids()));
+            named.extend(d.rhs.element_names(&[]).into_iter().zip(d.rhs.ids()));
+        }
+        named.extend(blocks.x.element_names(&[]).into_iter().zip(blocks.x.ids()));
+        named.extend(blocks.det.element_names(&[]).into_iter().zip(blocks.det.ids()));
+        for (k, d) in blocks.diagonal.iter().enumerate() {
+            let size = d.size;
+            let name = body::block_name(Some(arm), k);
+            calls.push(Call {
+                reads: [d.jacobian.ids(), d.rhs.ids()].concat(),
+                statement: Box::new(move |atoms: &[TokenStream]| {
+                    let (j, b) = (rows(&atoms[..size * size], size), &atoms[size * size..]);
+                    quote! { let #name = solve_block(&#j, &[#(#b),*]); }
+                }),
+                returns: Box::new(move |input, i| {
+                    input == Input::Block(Some(arm), k) || (input == Input::BlockDet(Some(arm)) && i == k)
+                }),
+            });
+        }
+        let (x, det) = (blocks.x.ids(), blocks.det.ids());
         calls.push(Call {
-            reads: system.jacobian.iter().chain(&system.rhs).copied().collect(),
+            reads: [x, det, system.jacobian.clone(), system.rhs.clone()].concat(),
             statement: Box::new(move |atoms: &[TokenStream]| {
-                let (j, b) = (rows(&atoms[..m * n], n), &atoms[m * n..]);
-                quote! { let #solution = solve(&#j, &[#(#b),*], damping); }
+                let (xt, w) = (&atoms[..n], &atoms[n]);
+                let j = rows(&atoms[n + 1..n + 1 + m * n], n);
+                let b = &atoms[n + 1 + m * n..];
+                quote! { let #solution = solve_blocks([#(#xt),*], #w, &#j, &[#(#b),*], damping); }
             }),
             returns: Box::new(move |input, _| input == Input::ArmSolution(arm)),
         });
@@ -209,7 +245,7 @@ pub(crate) fn pair_module(
         #module_doc
         #[allow(non_snake_case, clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
         pub mod #name {
-            pub use self::common::{Damping, OpCounts, solve};
+            pub use self::common::{Block, Damping, OpCounts, solve, solve_block, solve_blocks};
 
             use ::nalgebra::SVector;
 

@@ -64,7 +64,8 @@ impl<'ast> Visit<'ast> for Operators {
     }
     fn visit_expr_call(&mut self, e: &'ast syn::ExprCall) {
         // The output constructors are not arithmetic.
-        const CONSTRUCTORS: [&str; 6] = [
+        const CONSTRUCTORS: [&str; 7] = [
+            "SVector :: from",
             "Matrix3 :: new",
             "Vector3 :: new",
             "Vector6 :: new",
@@ -287,5 +288,86 @@ fn literals_snap_to_short_decimals_within_a_few_ulps() {
     // Exact decimals and zero stay as they are.
     for v in [0.0, 1.0, -0.4318, 0.15005, 1.748114002, 9.81, 1e-300] {
         assert_eq!(readable(v), v);
+    }
+}
+
+/// Every shipped pair's `control_with_damping`: its operators are exactly
+/// the recorded graph's (what the body computes: the torques and what the
+/// solves read), and `CONTROL_COUNTS.total` is the parts' sum the tables print.
+#[test]
+fn pair_controllers_emit_exactly_their_counted_operations() {
+    use crate::pair::PairSpec;
+    use crate::record::{pair_counts, record_pair};
+    let dir = workspace_root().join("robots/pairs");
+    let mut paths: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
+        .collect();
+    paths.sort();
+    assert!(paths.len() >= 12, "the shipped pairs");
+    for path in paths {
+        let spec = PairSpec::from_yaml_file(&path).unwrap_or_else(|e| panic!("{e}"));
+        let text = emit::pairs_file(&[pipeline::pair_module(&spec, "pair.yaml", Mode::Folded)]);
+        let file = syn::parse_file(&text).expect("the pair's code parses");
+        let syn::Item::Mod(m) = &file.items[0] else {
+            panic!("the pair's module first")
+        };
+        let items = &m.content.as_ref().unwrap().1;
+        let mut ops = Operators::default();
+        for item in items {
+            if let syn::Item::Fn(f) = item
+                && f.sig.ident == "control_with_damping"
+            {
+                ops.visit_block(&f.block);
+            }
+        }
+        let what = spec.name.clone();
+        assert!(ops.other.is_empty(), "{what}: unexpected operations {:?}", ops.other);
+        let arm = |robot: &Robot| {
+            pipeline::resolve(robot, FrameChoice::Optimal, Mode::Folded)
+                .candidate
+                .robot
+        };
+        let virtual_arm = spec.virtual_arm.as_ref().map(crate::frames::FramedRobot::as_written);
+        let r = record_pair(
+            &arm(&spec.master),
+            &arm(&spec.slave),
+            &spec.task,
+            &spec.law,
+            virtual_arm.as_ref(),
+            Mode::Folded,
+        );
+        let roots: Vec<_> = r
+            .tau_master
+            .iter()
+            .chain(&r.tau_slave)
+            .copied()
+            .chain(r.systems.iter().flat_map(|s| s.values()))
+            .collect();
+        let body = OpCounts::of_mask(&r.graph, &r.graph.live(&roots));
+        assert_eq!(ops.counts, body, "{what}: emitted operators vs the recorded graph");
+        let total = items
+            .iter()
+            .find_map(|item| match item {
+                syn::Item::Const(c) if c.ident == "CONTROL_COUNTS" => match &*c.expr {
+                    syn::Expr::Struct(s) => s.fields.iter().find_map(|f| match (&f.member, &f.expr) {
+                        (syn::Member::Named(n), syn::Expr::Struct(inner)) if n == "total" => {
+                            Some(counts_literal(inner))
+                        }
+                        _ => None,
+                    }),
+                    _ => None,
+                },
+                _ => None,
+            })
+            .expect("CONTROL_COUNTS.total");
+        assert_eq!(total, pair_counts(&r).total(), "{what}: CONTROL_COUNTS.total");
+        let solves = ops.calls.iter().filter(|c| c.starts_with("solve")).count();
+        assert!(
+            r.systems.is_empty() == (solves == 0),
+            "{what}: the numeric solves {:?}",
+            ops.calls
+        );
     }
 }

@@ -154,7 +154,7 @@ pub(super) fn rac_branches(
                 &prepared.rhs,
             ),
             rows: task.len(),
-            blocks: by_blocks(&prepared.task_jacobian, &prepared.rhs, task, &mut leaves),
+            blocks: by_blocks(&prepared.task_jacobian, &prepared.rhs, task, &mut leaves, None),
         };
         let shared = Shared {
             kin: prepared.kinematics.clone(),
@@ -187,7 +187,13 @@ pub(super) fn rac_branches(
 /// the right-hand side of each less the columns of the blocks before it
 /// (recorded here, in [`Section::SolveByBlocks`]), the solution assembled from
 /// the blocks' leaves, and `|det J|` as the product of theirs.
-fn by_blocks(j: &[Vec<Expr>], rhs: &[Expr], task: &Task, leaves: &mut Leaves) -> Option<Blocks> {
+pub(super) fn by_blocks(
+    j: &[Vec<Expr>],
+    rhs: &[Expr],
+    task: &Task,
+    leaves: &mut Leaves,
+    owner: Option<super::Arm>,
+) -> Option<Blocks> {
     let n = j.first()?.len();
     if j.len() != n {
         return None;
@@ -196,6 +202,7 @@ fn by_blocks(j: &[Vec<Expr>], rhs: &[Expr], task: &Task, leaves: &mut Leaves) ->
     let pattern: Vec<Vec<bool>> = j.iter().map(|row| row.iter().map(|e| !is_zero(e)).collect()).collect();
     let order = super::blocks::block_triangular(&pattern).filter(|b| b.len() > 1)?;
     let components = task.components();
+    let prefix = owner.map_or(String::new(), |arm| format!("{}_", arm.name()));
     Expr::section(Section::SolveByBlocks);
     let mut x: Vec<Option<Expr>> = vec![None; n];
     let mut diagonal = Vec::new();
@@ -214,31 +221,31 @@ fn by_blocks(j: &[Vec<Expr>], rhs: &[Expr], task: &Task, leaves: &mut Leaves) ->
         let names = |what: &str| -> Vec<String> {
             rows.iter()
                 .flat_map(|&r| cols.iter().map(move |&c| (r, c)))
-                .map(|(r, c)| format!("{what}_{}_{c}", components[r].name()))
+                .map(|(r, c)| format!("{prefix}{what}_{}_{c}", components[r].name()))
                 .collect()
         };
         diagonal.push(DiagonalBlock {
             jacobian: Value::labelled(names("jacobian"), &entries),
             rhs: Value::labelled(
                 rows.iter()
-                    .map(|&r| format!("block_rhs_{}", components[r].name()))
+                    .map(|&r| format!("{prefix}block_rhs_{}", components[r].name()))
                     .collect(),
                 &block_rhs,
             ),
             size: rows.len(),
         });
-        let unknowns = leaves.inputs(Input::Block(k), cols.len());
+        let unknowns = leaves.inputs(Input::Block(owner, k), cols.len());
         for (i, &c) in cols.iter().enumerate() {
             x[c] = Some(unknowns[i]);
         }
-        let det_k = leaves.expr(Leaf::Input(Input::BlockDet, k));
+        let det_k = leaves.expr(Leaf::Input(Input::BlockDet(owner), k));
         det = Some(det.map_or(det_k, |d| d * det_k));
     }
     let x: Vec<Expr> = x.into_iter().map(|e| e.expect("every column in a block")).collect();
     Some(Blocks {
         diagonal,
-        x: Value::labelled((0..n).map(|c| format!("x_{c}")).collect(), &x),
-        det: Value::labelled(vec!["det_j".to_string()], &[det.expect("blocks")]),
+        x: Value::labelled((0..n).map(|c| format!("{prefix}x_{c}")).collect(), &x),
+        det: Value::labelled(vec![format!("{prefix}det_j")], &[det.expect("blocks")]),
     })
 }
 

@@ -74,11 +74,11 @@ pub(crate) enum Input {
     K2,
     /// `solution.x[i]`: the joint accelerations a control cycle solved for.
     Solution,
-    /// `block_<k + 1>.x[i]`: the unknowns of diagonal block `k` of a
-    /// block-triangular solve.
-    Block(usize),
+    /// `block_<k + 1>.x[i]` (`<arm>_block_<k + 1>` in a pair): the unknowns
+    /// of diagonal block `k` of a block-triangular solve.
+    Block(Option<Arm>, usize),
     /// `block_<i + 1>.det`: the magnitude of block `i`'s determinant.
-    BlockDet,
+    BlockDet(Option<Arm>),
     /// `<arm>.<signal>[i]`: a signal of one arm of a master-slave pair.
     Signal(Arm, Signal),
     /// `<arm>_solution.x[i]`: one arm's joint accelerations a pair's
@@ -102,7 +102,7 @@ impl Input {
             Input::K1 | Input::K2 => Some(Arg::Gains),
             Input::Signal(arm, _) => Some(Arg::Arm(arm)),
             Input::LawGain(_) => Some(Arg::LawGains),
-            Input::Solution | Input::Block(_) | Input::BlockDet | Input::ArmSolution(_) => None,
+            Input::Solution | Input::Block(..) | Input::BlockDet(_) | Input::ArmSolution(_) => None,
         }
     }
 }

@@ -52,6 +52,26 @@ pub(crate) struct ArmSystem {
     pub(crate) rows: usize,
     /// The arm's joints.
     pub(crate) dof: usize,
+    /// Where the folded Jacobian is block lower triangular: solved by blocks.
+    pub(crate) blocks: Option<super::outputs::Blocks>,
+}
+
+impl ArmSystem {
+    /// Every value the body computes for this solve: `J`, the right-hand
+    /// side, and for a solve by blocks each block's entries, right-hand side,
+    /// the assembled unknowns and `|det J|`.
+    pub(crate) fn values(&self) -> Vec<Id> {
+        let mut out: Vec<Id> = self.jacobian.iter().chain(&self.rhs).copied().collect();
+        if let Some(b) = &self.blocks {
+            for d in &b.diagonal {
+                out.extend(d.jacobian.ids());
+                out.extend(d.rhs.ids());
+            }
+            out.extend(b.x.ids());
+            out.extend(b.det.ids());
+        }
+        out
+    }
 }
 
 /// A pair's controller, recorded.
@@ -514,19 +534,24 @@ pub(crate) fn record_pair(
                         .zip(&refs[k].acceleration)
                         .map(|(&r, &a)| a - motions[k].jdot_qdot[r])
                         .collect();
+                    let task_rows: Vec<Vec<Expr>> = task.rows().iter().map(|&r| rows[r].clone()).collect();
+                    let blocks = match mode {
+                        Mode::Folded => super::functions::by_blocks(&task_rows, &rhs, task, &mut leaves, Some(arm)),
+                        _ => None,
+                    };
                     systems.push(ArmSystem {
                         jacobian: ids(&jacobian),
                         rhs: ids(&rhs),
                         rows: task.len(),
                         dof: n,
+                        blocks,
                     });
                     let qdd = leaves.inputs(Input::ArmSolution(arm), n);
                     let s = if k == 0 { &sm } else { &ss };
                     let keep: Vec<Id> = systems
                         .iter()
-                        .flat_map(|x: &ArmSystem| x.jacobian.iter().chain(&x.rhs))
-                        .chain(tau.iter().flatten())
-                        .copied()
+                        .flat_map(ArmSystem::values)
+                        .chain(tau.iter().flatten().copied())
                         .collect();
                     let wrench = Some(&refs[k].wrench);
                     tau.push(ids(&cheapest_torques(
@@ -594,7 +619,8 @@ pub(crate) fn pair_counts(r: &PairRecording) -> PairCounts {
         );
     }
     // What the body computes: the torques, and what the solves read.
-    let all = g.live(&[outputs.as_slice(), &before].concat());
+    let solves: Vec<Id> = r.systems.iter().flat_map(ArmSystem::values).collect();
+    let all = g.live(&[outputs.as_slice(), &before, &solves].concat());
     let cycle = g.live(&before);
     let is_law = |i: usize| {
         matches!(
@@ -603,12 +629,19 @@ pub(crate) fn pair_counts(r: &PairRecording) -> PairCounts {
         )
     };
     let mask = |f: &dyn Fn(usize) -> bool| -> Vec<bool> { (0..all.len()).map(f).collect() };
-    let kinematics = OpCounts::of_mask(g, &mask(&|i| all[i] && cycle[i] && !is_law(i)));
+    let by_blocks = |i: usize| g.section(Id(i as u32)) == Some(Section::SolveByBlocks);
+    let kinematics = OpCounts::of_mask(g, &mask(&|i| all[i] && cycle[i] && !is_law(i) && !by_blocks(i)));
     let law = OpCounts::of_mask(g, &mask(&|i| all[i] && is_law(i)));
-    let dynamics = OpCounts::of_mask(g, &mask(&|i| all[i] && !cycle[i] && !is_law(i)));
-    let (mut solve, mut damped_solve) = (OpCounts::default(), OpCounts::default());
+    let dynamics = OpCounts::of_mask(g, &mask(&|i| all[i] && !cycle[i] && !is_law(i) && !by_blocks(i)));
+    // The recorded updates of the later blocks' right-hand sides and |det J|,
+    // then the numeric calls.
+    let updates = OpCounts::of_mask(g, &mask(&|i| all[i] && by_blocks(i)));
+    let (mut solve, mut damped_solve) = (updates, updates);
     for s in &r.systems {
-        let (plain, damped) = solve_counts(s.rows, s.dof);
+        let (plain, damped) = match &s.blocks {
+            None => solve_counts(s.rows, s.dof),
+            Some(b) => super::cycle::block_solve_counts(&b.diagonal.iter().map(|d| d.size).collect::<Vec<_>>()),
+        };
         solve = solve.plus(&plain);
         damped_solve = damped_solve.plus(&damped);
     }
@@ -700,6 +733,8 @@ mod tests {
                     }
                 }
                 Leaf::Input(Input::ArmSolution(arm), i) => solutions.get(arm as usize).map_or(0.0, |x| x[i]),
+                // A solve by blocks' own unknowns: the torques read only the solution.
+                Leaf::Input(Input::Block(..) | Input::BlockDet(_), _) => 0.0,
                 other => panic!("a folded pair reads no {other:?}"),
             }
         }
