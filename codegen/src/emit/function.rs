@@ -99,7 +99,7 @@ fn value(v: &Value, o: &[TokenStream], dof: usize) -> (TokenStream, TokenStream)
 }
 
 /// `[[a, b], [c, d]]` from row-major atoms, `cols` per row.
-fn rows(atoms: &[TokenStream], cols: usize) -> TokenStream {
+pub(super) fn rows(atoms: &[TokenStream], cols: usize) -> TokenStream {
     let rows = atoms.chunks(cols.max(1)).map(|row| quote!([#(#row),*]));
     quote!([#(#rows),*])
 }

@@ -7,6 +7,7 @@ use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use super::body::{self, Call};
+use super::function::rows;
 use super::{Module, common_module, counts_tokens, doc, format};
 use crate::control::Task;
 use crate::frames::FramedRobot;
@@ -25,12 +26,6 @@ pub(crate) struct PairHeader<'a> {
     pub(crate) source: &'a str,
     /// The damping of the task-space laws' solves, as the pair file sets it.
     pub(crate) damping: crate::control::solve::Damping,
-}
-
-/// `[[a, b], [c, d]]` from row-major atoms.
-fn rows(atoms: &[TokenStream], cols: usize) -> TokenStream {
-    let rows = atoms.chunks(cols.max(1)).map(|row| quote!([#(#row),*]));
-    quote!([#(#rows),*])
 }
 
 /// The `control_with_damping` function and `CONTROL_COUNTS`, and whether
