@@ -6,7 +6,8 @@ use quote::{format_ident, quote};
 
 use super::body::{self, Call, ParamName};
 use super::doc;
-use crate::record::{Arg, Dim, Function, Input, Recorded, System, Value};
+use crate::record::{Arg, Arm, Blocks, Dim, Function, Input, Recorded, Value};
+use crate::symbolic::Id;
 
 /// What each function computes, for its doc comment.
 fn what(f: Function) -> &'static str {
@@ -104,21 +105,33 @@ pub(super) fn rows(atoms: &[TokenStream], cols: usize) -> TokenStream {
     quote!([#(#rows),*])
 }
 
-/// The numeric calls of a control cycle's solve: one `solve`, or one
-/// `solve_block` per diagonal block and `solve_blocks` to assemble (or damp).
-fn solve_calls(system: &System) -> Vec<Call> {
-    let (j, b) = (system.jacobian.ids(), system.rhs.ids());
-    let m = system.rows;
+/// The numeric calls of a solve of `J x = b` (`j` row-major, `rows` rows):
+/// one `solve`, or one `solve_block` per diagonal block and `solve_blocks` to
+/// assemble (or damp). `owner`: the arm of a pair whose solve it is (its
+/// results `<arm>_solution`, `<arm>_block_<k>`), or `None` for a robot's
+/// control cycle (`solution`, `block_<k>`).
+pub(super) fn solve_calls(
+    j: Vec<Id>,
+    b: Vec<Id>,
+    rows: usize,
+    blocks: Option<&Blocks>,
+    owner: Option<Arm>,
+) -> Vec<Call> {
+    let m = rows;
     let cols = j.len() / m.max(1);
-    let Some(blocks) = &system.blocks else {
+    let (solution, solved) = match owner {
+        None => (format_ident!("solution"), Input::Solution),
+        Some(arm) => (format_ident!("{}_solution", arm.name()), Input::ArmSolution(arm)),
+    };
+    let Some(blocks) = blocks else {
         let reads = [j, b].concat();
         return vec![Call {
             reads,
             statement: Box::new(move |a: &[TokenStream]| {
-                let (jt, bt) = (rows(&a[..m * cols], cols), &a[m * cols..]);
-                quote! { let solution = solve(&#jt, &[#(#bt),*], damping); }
+                let (jt, bt) = (self::rows(&a[..m * cols], cols), &a[m * cols..]);
+                quote! { let #solution = solve(&#jt, &[#(#bt),*], damping); }
             }),
-            returns: Box::new(|input, _| input == Input::Solution),
+            returns: Box::new(move |input, _| input == solved),
         }];
     };
     let mut calls: Vec<Call> = blocks
@@ -127,15 +140,15 @@ fn solve_calls(system: &System) -> Vec<Call> {
         .enumerate()
         .map(|(k, d)| {
             let size = d.size;
-            let name = format_ident!("block_{}", k + 1);
+            let name = body::block_name(owner, k);
             Call {
                 reads: [d.jacobian.ids(), d.rhs.ids()].concat(),
                 statement: Box::new(move |a: &[TokenStream]| {
-                    let (jt, bt) = (rows(&a[..size * size], size), &a[size * size..]);
+                    let (jt, bt) = (self::rows(&a[..size * size], size), &a[size * size..]);
                     quote! { let #name = solve_block(&#jt, &[#(#bt),*]); }
                 }),
                 returns: Box::new(move |input, i| {
-                    input == Input::Block(None, k) || (input == Input::BlockDet(None) && i == k)
+                    input == Input::Block(owner, k) || (input == Input::BlockDet(owner) && i == k)
                 }),
             }
         })
@@ -146,11 +159,11 @@ fn solve_calls(system: &System) -> Vec<Call> {
         reads: [x, det, j, b].concat(),
         statement: Box::new(move |a: &[TokenStream]| {
             let (xt, w) = (&a[..n], &a[n]);
-            let jt = rows(&a[n + 1..n + 1 + m * cols], cols);
+            let jt = self::rows(&a[n + 1..n + 1 + m * cols], cols);
             let bt = &a[n + 1 + m * cols..];
-            quote! { let solution = solve_blocks([#(#xt),*], #w, &#jt, &[#(#bt),*], damping); }
+            quote! { let #solution = solve_blocks([#(#xt),*], #w, &#jt, &[#(#bt),*], damping); }
         }),
-        returns: Box::new(|input, _| input == Input::Solution),
+        returns: Box::new(move |input, _| input == solved),
     });
     calls
 }
@@ -185,7 +198,12 @@ pub(crate) fn function(
         .values()
         .flat_map(|v| v.element_names(joint_names).into_iter().zip(v.ids()))
         .collect();
-    let calls = r.outputs.system.as_ref().map(solve_calls).unwrap_or_default();
+    let calls = r
+        .outputs
+        .system
+        .as_ref()
+        .map(|s| solve_calls(s.jacobian.ids(), s.rhs.ids(), s.rows, s.blocks.as_ref(), None))
+        .unwrap_or_default();
     let b = body::body(&r.graph, &r.leaves, &named, joint_names, param_name, calls);
     let is_rac = rec.function == Function::Rac;
     let name = match is_rac {

@@ -6,12 +6,12 @@
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use super::body::{self, Call};
-use super::function::rows;
+use super::body;
+use super::function::solve_calls;
 use super::{Module, common_module, counts_tokens, doc, format};
 use crate::control::Task;
 use crate::frames::FramedRobot;
-use crate::record::{Arm, GainField, Input, PairCounts, PairRecording};
+use crate::record::{Arm, GainField, PairCounts, PairRecording};
 use crate::symbolic::Id;
 
 /// What the pair's file says of itself, for the module's doc.
@@ -63,53 +63,22 @@ fn controller(
         for (k, c) in components.iter().enumerate() {
             named.push((format!("rhs_{a}_{}", c.name()), system.rhs[k]));
         }
-        let (m, n) = (system.rows, system.dof);
-        let solution = format_ident!("{a}_solution");
-        let arm = *arm;
-        let Some(blocks) = &system.blocks else {
-            calls.push(Call {
-                reads: system.jacobian.iter().chain(&system.rhs).copied().collect(),
-                statement: Box::new(move |atoms: &[TokenStream]| {
-                    let (j, b) = (rows(&atoms[..m * n], n), &atoms[m * n..]);
-                    quote! { let #solution = solve(&#j, &[#(#b),*], damping); }
-                }),
-                returns: Box::new(move |input, _| input == Input::ArmSolution(arm)),
-            });
-            continue;
-        };
-        // By blocks: one elimination per diagonal block, then the assembly
-        // (or the singularity-robust inverse of the whole J).
-        for d in &blocks.diagonal {
-            named.extend(d.jacobian.element_names(&[]).into_iter().zip(d.jacobian.ids()));
-            named.extend(d.rhs.element_names(&[]).into_iter().zip(d.rhs.ids()));
+        // By blocks, the body also computes each block's values.
+        if let Some(blocks) = &system.blocks {
+            for d in &blocks.diagonal {
+                named.extend(d.jacobian.element_names(&[]).into_iter().zip(d.jacobian.ids()));
+                named.extend(d.rhs.element_names(&[]).into_iter().zip(d.rhs.ids()));
+            }
+            named.extend(blocks.x.element_names(&[]).into_iter().zip(blocks.x.ids()));
+            named.extend(blocks.det.element_names(&[]).into_iter().zip(blocks.det.ids()));
         }
-        named.extend(blocks.x.element_names(&[]).into_iter().zip(blocks.x.ids()));
-        named.extend(blocks.det.element_names(&[]).into_iter().zip(blocks.det.ids()));
-        for (k, d) in blocks.diagonal.iter().enumerate() {
-            let size = d.size;
-            let name = body::block_name(Some(arm), k);
-            calls.push(Call {
-                reads: [d.jacobian.ids(), d.rhs.ids()].concat(),
-                statement: Box::new(move |atoms: &[TokenStream]| {
-                    let (j, b) = (rows(&atoms[..size * size], size), &atoms[size * size..]);
-                    quote! { let #name = solve_block(&#j, &[#(#b),*]); }
-                }),
-                returns: Box::new(move |input, i| {
-                    input == Input::Block(Some(arm), k) || (input == Input::BlockDet(Some(arm)) && i == k)
-                }),
-            });
-        }
-        let (x, det) = (blocks.x.ids(), blocks.det.ids());
-        calls.push(Call {
-            reads: [x, det, system.jacobian.clone(), system.rhs.clone()].concat(),
-            statement: Box::new(move |atoms: &[TokenStream]| {
-                let (xt, w) = (&atoms[..n], &atoms[n]);
-                let j = rows(&atoms[n + 1..n + 1 + m * n], n);
-                let b = &atoms[n + 1 + m * n..];
-                quote! { let #solution = solve_blocks([#(#xt),*], #w, &#j, &[#(#b),*], damping); }
-            }),
-            returns: Box::new(move |input, _| input == Input::ArmSolution(arm)),
-        });
+        calls.extend(solve_calls(
+            system.jacobian.clone(),
+            system.rhs.clone(),
+            system.rows,
+            system.blocks.as_ref(),
+            Some(*arm),
+        ));
     }
     // Section labels name links by number: the two arms' joints differ.
     let most = dofs[0].max(dofs[1]);

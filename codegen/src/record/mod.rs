@@ -27,7 +27,7 @@ use crate::symbolic::{Expr, Graph};
 pub(crate) use cycle::block_solve_counts;
 pub(crate) use cycle::{CycleCounts, cycle_counts};
 pub(crate) use leaves::{Arg, Input, Leaf, Leaves};
-pub(crate) use outputs::{Dim, Outputs, System, Value};
+pub(crate) use outputs::{Blocks, Dim, Outputs, Value};
 pub(crate) use pair::{Arm, GainField, PairCounts, PairRecording, gain_fields, pair_counts, record_pair};
 pub(crate) use variants::{IdAlgorithm, MassAlgorithm, Rate, Variant};
 
