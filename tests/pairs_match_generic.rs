@@ -236,6 +236,12 @@ macro_rules! pair_test {
     };
 }
 
+pair_test!(ch6_force_reflecting_servo);
+pair_test!(ch6_force_reflection);
+pair_test!(ch6_kappa_0);
+pair_test!(ch6_kappa_0_5);
+pair_test!(ch6_kappa_0_8);
+pair_test!(ch6_position_servo);
 pair_test!(planar2_isomorphic);
 pair_test!(planar2_task);
 pair_test!(planar2_virtual);

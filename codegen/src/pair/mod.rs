@@ -59,7 +59,7 @@
 //! vectors. A task Jacobian singular at q = 0 (|det| < 1e-9) is a warning.
 
 mod fit;
-mod read;
+pub(crate) mod read;
 
 use std::path::{Path, PathBuf};
 
@@ -112,18 +112,30 @@ impl PairSpec {
     /// Loads and checks a pair file; the robot files it names are relative
     /// to its directory. Every problem is reported, each located.
     pub fn from_yaml_file(path: impl AsRef<Path>) -> Result<PairSpec, PairError> {
-        let path = path.as_ref();
-        let source = std::fs::read_to_string(path).map_err(|error| PairError::Io {
+        Self::read(path.as_ref(), None)
+    }
+
+    /// [`from_yaml_file`](PairSpec::from_yaml_file), with a warning (located
+    /// at the field that names it) for every robot file that resolves outside
+    /// `crate_dir`: through `..`, an absolute path or a symbolic link. The
+    /// file is still read, as named; the [`Builder`](crate::Builder) and the
+    /// `pair!()` macro load pairs so, with the crate's `CARGO_MANIFEST_DIR`.
+    pub fn from_yaml_file_within(path: impl AsRef<Path>, crate_dir: impl AsRef<Path>) -> Result<PairSpec, PairError> {
+        Self::read(path.as_ref(), Some(crate_dir.as_ref()))
+    }
+
+    fn read(path: &Path, crate_dir: Option<&Path>) -> Result<PairSpec, PairError> {
+        let source = crate::model::yaml::read_source(path).map_err(|error| PairError::Io {
             file: path.display().to_string(),
             error,
         })?;
-        Self::from_yaml_str(&source, path)
+        read::load(&source, path, crate_dir)
     }
 
     /// Loads and checks pair-file text; `path` names it in messages and its
     /// directory is where the robot files it names are looked for.
     pub fn from_yaml_str(source: &str, path: impl AsRef<Path>) -> Result<PairSpec, PairError> {
-        read::load(source, path.as_ref())
+        read::load(source, path.as_ref(), None)
     }
 
     /// The pair as the generic laws take it (`bilateral::control`): both
@@ -142,4 +154,42 @@ impl PairSpec {
 /// The generic recursion's model of `robot`, in its file's own frames.
 fn numeric(robot: &Robot) -> Model<f64> {
     Model::numeric(&FramedRobot::as_written(robot))
+}
+
+/// What every warning of [`outside_crate`] says.
+pub(crate) const OUTSIDE_CRATE: &str = "outside the crate directory";
+
+/// Where a robot file that a pair file (in `pair_dir`) names as `written`
+/// (at `path`, the two joined) really is, said for a warning, if that is outside both
+/// `crate_dir` and the package that holds the pair file (the nearest
+/// directory above it with a `Cargo.toml`, if any: a workspace's shared
+/// `robots/` is its root package's), all resolved (`..`, absolute paths and
+/// symbolic links followed); `None` inside either, or where the file cannot
+/// be resolved (a file that cannot be read is an error of its own).
+pub(crate) fn outside_crate(written: &str, path: &Path, pair_dir: &Path, crate_dir: &Path) -> Option<String> {
+    let file = path.canonicalize().ok()?;
+    let dir = crate_dir.canonicalize().ok()?;
+    let here = if pair_dir.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        pair_dir
+    };
+    let package = here.canonicalize().ok().and_then(|p| {
+        p.ancestors()
+            .find(|a| a.join("Cargo.toml").is_file())
+            .map(Path::to_path_buf)
+    });
+    if file.starts_with(&dir) || package.as_ref().is_some_and(|p| file.starts_with(p)) {
+        return None;
+    }
+    Some(format!(
+        "the robot file \"{written}\" resolves to {}, {OUTSIDE_CRATE} {}{}; it is read as named: is this the \
+         file meant? (copy it into the crate to keep the build self-contained)",
+        file.display(),
+        dir.display(),
+        package.map_or(String::new(), |p| format!(
+            " and the package of the pair file, {}",
+            p.display()
+        )),
+    ))
 }

@@ -130,7 +130,7 @@ fn meaning(key: &str) -> &'static str {
 
 /// How many entries a gain has and what they are.
 #[derive(Clone, Copy)]
-enum Per<'a> {
+pub(crate) enum Per<'a> {
     /// One number.
     One,
     /// One per task component.
@@ -142,7 +142,8 @@ enum Per<'a> {
 }
 
 impl Per<'_> {
-    fn len(self) -> Option<usize> {
+    /// The number of entries, if known.
+    pub(crate) fn len(self) -> Option<usize> {
         match self {
             Per::One => Some(1),
             Per::Task(t) => Some(t.len()),
@@ -152,7 +153,7 @@ impl Per<'_> {
     }
 
     /// "a list of 2 numbers (one per task component: x, y)".
-    fn expected(self) -> String {
+    pub(crate) fn expected(self) -> String {
         let names: Vec<&str> = match self {
             Per::One | Per::Unknown => Vec::new(),
             Per::Task(t) => t.components().iter().map(|c| c.name()).collect(),
@@ -168,13 +169,13 @@ impl Per<'_> {
 }
 
 /// A robot file named by the pair, loaded.
-struct Arm {
-    robot: Robot,
-    model: Model<f64>,
+pub(crate) struct Arm {
+    pub(crate) robot: Robot,
+    pub(crate) model: Model<f64>,
     /// Where the pair file names it.
-    loc: Loc,
+    pub(crate) loc: Loc,
     /// The path as the pair file writes it.
-    written: String,
+    pub(crate) written: String,
 }
 
 /// One entry of the final list: a diagnostic of the pair file, or the
@@ -187,24 +188,26 @@ struct Entry {
     tail: Vec<Diagnostic>,
 }
 
-/// The walk's state: the diagnostics and the files read.
-struct Walk<'s> {
-    cx: Cx<'s>,
+/// The walk's state: the diagnostics and the files read (also the
+/// scenario files' walk, `crate::scenario`).
+pub(crate) struct Walk<'s> {
+    pub(crate) cx: Cx<'s>,
     /// Robot files' diagnostics, after the pair diagnostic of that index (or
     /// placed at a position, for a robot file's warnings).
-    attached: Vec<(Option<usize>, Loc, Vec<Diagnostic>)>,
-    dir: PathBuf,
-    files: Vec<PathBuf>,
+    pub(crate) attached: Vec<(Option<usize>, Loc, Vec<Diagnostic>)>,
+    /// The directory the files named are relative to.
+    pub(crate) dir: PathBuf,
+    pub(crate) files: Vec<PathBuf>,
 }
 
 impl Walk<'_> {
-    fn error(&mut self, loc: Loc, field: &str, message: impl Into<String>) {
+    pub(crate) fn error(&mut self, loc: Loc, field: &str, message: impl Into<String>) {
         self.cx.error(loc, field, message);
     }
 
     /// Every diagnostic in document order, the robot files' after the pair
     /// line that names them.
-    fn finish(self) -> Vec<Diagnostic> {
+    pub(crate) fn finish(self) -> Vec<Diagnostic> {
         let mut attached = self.attached;
         let mut entries: Vec<Entry> = Vec::new();
         for (k, d) in self.cx.diags.into_iter().enumerate() {
@@ -241,7 +244,7 @@ impl Walk<'_> {
 }
 
 /// Parses and checks a pair file.
-pub(super) fn load(source: &str, path: &Path) -> Result<PairSpec, PairError> {
+pub(super) fn load(source: &str, path: &Path, crate_dir: Option<&Path>) -> Result<PairSpec, PairError> {
     let file = path.display().to_string();
     let mut w = Walk {
         cx: Cx::new(source, &file),
@@ -254,7 +257,7 @@ pub(super) fn load(source: &str, path: &Path) -> Result<PairSpec, PairError> {
         source,
         "the file is empty; expected a master-slave pair (a mapping with name, master, slave, law, gains, ...)",
     );
-    let spec = root.and_then(|root| pair(&mut w, &root, path));
+    let spec = root.and_then(|root| pair(&mut w, &root, path, crate_dir));
     let files = std::mem::take(&mut w.files);
     let diagnostics = w.finish();
     match spec {
@@ -267,7 +270,7 @@ pub(super) fn load(source: &str, path: &Path) -> Result<PairSpec, PairError> {
     }
 }
 
-fn pair(w: &mut Walk, root: &Node, path: &Path) -> Option<PairSpec> {
+fn pair(w: &mut Walk, root: &Node, path: &Path, crate_dir: Option<&Path>) -> Option<PairSpec> {
     let top = w.cx.map(root, "", TOP_FIELDS)?;
     let name = top
         .required(&mut w.cx, "name", "a Rust identifier (the generated module's name)")
@@ -282,8 +285,8 @@ fn pair(w: &mut Walk, root: &Node, path: &Path) -> Option<PairSpec> {
         }
         None => Some(AngleUnit::Deg),
     };
-    let master = arm(w, &top, "master", "the master's robot file");
-    let slave = arm(w, &top, "slave", "the slave's robot file");
+    let master = arm_within(w, &top, "master", "the master's robot file", crate_dir);
+    let slave = arm_within(w, &top, "slave", "the slave's robot file", crate_dir);
     let law_names: Vec<&str> = KINDS.iter().map(|k| k.0).collect();
     let law_node = top.required(&mut w.cx, "law", &format!("one of {}", law_names.join(", ")));
     let kind = law_node.and_then(|n| w.cx.keyword(n, "law", &KINDS));
@@ -292,7 +295,7 @@ fn pair(w: &mut Walk, root: &Node, path: &Path) -> Option<PairSpec> {
         not_for(w, &top, kind);
     }
     let virtual_arm = match kind {
-        Some(Kind::IsomorphicVirtual) => arm(w, &top, "virtual_arm", "the virtual arm's robot file"),
+        Some(Kind::IsomorphicVirtual) => arm_within(w, &top, "virtual_arm", "the virtual arm's robot file", crate_dir),
         _ => None,
     };
     // The task: the pair's, else the master's file's, else all six (not
@@ -520,11 +523,23 @@ fn not_for(w: &mut Walk, top: &Map, kind: Kind) {
 /// Loads the robot file the field `key` names, relative to the pair file;
 /// reports a file that cannot be read or is invalid at the field's value,
 /// followed by the robot file's own diagnostics.
-fn arm(w: &mut Walk, top: &Map, key: &str, what: &str) -> Option<Arm> {
+pub(crate) fn arm(w: &mut Walk, top: &Map, key: &str, what: &str) -> Option<Arm> {
+    arm_within(w, top, key, what, None)
+}
+
+/// [`arm`], with a warning at the field if the file it names resolves
+/// (`..`, an absolute path, symbolic links) outside `crate_dir`.
+pub(crate) fn arm_within(w: &mut Walk, top: &Map, key: &str, what: &str, crate_dir: Option<&Path>) -> Option<Arm> {
     let expected = format!("{what}: a path relative to this file");
     let node = top.required(&mut w.cx, key, &expected)?;
+    // The field's path: `key` at the top of a pair file, `operator.robot` in a scenario.
+    let field = top.field(key);
+    let key = field.as_str();
     let written = w.cx.string(node, key, &expected)?.to_string();
     let path = w.dir.join(&written);
+    if let Some(message) = crate_dir.and_then(|dir| super::outside_crate(&written, &path, &w.dir, dir)) {
+        w.cx.warn(node.loc, key, message);
+    }
     let shown = path.display().to_string();
     match Robot::from_yaml_file(&path) {
         Ok(robot) => {
@@ -632,7 +647,7 @@ fn damping(w: &mut Walk, top: &Map) -> Option<Damping> {
 }
 
 /// A number, or a list with the entries of `per`.
-fn numbers(cx: &mut Cx, node: &Node, field: &str, per: Per) -> Option<Vec<f64>> {
+pub(crate) fn numbers(cx: &mut Cx, node: &Node, field: &str, per: Per) -> Option<Vec<f64>> {
     let expected = per.expected();
     match &node.value {
         Value::Number(_) if matches!(per.len(), None | Some(1)) => cx.number(node, field).map(|x| vec![x]),

@@ -55,6 +55,12 @@ fn every_shipped_pair_loads() {
     assert_eq!(
         names,
         [
+            "ch6_force_reflecting_servo",
+            "ch6_force_reflection",
+            "ch6_kappa_0",
+            "ch6_kappa_0_5",
+            "ch6_kappa_0_8",
+            "ch6_position_servo",
             "planar2_isomorphic",
             "planar2_task",
             "planar2_virtual",

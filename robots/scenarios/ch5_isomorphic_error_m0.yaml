@@ -1,0 +1,59 @@
+# Chapter 5 simulation of Y. Yokokohji, "Analysis and Design of Master-Slave
+# Teleoperation Systems", doctoral thesis, Kyoto University, 1991, section 5.5
+# (L1785-1810), Fig. 5.5: the control scheme for isomorphic master and slave
+# arms, (5.35)-(5.36), G1 = diag(20, 20) 1/s, G2 = diag(100, 100) 1/s^2, G_mf
+# = G_sf = 0; models with +-10 % errors, measurement simultaneous (M0), Ts =
+# 10 ms. Parameters: CONTROL.md 6.3; measurement models and integration:
+# CONTROL.md 6.1.
+#
+# Every value (thesis Table 5.1, L1756-1766, and L1799-1807 unless marked):
+# - pair: ../pairs/planar2_isomorphic.yaml; arms of Table 5.1 (l_i = 1.0 m,
+#   m_i = 2.0 kg, l_gi = 0.5 m, I_i = 1.0 kg m^2, no friction, horizontal
+#   plane); the pair's arms (planar2.yaml) have their bases at (0, 0) as
+#   CONTROL.md 6.3 proposes for Fig. 5.5 and measure the joints from the
+#   stretched posture, so the exoskeleton posture q_m0 = q_s0 = q_op0 = (0,
+#   90) deg (L1809) is written as `start` (both tips at (1, 1) m, where the
+#   operator's hand is).
+# - operator: the 2R arm robots/operator2.yaml of Table 5.1 (l_i = 1.0 m, m_i
+#   = 1.0 kg, l_gi = 0.5 m, I_i = 0.5 kg m^2), base (0, 0), gripping the
+#   master's tip, at q_op0 = (0, 90) deg (hand at (1, 1) m) [CONTROL.md 6.3's
+#   proposed Fig. 5.3]: elbow +1 (sin q_op2 > 0). Its joint dampers b_i = 0.5
+#   N m s/rad are the robot file's viscous friction, already in its dynamics,
+#   so joint_damping is [0, 0]; its joint springs c_i = 1.0 N m/rad, at rest
+#   in the initial posture, are joint_stiffness [1, 1].
+# - input: a constant joint torque equal to the hand force [-10, 1] N at the
+#   initial posture, tau_op = J_op(q_op0)^T [-10, 1] = [11, 10] N m, as a step
+#   from t = 0 (L1807).
+# - environment: independent mass-spring-dampers in x and y at the slave's
+#   tip, attached from the start and at rest there (L1799-1803): m_x = 10 kg,
+#   b_x = 50 N s/m, c_x = 1000 N/m; m_y = 0, b_y = 1 N s/m, c_y = 0.
+# - sampling: Ts = 10 ms (L1807); RK4 step 1 ms [CONTROL.md 6.1], so substeps
+#   10.
+# - duration 2.0 s [assumed: the thesis gives none; CONTROL.md 6.3 proposes
+#   2.0 s].
+# - measurement: simultaneous [the thesis does not say; CONTROL.md 6.1].
+# - models: identification errors of +10 % on the master's and -10 % on the
+#   slave's masses and inertias in the law (stated for Fig. 5.4; [proposed by
+#   CONTROL.md 6.3] the same for Fig. 5.5): model_error master 1.1, slave 0.9.
+#
+# Reference (CONTROL.md 6.3, ch5_sim.py / ch5_extra.py; max |.| per component
+# x / y over 0-2 s): e 0.49 / 0.70 mm, df 0.018 / 0.034 N.
+description: >-
+  Y. Yokokohji, "Analysis and Design of Master-Slave Teleoperation Systems",
+  doctoral thesis, Kyoto University, 1991, section 5.5, Fig. 5.5
+  ((5.35)-(5.36)), +10 % / -10 % models, measurement simultaneous, Ts = 10
+  ms (CONTROL.md 6.3).
+pair: ../pairs/planar2_isomorphic.yaml
+operator:
+  robot: ../operator2.yaml
+  joint_damping: [0, 0]       # its b_i = 0.5 N m s/rad are the file's viscous friction
+  joint_stiffness: [1, 1]
+  elbow: 1
+input: { kind: step, value: [-10, 1] }
+environment: { mass: [10, 0], damping: [50, 1], stiffness: [1000, 0] }
+duration: 2.0
+sampling: 0.01
+substeps: 10
+measurement: simultaneous
+model_error: { master: 1.1, slave: 0.9 }
+start: { master: [0, 90], slave: [0, 90] }   # deg (angle_unit default)

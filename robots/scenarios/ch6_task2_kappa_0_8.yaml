@@ -1,0 +1,50 @@
+# Simulation analog [proposed by CONTROL.md 6.4] of the one-DOF experiments of
+# Y. Yokokohji, "Analysis and Design of Master-Slave Teleoperation Systems",
+# doctoral thesis, Kyoto University, 1991, chapter 6, section 6.3.3
+# (L1940-2170): the proposed type with kappa = 0.8, task 2 (L2051-2079): hard
+# contact with an aluminium plate. Laws and gains: CONTROL.md 2.2 and 2.5; the
+# analog and its assumed values: CONTROL.md 6.4; measurement models and
+# integration: CONTROL.md 6.1.
+#
+# Every value (thesis unless marked):
+# - pair: ../pairs/ch6_kappa_0_8.yaml, kappa = 0.8, Mbar = 5.48 kg, K_v =
+#   163.5 N s/m, K_p = 1406.1 N/m (L2126-2138; CONTROL.md 2.5); arms
+#   [CONTROL.md 6.4]: 1-DOF tip masses Mbar = 5.48 kg, b = 0, no mass beyond
+#   the force sensor (robots/slider1_ch6.yaml; x = l_2 theta at the
+#   experimental arm's tip, l_2 = 0.3 m).
+# - operator [assumed, CONTROL.md 6.4]: m_op = 1 kg, b_op = 20 N s/m, c_op =
+#   200 N/m (chapter 3's c_op = 10 would push the free arm about 1 m, beyond
+#   the 0.55 m reach).
+# - input [assumed, CONTROL.md 6.4]: tau_op(t) = 5 - 5 cos(2 pi t) N from t =
+#   0 (amplitude 5 N, frequency 1 Hz).
+# - environment [assumed, CONTROL.md 6.4]: a unilateral penalty wall 10 mm on
+#   the +x side of the slave tip's initial position, k = 2e4 N/m, b = 300 N
+#   s/m (a stiffer 1e5 / 200 makes the impact spikes dominate the force
+#   maxima).
+# - sampling Ts = 1.68 ms (the experiments' constant period); RK4 step Ts/8
+#   [CONTROL.md 6.1], so substeps 8.
+# - measurement: filtered at f_c = 19.8 Hz (M2: the velocity's backward
+#   difference through a first-order low-pass; the thesis's digital filter of
+#   cut-off 19.8 Hz, its order not given: first order assumed).
+# - duration 3.0 s [assumed, CONTROL.md 6.4]: round(3.0 / 0.00168) = 1786
+#   samples, so the run ends at t = 3.00048 s.
+# - exact models (no model_error) and the start at rest at x_m = x_s = 0 (the
+#   defaults).
+#
+# Reference (CONTROL.md 6.4, ch6_sim.py, maxima over 3 s): max |e| [mm] / max
+# |f_m - f_s| [N] = 0.163 / 60.2. The contact-force maxima of task 2 are
+# impact transients: use the position errors and the steady-contact force
+# error, not them, as pass criteria.
+description: >-
+  Simulation analog of the one-DOF experiments of Y. Yokokohji, "Analysis
+  and Design of Master-Slave Teleoperation Systems", doctoral thesis, Kyoto
+  University, 1991, section 6.3.3: the proposed type with kappa = 0.8, task
+  2 (CONTROL.md 6.4).
+pair: ../pairs/ch6_kappa_0_8.yaml
+operator: { mass: 1.0, damping: 20.0, stiffness: 200.0 }
+input: { kind: raised_cosine, amplitude: 5, frequency: 1 }
+environment: { kind: wall, position: [0.010], stiffness: [20000], damping: [300] }
+duration: 3.0
+sampling: 0.00168
+substeps: 8
+measurement: { kind: filtered, cutoff_hz: 19.8 }
