@@ -136,6 +136,11 @@ macro_rules! robot_tests {
 }
 
 robot_tests!(
+    ch4_master_cartesian_1,
+    ch4_master_cartesian_2,
+    ch4_master_homogeneous,
+    ch4_master_opposite,
+    ch4_operator,
     operator2,
     panda,
     planar2,
@@ -147,6 +152,7 @@ robot_tests!(
     puma560,
     scara,
     slider1,
+    slider1_ch6,
     stanford
 );
 
@@ -213,6 +219,11 @@ macro_rules! payload_tests {
 }
 
 payload_tests!(
+    ch4_master_cartesian_1,
+    ch4_master_cartesian_2,
+    ch4_master_homogeneous,
+    ch4_master_opposite,
+    ch4_operator,
     operator2,
     panda,
     planar2,
@@ -224,6 +235,7 @@ payload_tests!(
     puma560,
     scara,
     slider1,
+    slider1_ch6,
     stanford
 );
 
@@ -281,6 +293,11 @@ macro_rules! general_tests {
 }
 
 general_tests!(
+    ch4_master_cartesian_1,
+    ch4_master_cartesian_2,
+    ch4_master_homogeneous,
+    ch4_master_opposite,
+    ch4_operator,
     operator2,
     panda,
     planar2,
@@ -292,5 +309,6 @@ general_tests!(
     puma560,
     scara,
     slider1,
+    slider1_ch6,
     stanford
 );

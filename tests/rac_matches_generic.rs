@@ -161,6 +161,11 @@ macro_rules! robot_tests {
 }
 
 robot_tests!(
+    ch4_master_cartesian_1,
+    ch4_master_cartesian_2,
+    ch4_master_homogeneous,
+    ch4_master_opposite,
+    ch4_operator,
     operator2,
     panda,
     planar2,
@@ -172,5 +177,6 @@ robot_tests!(
     puma560,
     scara,
     slider1,
+    slider1_ch6,
     stanford
 );

@@ -1,4 +1,5 @@
-//! Chapter 2 analyses of 1-DOF bilateral master-slave laws (thesis 2.2-2.5, 3.3; CONTROL.md 4).
+//! Chapter 2 analyses of 1-DOF bilateral master-slave laws (thesis 2.2-2.5, 3.3; CONTROL.md 4),
+//! and the manipulability of master arms of chapter 4 and 5.6 (CONTROL.md 5).
 //!
 //! Everything here is linear, 1-DOF and in the Laplace variable `s` (on the frequency axis
 //! `s = j w`, `w` in rad/s). The pieces, in the order the thesis builds them:
@@ -20,6 +21,11 @@
 //! - [`polynomial`]: the exact Laurent-polynomial arithmetic underneath (with per-coefficient
 //!   round-off scales, which give the polynomial identities a meaningful tolerance), rational
 //!   functions and the Aberth-Ehrlich root finder; [`complex`]: a small complex type.
+//! - [`manipulability`]: many-DOF and numeric in `f64`, not in `s`: Yoshikawa's and the dynamic
+//!   manipulability (4.5)-(4.6), the master-arm manipulability with the operator's dynamics
+//!   (4.7)-(4.14), the similarity indices `rho` (4.22) and `rho_s` (5.51), over a grid of the
+//!   operator's work area, from the generic `M(q)` and `J(q)` of robot files; the chapter 4
+//!   example of CONTROL.md 5.4 and its table ([`Chapter4`], [`chapter4_table`]).
 //!
 //! Conventions (CONTROL.md 1.1): `f_m` is the force the operator applies to the master, `f_s`
 //! the force the slave applies to the object; port 2's current is `-I_s = -s X_s`. The object
@@ -56,6 +62,7 @@
 pub mod complex;
 pub mod indices;
 pub mod law;
+pub mod manipulability;
 pub mod passivity;
 pub mod polynomial;
 pub mod two_port;
@@ -64,6 +71,11 @@ pub use complex::Complex;
 pub use indices::{FrequencyUnit, IndexSettings, Indices, Quadrature, Weight, performance_indices};
 pub use law::{
     Arm, ArmSignals, Arms, ConventionalScheme, Damping, GeneralLaw, IntervenientParams, KappaLaw, ServoGains,
+};
+pub use manipulability::{
+    ArmState, Chapter4, Chapter4Row, Elbow, Ellipse, GridAxis, GridIndex, IndexField, ManipulabilityError, MasterCase,
+    MasterGrid, MasterManipulability, OperatorArm, PlanarArm, WorkArea, chapter4_markdown, chapter4_table, master_grid,
+    master_manipulability,
 };
 pub use passivity::{
     FrequencyGrid, IntervenientPassivity, PASSIVITY_TOLERANCE, PassivityReport, intervenient_passivity,
