@@ -6,7 +6,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use crate::commands::{control, eval, frames, rac, table};
+use crate::commands::{analyze, control, eval, frames, rac, simulate, table};
 use crate::control::Task;
 use crate::control::solve::Damping;
 use crate::error::Error;
@@ -99,6 +99,39 @@ pub enum Command {
         /// JSON array of {"master": {"q", "qd", "qdd", "wrench"?}, "slave": {...}} states.
         #[arg(long)]
         states: PathBuf,
+    },
+    /// The chapter 2 analyses of a 1-DOF scenario's law: conditions (A)-(D),
+    /// the ideal response, J_p and J_f, stability and passivity.
+    Analyze {
+        /// Scenario file with a 1-DOF pair, an impedance operator and an
+        /// impedance object or none.
+        scenario: PathBuf,
+        /// The same numbers as JSON.
+        #[arg(long)]
+        json: bool,
+        /// The indices' upper frequency w_max (rad/s; default 2 pi 100).
+        #[arg(long)]
+        w_max: Option<f64>,
+        /// The time constant T of the indices' first-order-lag weight (s;
+        /// default 1/(2 pi 50); 0 for no weight).
+        #[arg(long)]
+        lag: Option<f64>,
+        /// Integrate the indices over f in Hz instead of w in rad/s.
+        #[arg(long)]
+        hertz: bool,
+        /// Write the plots (Bode magnitudes, sigma_max(S(jw))) into this directory.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Simulate a master-slave pair in a scenario: trace.csv, summary.json
+    /// and plots in --out (without a scenario: list the shipped ones).
+    Simulate {
+        /// Scenario files (robots/scenarios/*.yaml). With several, each run
+        /// goes into DIR/<scenario>/ and a comparison figure into DIR.
+        scenarios: Vec<PathBuf>,
+        /// Output directory (created if missing).
+        #[arg(long)]
+        out: Option<PathBuf>,
     },
 }
 
@@ -309,6 +342,79 @@ pub fn execute(command: &Command) -> Result<(), Error> {
             let parsed = control::parse_states(&text, &file, [pair.master.dof(), pair.slave.dof()])?;
             json(&control::evaluate(&pair.generic(), &parsed, &text, &file)?)
         }
+        Command::Analyze {
+            scenario,
+            json: as_json,
+            w_max,
+            lag,
+            hertz,
+            out,
+        } => {
+            let spec = crate::scenario::ScenarioSpec::from_yaml_file(scenario)?;
+            for w in &spec.warnings {
+                eprintln!("{w}");
+            }
+            let defaults = analyze::Options::default();
+            let options = analyze::Options {
+                w_max: w_max.unwrap_or(defaults.w_max),
+                lag: lag.unwrap_or(defaults.lag),
+                hertz: *hertz,
+            };
+            let (setting, report) = analyze::report(&spec, &options)?;
+            if let Some(out) = out {
+                analyze::write_plots(&spec, &setting, out)?;
+            }
+            if *as_json {
+                json(&report)
+            } else {
+                analyze::text(&report)
+            }
+        }
+        Command::Simulate { scenarios, out } => match (scenarios.as_slice(), out) {
+            ([], _) => simulate::listing(),
+            (_, None) => {
+                return Err(Error::Usage {
+                    message: "simulate: give the output directory with --out DIR".into(),
+                });
+            }
+            (paths, Some(out)) => {
+                let mut specs = Vec::with_capacity(paths.len());
+                for path in paths {
+                    let spec = crate::scenario::ScenarioSpec::from_yaml_file(path)?;
+                    for w in &spec.warnings {
+                        eprintln!("{w}");
+                    }
+                    specs.push(spec);
+                }
+                let mut summaries = Vec::new();
+                let mut runs = Vec::new();
+                for spec in specs {
+                    let dir = if paths.len() == 1 {
+                        out.clone()
+                    } else {
+                        out.join(&spec.name)
+                    };
+                    let mut progress = simulate::Progress::new(&spec);
+                    let run = simulate::run(&spec, &mut |k, n| progress.update(k, n));
+                    progress.finish();
+                    let run = run?;
+                    let summary = simulate::write_outputs(&run, &dir)?;
+                    simulate::write_plots(&spec, &run, &dir)?;
+                    if let Some(stop) = &run.stopped {
+                        return Err(Error::Simulation {
+                            file: spec.path.display().to_string(),
+                            message: format!("{stop}; the trace up to there is in {}", dir.display()),
+                        });
+                    }
+                    summaries.push(summary);
+                    runs.push((spec, run));
+                }
+                if runs.len() > 1 {
+                    simulate::write_comparison(&runs, out)?;
+                }
+                summaries.concat()
+            }
+        },
     };
     std::io::stdout()
         .lock()

@@ -191,6 +191,60 @@ impl fmt::Display for PairError {
 
 impl std::error::Error for PairError {}
 
+/// Why a scenario file could not be loaded (`crate::scenario`).
+#[derive(Debug)]
+pub enum ScenarioError {
+    /// The scenario file itself could not be read.
+    Io {
+        /// The file, as the user named it.
+        file: String,
+        /// The operating system's error.
+        error: std::io::Error,
+    },
+    /// The scenario file was read but is not a valid scenario.
+    Invalid {
+        /// The scenario file, as the user named it.
+        file: String,
+        /// Every problem found, in document order; a pair or robot file the
+        /// scenario names that cannot be read or is invalid is reported at
+        /// the scenario's line that names it, followed by that file's own
+        /// diagnostics.
+        diagnostics: Vec<Diagnostic>,
+    },
+}
+
+impl ScenarioError {
+    /// The errors (not the warnings), the named files' included, in order.
+    pub fn errors(&self) -> Vec<&Diagnostic> {
+        match self {
+            ScenarioError::Io { .. } => Vec::new(),
+            ScenarioError::Invalid { diagnostics, .. } => {
+                diagnostics.iter().filter(|d| d.severity == Severity::Error).collect()
+            }
+        }
+    }
+}
+
+impl fmt::Display for ScenarioError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ScenarioError::Io { file, error } => write!(f, "{file}: cannot read the file: {error}"),
+            ScenarioError::Invalid { file, diagnostics } => {
+                let n = diagnostics.iter().filter(|d| d.severity == Severity::Error).count();
+                for (k, d) in diagnostics.iter().enumerate() {
+                    if k > 0 {
+                        writeln!(f)?;
+                    }
+                    writeln!(f, "{d}")?;
+                }
+                write!(f, "{file}: {n} error{} in the scenario", if n == 1 { "" } else { "s" })
+            }
+        }
+    }
+}
+
+impl std::error::Error for ScenarioError {}
+
 /// One problem in a states file (`symdyn eval` and the other commands that read states).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct StateProblem {
@@ -210,6 +264,15 @@ pub enum Error {
     Load(LoadError),
     /// A master-slave pair file is invalid (every problem, located).
     Pair(PairError),
+    /// A scenario file is invalid (every problem, located).
+    Scenario(ScenarioError),
+    /// A simulation could not run, or stopped (the message says when and why).
+    Simulation {
+        /// The scenario file.
+        file: String,
+        /// What happened.
+        message: String,
+    },
     /// A states file is invalid (every problem, located).
     States {
         /// The file, as the user named it.
@@ -254,6 +317,8 @@ impl fmt::Display for Error {
         match self {
             Error::Load(e) => write!(f, "{e}"),
             Error::Pair(e) => write!(f, "{e}"),
+            Error::Scenario(e) => write!(f, "{e}"),
+            Error::Simulation { file, message } => write!(f, "{file}: error: {message}"),
             Error::States { file, problems } => {
                 for (k, p) in problems.iter().enumerate() {
                     if k > 0 {
@@ -299,6 +364,7 @@ impl std::error::Error for Error {
         match self {
             Error::Load(e) => Some(e),
             Error::Pair(e) => Some(e),
+            Error::Scenario(e) => Some(e),
             Error::Io { error, .. } => Some(error),
             _ => None,
         }
@@ -308,6 +374,12 @@ impl std::error::Error for Error {
 impl From<PairError> for Error {
     fn from(e: PairError) -> Error {
         Error::Pair(e)
+    }
+}
+
+impl From<ScenarioError> for Error {
+    fn from(e: ScenarioError) -> Error {
+        Error::Scenario(e)
     }
 }
 

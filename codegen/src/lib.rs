@@ -103,6 +103,7 @@
 //   recursions                   the algorithms, generic over Scalar
 //   control                      control cycles and laws, generic over Scalar
 //   pair                         master-slave pair files in, checked laws out
+//   scenario                     scenario files in (a pair and its surroundings)
 //   symbolic                     the expression graph (knows no robot)
 //   passes, count                factoring; operation counts
 //   record                       the recursions recorded, variants kept
@@ -111,6 +112,7 @@
 //   pipeline                     load -> frames -> record -> choose -> emit
 //   builder, macro_support, commands, cli   the entry points
 //   analysis                     chapter 2's analyses of 1-DOF laws (numeric)
+//   simulate                     closed-loop simulation of a scenario (numeric)
 pub mod analysis;
 mod builder;
 mod choose;
@@ -130,19 +132,24 @@ mod pair;
 mod parallel;
 mod passes;
 mod pipeline;
+#[cfg(feature = "plot")]
+pub mod plot;
 mod record;
 pub mod recursions;
 mod scalar;
+pub mod scenario;
+pub mod simulate;
 mod spatial;
 mod symbolic;
 #[cfg(test)]
 mod tests;
 
 pub use builder::{Builder, EXAMPLE_YAML, GeneratedFile};
-pub use error::{Diagnostic, Error, LoadError, PairError, Severity, StateProblem};
+pub use error::{Diagnostic, Error, LoadError, PairError, ScenarioError, Severity, StateProblem};
 pub use frames::FramedRobot;
 pub use frames::enumerate::FrameChoice;
 pub use model::{Angle, Convention, Inertial, Joint, JointKind, Robot, TaskComponent, Transform};
 pub use pair::PairSpec;
 pub use pipeline::{Source, framed, load, runtime_parameters};
 pub use record::ParamMode;
+pub use scenario::ScenarioSpec;

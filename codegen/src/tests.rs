@@ -17,14 +17,17 @@ const LAYERS: &[(&str, usize)] = &[
     ("count", 5),
     ("record", 6),
     ("pair", 6),
+    ("scenario", 7),
     ("choose", 7),
     ("emit", 8),
     ("pipeline", 9),
     ("builder", 10),
-    ("commands", 10),
-    ("macro_support", 11),
-    ("cli", 11),
+    ("commands", 11),
+    ("macro_support", 12),
+    ("cli", 12),
     ("analysis", 10),
+    ("plot", 0),
+    ("simulate", 10),
 ];
 
 /// Modules whose imports are narrower than their layer: the graph and the
@@ -35,6 +38,8 @@ const ONLY: &[(&str, &[&str])] = &[
     ("count", &["symbolic"]),
     // DESIGN.md: control code depends on the recursions only.
     ("control", &["scalar", "spatial", "model", "recursions"]),
+    // A leaf that takes plain numbers and knows no robot (DESIGN.md: plotting).
+    ("plot", &[]),
 ];
 
 fn layer(module: &str) -> usize {

@@ -2,11 +2,13 @@
 //! output as text: each loads its input through the [`pipeline`](crate::pipeline)
 //! and calls the layers below the same way the Builder and the macro do.
 
+pub(crate) mod analyze;
 pub(crate) mod control;
 pub(crate) mod eval;
 pub(crate) mod frames;
 mod json_path;
 pub(crate) mod rac;
+pub(crate) mod simulate;
 pub(crate) mod table;
 
 /// serde_json's message without its trailing " at line L column C" (the

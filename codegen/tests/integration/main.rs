@@ -3,9 +3,17 @@
 //!
 //! - [`physics`]: independent physics checks of the generic recursion;
 //! - [`analysis`]: chapter 2's analyses of 1-DOF laws against the control specification;
+//! - [`manipulability`]: chapter 4's and 5.6's manipulability indices against the control
+//!   specification and independent computations;
 //! - [`control`]: the control cycle's pieces against independent references, and `symdyn rac`;
 //! - [`bilateral`]: the designed closed-loop properties of the master-slave laws;
 //! - [`pairs`]: pair files, their located errors, and `symdyn control`;
+//! - [`scenarios`]: scenario files and their located errors;
+//! - [`simulation`]: closed-loop simulations against the control specification's references,
+//!   and `symdyn simulate`, `symdyn analyze`;
+//! - `plot`: the figures' files (with the `plot` feature);
+//! - [`reliability`]: bounded generation, file limits, the macros' entry on mutated files, robot files
+//!   named outside the crate, the same bytes in every run (issue 17);
 //! - [`toolbox`]: the generic recursion against Robotics Toolbox for Python;
 //! - [`base_parameters`]: the regrouped inertial parameters;
 //! - [`yaml_errors`]: one test per kind of bad input, each message whole;
@@ -19,7 +27,13 @@ mod bilateral;
 mod cli;
 mod control;
 mod helpers;
+mod manipulability;
 mod pairs;
 mod physics;
+#[cfg(feature = "plot")]
+mod plot;
+mod reliability;
+mod scenarios;
+mod simulation;
 mod toolbox;
 mod yaml_errors;
