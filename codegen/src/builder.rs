@@ -14,11 +14,11 @@
 //! include!(concat!(env!("OUT_DIR"), "/robots.rs"));
 //! ```
 
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use crate::error::{Error, Severity};
+use crate::error::{Diagnostic, Error, Severity};
 use crate::frames::enumerate::FrameChoice;
-use crate::model::Robot;
 use crate::pipeline::{self, Source};
 use crate::record::ParamMode;
 
@@ -32,6 +32,10 @@ pub struct GeneratedFile {
     /// The contents: an `@generated` line, then the modules (with the items
     /// they share in a `common` module beside them, or inside the one module).
     pub contents: String,
+    /// The warnings, robot by robot: each description's own (such as an
+    /// inertia that breaks the triangle inequality), then generation's (a
+    /// frame search that its budget cut short, for a long chain).
+    pub warnings: Vec<Diagnostic>,
 }
 
 /// Generates Rust modules from robot descriptions, for build scripts.
@@ -50,6 +54,7 @@ pub struct Builder {
     file_name: String,
     rerun_if_changed: bool,
     print_warnings: bool,
+    crate_dir: Option<PathBuf>,
 }
 
 impl Default for Builder {
@@ -69,6 +74,7 @@ impl Builder {
             file_name: "robots.rs".to_string(),
             rerun_if_changed: true,
             print_warnings: true,
+            crate_dir: None,
         }
     }
 
@@ -168,6 +174,28 @@ impl Builder {
         self
     }
 
+    /// The directory that the robot files named in pair files
+    /// ([`compile_pairs`](Builder::compile_pairs)) are expected in (default:
+    /// the `CARGO_MANIFEST_DIR` that Cargo sets for build scripts, if set): a
+    /// robot file that resolves outside it, through `..`, an absolute path or
+    /// a symbolic link, is still read, with a warning that names where it is.
+    ///
+    /// ```
+    /// let mut b = symdyn::Builder::new();
+    /// b.crate_dir(env!("CARGO_MANIFEST_DIR"));
+    /// ```
+    pub fn crate_dir(&mut self, dir: impl Into<PathBuf>) -> &mut Self {
+        self.crate_dir = Some(dir.into());
+        self
+    }
+
+    /// [`crate_dir`](Builder::crate_dir), or `CARGO_MANIFEST_DIR`.
+    fn pairs_crate_dir(&self) -> Option<PathBuf> {
+        self.crate_dir
+            .clone()
+            .or_else(|| std::env::var_os("CARGO_MANIFEST_DIR").map(PathBuf::from))
+    }
+
     /// Generates the file for `sources`, without touching the file system.
     ///
     /// ```
@@ -181,8 +209,9 @@ impl Builder {
         let (robots, contents) = pipeline::generate(sources, self.params, self.frames)?;
         Ok(GeneratedFile {
             name: self.file_name.clone(),
-            modules: robots.into_iter().map(|r| r.name).collect(),
+            modules: robots.iter().map(|r| r.name.clone()).collect(),
             contents,
+            warnings: robots.into_iter().flat_map(|r| r.warnings).collect(),
         })
     }
 
@@ -215,7 +244,7 @@ impl Builder {
             if self.rerun_if_changed {
                 println!("cargo:rerun-if-changed={}", p.display());
             }
-            let text = std::fs::read_to_string(p).map_err(|error| Error::Io {
+            let text = crate::model::yaml::read_source(p).map_err(|error| Error::Io {
                 path: p.to_path_buf(),
                 action: "read the robot description",
                 error,
@@ -225,12 +254,8 @@ impl Builder {
         let sources: Vec<Source> = texts.iter().map(|(file, text)| Source { file, text }).collect();
         let file = self.generate(&sources)?;
         if in_build_script && self.print_warnings {
-            for (file, text) in &texts {
-                if let Ok(robot) = Robot::from_yaml_str(text, file) {
-                    for w in robot.warnings.iter().filter(|d| d.severity == Severity::Warning) {
-                        println!("cargo::warning={}", w.headline());
-                    }
-                }
+            for w in file.warnings.iter().filter(|d| d.severity == Severity::Warning) {
+                println!("cargo::warning={}", w.headline());
             }
         }
         std::fs::create_dir_all(&out_dir).map_err(|error| Error::Io {
@@ -266,7 +291,7 @@ impl Builder {
     /// pair files at `paths`, as text.
     pub fn generate_pairs(&self, paths: &[impl AsRef<Path>]) -> Result<String, Error> {
         let paths: Vec<&Path> = paths.iter().map(|p| p.as_ref()).collect();
-        Ok(pipeline::generate_pairs(&paths, self.params)?.1)
+        Ok(pipeline::generate_pairs_within(&paths, self.params, self.pairs_crate_dir().as_deref())?.1)
     }
 
     fn compile_pairs_inner(&self, paths: &[impl AsRef<Path>], in_build_script: bool) -> Result<(), Error> {
@@ -276,7 +301,8 @@ impl Builder {
             (None, None) => return Err(Error::NoOutputDirectory),
         };
         let paths: Vec<&Path> = paths.iter().map(|p| p.as_ref()).collect();
-        let (specs, contents) = pipeline::generate_pairs(&paths, self.params)?;
+        let (specs, contents) =
+            pipeline::generate_pairs_within(&paths, self.params, self.pairs_crate_dir().as_deref())?;
         if in_build_script {
             for spec in &specs {
                 if self.rerun_if_changed {
@@ -304,6 +330,21 @@ impl Builder {
 /// file beside it, then renamed over it, so that `path` always holds either
 /// its old bytes or all the new ones.
 fn write_if_changed(path: &Path, contents: &str) -> Result<(), Error> {
+    write_if_changed_with(path, contents, |file, bytes| file.write_all(bytes))
+}
+
+/// [`write_if_changed`], with `write` putting the bytes into the temporary
+/// file (the seam a test uses to fail midway). Whatever fails, `path` keeps
+/// its old bytes and the temporary file is removed; the temporary file is
+/// flushed to the disk before the rename, and its name is unique to this
+/// process and call, so builds writing the same file at once never mix.
+fn write_if_changed_with(
+    path: &Path,
+    contents: &str,
+    write: impl FnOnce(&mut dyn Write, &[u8]) -> std::io::Result<()>,
+) -> Result<(), Error> {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    static CALLS: AtomicUsize = AtomicUsize::new(0);
     if std::fs::read(path).is_ok_and(|old| old == contents.as_bytes()) {
         return Ok(());
     }
@@ -311,20 +352,33 @@ fn write_if_changed(path: &Path, contents: &str) -> Result<(), Error> {
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
-    let temporary = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
+    let call = CALLS.fetch_add(1, Ordering::Relaxed);
+    let temporary = path.with_file_name(format!(".{name}.{}.{call}.tmp", std::process::id()));
     let io = |action, error| Error::Io {
         path: path.to_path_buf(),
         action,
         error,
     };
-    std::fs::write(&temporary, contents).map_err(|e| {
-        let _ = std::fs::remove_file(&temporary);
-        io("write the generated file", e)
-    })?;
-    std::fs::rename(&temporary, path).map_err(|e| {
-        let _ = std::fs::remove_file(&temporary);
-        io("replace the generated file", e)
-    })
+    // Removed on every way out but the rename (an error, a panic in `write`).
+    struct Temporary<'a>(&'a Path);
+    impl Drop for Temporary<'_> {
+        fn drop(&mut self) {
+            let _ = std::fs::remove_file(self.0);
+        }
+    }
+    let guard = Temporary(&temporary);
+    std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(&temporary)
+        .and_then(|mut file| {
+            write(&mut file, contents.as_bytes())?;
+            file.sync_all()
+        })
+        .map_err(|e| io("write the generated file", e))?;
+    std::fs::rename(&temporary, path).map_err(|e| io("replace the generated file", e))?;
+    std::mem::forget(guard);
+    Ok(())
 }
 
 /// A small valid robot description, for examples.
@@ -338,3 +392,78 @@ joints:
   - { name: elbow, type: revolute, a: 0.4, alpha: 0, d: 0, theta: 0,
       link: { mass: 1.0, com: [-0.2, 0, 0], inertia: { xx: 0.005, yy: 0.02, zz: 0.02 } } }
 ";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A fresh directory for one test.
+    fn directory(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("symdyn-builder-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    /// The names in `dir`, sorted.
+    fn names(dir: &Path) -> Vec<String> {
+        let mut names: Vec<String> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        names
+    }
+
+    /// A writer that fails after writing half the bytes (as a full disk or
+    /// an interrupted build would) leaves the old file whole and no
+    /// temporary file; a good write then replaces it whole.
+    #[test]
+    fn a_write_that_fails_midway_leaves_the_old_file() {
+        let dir = directory("midway");
+        let path = dir.join("robots.rs");
+        let old = "// the old module\n".repeat(100);
+        std::fs::write(&path, &old).unwrap();
+        let new = "// the new module, longer\n".repeat(1000);
+        let half_then_fail = |file: &mut dyn Write, bytes: &[u8]| {
+            file.write_all(&bytes[..bytes.len() / 2])?;
+            Err(std::io::Error::other("the disk is full"))
+        };
+        let error = write_if_changed_with(&path, &new, half_then_fail).unwrap_err();
+        assert!(error.to_string().contains("the disk is full"), "{error}");
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), old, "the old file is intact");
+        assert_eq!(names(&dir), ["robots.rs"], "no temporary file is left");
+        // A panic in the writer (an interrupted build) also leaves the old file.
+        let caught = std::panic::catch_unwind(|| {
+            let _ = write_if_changed_with(&path, &new, |file: &mut dyn Write, bytes: &[u8]| {
+                file.write_all(&bytes[..10])?;
+                panic!("interrupted")
+            });
+        });
+        assert!(caught.is_err());
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), old, "the old file is intact");
+        assert_eq!(names(&dir), ["robots.rs"], "no temporary file is left");
+        // The good write.
+        write_if_changed(&path, &new).unwrap();
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), new);
+        assert_eq!(names(&dir), ["robots.rs"], "no temporary file is left");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// Unchanged bytes are not written again (the file's modification time
+    /// stays, so Cargo does not rebuild), and a rename that fails (the
+    /// target is a directory) leaves no temporary file.
+    #[test]
+    fn unchanged_bytes_are_not_rewritten_and_a_failed_rename_cleans_up() {
+        let dir = directory("unchanged");
+        let path = dir.join("robots.rs");
+        write_if_changed(&path, "same").unwrap();
+        let never = |_: &mut dyn Write, _: &[u8]| -> std::io::Result<()> { panic!("written again") };
+        write_if_changed_with(&path, "same", never).unwrap();
+        let target = dir.join("pairs.rs");
+        std::fs::create_dir_all(target.join("inside")).unwrap();
+        assert!(write_if_changed(&target, "text").is_err());
+        assert_eq!(names(&dir), ["pairs.rs", "robots.rs"]);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}

@@ -7,7 +7,8 @@ use std::path::{Path, PathBuf};
 use crate::builder::Builder;
 use crate::error::{Error, PairError};
 use crate::frames::enumerate::FrameChoice;
-use crate::pair::PairSpec;
+use crate::model::Robot;
+use crate::pair::{OUTSIDE_CRATE, PairSpec};
 use crate::pipeline::{self, Source};
 use crate::record::ParamMode;
 
@@ -29,6 +30,10 @@ pub struct Expansion {
     pub source: String,
     /// The file that was read, absolute, for `include_str!` rebuild tracking.
     pub file: PathBuf,
+    /// Generation's warnings (a frame search that its budget cut short, for
+    /// a long chain), each its full located text, for the macro to show as
+    /// compiler warnings.
+    pub warnings: Vec<String>,
 }
 
 /// Resolves the path relative to `manifest_dir` (`CARGO_MANIFEST_DIR`), or if
@@ -39,7 +44,7 @@ pub struct Expansion {
 /// description every problem with its file, line, column and field.
 pub fn expand(options: &MacroOptions, manifest_dir: &Path, calling_dir: Option<&Path>) -> Result<Expansion, Error> {
     let (_, file) = find(&options.path, manifest_dir, calling_dir)?;
-    let text = std::fs::read_to_string(&file).map_err(|error| Error::Io {
+    let text = crate::model::yaml::read_source(&file).map_err(|error| Error::Io {
         path: PathBuf::from(&options.path),
         action: "read the robot description",
         error,
@@ -52,9 +57,21 @@ pub fn expand(options: &MacroOptions, manifest_dir: &Path, calling_dir: Option<&
             text: &text,
         }])?;
     let file = file.canonicalize().unwrap_or(file);
+    // The description's own warnings are the Builder's to print; generation's are new to the macro.
+    let own = match Robot::from_yaml_str(&text, &options.path) {
+        Ok(robot) => robot.warnings,
+        Err(_) => Vec::new(),
+    };
+    let warnings = files
+        .warnings
+        .iter()
+        .filter(|w| !own.contains(w))
+        .map(|w| w.to_string())
+        .collect();
     Ok(Expansion {
         source: files.contents,
         file,
+        warnings,
     })
 }
 
@@ -67,6 +84,10 @@ pub struct PairExpansion {
     /// Every file the pair read ([`PairSpec::files`]: the pair file, then
     /// each robot file once), absolute, for `include_str!` rebuild tracking.
     pub files: Vec<PathBuf>,
+    /// The warnings for robot files named outside the crate directory
+    /// (`manifest_dir`), each its full located text, for the macro to show
+    /// as compiler warnings.
+    pub warnings: Vec<String>,
 }
 
 /// Resolves the pair file's path as [`expand`] resolves a robot file's,
@@ -79,7 +100,7 @@ pub struct PairExpansion {
 /// directory it was resolved against (so the pair file as written).
 pub fn expand_pair(path: &str, manifest_dir: &Path, calling_dir: Option<&Path>) -> Result<PairExpansion, Error> {
     let (base, file) = find(path, manifest_dir, calling_dir)?;
-    let spec = PairSpec::from_yaml_file(&file).map_err(|e| {
+    let spec = PairSpec::from_yaml_file_within(&file, manifest_dir).map_err(|e| {
         let relative = Path::new(path).is_relative();
         Error::Pair(if relative { relative_to(e, base) } else { e })
     })?;
@@ -89,7 +110,17 @@ pub fn expand_pair(path: &str, manifest_dir: &Path, calling_dir: Option<&Path>) 
         .iter()
         .map(|f| f.canonicalize().unwrap_or_else(|_| f.clone()))
         .collect();
-    Ok(PairExpansion { source, files })
+    let warnings = spec
+        .warnings
+        .iter()
+        .filter(|w| w.message.contains(OUTSIDE_CRATE))
+        .map(|w| w.to_string())
+        .collect();
+    Ok(PairExpansion {
+        source,
+        files,
+        warnings,
+    })
 }
 
 /// The file `path` names: relative to `manifest_dir`, or if no file is

@@ -56,16 +56,14 @@ fn resolve_frames(robot: &Robot, frames: FrameChoice, mode: Mode) -> Resolved {
         Mode::General | Mode::AlphaFolded => {
             let candidate = general_candidate(robot);
             let functions = record_all(&candidate.robot, mode);
-            Resolved { candidate, functions }
+            Resolved {
+                candidate,
+                functions,
+                bounded: None,
+            }
         }
         _ => choose::resolve(robot, frames, mode),
     }
-}
-
-/// The generated module of one robot; `common` says where it finds the items
-/// a file's modules share.
-pub(crate) fn module(robot: &Robot, frames: FrameChoice, mode: Mode, source: &str, common: Common) -> Module {
-    emit::module(robot, &resolve(robot, frames, mode), frames, mode, source, common)
 }
 
 /// One generated file for the robots of `sources`, and the robots: every
@@ -92,14 +90,40 @@ pub(crate) fn generate(
     } else {
         Common::Beside
     };
-    let modules: Vec<Module> = robots
-        .iter()
-        .map(|(s, robot)| module(robot, frames, params.into(), s.file, common))
-        .collect();
+    let mut modules: Vec<Module> = Vec::new();
+    for (s, robot) in &mut robots {
+        let mode = params.into();
+        let resolved = resolve(robot, frames, mode);
+        if let Some(message) = &resolved.bounded {
+            robot.warnings.push(generation_warning(s, message));
+        }
+        modules.push(emit::module(robot, &resolved, frames, mode, s.file, common));
+    }
     Ok((
         robots.into_iter().map(|(_, r)| r).collect(),
         emit::generated_file(&modules),
     ))
+}
+
+/// A warning about generating from `source` (a frame search cut short by
+/// its budget), at its `joints:` line.
+fn generation_warning(source: &Source, message: &str) -> crate::error::Diagnostic {
+    let (line, text) = source
+        .text
+        .lines()
+        .enumerate()
+        .find(|(_, l)| l.starts_with("joints:"))
+        .map_or((0, None), |(k, l)| (k + 1, Some(l.to_string())));
+    crate::error::Diagnostic {
+        severity: crate::error::Severity::Warning,
+        file: source.file.to_string(),
+        line,
+        column: usize::from(line > 0),
+        field: "joints".to_string(),
+        message: message.to_string(),
+        source_line: text,
+        width: "joints".len(),
+    }
 }
 
 /// The link frames the generated code for `robot` runs in, for `frames` and
@@ -178,7 +202,18 @@ pub(crate) fn pair_module(spec: &PairSpec, source: &str, mode: Mode) -> proc_mac
 /// checked first: nothing is generated unless all are valid; names must
 /// differ), and the pairs. `params`: folded, or runtime gains and inertial
 /// parameters (general mode is for single robots only: a usage error).
+#[cfg_attr(not(feature = "cli"), allow(dead_code))] // the command line's `emit`
 pub(crate) fn generate_pairs(paths: &[&Path], params: ParamMode) -> Result<(Vec<PairSpec>, String), Error> {
+    generate_pairs_within(paths, params, None)
+}
+
+/// [`generate_pairs`], each pair loaded with a warning for every robot file
+/// it names outside `crate_dir` ([`PairSpec::from_yaml_file_within`]).
+pub(crate) fn generate_pairs_within(
+    paths: &[&Path],
+    params: ParamMode,
+    crate_dir: Option<&Path>,
+) -> Result<(Vec<PairSpec>, String), Error> {
     let mode: Mode = params.into();
     if mode == Mode::General {
         return Err(Error::Usage {
@@ -187,7 +222,10 @@ pub(crate) fn generate_pairs(paths: &[&Path], params: ParamMode) -> Result<(Vec<
     }
     let mut specs: Vec<PairSpec> = Vec::new();
     for p in paths {
-        let spec = PairSpec::from_yaml_file(p)?;
+        let spec = match crate_dir {
+            Some(dir) => PairSpec::from_yaml_file_within(p, dir)?,
+            None => PairSpec::from_yaml_file(p)?,
+        };
         if specs.iter().any(|s| s.name == spec.name) {
             return Err(Error::DuplicateRobot {
                 file: p.display().to_string(),

@@ -10,8 +10,12 @@
 //! no file is there, to the file that calls the macro). The expansion includes
 //! the YAML with `include_str!`, so editing it re-runs the macro. Errors are
 //! `compile_error!`s at the path literal, with the YAML's line, column and
-//! field in the message. Options: `path` (a string), `frames` (`optimal`,
-//! `thesis`, `dh`, `craig` or `as_written`; default `optimal`), `params`
+//! field in the message; the macros never panic (a panic inside symdyn would
+//! be a bug, and is a `compile_error!` too). Generation's warnings (a frame
+//! search cut short by its budget, for a long chain; a robot file that a pair
+//! file names outside the crate) are compiler warnings at the path literal.
+//! Options: `path` (a string), `frames` (`optimal`, `thesis`, `dh`, `craig`
+//! or `as_written`; default `optimal`), `params`
 //! (`folded` or `runtime`; default `folded`).
 //!
 //! `pair!(path = "robots/pairs/planar2_task.yaml")` (or `pair!("...")`) expands
@@ -145,37 +149,77 @@ fn directories(path: &LitStr) -> (std::path::PathBuf, Option<std::path::PathBuf>
     (manifest_dir, calling_dir)
 }
 
+/// The expansion of a macro call: `expand`'s, or its panic (a bug in
+/// symdyn, never expected) as an error, so that the macro itself never
+/// panics: every failure is a `compile_error!` at the path literal.
+fn guarded<T>(path: &LitStr, expand: impl FnOnce() -> Result<T, symdyn::Error>) -> Result<T, proc_macro2::TokenStream> {
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(expand)) {
+        Ok(Ok(expansion)) => Ok(expansion),
+        Ok(Err(error)) => Err(syn::Error::new(path.span(), error.to_string()).to_compile_error()),
+        Err(payload) => {
+            let what = payload
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| payload.downcast_ref::<String>().cloned())
+                .unwrap_or_default();
+            let message = format!("symdyn failed while generating from this file (a bug: please report it): {what}");
+            Err(syn::Error::new(path.span(), message).to_compile_error())
+        }
+    }
+}
+
+/// Each warning as a compiler warning at the path literal (a use of a
+/// deprecated item whose note is the warning: stable Rust has no other way
+/// for a macro to warn).
+fn warnings(path: &LitStr, warnings: &[String]) -> proc_macro2::TokenStream {
+    let span = path.span();
+    warnings
+        .iter()
+        .map(|w| {
+            let note = format!("symdyn: {w}");
+            quote::quote_spanned! {span=>
+                const _: () = {
+                    #[deprecated(note = #note)]
+                    #[allow(non_camel_case_types)]
+                    struct symdyn_warning;
+                    let _ = symdyn_warning;
+                };
+            }
+        })
+        .collect()
+}
+
+/// The generated text as tokens, or a `compile_error!` at the path literal.
+fn tokens(path: &LitStr, source: &str) -> Result<proc_macro2::TokenStream, proc_macro2::TokenStream> {
+    source
+        .parse()
+        .map_err(|e: proc_macro2::LexError| syn::Error::new(path.span(), e.to_string()).to_compile_error())
+}
+
 /// Generates a robot's module from its YAML description at compile time.
 #[proc_macro]
 pub fn robot(input: TokenStream) -> TokenStream {
     let args = syn::parse_macro_input!(input as Args);
-    let (manifest_dir, calling_dir) = directories(&args.path);
     let options = MacroOptions {
         path: args.path.value(),
         params: args.params,
         frames: args.frames,
     };
-    match expand(&options, &manifest_dir, calling_dir.as_deref()) {
-        Err(error) => syn::Error::new(args.path.span(), error.to_string())
-            .to_compile_error()
-            .into(),
-        Ok(expansion) => {
-            let tracked = expansion.file.display().to_string();
-            let module: proc_macro2::TokenStream = match expansion.source.parse() {
-                Ok(m) => m,
-                Err(e) => {
-                    return syn::Error::new(args.path.span(), e.to_string())
-                        .to_compile_error()
-                        .into();
-                }
-            };
-            quote! {
-                const _: &str = include_str!(#tracked);
-                #module
-            }
-            .into()
-        }
-    }
+    let expanded = guarded(&args.path, || {
+        let (manifest_dir, calling_dir) = directories(&args.path);
+        expand(&options, &manifest_dir, calling_dir.as_deref())
+    })
+    .and_then(|e| {
+        let module = tokens(&args.path, &e.source)?;
+        let tracked = e.file.display().to_string();
+        let warnings = warnings(&args.path, &e.warnings);
+        Ok(quote! {
+            const _: &str = include_str!(#tracked);
+            #warnings
+            #module
+        })
+    });
+    expanded.unwrap_or_else(|error| error).into()
 }
 
 /// Generates a master-slave pair's module (`control`, `master`, `slave`, ...)
@@ -183,26 +227,20 @@ pub fn robot(input: TokenStream) -> TokenStream {
 #[proc_macro]
 pub fn pair(input: TokenStream) -> TokenStream {
     let args = syn::parse_macro_input!(input as PairArgs);
-    let (manifest_dir, calling_dir) = directories(&args.path);
-    match expand_pair(&args.path.value(), &manifest_dir, calling_dir.as_deref()) {
-        Err(error) => syn::Error::new(args.path.span(), error.to_string())
-            .to_compile_error()
-            .into(),
-        Ok(expansion) => {
-            let tracked = expansion.files.iter().map(|f| f.display().to_string());
-            let module: proc_macro2::TokenStream = match expansion.source.parse() {
-                Ok(m) => m,
-                Err(e) => {
-                    return syn::Error::new(args.path.span(), e.to_string())
-                        .to_compile_error()
-                        .into();
-                }
-            };
-            quote! {
-                #(const _: &str = include_str!(#tracked);)*
-                #module
-            }
-            .into()
-        }
-    }
+    let path = args.path.value();
+    let expanded = guarded(&args.path, || {
+        let (manifest_dir, calling_dir) = directories(&args.path);
+        expand_pair(&path, &manifest_dir, calling_dir.as_deref())
+    })
+    .and_then(|e| {
+        let module = tokens(&args.path, &e.source)?;
+        let tracked = e.files.iter().map(|f| f.display().to_string());
+        let warnings = warnings(&args.path, &e.warnings);
+        Ok(quote! {
+            #(const _: &str = include_str!(#tracked);)*
+            #warnings
+            #module
+        })
+    });
+    expanded.unwrap_or_else(|error| error).into()
 }

@@ -325,7 +325,9 @@ pub(crate) fn module(
     source: &str,
     common: Common,
 ) -> Module {
-    let Resolved { candidate, functions } = resolved;
+    let Resolved {
+        candidate, functions, ..
+    } = resolved;
     let framed = &candidate.robot;
     let joint_names: Vec<String> = framed.links.iter().map(|l| l.name.clone()).collect();
     let runtime = mode != Mode::Folded;

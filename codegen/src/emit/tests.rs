@@ -371,3 +371,204 @@ fn pair_controllers_emit_exactly_their_counted_operations() {
         );
     }
 }
+
+/// What in emitted code could panic, allocate or be unsafe, each with the
+/// function it is in: calls of `unwrap`/`expect`, macros (`panic!`,
+/// `assert!`, `vec!`, `format!`, ...), `unsafe`, heap types and methods
+/// (`Vec`, `Box`, `String`, `collect`, ...), and indexing by anything but an
+/// integer literal or a tuple of them (a literal index into an array is
+/// checked by the compiler; the emitted inputs are arrays).
+#[derive(Default)]
+struct Hazards {
+    function: Vec<String>,
+    found: Vec<String>,
+    /// Indexing by a variable, per function (the expressions): allowed only where listed.
+    indexed: BTreeMap<String, Vec<String>>,
+}
+
+impl Hazards {
+    fn at(&self) -> String {
+        self.function.join("::")
+    }
+}
+
+impl<'ast> Visit<'ast> for Hazards {
+    fn visit_item_fn(&mut self, f: &'ast syn::ItemFn) {
+        if matches!(f.sig.safety, syn::Safety::Unsafe(_)) {
+            self.found.push(format!("unsafe fn {}", f.sig.ident));
+        }
+        self.function.push(f.sig.ident.to_string());
+        syn::visit::visit_item_fn(self, f);
+        self.function.pop();
+    }
+    fn visit_impl_item_fn(&mut self, f: &'ast syn::ImplItemFn) {
+        if matches!(f.sig.safety, syn::Safety::Unsafe(_)) {
+            self.found.push(format!("unsafe fn {}", f.sig.ident));
+        }
+        self.function.push(f.sig.ident.to_string());
+        syn::visit::visit_impl_item_fn(self, f);
+        self.function.pop();
+    }
+    fn visit_item_impl(&mut self, i: &'ast syn::ItemImpl) {
+        if i.unsafety.is_some() {
+            self.found.push("unsafe impl".to_string());
+        }
+        syn::visit::visit_item_impl(self, i);
+    }
+    fn visit_item_trait(&mut self, t: &'ast syn::ItemTrait) {
+        if t.unsafety.is_some() {
+            self.found.push("unsafe trait".to_string());
+        }
+        syn::visit::visit_item_trait(self, t);
+    }
+    fn visit_expr_unsafe(&mut self, _: &'ast syn::ExprUnsafe) {
+        self.found.push(format!("unsafe block in {}", self.at()));
+    }
+    fn visit_macro(&mut self, m: &'ast syn::Macro) {
+        let path = &m.path;
+        let name = quote::quote!(#path).to_string().replace(' ', "");
+        self.found.push(format!("macro {name}! in {}", self.at()));
+    }
+    fn visit_expr_method_call(&mut self, e: &'ast syn::ExprMethodCall) {
+        const PANICKING_OR_ALLOCATING: [&str; 12] = [
+            "unwrap",
+            "expect",
+            "unwrap_unchecked",
+            "unwrap_err",
+            "expect_err",
+            "to_vec",
+            "to_string",
+            "to_owned",
+            "collect",
+            "into_boxed_slice",
+            "clone_from_slice",
+            "copy_from_slice",
+        ];
+        let method = e.method.to_string();
+        if PANICKING_OR_ALLOCATING.contains(&method.as_str()) {
+            self.found.push(format!("method {method} in {}", self.at()));
+        }
+        syn::visit::visit_expr_method_call(self, e);
+    }
+    fn visit_path_segment(&mut self, s: &'ast syn::PathSegment) {
+        const HEAP: [&str; 8] = ["Vec", "Box", "String", "Rc", "Arc", "HashMap", "BTreeMap", "VecDeque"];
+        let name = s.ident.to_string();
+        if HEAP.contains(&name.as_str()) {
+            self.found.push(format!("type {name} in {}", self.at()));
+        }
+        syn::visit::visit_path_segment(self, s);
+    }
+    fn visit_expr_index(&mut self, e: &'ast syn::ExprIndex) {
+        let int = |x: &syn::Expr| {
+            matches!(
+                x,
+                syn::Expr::Lit(syn::ExprLit {
+                    lit: syn::Lit::Int(_),
+                    ..
+                })
+            )
+        };
+        // `x[3]`, or a fixed-size matrix's `m[(1, 0)]` (a panic there would
+        // be on every call: the root package's test calls every function).
+        let literal = match &*e.index {
+            syn::Expr::Tuple(t) => t.elems.iter().all(int),
+            x => int(x),
+        };
+        if !literal {
+            self.indexed
+                .entry(self.at())
+                .or_default()
+                .push(quote::quote!(#e).to_string());
+        }
+        syn::visit::visit_expr_index(self, e);
+    }
+}
+
+/// The numeric solve's helpers in a module's `common`: the only code that
+/// indexes by a variable, each index a loop variable below the const-generic
+/// dimension of the array it indexes (`for r in 0..M` over `[[R; N]; M]`,
+/// ...), so in bounds for every `M, N >= 1`; every call passes dimensions of
+/// at least 1 (a robot has a joint, a task a component). Their behaviour on
+/// NaN, infinite, huge and subnormal inputs is tested in the root package
+/// (`tests/generated_never_panics.rs`).
+const INDEXING_HELPERS: [&str; 6] = [
+    "damped_from_gram",
+    "gram",
+    "transpose_times",
+    "cholesky",
+    "substitute",
+    "eliminate",
+];
+
+fn hazards(text: &str) -> Hazards {
+    let file = syn::parse_file(text).expect("emitted code parses");
+    let mut h = Hazards::default();
+    h.visit_file(&file);
+    h
+}
+
+/// Item 4 of issue 17 in the text: the emitted code of every robot (every
+/// mode) and pair (folded and runtime) has no `unwrap`, `expect`, panicking
+/// or allocating macro, `unsafe`, heap type or method, and indexes by a
+/// variable only in the solve's helpers ([`INDEXING_HELPERS`]).
+#[test]
+fn emitted_code_cannot_panic_allocate_or_be_unsafe() {
+    use crate::pair::PairSpec;
+    let mut texts: Vec<(String, String)> = Vec::new();
+    for path in robot_files() {
+        for mode in MODES {
+            texts.push((format!("{} {}", path.display(), mode.name()), generate(&path, mode).1));
+        }
+    }
+    let dir = workspace_root().join("robots/pairs");
+    let mut pairs: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
+        .collect();
+    pairs.sort();
+    for path in pairs {
+        let spec = PairSpec::from_yaml_file(&path).unwrap_or_else(|e| panic!("{e}"));
+        for mode in [Mode::Folded, Mode::Runtime] {
+            let text = emit::pairs_file(&[pipeline::pair_module(&spec, "pair.yaml", mode)]);
+            texts.push((format!("{} {}", path.display(), mode.name()), text));
+        }
+    }
+    for (what, text) in &texts {
+        let h = hazards(text);
+        assert!(h.found.is_empty(), "{what}: {:?}", h.found);
+        let elsewhere: Vec<_> = h
+            .indexed
+            .iter()
+            .filter(|(f, _)| !INDEXING_HELPERS.iter().any(|ok| f.rsplit("::").next() == Some(*ok)))
+            .collect();
+        assert!(elsewhere.is_empty(), "{what}: indexing by a variable in {elsewhere:?}");
+    }
+}
+
+/// The scan finds what it looks for.
+#[test]
+fn the_hazard_scan_finds_each_hazard() {
+    let bad = "pub mod m { \
+        pub fn a(x: &[f64; 2], i: usize) -> f64 { x[i] } \
+        pub fn b(x: Option<f64>) -> f64 { x.unwrap() } \
+        pub fn c() { panic!(\"no\") } \
+        pub fn d() -> Vec<f64> { vec![1.0] } \
+        pub unsafe fn e() {} \
+        pub fn f() { unsafe {} } \
+        pub fn g(x: &[f64; 2]) -> f64 { x[1] } \
+    }";
+    let h = hazards(bad);
+    assert_eq!(h.indexed.keys().collect::<Vec<_>>(), ["a"]);
+    let found = h.found.join("; ");
+    for want in [
+        "method unwrap in b",
+        "macro panic! in c",
+        "type Vec in d",
+        "macro vec! in d",
+        "unsafe fn e",
+        "unsafe block in f",
+    ] {
+        assert!(found.contains(want), "{want} not in {found}");
+    }
+}

@@ -118,56 +118,169 @@ fn candidate(robot: FramedRobot, label: String) -> Candidate {
 /// management); beyond, the rest stay type I.
 const MAX_VARYING: usize = 8;
 
+/// The work STEPs 1-3 may do for one robot, in link-assignments (each
+/// assignment visited is framed and fingerprinted, and each distinct one
+/// later ranked by a recording, all in time linear in the number of links):
+/// the whole product of managements and frame types is visited while its
+/// assignments times the links stay within this; beyond, only the
+/// neighbourhood of the D-H management ([`Enumeration::complete`] is false).
+/// 2^17: 16,384 assignments of an 8-joint arm (every shipped robot's whole
+/// product fits), 3,276 of a 40-joint one.
+pub const SEARCH_BUDGET: usize = 1 << 17;
+
+/// The combinations of STEPs 1-3 that [`enumerate`] visited.
+#[derive(Clone, Debug)]
+pub struct Enumeration {
+    /// The distinct framed robots, in a fixed order.
+    pub candidates: Vec<Candidate>,
+    /// The assignments visited (framed and compared).
+    pub visited: usize,
+    /// Whether the whole product was visited; if not, only the assignments
+    /// that change D-H's (all backward) management of one run at a time, and
+    /// Craig's (all forward), each with every link of type I, or I' wherever
+    /// that differs, each with translations merged or not.
+    pub complete: bool,
+}
+
 /// The combinations of STEPs 1-3 (prismatic and parallel managements, frame
-/// types I and I' per link), distinct framed robots only, in a fixed order.
+/// types I and I' per link), distinct framed robots only, in a fixed order:
+/// all of them within [`SEARCH_BUDGET`], else a neighbourhood of D-H's.
+#[cfg_attr(not(feature = "cli"), allow(dead_code))] // the tables of the command line
 pub fn enumerate(robot: &Robot) -> Vec<Candidate> {
+    enumerate_within(robot, SEARCH_BUDGET).candidates
+}
+
+/// The number of management choices of `runs` (one split per run), saturating.
+fn products(runs: &[(usize, usize)]) -> usize {
+    runs.iter().fold(1usize, |p, &(_, len)| p.saturating_mul(len + 1))
+}
+
+/// Every split of `runs` (how many joints of each run are managed forward),
+/// the first run's choice outermost.
+fn splits(runs: &[(usize, usize)]) -> Vec<Vec<usize>> {
+    let mut all = vec![Vec::new()];
+    for &(_, len) in runs {
+        all = all
+            .into_iter()
+            .flat_map(|v| (0..=len).map(move |k| [v.clone(), vec![k]].concat()))
+            .collect();
+    }
+    all
+}
+
+/// D-H's management (every run backward), Craig's (every run forward), and
+/// D-H's with one run changed to each of its other splits; prismatic then
+/// parallel runs, base to tip.
+fn neighbourhood(runs: &Runs) -> Vec<(Vec<usize>, Vec<usize>)> {
+    let backward = |r: &[(usize, usize)]| vec![0; r.len()];
+    let forward = |r: &[(usize, usize)]| r.iter().map(|&(_, len)| len).collect::<Vec<usize>>();
+    let (pb, qb) = (backward(&runs.prismatic), backward(&runs.parallel));
+    let mut out = vec![(pb.clone(), qb.clone())];
+    out.push((forward(&runs.prismatic), forward(&runs.parallel)));
+    for (r, &(_, len)) in runs.prismatic.iter().enumerate() {
+        for k in 1..=len {
+            let mut pf = pb.clone();
+            pf[r] = k;
+            out.push((pf, qb.clone()));
+        }
+    }
+    for (r, &(_, len)) in runs.parallel.iter().enumerate() {
+        for k in 1..=len {
+            let mut qf = qb.clone();
+            qf[r] = k;
+            out.push((pb.clone(), qf));
+        }
+    }
+    out
+}
+
+/// One management to visit: the prismatic and parallel splits, the links
+/// whose type varies, and the type choices (bits over those links, or
+/// `u64::MAX` for I' on all of them).
+type Plan = (Vec<usize>, Vec<usize>, Vec<usize>, Vec<u64>);
+
+/// [`enumerate`] with the budget `budget` (in link-assignments, as [`SEARCH_BUDGET`]).
+pub fn enumerate_within(robot: &Robot, budget: usize) -> Enumeration {
     let written = FramedRobot::as_written(robot);
     let g = Geometry::of(&written);
     let runs = g.runs();
     let n = g.axes.len();
-    let mut out: Vec<Candidate> = Vec::new();
-    let splits = |runs: &[(usize, usize)]| -> Vec<Vec<usize>> {
-        let mut all = vec![Vec::new()];
-        for &(_, len) in runs {
-            all = all
-                .into_iter()
-                .flat_map(|v| (0..=len).map(move |k| [v.clone(), vec![k]].concat()))
-                .collect();
+    let allowed = budget / n.max(1);
+    // I' differs from I only on a revolute link with d_i != 0: vary only those.
+    let varying = |pf: &[usize], qf: &[usize]| super::assign::offset_links(&g, &runs, pf, qf);
+    // The whole product's size, counted while it fits (two layouts per type choice).
+    let managements = products(&runs.prismatic).saturating_mul(products(&runs.parallel));
+    let mut whole: Vec<(Vec<usize>, Vec<usize>, Vec<usize>)> = Vec::new();
+    let mut total = Some(0usize);
+    if managements.saturating_mul(2) <= allowed {
+        'count: for pf in splits(&runs.prismatic) {
+            for qf in splits(&runs.parallel) {
+                let v = varying(&pf, &qf);
+                let t = total.unwrap_or(0) + (2usize << v.len().min(MAX_VARYING));
+                if t > allowed {
+                    total = None;
+                    break 'count;
+                }
+                total = Some(t);
+                whole.push((pf.clone(), qf, v));
+            }
         }
-        all
+    } else {
+        total = None;
+    }
+    let complete = total.is_some();
+    let plan: Vec<Plan> = if complete {
+        whole
+            .into_iter()
+            .map(|(pf, qf, v)| {
+                let combos = 1u64 << v.len().min(MAX_VARYING);
+                let v: Vec<usize> = v.into_iter().take(MAX_VARYING).collect();
+                (pf, qf, v, (0..combos).collect())
+            })
+            .collect()
+    } else {
+        neighbourhood(&runs)
+            .into_iter()
+            .map(|(pf, qf)| {
+                let v = varying(&pf, &qf);
+                (pf, qf, v, vec![0, u64::MAX])
+            })
+            .collect()
     };
+    let mut out: Vec<Candidate> = Vec::new();
     let mut seen = std::collections::HashSet::new();
-    for pf in splits(&runs.prismatic) {
-        for qf in splits(&runs.parallel) {
-            // I' differs from I only on a revolute link with d_i != 0: vary only those.
-            let varying = super::assign::offset_links(&g, &runs, &pf, &qf);
-            let combos = 1usize << varying.len().min(MAX_VARYING);
-            for bits in 0..combos {
-                let mut types = vec![FrameType::I; n];
-                for (k, &link) in varying.iter().take(MAX_VARYING).enumerate() {
-                    if bits >> k & 1 == 1 {
-                        types[link] = FrameType::IPrime;
-                    }
+    let mut visited = 0;
+    for (pf, qf, varying, type_choices) in plan {
+        for bits in type_choices {
+            let mut types = vec![FrameType::I; n];
+            for (k, &link) in varying.iter().enumerate() {
+                if bits == u64::MAX || bits >> k & 1 == 1 {
+                    types[link] = FrameType::IPrime;
                 }
-                for merge_translations in [false, true] {
-                    let a = Assignment {
-                        prismatic_forward: pf.clone(),
-                        parallel_forward: qf.clone(),
-                        types: types.clone(),
-                        merge_translations,
-                    };
-                    let fr = framed(&g, &runs, &a);
-                    // Distinct robots only (their numbers compared bit for bit).
-                    if !seen.insert(fr.fingerprint()) {
-                        continue;
-                    }
-                    let label = describe(&runs, &a);
-                    out.push(candidate(fr, label));
+            }
+            for merge_translations in [false, true] {
+                let a = Assignment {
+                    prismatic_forward: pf.clone(),
+                    parallel_forward: qf.clone(),
+                    types: types.clone(),
+                    merge_translations,
+                };
+                visited += 1;
+                let fr = framed(&g, &runs, &a);
+                // Distinct robots only (their numbers compared bit for bit).
+                if !seen.insert(fr.fingerprint()) {
+                    continue;
                 }
+                let label = describe(&runs, &a);
+                out.push(candidate(fr, label));
             }
         }
     }
-    out
+    Enumeration {
+        candidates: out,
+        visited,
+        complete,
+    }
 }
 
 /// Every run managed forward (or every run backward), with these frame types.

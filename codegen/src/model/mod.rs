@@ -206,7 +206,7 @@ impl Robot {
     pub fn from_yaml_file(path: impl AsRef<Path>) -> Result<Robot, LoadError> {
         let path = path.as_ref();
         let display = path.display().to_string();
-        let source = std::fs::read_to_string(path).map_err(|e| LoadError::io(&display, e))?;
+        let source = yaml::read_source(path).map_err(|e| LoadError::io(&display, e))?;
         Self::from_yaml_str(&source, &display)
     }
 

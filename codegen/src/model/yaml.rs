@@ -259,7 +259,18 @@ impl<'s> Cx<'s> {
 
     pub(crate) fn number(&mut self, node: &Node, field: &str) -> Option<f64> {
         match node.value {
-            Value::Number(x) if x.is_finite() => Some(x),
+            Value::Number(x) if x.is_finite() && x.abs() <= MAX_MAGNITUDE => Some(x),
+            Value::Number(x) if x.is_finite() => {
+                self.error(
+                    node.loc,
+                    field,
+                    format!(
+                        "the number {x:e} is too large; expected a physical value in SI units, of magnitude at most \
+                         {MAX_MAGNITUDE:e} (larger ones overflow the generated code's folded arithmetic)"
+                    ),
+                );
+                None
+            }
             Value::Number(x) => {
                 self.error(node.loc, field, format!("expected a finite number, found {x}"));
                 None
@@ -466,12 +477,90 @@ pub(super) fn load(source: &str, file: &str) -> Result<Robot, LoadError> {
     }
 }
 
-/// The located tree of `source`; `None`, with the error in `cx`, for a
-/// syntax error or an empty document (reported with the message `empty`).
+/// The largest magnitude of a number in a file symdyn reads: values are
+/// physical quantities in SI units (lengths, masses, inertias, gains, ...),
+/// and a product of a few numbers near `f64::MAX` would make the folded
+/// constants of the generated code infinite.
+pub(crate) const MAX_MAGNITUDE: f64 = 1e9;
+
+/// The largest file symdyn reads (robot, pair and scenario files): 1 MiB.
+/// The shipped files are a few KiB; a larger one is rejected before it is parsed.
+pub(crate) const MAX_FILE_BYTES: usize = 1 << 20;
+
+/// The deepest nesting of lists and mappings in a file (the document's own
+/// mapping is level 1); the schemas need 5. The parser stops at the first
+/// node beyond it.
+pub(crate) const MAX_DEPTH: usize = 64;
+
+/// The text of the file at `path`, for [`parse`]: at most a few bytes more
+/// than [`MAX_FILE_BYTES`] are read, so that a huge file is rejected (by
+/// [`check_limits`], located at the first byte beyond the limit) without
+/// being read whole. The errors are `std::fs::read_to_string`'s.
+pub(crate) fn read_source(path: &std::path::Path) -> std::io::Result<String> {
+    use std::io::Read;
+    // Up to 3 bytes past the first byte beyond the limit: a character
+    // starting there is whole, so the text is valid UTF-8 up to it.
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)?
+        .take(MAX_FILE_BYTES as u64 + 4)
+        .read_to_end(&mut bytes)?;
+    let over = bytes.len() > MAX_FILE_BYTES;
+    match String::from_utf8(bytes) {
+        Ok(text) => Ok(text),
+        Err(e) if over && e.utf8_error().valid_up_to() > MAX_FILE_BYTES => {
+            let valid = e.utf8_error().valid_up_to();
+            let mut bytes = e.into_bytes();
+            bytes.truncate(valid);
+            Ok(String::from_utf8(bytes).unwrap_or_default())
+        }
+        Err(_) => Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            "stream did not contain valid UTF-8",
+        )),
+    }
+}
+
+/// Rejects, with a located error in `cx`, a `source` larger than
+/// [`MAX_FILE_BYTES`] before anything of it is parsed; `true` if it is within
+/// the limits. (Nesting deeper than [`MAX_DEPTH`] is rejected by [`parse`] as
+/// soon as the parser reaches it.) [`parse`] calls it first; a loader that
+/// reads a file itself should read it with [`read_source`].
+pub(crate) fn check_limits(cx: &mut Cx, source: &str) -> bool {
+    if source.len() <= MAX_FILE_BYTES {
+        return true;
+    }
+    // The first character beyond the limit.
+    let at = (MAX_FILE_BYTES..source.len())
+        .find(|&k| source.is_char_boundary(k))
+        .unwrap_or(source.len());
+    let before = &source[..at];
+    let line = before.matches('\n').count() + 1;
+    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    cx.error(
+        Loc { line, column, width: 1 },
+        "",
+        format!(
+            "the file is larger than {} bytes (1 MiB), the most symdyn reads (the limit is reached here); robot, \
+             pair and scenario files are a few KiB: is this the file meant?",
+            MAX_FILE_BYTES
+        ),
+    );
+    false
+}
+
+/// The located tree of `source`; `None`, with the error in `cx`, for a file
+/// over the limits ([`check_limits`]), a syntax error or an empty document
+/// (reported with the message `empty`).
 pub(crate) fn parse(cx: &mut Cx, source: &str, empty: &str) -> Option<Node> {
+    if !check_limits(cx, source) {
+        return None;
+    }
     // Duplicate keys and non-finite numbers reach the schema walker, which
     // reports them with every other problem instead of stopping the parse.
     let mut options = serde_saphyr::Options::default();
+    let mut budget = serde_saphyr::Budget::default();
+    budget.max_depth = MAX_DEPTH;
+    options.budget = Some(budget);
     options.duplicate_keys = serde_saphyr::DuplicateKeyPolicy::PassThrough;
     options.non_finite_float_policy = serde_saphyr::NonFiniteFloatPolicy::PassThrough;
     // YAML 1.2 booleans (true, false) only: `task: [x, y]` means the string y.
@@ -497,8 +586,20 @@ pub(crate) fn parse(cx: &mut Cx, source: &str, empty: &str) -> Option<Node> {
                 column: l.column() as usize,
                 width: 1,
             });
-            let message = syntax_message(&e);
-            cx.error(loc.unwrap_or_default(), "", format!("YAML syntax error: {message}"));
+            let message = match &e {
+                serde_saphyr::Error::Budget {
+                    breach: serde_saphyr::budget::BudgetBreach::Depth { .. },
+                    ..
+                } => format!(
+                    "lists and mappings nested more than {MAX_DEPTH} levels deep, the most symdyn reads (the \
+                     limit is passed here); robot, pair and scenario files nest a few levels"
+                ),
+                serde_saphyr::Error::Budget { breach, .. } => {
+                    format!("the document is larger than the YAML parser's budget allows ({breach:?})")
+                }
+                _ => format!("YAML syntax error: {}", syntax_message(&e)),
+            };
+            cx.error(loc.unwrap_or_default(), "", message);
             None
         }
     }

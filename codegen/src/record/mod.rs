@@ -347,18 +347,41 @@ pub(crate) fn luh_without_wrench(robot: &FramedRobot, mode: Mode) -> OpCounts {
         .expect("a form")
 }
 
+/// Link frames a function tries where its variants can run in any one (the
+/// tool pose's halves, the frame of J, J qdot and Jdot qdot, the unified
+/// function's rates): every one while there are at most this many, else this
+/// many spread evenly along the chain, its ends included. Each variant's
+/// recording grows with the links, so trying every frame would make a
+/// function's recording grow as their square; every arm of up to 8 joints
+/// tries every frame.
+pub(crate) const MAX_FRAME_VARIANTS: usize = 9;
+
+/// The integers `lo..=hi`, or [`MAX_FRAME_VARIANTS`] of them spread evenly
+/// (`lo` and `hi` included) when there are more.
+pub(crate) fn frames_tried(lo: usize, hi: usize) -> Vec<usize> {
+    if hi < lo {
+        return Vec::new();
+    }
+    let span = hi - lo;
+    if span < MAX_FRAME_VARIANTS {
+        return (lo..=hi).collect();
+    }
+    let steps = MAX_FRAME_VARIANTS - 1;
+    (0..=steps).map(|k| lo + k * span / steps).collect()
+}
+
 /// The variants of `target` tried first, in order.
 fn variants(robot: &FramedRobot, target: Target, regrouped: bool) -> Vec<Variant> {
     let n = robot.dof();
     let rates = |rate| {
         std::iter::once(None)
-            .chain((0..=n).map(Some))
+            .chain(frames_tried(0, n).into_iter().map(Some))
             .map(|frame| Variant::Rates { rate, frame })
             .collect()
     };
     match target {
         Target::Function(Function::ForwardKinematics) => std::iter::once(None)
-            .chain((1..n).map(Some))
+            .chain(frames_tried(1, n.saturating_sub(1)).into_iter().map(Some))
             .map(|halves_at| Variant::Pose { halves_at })
             .collect(),
         Target::Function(Function::Jacobian) => rates(Rate::Jacobian),
@@ -413,7 +436,8 @@ pub(crate) fn record_target(
     // are also tried in every link frame (a second stage, not every combination).
     if let Some((Variant::Unified { id, mass, .. }, _)) = &best {
         let (id, mass) = (*id, *mass);
-        let in_frames: Vec<Variant> = (0..=robot.dof())
+        let in_frames: Vec<Variant> = frames_tried(0, robot.dof())
+            .into_iter()
             .map(|j| Variant::Unified {
                 id,
                 mass,
