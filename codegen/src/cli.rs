@@ -127,7 +127,7 @@ pub enum Command {
     /// and plots in --out (without a scenario: list the shipped ones).
     Simulate {
         /// Scenario files (robots/scenarios/*.yaml). With several, each run
-        /// goes into DIR/<scenario>/ and a comparison figure into DIR.
+        /// goes into `DIR/<scenario>/` and a comparison figure into DIR.
         scenarios: Vec<PathBuf>,
         /// Output directory (created if missing).
         #[arg(long)]
