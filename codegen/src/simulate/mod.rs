@@ -12,7 +12,7 @@
 //!
 //! let spec = ScenarioSpec::from_yaml_file("robots/scenarios/ch3_case1_m1.yaml").unwrap();
 //! let mut law = generic_controller(&spec);
-//! let run = simulate(&spec, &mut law, &mut |_, _| {});
+//! let run = simulate(&spec, &mut law, &mut |_, _| {}).unwrap();
 //! println!("{}", serde_json::to_string_pretty(&run.summary).unwrap());
 //! ```
 //!
