@@ -172,24 +172,25 @@ impl fmt::Display for PairError {
         match self {
             PairError::Io { file, error } => write!(f, "{file}: cannot read the file: {error}"),
             PairError::Invalid { file, diagnostics } => {
-                let n = diagnostics.iter().filter(|d| d.severity == Severity::Error).count();
-                for (k, d) in diagnostics.iter().enumerate() {
-                    if k > 0 {
-                        writeln!(f)?;
-                    }
-                    writeln!(f, "{d}")?;
-                }
-                write!(
-                    f,
-                    "{file}: {n} error{} in the master-slave pair",
-                    if n == 1 { "" } else { "s" }
-                )
+                write_diagnostics(f, file, diagnostics, "the master-slave pair")
             }
         }
     }
 }
 
 impl std::error::Error for PairError {}
+
+/// Every diagnostic of a file that names other files, then `FILE: N errors in WHAT`.
+fn write_diagnostics(f: &mut fmt::Formatter<'_>, file: &str, diagnostics: &[Diagnostic], what: &str) -> fmt::Result {
+    let n = diagnostics.iter().filter(|d| d.severity == Severity::Error).count();
+    for (k, d) in diagnostics.iter().enumerate() {
+        if k > 0 {
+            writeln!(f)?;
+        }
+        writeln!(f, "{d}")?;
+    }
+    write!(f, "{file}: {n} error{} in {what}", if n == 1 { "" } else { "s" })
+}
 
 /// Why a scenario file could not be loaded (`crate::scenario`).
 #[derive(Debug)]
@@ -229,16 +230,7 @@ impl fmt::Display for ScenarioError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             ScenarioError::Io { file, error } => write!(f, "{file}: cannot read the file: {error}"),
-            ScenarioError::Invalid { file, diagnostics } => {
-                let n = diagnostics.iter().filter(|d| d.severity == Severity::Error).count();
-                for (k, d) in diagnostics.iter().enumerate() {
-                    if k > 0 {
-                        writeln!(f)?;
-                    }
-                    writeln!(f, "{d}")?;
-                }
-                write!(f, "{file}: {n} error{} in the scenario", if n == 1 { "" } else { "s" })
-            }
+            ScenarioError::Invalid { file, diagnostics } => write_diagnostics(f, file, diagnostics, "the scenario"),
         }
     }
 }
