@@ -7,7 +7,7 @@
 //! substeps).
 //!
 //! ```text
-//! cargo run --release -p symdyn-generated --example simulation_time [RUNS]
+//! cargo run --release -p symdyn-generated --example simulation_time [RUNS] [SCENARIO]
 //! ```
 //!
 //! Each run is timed on its own (the scenario loaded once, outside the
@@ -18,62 +18,14 @@
 use std::time::Instant;
 
 use symdyn::ScenarioSpec;
-use symdyn::control::bilateral::{Signals, Torques};
-use symdyn::simulate::{ArmDynamics, ArmState, Plant, Run, generic_controller, simulate, simulate_with};
+use symdyn::simulate::{Plant, Run, generic_controller, simulate, simulate_with};
+use symdyn::{generated_arm, generated_controller};
 use symdyn_generated::folded::{operator2, planar2_ch5_master, planar2_ch5_slave, puma560, stanford};
 use symdyn_generated::pairs::{planar2_task, puma560_stanford};
 
 fn scenario(name: &str) -> ScenarioSpec {
     let path = format!("{}/../robots/scenarios/{name}.yaml", env!("CARGO_MANIFEST_DIR"));
     ScenarioSpec::from_yaml_file(&path).unwrap_or_else(|e| panic!("{e}"))
-}
-
-fn array<const N: usize>(v: &[f64]) -> [f64; N] {
-    std::array::from_fn(|i| v[i])
-}
-
-macro_rules! generated {
-    ($module:ident) => {
-        |m: &Signals<f64>, s: &Signals<f64>| -> Option<Torques> {
-            let arm = |x: &Signals<f64>| $module::ArmSignals {
-                q: array(&x.q),
-                qd: array(&x.qd),
-                qdd: array(&x.qdd),
-                wrench: x.wrench,
-            };
-            let c = $module::control(&arm(m), &arm(s));
-            Some(Torques {
-                master: c.tau_master.iter().copied().collect(),
-                slave: c.tau_slave.iter().copied().collect(),
-            })
-        }
-    };
-}
-
-/// A generated module's `unified` as the plant's arm.
-macro_rules! arm {
-    ($module:ident) => {{
-        struct Arm;
-        impl ArmDynamics for Arm {
-            fn dof(&self) -> usize {
-                $module::DOF
-            }
-            fn state(&self, q: &[f64], qd: &[f64]) -> ArmState {
-                let u = $module::unified(&array(q), &array(qd), &[0.0; $module::DOF], &[0.0; 6]);
-                let n = $module::DOF;
-                ArmState {
-                    position: [u.pose.position.x, u.pose.position.y, u.pose.position.z],
-                    rotation: std::array::from_fn(|r| std::array::from_fn(|c| u.pose.rotation[(r, c)])),
-                    jacobian: (0..n).map(|c| std::array::from_fn(|r| u.jacobian[(r, c)])).collect(),
-                    velocity: std::array::from_fn(|r| u.velocity[r]),
-                    jdot_qdot: std::array::from_fn(|r| u.jdot_qdot[r]),
-                    bias: u.tau.iter().copied().collect(),
-                    mass: (0..n * n).map(|k| u.mass_matrix[(k / n, k % n)]).collect(),
-                }
-            }
-        }
-        Box::new(Arm) as Box<dyn ArmDynamics>
-    }};
 }
 
 fn largest_difference(a: &Run, b: &Run) -> f64 {
@@ -106,31 +58,36 @@ fn main() {
         .and_then(|a| a.parse().ok())
         .unwrap_or(15)
         .max(1);
+    // Optionally only the case of that scenario (for a profiler).
+    let only = std::env::args().nth(2);
     let cases = [
         Case {
             name: "ch5_task_exact_m1",
             what: "chapter 5, (5.15)-(5.16), 2 s at 10 ms x 10",
-            controller: || Box::new(generated!(planar2_task)),
+            controller: || generated_controller!(planar2_task),
             plant: || Plant {
-                master: arm!(planar2_ch5_master),
-                slave: arm!(planar2_ch5_slave),
-                operator: Some(arm!(operator2)),
+                master: generated_arm!(planar2_ch5_master),
+                slave: generated_arm!(planar2_ch5_slave),
+                operator: Some(generated_arm!(operator2)),
             },
         },
         Case {
             name: "puma560_stanford_soft",
             what: "PUMA 560 master, Stanford slave, 2 s at 1 ms x 4",
-            controller: || Box::new(generated!(puma560_stanford)),
+            controller: || generated_controller!(puma560_stanford),
             plant: || Plant {
-                master: arm!(puma560),
-                slave: arm!(stanford),
+                master: generated_arm!(puma560),
+                slave: generated_arm!(stanford),
                 operator: None,
             },
         },
     ];
     println!("| scenario | samples | generated controller and plant | generic law and plant | ratio |");
     println!("| --- | --- | --- | --- | --- |");
-    for case in cases {
+    for case in cases
+        .into_iter()
+        .filter(|c| only.as_deref().is_none_or(|o| o == c.name))
+    {
         let spec = scenario(case.name);
         let mut generated = (case.controller)();
         let mut generic = generic_controller(&spec);

@@ -27,6 +27,7 @@
 //! translations, `zeta_f` on forces and moments) so that ideal transmission
 //! reads `x_m = x_s`, `f_m = f_s`.
 
+mod generated;
 mod plant;
 
 use std::fmt;
@@ -37,7 +38,7 @@ use crate::control::bilateral::{self, Law, Signals, Torques};
 use crate::recursions::{Model, Pose};
 use crate::scenario::{Environment, Measurement, Operator, ScenarioSpec};
 use plant::{
-    Arm, ArmTerms, EnvironmentState, Equations, OperatorArm, OperatorState, Solution, equations, hand_input,
+    Arm, ArmTerms, EnvironmentState, Equations, Lu, OperatorArm, OperatorState, Rows, Solution, equations, hand_input,
     operator_rows, transpose_times, wall_force,
 };
 pub use plant::{ArmDynamics, ArmState, GenericArm};
@@ -148,6 +149,9 @@ struct Setup<'a> {
     /// Transmission ratios per task row: `zeta_p` (1 on rotations) and `zeta_f`.
     motion_ratio: Vec<f64>,
     force_ratio: f64,
+    /// `zeta_f / zeta_p` per task row: the environment's impedance seen in
+    /// the master's space, for the direct reference.
+    direct_ratio: Vec<f64>,
     start_m: Pose<f64>,
     start_s: Pose<f64>,
     rows: Vec<usize>,
@@ -162,7 +166,7 @@ enum OperatorSetup {
     Arm {
         arm: OperatorArm,
         /// `J_op(q_op0)^T` applied to a hand force: the input's joint torques.
-        jacobian0: Vec<Vec<f64>>,
+        jacobian0: Rows,
     },
 }
 
@@ -203,6 +207,23 @@ impl Layout {
     }
 }
 
+/// The operator arm's last posture and joint rates, and when: its inverse
+/// kinematics at `t` starts from `q + qd (t - t_last)`, within `O(dt^2)` of
+/// the solution, so Newton needs one step fewer.
+#[derive(Clone, Debug, Default)]
+struct OperatorTrack {
+    q: Vec<f64>,
+    qd: Vec<f64>,
+    t: f64,
+}
+
+impl OperatorTrack {
+    fn guess(&self, t: f64) -> Vec<f64> {
+        let dt = t - self.t;
+        self.q.iter().zip(&self.qd).map(|(q, qd)| q + qd * dt).collect()
+    }
+}
+
 /// The plant evaluated at one state: both arms' terms, the operator's, the
 /// equations, and what the trace and the law need.
 struct Evaluated {
@@ -211,6 +232,8 @@ struct Evaluated {
     equations: Equations,
     dx_m: Vec<f64>,
     dx_s: Vec<f64>,
+    /// The operator's input at this time ([`Setup::muscle`]).
+    muscle: Vec<f64>,
 }
 
 impl<'a> Setup<'a> {
@@ -316,6 +339,7 @@ impl<'a> Setup<'a> {
                 master,
                 slave,
                 operator,
+                direct_ratio: motion_ratio.iter().map(|z| scale.force / z).collect(),
                 motion_ratio,
                 force_ratio: scale.force,
                 start_m,
@@ -344,8 +368,8 @@ impl<'a> Setup<'a> {
     }
 
     /// The plant at state `x`, time `t`; `q_op` is the operator arm's
-    /// posture guess, updated to the posture found.
-    fn evaluate(&self, t: f64, x: &[f64], q_op: &mut Vec<f64>) -> Result<Evaluated, String> {
+    /// last posture, its guess for this one, updated to the posture found.
+    fn evaluate(&self, t: f64, x: &[f64], q_op: &mut OperatorTrack) -> Result<Evaluated, String> {
         let l = self.layout();
         let m = self.master.terms(l.q_m(x), l.qd_m(x));
         let s = self.slave.terms(l.q_s(x), l.qd_s(x));
@@ -368,12 +392,13 @@ impl<'a> Setup<'a> {
                 &muscle,
             ),
             OperatorSetup::Arm { arm, .. } => {
-                let (q, at_rest) = arm.inverse_kinematics_with_terms(&m.tool, q_op).ok_or_else(|| {
+                let guess = q_op.guess(t);
+                let (q, at_rest) = arm.inverse_kinematics_with_terms(&m.tool, &guess).ok_or_else(|| {
                     "the operator's arm cannot follow the master's tool (out of its reach, or at a singular \
                      posture of the operator)"
                         .to_string()
                 })?;
-                let qd = plant::solve(at_rest.jacobian, m.velocity.clone())
+                let qd = plant::solve(at_rest.jacobian, m.velocity[..l.t].to_vec())
                     .ok_or_else(|| "the operator's arm is at a singular posture".to_string())?;
                 let op = arm.arm.terms(&q, &qd);
                 let r = operator_rows(
@@ -387,7 +412,7 @@ impl<'a> Setup<'a> {
                     &m,
                     &muscle,
                 );
-                *q_op = q;
+                *q_op = OperatorTrack { q, qd, t };
                 r
             }
         }
@@ -410,6 +435,7 @@ impl<'a> Setup<'a> {
             equations,
             dx_m,
             dx_s,
+            muscle,
         })
     }
 
@@ -483,13 +509,13 @@ impl<'a> Setup<'a> {
     }
 
     /// The direct-manipulation reference's derivative and its force (task rows).
-    fn direct(&self, t: f64, x: &[f64]) -> Result<Direct, String> {
+    /// `muscle`: the operator's input at this time ([`Setup::muscle`]).
+    fn direct(&self, muscle: &[f64], x: &[f64]) -> Result<Direct, String> {
         let l = self.layout();
         let (d, dd) = (l.d(x), l.dd(x));
-        let muscle = self.muscle(t);
         let env = &self.spec.environment;
         // The environment in the master's space: x_s = x / zeta_p, f = zeta_f f_s.
-        let ratio: Vec<f64> = self.motion_ratio.iter().map(|z| self.force_ratio / z).collect();
+        let ratio = &self.direct_ratio;
         match &self.operator {
             OperatorSetup::Impedance {
                 mass,
@@ -518,9 +544,10 @@ impl<'a> Setup<'a> {
                 let op = arm.arm.terms(d, dd);
                 let dx = arm.arm.displacement(&op.tool, &arm.rest_pose);
                 // (M_op + J^T R M_e J) qdd = tau - h - B qd - C dq - J^T (R (M_e Jdot qd + B_e xd + C_e dx) + wall)
-                let mut a = op.mass.clone();
-                let mut load = vec![0.0; l.t];
-                let mut me_k = vec![0.0; l.t];
+                // Task-sized temporaries on the stack (a task has at most six components).
+                let mut a = op.mass;
+                let mut load = [0.0; 6];
+                let mut me_k = [0.0; 6];
                 for k in 0..l.t {
                     let (me, be, ce) = environment_terms(env, k);
                     let r = ratio[k];
@@ -541,23 +568,22 @@ impl<'a> Setup<'a> {
                             .sum::<f64>();
                     }
                 }
-                let jt_load = transpose_times(&op.jacobian, &load);
-                let b: Vec<f64> = (0..l.t)
-                    .map(|i| {
-                        muscle[i]
-                            - op.bias[i]
-                            - arm.joint_damping[i] * dd[i]
-                            - arm.joint_stiffness[i] * (d[i] - arm.rest[i])
-                            - jt_load[i]
-                    })
-                    .collect();
-                let qdd = plant::solve(a, b).ok_or("direct manipulation: singular operator posture")?;
-                let xdd: Vec<f64> = (0..l.t)
-                    .map(|k| op.jdot_qdot[k] + op.jacobian[k].iter().zip(&qdd).map(|(j, q)| j * q).sum::<f64>())
-                    .collect();
-                // f_d = R (M_e xdd + B_e xd + C_e dx) + wall: `load` holds R M_e Jdot qd already.
+                let mut qdd = vec![0.0; l.t];
+                for (i, b) in qdd.iter_mut().enumerate() {
+                    let jt_load: f64 = (0..l.t).map(|k| op.jacobian[k][i] * load[k]).sum();
+                    *b = muscle[i]
+                        - op.bias[i]
+                        - arm.joint_damping[i] * dd[i]
+                        - arm.joint_stiffness[i] * (d[i] - arm.rest[i])
+                        - jt_load;
+                }
+                Lu::new(l.t, a.into_flat())
+                    .ok_or("direct manipulation: singular operator posture")?
+                    .solve_in_place(&mut qdd);
+                // f_d = R (M_e xdd + B_e xd + C_e dx) + wall: `load` holds R M_e Jdot qd already,
+                // and xdd - Jdot qd = J qdd.
                 let force = (0..l.t)
-                    .map(|k| load[k] + me_k[k] * (xdd[k] - op.jdot_qdot[k]))
+                    .map(|k| load[k] + me_k[k] * op.jacobian[k].iter().zip(&qdd).map(|(j, q)| j * q).sum::<f64>())
                     .collect();
                 Ok((dd.to_vec(), qdd, force))
             }
@@ -649,8 +675,12 @@ pub fn simulate_with(
     let ts = spec.sampling;
     let h = ts / spec.substeps as f64;
     let mut q_op = match &setup.operator {
-        OperatorSetup::Arm { arm, .. } => arm.rest.clone(),
-        OperatorSetup::Impedance { .. } => Vec::new(),
+        OperatorSetup::Arm { arm, .. } => OperatorTrack {
+            q: arm.rest.clone(),
+            qd: vec![0.0; arm.rest.len()],
+            t: 0.0,
+        },
+        OperatorSetup::Impedance { .. } => OperatorTrack::default(),
     };
     // The loop must be solvable at the start, whatever the measurement model.
     let e0 = setup
@@ -780,7 +810,7 @@ fn derivative(
     drive: &Drive,
     t: f64,
     x: &[f64],
-    q_op: &mut Vec<f64>,
+    q_op: &mut OperatorTrack,
 ) -> Result<Vec<f64>, String> {
     let l = setup.layout();
     let e = setup.evaluate(t, x, q_op)?;
@@ -788,7 +818,7 @@ fn derivative(
         Drive::Held(tau) => e.equations.solve(tau).ok_or("the plant's equations are singular")?,
         Drive::Continuous => setup.closed_loop(controller, x, &e)?.0,
     };
-    let (dd, ddd, _) = setup.direct(t, x)?;
+    let (dd, ddd, _) = setup.direct(&e.muscle, x)?;
     let mut d = Vec::with_capacity(l.len());
     d.extend_from_slice(l.qd_m(x));
     d.extend_from_slice(&solution.qdd_m);
@@ -829,7 +859,7 @@ fn row(setup: &Setup, t: f64, x: &[f64], e: &Evaluated, tau: &[f64], logged: &So
     r.extend(logged.f_s.iter().map(|f| f * setup.force_ratio));
     r.extend_from_slice(tau);
     r.extend(setup.direct_displacement(x));
-    let (_, _, f_d) = setup.direct(t, x)?;
+    let (_, _, f_d) = setup.direct(&e.muscle, x)?;
     r.extend(f_d);
     let _ = (&e.m, &e.s);
     Ok(r)

@@ -89,21 +89,81 @@ impl ArmDynamics for GenericArm {
     }
 }
 
+/// A small dense matrix stored by rows in one allocation: `m[r]` is row `r`
+/// as a slice, `m[r][c]` an entry.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Rows {
+    rows: usize,
+    cols: usize,
+    data: Vec<f64>,
+}
+
+impl Rows {
+    /// `rows x cols` entries, row-major.
+    pub fn new(rows: usize, cols: usize, data: Vec<f64>) -> Rows {
+        debug_assert_eq!(data.len(), rows * cols);
+        Rows { rows, cols, data }
+    }
+
+    /// A `rows x cols` zero matrix.
+    pub fn zeros(rows: usize, cols: usize) -> Rows {
+        Rows::new(rows, cols, vec![0.0; rows * cols])
+    }
+
+    /// The number of rows.
+    pub fn len(&self) -> usize {
+        self.rows
+    }
+
+    /// The number of columns.
+    pub fn cols(&self) -> usize {
+        self.cols
+    }
+
+    /// The rows in order.
+    pub fn iter(&self) -> impl Iterator<Item = &[f64]> {
+        (0..self.rows).map(|r| &self[r])
+    }
+
+    /// The entries, row-major.
+    pub fn flat(&self) -> &[f64] {
+        &self.data
+    }
+
+    /// The entries, row-major, by value.
+    pub fn into_flat(self) -> Vec<f64> {
+        self.data
+    }
+}
+
+impl std::ops::Index<usize> for Rows {
+    type Output = [f64];
+    fn index(&self, r: usize) -> &[f64] {
+        &self.data[r * self.cols..(r + 1) * self.cols]
+    }
+}
+
+impl std::ops::IndexMut<usize> for Rows {
+    fn index_mut(&mut self, r: usize) -> &mut [f64] {
+        &mut self.data[r * self.cols..(r + 1) * self.cols]
+    }
+}
+
 /// One arm's terms at a state `(q, qd)`, on the task rows.
 #[derive(Clone, Debug)]
 pub(crate) struct ArmTerms {
     /// The tool pose.
     pub tool: Pose<f64>,
-    /// The mass matrix (rows).
-    pub mass: Vec<Vec<f64>>,
+    /// The mass matrix.
+    pub mass: Rows,
     /// `h(q, qd)`: the inverse dynamics at `qdd = 0`, no wrench.
     pub bias: Vec<f64>,
     /// The task rows of `J` (one row per task component).
-    pub jacobian: Vec<Vec<f64>>,
-    /// The task rows of `Jdot qd`.
-    pub jdot_qdot: Vec<f64>,
-    /// The task rows of `xd = J qd`.
-    pub velocity: Vec<f64>,
+    pub jacobian: Rows,
+    /// The task rows of `Jdot qd`, first (a task has at most six rows; the rest are 0).
+    pub jdot_qdot: [f64; 6],
+    /// The task rows of `xd = J qd`, first (the rest 0).
+    pub velocity: [f64; 6],
 }
 
 /// One arm of the plant: its true dynamics and the task rows.
@@ -126,14 +186,17 @@ impl Arm {
                 rotation: Mat3::from_rows(s.rotation),
                 position: Vec3::new(s.position[0], s.position[1], s.position[2]),
             },
-            jacobian: self
-                .rows
-                .iter()
-                .map(|&r| s.jacobian.iter().map(|c| c[r]).collect())
-                .collect(),
-            jdot_qdot: self.rows.iter().map(|&r| s.jdot_qdot[r]).collect(),
-            velocity: self.rows.iter().map(|&r| s.velocity[r]).collect(),
-            mass: s.mass.chunks(n.max(1)).map(<[f64]>::to_vec).collect(),
+            jacobian: Rows::new(
+                self.rows.len(),
+                n,
+                self.rows
+                    .iter()
+                    .flat_map(|&r| s.jacobian.iter().map(move |c| c[r]))
+                    .collect(),
+            ),
+            jdot_qdot: compact(&self.rows, &s.jdot_qdot),
+            velocity: compact(&self.rows, &s.velocity),
+            mass: Rows::new(n, n, s.mass),
             bias: s.bias,
         }
     }
@@ -151,18 +214,19 @@ impl Arm {
     }
 }
 
-/// `J^T v` for task rows `j` (t x n) and `v` (t).
-pub(crate) fn transpose_times(j: &[Vec<f64>], v: &[f64]) -> Vec<f64> {
-    let n = j.first().map_or(0, Vec::len);
-    (0..n)
-        .map(|c| j.iter().zip(v).map(|(row, v)| row[c] * v).sum())
-        .collect()
+/// The task rows `rows` of a six-vector, first (the rest 0).
+fn compact(rows: &[usize], v: &[f64; 6]) -> [f64; 6] {
+    let mut c = [0.0; 6];
+    for (c, &r) in c.iter_mut().zip(rows) {
+        *c = v[r];
+    }
+    c
 }
 
-/// `A x` for rows `a`.
-pub(crate) fn times(a: &[Vec<f64>], x: &[f64]) -> Vec<f64> {
-    a.iter()
-        .map(|row| row.iter().zip(x).map(|(a, x)| a * x).sum())
+/// `J^T v` for task rows `j` (t x n) and `v` (t).
+pub(crate) fn transpose_times(j: &Rows, v: &[f64]) -> Vec<f64> {
+    (0..j.cols())
+        .map(|c| j.iter().zip(v).map(|(row, v)| row[c] * v).sum())
         .collect()
 }
 
@@ -224,20 +288,12 @@ impl Lu {
             b[i] = (b[i] - s) / self.lu[i * n + i];
         }
     }
-
-    /// `x` with `a x = b`.
-    pub fn solve(&self, b: &[f64]) -> Vec<f64> {
-        let mut x = b.to_vec();
-        self.solve_in_place(&mut x);
-        x
-    }
 }
 
-/// Solves `a x = b` (rows) by [`Lu`]; `None` if `a` is singular to working precision.
-pub(crate) fn solve(a: Vec<Vec<f64>>, b: Vec<f64>) -> Option<Vec<f64>> {
-    let n = b.len();
-    let flat: Vec<f64> = a.into_iter().flatten().collect();
-    Some(Lu::new(n, flat)?.solve(&b))
+/// Solves `a x = b` by [`Lu`]; `None` if `a` is singular to working precision.
+pub(crate) fn solve(a: Rows, mut b: Vec<f64>) -> Option<Vec<f64>> {
+    Lu::new(b.len(), a.into_flat())?.solve_in_place(&mut b);
+    Some(b)
 }
 
 /// The operator's muscle input at `t`, per task component (a hand force).
@@ -306,18 +362,17 @@ impl OperatorArm {
             let t = self.arm.terms(&q, &zero);
             let dp = (target.position - t.tool.position).to_array();
             let dr = orientation_error(&target.rotation, &t.tool.rotation).to_array();
-            let e: Vec<f64> = self
-                .arm
-                .rows
-                .iter()
-                .map(|&r| if r < 3 { dp[r] } else { dr[r - 3] })
-                .collect();
+            let mut e = [0.0; 6];
+            for (e, &r) in e.iter_mut().zip(&self.arm.rows) {
+                *e = if r < 3 { dp[r] } else { dr[r - 3] };
+            }
             let size = e.iter().fold(0.0f64, |m, x| m.max(x.abs()));
             if size <= 1e-14 * scale {
                 return Some((q, t));
             }
-            let step = solve(t.jacobian, e)?;
-            for (q, s) in q.iter_mut().zip(&step) {
+            let step = &mut e[..self.arm.rows.len()];
+            Lu::new(step.len(), t.jacobian.into_flat())?.solve_in_place(step);
+            for (q, s) in q.iter_mut().zip(step.iter()) {
                 *q += s;
             }
             if size <= 1e-12 * scale {
@@ -357,8 +412,8 @@ impl OperatorArm {
 /// The operator's equations' rows: the coefficients of `qdd_m` (t x n_m),
 /// of `f_m` (t x t) and the right-hand side.
 pub(crate) struct OperatorRows {
-    pub qdd_m: Vec<Vec<f64>>,
-    pub f_m: Vec<Vec<f64>>,
+    pub qdd_m: Rows,
+    pub f_m: Rows,
     pub rhs: Vec<f64>,
 }
 
@@ -391,12 +446,18 @@ pub(crate) fn operator_rows(operator: &OperatorState, m: &ArmTerms, hand: &[f64]
             stiffness,
             dx,
         } => {
-            let qdd_m = (0..t)
-                .map(|k| m.jacobian[k].iter().map(|j| mass[k] * j).collect())
-                .collect();
-            let f_m = (0..t)
-                .map(|k| (0..t).map(|c| if c == k { 1.0 } else { 0.0 }).collect())
-                .collect();
+            let n_m = m.mass.len();
+            let qdd_m = Rows::new(
+                t,
+                n_m,
+                (0..t)
+                    .flat_map(|k| m.jacobian[k].iter().map(move |j| mass[k] * j))
+                    .collect(),
+            );
+            let mut f_m = Rows::zeros(t, t);
+            for k in 0..t {
+                f_m[k][k] = 1.0;
+            }
             let rhs = (0..t)
                 .map(|k| hand[k] - mass[k] * m.jdot_qdot[k] - damping[k] * m.velocity[k] - stiffness[k] * dx[k])
                 .collect();
@@ -411,29 +472,45 @@ pub(crate) fn operator_rows(operator: &OperatorState, m: &ArmTerms, hand: &[f64]
         } => {
             // qdd_op = J_op^-1 (J_m qdd_m + Jdot_m qd_m - Jdot_op qd_op) = A qdd_m + a.
             let n_m = m.mass.len();
-            let j_op = Lu::new(t, op.jacobian.iter().flatten().copied().collect())?;
-            let a_cols: Vec<Vec<f64>> = (0..n_m)
-                .map(|c| j_op.solve(&m.jacobian.iter().map(|row| row[c]).collect::<Vec<f64>>()))
-                .collect();
-            let drift: Vec<f64> = (0..t).map(|k| m.jdot_qdot[k] - op.jdot_qdot[k]).collect();
-            let a0 = j_op.solve(&drift);
-            // M_op A (t x n_m)
-            let qdd_m = (0..t)
-                .map(|r| {
-                    (0..n_m)
-                        .map(|c| (0..t).map(|k| op.mass[r][k] * a_cols[c][k]).sum())
-                        .collect()
+            let j_op = Lu::new(t, op.jacobian.flat().to_vec())?;
+            // A's columns, each J_op^-1 times a column of J_m (t <= 6 entries).
+            let a_cols: Vec<[f64; 6]> = (0..n_m)
+                .map(|c| {
+                    let mut col = [0.0; 6];
+                    for (k, v) in col.iter_mut().take(t).enumerate() {
+                        *v = m.jacobian[k][c];
+                    }
+                    j_op.solve_in_place(&mut col[..t]);
+                    col
                 })
                 .collect();
-            let f_m = (0..t).map(|r| (0..t).map(|c| op.jacobian[c][r]).collect()).collect();
-            let m_a0 = times(&op.mass, &a0);
+            let mut a0 = [0.0; 6];
+            for (k, v) in a0.iter_mut().take(t).enumerate() {
+                *v = m.jdot_qdot[k] - op.jdot_qdot[k];
+            }
+            j_op.solve_in_place(&mut a0[..t]);
+            // M_op A (t x n_m)
+            let qdd_m = Rows::new(
+                t,
+                n_m,
+                (0..t)
+                    .flat_map(|r| (0..n_m).map(move |c| (r, c)))
+                    .map(|(r, c)| (0..t).map(|k| op.mass[r][k] * a_cols[c][k]).sum())
+                    .collect(),
+            );
+            let f_m = Rows::new(
+                t,
+                t,
+                (0..t).flat_map(|r| (0..t).map(move |c| op.jacobian[c][r])).collect(),
+            );
             let rhs = (0..t)
                 .map(|r| {
+                    let m_a0: f64 = op.mass[r].iter().zip(&a0).map(|(m, a)| m * a).sum();
                     tau[r]
                         - op.bias[r]
                         - arm.joint_damping[r] * qd[r]
                         - arm.joint_stiffness[r] * (q[r] - arm.rest[r])
-                        - m_a0[r]
+                        - m_a0
                 })
                 .collect();
             Some(OperatorRows { qdd_m, f_m, rhs })
@@ -485,7 +562,7 @@ pub(crate) fn equations(m: &ArmTerms, s: &ArmTerms, op: &OperatorRows, env: &Env
     let (n_m, n_s, t) = (m.mass.len(), s.mass.len(), m.jacobian.len());
     let size = n_m + n_s + 2 * t;
     let (fm0, fs0) = (n_m + n_s, n_m + n_s + t);
-    let mut rows = vec![vec![0.0; size]; size];
+    let mut rows = Rows::zeros(size, size);
     let a = &mut rows;
     let mut b0 = vec![0.0; size];
     for r in 0..n_m {
@@ -526,7 +603,7 @@ pub(crate) fn equations(m: &ArmTerms, s: &ArmTerms, op: &OperatorRows, env: &Env
         };
     }
     Equations {
-        a: rows.into_iter().flatten().collect(),
+        a: rows.into_flat(),
         b0,
         n_m,
         n_s,
