@@ -55,6 +55,7 @@ pub struct Builder {
     rerun_if_changed: bool,
     print_warnings: bool,
     crate_dir: Option<PathBuf>,
+    tip: Option<String>,
 }
 
 impl Default for Builder {
@@ -75,6 +76,7 @@ impl Builder {
             rerun_if_changed: true,
             print_warnings: true,
             crate_dir: None,
+            tip: None,
         }
     }
 
@@ -189,6 +191,33 @@ impl Builder {
         self
     }
 
+    /// The tip link of the serial chain read from each URDF file (default:
+    /// the child link of the file's last movable joint, where its movable
+    /// joints form one chain). The chain runs from the root link to it; YAML
+    /// files are not affected.
+    ///
+    /// ```
+    /// let urdf = r#"<robot name="pendulum">
+    ///   <link name="base"/>
+    ///   <link name="arm"><inertial><mass value="1"/><origin xyz="0 0 -0.5"/>
+    ///     <inertia ixx="0.01" iyy="0.01" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial></link>
+    ///   <link name="hand"/>
+    ///   <joint name="swing" type="revolute"><parent link="base"/><child link="arm"/>
+    ///     <axis xyz="0 1 0"/><limit lower="-1" upper="1"/></joint>
+    ///   <joint name="wrist" type="fixed"><parent link="arm"/><child link="hand"/>
+    ///     <origin xyz="0 0 -1"/></joint>
+    /// </robot>"#;
+    /// let files = symdyn::Builder::new()
+    ///     .tip("hand")
+    ///     .generate(&[symdyn::Source { file: "pendulum.urdf", text: urdf }])
+    ///     .unwrap();
+    /// assert!(files.contents.contains("pub mod pendulum {"));
+    /// ```
+    pub fn tip(&mut self, link: impl Into<String>) -> &mut Self {
+        self.tip = Some(link.into());
+        self
+    }
+
     /// [`crate_dir`](Builder::crate_dir), or `CARGO_MANIFEST_DIR`.
     fn pairs_crate_dir(&self) -> Option<PathBuf> {
         self.crate_dir
@@ -206,7 +235,7 @@ impl Builder {
     /// assert!(file.contents.starts_with("// @generated"));
     /// ```
     pub fn generate(&self, sources: &[Source]) -> Result<GeneratedFile, Error> {
-        let (robots, contents) = pipeline::generate(sources, self.params, self.frames)?;
+        let (robots, contents) = pipeline::generate(sources, self.params, self.frames, self.tip.as_deref())?;
         Ok(GeneratedFile {
             name: self.file_name.clone(),
             modules: robots.iter().map(|r| r.name.clone()).collect(),

@@ -38,6 +38,10 @@ pub enum Command {
         /// The same numbers as JSON.
         #[arg(long)]
         json: bool,
+        /// The tip link of a URDF file's chain (default: the child link of
+        /// its last movable joint, where its movable joints form one chain).
+        #[arg(long, value_name = "LINK")]
+        tip: Option<String>,
     },
     /// Print the generated Rust module for a robot.
     Emit {
@@ -49,6 +53,10 @@ pub enum Command {
         /// Link frames: optimal, thesis, dh, craig or as_written.
         #[arg(long, default_value = "optimal", value_parser = parse_frames)]
         frames: FrameChoice,
+        /// The tip link of a URDF file's chain (default: the child link of
+        /// its last movable joint, where its movable joints form one chain).
+        #[arg(long, value_name = "LINK")]
+        tip: Option<String>,
     },
     /// Every link-frame assignment of chapter 9 with its p* pattern and operation counts.
     Frames {
@@ -57,6 +65,10 @@ pub enum Command {
         /// The same numbers as JSON.
         #[arg(long)]
         json: bool,
+        /// The tip link of a URDF file's chain (default: the child link of
+        /// its last movable joint, where its movable joints form one chain).
+        #[arg(long, value_name = "LINK")]
+        tip: Option<String>,
     },
     /// Run the generic recursion on each state of a JSON file.
     Eval {
@@ -69,6 +81,10 @@ pub enum Command {
         /// as_written (default), optimal, thesis, dh or craig.
         #[arg(long, default_value = "as_written", value_parser = parse_frames)]
         frames: FrameChoice,
+        /// The tip link of a URDF file's chain (default: the child link of
+        /// its last movable joint, where its movable joints form one chain).
+        #[arg(long, value_name = "LINK")]
+        tip: Option<String>,
     },
     /// Run the generic resolved acceleration control cycle on each state of a JSON file.
     Rac {
@@ -91,6 +107,10 @@ pub enum Command {
         /// The largest damping k^2 of the singularity-robust inverse (at manipulability 0).
         #[arg(long, default_value_t = Damping::DEFAULT.k0)]
         k0: f64,
+        /// The tip link of a URDF file's chain (default: the child link of
+        /// its last movable joint, where its movable joints form one chain).
+        #[arg(long, value_name = "LINK")]
+        tip: Option<String>,
     },
     /// Run a master-slave pair's generic law on each state of a JSON file.
     Control {
@@ -180,13 +200,27 @@ pub fn run() -> ExitCode {
     }
 }
 
-/// Loads a robot file, printing its warnings to stderr.
-fn load(path: &std::path::Path) -> Result<Robot, Error> {
-    let robot = pipeline::load(path)?;
+/// Loads a robot file (URDF: the chain to `tip`), printing its warnings to stderr.
+fn load(path: &std::path::Path, tip: Option<&str>) -> Result<Robot, Error> {
+    check_tip(path, tip)?;
+    let robot = Robot::from_file(path, tip)?;
     for w in &robot.warnings {
         eprintln!("{w}");
     }
     Ok(robot)
+}
+
+/// `--tip` names a link of a URDF file; for a YAML robot it is a usage error.
+fn check_tip(path: &std::path::Path, tip: Option<&str>) -> Result<(), Error> {
+    match tip {
+        Some(link) if !crate::model::urdf::is_urdf(&path.display().to_string()) => Err(Error::Usage {
+            message: format!(
+                "--tip {link}: {} is not a URDF file (a name ending in .urdf); the tip link applies to URDF files only",
+                path.display()
+            ),
+        }),
+        _ => Ok(()),
+    }
 }
 
 /// Whether a description is a master-slave pair file: its top level names
@@ -220,14 +254,27 @@ fn json(value: &impl serde::Serialize) -> String {
 /// Runs one command, writing its output to stdout (only once it is complete).
 pub fn execute(command: &Command) -> Result<(), Error> {
     let text = match command {
-        Command::Table { robots, json: as_json } => {
+        Command::Table {
+            robots,
+            json: as_json,
+            tip,
+        } => {
             let (mut loaded, mut pairs) = (Vec::new(), Vec::new());
+            if tip.is_some()
+                && !robots
+                    .iter()
+                    .any(|p| crate::model::urdf::is_urdf(&p.display().to_string()))
+            {
+                check_tip(&robots[0], tip.as_deref())?;
+            }
             for path in robots {
                 let file = path.display().to_string();
-                if is_pair_file(&read(path, "read the description")?) {
+                if crate::model::urdf::is_urdf(&file) {
+                    loaded.push((file, load(path, tip.as_deref())?));
+                } else if is_pair_file(&read(path, "read the description")?) {
                     pairs.push((file, load_pair(path)?));
                 } else {
-                    loaded.push((file, load(path)?));
+                    loaded.push((file, load(path, None)?));
                 }
             }
             let tables = table::tables(&loaded, &pairs);
@@ -237,10 +284,16 @@ pub fn execute(command: &Command) -> Result<(), Error> {
                 table::markdown(&tables)
             }
         }
-        Command::Emit { robot, params, frames } => {
+        Command::Emit {
+            robot,
+            params,
+            frames,
+            tip,
+        } => {
+            check_tip(robot, tip.as_deref())?;
             let file = robot.display().to_string();
             let text = read(robot, "read the robot description")?;
-            if is_pair_file(&text) {
+            if !crate::model::urdf::is_urdf(&file) && is_pair_file(&text) {
                 // A pair: optimal frames, folded or runtime.
                 let (specs, generated) = pipeline::generate_pairs(&[robot.as_path()], (*params).into())?;
                 for w in specs.iter().flat_map(|s| &s.warnings) {
@@ -252,15 +305,19 @@ pub fn execute(command: &Command) -> Result<(), Error> {
                     file: &file,
                     text: &text,
                 };
-                let (robots, generated) = pipeline::generate(&[source], (*params).into(), *frames)?;
+                let (robots, generated) = pipeline::generate(&[source], (*params).into(), *frames, tip.as_deref())?;
                 for w in robots.iter().flat_map(|r| &r.warnings) {
                     eprintln!("{w}");
                 }
                 generated
             }
         }
-        Command::Frames { robot, json: as_json } => {
-            let robot = load(robot)?;
+        Command::Frames {
+            robot,
+            json: as_json,
+            tip,
+        } => {
+            let robot = load(robot, tip.as_deref())?;
             let report = frames::report(&robot);
             if *as_json {
                 json(&report)
@@ -268,8 +325,13 @@ pub fn execute(command: &Command) -> Result<(), Error> {
                 frames::markdown(&report)
             }
         }
-        Command::Eval { robot, states, frames } => {
-            let robot = load(robot)?;
+        Command::Eval {
+            robot,
+            states,
+            frames,
+            tip,
+        } => {
+            let robot = load(robot, tip.as_deref())?;
             let file = states.display().to_string();
             let text = read(states, "read the file")?;
             let states = eval::parse_states(&text, &file, robot.dof())?;
@@ -284,8 +346,9 @@ pub fn execute(command: &Command) -> Result<(), Error> {
             task,
             w0,
             k0,
+            tip,
         } => {
-            let robot = load(path)?;
+            let robot = load(path, tip.as_deref())?;
             let task = match task {
                 Some(components) => Task::of(components),
                 None => Task::of_robot(&robot).ok_or_else(|| Error::Usage {

@@ -21,6 +21,8 @@ pub struct MacroOptions {
     pub params: ParamMode,
     /// Link frames.
     pub frames: FrameChoice,
+    /// The tip link of a URDF file's chain (default: its last movable joint's child link).
+    pub tip: Option<String>,
 }
 
 /// The result of a successful expansion.
@@ -49,16 +51,18 @@ pub fn expand(options: &MacroOptions, manifest_dir: &Path, calling_dir: Option<&
         action: "read the robot description",
         error,
     })?;
-    let files = Builder::new()
-        .params(options.params)
-        .frames(options.frames)
-        .generate(&[Source {
-            file: &options.path,
-            text: &text,
-        }])?;
+    let mut builder = Builder::new();
+    builder.params(options.params).frames(options.frames);
+    if let Some(tip) = &options.tip {
+        builder.tip(tip.clone());
+    }
+    let files = builder.generate(&[Source {
+        file: &options.path,
+        text: &text,
+    }])?;
     let file = file.canonicalize().unwrap_or(file);
     // The description's own warnings are the Builder's to print; generation's are new to the macro.
-    let own = match Robot::from_yaml_str(&text, &options.path) {
+    let own = match Robot::from_source(&text, &options.path, options.tip.as_deref()) {
         Ok(robot) => robot.warnings,
         Err(_) => Vec::new(),
     };

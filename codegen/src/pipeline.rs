@@ -23,14 +23,15 @@ pub struct Source<'a> {
     pub text: &'a str,
 }
 
-/// Reads and validates a robot file (every problem located).
+/// Reads and validates a robot file, YAML or (a name ending in `.urdf`)
+/// URDF, every problem located ([`Robot::from_file`] without a tip).
 pub fn load(path: impl AsRef<Path>) -> Result<Robot, Error> {
-    Robot::from_yaml_file(path).map_err(Error::from)
+    Robot::from_file(path, None).map_err(Error::from)
 }
 
-/// Validates a robot description given as text.
-pub(crate) fn load_source(source: &Source) -> Result<Robot, LoadError> {
-    Robot::from_yaml_str(source.text, source.file)
+/// Validates a robot description given as text (`tip`: a URDF chain's tip link).
+pub(crate) fn load_source(source: &Source, tip: Option<&str>) -> Result<Robot, LoadError> {
+    Robot::from_source(source.text, source.file, tip)
 }
 
 /// The link frames and recorded functions for `robot` in `mode`: general mode
@@ -73,10 +74,11 @@ pub(crate) fn generate(
     sources: &[Source],
     params: ParamMode,
     frames: FrameChoice,
+    tip: Option<&str>,
 ) -> Result<(Vec<Robot>, String), Error> {
     let mut robots: Vec<(&Source, Robot)> = Vec::new();
     for s in sources {
-        let robot = load_source(s)?;
+        let robot = load_source(s, tip)?;
         if robots.iter().any(|(_, r)| r.name == robot.name) {
             return Err(Error::DuplicateRobot {
                 file: s.file.to_string(),

@@ -3,12 +3,13 @@
 //! ```text
 //! symdyn_macros::robot!("robots/puma560.yaml");
 //! symdyn_macros::robot!(path = "robots/puma560.yaml", frames = optimal, params = runtime);
+//! symdyn_macros::robot!(path = "robots/urdf/panda.urdf", tip = "panda_link8");
 //! ```
 //!
 //! expands to the same `pub mod <robot> { ... }` that `symdyn::Builder` writes
 //! for the same options. The path is relative to `CARGO_MANIFEST_DIR` (or, if
 //! no file is there, to the file that calls the macro). The expansion includes
-//! the YAML with `include_str!`, so editing it re-runs the macro. Errors are
+//! the robot file (YAML, or URDF for a name ending in `.urdf`) with `include_str!`, so editing it re-runs the macro. Errors are
 //! `compile_error!`s at the path literal, with the YAML's line, column and
 //! field in the message; the macros never panic (a panic inside symdyn would
 //! be a bug, and is a `compile_error!` too). Generation's warnings (a frame
@@ -16,7 +17,9 @@
 //! file names outside the crate) are compiler warnings at the path literal.
 //! Options: `path` (a string), `frames` (`optimal`, `thesis`, `dh`, `craig`
 //! or `as_written`; default `optimal`), `params`
-//! (`folded` or `runtime`; default `folded`).
+//! (`folded` or `runtime`; default `folded`), `tip` (a string: the tip link
+//! of a URDF file's chain; default the child link of its last movable joint,
+//! where its movable joints form one chain).
 //!
 //! `pair!(path = "robots/pairs/planar2_task.yaml")` (or `pair!("...")`) expands
 //! likewise to a master-slave pair's `pub mod <pair>` (as `Builder::compile_pairs`
@@ -38,6 +41,7 @@ struct Args {
     path: LitStr,
     params: ParamMode,
     frames: FrameChoice,
+    tip: Option<LitStr>,
 }
 
 impl Parse for Args {
@@ -51,9 +55,11 @@ impl Parse for Args {
                 path,
                 params: ParamMode::Folded,
                 frames: FrameChoice::Optimal,
+                tip: None,
             });
         }
         let mut path = None;
+        let mut tip = None;
         let mut params = ParamMode::Folded;
         let mut frames = FrameChoice::Optimal;
         while !input.is_empty() {
@@ -61,6 +67,7 @@ impl Parse for Args {
             input.parse::<Token![=]>()?;
             match key.to_string().as_str() {
                 "path" => path = Some(input.parse::<LitStr>()?),
+                "tip" => tip = Some(input.parse::<LitStr>()?),
                 "params" => {
                     let v: Ident = input.parse()?;
                     params = match v.to_string().as_str() {
@@ -87,7 +94,7 @@ impl Parse for Args {
                 other => {
                     return Err(syn::Error::new(
                         key.span(),
-                        format!("unknown option `{other}`; expected `path`, `frames`, `params`"),
+                        format!("unknown option `{other}`; expected `path`, `frames`, `params`, `tip`"),
                     ));
                 }
             }
@@ -96,7 +103,12 @@ impl Parse for Args {
             }
         }
         let path = path.ok_or_else(|| syn::Error::new(Span::call_site(), "missing `path = \"...\"`"))?;
-        Ok(Args { path, params, frames })
+        Ok(Args {
+            path,
+            params,
+            frames,
+            tip,
+        })
     }
 }
 
@@ -204,6 +216,7 @@ pub fn robot(input: TokenStream) -> TokenStream {
         path: args.path.value(),
         params: args.params,
         frames: args.frames,
+        tip: args.tip.as_ref().map(LitStr::value),
     };
     let expanded = guarded(&args.path, || {
         let (manifest_dir, calling_dir) = directories(&args.path);

@@ -1,11 +1,12 @@
-//! The validated physical arm, free of YAML.
+//! The validated physical arm, free of YAML and URDF.
 //!
-//! A [`Robot`] is what a YAML file describes once it has been parsed and
-//! checked: joints with their Denavit-Hartenberg parameters in the file's own
+//! A [`Robot`] is what a robot file describes once it has been parsed and
+//! checked (a YAML file, or the serial chain of a URDF file, see [`urdf`]): joints with their Denavit-Hartenberg parameters in the file's own
 //! convention, link inertials in the file's own link frames, base and tool
 //! transforms, gravity. Angles are stored in radians together with their exact
 //! cosine and sine (multiples of 90 degrees give exactly 0 and +-1).
 
+pub mod urdf;
 mod validate;
 pub(crate) mod yaml;
 
@@ -199,6 +200,30 @@ impl TaskComponent {
 }
 
 impl Robot {
+    /// Loads and validates a robot file: a file whose name ends in `.urdf`
+    /// is read as URDF (the serial chain from its root link to `tip`, by
+    /// default the child link of its last movable joint; see [`urdf`]), any
+    /// other as a YAML robot description (`tip` does not apply). Every robot
+    /// file symdyn reads (command line, [`Builder`](crate::Builder),
+    /// `robot!()`, pair and scenario files) is read through this function or
+    /// [`from_source`](Robot::from_source).
+    pub fn from_file(path: impl AsRef<Path>, tip: Option<&str>) -> Result<Robot, LoadError> {
+        let path = path.as_ref();
+        let display = path.display().to_string();
+        let source = yaml::read_source(path).map_err(|e| LoadError::io(&display, e))?;
+        Self::from_source(&source, &display, tip)
+    }
+
+    /// [`from_file`](Robot::from_file) for text: `file` names it in messages
+    /// and, by its extension, says whether it is URDF.
+    pub fn from_source(source: &str, file: &str, tip: Option<&str>) -> Result<Robot, LoadError> {
+        if urdf::is_urdf(file) {
+            urdf::read::load(source, file, tip)
+        } else {
+            yaml::load(source, file)
+        }
+    }
+
     /// Loads and validates a YAML robot description.
     ///
     /// Every problem in the file is reported, each with file, line, column and

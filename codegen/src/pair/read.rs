@@ -541,7 +541,7 @@ pub(crate) fn arm_within(w: &mut Walk, top: &Map, key: &str, what: &str, crate_d
         w.cx.warn(node.loc, key, message);
     }
     let shown = path.display().to_string();
-    match Robot::from_yaml_file(&path) {
+    match Robot::from_file(&path, None) {
         Ok(robot) => {
             let first = !w.files.contains(&path);
             if first {
