@@ -181,6 +181,7 @@ fn macro_and_builder_generate_the_same_bytes() {
                 path: rel.clone(),
                 params,
                 frames,
+                tip: None,
             };
             let by_macro = expand(&options, &root, None).unwrap();
             let by_builder = Builder::new()

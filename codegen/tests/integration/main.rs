@@ -17,6 +17,7 @@
 //! - [`toolbox`]: the generic recursion against Robotics Toolbox for Python;
 //! - [`base_parameters`]: the regrouped inertial parameters;
 //! - [`yaml_errors`]: one test per kind of bad input, each message whole;
+//! - [`urdf`]: URDF import against Pinocchio, its zeros, its entry points and its located errors;
 //! - [`cli`]: the command line as a user runs it;
 //! - [`as_a_user`]: crates that use the macro and the Builder, built by cargo.
 
@@ -36,4 +37,5 @@ mod reliability;
 mod scenarios;
 mod simulation;
 mod toolbox;
+mod urdf;
 mod yaml_errors;

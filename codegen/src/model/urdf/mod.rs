@@ -23,7 +23,10 @@
 //! - World frame = the root link's frame; tool frame = the tip link's frame.
 //! - The link frames of the resulting robot are Craig's (modified D-H),
 //!   built from the joint axes as lines at q = 0: frame i on axis i with x
-//!   along the common normal to axis i+1; frame 0 on axis 1 with x the
+//!   along the common normal to axis i+1 (its sign that of the x axis of
+//!   joint i's own link frame, so a file written in Craig's frames keeps
+//!   them; where axes i and i+1 are parallel, the normal through the
+//!   previous one's foot, d_i = 0); frame 0 on axis 1 with x the
 //!   world's x made perpendicular to it; the last frame with its origin where
 //!   the previous common normal meets the last axis and x the tip link's x
 //!   made perpendicular to it. Inertials are re-expressed in those frames

@@ -858,8 +858,15 @@ impl<'d, 's> Reader<'d, 's> {
                 }
             })
             .collect();
+        let hints: Vec<Vec3<f64>> = movable
+            .iter()
+            .map(|&k| {
+                let r = pose[joints[k].child.as_str()].r;
+                Vec3::new(r[0][0], r[1][0], r[2][0])
+            })
+            .collect();
         let tool = pose[tip_link.as_str()];
-        let craig = CraigFrames::new(&lines, &tool);
+        let craig = CraigFrames::new(&lines, &hints, &tool);
         let mut robot_joints = Vec::with_capacity(movable.len());
         for (i, &k) in movable.iter().enumerate() {
             let j = &joints[k];
@@ -961,7 +968,10 @@ struct CraigFrames {
 }
 
 impl CraigFrames {
-    fn new(lines: &[Line], tool: &Frame) -> CraigFrames {
+    /// `hints[i]`: the x axis of joint i's own link frame (its child link's
+    /// frame at q = 0), which chooses the sign of x_i where the geometry
+    /// leaves it free (a file written in Craig's frames keeps them).
+    fn new(lines: &[Line], hints: &[Vec3<f64>], tool: &Frame) -> CraigFrames {
         let n = lines.len();
         let mut scale: f64 = 1.0;
         for l in lines {
@@ -991,6 +1001,16 @@ impl CraigFrames {
             }
             unreachable!("two perpendicular directions cannot both be parallel to z")
         };
+        // +-x, the sign agreeing with the hint, else with the previous x.
+        let signed = |x: Vec3<f64>, hint: Vec3<f64>, prev: Vec3<f64>| {
+            for h in [hint, prev] {
+                let c = x.dot(h);
+                if c.abs() > 1e-6 {
+                    return if c < 0.0 { -x } else { x };
+                }
+            }
+            x
+        };
         let world_x = Vec3::new(1.0, 0.0, 0.0);
         let world_y = Vec3::new(0.0, 1.0, 0.0);
         let z0 = lines[0].dir;
@@ -1016,7 +1036,7 @@ impl CraigFrames {
                     let x = if diff.dot(diff).sqrt() <= EPS * scale {
                         x_prev
                     } else {
-                        unit(diff)
+                        signed(unit(diff), hints[i], x_prev)
                     };
                     (q, x, q_next)
                 } else {
@@ -1025,9 +1045,9 @@ impl CraigFrames {
                     let diff = q_next - p;
                     if diff.dot(diff).sqrt() <= EPS * scale {
                         // Intersecting axes: one point, x along z_i x z_{i+1}.
-                        (p, unit(z.cross(next.dir)), p)
+                        (p, signed(unit(z.cross(next.dir)), hints[i], x_prev), p)
                     } else {
-                        (p, unit(diff), q_next)
+                        (p, signed(unit(diff), hints[i], x_prev), q_next)
                     }
                 }
             };
