@@ -358,7 +358,7 @@ impl Builder {
 /// Writes `contents` to `path` unless it holds them already: into a temporary
 /// file beside it, then renamed over it, so that `path` always holds either
 /// its old bytes or all the new ones.
-fn write_if_changed(path: &Path, contents: &str) -> Result<(), Error> {
+pub(crate) fn write_if_changed(path: &Path, contents: &str) -> Result<(), Error> {
     write_if_changed_with(path, contents, |file, bytes| file.write_all(bytes))
 }
 

@@ -58,6 +58,24 @@ pub enum Command {
         #[arg(long, value_name = "LINK")]
         tip: Option<String>,
     },
+    /// Write a robot as another format: `--urdf`, an equivalent URDF file
+    /// (links, joints, inertials, limits, damping; the tool frame is the
+    /// link `tool`).
+    Export {
+        /// Robot description (YAML, or URDF).
+        robot: PathBuf,
+        /// Write URDF (the one format export writes).
+        #[arg(long)]
+        urdf: bool,
+        /// Write to this file (through a temporary file and a rename)
+        /// instead of stdout.
+        #[arg(long, value_name = "FILE")]
+        out: Option<PathBuf>,
+        /// The tip link of a URDF file's chain (default: the child link of
+        /// its last movable joint, where its movable joints form one chain).
+        #[arg(long, value_name = "LINK")]
+        tip: Option<String>,
+    },
     /// Every link-frame assignment of chapter 9 with its p* pattern and operation counts.
     Frames {
         /// Robot description.
@@ -310,6 +328,29 @@ pub fn execute(command: &Command) -> Result<(), Error> {
                     eprintln!("{w}");
                 }
                 generated
+            }
+        }
+        Command::Export { robot, urdf, out, tip } => {
+            if !urdf {
+                return Err(Error::Usage {
+                    message: "export: name the format: --urdf (the one format export writes)".to_string(),
+                });
+            }
+            let file = robot.display().to_string();
+            let loaded = load(robot, tip.as_deref())?;
+            if loaded.gravity != crate::model::urdf::write::URDF_GRAVITY {
+                eprintln!(
+                    "{file}: warning: gravity {:?} is not in the URDF (it has none; symdyn reads URDF with [0, 0, -9.81])",
+                    loaded.gravity
+                );
+            }
+            let text = crate::model::urdf::write::urdf(&loaded, &file);
+            match out {
+                Some(path) => {
+                    crate::builder::write_if_changed(path, &text)?;
+                    String::new()
+                }
+                None => text,
             }
         }
         Command::Frames {

@@ -148,7 +148,7 @@ pub use builder::{Builder, EXAMPLE_YAML, GeneratedFile};
 pub use error::{Diagnostic, Error, LoadError, PairError, ScenarioError, Severity, StateProblem};
 pub use frames::FramedRobot;
 pub use frames::enumerate::FrameChoice;
-pub use model::{Angle, Convention, Inertial, Joint, JointKind, Robot, TaskComponent, Transform};
+pub use model::{Angle, Convention, Inertial, Joint, JointKind, Robot, TaskComponent, Transform, urdf};
 pub use pair::PairSpec;
 pub use pipeline::{Source, framed, load, runtime_parameters};
 pub use record::ParamMode;

@@ -503,3 +503,86 @@ fn urdf_coulomb_friction_is_ignored_with_a_warning() {
         ]
     );
 }
+
+// ---------------------------------------------------------------------------
+// Export: YAML -> URDF -> symdyn is the same arm.
+
+/// Every robot of robots/ written as URDF and read back (tip `tool`) gives
+/// the same pose, Jacobian, tip velocity, Jdot qdot, torques (with a tip
+/// wrench) and mass matrix on random states, to 1e-12; the one robot whose
+/// gravity URDF cannot hold (planar2_virtual, gravity 0: the thesis's h~) is
+/// compared with that gravity put back.
+#[test]
+fn urdf_export_round_trip_is_the_same_arm() {
+    let mut rng = super::helpers::Rng::new(18);
+    let mut checked = Vec::new();
+    for path in super::helpers::robot_files() {
+        let yaml = Robot::from_yaml_file(&path).unwrap_or_else(|e| panic!("{e}"));
+        let text = symdyn::urdf::write::urdf(&yaml, &path.display().to_string());
+        let mut back = Robot::from_source(&text, "exported.urdf", Some("tool"))
+            .unwrap_or_else(|e| panic!("{}: the exported URDF does not load:\n{e}\n{text}", path.display()));
+        if yaml.gravity != symdyn::urdf::write::URDF_GRAVITY {
+            assert!(text.contains("Not in this file: the gravity"), "{text}");
+            back.gravity = yaml.gravity;
+        }
+        assert_eq!(back.dof(), yaml.dof());
+        let names = |r: &Robot| {
+            r.joints
+                .iter()
+                .map(|j| (j.name.clone(), j.kind, j.limits, j.viscous))
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(names(&back), names(&yaml), "{}", path.display());
+        let (a, b) = (super::helpers::numeric(&yaml), super::helpers::numeric(&back));
+        for _ in 0..20 {
+            let (q, qd, qdd) = super::helpers::random_state(&mut rng, &yaml);
+            let w = rng.vec(6, -5.0, 5.0);
+            let wrench = Wrench {
+                force: Vec3::new(w[0], w[1], w[2]),
+                moment: Vec3::new(w[3], w[4], w[5]),
+            };
+            let ua = unified::unified(&a, &q, &qd, &qdd, Some(&wrench));
+            let ub = unified::unified(&b, &q, &qd, &qdd, Some(&wrench));
+            assert_close(
+                &super::helpers::flat(&ub),
+                &super::helpers::flat(&ua),
+                1e-12,
+                1e-12,
+                &format!("{} round trip", path.display()),
+            );
+        }
+        checked.push(yaml.name.clone());
+    }
+    assert!(checked.len() >= 18, "{checked:?}");
+}
+
+/// `symdyn export --urdf --out FILE` writes the file (and nothing on stdout);
+/// without `--urdf` it is a usage error.
+#[test]
+fn urdf_export_on_the_command_line() {
+    let dir = std::env::temp_dir().join(format!("symdyn-urdf-export-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out_file = dir.join("panda.urdf");
+    let yaml = workspace_root().join("robots/panda.yaml");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_symdyn"))
+        .args([
+            "export",
+            yaml.to_str().unwrap(),
+            "--urdf",
+            "--out",
+            out_file.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(out.stdout.is_empty());
+    let back = Robot::from_file(&out_file, Some("tool")).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(back.dof(), 7);
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_symdyn"))
+        .args(["export", yaml.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--urdf"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

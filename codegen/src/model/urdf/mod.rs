@@ -60,6 +60,7 @@
 //! 1.570159...) is kept as written.
 
 pub(crate) mod read;
+pub mod write;
 
 /// An `rpy` angle within this many radians of a multiple of pi/2 is that multiple.
 pub const ANGLE_SNAP: f64 = 1e-6;
