@@ -184,7 +184,7 @@ fn urdf_generated_code_has_no_noise_and_the_panda_costs_as_its_dh_table() {
             .join("\n");
         code.split(|c: char| !(c.is_ascii_alphanumeric() || c == '.' || c == '_' || c == '-'))
             .filter(|w| w.contains('.') && w.trim_start_matches('-').starts_with(|c: char| c.is_ascii_digit()))
-            .filter_map(|w| w.trim_end_matches(|c: char| c == '.').parse::<f64>().ok())
+            .filter_map(|w| w.trim_end_matches('.').parse::<f64>().ok())
             .collect()
     };
     let panda_urdf = generate("robots/urdf/panda.urdf", Some("panda_link8"));

@@ -134,15 +134,17 @@ mod tests {
         }
     }
 
+    // The approximations of pi/2 and pi that published URDFs write are the point.
+    #[allow(clippy::approx_constant)]
     #[test]
     fn published_quarter_turns_snap_and_others_do_not() {
-        use std::f64::consts::{FRAC_PI_2, PI};
+        use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
         assert_eq!(snap_angle(1.5707963), FRAC_PI_2);
         assert_eq!(snap_angle(1.57079632679), FRAC_PI_2);
         assert_eq!(snap_angle(-3.14159265359), -PI);
         assert_eq!(snap_angle(3e-7), 0.0);
         assert_eq!(snap_angle(1.570159), 1.570159);
-        assert_eq!(snap_angle(0.7853981633974483), 0.7853981633974483);
+        assert_eq!(snap_angle(FRAC_PI_4), FRAC_PI_4);
         let r = rpy_matrix([snap_angle(1.5707963), 0.0, snap_angle(-3.14159265359)]);
         assert!(r.iter().flatten().all(|x| [0.0, 1.0, -1.0].contains(x)), "{r:?}");
     }

@@ -1059,7 +1059,7 @@ impl CraigFrames {
         CraigFrames {
             frames,
             feet: feet.into_iter().map(Vec3::to_array).collect(),
-            scale: scale,
+            scale,
             tool: *tool,
         }
     }
