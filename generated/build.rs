@@ -57,6 +57,27 @@ fn main() -> Result<(), symdyn::Error> {
             mode.name()
         ));
     }
+    // The URDF arms of robots/urdf/, each with its tip, folded and runtime
+    // in the optimal frames (issue 18: the same pipeline from a URDF file).
+    let urdf = robots.join("urdf");
+    println!("cargo:rerun-if-changed={}", urdf.display());
+    for (name, file, tip) in [("urdf_ur5", "ur5.urdf", None), ("urdf_panda", "panda.urdf", Some("panda_link8"))] {
+        for (suffix, mode) in [("", ParamMode::Folded), ("_runtime", ParamMode::Runtime)] {
+            let mut builder = Builder::new();
+            if let Some(tip) = tip {
+                builder.tip(tip);
+            }
+            builder
+                .params(mode)
+                .out_dir(out.join(format!("{name}{suffix}")))
+                .print_warnings(false) // the Panda's fingers are locked off the chain, as they should be
+                .compile(&[urdf.join(file)])?;
+            lib.push_str(&format!(
+                "/// robots/urdf/{file}: {} parameters, optimal frames.\npub mod {name}{suffix} {{ include!(\"{name}{suffix}/robots.rs\"); }}\n",
+                mode.name()
+            ));
+        }
+    }
     if std::fs::read_to_string(out.join("lib.rs")).ok() != Some(lib.clone()) {
         std::fs::write(out.join("lib.rs"), lib).expect("write OUT_DIR/lib.rs");
     }

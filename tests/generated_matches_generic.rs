@@ -3,7 +3,7 @@
 //! in robots/, both parameter modes with the optimal frames and the thesis's
 //! frame choice, on 1,000 random states plus the zero state and a
 //! near-singular state, with and without a tip wrench: 1e-10 relative, 1e-9
-//! absolute floor.
+//! absolute floor; and the code generated from the URDF files of robots/urdf/.
 
 use symdyn::recursions::{Model, Wrench, unified};
 use symdyn::{FramedRobot, JointKind, Robot};
@@ -155,6 +155,26 @@ robot_tests!(
     slider1_ch6,
     stanford
 );
+
+/// The code generated from the URDF files of robots/urdf/ (build.rs: the
+/// UR5 with its default tip, the Panda with tip panda_link8) equals the
+/// generic recursion on the robot read from the same file.
+#[test]
+fn urdf_arms() {
+    for (file, tip) in [("robots/urdf/ur5.urdf", None), ("robots/urdf/panda.urdf", Some("panda_link8"))] {
+        let robot = Robot::from_file(workspace_root().join(file), tip).unwrap_or_else(|e| panic!("{e}"));
+        let model = numeric(&robot);
+        if file.contains("ur5") {
+            check_module!(symdyn_generated::urdf_ur5::ur5, &model, &robot, "ur5.urdf folded");
+            let params = symdyn_generated::urdf_ur5_runtime::ur5::Params::default();
+            check_module!(symdyn_generated::urdf_ur5_runtime::ur5, &model, &robot, "ur5.urdf runtime", &params);
+        } else {
+            check_module!(symdyn_generated::urdf_panda::panda, &model, &robot, "panda.urdf folded");
+            let params = symdyn_generated::urdf_panda_runtime::panda::Params::default();
+            check_module!(symdyn_generated::urdf_panda_runtime::panda, &model, &robot, "panda.urdf runtime", &params);
+        }
+    }
+}
 
 /// A payload on the last link (mass, centre of mass and inertia changed) and a
 /// tilted gravity, applied to `Params` by field name and to the robot itself.
