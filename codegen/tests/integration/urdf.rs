@@ -159,7 +159,8 @@ fn urdf_zeros_and_quarter_turns_are_exact() {
 /// exactly what those of robots/panda.yaml (the same arm, hand-written in
 /// Franka's D-H table) cost; its dynamics differ only by the URDF's own
 /// numbers: the hand (0.73 kg) merged into link 7, link 1's COM z, and
-/// damping 0.003 per joint (viscous 0 in the YAML).
+/// damping 0.003 per joint (viscous 0 in the YAML); without those, every
+/// function costs exactly the same.
 #[test]
 fn urdf_generated_code_has_no_noise_and_the_panda_costs_as_its_dh_table() {
     let generate = |file: &str, tip: Option<&str>| {
@@ -207,6 +208,34 @@ fn urdf_generated_code_has_no_noise_and_the_panda_costs_as_its_dh_table() {
             counts(&panda_yaml, function).replace("panda", ""),
             "{function}"
         );
+    }
+    // With those three differences taken out of the URDF (damping 0, link
+    // 1's COM z 0, the hand and fingers removed), every function costs
+    // exactly what the D-H table's costs.
+    let text = std::fs::read_to_string(workspace_root().join("robots/urdf/panda.urdf")).unwrap();
+    let arm_only = text
+        .replace("damping=\"0.003\"", "damping=\"0\"")
+        .replace("xyz=\"0.003875 0.002081 -0.04762\"", "xyz=\"0.003875 0.002081 0\"");
+    let cut = arm_only.find("<joint name=\"panda_hand_joint\"").unwrap();
+    let arm_only = format!("{}</robot>\n", &arm_only[..cut]);
+    let stripped = symdyn::Builder::new()
+        .tip("panda_link8")
+        .generate(&[symdyn::Source {
+            file: "panda_arm.urdf",
+            text: &arm_only,
+        }])
+        .unwrap_or_else(|e| panic!("{e}"))
+        .contents;
+    for function in [
+        "FORWARD_KINEMATICS",
+        "JACOBIAN",
+        "TIP_VELOCITY",
+        "JDOT_QDOT",
+        "INVERSE_DYNAMICS",
+        "MASS_MATRIX",
+        "UNIFIED",
+    ] {
+        assert_eq!(counts(&stripped, function), counts(&panda_yaml, function), "{function}");
     }
 }
 
