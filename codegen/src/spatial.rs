@@ -380,3 +380,68 @@ pub fn quarter_turns(k: i64) -> (f64, f64) {
 pub fn exact_sin_cos(rad: f64) -> (f64, f64) {
     quarter_turn_sin_cos(rad).unwrap_or_else(|| rad.sin_cos())
 }
+
+/// Lines and the numeric zero-snapping rule of the link-frame geometry
+/// (`frames/geometry.rs`, which re-exports them): values within [`EPS`]
+/// (relative to the arm's size) of zero, and direction cosines within `EPS`
+/// of 0 or +-1, are snapped to exactly those values, so that zeros survive
+/// into the symbolic code. The URDF reader builds its link frames with them.
+pub mod geometry {
+    use super::Vec3;
+
+    /// Relative tolerance for snapping.
+    pub const EPS: f64 = 1e-12;
+
+    /// A line: a point on it and a unit direction.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct Line {
+        /// A point on the line.
+        pub point: Vec3<f64>,
+        /// Unit direction.
+        pub dir: Vec3<f64>,
+    }
+
+    /// Snaps a direction cosine to 0, 1 or -1 when within `EPS`.
+    pub fn snap_unit(x: f64) -> f64 {
+        for target in [0.0, 1.0, -1.0] {
+            if (x - target).abs() <= EPS {
+                return target;
+            }
+        }
+        x
+    }
+
+    /// Snaps every component of a unit vector.
+    pub fn snap_dir(v: Vec3<f64>) -> Vec3<f64> {
+        Vec3::new(snap_unit(v.x), snap_unit(v.y), snap_unit(v.z))
+    }
+
+    /// `v / |v|`.
+    pub fn normalize(v: Vec3<f64>) -> Vec3<f64> {
+        let n = v.dot(v).sqrt();
+        v * (1.0 / n)
+    }
+
+    /// Whether two unit directions are parallel (or anti-parallel).
+    pub fn parallel(a: Vec3<f64>, b: Vec3<f64>) -> bool {
+        let c = a.cross(b);
+        c.dot(c).sqrt() <= EPS
+    }
+
+    /// The closest points of two non-parallel lines: `(on a, on b)`.
+    pub fn closest_points(a: &Line, b: &Line) -> (Vec3<f64>, Vec3<f64>) {
+        // Minimise |a.p + s a.d - b.p - t b.d|.
+        let w = a.point - b.point;
+        let (aa, ab, bb) = (a.dir.dot(a.dir), a.dir.dot(b.dir), b.dir.dot(b.dir));
+        let (aw, bw) = (a.dir.dot(w), b.dir.dot(w));
+        let det = aa * bb - ab * ab;
+        let s = (ab * bw - bb * aw) / det;
+        let t = (aa * bw - ab * aw) / det;
+        (a.point + a.dir * s, b.point + b.dir * t)
+    }
+
+    /// The point of `line` closest to `p`.
+    pub fn project(line: &Line, p: Vec3<f64>) -> Vec3<f64> {
+        line.point + line.dir * line.dir.dot(p - line.point)
+    }
+}

@@ -11,17 +11,9 @@ use crate::frames::FramedRobot;
 use crate::model::{Inertial, JointKind};
 use crate::spatial::{Axis, Pose, Vec3};
 
-/// Relative tolerance for snapping.
-pub const EPS: f64 = 1e-12;
-
-/// A line: a point on it and a unit direction.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Line {
-    /// A point on the line.
-    pub point: Vec3<f64>,
-    /// Unit direction.
-    pub dir: Vec3<f64>,
-}
+// The snapping rule and the line helpers live in `spatial` (the URDF
+// reader in `model` uses them too); their names are this module's as well.
+pub use crate::spatial::geometry::{EPS, Line, closest_points, normalize, parallel, project, snap_dir, snap_unit};
 
 /// The arm at q = 0, in the YAML's frame 0.
 #[derive(Clone, Debug)]
@@ -91,48 +83,4 @@ impl Geometry {
     pub fn snap_length(&self, x: f64) -> f64 {
         if x.abs() <= EPS * self.scale { 0.0 } else { x }
     }
-}
-
-/// Snaps a direction cosine to 0, 1 or -1 when within `EPS`.
-pub fn snap_unit(x: f64) -> f64 {
-    for target in [0.0, 1.0, -1.0] {
-        if (x - target).abs() <= EPS {
-            return target;
-        }
-    }
-    x
-}
-
-/// Snaps every component of a unit vector.
-pub fn snap_dir(v: Vec3<f64>) -> Vec3<f64> {
-    Vec3::new(snap_unit(v.x), snap_unit(v.y), snap_unit(v.z))
-}
-
-/// `v / |v|`.
-pub fn normalize(v: Vec3<f64>) -> Vec3<f64> {
-    let n = v.dot(v).sqrt();
-    v * (1.0 / n)
-}
-
-/// Whether two unit directions are parallel (or anti-parallel).
-pub fn parallel(a: Vec3<f64>, b: Vec3<f64>) -> bool {
-    let c = a.cross(b);
-    c.dot(c).sqrt() <= EPS
-}
-
-/// The closest points of two non-parallel lines: `(on a, on b)`.
-pub fn closest_points(a: &Line, b: &Line) -> (Vec3<f64>, Vec3<f64>) {
-    // Minimise |a.p + s a.d - b.p - t b.d|.
-    let w = a.point - b.point;
-    let (aa, ab, bb) = (a.dir.dot(a.dir), a.dir.dot(b.dir), b.dir.dot(b.dir));
-    let (aw, bw) = (a.dir.dot(w), b.dir.dot(w));
-    let det = aa * bb - ab * ab;
-    let s = (ab * bw - bb * aw) / det;
-    let t = (aa * bw - ab * aw) / det;
-    (a.point + a.dir * s, b.point + b.dir * t)
-}
-
-/// The point of `line` closest to `p`.
-pub fn project(line: &Line, p: Vec3<f64>) -> Vec3<f64> {
-    line.point + line.dir * line.dir.dot(p - line.point)
 }

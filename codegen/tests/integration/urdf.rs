@@ -615,3 +615,23 @@ fn urdf_export_on_the_command_line() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("--urdf"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A file of more joints than any arm has is refused at the first joint
+/// beyond the limit (the tree's checks stay bounded in time).
+#[test]
+fn urdf_too_many_joints() {
+    let mut text = String::from("<robot name=\"long\">\n<link name=\"l0\"/>\n");
+    for k in 1..=2001 {
+        text.push_str(&format!(
+            "<link name=\"l{k}\"/><joint name=\"j{k}\" type=\"revolute\"><parent link=\"l{}\"/><child link=\"l{k}\"/></joint>\n",
+            k - 1
+        ));
+    }
+    text.push_str("</robot>\n");
+    let got = headlines(&text, None);
+    assert_eq!(got.len(), 1, "{got:?}");
+    assert!(
+        got[0].starts_with("bad.urdf:2003:20: error: joint: 2001 joints, more than the 2000 symdyn reads"),
+        "{got:?}"
+    );
+}

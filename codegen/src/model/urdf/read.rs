@@ -8,7 +8,7 @@ use roxmltree::{Document, Node, ParsingOptions};
 
 use super::{AXIS_SNAP, LENGTH_SNAP, matrix_rpy, rpy_matrix, snap_angle};
 use crate::error::LoadError;
-use crate::frames::geometry::{EPS, Line, closest_points, normalize, parallel, project, snap_unit};
+use crate::spatial::geometry::{EPS, Line, closest_points, normalize, parallel, project, snap_unit};
 use crate::model::yaml::{Cx, Loc, MAX_MAGNITUDE, check_limits};
 use crate::model::{Angle, Convention, Inertial, Joint, JointKind, Robot, Transform, validate};
 use crate::spatial::Vec3;
@@ -17,6 +17,10 @@ type Mat = [[f64; 3]; 3];
 
 /// The most XML nodes a URDF may hold (the shipped ones hold a few hundred).
 const MAX_NODES: u32 = 200_000;
+
+/// The most `<joint>` elements a URDF may hold (a whole humanoid has under a
+/// hundred); bounds the time the tree's checks take.
+const MAX_JOINTS: usize = 2_000;
 
 /// Parses `source` (named `file` in messages) as URDF and builds the serial
 /// chain from the root link to `tip` (default: the rule in [`super`]).
@@ -634,6 +638,19 @@ impl<'d, 's> Reader<'d, 's> {
         if self.cx.has_errors() {
             return None;
         }
+        if joints.len() > MAX_JOINTS {
+            let loc = self.at(joints[MAX_JOINTS].node);
+            self.cx.error(
+                loc,
+                "joint",
+                format!(
+                    "{} joints, more than the {MAX_JOINTS} symdyn reads from a URDF (the limit is reached here); \
+                     expected a robot arm's description",
+                    joints.len()
+                ),
+            );
+            return None;
+        }
         // The tree: every joint's links exist; a link has at most one parent joint.
         let mut parent_joint: BTreeMap<&str, usize> = BTreeMap::new();
         for (k, j) in joints.iter().enumerate() {
@@ -915,11 +932,13 @@ impl<'d, 's> Reader<'d, 's> {
             .map(|&k| (k, path_to(&joints[k].child).expect("checked")))
             .collect();
         // Ends: movable joints that no other movable joint lies below.
-        let ends: Vec<usize> = paths
-            .iter()
-            .filter(|(k, _)| !paths.iter().any(|(o, p)| o != k && p.contains(k)))
-            .map(|(k, _)| *k)
-            .collect();
+        let mut below = vec![false; joints.len()];
+        for (k, path) in &paths {
+            for &above in path.iter().filter(|&&a| a != *k) {
+                below[above] = true;
+            }
+        }
+        let ends: Vec<usize> = paths.iter().map(|(k, _)| *k).filter(|&k| !below[k]).collect();
         match ends.as_slice() {
             [k] => Some(joints[*k].child.clone()),
             [] => {
