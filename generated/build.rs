@@ -37,6 +37,25 @@ fn main() -> Result<(), symdyn::Error> {
             frames.name()
         ));
     }
+    // Fused multiply-add and four lanes (issue 16), for the PUMA 560 and the
+    // Stanford arm: `fma` as a user would build it (fused under
+    // cfg(target_feature = "fma"), unfused otherwise), `fma_always` the fused
+    // code whatever the target, so that the tests check it on any host.
+    let arms: Vec<PathBuf> = ["puma560.yaml", "stanford.yaml"].iter().map(|f| robots.join(f)).collect();
+    for (name, always, what) in [
+        ("fma", false, "fused multiply-add where the target has FMA"),
+        ("fma_always", true, "fused multiply-add on every target"),
+    ] {
+        let mut b = Builder::new();
+        b.fma(true).lanes(4).out_dir(out.join(name)).print_warnings(false);
+        if always {
+            b.fma_unconditional();
+        }
+        b.compile(&arms)?;
+        lib.push_str(&format!(
+            "/// The PUMA 560 and the Stanford arm, folded, optimal frames, with four-lane functions: {what}.\npub mod {name} {{ include!(\"{name}/robots.rs\"); }}\n"
+        ));
+    }
     // Every master-slave pair of robots/pairs/, generated with its controller.
     let pairs_dir = robots.join("pairs");
     println!("cargo:rerun-if-changed={}", pairs_dir.display());

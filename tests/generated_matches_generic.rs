@@ -7,7 +7,7 @@
 
 use symdyn::recursions::{Model, Wrench, unified};
 use symdyn::{FramedRobot, JointKind, Robot};
-use symdyn_generated::{folded, runtime, thesis};
+use symdyn_generated::{fma, fma_always, folded, runtime, thesis};
 use symdyn_test_support::{Rng, assert_close, joint_range, robot_files, workspace_root};
 
 fn load(path: &std::path::Path) -> Robot {
@@ -155,6 +155,54 @@ robot_tests!(
     slider1_ch6,
     stanford
 );
+
+/// Fused multiply-add (issue 16): the modules built with `Builder::fma`
+/// (`fma`: fused where the target has FMA, so on a baseline build the
+/// unfused fallback; `fma_always`: the fused code on every target, each
+/// `mul_add` a library call without hardware FMA) against the generic
+/// recursion at the same tolerance as every other variant (1e-10 of the
+/// largest value, 1e-9 floor): fusing changes roundings only, each `mul_add`
+/// rounding once where `a * b + c` rounds twice, about 1e-16 relative per
+/// operation.
+#[test]
+fn fused_multiply_add_matches_the_generic_recursion() {
+    for name in ["puma560", "stanford"] {
+        let robot = load(&workspace_root().join(format!("robots/{name}.yaml")));
+        let model = numeric(&robot);
+        match name {
+            "puma560" => {
+                check_module!(fma::puma560, &model, &robot, "puma560 fma");
+                check_module!(fma_always::puma560, &model, &robot, "puma560 fma_always");
+            }
+            _ => {
+                check_module!(fma::stanford, &model, &robot, "stanford fma");
+                check_module!(fma_always::stanford, &model, &robot, "stanford fma_always");
+            }
+        }
+    }
+}
+
+/// The fused code really is different code: on the PUMA 560's random
+/// states its torques differ from the unfused ones in the last bits (by
+/// rounding only: within 1e-13 of the largest torque), and not on every
+/// state identically (which would mean the fused body was never run).
+#[test]
+fn fused_torques_differ_from_unfused_by_rounding_only() {
+    let robot = load(&workspace_root().join("robots/puma560.yaml"));
+    let (mut differing, mut largest) = (0usize, 0.0f64);
+    for (q, qd, qdd, w) in states(&robot) {
+        let (q, qd, qdd): ([f64; 6], [f64; 6], [f64; 6]) =
+            (q.try_into().unwrap(), qd.try_into().unwrap(), qdd.try_into().unwrap());
+        let fused = fma_always::puma560::inverse_dynamics(&q, &qd, &qdd, &w);
+        let plain = folded::puma560::inverse_dynamics(&q, &qd, &qdd, &w);
+        let scale = plain.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+        let diff = (fused - plain).iter().fold(0.0f64, |m, x| m.max(x.abs())) / scale;
+        largest = largest.max(diff);
+        differing += usize::from(fused != plain);
+    }
+    assert!(largest <= 1e-13, "fused vs unfused: {largest:e} of the largest torque");
+    assert!(differing > RANDOM_STATES / 2, "only {differing} states differ: is the fused code run?");
+}
 
 /// A payload on the last link (mass, centre of mass and inertia changed) and a
 /// tilted gravity, applied to `Params` by field name and to the robot itself.

@@ -19,6 +19,7 @@ use std::path::{Path, PathBuf};
 
 use crate::error::{Diagnostic, Error, Severity};
 use crate::frames::enumerate::FrameChoice;
+use crate::emit::{CodeOptions, Fma};
 use crate::pipeline::{self, Source};
 use crate::record::ParamMode;
 
@@ -55,6 +56,8 @@ pub struct Builder {
     rerun_if_changed: bool,
     print_warnings: bool,
     crate_dir: Option<PathBuf>,
+    fma: Fma,
+    lanes: usize,
 }
 
 impl Default for Builder {
@@ -75,6 +78,8 @@ impl Builder {
             rerun_if_changed: true,
             print_warnings: true,
             crate_dir: None,
+            fma: Fma::Off,
+            lanes: 1,
         }
     }
 
@@ -107,6 +112,79 @@ impl Builder {
     pub fn frames(&mut self, choice: FrameChoice) -> &mut Self {
         self.frames = choice;
         self
+    }
+
+    /// Fused multiply-add (default `false`): with `true`, every function is
+    /// emitted twice in the same module, fused under
+    /// `#[cfg(target_feature = "fma")]` (each product whose only reader is a
+    /// sum becomes an `f64::mul_add` with it; a product with several readers
+    /// is kept, and a sum of two such products fuses its left one) and unfused under `#[cfg(not(target_feature = "fma"))]` (without
+    /// hardware FMA `f64::mul_add` is a slow library call), with a
+    /// `<FUNCTION>_FUSED` constant each: the pairs fused, each one
+    /// multiplication and one addition of `<FUNCTION>_COUNTS`. The fused code
+    /// is what a build with `-C target-cpu=native` (on a CPU with FMA) or
+    /// `-C target-feature=+fma` compiles; its results differ from the
+    /// unfused ones by rounding only.
+    ///
+    /// ```
+    /// let files = symdyn::Builder::new()
+    ///     .fma(true)
+    ///     .generate(&[symdyn::Source { file: "arm.yaml", text: symdyn::EXAMPLE_YAML }])
+    ///     .unwrap();
+    /// assert!(files.contents.contains("#[cfg(target_feature = \"fma\")]"));
+    /// assert!(files.contents.contains("f64::mul_add("));
+    /// ```
+    pub fn fma(&mut self, yes: bool) -> &mut Self {
+        self.fma = if yes { Fma::Target } else { Fma::Off };
+        self
+    }
+
+    /// The fused functions of [`fma`](Builder::fma) only, without the
+    /// `cfg`: for testing the fused code on a target without FMA (where each
+    /// `mul_add` is a library call, correct but slow). Not for production use.
+    #[doc(hidden)]
+    pub fn fma_unconditional(&mut self) -> &mut Self {
+        self.fma = Fma::Always;
+        self
+    }
+
+    /// States per call (default 1): with 4, every function but the control
+    /// cycle also comes as a four-lane variant (`forward_kinematics_x4`,
+    /// `jacobian_x4`, `tip_velocity_x4`, `jdot_qdot_x4`,
+    /// `inverse_dynamics_x4`, `mass_matrix_x4`, `unified_x4`) taking and
+    /// returning four states in struct-of-arrays form (`[[f64; 4]; DOF]`:
+    /// element `[i][k]` is element `i` of state `k`; matrices
+    /// `[row][col][k]`; a `PoseX4`, a `UnifiedX4`). Each operation is written
+    /// once over the lanes (the module's `F64x4`, no `unsafe`, no
+    /// intrinsics), which the compiler packs into SIMD instructions; each
+    /// lane computes the scalar function's operations (the same counts per
+    /// state) and equals it bit for bit. Any other number is an error of
+    /// [`generate`](Builder::generate).
+    ///
+    /// ```
+    /// let files = symdyn::Builder::new()
+    ///     .lanes(4)
+    ///     .generate(&[symdyn::Source { file: "arm.yaml", text: symdyn::EXAMPLE_YAML }])
+    ///     .unwrap();
+    /// assert!(files.contents.contains("pub fn inverse_dynamics_x4("));
+    /// assert!(symdyn::Builder::new().lanes(3).generate(&[]).is_err());
+    /// ```
+    pub fn lanes(&mut self, lanes: usize) -> &mut Self {
+        self.lanes = lanes;
+        self
+    }
+
+    /// The code options, or the error for an unsupported lane count.
+    fn code_options(&self) -> Result<CodeOptions, Error> {
+        match self.lanes {
+            1 | 4 => Ok(CodeOptions {
+                fma: self.fma,
+                lanes: self.lanes == 4,
+            }),
+            n => Err(Error::Usage {
+                message: format!("lanes: {n} states per call is not supported; expected 1 or 4"),
+            }),
+        }
     }
 
     /// Where [`compile`](Builder::compile) writes (default: the `OUT_DIR`
@@ -206,7 +284,7 @@ impl Builder {
     /// assert!(file.contents.starts_with("// @generated"));
     /// ```
     pub fn generate(&self, sources: &[Source]) -> Result<GeneratedFile, Error> {
-        let (robots, contents) = pipeline::generate(sources, self.params, self.frames)?;
+        let (robots, contents) = pipeline::generate(sources, self.params, self.frames, self.code_options()?)?;
         Ok(GeneratedFile {
             name: self.file_name.clone(),
             modules: robots.iter().map(|r| r.name.clone()).collect(),

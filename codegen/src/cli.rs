@@ -49,6 +49,14 @@ pub enum Command {
         /// Link frames: optimal, thesis, dh, craig or as_written.
         #[arg(long, default_value = "optimal", value_parser = parse_frames)]
         frames: FrameChoice,
+        /// Fused multiply-add: every function also fused (`mul_add`) under
+        /// `cfg(target_feature = "fma")`, the unfused code the fallback.
+        #[arg(long)]
+        fma: bool,
+        /// States per call: 1, or 4 for the four-lane functions too
+        /// (`inverse_dynamics_x4`, ...: four states in struct-of-arrays form).
+        #[arg(long, default_value_t = 1, value_parser = parse_lanes)]
+        lanes: usize,
     },
     /// Every link-frame assignment of chapter 9 with its p* pattern and operation counts.
     Frames {
@@ -161,6 +169,14 @@ impl From<Params> for ParamMode {
     }
 }
 
+fn parse_lanes(s: &str) -> Result<usize, String> {
+    match s {
+        "1" => Ok(1),
+        "4" => Ok(4),
+        _ => Err(format!("unknown lanes `{s}`; expected 1 or 4")),
+    }
+}
+
 fn parse_frames(s: &str) -> Result<FrameChoice, String> {
     FrameChoice::from_name(s).ok_or_else(|| {
         let names: Vec<&str> = FrameChoice::ALL.iter().map(|c| c.name()).collect();
@@ -237,7 +253,13 @@ pub fn execute(command: &Command) -> Result<(), Error> {
                 table::markdown(&tables)
             }
         }
-        Command::Emit { robot, params, frames } => {
+        Command::Emit {
+            robot,
+            params,
+            frames,
+            fma,
+            lanes,
+        } => {
             let file = robot.display().to_string();
             let text = read(robot, "read the robot description")?;
             if is_pair_file(&text) {
@@ -252,7 +274,11 @@ pub fn execute(command: &Command) -> Result<(), Error> {
                     file: &file,
                     text: &text,
                 };
-                let (robots, generated) = pipeline::generate(&[source], (*params).into(), *frames)?;
+                let options = crate::emit::CodeOptions {
+                    fma: if *fma { crate::emit::Fma::Target } else { crate::emit::Fma::Off },
+                    lanes: *lanes == 4,
+                };
+                let (robots, generated) = pipeline::generate(&[source], (*params).into(), *frames, options)?;
                 for w in robots.iter().flat_map(|r| &r.warnings) {
                     eprintln!("{w}");
                 }

@@ -90,3 +90,55 @@ impl std::fmt::Display for OpCounts {
         Ok(())
     }
 }
+
+/// Which operand of a sum is a product fused into it (`mul_add`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fused {
+    /// `a * b + c` or `a * b - c`: the left operand.
+    Left,
+    /// `c + a * b` or `c - a * b`: the right operand.
+    Right,
+}
+
+/// The products fused into the sums that read them, for emission with
+/// fused multiply-add: for each node, the operand of that addition or
+/// subtraction that is fused, if any.
+///
+/// The rule, on the graph of the requested outputs: a product is fused into
+/// the sum that reads it when that sum is its only reader and the product is
+/// not itself an output (a product with several readers is kept: fusing it
+/// into one of them would leave it computed for the others, the same number
+/// of instructions and one multiplication more in the count); a sum whose
+/// two operands are both such products fuses its left one (the right stays a
+/// product, the addend). Each fused pair is one multiplication and one
+/// addition of [`OpCounts`], so its totals are unchanged; a fused subtraction
+/// negates an operand, which the instruction does for free (`vfmsub`,
+/// `vfnmadd`) and is not counted.
+pub fn fusion(graph: &Graph, outputs: &[Id]) -> Vec<Option<Fused>> {
+    let live = graph.live(outputs);
+    let uses = graph.uses(outputs, &live);
+    let fusable = |id: Id| matches!(graph.node(id), Node::Mul(..)) && uses[id.index()] == 1;
+    let mut plan = vec![None; graph.nodes().len()];
+    for (i, node) in graph.nodes().iter().enumerate() {
+        if !live[i] {
+            continue;
+        }
+        if let Node::Add(a, b) | Node::Sub(a, b) = *node {
+            // `uses` counts an output as a use: a product read by this sum
+            // with one use is read by nothing else and is no output.
+            plan[i] = if fusable(a) {
+                Some(Fused::Left)
+            } else if fusable(b) {
+                Some(Fused::Right)
+            } else {
+                None
+            };
+        }
+    }
+    plan
+}
+
+/// The number of fused pairs of [`fusion`].
+pub fn fused_pairs(graph: &Graph, outputs: &[Id]) -> usize {
+    fusion(graph, outputs).iter().filter(|f| f.is_some()).count()
+}

@@ -21,6 +21,10 @@ pub struct MacroOptions {
     pub params: ParamMode,
     /// Link frames.
     pub frames: FrameChoice,
+    /// Fused multiply-add under `cfg(target_feature = "fma")` ([`Builder::fma`]).
+    pub fma: bool,
+    /// States per call: 1, or 4 for the four-lane functions too ([`Builder::lanes`]).
+    pub lanes: usize,
 }
 
 /// The result of a successful expansion.
@@ -52,6 +56,8 @@ pub fn expand(options: &MacroOptions, manifest_dir: &Path, calling_dir: Option<&
     let files = Builder::new()
         .params(options.params)
         .frames(options.frames)
+        .fma(options.fma)
+        .lanes(options.lanes)
         .generate(&[Source {
             file: &options.path,
             text: &text,

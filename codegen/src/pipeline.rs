@@ -73,6 +73,7 @@ pub(crate) fn generate(
     sources: &[Source],
     params: ParamMode,
     frames: FrameChoice,
+    options: emit::CodeOptions,
 ) -> Result<(Vec<Robot>, String), Error> {
     let mut robots: Vec<(&Source, Robot)> = Vec::new();
     for s in sources {
@@ -97,7 +98,7 @@ pub(crate) fn generate(
         if let Some(message) = &resolved.bounded {
             robot.warnings.push(generation_warning(s, message));
         }
-        modules.push(emit::module(robot, &resolved, frames, mode, s.file, common));
+        modules.push(emit::module(robot, &resolved, frames, mode, s.file, common, options));
     }
     Ok((
         robots.into_iter().map(|(_, r)| r).collect(),
@@ -164,7 +165,15 @@ pub(crate) fn pair_module(spec: &PairSpec, source: &str, mode: Mode) -> proc_mac
         let mut renamed = robot.clone();
         renamed.name = name.to_string();
         let resolved = resolve(&renamed, FrameChoice::Optimal, mode);
-        let module = emit::module(&renamed, &resolved, FrameChoice::Optimal, mode, source, Common::Beside);
+        let module = emit::module(
+            &renamed,
+            &resolved,
+            FrameChoice::Optimal,
+            mode,
+            source,
+            Common::Beside,
+            emit::CodeOptions::default(),
+        );
         (resolved.candidate.robot, module)
     };
     let (master_frames, master) = arm(&spec.master, "master");

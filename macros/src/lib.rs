@@ -16,7 +16,10 @@
 //! file names outside the crate) are compiler warnings at the path literal.
 //! Options: `path` (a string), `frames` (`optimal`, `thesis`, `dh`, `craig`
 //! or `as_written`; default `optimal`), `params`
-//! (`folded` or `runtime`; default `folded`).
+//! (`folded` or `runtime`; default `folded`), `fma` (`true` or `false`;
+//! default `false`: fused multiply-add under `cfg(target_feature = "fma")`,
+//! as `Builder::fma`), `lanes` (`1` or `4`; default `1`: with 4, the
+//! four-lane functions `inverse_dynamics_x4`, ... too, as `Builder::lanes`).
 //!
 //! `pair!(path = "robots/pairs/planar2_task.yaml")` (or `pair!("...")`) expands
 //! likewise to a master-slave pair's `pub mod <pair>` (as `Builder::compile_pairs`
@@ -38,6 +41,8 @@ struct Args {
     path: LitStr,
     params: ParamMode,
     frames: FrameChoice,
+    fma: bool,
+    lanes: usize,
 }
 
 impl Parse for Args {
@@ -51,11 +56,15 @@ impl Parse for Args {
                 path,
                 params: ParamMode::Folded,
                 frames: FrameChoice::Optimal,
+                fma: false,
+                lanes: 1,
             });
         }
         let mut path = None;
         let mut params = ParamMode::Folded;
         let mut frames = FrameChoice::Optimal;
+        let mut fma = false;
+        let mut lanes = 1;
         while !input.is_empty() {
             let key: Ident = input.parse()?;
             input.parse::<Token![=]>()?;
@@ -84,10 +93,18 @@ impl Parse for Args {
                         )
                     })?;
                 }
+                "fma" => fma = input.parse::<syn::LitBool>()?.value,
+                "lanes" => {
+                    let v: syn::LitInt = input.parse()?;
+                    lanes = match v.base10_parse::<usize>() {
+                        Ok(n @ (1 | 4)) => n,
+                        _ => return Err(syn::Error::new(v.span(), format!("unknown lanes `{v}`; expected `1` or `4`"))),
+                    };
+                }
                 other => {
                     return Err(syn::Error::new(
                         key.span(),
-                        format!("unknown option `{other}`; expected `path`, `frames`, `params`"),
+                        format!("unknown option `{other}`; expected `path`, `frames`, `params`, `fma`, `lanes`"),
                     ));
                 }
             }
@@ -96,7 +113,13 @@ impl Parse for Args {
             }
         }
         let path = path.ok_or_else(|| syn::Error::new(Span::call_site(), "missing `path = \"...\"`"))?;
-        Ok(Args { path, params, frames })
+        Ok(Args {
+            path,
+            params,
+            frames,
+            fma,
+            lanes,
+        })
     }
 }
 
@@ -204,6 +227,8 @@ pub fn robot(input: TokenStream) -> TokenStream {
         path: args.path.value(),
         params: args.params,
         frames: args.frames,
+        fma: args.fma,
+        lanes: args.lanes,
     };
     let expanded = guarded(&args.path, || {
         let (manifest_dir, calling_dir) = directories(&args.path);

@@ -16,6 +16,7 @@ use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
 use super::labels;
+use crate::count::{Fused, fusion};
 use crate::record::{Arg, Arm, Input, Leaf, Leaves};
 use crate::recursions::Quantity;
 use crate::symbolic::{Graph, Id, LeafId, Node};
@@ -42,6 +43,17 @@ pub(crate) struct Call {
 /// (`None`: the robot's own; `Some(arm)`: a pair's arm's, `master_params.x`.)
 pub(crate) type ParamName<'a> = &'a dyn Fn(Option<Arm>, Quantity) -> Ident;
 
+/// How a body is written: with fused multiply-adds, over four lanes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct Style {
+    /// Products that feed a sum become `mul_add` calls ([`fusion`]'s rule).
+    pub(crate) fuse: bool,
+    /// Every value is an `F64x4` (four states at once); the inputs are
+    /// rebound to lanes before the body, the joint angles' sines and cosines
+    /// come from `sin_cos_x4`.
+    pub(crate) lanes: bool,
+}
+
 /// The emitted statements and, for each output, an expression naming it.
 pub(crate) struct Body {
     /// `let` statements and section markers.
@@ -54,6 +66,8 @@ pub(crate) struct Body {
     pub(crate) uses_params: bool,
     /// Whether the module's batched `sin_cos` is called.
     pub(crate) uses_batched_trig: bool,
+    /// The products fused into a sum (`mul_add` calls).
+    pub(crate) fused: usize,
 }
 
 #[derive(Clone, Copy, PartialEq, PartialOrd)]
@@ -80,6 +94,9 @@ struct Emitter<'a> {
     uses_batched_trig: bool,
     /// The calls' statements, and for each node the number of calls it comes after.
     calls: Option<(Vec<TokenStream>, Vec<usize>)>,
+    /// For each sum, the operand fused into it, if any.
+    fusion: Vec<Option<Fused>>,
+    style: Style,
 }
 
 /// Builds the body computing `outputs` (each with the name of the variable
@@ -91,6 +108,7 @@ pub(crate) fn body(
     joint_names: &[String],
     param_name: ParamName,
     calls: Vec<Call>,
+    style: Style,
 ) -> Body {
     let ids: Vec<Id> = outputs.iter().map(|o| o.1).collect();
     let live = g.live(&ids);
@@ -132,6 +150,8 @@ pub(crate) fn body(
         uses_params: false,
         uses_batched_trig: false,
         calls: None,
+        fusion: if style.fuse { fusion(g, &ids) } else { Vec::new() },
+        style,
     };
     for i in 0..n {
         let node = g.nodes()[i];
@@ -143,6 +163,14 @@ pub(crate) fn body(
             && same_block
             && !is_output[i];
     }
+    // A fused product is written inside its sum's `mul_add`, wherever that is.
+    for (i, f) in e.fusion.iter().enumerate() {
+        if let (Some(f), Node::Add(a, b) | Node::Sub(a, b)) = (f, g.nodes()[i]) {
+            let product = if *f == Fused::Left { a } else { b };
+            e.inline[product.index()] = true;
+        }
+    }
+    let fused = e.fusion.iter().filter(|f| f.is_some()).count();
     // Names: sin/cos after the joint (or numbered pairs), outputs after their
     // element, the rest t1, t2, ... (an output that is a sine is returned as `s_joint`).
     let mut output_label: BTreeMap<usize, &str> = BTreeMap::new();
@@ -206,6 +234,7 @@ pub(crate) fn body(
         uses_arg: e.uses_arg,
         uses_params: e.uses_params,
         uses_batched_trig: e.uses_batched_trig,
+        fused,
     }
 }
 
@@ -260,6 +289,55 @@ fn access(input: Input, i: usize) -> TokenStream {
 }
 
 impl Emitter<'_> {
+    /// Whether `id` depends on an input (a lane value in lane mode).
+    fn reads_input(&self, id: Id) -> bool {
+        match self.g.node(id) {
+            Node::Leaf(k) => matches!(self.leaves.get(k), Leaf::Input(..)),
+            node => node.children().any(|c| self.reads_input(c)),
+        }
+    }
+
+    /// `id` as an argument of a `mul_add` call, negated if `negate` (a
+    /// constant by its sign, anything else by a unary minus that the fused
+    /// instruction absorbs).
+    fn fma_arg(&mut self, id: Id, negate: bool) -> TokenStream {
+        if !negate {
+            return self.operand(id, Prec::Add);
+        }
+        match self.g.value(id) {
+            Some(v) => super::literal(-v),
+            None => {
+                let x = self.operand(id, Prec::Unary);
+                quote!(-#x)
+            }
+        }
+    }
+
+    /// `mul_add(x, y, addend)` for the sum `id`, its product on side `side`.
+    fn fused(&mut self, id: Id, side: Fused) -> TokenStream {
+        let (product, addend, negate_product, negate_addend) = match (self.g.node(id), side) {
+            (Node::Add(a, b), Fused::Left) => (a, b, false, false),
+            (Node::Add(a, b), Fused::Right) => (b, a, false, false),
+            (Node::Sub(a, b), Fused::Left) => (a, b, false, true),
+            (Node::Sub(a, b), Fused::Right) => (b, a, true, false),
+            _ => unreachable!("only sums fuse"),
+        };
+        let Node::Mul(x, y) = self.g.node(product) else {
+            unreachable!("a fused operand is a product")
+        };
+        // A negated product negates its constant factor if it has one.
+        let (x, y) = if negate_product && self.g.value(y).is_some() {
+            (y, x)
+        } else {
+            (x, y)
+        };
+        let x = self.fma_arg(x, negate_product);
+        let y = self.fma_arg(y, false);
+        let c = self.fma_arg(addend, negate_addend);
+        let ty = if self.style.lanes { quote!(F64x4) } else { quote!(f64) };
+        quote!(#ty::mul_add(#x, #y, #c))
+    }
+
     /// The joint `j` if `a` is `q[j]` or `q[j] + constant`.
     fn joint_of(&self, a: Id) -> Option<usize> {
         let joint = |id: Id| match self.g.node(id) {
@@ -347,18 +425,34 @@ impl Emitter<'_> {
             let mut sines = angles.iter().map(|x| pattern(&x.1)).collect::<Vec<_>>();
             let mut cosines = angles.iter().map(|x| pattern(&x.2)).collect::<Vec<_>>();
             let mut args = angles.iter().map(|x| self.operand(x.0, Prec::Add)).collect::<Vec<_>>();
-            // An even number of angles: the compiler vectorizes `sin_cos`'s
-            // loop two lanes at a time, and leaves an odd count's loop scalar.
-            if args.len() % 2 == 1 {
-                args.push(quote!(0.0));
-                sines.push(quote!(_));
-                cosines.push(quote!(_));
+            if self.style.lanes {
+                // Four lanes per angle: each angle's four are one call of
+                // `sin_cos` inside `sin_cos_x4`. An angle of constants and
+                // parameters alone is the same in every lane.
+                for (arg, angle) in args.iter_mut().zip(&angles) {
+                    if !self.reads_input(angle.0) {
+                        *arg = quote!(F64x4::splat(#arg));
+                    }
+                }
+                out.extend(quote! {
+                    let (sin, cos) = sin_cos_x4([#(#args),*]);
+                    let [#(#sines),*] = sin;
+                    let [#(#cosines),*] = cos;
+                });
+            } else {
+                // An even number of angles: the compiler vectorizes `sin_cos`'s
+                // loop two lanes at a time, and leaves an odd count's loop scalar.
+                if args.len() % 2 == 1 {
+                    args.push(quote!(0.0));
+                    sines.push(quote!(_));
+                    cosines.push(quote!(_));
+                }
+                out.extend(quote! {
+                    let (sin, cos) = sin_cos([#(#args),*]);
+                    let [#(#sines),*] = sin;
+                    let [#(#cosines),*] = cos;
+                });
             }
-            out.extend(quote! {
-                let (sin, cos) = sin_cos([#(#args),*]);
-                let [#(#sines),*] = sin;
-                let [#(#cosines),*] = cos;
-            });
             self.uses_batched_trig = true;
             current = Some(trig_section);
         }
@@ -461,6 +555,9 @@ impl Emitter<'_> {
             let r = e.operand(b, right);
             (quote!(#l #op #r), prec)
         };
+        if let Some(Some(side)) = self.fusion.get(id.index()) {
+            return (self.fused(id, *side), Prec::Atom);
+        }
         match node {
             Node::Const(bits) => (super::literal(f64::from_bits(bits)), Prec::Atom),
             Node::Leaf(k) => (self.leaf(k), Prec::Atom),

@@ -4,7 +4,7 @@
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::{format_ident, quote};
 
-use super::body::{self, Call, ParamName};
+use super::body::{self, Call, ParamName, Style};
 use super::doc;
 use crate::record::{Arg, Arm, Blocks, Dim, Function, Input, Recorded, Value};
 use crate::symbolic::Id;
@@ -99,6 +99,32 @@ fn value(v: &Value, o: &[TokenStream], dof: usize) -> (TokenStream, TokenStream)
     }
 }
 
+/// A value's type and constructor in a four-lane function: every element
+/// `[f64; 4]` (the four states), arrays in place of nalgebra's types,
+/// matrices row-major (`[row][col][lane]`).
+fn lane_value(v: &Value, o: &[TokenStream], dof: usize) -> (TokenStream, TokenStream) {
+    let o: Vec<TokenStream> = o.iter().map(|a| quote!(lanes(#a))).collect();
+    match v {
+        Value::Pose { .. } => {
+            let (r, p) = (rows(&o[..9], 3), &o[9..12]);
+            (
+                quote!(PoseX4),
+                quote!(PoseX4 { rotation: #r, position: [#(#p),*] }),
+            )
+        }
+        Value::Matrix { rows: r, cols, .. } => {
+            let (rt, ct) = (dim(*r), dim(*cols));
+            (quote!([[[f64; 4]; #ct]; #rt]), rows(&o, cols.of(dof)))
+        }
+        Value::Six { .. } => (quote!([[f64; 4]; 6]), quote!([#(#o),*])),
+        Value::Labelled { ids, .. } => {
+            let n = proc_macro2::Literal::usize_unsuffixed(ids.len());
+            (quote!([[f64; 4]; #n]), quote!([#(#o),*]))
+        }
+        Value::Joints { .. } => (quote!([[f64; 4]; DOF]), quote!([#(#o),*])),
+    }
+}
+
 /// `[[a, b], [c, d]]` from row-major atoms, `cols` per row.
 pub(super) fn rows(atoms: &[TokenStream], cols: usize) -> TokenStream {
     let rows = atoms.chunks(cols.max(1)).map(|row| quote!([#(#row),*]));
@@ -168,9 +194,11 @@ pub(super) fn solve_calls(
     calls
 }
 
-/// An argument's type.
-fn arg_type(arg: Arg) -> TokenStream {
+/// An argument's type (`lanes`: four states, `[f64; 4]` per element).
+fn arg_type(arg: Arg, lanes: bool) -> TokenStream {
     match arg {
+        Arg::Q | Arg::Qd | Arg::Qdd if lanes => quote!(&[[f64; 4]; DOF]),
+        Arg::Wrench if lanes => quote!(&[[f64; 4]; 6]),
         Arg::Q | Arg::Qd | Arg::Qdd => quote!(&[f64; DOF]),
         Arg::Wrench => quote!(&[f64; 6]),
         Arg::Target => quote!(&Target),
@@ -181,7 +209,16 @@ fn arg_type(arg: Arg) -> TokenStream {
     }
 }
 
-/// The function `rec` as tokens, and whether it calls the batched `sin_cos`.
+/// An emitted function.
+pub(crate) struct Emitted {
+    /// Its items.
+    pub(crate) tokens: TokenStream,
+    /// Whether it calls the batched `sin_cos`.
+    pub(crate) batched_trig: bool,
+}
+
+/// The function `rec` as tokens, written in `style` (four lanes: the name
+/// gets `_x4`), each item under `cfg` if given.
 /// The control cycle is `rac_with_damping` (its body) and `rac` (the same
 /// with [`Damping::DEFAULT`](crate::control::solve::Damping::DEFAULT)).
 pub(crate) fn function(
@@ -189,7 +226,9 @@ pub(crate) fn function(
     joint_names: &[String],
     runtime: bool,
     param_name: ParamName,
-) -> (TokenStream, bool) {
+    style: Style,
+    cfg: Option<&TokenStream>,
+) -> Emitted {
     let r = &rec.recording;
     let dof = joint_names.len();
     // Every value the body computes with the names of its variables.
@@ -204,18 +243,29 @@ pub(crate) fn function(
         .as_ref()
         .map(|s| solve_calls(s.jacobian.ids(), s.rhs.ids(), s.rows, s.blocks.as_ref(), None))
         .unwrap_or_default();
-    let b = body::body(&r.graph, &r.leaves, &named, joint_names, param_name, calls);
+    let b = body::body(&r.graph, &r.leaves, &named, joint_names, param_name, calls, style);
     let is_rac = rec.function == Function::Rac;
-    let name = match is_rac {
-        true => format_ident!("rac_with_damping"),
-        false => format_ident!("{}", rec.function.name()),
+    let lanes = style.lanes;
+    let name = match (is_rac, lanes) {
+        (true, _) => format_ident!("rac_with_damping"),
+        (false, false) => format_ident!("{}", rec.function.name()),
+        (false, true) => format_ident!("{}_x4", rec.function.name()),
     };
     let arg_names =
         |args: &[Arg]| -> Vec<Ident> { args.iter().map(|a| Ident::new(a.name(), Span::call_site())).collect() };
     let args = rec.function.args().iter().map(|&arg| {
-        let (v, ty) = (Ident::new(arg.name(), Span::call_site()), arg_type(arg));
+        let (v, ty) = (Ident::new(arg.name(), Span::call_site()), arg_type(arg, lanes));
         quote!(#v: #ty)
     });
+    // Four lanes: the inputs the body reads as `F64x4`s.
+    let to_lanes = arg_names(
+        &rec.function
+            .args()
+            .iter()
+            .copied()
+            .filter(|arg| lanes && b.uses_arg.contains(arg))
+            .collect::<Vec<_>>(),
+    );
     let unused = arg_names(
         &rec.function
             .args()
@@ -240,7 +290,7 @@ pub(crate) fn function(
         .iter()
         .map(|(field, v)| {
             let o: Vec<TokenStream> = atoms.by_ref().take(v.ids().len()).collect();
-            let (ty, ctor) = value(v, &o, dof);
+            let (ty, ctor) = if lanes { lane_value(v, &o, dof) } else { value(v, &o, dof) };
             (*field, ty, ctor)
         })
         .collect();
@@ -251,7 +301,10 @@ pub(crate) fn function(
     let (ret, result) = match values.as_slice() {
         [(_, ty, ctor)] => (ty.clone(), ctor.clone()),
         fields => {
-            let s = Ident::new(struct_name(rec.function), Span::call_site());
+            let s = match lanes {
+                false => Ident::new(struct_name(rec.function), Span::call_site()),
+                true => format_ident!("{}X4", struct_name(rec.function)),
+            };
             let inits = fields.iter().map(|(f, _, ctor)| {
                 let f = Ident::new(f, Span::call_site());
                 quote!(#f: #ctor)
@@ -263,9 +316,30 @@ pub(crate) fn function(
         true => format!("{} here; the numeric solve adds its own (`RAC_COUNTS`)", r.counts),
         false => r.counts.to_string(),
     };
+    let what = match lanes {
+        false => what(rec.function).to_string(),
+        true => format!(
+            "[`{0}`] for four states at once, in struct-of-arrays form: element `[i][k]` of an input or \
+             output is element `i` of state `k` (matrices `[row][col][k]`). Each operation is written once \
+             over the four lanes (`F64x4`), which the compiler packs into SIMD instructions; every lane \
+             equals [`{0}`] of its state.",
+            rec.function.name()
+        ),
+    };
+    let counts = match lanes {
+        false => counts,
+        true => format!("{counts}, per state"),
+    };
+    let counts = match style.fuse {
+        false => counts,
+        true => format!(
+            "{counts}; {} of the multiplications and additions fused in pairs (`mul_add`, one rounding each)",
+            b.fused
+        ),
+    };
     let docs = doc(&format!(
         "{}\n\nAlgorithm: {}.\nOperations: {counts}.{}",
-        what(rec.function),
+        what,
         rec.variant,
         if runtime {
             "\nConstants marked as parameters are read from `params`."
@@ -276,9 +350,11 @@ pub(crate) fn function(
     let statements = &b.statements;
     let mut tokens = quote! {
         #docs
+        #cfg
         pub fn #name(#(#args),* #params_arg) -> #ret {
             #(let _ = #unused;)*
             #params_unused
+            #(let #to_lanes = (*#to_lanes).map(F64x4);)*
             #statements
             #result
         }
@@ -293,7 +369,7 @@ pub(crate) fn function(
             .filter(|a| *a != Arg::Damping)
             .collect();
         let sig = short.iter().map(|&arg| {
-            let (v, ty) = (Ident::new(arg.name(), Span::call_site()), arg_type(arg));
+            let (v, ty) = (Ident::new(arg.name(), Span::call_site()), arg_type(arg, false));
             quote!(#v: #ty)
         });
         let pass = arg_names(&short);
@@ -304,10 +380,14 @@ pub(crate) fn function(
         );
         tokens.extend(quote! {
             #d
+            #cfg
             pub fn rac(#(#sig),* #params_arg) -> Rac {
                 rac_with_damping(#(#pass),*, &Damping::DEFAULT #params_pass)
             }
         });
     }
-    (tokens, b.uses_batched_trig)
+    Emitted {
+        tokens,
+        batched_trig: b.uses_batched_trig,
+    }
 }

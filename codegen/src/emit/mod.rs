@@ -15,6 +15,7 @@
 mod body;
 mod function;
 mod labels;
+mod lanes;
 mod pair;
 mod params;
 #[cfg(test)]
@@ -31,6 +32,28 @@ use crate::model::{Convention, Robot};
 use crate::record::{CycleCounts, Function, Mode, cycle_counts};
 
 pub(crate) use pair::{PairHeader, pair_module, pairs_file};
+
+/// Fused multiply-add in the emitted functions.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) enum Fma {
+    /// Never (the default).
+    #[default]
+    Off,
+    /// Each function twice: fused under `cfg(target_feature = "fma")`, unfused otherwise.
+    Target,
+    /// The fused functions only, whatever the target (for tests on a baseline build:
+    /// without hardware FMA, `f64::mul_add` is a slow library call).
+    Always,
+}
+
+/// How the functions are written, beyond the parameters and frames.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct CodeOptions {
+    /// Fused multiply-add.
+    pub(crate) fma: Fma,
+    /// Four-lane variants (`inverse_dynamics_x4`, ...) beside the scalar functions.
+    pub(crate) lanes: bool,
+}
 pub(crate) use params::{field as param_field, runtime_params};
 
 /// A generated robot module, not yet formatted.
@@ -41,6 +64,8 @@ pub(crate) struct Module {
     uses_batched_trig: bool,
     /// Whether it has a control cycle (and so uses the shared control items).
     has_control: bool,
+    /// Whether it has four-lane functions (and so uses the lane items).
+    has_lanes: bool,
 }
 
 /// Where a module finds the items shared by a file's modules.
@@ -184,9 +209,10 @@ fn control_items() -> TokenStream {
 }
 
 /// The `common` module: the types and helper every robot module of a file shares.
-fn common_module(batched_trig: bool, control: bool) -> TokenStream {
-    let trig = batched_trig.then(trig::helper);
+fn common_module(batched_trig: bool, control: bool, lanes: bool) -> TokenStream {
+    let trig = (batched_trig || lanes).then(trig::helper);
     let control = control.then(control_items);
+    let lanes = lanes.then(lanes::items);
     let nalgebra = match control {
         Some(_) => quote!(
             use ::nalgebra::{Matrix3, Vector3, Vector6};
@@ -233,18 +259,42 @@ fn common_module(batched_trig: bool, control: bool) -> TokenStream {
             #trig
 
             #control
+
+            #lanes
         }
     }
 }
 
 /// The items every robot module starts with: the shared items, `DOF`, `Unified`.
-fn robot_items(dof: usize, common: Common, batched_trig: bool, control: bool) -> TokenStream {
+fn robot_items(dof: usize, common: Common, batched_trig: bool, control: bool, lanes: bool) -> TokenStream {
     let dof = Literal::usize_unsuffixed(dof);
     let path = match common {
         Common::Inside => quote!(self),
         Common::Beside => quote!(super),
     };
     let trig = batched_trig.then(|| quote!(, sin_cos));
+    let shared_lanes = lanes.then(|| quote!(, F64x4, PoseX4, lanes, sin_cos_x4));
+    let unified_x4 = lanes.then(|| {
+        quote! {
+            /// Every output of [`unified_x4`] for four states: element `[i][k]` (matrices
+            /// `[row][col][k]`) is element `i` of state `k`, the fields as [`Unified`]'s.
+            #[derive(Clone, Copy, Debug, PartialEq)]
+            pub struct UnifiedX4 {
+                /// Tool pose.
+                pub pose: PoseX4,
+                /// 6 x DOF Jacobian of the tool point, world coordinates, linear part on top.
+                pub jacobian: [[[f64; 4]; DOF]; 6],
+                /// Tool velocity `J qd`: linear (m/s) then angular (rad/s).
+                pub velocity: [[f64; 4]; 6],
+                /// `Jdot qd`: the tool point's acceleration at zero joint acceleration.
+                pub jdot_qdot: [[f64; 4]; 6],
+                /// Joint torques (N m) or forces (N).
+                pub tau: [[f64; 4]; DOF],
+                /// Joint-space inertia matrix M(q).
+                pub mass_matrix: [[[f64; 4]; DOF]; DOF],
+            }
+        }
+    });
     let shared_control =
         control.then(|| quote!(, Block, Damping, Gains, RacCounts, Solution, Target, solve, solve_block, solve_blocks));
     let rac = control.then(|| {
@@ -268,7 +318,7 @@ fn robot_items(dof: usize, common: Common, batched_trig: bool, control: bool) ->
         }
     });
     quote! {
-        pub use #path::common::{OpCounts, Pose #trig #shared_control};
+        pub use #path::common::{OpCounts, Pose #trig #shared_control #shared_lanes};
         use ::nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3, Vector6};
 
         /// Number of joints.
@@ -292,6 +342,8 @@ fn robot_items(dof: usize, common: Common, batched_trig: bool, control: bool) ->
         }
 
         #rac
+
+        #unified_x4
     }
 }
 
@@ -324,6 +376,7 @@ pub(crate) fn module(
     mode: Mode,
     source: &str,
     common: Common,
+    options: CodeOptions,
 ) -> Module {
     let Resolved {
         candidate, functions, ..
@@ -353,16 +406,48 @@ pub(crate) fn module(
         let d = format!(" Operations of [`{}`]: {}.", rec.function.name(), rec.counts());
         items.extend(quote! { #[doc = #d] pub const #counts_name: OpCounts = #counts; });
     }
+    if options.fma != Fma::Off {
+        for rec in functions {
+            let r = &rec.recording;
+            let ids: Vec<crate::symbolic::Id> = r.outputs.values().flat_map(|v| v.ids()).collect();
+            let fused = Literal::usize_unsuffixed(crate::count::fused_pairs(&r.graph, &ids));
+            let name = format_ident!("{}_FUSED", rec.function.name().to_uppercase());
+            let d = format!(
+                " Multiply-adds that the fused [`{0}`] (built with `target_feature = \"fma\"`) computes as \
+                 one `mul_add` each: each is one multiplication and one addition of the operation counts.",
+                if rec.function == Function::Rac { "rac_with_damping" } else { rec.function.name() },
+            );
+            items.extend(quote! { #[doc = #d] pub const #name: usize = #fused; });
+        }
+    }
     let has_control = functions.iter().any(|f| f.function == Function::Rac);
     let mut uses_batched_trig = false;
-    for rec in functions {
-        let (tokens, batched) = function::function(rec, &joint_names, runtime, &param_ident);
-        items.extend(tokens);
-        uses_batched_trig |= batched;
+    let fused_cfg = quote!(#[cfg(target_feature = "fma")]);
+    let unfused_cfg = quote!(#[cfg(not(target_feature = "fma"))]);
+    let variants: Vec<(bool, Option<&TokenStream>)> = match options.fma {
+        Fma::Off => vec![(false, None)],
+        Fma::Target => vec![(true, Some(&fused_cfg)), (false, Some(&unfused_cfg))],
+        Fma::Always => vec![(true, None)],
+    };
+    let lane_modes: &[bool] = if options.lanes { &[false, true] } else { &[false] };
+    for &lanes in lane_modes {
+        for rec in functions {
+            if lanes && rec.function == Function::Rac {
+                continue;
+            }
+            for &(fuse, cfg) in &variants {
+                let style = body::Style { fuse, lanes };
+                let f = function::function(rec, &joint_names, runtime, &param_ident, style, cfg);
+                items.extend(f.tokens);
+                uses_batched_trig |= f.batched_trig && !lanes;
+            }
+        }
     }
-    let start = robot_items(framed.dof(), common, uses_batched_trig, has_control);
+    let has_lanes = options.lanes;
+    let start = robot_items(framed.dof(), common, uses_batched_trig, has_control, has_lanes);
     // A module standing alone carries the shared items itself, after its API.
-    let inside = (common == Common::Inside).then(|| common_module(uses_batched_trig, has_control));
+    let inside =
+        (common == Common::Inside).then(|| common_module(uses_batched_trig, has_control, has_lanes));
     let name = format_ident!("{}", robot.name);
     let header = header(robot, &candidate.label, frames, mode, source);
     let tokens = quote! {
@@ -378,6 +463,7 @@ pub(crate) fn module(
         tokens,
         uses_batched_trig,
         has_control,
+        has_lanes,
     }
 }
 
@@ -397,6 +483,7 @@ pub(crate) fn generated_file(modules: &[Module]) -> String {
         tokens.extend(common_module(
             modules.iter().any(|m| m.uses_batched_trig),
             modules.iter().any(|m| m.has_control),
+            modules.iter().any(|m| m.has_lanes),
         ));
     }
     for m in modules {

@@ -87,7 +87,15 @@ fn controller(
         let robot = if arm == Some(Arm::Slave) { frames[1] } else { frames[0] };
         super::params::ident(robot, q)
     };
-    let b = body::body(&r.graph, &r.leaves, &named, &joint_names, &param_name, calls);
+    let b = body::body(
+        &r.graph,
+        &r.leaves,
+        &named,
+        &joint_names,
+        &param_name,
+        calls,
+        body::Style::default(),
+    );
     let statements = &b.statements;
     let (tm, rest) = b.outputs.split_at(dofs[0]);
     let ts = &rest[..dofs[1]];
@@ -185,7 +193,7 @@ pub(crate) fn pair_module(
     let (control, trig) = controller(r, counts, task, header.law, frames, gains.is_some());
     let gains_struct = gains.map(gains_struct);
     let (w0, k0) = (super::literal(header.damping.w0), super::literal(header.damping.k0));
-    let common = common_module(trig || arms.iter().any(|m| m.uses_batched_trig), true);
+    let common = common_module(trig || arms.iter().any(|m| m.uses_batched_trig), true, false);
     let (master, slave) = (&arms[0].tokens, &arms[1].tokens);
     let name = format_ident!("{}", header.name);
     let (nm, ns) = (Literal::usize_unsuffixed(dofs[0]), Literal::usize_unsuffixed(dofs[1]));

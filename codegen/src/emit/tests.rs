@@ -21,10 +21,23 @@ const MODES: [Mode; 4] = [Mode::Folded, Mode::Runtime, Mode::Structural, Mode::G
 
 /// The robot's recorded functions (optimal frames) and the file emitted from them.
 fn generate(path: &std::path::Path, mode: Mode) -> (Resolved, String) {
+    generate_with(path, mode, emit::CodeOptions::default())
+}
+
+/// [`generate`] with code options.
+fn generate_with(path: &std::path::Path, mode: Mode, options: emit::CodeOptions) -> (Resolved, String) {
     let robot = Robot::from_yaml_file(path).unwrap_or_else(|e| panic!("{e}"));
     let source = format!("robots/{}", path.file_name().unwrap().to_string_lossy());
     let resolved = pipeline::resolve(&robot, FrameChoice::Optimal, mode);
-    let module = emit::module(&robot, &resolved, FrameChoice::Optimal, mode, &source, Common::Inside);
+    let module = emit::module(
+        &robot,
+        &resolved,
+        FrameChoice::Optimal,
+        mode,
+        &source,
+        Common::Inside,
+        options,
+    );
     (resolved, emit::generated_file(&[module]))
 }
 
@@ -35,6 +48,8 @@ struct Operators {
     other: Vec<String>,
     /// Calls of the generated functions or the numeric solve.
     calls: Vec<String>,
+    /// `mul_add` calls (each also one `mul` and one `add` of `counts`).
+    fused: usize,
 }
 
 impl<'ast> Visit<'ast> for Operators {
@@ -55,7 +70,10 @@ impl<'ast> Visit<'ast> for Operators {
         syn::visit::visit_expr_unary(self, e);
     }
     fn visit_expr_method_call(&mut self, e: &'ast syn::ExprMethodCall) {
+        let lanes = |a: &syn::Expr| quote::quote!(#a).to_string() == "F64x4";
         match e.method.to_string().as_str() {
+            // A four-lane function's inputs as lanes: `(*q).map(F64x4)`.
+            "map" if e.args.len() == 1 && lanes(&e.args[0]) => return,
             "sin_cos" | "sin" | "cos" => self.counts.trig += 1,
             "sqrt" => self.counts.sqrt += 1,
             other => self.other.push(format!("method {other}")),
@@ -79,6 +97,30 @@ impl<'ast> Visit<'ast> for Operators {
         };
         match path.as_str() {
             p if CONSTRUCTORS.contains(&p) => {}
+            // A four-lane function's outputs, and a lane-independent angle.
+            "lanes" | "F64x4 :: splat" => {}
+            // A fused pair: one multiplication, one addition; a negated
+            // argument is part of the fused instruction, not a negation.
+            "f64 :: mul_add" | "F64x4 :: mul_add" => {
+                self.counts.mul += 1;
+                self.counts.add += 1;
+                self.fused += 1;
+                for a in &e.args {
+                    match a {
+                        syn::Expr::Unary(syn::ExprUnary {
+                            op: syn::UnOp::Neg(_),
+                            expr,
+                            ..
+                        }) => self.visit_expr(expr),
+                        a => self.visit_expr(a),
+                    }
+                }
+                return;
+            }
+            "sin_cos_x4" => match e.args.first() {
+                Some(syn::Expr::Array(a)) if e.args.len() == 1 => self.counts.trig += a.elems.len(),
+                _ => self.other.push("sin_cos_x4 without an array literal".to_string()),
+            },
             // The control cycle's numeric solve, counted on its own (RAC_COUNTS.solve),
             // and `rac`'s call of `rac_with_damping`.
             "solve" | "solve_block" | "solve_blocks" | "rac_with_damping" => self.calls.push(path.clone()),
@@ -228,6 +270,84 @@ fn emitted_operators_equal_the_counts_for_every_robot() {
                 seen += 1;
             }
             assert_eq!(seen, 8, "{}: seven functions and the control cycle", path.display());
+        }
+    }
+}
+
+/// With fused multiply-add under `cfg` and four lanes: every function four
+/// times (scalar and lanes, fused and not); each emits exactly the counted
+/// operations (a `mul_add` one mul and one add), the fused ones exactly
+/// `<NAME>_FUSED` `mul_add`s, the unfused ones none.
+#[test]
+fn fused_and_lane_functions_emit_exactly_their_counted_operations() {
+    let options = emit::CodeOptions {
+        fma: emit::Fma::Target,
+        lanes: true,
+    };
+    for path in robot_files() {
+        for mode in [Mode::Folded, Mode::Runtime] {
+            let (resolved, text) = generate_with(&path, mode, options);
+            let file = syn::parse_file(&text).expect("emitted code parses");
+            let syn::Item::Mod(m) = &file.items[0] else {
+                panic!("first item is the module")
+            };
+            let items = &m.content.as_ref().unwrap().1;
+            let fused_const = |name: &str| -> usize {
+                let want = format!("{}_FUSED", name.to_uppercase());
+                items
+                    .iter()
+                    .find_map(|i| match i {
+                        syn::Item::Const(c) if c.ident == want => match &*c.expr {
+                            syn::Expr::Lit(syn::ExprLit {
+                                lit: syn::Lit::Int(v), ..
+                            }) => Some(v.base10_parse().unwrap()),
+                            _ => None,
+                        },
+                        _ => None,
+                    })
+                    .unwrap_or_else(|| panic!("{want}"))
+            };
+            let mut seen = BTreeMap::new();
+            for item in items {
+                let syn::Item::Fn(f) = item else { continue };
+                let name = f.sig.ident.to_string();
+                if name == "sin_cos" || name == "rac" {
+                    continue;
+                }
+                let cfg: Vec<String> = f
+                    .attrs
+                    .iter()
+                    .filter(|a| a.path().is_ident("cfg"))
+                    .map(|a| quote::quote!(#a).to_string())
+                    .collect();
+                let fused = match cfg.as_slice() {
+                    [c] if c == "# [cfg (target_feature = \"fma\")]" => true,
+                    [c] if c == "# [cfg (not (target_feature = \"fma\"))]" => false,
+                    other => panic!("{name}: cfg {other:?}"),
+                };
+                let base = name.strip_suffix("_x4").unwrap_or(&name);
+                let function = if base == "rac_with_damping" { "rac" } else { base };
+                let mut ops = Operators::default();
+                ops.visit_block(&f.block);
+                let what = format!("{} {} {name} (fused: {fused})", path.display(), mode.name());
+                assert!(ops.other.is_empty(), "{what}: unexpected operations {:?}", ops.other);
+                let recorded = resolved.functions.iter().find(|r| r.function.name() == function).unwrap();
+                if function == "rac" {
+                    assert!(!name.ends_with("_x4"), "{what}: no four-lane control cycle");
+                } else {
+                    assert!(ops.calls.is_empty(), "{what}: calls {:?}", ops.calls);
+                }
+                assert_eq!(ops.counts, recorded.counts(), "{what}: emitted operators vs the graph's counts");
+                let want_fused = if fused { fused_const(function) } else { 0 };
+                assert_eq!(ops.fused, want_fused, "{what}: mul_add calls");
+                if fused && function == "inverse_dynamics" {
+                    assert!(ops.fused > recorded.counts().mul / 4, "{what}: few products fused");
+                }
+                *seen.entry(name).or_insert(0) += 1;
+            }
+            // Seven functions, their four-lane forms, the control cycle: each fused and not.
+            assert_eq!(seen.len(), 15, "{}: {seen:?}", path.display());
+            assert!(seen.values().all(|&n| n == 2), "{}: {seen:?}", path.display());
         }
     }
 }
@@ -518,6 +638,15 @@ fn emitted_code_cannot_panic_allocate_or_be_unsafe() {
     for path in robot_files() {
         for mode in MODES {
             texts.push((format!("{} {}", path.display(), mode.name()), generate(&path, mode).1));
+        }
+        // Fused multiply-add under cfg and the four-lane functions (with their `F64x4`).
+        let options = emit::CodeOptions {
+            fma: emit::Fma::Target,
+            lanes: true,
+        };
+        for mode in [Mode::Folded, Mode::Runtime] {
+            let what = format!("{} {} fma lanes", path.display(), mode.name());
+            texts.push((what, generate_with(&path, mode, options).1));
         }
     }
     let dir = workspace_root().join("robots/pairs");

@@ -181,6 +181,8 @@ fn macro_and_builder_generate_the_same_bytes() {
                 path: rel.clone(),
                 params,
                 frames,
+                fma: false,
+                lanes: 1,
             };
             let by_macro = expand(&options, &root, None).unwrap();
             let by_builder = Builder::new()

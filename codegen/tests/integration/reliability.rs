@@ -179,6 +179,8 @@ fn a_file_over_one_mebibyte_is_rejected_located_before_it_is_parsed() {
         path: "big.yaml".to_string(),
         params: ParamMode::Folded,
         frames: FrameChoice::Optimal,
+        fma: false,
+        lanes: 1,
     };
     let e = expand(&options, &dir, None).unwrap_err().to_string();
     assert!(e.contains("big.yaml:2:") && e.contains("1 MiB"), "{e}");
@@ -363,6 +365,8 @@ fn the_macro_expansions_never_panic_on_mutated_files() {
                 ParamMode::Runtime
             },
             frames: FrameChoice::Optimal,
+            fma: false,
+            lanes: 1,
         };
         let result = std::panic::catch_unwind(|| expand(&options, &dir, None))
             .unwrap_or_else(|_| panic!("expand panicked on {what}:\n{text}"));
@@ -654,6 +658,8 @@ fn every_shipped_file_mutated_never_panics() {
                 path: file.clone(),
                 params: ParamMode::Folded,
                 frames: FrameChoice::Optimal,
+                fma: false,
+                lanes: 1,
             };
             let result = std::panic::catch_unwind(|| expand(&options, &dir, None))
                 .unwrap_or_else(|_| panic!("expand panicked on {stem} {what}:\n{text}"));

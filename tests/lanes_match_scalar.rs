@@ -1,0 +1,157 @@
+//! The four-lane functions (`Builder::lanes(4)`, issue 16) against four calls
+//! of the scalar function of the same module, on random states of the PUMA
+//! 560 and the Stanford arm: equal bit for bit, since every lane performs
+//! exactly the scalar function's operations in the same order (with fused
+//! multiply-add too: both sides fuse the same products, in `fma_always`
+//! always and in `fma` when the build has FMA).
+
+use symdyn::{JointKind, Robot};
+use symdyn_generated::{fma, fma_always};
+use symdyn_test_support::{Rng, joint_range, workspace_root};
+
+const STATES: usize = 400;
+
+/// Four states per call: `[joint][lane]` arrays, and the states one by one.
+type Batch = ([[[f64; 4]; 6]; 3], [[f64; 4]; 6], Vec<([f64; 6], [f64; 6], [f64; 6], [f64; 6])>);
+
+fn batches(robot: &Robot, seed: u64) -> Vec<Batch> {
+    let ranges: Vec<[f64; 2]> = robot
+        .joints
+        .iter()
+        .map(|j| joint_range(j.kind == JointKind::Prismatic, j.limits))
+        .collect();
+    let mut rng = Rng::new(seed);
+    (0..STATES / 4)
+        .map(|b| {
+            let mut lanes = [[[0.0; 4]; 6]; 3];
+            let mut wrench = [[0.0; 4]; 6];
+            let mut states = Vec::new();
+            for k in 0..4 {
+                let (q, qd, qdd) = symdyn_test_support::random_state(&mut rng, &ranges);
+                let w: [f64; 6] = if (b + k) % 2 == 0 {
+                    rng.vec(6, -20.0, 20.0).try_into().unwrap()
+                } else {
+                    [0.0; 6]
+                };
+                let s: [[f64; 6]; 3] = [q.try_into().unwrap(), qd.try_into().unwrap(), qdd.try_into().unwrap()];
+                for (i, arg) in s.iter().enumerate() {
+                    for j in 0..6 {
+                        lanes[i][j][k] = arg[j];
+                    }
+                }
+                for j in 0..6 {
+                    wrench[j][k] = w[j];
+                }
+                states.push((s[0], s[1], s[2], w));
+            }
+            (lanes, wrench, states)
+        })
+        .collect()
+}
+
+/// Lane `k` of `[i][k]` elements.
+fn lane<const N: usize>(x: &[[f64; 4]; N], k: usize) -> Vec<f64> {
+    x.iter().map(|e| e[k]).collect()
+}
+
+/// Lane `k` of `[row][col][k]` elements, row-major.
+fn lane_rows<const R: usize, const C: usize>(x: &[[[f64; 4]; C]; R], k: usize) -> Vec<f64> {
+    x.iter().flat_map(|r| r.iter().map(move |e| e[k])).collect()
+}
+
+fn rows<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>) -> Vec<f64> {
+    (0..R).flat_map(|r| (0..C).map(move |c| m[(r, c)])).collect()
+}
+
+/// Bit-for-bit equality (NaN never appears here; `==` on f64 would accept -0 for 0).
+fn same(got: &[f64], want: &[f64], what: &str) {
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(got), bits(want), "{what}: lanes {got:?} vs scalar {want:?}");
+}
+
+macro_rules! check_lanes {
+    ($m:path, $robot:expr, $label:expr) => {{
+        use $m as g;
+        for (b, (lanes, wrench, states)) in batches($robot, 0x1A4E5).into_iter().enumerate() {
+            let [q, qd, qdd] = &lanes;
+            let pose = g::forward_kinematics_x4(q);
+            let jac = g::jacobian_x4(q);
+            let vel = g::tip_velocity_x4(q, qd);
+            let acc = g::jdot_qdot_x4(q, qd);
+            let tau = g::inverse_dynamics_x4(q, qd, qdd, wrench);
+            let mass = g::mass_matrix_x4(q);
+            let all = g::unified_x4(q, qd, qdd, wrench);
+            for (k, (q, qd, qdd, w)) in states.iter().enumerate() {
+                let what = |f: &str| format!("{} batch {b} lane {k}: {f}", $label);
+                let p = g::forward_kinematics(q);
+                let want_pose = [rows(&p.rotation), p.position.iter().copied().collect()].concat();
+                same(&[lane_rows(&pose.rotation, k), lane(&pose.position, k)].concat(), &want_pose, &what("forward_kinematics"));
+                let want_j = rows(&g::jacobian(q));
+                same(&lane_rows(&jac, k), &want_j, &what("jacobian"));
+                let want_v: Vec<f64> = g::tip_velocity(q, qd).iter().copied().collect();
+                same(&lane(&vel, k), &want_v, &what("tip_velocity"));
+                let want_a: Vec<f64> = g::jdot_qdot(q, qd).iter().copied().collect();
+                same(&lane(&acc, k), &want_a, &what("jdot_qdot"));
+                let want_tau: Vec<f64> = g::inverse_dynamics(q, qd, qdd, w).iter().copied().collect();
+                same(&lane(&tau, k), &want_tau, &what("inverse_dynamics"));
+                let want_m = rows(&g::mass_matrix(q));
+                same(&lane_rows(&mass, k), &want_m, &what("mass_matrix"));
+                let u = g::unified(q, qd, qdd, w);
+                let want = [
+                    rows(&u.pose.rotation),
+                    u.pose.position.iter().copied().collect(),
+                    rows(&u.jacobian),
+                    u.velocity.iter().copied().collect(),
+                    u.jdot_qdot.iter().copied().collect(),
+                    u.tau.iter().copied().collect(),
+                    rows(&u.mass_matrix),
+                ]
+                .concat();
+                let got = [
+                    lane_rows(&all.pose.rotation, k),
+                    lane(&all.pose.position, k),
+                    lane_rows(&all.jacobian, k),
+                    lane(&all.velocity, k),
+                    lane(&all.jdot_qdot, k),
+                    lane(&all.tau, k),
+                    lane_rows(&all.mass_matrix, k),
+                ]
+                .concat();
+                same(&got, &want, &what("unified"));
+                // The lanes' own tau is what unified_x4 returns too.
+                same(&lane(&all.tau, k), &want_tau, &what("unified_x4 tau"));
+            }
+        }
+    }};
+}
+
+#[test]
+fn puma560_lanes_equal_four_scalar_calls() {
+    let robot = symdyn::load(workspace_root().join("robots/puma560.yaml")).unwrap();
+    check_lanes!(fma::puma560, &robot, "puma560 fma");
+    check_lanes!(fma_always::puma560, &robot, "puma560 fma_always");
+}
+
+#[test]
+fn stanford_lanes_equal_four_scalar_calls() {
+    let robot = symdyn::load(workspace_root().join("robots/stanford.yaml")).unwrap();
+    check_lanes!(fma::stanford, &robot, "stanford fma");
+    check_lanes!(fma_always::stanford, &robot, "stanford fma_always");
+}
+
+/// The four-lane functions of the unfused (`fma` on a build without FMA)
+/// PUMA 560 module equal the default module's scalar functions: the option
+/// changes nothing else.
+#[cfg(not(target_feature = "fma"))]
+#[test]
+fn unfused_fallback_is_the_default_code() {
+    let robot = symdyn::load(workspace_root().join("robots/puma560.yaml")).unwrap();
+    for (lanes, wrench, states) in batches(&robot, 7) {
+        let [q, qd, qdd] = &lanes;
+        let tau = fma::puma560::inverse_dynamics_x4(q, qd, qdd, &wrench);
+        for (k, (q, qd, qdd, w)) in states.iter().enumerate() {
+            let want: Vec<f64> = symdyn_generated::folded::puma560::inverse_dynamics(q, qd, qdd, w).iter().copied().collect();
+            same(&lane(&tau, k), &want, "fma::puma560 vs folded::puma560");
+        }
+    }
+}
