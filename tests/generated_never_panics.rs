@@ -16,7 +16,7 @@ use std::hint::black_box;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use nalgebra::{Matrix3, Vector3, Vector6};
-use symdyn_generated::{folded, general, pairs, pairs_runtime, runtime, thesis};
+use symdyn_generated::{fma, fma_always, folded, general, pairs, pairs_runtime, runtime, thesis};
 use symdyn_test_support::{robot_files, workspace_root};
 
 /// The system allocator, counting this thread's allocations.
@@ -160,6 +160,49 @@ macro_rules! robot_module {
             }
         }
     }};
+}
+
+/// The four-lane functions of one module (issue 16), every lane so, or one
+/// input's first lane so among ordinary values.
+macro_rules! lane_module {
+    ($tally:expr, $m:path, $label:expr) => {{
+        use $m as g;
+        let tally: &mut Tally = $tally;
+        for v in VALUES {
+            for one in [None, Some(0), Some(g::DOF - 1)] {
+                let lanes = |x: [f64; g::DOF]| -> [[f64; 4]; g::DOF] {
+                    std::array::from_fn(|i| std::array::from_fn(|k| if k == 0 || one.is_none() { x[i] } else { 0.2 }))
+                };
+                let q = lanes(fill(v, one));
+                let w6: [f64; 6] = fill(v, one);
+                let w: [[f64; 4]; 6] = std::array::from_fn(|i| [w6[i]; 4]);
+                let what = |f: &'static str| move || format!("{} {f} at {v:e} ({one:?})", $label);
+                tally.check(what("forward_kinematics_x4"), || g::forward_kinematics_x4(&q));
+                tally.check(what("jacobian_x4"), || g::jacobian_x4(&q));
+                tally.check(what("tip_velocity_x4"), || g::tip_velocity_x4(&q, &q));
+                tally.check(what("jdot_qdot_x4"), || g::jdot_qdot_x4(&q, &q));
+                tally.check(what("inverse_dynamics_x4"), || g::inverse_dynamics_x4(&q, &q, &q, &w));
+                tally.check(what("mass_matrix_x4"), || g::mass_matrix_x4(&q));
+                tally.check(what("unified_x4"), || g::unified_x4(&q, &q, &q, &w));
+            }
+        }
+    }};
+}
+
+/// The fused modules (scalar and four-lane) of the PUMA 560 and the Stanford arm.
+#[test]
+fn fused_and_lane_functions_on_extreme_inputs_neither_panic_nor_allocate() {
+    let mut tally = Tally::default();
+    robot_module!(&mut tally, fma::puma560, "puma560 fma");
+    robot_module!(&mut tally, fma_always::puma560, "puma560 fma_always");
+    robot_module!(&mut tally, fma::stanford, "stanford fma");
+    robot_module!(&mut tally, fma_always::stanford, "stanford fma_always");
+    lane_module!(&mut tally, fma::puma560, "puma560 fma");
+    lane_module!(&mut tally, fma_always::puma560, "puma560 fma_always");
+    lane_module!(&mut tally, fma::stanford, "stanford fma");
+    lane_module!(&mut tally, fma_always::stanford, "stanford fma_always");
+    tally.assert_clean("fused and four-lane functions");
+    assert!(tally.calls > 1000, "{} calls", tally.calls);
 }
 
 /// One robot in every mode of `symdyn-generated`.
