@@ -41,7 +41,10 @@ fn main() -> Result<(), symdyn::Error> {
     // Stanford arm: `fma` as a user would build it (fused under
     // cfg(target_feature = "fma"), unfused otherwise), `fma_always` the fused
     // code whatever the target, so that the tests check it on any host.
-    let arms: Vec<PathBuf> = ["puma560.yaml", "stanford.yaml"].iter().map(|f| robots.join(f)).collect();
+    let arms: Vec<PathBuf> = ["puma560.yaml", "stanford.yaml"]
+        .iter()
+        .map(|f| robots.join(f))
+        .collect();
     for (name, always, what) in [
         ("fma", false, "fused multiply-add where the target has FMA"),
         ("fma_always", true, "fused multiply-add on every target"),

@@ -201,7 +201,10 @@ fn fused_torques_differ_from_unfused_by_rounding_only() {
         differing += usize::from(fused != plain);
     }
     assert!(largest <= 1e-13, "fused vs unfused: {largest:e} of the largest torque");
-    assert!(differing > RANDOM_STATES / 2, "only {differing} states differ: is the fused code run?");
+    assert!(
+        differing > RANDOM_STATES / 2,
+        "only {differing} states differ: is the fused code run?"
+    );
 }
 
 /// A payload on the last link (mass, centre of mass and inertia changed) and a

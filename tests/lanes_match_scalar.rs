@@ -12,7 +12,11 @@ use symdyn_test_support::{Rng, joint_range, workspace_root};
 const STATES: usize = 400;
 
 /// Four states per call: `[joint][lane]` arrays, and the states one by one.
-type Batch = ([[[f64; 4]; 6]; 3], [[f64; 4]; 6], Vec<([f64; 6], [f64; 6], [f64; 6], [f64; 6])>);
+type Batch = (
+    [[[f64; 4]; 6]; 3],
+    [[f64; 4]; 6],
+    Vec<([f64; 6], [f64; 6], [f64; 6], [f64; 6])>,
+);
 
 fn batches(robot: &Robot, seed: u64) -> Vec<Batch> {
     let ranges: Vec<[f64; 2]> = robot
@@ -85,7 +89,11 @@ macro_rules! check_lanes {
                 let what = |f: &str| format!("{} batch {b} lane {k}: {f}", $label);
                 let p = g::forward_kinematics(q);
                 let want_pose = [rows(&p.rotation), p.position.iter().copied().collect()].concat();
-                same(&[lane_rows(&pose.rotation, k), lane(&pose.position, k)].concat(), &want_pose, &what("forward_kinematics"));
+                same(
+                    &[lane_rows(&pose.rotation, k), lane(&pose.position, k)].concat(),
+                    &want_pose,
+                    &what("forward_kinematics"),
+                );
                 let want_j = rows(&g::jacobian(q));
                 same(&lane_rows(&jac, k), &want_j, &what("jacobian"));
                 let want_v: Vec<f64> = g::tip_velocity(q, qd).iter().copied().collect();
@@ -148,7 +156,10 @@ fn unfused_fallback_is_the_default_code() {
         let [q, qd, qdd] = &lanes;
         let tau = fma::puma560::inverse_dynamics_x4(q, qd, qdd, &wrench);
         for (k, (q, qd, qdd, w)) in states.iter().enumerate() {
-            let want: Vec<f64> = symdyn_generated::folded::puma560::inverse_dynamics(q, qd, qdd, w).iter().copied().collect();
+            let want: Vec<f64> = symdyn_generated::folded::puma560::inverse_dynamics(q, qd, qdd, w)
+                .iter()
+                .copied()
+                .collect();
             same(&lane(&tau, k), &want, "fma::puma560 vs folded::puma560");
         }
     }

@@ -17,9 +17,9 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use crate::emit::{CodeOptions, Fma};
 use crate::error::{Diagnostic, Error, Severity};
 use crate::frames::enumerate::FrameChoice;
-use crate::emit::{CodeOptions, Fma};
 use crate::pipeline::{self, Source};
 use crate::record::ParamMode;
 

@@ -275,7 +275,11 @@ pub fn execute(command: &Command) -> Result<(), Error> {
                     text: &text,
                 };
                 let options = crate::emit::CodeOptions {
-                    fma: if *fma { crate::emit::Fma::Target } else { crate::emit::Fma::Off },
+                    fma: if *fma {
+                        crate::emit::Fma::Target
+                    } else {
+                        crate::emit::Fma::Off
+                    },
                     lanes: *lanes == 4,
                 };
                 let (robots, generated) = pipeline::generate(&[source], (*params).into(), *frames, options)?;

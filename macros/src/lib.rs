@@ -98,7 +98,12 @@ impl Parse for Args {
                     let v: syn::LitInt = input.parse()?;
                     lanes = match v.base10_parse::<usize>() {
                         Ok(n @ (1 | 4)) => n,
-                        _ => return Err(syn::Error::new(v.span(), format!("unknown lanes `{v}`; expected `1` or `4`"))),
+                        _ => {
+                            return Err(syn::Error::new(
+                                v.span(),
+                                format!("unknown lanes `{v}`; expected `1` or `4`"),
+                            ));
+                        }
                     };
                 }
                 other => {

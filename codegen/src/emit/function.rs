@@ -107,10 +107,7 @@ fn lane_value(v: &Value, o: &[TokenStream], dof: usize) -> (TokenStream, TokenSt
     match v {
         Value::Pose { .. } => {
             let (r, p) = (rows(&o[..9], 3), &o[9..12]);
-            (
-                quote!(PoseX4),
-                quote!(PoseX4 { rotation: #r, position: [#(#p),*] }),
-            )
+            (quote!(PoseX4), quote!(PoseX4 { rotation: #r, position: [#(#p),*] }))
         }
         Value::Matrix { rows: r, cols, .. } => {
             let (rt, ct) = (dim(*r), dim(*cols));
@@ -290,7 +287,11 @@ pub(crate) fn function(
         .iter()
         .map(|(field, v)| {
             let o: Vec<TokenStream> = atoms.by_ref().take(v.ids().len()).collect();
-            let (ty, ctor) = if lanes { lane_value(v, &o, dof) } else { value(v, &o, dof) };
+            let (ty, ctor) = if lanes {
+                lane_value(v, &o, dof)
+            } else {
+                value(v, &o, dof)
+            };
             (*field, ty, ctor)
         })
         .collect();

@@ -116,13 +116,26 @@ pub(crate) fn items() -> TokenStream {
         }
         "#,
     );
-    for (tr, method, op) in [("Add", "add", "+"), ("Sub", "sub", "-"), ("Mul", "mul", "*"), ("Div", "div", "/")] {
+    for (tr, method, op) in [
+        ("Add", "add", "+"),
+        ("Sub", "sub", "-"),
+        ("Mul", "mul", "*"),
+        ("Div", "div", "/"),
+    ] {
         // (left type, right type): lanes with lanes, and an `f64` on either side.
         for (l, r) in [("F64x4", "F64x4"), ("F64x4", "f64"), ("f64", "F64x4")] {
             let elems: Vec<String> = (0..4)
                 .map(|k| {
-                    let left = if l == "f64" { "self".to_string() } else { format!("self.0[{k}]") };
-                    let right = if r == "f64" { "o".to_string() } else { format!("o.0[{k}]") };
+                    let left = if l == "f64" {
+                        "self".to_string()
+                    } else {
+                        format!("self.0[{k}]")
+                    };
+                    let right = if r == "f64" {
+                        "o".to_string()
+                    } else {
+                        format!("o.0[{k}]")
+                    };
                     format!("{left} {op} {right}")
                 })
                 .collect();

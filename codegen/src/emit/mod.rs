@@ -415,7 +415,11 @@ pub(crate) fn module(
             let d = format!(
                 " Multiply-adds that the fused [`{0}`] (built with `target_feature = \"fma\"`) computes as \
                  one `mul_add` each: each is one multiplication and one addition of the operation counts.",
-                if rec.function == Function::Rac { "rac_with_damping" } else { rec.function.name() },
+                if rec.function == Function::Rac {
+                    "rac_with_damping"
+                } else {
+                    rec.function.name()
+                },
             );
             items.extend(quote! { #[doc = #d] pub const #name: usize = #fused; });
         }
@@ -446,8 +450,7 @@ pub(crate) fn module(
     let has_lanes = options.lanes;
     let start = robot_items(framed.dof(), common, uses_batched_trig, has_control, has_lanes);
     // A module standing alone carries the shared items itself, after its API.
-    let inside =
-        (common == Common::Inside).then(|| common_module(uses_batched_trig, has_control, has_lanes));
+    let inside = (common == Common::Inside).then(|| common_module(uses_batched_trig, has_control, has_lanes));
     let name = format_ident!("{}", robot.name);
     let header = header(robot, &candidate.label, frames, mode, source);
     let tokens = quote! {

@@ -331,13 +331,21 @@ fn fused_and_lane_functions_emit_exactly_their_counted_operations() {
                 ops.visit_block(&f.block);
                 let what = format!("{} {} {name} (fused: {fused})", path.display(), mode.name());
                 assert!(ops.other.is_empty(), "{what}: unexpected operations {:?}", ops.other);
-                let recorded = resolved.functions.iter().find(|r| r.function.name() == function).unwrap();
+                let recorded = resolved
+                    .functions
+                    .iter()
+                    .find(|r| r.function.name() == function)
+                    .unwrap();
                 if function == "rac" {
                     assert!(!name.ends_with("_x4"), "{what}: no four-lane control cycle");
                 } else {
                     assert!(ops.calls.is_empty(), "{what}: calls {:?}", ops.calls);
                 }
-                assert_eq!(ops.counts, recorded.counts(), "{what}: emitted operators vs the graph's counts");
+                assert_eq!(
+                    ops.counts,
+                    recorded.counts(),
+                    "{what}: emitted operators vs the graph's counts"
+                );
                 let want_fused = if fused { fused_const(function) } else { 0 };
                 assert_eq!(ops.fused, want_fused, "{what}: mul_add calls");
                 if fused && function == "inverse_dynamics" {

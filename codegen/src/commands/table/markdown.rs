@@ -41,9 +41,9 @@ fn functions_table(s: &mut String, r: &RobotTables) {
         r.frames
     );
     s.push_str(
-        "| function | folded mul | add | neg | trig | runtime mul | add | neg | trig | published (mul / add) |\n",
+        "| function | folded mul | add | neg | trig | fused (fma) | runtime mul | add | neg | trig | published (mul / add) |\n",
     );
-    s.push_str("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n");
+    s.push_str("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n");
     for f in &r.functions {
         let anchors: Vec<String> = f
             .anchors
@@ -53,12 +53,13 @@ fn functions_table(s: &mut String, r: &RobotTables) {
         let (a, b) = (&f.folded, &f.runtime);
         let _ = writeln!(
             s,
-            "| `{}` | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            "| `{}` | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             f.function,
             a.mul,
             a.add,
             a.neg,
             a.trig,
+            f.fused,
             b.mul,
             b.add,
             b.neg,

@@ -49,6 +49,9 @@ pub(crate) struct FunctionRow {
     pub function: String,
     /// Folded mode.
     pub folded: OpCounts,
+    /// Folded mode with fused multiply-add (`Builder::fma`): the products
+    /// fused into a sum, each one of `folded`'s mul and one of its add.
+    pub fused: usize,
     /// Runtime mode.
     pub runtime: OpCounts,
     /// The algorithm kept (folded).

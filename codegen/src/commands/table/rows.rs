@@ -244,6 +244,7 @@ pub(super) fn functions(robot: &Robot, folded: &Resolved, runtime: &Resolved) ->
         .map(|(f, r)| FunctionRow {
             function: f.function.name().to_string(),
             folded: f.counts(),
+            fused: fused(&f.recording),
             runtime: r.counts(),
             algorithm: f.variant.to_string(),
             anchors: anchors_for(&robot.name, Row::Function(f.function)),
@@ -263,12 +264,19 @@ pub(super) fn functions(robot: &Robot, folded: &Resolved, runtime: &Resolved) ->
         FunctionRow {
             function: "inverse_dynamics without wrench".to_string(),
             folded: folded_id.counts,
+            fused: fused(&folded_id),
             runtime: runtime_id.counts,
             algorithm: variant.to_string(),
             anchors: anchors_for(&robot.name, Row::InverseDynamicsWithoutWrench),
         },
     );
     (folded.candidate.label.clone(), rows)
+}
+
+/// The fused multiply-adds of a recording (`<NAME>_FUSED` of a module built with `fma`).
+fn fused(r: &crate::record::Recording) -> usize {
+    let ids: Vec<crate::symbolic::Id> = r.outputs.values().flat_map(|v| v.ids()).collect();
+    crate::count::fused_pairs(&r.graph, &ids)
 }
 
 /// The parts of a recorded control cycle, named as in `RAC_COUNTS`.

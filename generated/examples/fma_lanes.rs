@@ -1,0 +1,268 @@
+//! Fused multiply-add and four lanes (issue 16), PUMA 560, in one build:
+//! the default module (`folded::puma560`, never fused), the module built with
+//! `Builder::fma(true).lanes(4)` (`fma::puma560`: fused when the build has
+//! FMA, e.g. `RUSTFLAGS="-C target-cpu=native"` on a CPU with it; the
+//! unfused fallback otherwise, the same code as the default) and its
+//! four-lane functions, and `fma_always::puma560` (fused on every target:
+//! without hardware FMA each `mul_add` is a library call).
+//!
+//! Timing: each row alternates two batches of 1,000 states (the order
+//! alternating by round) and keeps the per-round ratio, as
+//! `bench_interleaved` does; a four-lane batch is 250 calls of four states,
+//! its time per state its batch time / 1,000. The inverse dynamics get a zero
+//! wrench (the comparison with CasADi's `rnea` without external forces).
+//!
+//! Run: `cargo run --release -p symdyn-generated --example fma_lanes [ROUNDS [FILTER]]`
+//! (default 400 rounds after 40 warm-up rounds); with `RUSTFLAGS="-C
+//! target-cpu=native"` for the fused code. Instruction counts: `fma_lanes
+//! once NAME` runs one batch of row NAME's left function (`fma_lanes list`
+//! names them) in `batch_NAME`, for `valgrind --tool=callgrind
+//! --toggle-collect='*batch_NAME*'`.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use symdyn_generated::fma::puma560 as fma;
+use symdyn_generated::fma_always::puma560 as always;
+use symdyn_generated::folded::puma560 as folded;
+
+const STATES: usize = 1000;
+
+/// The states, one by one and four per lane array.
+struct Work {
+    q: Vec<[f64; 6]>,
+    qd: Vec<[f64; 6]>,
+    qdd: Vec<[f64; 6]>,
+    lanes: Vec<[[[f64; 4]; 6]; 3]>,
+}
+
+impl Work {
+    fn new() -> Work {
+        // A fixed xorshift sequence: q in [-pi, pi], qd in [-2, 2], qdd in [-5, 5].
+        let mut s = 0x9E37_79B9_7F4A_7C15u64;
+        let mut uniform = |lo: f64, hi: f64| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            lo + (hi - lo) * ((s >> 11) as f64 / (1u64 << 53) as f64)
+        };
+        let mut six = |lo, hi| -> [f64; 6] { std::array::from_fn(|_| uniform(lo, hi)) };
+        let (mut q, mut qd, mut qdd) = (Vec::new(), Vec::new(), Vec::new());
+        for _ in 0..STATES {
+            q.push(six(-std::f64::consts::PI, std::f64::consts::PI));
+            qd.push(six(-2.0, 2.0));
+            qdd.push(six(-5.0, 5.0));
+        }
+        let lanes = (0..STATES / 4)
+            .map(|b| {
+                let pack = |v: &[[f64; 6]]| -> [[f64; 4]; 6] {
+                    std::array::from_fn(|i| std::array::from_fn(|k| v[4 * b + k][i]))
+                };
+                [pack(&q), pack(&qd), pack(&qdd)]
+            })
+            .collect();
+        Work { q, qd, qdd, lanes }
+    }
+}
+
+const W0: [f64; 6] = [0.0; 6];
+const W0X4: [[f64; 4]; 6] = [[0.0; 4]; 6];
+
+fn sum4<const N: usize>(x: &[[f64; 4]; N]) -> f64 {
+    x.iter().flatten().sum()
+}
+
+// One batch per function, each `#[inline(never)]` under its own name for callgrind.
+macro_rules! batches {
+    ($($name:ident: |$w:ident, $k:ident| $scalar:expr;)*) => {
+        $(
+            #[inline(never)]
+            fn $name(w: &Work) -> f64 {
+                let $w = black_box(w);
+                let mut sum = 0.0;
+                for $k in 0..STATES {
+                    sum += $scalar;
+                }
+                sum
+            }
+        )*
+    };
+}
+
+macro_rules! lane_batches {
+    ($($name:ident: |$l:ident| $lanes:expr;)*) => {
+        $(
+            #[inline(never)]
+            fn $name(w: &Work) -> f64 {
+                let w = black_box(w);
+                let mut sum = 0.0;
+                for $l in &w.lanes {
+                    sum += $lanes;
+                }
+                sum
+            }
+        )*
+    };
+}
+
+batches! {
+    batch_id_default: |w, k| folded::inverse_dynamics(&w.q[k], &w.qd[k], &w.qdd[k], &W0).sum();
+    batch_id_fma: |w, k| fma::inverse_dynamics(&w.q[k], &w.qd[k], &w.qdd[k], &W0).sum();
+    batch_id_always: |w, k| always::inverse_dynamics(&w.q[k], &w.qd[k], &w.qdd[k], &W0).sum();
+    batch_mm_default: |w, k| folded::mass_matrix(&w.q[k]).sum();
+    batch_mm_fma: |w, k| fma::mass_matrix(&w.q[k]).sum();
+    batch_fk_default: |w, k| { let p = folded::forward_kinematics(&w.q[k]); p.rotation.sum() + p.position.sum() };
+    batch_fk_fma: |w, k| { let p = fma::forward_kinematics(&w.q[k]); p.rotation.sum() + p.position.sum() };
+    batch_unified_default: |w, k| { let u = folded::unified(&w.q[k], &w.qd[k], &w.qdd[k], &W0); u.tau.sum() + u.mass_matrix.sum() + u.jacobian.sum() + u.jdot_qdot.sum() };
+    batch_unified_fma: |w, k| { let u = fma::unified(&w.q[k], &w.qd[k], &w.qdd[k], &W0); u.tau.sum() + u.mass_matrix.sum() + u.jacobian.sum() + u.jdot_qdot.sum() };
+}
+
+lane_batches! {
+    batch_id_x4: |l| sum4(&fma::inverse_dynamics_x4(&l[0], &l[1], &l[2], &W0X4));
+    batch_mm_x4: |l| fma::mass_matrix_x4(&l[0]).iter().map(sum4).sum::<f64>();
+    batch_fk_x4: |l| { let p = fma::forward_kinematics_x4(&l[0]); p.rotation.iter().map(sum4).sum::<f64>() + sum4(&p.position) };
+    batch_unified_x4: |l| { let u = fma::unified_x4(&l[0], &l[1], &l[2], &W0X4); sum4(&u.tau) + u.mass_matrix.iter().map(sum4).sum::<f64>() + u.jacobian.iter().map(sum4).sum::<f64>() + sum4(&u.jdot_qdot) };
+}
+
+type Batch = fn(&Work) -> f64;
+
+/// (row name, what is compared, left batch, right batch): ratio = right / left.
+const ROWS: [(&str, &str, Batch, Batch); 12] = [
+    (
+        "id_fma",
+        "inverse_dynamics: fma vs default",
+        batch_id_fma,
+        batch_id_default,
+    ),
+    (
+        "id_always",
+        "inverse_dynamics: fma_always vs default",
+        batch_id_always,
+        batch_id_default,
+    ),
+    ("mm_fma", "mass_matrix: fma vs default", batch_mm_fma, batch_mm_default),
+    (
+        "fk_fma",
+        "forward_kinematics: fma vs default",
+        batch_fk_fma,
+        batch_fk_default,
+    ),
+    (
+        "unified_fma",
+        "unified: fma vs default",
+        batch_unified_fma,
+        batch_unified_default,
+    ),
+    (
+        "id_x4",
+        "inverse_dynamics: fma x4 vs fma scalar",
+        batch_id_x4,
+        batch_id_fma,
+    ),
+    (
+        "id_x4_default",
+        "inverse_dynamics: fma x4 vs default scalar",
+        batch_id_x4,
+        batch_id_default,
+    ),
+    ("mm_x4", "mass_matrix: fma x4 vs fma scalar", batch_mm_x4, batch_mm_fma),
+    (
+        "fk_x4",
+        "forward_kinematics: fma x4 vs fma scalar",
+        batch_fk_x4,
+        batch_fk_fma,
+    ),
+    (
+        "unified_x4",
+        "unified: fma x4 vs fma scalar",
+        batch_unified_x4,
+        batch_unified_fma,
+    ),
+    (
+        "id_default",
+        "inverse_dynamics: default (for callgrind)",
+        batch_id_default,
+        batch_id_default,
+    ),
+    (
+        "mm_default",
+        "mass_matrix: default (for callgrind)",
+        batch_mm_default,
+        batch_mm_default,
+    ),
+];
+
+fn ns_per_state(f: Batch, w: &Work) -> f64 {
+    let t = Instant::now();
+    black_box(f(w));
+    t.elapsed().as_secs_f64() * 1e9 / STATES as f64
+}
+
+fn quantile(sorted: &[f64], p: f64) -> f64 {
+    sorted[((sorted.len() - 1) as f64 * p).round() as usize]
+}
+
+fn main() {
+    let w = Work::new();
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match args.first().map(String::as_str) {
+        Some("list") => {
+            for (name, what, ..) in ROWS {
+                println!("{name}: {what}");
+            }
+            return;
+        }
+        Some("once") => {
+            let name = args.get(1).expect("once NAME");
+            let row = ROWS.iter().find(|r| r.0 == name).expect("a row name (see `list`)");
+            println!("{}", (row.2)(&w));
+            return;
+        }
+        _ => {}
+    }
+    let rounds: usize = args.first().map_or(400, |a| a.parse().expect("ROUNDS: a number"));
+    let filter = args.get(1).cloned().unwrap_or_default();
+    println!(
+        "fma::puma560 is {} in this build (target_feature = \"fma\": {})",
+        if cfg!(target_feature = "fma") {
+            "fused"
+        } else {
+            "the unfused fallback"
+        },
+        cfg!(target_feature = "fma")
+    );
+    println!("{rounds} rounds of {STATES} states, interleaved; ns per state, medians; ratio = right / left\n");
+    println!("| left vs right | left ns/state | right ns/state | ratio (median) | ratio (25-75 %) |");
+    println!("| --- | ---: | ---: | ---: | --- |");
+    for (_, what, left, right) in ROWS
+        .iter()
+        .filter(|r| r.0.contains(&filter) && !r.1.contains("callgrind"))
+    {
+        let (mut a, mut b, mut r) = (Vec::new(), Vec::new(), Vec::new());
+        for round in 0..rounds + rounds / 10 {
+            let (x, y) = if round % 2 == 0 {
+                let x = ns_per_state(*left, &w);
+                (x, ns_per_state(*right, &w))
+            } else {
+                let y = ns_per_state(*right, &w);
+                (ns_per_state(*left, &w), y)
+            };
+            if round >= rounds / 10 {
+                a.push(x);
+                b.push(y);
+                r.push(y / x);
+            }
+        }
+        for v in [&mut a, &mut b, &mut r] {
+            v.sort_by(f64::total_cmp);
+        }
+        println!(
+            "| {what} | {:.1} | {:.1} | {:.2}x | {:.2}-{:.2} |",
+            quantile(&a, 0.5),
+            quantile(&b, 0.5),
+            quantile(&r, 0.5),
+            quantile(&r, 0.25),
+            quantile(&r, 0.75)
+        );
+    }
+}
