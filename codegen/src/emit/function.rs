@@ -355,7 +355,7 @@ pub(crate) fn function(
         pub fn #name(#(#args),* #params_arg) -> #ret {
             #(let _ = #unused;)*
             #params_unused
-            #(let #to_lanes = (*#to_lanes).map(F64x4);)*
+            #(let #to_lanes = to_lanes(#to_lanes);)*
             #statements
             #result
         }

@@ -1,7 +1,7 @@
 //! The lane items of a generated file's `common` module (when a module has
 //! four-lane functions, option `lanes`): `F64x4`, four `f64`s with every
 //! operation of the emitted code element by element, `PoseX4`, the output
-//! conversion `lanes` and `sin_cos_x4`.
+//! conversions `to_lanes` and `lanes`, and `sin_cos_x4` (from [`super::trig`]).
 //!
 //! Portable and safe: plain arrays and `#[inline(always)]` methods, no
 //! intrinsics and no `unsafe`. After inlining, each operation of a function
@@ -90,19 +90,14 @@ pub(crate) fn items() -> TokenStream {
             x.into().0
         }
 
-        /// `sin_cos` of four lanes per angle: `(sin, cos)` element by element,
-        /// each angle's four lanes one call of the batched [`sin_cos`] (same
-        /// method, same results).
+        /// Four states' `[i][k]` elements as lanes: `F64x4(x[i])` for each `i`.
         #[inline(always)]
-        pub fn sin_cos_x4<const N: usize>(x: [F64x4; N]) -> ([F64x4; N], [F64x4; N]) {
-            let mut sin = [F64x4([0.0; 4]); N];
-            let mut cos = [F64x4([0.0; 4]); N];
-            for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {
-                let (s, c) = sin_cos(x.0);
-                *sin = F64x4(s);
-                *cos = F64x4(c);
+        pub fn to_lanes<const N: usize>(x: &[[f64; 4]; N]) -> [F64x4; N] {
+            let mut out = [F64x4([0.0; 4]); N];
+            for (o, x) in out.iter_mut().zip(x) {
+                *o = F64x4(*x);
             }
-            (sin, cos)
+            out
         }
 
         /// Orientation and position of the tool frame in the world frame, for four
@@ -152,5 +147,7 @@ pub(crate) fn items() -> TokenStream {
             ));
         }
     }
-    source.parse().expect("the lane items are Rust")
+    let mut items: TokenStream = source.parse().expect("the lane items are Rust");
+    items.extend(super::trig::lane_helper());
+    items
 }

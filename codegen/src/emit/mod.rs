@@ -273,7 +273,7 @@ fn robot_items(dof: usize, common: Common, batched_trig: bool, control: bool, la
         Common::Beside => quote!(super),
     };
     let trig = batched_trig.then(|| quote!(, sin_cos));
-    let shared_lanes = lanes.then(|| quote!(, F64x4, PoseX4, lanes, sin_cos_x4));
+    let shared_lanes = lanes.then(|| quote!(, F64x4, PoseX4, lanes, sin_cos_x4, to_lanes));
     let unified_x4 = lanes.then(|| {
         quote! {
             /// Every output of [`unified_x4`] for four states: element `[i][k]` (matrices

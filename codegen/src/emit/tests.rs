@@ -98,7 +98,7 @@ impl<'ast> Visit<'ast> for Operators {
         match path.as_str() {
             p if CONSTRUCTORS.contains(&p) => {}
             // A four-lane function's outputs, and a lane-independent angle.
-            "lanes" | "F64x4 :: splat" => {}
+            "lanes" | "to_lanes" | "F64x4 :: splat" => {}
             // A fused pair: one multiplication, one addition; a negated
             // argument is part of the fused instruction, not a negation.
             "f64 :: mul_add" | "F64x4 :: mul_add" => {

@@ -91,6 +91,49 @@ pub(crate) fn helper() -> TokenStream {
             let mut sin = [0.0; N];
             let mut cos = [0.0; N];
             for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {{
+                {kernel}
+            }}
+            (sin, cos)
+        }}
+        "#,
+        shift = lit(SHIFT),
+        p1 = lit(PIO2_1),
+        p2 = lit(PIO2_2),
+        p3 = lit(PIO2_3),
+        s = constants("S", &S),
+        c = constants("C", &C),
+        kernel = kernel(),
+    );
+    source.parse().expect("the sin_cos template is Rust")
+}
+
+/// The constants' items (`SHIFT`, `LIMIT`, the parts of pi/2, the coefficients).
+fn constant_items() -> String {
+    let constants = |prefix: &str, values: &[f64; 6]| {
+        values
+            .iter()
+            .enumerate()
+            .map(|(k, v)| format!("const {prefix}{}: f64 = {};", k + 1, lit(*v)))
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    format!(
+        "const SHIFT: f64 = {}; const LIMIT: f64 = 524288.0; const PIO2_1: f64 = {}; const PIO2_2: f64 = {}; \
+         const PIO2_3: f64 = {}; {} {}",
+        lit(SHIFT),
+        lit(PIO2_1),
+        lit(PIO2_2),
+        lit(PIO2_3),
+        constants("S", &S),
+        constants("C", &C)
+    )
+}
+
+/// The steps for one angle `x` (a `&f64`), writing `*sin` and `*cos`.
+fn kernel() -> String {
+    let marker = super::body::SECTION_MARKER;
+    format!(
+        r#"
                 {marker}!("x = k pi/2 + r with |r| <= pi/4");
                 let t = x * ::core::f64::consts::FRAC_2_PI + SHIFT;
                 let k = t - SHIFT;
@@ -106,16 +149,45 @@ pub(crate) fn helper() -> TokenStream {
                 let (s, c) = if quadrant & 1 == 0 {{ (sin_r, cos_r) }} else {{ (cos_r, sin_r) }};
                 *sin = f64::from_bits(s.to_bits() ^ ((quadrant & 2) << 62));
                 *cos = f64::from_bits(c.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62));
+        "#
+    )
+}
+
+/// `sin_cos_x4` of the lane items: the same steps as [`helper`]'s for each
+/// lane of each angle; angles beyond 2^19 rad, infinities and NaN go to a
+/// function of their own that is never inlined, so that the compiler cannot
+/// evaluate its `f64::sin_cos` calls speculatively on the common path (it
+/// may for calls written inline, since they have no side effects).
+pub(crate) fn lane_helper() -> TokenStream {
+    let source = format!(
+        r#"
+        /// `sin_cos` of four lanes per angle: `(sin, cos)` element by element, by the steps of the
+        /// batched [`sin_cos`] (the same results lane by lane).
+        #[inline(always)]
+        pub fn sin_cos_x4<const N: usize>(x: [F64x4; N]) -> ([F64x4; N], [F64x4; N]) {{
+            {constants}
+            if !x.iter().all(|v| v.0.iter().all(|a| a.abs() <= LIMIT)) {{
+                return sin_cos_x4_beyond(x);
+            }}
+            let mut sin = [F64x4([0.0; 4]); N];
+            let mut cos = [F64x4([0.0; 4]); N];
+            for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {{
+                for ((x, sin), cos) in x.0.iter().zip(&mut sin.0).zip(&mut cos.0) {{
+                    {kernel}
+                }}
             }}
             (sin, cos)
         }}
+
+        /// [`sin_cos_x4`] by `f64::sin` and `f64::cos`, for angles beyond 2^19 rad, infinities and NaN.
+        #[cold]
+        #[inline(never)]
+        pub fn sin_cos_x4_beyond<const N: usize>(x: [F64x4; N]) -> ([F64x4; N], [F64x4; N]) {{
+            (x.map(|v| F64x4(v.0.map(f64::sin))), x.map(|v| F64x4(v.0.map(f64::cos))))
+        }}
         "#,
-        shift = lit(SHIFT),
-        p1 = lit(PIO2_1),
-        p2 = lit(PIO2_2),
-        p3 = lit(PIO2_3),
-        s = constants("S", &S),
-        c = constants("C", &C),
+        constants = constant_items(),
+        kernel = kernel(),
     );
-    source.parse().expect("the sin_cos template is Rust")
+    source.parse().expect("the sin_cos_x4 template is Rust")
 }
