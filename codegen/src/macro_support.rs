@@ -23,6 +23,10 @@ pub struct MacroOptions {
     pub frames: FrameChoice,
     /// The tip link of a URDF file's chain (default: its last movable joint's child link).
     pub tip: Option<String>,
+    /// Fused multiply-add under `cfg(target_feature = "fma")` ([`Builder::fma`]).
+    pub fma: bool,
+    /// States per call: 1, or 4 for the four-lane functions too ([`Builder::lanes`]).
+    pub lanes: usize,
 }
 
 /// The result of a successful expansion.
@@ -52,7 +56,11 @@ pub fn expand(options: &MacroOptions, manifest_dir: &Path, calling_dir: Option<&
         error,
     })?;
     let mut builder = Builder::new();
-    builder.params(options.params).frames(options.frames);
+    builder
+        .params(options.params)
+        .frames(options.frames)
+        .fma(options.fma)
+        .lanes(options.lanes);
     if let Some(tip) = &options.tip {
         builder.tip(tip.clone());
     }

@@ -19,7 +19,10 @@
 //! or `as_written`; default `optimal`), `params`
 //! (`folded` or `runtime`; default `folded`), `tip` (a string: the tip link
 //! of a URDF file's chain; default the child link of its last movable joint,
-//! where its movable joints form one chain).
+//! where its movable joints form one chain), `fma` (`true` or `false`;
+//! default `false`: fused multiply-add under `cfg(target_feature = "fma")`,
+//! as `Builder::fma`), `lanes` (`1` or `4`; default `1`: with 4, the
+//! four-lane functions `inverse_dynamics_x4`, ... too, as `Builder::lanes`).
 //!
 //! `pair!(path = "robots/pairs/planar2_task.yaml")` (or `pair!("...")`) expands
 //! likewise to a master-slave pair's `pub mod <pair>` (as `Builder::compile_pairs`
@@ -42,6 +45,8 @@ struct Args {
     params: ParamMode,
     frames: FrameChoice,
     tip: Option<LitStr>,
+    fma: bool,
+    lanes: usize,
 }
 
 impl Parse for Args {
@@ -56,12 +61,16 @@ impl Parse for Args {
                 params: ParamMode::Folded,
                 frames: FrameChoice::Optimal,
                 tip: None,
+                fma: false,
+                lanes: 1,
             });
         }
         let mut path = None;
         let mut tip = None;
         let mut params = ParamMode::Folded;
         let mut frames = FrameChoice::Optimal;
+        let mut fma = false;
+        let mut lanes = 1;
         while !input.is_empty() {
             let key: Ident = input.parse()?;
             input.parse::<Token![=]>()?;
@@ -91,10 +100,23 @@ impl Parse for Args {
                         )
                     })?;
                 }
+                "fma" => fma = input.parse::<syn::LitBool>()?.value,
+                "lanes" => {
+                    let v: syn::LitInt = input.parse()?;
+                    lanes = match v.base10_parse::<usize>() {
+                        Ok(n @ (1 | 4)) => n,
+                        _ => {
+                            return Err(syn::Error::new(
+                                v.span(),
+                                format!("unknown lanes `{v}`; expected `1` or `4`"),
+                            ));
+                        }
+                    };
+                }
                 other => {
                     return Err(syn::Error::new(
                         key.span(),
-                        format!("unknown option `{other}`; expected `path`, `frames`, `params`, `tip`"),
+                        format!("unknown option `{other}`; expected `path`, `frames`, `params`, `tip`, `fma`, `lanes`"),
                     ));
                 }
             }
@@ -108,6 +130,8 @@ impl Parse for Args {
             params,
             frames,
             tip,
+            fma,
+            lanes,
         })
     }
 }
@@ -217,6 +241,8 @@ pub fn robot(input: TokenStream) -> TokenStream {
         params: args.params,
         frames: args.frames,
         tip: args.tip.as_ref().map(LitStr::value),
+        fma: args.fma,
+        lanes: args.lanes,
     };
     let expanded = guarded(&args.path, || {
         let (manifest_dir, calling_dir) = directories(&args.path);

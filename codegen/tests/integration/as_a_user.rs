@@ -182,6 +182,8 @@ fn macro_and_builder_generate_the_same_bytes() {
                 params,
                 frames,
                 tip: None,
+                fma: false,
+                lanes: 1,
             };
             let by_macro = expand(&options, &root, None).unwrap();
             let by_builder = Builder::new()

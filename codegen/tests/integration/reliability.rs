@@ -180,6 +180,8 @@ fn a_file_over_one_mebibyte_is_rejected_located_before_it_is_parsed() {
         params: ParamMode::Folded,
         frames: FrameChoice::Optimal,
         tip: None,
+        fma: false,
+        lanes: 1,
     };
     let e = expand(&options, &dir, None).unwrap_err().to_string();
     assert!(e.contains("big.yaml:2:") && e.contains("1 MiB"), "{e}");
@@ -365,6 +367,8 @@ fn the_macro_expansions_never_panic_on_mutated_files() {
             },
             frames: FrameChoice::Optimal,
             tip: None,
+            fma: false,
+            lanes: 1,
         };
         let result = std::panic::catch_unwind(|| expand(&options, &dir, None))
             .unwrap_or_else(|_| panic!("expand panicked on {what}:\n{text}"));
@@ -657,6 +661,8 @@ fn every_shipped_file_mutated_never_panics() {
                 params: ParamMode::Folded,
                 frames: FrameChoice::Optimal,
                 tip: None,
+                fma: false,
+                lanes: 1,
             };
             let result = std::panic::catch_unwind(|| expand(&options, &dir, None))
                 .unwrap_or_else(|_| panic!("expand panicked on {stem} {what}:\n{text}"));
