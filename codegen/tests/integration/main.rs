@@ -12,6 +12,8 @@
 //! - [`simulation`]: closed-loop simulations against the control specification's references,
 //!   and `symdyn simulate`, `symdyn analyze`;
 //! - `plot`: the figures' files (with the `plot` feature);
+//! - [`mutation`]: seeded mutations of every shipped robot, pair and scenario file through the
+//!   loaders and the pipeline: no panic, no hang, a located error or a module that parses (issue 17);
 //! - [`reliability`]: bounded generation, file limits, the macros' entry on mutated files, robot files
 //!   named outside the crate, the same bytes in every run (issue 17);
 //! - [`toolbox`]: the generic recursion against Robotics Toolbox for Python;
@@ -28,6 +30,7 @@ mod cli;
 mod control;
 mod helpers;
 mod manipulability;
+mod mutation;
 mod pairs;
 mod physics;
 #[cfg(feature = "plot")]
