@@ -273,7 +273,8 @@ impl ScenarioSpec {
     /// its directory. Every problem is reported, each located.
     pub fn from_yaml_file(path: impl AsRef<Path>) -> Result<ScenarioSpec, ScenarioError> {
         let path = path.as_ref();
-        let source = std::fs::read_to_string(path).map_err(|error| ScenarioError::Io {
+        // At most a few bytes past the size limit are read, as robot and pair files are.
+        let source = crate::model::yaml::read_source(path).map_err(|error| ScenarioError::Io {
             file: path.display().to_string(),
             error,
         })?;

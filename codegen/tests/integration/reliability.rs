@@ -185,6 +185,25 @@ fn a_file_over_one_mebibyte_is_rejected_located_before_it_is_parsed() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// Issue 17, item 2: a scenario file over 1 MiB is read only to the limit
+/// and rejected there, located, like robot and pair files: here 1 MiB of
+/// text followed by bytes that are not UTF-8 (read whole, the file would
+/// fail as unreadable, with no line; a sparse 1 GiB file would be read
+/// whole into memory).
+#[test]
+fn a_scenario_file_over_one_mebibyte_is_rejected_located_before_it_is_read_whole() {
+    let dir = directory("scenario-size");
+    let path = dir.join("big.yaml");
+    let mut bytes = format!("description: {}\n", "a".repeat(1 << 20)).into_bytes();
+    bytes.extend([0xff, 0xfe, 0xff, 0xfe, b'\n']);
+    std::fs::write(&path, &bytes).unwrap();
+    let e = symdyn::ScenarioSpec::from_yaml_file(&path).unwrap_err().to_string();
+    let want = format!("{}:1:", path.display());
+    assert!(e.contains(&want), "{want} in {e}");
+    assert!(e.contains("larger than 1048576 bytes (1 MiB)"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// Issue 17, item 2: lists and mappings nested more than 64 levels deep
 /// (flow or block) are rejected where the limit is passed; 60 levels reach
 /// the schema (whose error is another).
