@@ -501,7 +501,7 @@ fn robot_case(text: &str) -> Outcome {
     // text) in their file's own, arms of more than 7 joints not at all.
     let frames = match robot.dof() {
         0..=SMALL_DOF => FrameChoice::Optimal,
-        _ if robot.dof() <= EMITTED_DOF && fnv(text.as_bytes()) % 4 == 0 => FrameChoice::AsWritten,
+        _ if robot.dof() <= EMITTED_DOF && fnv(text.as_bytes()).is_multiple_of(4) => FrameChoice::AsWritten,
         _ => return Outcome::Loaded,
     };
     let generated = Builder::new()
@@ -533,7 +533,7 @@ fn pair_case(text: &str, path: &Path) -> Outcome {
     };
     let _ = bilateral::control(&pair, &signals(m), &signals(s));
     // Emission (tens of milliseconds): for small pairs, one in two by a hash of the text.
-    if m + s > GENERATED_PAIR_DOF || fnv(text.as_bytes()) % 2 == 1 {
+    if m + s > GENERATED_PAIR_DOF || !fnv(text.as_bytes()).is_multiple_of(2) {
         return Outcome::Loaded;
     }
     std::fs::write(path, text).unwrap();
