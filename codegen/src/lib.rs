@@ -65,7 +65,7 @@
 //!
 //! ```
 //! use symdyn::cli::{Command, execute};
-//! execute(&Command::Table { robots: vec!["../robots/stanford.yaml".into()], json: true }).unwrap();
+//! execute(&Command::Table { robots: vec!["../robots/stanford.yaml".into()], json: true, tip: None }).unwrap();
 //! ```
 //!
 //! ## The generic recursion

@@ -117,7 +117,9 @@ fn layers() {
                 if let Some((_, defined_in)) = reexports.iter().find(|(item, _)| *item == used) {
                     used = defined_in.clone();
                 }
-                if used.is_empty() || used == *module || used == "tests" {
+                // `$crate::name!`: an exported macro, at the crate root, not a module.
+                let is_macro = rest[used.len()..].starts_with('!');
+                if used.is_empty() || is_macro || used == *module || used == "tests" {
                     continue;
                 }
                 let allowed = match ONLY.iter().find(|(m, _)| m == module) {

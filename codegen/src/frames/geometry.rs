@@ -9,7 +9,7 @@
 
 use crate::frames::FramedRobot;
 use crate::model::{Inertial, JointKind};
-use crate::spatial::{Axis, Pose, Vec3};
+use crate::spatial::{Axis, Pose};
 
 // The snapping rule and the line helpers live in `spatial` (the URDF
 // reader in `model` uses them too); their names are this module's as well.

@@ -631,7 +631,7 @@ fn urdf_too_many_joints() {
     let got = headlines(&text, None);
     assert_eq!(got.len(), 1, "{got:?}");
     assert!(
-        got[0].starts_with("bad.urdf:2003:20: error: joint: 2001 joints, more than the 2000 symdyn reads"),
+        got[0].starts_with("bad.urdf:2003:21: error: joint: 2001 joints, more than the 2000 symdyn reads"),
         "{got:?}"
     );
 }

@@ -1,5 +1,5 @@
 //! URDF robot descriptions: reading a serial chain out of a URDF file into a
-//! [`Robot`](crate::Robot) ([`read`]), and writing a robot as URDF ([`write`]).
+//! [`Robot`](crate::Robot) (`read`), and writing a robot as URDF (`write`).
 //!
 //! The parser is `roxmltree`, not `urdf-rs` (the ecosystem's URDF parser):
 //! every error symdyn reports names the file's line and column, the element
