@@ -111,12 +111,25 @@ pub struct PairExpansion {
 /// column and field; for a relative `path`, the files named relative to the
 /// directory it was resolved against (so the pair file as written).
 pub fn expand_pair(path: &str, manifest_dir: &Path, calling_dir: Option<&Path>) -> Result<PairExpansion, Error> {
+    expand_pair_with(path, ParamMode::Folded, manifest_dir, calling_dir)
+}
+
+/// [`expand_pair`] with the parameter mode of both arms and the law
+/// (`pair!(path = "...", params = runtime)`: the arms' inertial parameters
+/// and gravity as `master::Params` / `slave::Params` arguments of `control`,
+/// as `Builder::params` gives them).
+pub fn expand_pair_with(
+    path: &str,
+    params: ParamMode,
+    manifest_dir: &Path,
+    calling_dir: Option<&Path>,
+) -> Result<PairExpansion, Error> {
     let (base, file) = find(path, manifest_dir, calling_dir)?;
     let spec = PairSpec::from_yaml_file_within(&file, manifest_dir).map_err(|e| {
         let relative = Path::new(path).is_relative();
         Error::Pair(if relative { relative_to(e, base) } else { e })
     })?;
-    let source = pipeline::pair_file(&spec, path);
+    let source = pipeline::pair_file(&spec, path, params);
     let files = spec
         .files
         .iter()

@@ -26,7 +26,9 @@
 //!
 //! `pair!(path = "robots/pairs/planar2_task.yaml")` (or `pair!("...")`) expands
 //! likewise to a master-slave pair's `pub mod <pair>` (as `Builder::compile_pairs`
-//! writes it), tracking the pair file and every robot file it names.
+//! writes it), tracking the pair file and every robot file it names; option
+//! `params` as for `robot!()` (`runtime`: both arms' inertial parameters and
+//! gravity as `master::Params` / `slave::Params` arguments of `control`).
 //!
 //! This crate only parses the arguments; the work is `symdyn::macro_support::expand`
 //! (and `expand_pair`).
@@ -37,7 +39,7 @@ use quote::quote;
 use syn::parse::{Parse, ParseStream};
 use syn::{Ident, LitStr, Token};
 
-use symdyn::macro_support::{MacroOptions, expand, expand_pair};
+use symdyn::macro_support::{MacroOptions, expand, expand_pair_with};
 use symdyn::{FrameChoice, ParamMode};
 
 struct Args {
@@ -77,19 +79,7 @@ impl Parse for Args {
             match key.to_string().as_str() {
                 "path" => path = Some(input.parse::<LitStr>()?),
                 "tip" => tip = Some(input.parse::<LitStr>()?),
-                "params" => {
-                    let v: Ident = input.parse()?;
-                    params = match v.to_string().as_str() {
-                        "folded" => ParamMode::Folded,
-                        "runtime" => ParamMode::Runtime,
-                        other => {
-                            return Err(syn::Error::new(
-                                v.span(),
-                                format!("unknown params `{other}`; expected `folded` or `runtime`"),
-                            ));
-                        }
-                    };
-                }
+                "params" => params = param_mode(&input.parse::<Ident>()?)?,
                 "frames" => {
                     let v: Ident = input.parse()?;
                     frames = FrameChoice::from_name(&v.to_string()).ok_or_else(|| {
@@ -136,9 +126,22 @@ impl Parse for Args {
     }
 }
 
-/// `pair!()`'s arguments: the path alone, or `path = "..."` (no other options).
+/// The `params` option's value: `folded` or `runtime`.
+fn param_mode(v: &Ident) -> syn::Result<ParamMode> {
+    match v.to_string().as_str() {
+        "folded" => Ok(ParamMode::Folded),
+        "runtime" => Ok(ParamMode::Runtime),
+        other => Err(syn::Error::new(
+            v.span(),
+            format!("unknown params `{other}`; expected `folded` or `runtime`"),
+        )),
+    }
+}
+
+/// `pair!()`'s arguments: the path alone, or `path = "..."` and `params`.
 struct PairArgs {
     path: LitStr,
+    params: ParamMode,
 }
 
 impl Parse for PairArgs {
@@ -146,20 +149,25 @@ impl Parse for PairArgs {
         if input.peek(LitStr) {
             let path: LitStr = input.parse()?;
             if !input.is_empty() {
-                return Err(input.error("expected only the path, or `path = \"...\"`"));
+                return Err(input.error("expected only the path, or `path = \"...\"` and options"));
             }
-            return Ok(PairArgs { path });
+            return Ok(PairArgs {
+                path,
+                params: ParamMode::Folded,
+            });
         }
         let mut path = None;
+        let mut params = ParamMode::Folded;
         while !input.is_empty() {
             let key: Ident = input.parse()?;
             input.parse::<Token![=]>()?;
             match key.to_string().as_str() {
                 "path" => path = Some(input.parse::<LitStr>()?),
+                "params" => params = param_mode(&input.parse::<Ident>()?)?,
                 other => {
                     return Err(syn::Error::new(
                         key.span(),
-                        format!("unknown option `{other}`; expected `path`"),
+                        format!("unknown option `{other}`; expected `path`, `params`"),
                     ));
                 }
             }
@@ -168,7 +176,7 @@ impl Parse for PairArgs {
             }
         }
         let path = path.ok_or_else(|| syn::Error::new(Span::call_site(), "missing `path = \"...\"`"))?;
-        Ok(PairArgs { path })
+        Ok(PairArgs { path, params })
     }
 }
 
@@ -269,7 +277,7 @@ pub fn pair(input: TokenStream) -> TokenStream {
     let path = args.path.value();
     let expanded = guarded(&args.path, || {
         let (manifest_dir, calling_dir) = directories(&args.path);
-        expand_pair(&path, &manifest_dir, calling_dir.as_deref())
+        expand_pair_with(&path, args.params, &manifest_dir, calling_dir.as_deref())
     })
     .and_then(|e| {
         let module = tokens(&args.path, &e.source)?;

@@ -1,5 +1,6 @@
 //! The pair macro's module compiles without warnings, and its controller is
-//! the one `symdyn::Builder::compile_pairs` generated for the same pair file.
+//! the one `symdyn::Builder::compile_pairs` generated for the same pair file,
+//! with folded and with runtime parameters.
 #![deny(warnings)]
 
 symdyn_macros::pair!(path = "../../robots/pairs/planar2_task.yaml");
@@ -8,7 +9,12 @@ mod plain {
     symdyn_macros::pair!("../../robots/pairs/planar2_task.yaml");
 }
 
+mod runtime {
+    symdyn_macros::pair!(path = "../../robots/pairs/planar2_task.yaml", params = runtime);
+}
+
 use symdyn_generated::pairs::planar2_task as built;
+use symdyn_generated::pairs_runtime::planar2_task as built_runtime;
 
 type Arm = ([f64; 2], [f64; 2], [f64; 2], [f64; 6]);
 
@@ -17,6 +23,21 @@ macro_rules! control {
     ($($m:ident)::+, $master:expr, $slave:expr) => {{
         let arm = |(q, qd, qdd, wrench): Arm| $($m)::+::ArmSignals { q, qd, qdd, wrench };
         let tau = $($m)::+::control(&arm($master), &arm($slave));
+        [tau.tau_master.as_slice(), tau.tau_slave.as_slice()].concat()
+    }};
+}
+
+/// The same with runtime parameters: the file's gains and parameters.
+macro_rules! control_runtime {
+    ($($m:ident)::+, $master:expr, $slave:expr) => {{
+        let arm = |(q, qd, qdd, wrench): Arm| $($m)::+::ArmSignals { q, qd, qdd, wrench };
+        let tau = $($m)::+::control(
+            &arm($master),
+            &arm($slave),
+            &$($m)::+::Gains::FILE,
+            &$($m)::+::master::Params::default(),
+            &$($m)::+::slave::Params::default(),
+        );
         [tau.tau_master.as_slice(), tau.tau_slave.as_slice()].concat()
     }};
 }
@@ -30,6 +51,10 @@ fn main() {
     let counts = format!("{:?}", planar2_task::CONTROL_COUNTS);
     assert_eq!(counts, format!("{:?}", built::CONTROL_COUNTS));
     assert_eq!(counts, format!("{:?}", plain::planar2_task::CONTROL_COUNTS));
+    assert_eq!(
+        format!("{:?}", runtime::planar2_task::CONTROL_COUNTS),
+        format!("{:?}", built_runtime::CONTROL_COUNTS)
+    );
     let masters: [Arm; 4] = [
         zero,
         ([0.3, -0.2], [0.5, 1.0], [-1.0, 2.0], [1.0, -2.0, 0.0, 0.0, 0.0, 0.5]),
@@ -47,5 +72,11 @@ fn main() {
             control!(plain::planar2_task, master, slave),
             "state {k}: plain form"
         );
+        let with_params = control_runtime!(runtime::planar2_task, master, slave);
+        assert_eq!(with_params, control_runtime!(built_runtime, master, slave), "state {k}: runtime");
+        // The runtime module with the file's values is the folded one, to round-off.
+        for (a, b) in with_params.iter().zip(&ours) {
+            assert!((a - b).abs() <= 1e-9 * (1.0 + b.abs()), "state {k}: runtime {a} against folded {b}");
+        }
     }
 }

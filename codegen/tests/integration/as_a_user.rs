@@ -294,8 +294,8 @@ fn a_new_users_crate_with_the_pair_macro() {
 
 #[test]
 fn pair_macro_and_builder_generate_the_same_bytes() {
-    use symdyn::macro_support::expand_pair;
-    use symdyn::{Builder, PairSpec};
+    use symdyn::macro_support::{expand_pair, expand_pair_with};
+    use symdyn::{Builder, PairSpec, ParamMode};
     let root = super::helpers::workspace_root();
     let out = std::env::temp_dir().join(format!("symdyn-pair-bytes-{}", std::process::id()));
     let mut pairs: Vec<PathBuf> = std::fs::read_dir(root.join("robots/pairs"))
@@ -324,6 +324,20 @@ fn pair_macro_and_builder_generate_the_same_bytes() {
         assert_eq!(by_macro.files, files, "{written}");
         assert!(by_macro.files.len() >= 2, "{written}: the pair file and a robot file");
     }
+    // `pair!(path = ..., params = runtime)` is the Builder with runtime parameters.
+    let path = root.join("robots/pairs/planar2_task.yaml");
+    let written = path.to_str().unwrap();
+    let by_macro = expand_pair_with(written, ParamMode::Runtime, &root, None).unwrap_or_else(|e| panic!("{e}"));
+    Builder::new()
+        .out_dir(&out)
+        .emit_rerun_if_changed(false)
+        .print_warnings(false)
+        .params(ParamMode::Runtime)
+        .compile_pairs(&[&path])
+        .unwrap();
+    let by_builder = std::fs::read_to_string(out.join("pairs.rs")).unwrap();
+    assert_eq!(by_macro.source, by_builder, "{written}, runtime parameters");
+    assert!(by_macro.source.contains("master_params: &master::Params"));
     // Relative to CARGO_MANIFEST_DIR, the module's doc names the file as written.
     let by_macro = expand_pair("robots/pairs/planar2_task.yaml", &root, None).unwrap();
     assert!(
