@@ -83,7 +83,10 @@ fn main() -> Result<(), symdyn::Error> {
     // in the optimal frames (issue 18: the same pipeline from a URDF file).
     let urdf = robots.join("urdf");
     println!("cargo:rerun-if-changed={}", urdf.display());
-    for (name, file, tip) in [("urdf_ur5", "ur5.urdf", None), ("urdf_panda", "panda.urdf", Some("panda_link8"))] {
+    for (name, file, tip) in [
+        ("urdf_ur5", "ur5.urdf", None),
+        ("urdf_panda", "panda.urdf", Some("panda_link8")),
+    ] {
         for (suffix, mode) in [("", ParamMode::Folded), ("_runtime", ParamMode::Runtime)] {
             let mut builder = Builder::new();
             if let Some(tip) = tip {

@@ -161,17 +161,32 @@ robot_tests!(
 /// generic recursion on the robot read from the same file.
 #[test]
 fn urdf_arms() {
-    for (file, tip) in [("robots/urdf/ur5.urdf", None), ("robots/urdf/panda.urdf", Some("panda_link8"))] {
+    for (file, tip) in [
+        ("robots/urdf/ur5.urdf", None),
+        ("robots/urdf/panda.urdf", Some("panda_link8")),
+    ] {
         let robot = Robot::from_file(workspace_root().join(file), tip).unwrap_or_else(|e| panic!("{e}"));
         let model = numeric(&robot);
         if file.contains("ur5") {
             check_module!(symdyn_generated::urdf_ur5::ur5, &model, &robot, "ur5.urdf folded");
             let params = symdyn_generated::urdf_ur5_runtime::ur5::Params::default();
-            check_module!(symdyn_generated::urdf_ur5_runtime::ur5, &model, &robot, "ur5.urdf runtime", &params);
+            check_module!(
+                symdyn_generated::urdf_ur5_runtime::ur5,
+                &model,
+                &robot,
+                "ur5.urdf runtime",
+                &params
+            );
         } else {
             check_module!(symdyn_generated::urdf_panda::panda, &model, &robot, "panda.urdf folded");
             let params = symdyn_generated::urdf_panda_runtime::panda::Params::default();
-            check_module!(symdyn_generated::urdf_panda_runtime::panda, &model, &robot, "panda.urdf runtime", &params);
+            check_module!(
+                symdyn_generated::urdf_panda_runtime::panda,
+                &model,
+                &robot,
+                "panda.urdf runtime",
+                &params
+            );
         }
     }
 }

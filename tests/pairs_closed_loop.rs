@@ -66,7 +66,7 @@
 
 use nalgebra::{DMatrix, DVector};
 use symdyn::control::Task;
-use symdyn::control::bilateral::{GeneralGains, IsomorphicLaw, Law, OneDofLaw, Scale, TaskLaw};
+use symdyn::control::bilateral::{GeneralGains, IsomorphicLaw, Law, OneDofLaw, Scale, SpecialCase, TaskLaw};
 use symdyn::control::rac::orientation_error;
 use symdyn::recursions::jacobian::{jacobian, jdot_qdot, tip_velocity};
 use symdyn::recursions::kinematics::forward_kinematics;
@@ -392,8 +392,8 @@ fn ranges(robot: &Robot) -> Vec<[f64; 2]> {
         .collect()
 }
 
-/// `STATES` random states of the pair's arms, the slave within 0.3 of the
-/// master's joints if `near` (one robot file, clamped to its range), else
+/// `STATES` random states of the pair's arms, the slave within `near` of the
+/// master's joints if given (one robot file, clamped to its range), else
 /// anywhere in its range; states where either arm's `task` Jacobian has
 /// `|det J_t| < w_min` are skipped. `check` gets each state's arms; the
 /// states drawn are returned.
@@ -402,16 +402,16 @@ fn for_states(
     robots: [&Robot; 2],
     models: [&Model<f64>; 2],
     task: &Task,
-    near: bool,
+    near: Option<f64>,
     w_min: f64,
     mut check: impl FnMut(&mut Rng, &Arm, &Arm),
 ) -> usize {
     let mut accepted = 0;
     for drawn in 1..=20 * STATES {
         let (qm, qdm) = state(rng, robots[0]);
-        let (qs, qds) = if near {
+        let (qs, qds) = if let Some(spread) = near {
             let range = ranges(robots[1]);
-            let dq = rng.vec(qm.len(), -0.3, 0.3);
+            let dq = rng.vec(qm.len(), -spread, spread);
             let q = (0..qm.len())
                 .map(|i| (qm[i] + dq[i]).clamp(range[i][0], range[i][1]))
                 .collect();
@@ -561,7 +561,21 @@ fn joint_residuals(law: &IsomorphicLaw<f64>, m: &Arm, s: &Arm, lp: &Loop) -> (f6
                     inertial + hv[i] + b + c
                 })
                 .collect();
-            (psi, (0..n).map(|i| v.lambda[i] * tau_fms[i]).collect(), pieces)
+            let lambda_f = match law.special {
+                // A~ = 2 M_ms^-1 (M_m = M_s = M_ms at the states drawn).
+                Some(SpecialCase::NoForce) => {
+                    let tau = DVector::from_fn(n, |i, _| 2.0 * tau_fms[i]);
+                    m.mass
+                        .clone()
+                        .lu()
+                        .solve(&tau)
+                        .expect("M is invertible")
+                        .as_slice()
+                        .to_vec()
+                }
+                _ => (0..n).map(|i| v.lambda[i] * tau_fms[i]).collect(),
+            };
+            (psi, lambda_f, pieces)
         }
     };
     let force: Vec<f64> = (0..n).map(|i| tfm[i] - tfs[i] - psi[i]).collect();
@@ -871,7 +885,9 @@ fn check(name: &str, law: Controller, dofs: (usize, usize)) {
     } else {
         0.0
     };
-    let near = spec.master.name == spec.slave.name;
+    // The no-force case's properties hold where M_m = M_s: at q_s = q_m.
+    let no_force = matches!(&spec.law, Law::Isomorphic(l) if l.special == Some(SpecialCase::NoForce));
+    let near = (spec.master.name == spec.slave.name).then_some(if no_force { 0.0 } else { 0.3 });
     let mut rng = Rng::new(seed(name));
     let mut worst = Worst::default();
     let mut notes = Vec::new();
@@ -1028,9 +1044,12 @@ pair_test!(ch6_kappa_0);
 pair_test!(ch6_kappa_0_5);
 pair_test!(ch6_kappa_0_8);
 pair_test!(ch6_position_servo);
+pair_test!(planar2_intervenient_no_acceleration);
 pair_test!(planar2_isomorphic);
 pair_test!(planar2_task);
 pair_test!(planar2_virtual);
+pair_test!(planar2_virtual_no_acceleration);
+pair_test!(planar2_virtual_no_force);
 pair_test!(planar3_operator);
 pair_test!(puma560_stanford);
 pair_test!(slider1_force_reflecting_servo);

@@ -242,9 +242,12 @@ pair_test!(ch6_kappa_0);
 pair_test!(ch6_kappa_0_5);
 pair_test!(ch6_kappa_0_8);
 pair_test!(ch6_position_servo);
+pair_test!(planar2_intervenient_no_acceleration);
 pair_test!(planar2_isomorphic);
 pair_test!(planar2_task);
 pair_test!(planar2_virtual);
+pair_test!(planar2_virtual_no_acceleration);
+pair_test!(planar2_virtual_no_force);
 pair_test!(planar3_operator);
 pair_test!(puma560_stanford);
 pair_test!(slider1_force_reflecting_servo);
@@ -319,4 +322,46 @@ fn the_special_cases_generate_no_such_term() {
         total!(slider1_no_force) < general,
         "fewer operations without the force terms"
     );
+}
+
+/// The many-DOF special cases of CONTROL.md 2.6 and 2.7 (posture-dependent
+/// force gains, written as their own forms of the laws): the generated
+/// controllers of the `*_no_acceleration` pairs read no acceleration, the
+/// `*_no_force` pair no force, the general laws both; the no-force law costs
+/// fewer operations than the general one on the same arms (the
+/// no-acceleration one solves with the virtual arm's inertia instead).
+#[test]
+fn the_many_dof_special_cases_generate_no_such_term() {
+    let source = symdyn::Builder::new()
+        .generate_pairs(&[
+            workspace_root().join("robots/pairs/puma560_stanford.yaml"),
+            workspace_root().join("robots/pairs/planar2_intervenient_no_acceleration.yaml"),
+            workspace_root().join("robots/pairs/planar2_virtual.yaml"),
+            workspace_root().join("robots/pairs/planar2_virtual_no_acceleration.yaml"),
+            workspace_root().join("robots/pairs/planar2_virtual_no_force.yaml"),
+        ])
+        .expect("the pairs generate");
+    for general in ["puma560_stanford", "planar2_virtual"] {
+        assert!(
+            reads(&source, general, "qdd") && reads(&source, general, "wrench"),
+            "{general}"
+        );
+    }
+    for pair in [
+        "planar2_intervenient_no_acceleration",
+        "planar2_virtual_no_acceleration",
+    ] {
+        assert!(!reads(&source, pair, "qdd"), "{pair} reads an acceleration");
+        assert!(reads(&source, pair, "wrench"), "{pair} reads no force");
+    }
+    assert!(!reads(&source, "planar2_virtual_no_force", "wrench"));
+    assert!(reads(&source, "planar2_virtual_no_force", "qdd"));
+    macro_rules! total {
+        ($pair:ident) => {{
+            let c = pairs::$pair::CONTROL_COUNTS.total;
+            c.mul + c.add + c.neg
+        }};
+    }
+    let general = total!(planar2_virtual);
+    assert!(total!(planar2_virtual_no_force) < general, "no force: fewer operations");
 }

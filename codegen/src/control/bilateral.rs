@@ -36,6 +36,7 @@ use super::solve::Damping;
 use super::solve_sized;
 use crate::recursions::jacobian::{Jacobian, Rates};
 use crate::recursions::kinematics::{Kinematics, forward_kinematics, kinematics};
+use crate::recursions::mass_matrix::mass_matrix;
 use crate::recursions::{Mat3, Model, Pose, Vec3, Wrench, unified};
 use crate::scalar::{Scalar, Section};
 
@@ -294,16 +295,48 @@ fn snap(x: f64) -> f64 {
     x
 }
 
+/// The thesis's special cases of the many-DOF laws with an impedance
+/// (CONTROL.md 2.6, 2.7), where posture-dependent force gains make the law
+/// read no acceleration, or no force, at all. No constant gain gives them,
+/// so each is its own form of the law, with the cancelled terms left out
+/// (so that the generated controller does not read those signals).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SpecialCase {
+    /// Task space: `K_mf = 2 Lambda_m M^-1 - E`, `K_sf = 2 Lambda_s M^-1 - E`
+    /// (`Lambda = J^-T M J^-1`, the arm's inertia on the task rows) in
+    /// (5.20)-(5.21); joint space (L1772): `G_mf = 2 M_m M~^-1 - E`, `G_sf =
+    /// 2 M_s M~^-1 - E` in (5.39)-(5.40). No acceleration is read; the
+    /// designed properties are those of the law, for any `A`.
+    NoAcceleration,
+    /// Joint space only (L1772): `G_mf = G_sf = 0`, `A~ = 2 M_ms^-1` with
+    /// `M_m = M_s = M_ms` in (5.39)-(5.40). No force is read; (5.37) and
+    /// (5.38) (with that `A~`) hold exactly where both arms have the same
+    /// `M` (one robot file, `q_m = q_s`), to first order in `e` elsewhere.
+    NoForce,
+}
+
+impl SpecialCase {
+    /// The pair file's name of the case.
+    pub fn name(self) -> &'static str {
+        match self {
+            SpecialCase::NoAcceleration => "no_acceleration",
+            SpecialCase::NoForce => "no_force",
+        }
+    }
+}
+
 /// A task-space law: ideal response III (5.15)-(5.16) without an impedance,
 /// the intervenient law (5.20)-(5.21) with one.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TaskLaw<S> {
-    /// The gains.
+    /// The gains (with a special case, `k_mf` and `k_sf` are not used).
     pub gains: TaskGains<S>,
     /// The intervenient impedance, if any.
     pub impedance: Option<Impedance<S>>,
     /// The slave's map into the master's space.
     pub correspondence: Correspondence,
+    /// [`SpecialCase::NoAcceleration`] (with an impedance), or the law as written.
+    pub special: Option<SpecialCase>,
 }
 
 /// One arm's part of a task-space law: its reference acceleration on the
@@ -332,6 +365,20 @@ pub struct Reference<S> {
 /// xd_ms + C^ (x_ms - x_ref)` and (5.19) `e_y'' + K1 e_y' + K2 e_y = A_lam
 /// f_ms` on the task components; without an impedance (5.9) `f_m = f_s` and
 /// (5.12) `e_y'' + K1 e_y' + K2 e_y = 0`.
+///
+/// [`SpecialCase::NoAcceleration`]: with `(E + K_mf)/2 = Lambda_m M^-1` the
+/// master's `Lambda_m xdd_ms` (through its inverse dynamics) and `-Lambda_m
+/// M^-1 M^ xdd_ms` (in `Phi`) cancel, and likewise the slave's, leaving
+///
+/// ```text
+/// w       = M^-1 (B^ xd_ms + C^ (x_ms - x_ref) + f_s - f_m)
+/// a_m^ref = -K1 e_y'/2 - K2 e_y/2 + A_lam f_ms/2 - w,   w_m = -f_m
+/// a_s^ref =  K1 e_y'/2 + K2 e_y/2 - A_lam f_ms/2 - w,   w_s =  f_s
+/// ```
+///
+/// (`-w` is the intervenient object's acceleration under the two forces;
+/// each arm follows it, corrected by the error dynamics). The same
+/// properties (5.18)-(5.19) hold.
 pub fn task_references<S: Scalar>(
     law: &TaskLaw<S>,
     task: &Task,
@@ -349,22 +396,50 @@ pub fn task_references<S: Scalar>(
     let ps = s.kinematics.tool.position * c(zp) + Vec3::constant(map.offset);
     let (pm, rm) = (m.kinematics.tool.position, m.kinematics.tool.rotation);
     let vs: [S; 6] = std::array::from_fn(|k| s.velocity[k] * c(zeta_motion(k)));
-    let xdds: [S; 6] = std::array::from_fn(|k| s.acceleration[k] * c(zeta_motion(k)));
     let fs: [S; 6] = std::array::from_fn(|k| fs[k] * c(zf));
     let e_p = pm - ps;
     let e_o = orientation_error(&rm, &rs);
     let e = [e_p.x, e_p.y, e_p.z, e_o.x, e_o.y, e_o.z];
     let ed: [S; 6] = std::array::from_fn(|k| m.velocity[k] - vs[k]);
-    let xdd_ms: [S; 6] = std::array::from_fn(|k| (m.acceleration[k] + xdds[k]) * half);
     let f_ms: [S; 6] = std::array::from_fn(|k| (fm[k] + fs[k]) * half);
+    // The intervenient damper's and spring's displacements: xd_ms and x_ms - x_ref.
+    let spring = |z: &Impedance<S>| -> ([S; 6], [S; 6]) {
+        let xd_ms = std::array::from_fn(|k| (m.velocity[k] + vs[k]) * half);
+        let p_rest = (pm + ps) * half - z.rest.position;
+        let o_rest = (orientation_error(&rm, &z.rest.rotation) + orientation_error(&rs, &z.rest.rotation)) * half;
+        (xd_ms, [p_rest.x, p_rest.y, p_rest.z, o_rest.x, o_rest.y, o_rest.z])
+    };
+    if let (Some(SpecialCase::NoAcceleration), Some(z)) = (law.special, &law.impedance) {
+        // Phi's xdd_ms term cancels: the acceleration is not read.
+        let g = &law.gains;
+        let (xd_ms, x_rest) = spring(z);
+        let (mut am, mut as_) = (Vec::with_capacity(task.len()), Vec::with_capacity(task.len()));
+        for (k, &r) in task.rows().iter().enumerate() {
+            let correction = (g.k1[k] * ed[r] + g.k2[k] * e[r]) * half;
+            let w = (z.b[k] * xd_ms[r] + z.c[k] * x_rest[r] + fs[r] - fm[r]) / z.m[k];
+            let lambda_f = z.lambda[k] * f_ms[r] * half;
+            am.push(-correction + lambda_f - w);
+            as_.push((correction - lambda_f - w) * c(1.0 / zeta_motion(r)));
+        }
+        // The wrenches: -f_m and f_s on every component (the task's and the complement's).
+        return [
+            Reference {
+                acceleration: am,
+                wrench: std::array::from_fn(|k| -fm[k]),
+            },
+            Reference {
+                acceleration: as_,
+                wrench: fs.map(|w| w * c(1.0 / zf)),
+            },
+        ];
+    }
+    let xdds: [S; 6] = std::array::from_fn(|k| s.acceleration[k] * c(zeta_motion(k)));
+    let xdd_ms: [S; 6] = std::array::from_fn(|k| (m.acceleration[k] + xdds[k]) * half);
     // Phi, and the impedance's acceleration term, on the task rows.
     let (phi, lambda_f): (Vec<S>, Vec<S>) = match &law.impedance {
         None => (vec![c(0.0); task.len()], vec![c(0.0); task.len()]),
         Some(z) => {
-            let xd_ms: [S; 6] = std::array::from_fn(|k| (m.velocity[k] + vs[k]) * half);
-            let p_rest = (pm + ps) * half - z.rest.position;
-            let o_rest = (orientation_error(&rm, &z.rest.rotation) + orientation_error(&rs, &z.rest.rotation)) * half;
-            let x_rest = [p_rest.x, p_rest.y, p_rest.z, o_rest.x, o_rest.y, o_rest.z];
+            let (xd_ms, x_rest) = spring(z);
             task.rows()
                 .iter()
                 .enumerate()
@@ -438,10 +513,13 @@ pub struct VirtualArm<S> {
 /// a virtual arm, (5.39)-(5.40) with one.
 #[derive(Clone, Debug)]
 pub struct IsomorphicLaw<S> {
-    /// The gains.
+    /// The gains (with a special case, `g_mf` and `g_sf` are not used).
     pub gains: JointGains<S>,
     /// The virtual arm, if any.
     pub virtual_arm: Option<VirtualArm<S>>,
+    /// A [`SpecialCase`] (with a virtual arm; [`SpecialCase::NoForce`]
+    /// does not use `A~` either), or the law as written.
+    pub special: Option<SpecialCase>,
 }
 
 /// One arm's part of a joint-space law: its reference acceleration `eta` and
@@ -468,6 +546,18 @@ pub struct JointReference<S> {
 /// qd_ms + C~ (q_ms - q_ref)` and (5.38) `e'' + G1 e' + G2 e = A~ tau_fms`;
 /// without a virtual arm (5.28) `J_s^T f_s = J_m^T f_m` and (5.31) `e'' + G1
 /// e' + G2 e = 0`.
+///
+/// The special cases (L1772), with `c = G1 e'/2 + G2 e/2`:
+///
+/// ```text
+/// no_acceleration  w = M~^-1 (h~ + B~ qd_ms + C~ (q_ms - q_ref) + tau_fs - tau_fm)
+///                  eta_m = -c + A~ tau_fms/2 - w, added -tau_fm;  eta_s = c - A~ tau_fms/2 - w, added tau_fs
+/// no_force         eta_m = qdd_ms - c, added -Psi/2;  eta_s = qdd_ms + c, added -Psi/2
+/// ```
+///
+/// (`-w` is the virtual arm's forward dynamics under the two arms' joint
+/// forces; the `M_m qdd_ms` of `ID_m` and `-M_m M~^-1 M~ qdd_ms` cancel. In
+/// `no_force`, `A~ tau_fms/2 = M_m^-1 tau_fms` cancels `tau_fms`.)
 pub fn isomorphic_references<S: Scalar>(
     law: &IsomorphicLaw<S>,
     [m, s]: [&Motion<S>; 2],
@@ -476,6 +566,9 @@ pub fn isomorphic_references<S: Scalar>(
     S::section(Section::BilateralLaw);
     let n = sm.q.len();
     let half = S::constant(0.5);
+    if let (Some(case), Some(v)) = (law.special, &law.virtual_arm) {
+        return isomorphic_special(case, &law.gains, v, [m, s], [sm, ss]);
+    }
     let tau_fm = transpose_times(&m.jacobian, n, &sm.wrench);
     let tau_fs = transpose_times(&s.jacobian, n, &ss.wrench);
     let mid = |a: &[S], b: &[S]| -> Vec<S> { a.iter().zip(b).map(|(&x, &y)| (x + y) * half).collect() };
@@ -509,6 +602,99 @@ pub fn isomorphic_references<S: Scalar>(
             .push(-((one + g.g_sf[i]) * psi[i] * half) + g.g_sf[i] * (tau_fms[i] - tau_fs[i]) + tau_fms[i]);
     }
     out.map(|(acceleration, torques)| JointReference { acceleration, torques })
+}
+
+/// [`isomorphic_references`] in a [`SpecialCase`].
+fn isomorphic_special<S: Scalar>(
+    case: SpecialCase,
+    g: &JointGains<S>,
+    v: &VirtualArm<S>,
+    [m, s]: [&Motion<S>; 2],
+    [sm, ss]: [&Signals<S>; 2],
+) -> [JointReference<S>; 2] {
+    let n = sm.q.len();
+    let half = S::constant(0.5);
+    let mid = |a: &[S], b: &[S]| -> Vec<S> { a.iter().zip(b).map(|(&x, &y)| (x + y) * half).collect() };
+    let (q_ms, qd_ms) = (mid(&sm.q, &ss.q), mid(&sm.qd, &ss.qd));
+    let correction: Vec<S> = (0..n)
+        .map(|i| (g.g1[i] * (sm.qd[i] - ss.qd[i]) + g.g2[i] * (sm.q[i] - ss.q[i])) * half)
+        .collect();
+    let spring = |i: usize| v.b[i] * qd_ms[i] + v.c[i] * (q_ms[i] - v.rest[i]);
+    match case {
+        SpecialCase::NoAcceleration => {
+            let tau_fm = transpose_times(&m.jacobian, n, &sm.wrench);
+            let tau_fs = transpose_times(&s.jacobian, n, &ss.wrench);
+            let h = unified::inverse_dynamics(&v.model, &q_ms, &qd_ms, &vec![S::zero(); n], None);
+            let mass = mass_matrix(&v.model, &q_ms);
+            S::section(Section::BilateralLaw);
+            let load: Vec<S> = (0..n).map(|i| h[i] + spring(i) + tau_fs[i] - tau_fm[i]).collect();
+            let w = solve_symmetric(&mass, &load);
+            let mut out = [(Vec::new(), Vec::new()), (Vec::new(), Vec::new())];
+            for i in 0..n {
+                let lambda_f = v.lambda[i] * (tau_fm[i] + tau_fs[i]) * half * half;
+                out[0].0.push(-correction[i] + lambda_f - w[i]);
+                out[0].1.push(-tau_fm[i]);
+                out[1].0.push(correction[i] - lambda_f - w[i]);
+                out[1].1.push(tau_fs[i]);
+            }
+            out.map(|(acceleration, torques)| JointReference { acceleration, torques })
+        }
+        SpecialCase::NoForce => {
+            let qdd_ms = mid(&sm.qdd, &ss.qdd);
+            let inertial = unified::inverse_dynamics(&v.model, &q_ms, &qd_ms, &qdd_ms, None);
+            S::section(Section::BilateralLaw);
+            let half_psi: Vec<S> = (0..n).map(|i| -((inertial[i] + spring(i)) * half)).collect();
+            let eta = |sign: f64| -> Vec<S> { (0..n).map(|i| qdd_ms[i] + S::constant(sign) * correction[i]).collect() };
+            [
+                JointReference {
+                    acceleration: eta(-1.0),
+                    torques: half_psi.clone(),
+                },
+                JointReference {
+                    acceleration: eta(1.0),
+                    torques: half_psi,
+                },
+            ]
+        }
+    }
+}
+
+/// `x` with `a x = b` for a symmetric positive definite `a` (an inertia
+/// matrix), by `L D L^T` without pivoting: straight-line, so that it
+/// records (no branch on a value), and stable for such matrices.
+fn solve_symmetric<S: Scalar>(a: &[Vec<S>], b: &[S]) -> Vec<S> {
+    let n = b.len();
+    let mut l = vec![vec![S::zero(); n]; n];
+    let mut d = vec![S::zero(); n];
+    for j in 0..n {
+        let mut djj = a[j][j];
+        for k in 0..j {
+            djj = djj - l[j][k] * l[j][k] * d[k];
+        }
+        d[j] = djj;
+        for i in j + 1..n {
+            let mut x = a[i][j];
+            for k in 0..j {
+                x = x - l[i][k] * l[j][k] * d[k];
+            }
+            l[i][j] = x / djj;
+        }
+    }
+    let mut x = b.to_vec();
+    for i in 0..n {
+        for k in 0..i {
+            x[i] = x[i] - l[i][k] * x[k];
+        }
+    }
+    for i in 0..n {
+        x[i] = x[i] / d[i];
+    }
+    for i in (0..n).rev() {
+        for k in i + 1..n {
+            x[i] = x[i] - l[k][i] * x[k];
+        }
+    }
+    x
 }
 
 /// The torques `ID(q, qd, qdd, w)` of an arm whose kinematics at `(q, qd)`

@@ -11,13 +11,14 @@ use super::{PairSpec, fit, numeric};
 use crate::control::Task;
 use crate::control::bilateral::{
     Correspondence, GENERAL_GAIN_NAMES, GeneralGains, Impedance, IsomorphicLaw, JointGains, Law, OneDofLaw, Scale,
-    TaskGains, TaskLaw, VirtualArm,
+    SpecialCase, TaskGains, TaskLaw, VirtualArm,
 };
 use crate::control::solve::Damping;
 use crate::error::{Diagnostic, LoadError, PairError, Severity};
 use crate::model::yaml::{self, AngleUnit, Cx, Loc, Map, Node, Value};
 use crate::model::{Angle, JointKind, Robot};
 use crate::recursions::kinematics::forward_kinematics;
+use crate::recursions::mass_matrix::mass_matrix;
 use crate::recursions::{Axis, Mat3, Model, Pose, Rotation, Vec3};
 
 const TOP_FIELDS: &[&str] = &[
@@ -90,8 +91,10 @@ impl Kind {
             Kind::PositionServo | Kind::ForceReflection => &["kp", "kv", "damping"],
             Kind::ForceReflectingServo => &["kp", "kv", "damping", "kf"],
             Kind::Kappa => &["kappa", "mass", "kv", "kp"],
-            Kind::IdealIii | Kind::Intervenient => &["k1", "k2", "k_mf", "k_sf"],
-            Kind::IsomorphicIdealIii | Kind::IsomorphicVirtual => &["g1", "g2", "g_mf", "g_sf"],
+            Kind::IdealIii => &["k1", "k2", "k_mf", "k_sf"],
+            Kind::Intervenient => &["k1", "k2", "k_mf", "k_sf", "special_case"],
+            Kind::IsomorphicIdealIii => &["g1", "g2", "g_mf", "g_sf"],
+            Kind::IsomorphicVirtual => &["g1", "g2", "g_mf", "g_sf", "special_case"],
         }
     }
 
@@ -722,6 +725,15 @@ fn law(
     let gains = gains?;
     let cx = &mut w.cx;
     let one = |cx: &mut Cx, key: &str| entry(cx, &gains, key, Per::One).map(|v| v[0]);
+    let special = special_case(cx, &gains, kind, impedance.as_ref().and_then(|z| z.as_ref()));
+    // A special case sets the force gains (and, for no_force, A~): none given, zeros.
+    // With `special_case` written but wrong, its error is the one to report:
+    // the force gains are not asked for either.
+    let has_special = gains.get("special_case").is_some();
+    let force_gain = |cx: &mut Cx, key: &str| match has_special {
+        true => Some(vec![0.0; per.len().unwrap_or(1)]),
+        false => entry(cx, &gains, key, per),
+    };
     match kind {
         Kind::General => {
             let mut k: GeneralGains<f64> = [0.0; 16];
@@ -768,17 +780,30 @@ fn law(
         Kind::IdealIii | Kind::Intervenient => {
             let k1 = entry(cx, &gains, "k1", per);
             let k2 = entry(cx, &gains, "k2", per);
-            let k_mf = entry(cx, &gains, "k_mf", per);
-            let k_sf = entry(cx, &gains, "k_sf", per);
+            let k_mf = force_gain(cx, "k_mf");
+            let k_sf = force_gain(cx, "k_sf");
             let impedance = impedance?;
             let z = impedance.as_ref().map(|z| {
-                let m = entry(cx, z, "m", per);
+                let mut m = entry(cx, z, "m", per);
+                if special == Some(Some(SpecialCase::NoAcceleration))
+                    && let Some(v) = &m
+                    && v.iter().any(|&x| x.is_nan() || x <= 0.0)
+                {
+                    let loc = z.get("m").map_or(z.loc, |n| n.loc);
+                    cx.error(
+                        loc,
+                        &z.field("m"),
+                        "special_case no_acceleration divides by M^ (its w = M^-1 (...)): every entry must be > 0",
+                    );
+                    m = None;
+                }
                 let b = entry(cx, z, "b", per);
                 let c = entry(cx, z, "c", per);
                 let lambda = entry(cx, z, "lambda", per);
                 let rest = rest_pose(cx, z, unit);
                 (m, b, c, lambda, rest)
             });
+            let special = special?;
             let gains = TaskGains {
                 k1: k1?,
                 k2: k2?,
@@ -808,24 +833,42 @@ fn law(
                 gains,
                 impedance,
                 correspondence,
+                special,
             }))
         }
         Kind::IsomorphicIdealIii | Kind::IsomorphicVirtual => {
             let g1 = entry(cx, &gains, "g1", per);
             let g2 = entry(cx, &gains, "g2", per);
-            let g_mf = entry(cx, &gains, "g_mf", per);
-            let g_sf = entry(cx, &gains, "g_sf", per);
+            let g_mf = force_gain(cx, "g_mf");
+            let g_sf = force_gain(cx, "g_sf");
             let impedance = impedance?;
             let z = impedance.as_ref().map(|z| {
                 let b = entry(cx, z, "b", per);
                 let c = entry(cx, z, "c", per);
-                let lambda = entry(cx, z, "lambda", per);
+                let lambda = match special {
+                    // A~ = 2 M_ms^-1: not a number of the file (nor asked
+                    // for when the special case itself is in error).
+                    Some(Some(SpecialCase::NoForce)) => Some(vec![0.0; per.len().unwrap_or(1)]),
+                    None if z.get("lambda").is_none() => Some(vec![0.0; per.len().unwrap_or(1)]),
+                    _ => entry(cx, z, "lambda", per),
+                };
                 let rest = match z.get("rest") {
                     None => Some(None),
                     Some(n) => numbers(cx, n, &z.field("rest"), per).map(Some),
                 };
                 (b, c, lambda, rest)
             });
+            let special = special?;
+            if special == Some(SpecialCase::NoForce) && !same_dynamics(master.as_ref(), slave.as_ref()) {
+                let loc = gains.key_loc("special_case").unwrap_or(top.loc);
+                cx.error(
+                    loc,
+                    &gains.field("special_case"),
+                    "special_case no_force needs the master's and the slave's inertia to be one matrix (M_m = M_s = \
+                     M_ms, L1772): the same dynamics in both robot files; these differ",
+                );
+                return None;
+            }
             let gains = JointGains {
                 g1: g1?,
                 g2: g2?,
@@ -836,6 +879,15 @@ fn law(
                 None => None,
                 Some((b, c, lambda, rest)) => {
                     let (master, arm, unit) = (master.as_ref()?, virtual_arm?, unit?);
+                    if special == Some(SpecialCase::NoAcceleration) && !invertible_inertia(&arm.model) {
+                        cx.error(
+                            arm.loc,
+                            "virtual_arm",
+                            "special_case no_acceleration solves with the virtual arm's inertia M~ (w = M~^-1 \
+                             (...)): its robot file must give every joint some inertia (M~ is singular)",
+                        );
+                        return None;
+                    }
                     let rest = match rest? {
                         None => vec![0.0; master.robot.dof()],
                         // Revolute joints in the file's angle unit, prismatic in m.
@@ -858,9 +910,114 @@ fn law(
                 }
             };
             (master.is_some() && slave.is_some()).then_some(())?;
-            Some(Law::Isomorphic(IsomorphicLaw { gains, virtual_arm }))
+            Some(Law::Isomorphic(IsomorphicLaw {
+                gains,
+                virtual_arm,
+                special,
+            }))
         }
     }
+}
+
+/// `gains.special_case`: `Some(None)` when not given, `Some(Some(case))`
+/// when given and allowed (then the force gains it sets, and for `no_force`
+/// the impedance's `lambda`, must not be written), `None` with the errors
+/// reported.
+fn special_case(cx: &mut Cx, gains: &Map, kind: Kind, impedance: Option<&Map>) -> Option<Option<SpecialCase>> {
+    let Some(node) = gains.get("special_case") else {
+        return Some(None);
+    };
+    let field = gains.field("special_case");
+    let choices: &[(&str, SpecialCase)] = match kind {
+        Kind::Intervenient => &[("no_acceleration", SpecialCase::NoAcceleration)],
+        _ => &[
+            ("no_acceleration", SpecialCase::NoAcceleration),
+            ("no_force", SpecialCase::NoForce),
+        ],
+    };
+    let case = cx.keyword(node, &field, choices)?;
+    let set = match (kind, case) {
+        (Kind::Intervenient, _) => [
+            ("k_mf", "K_mf = 2 Lambda_m M^-1 - E"),
+            ("k_sf", "K_sf = 2 Lambda_s M^-1 - E"),
+        ]
+        .as_slice(),
+        (_, SpecialCase::NoAcceleration) => &[
+            ("g_mf", "Gamma_mf = 2 M_m M~^-1 - E"),
+            ("g_sf", "Gamma_sf = 2 M_s M~^-1 - E"),
+        ],
+        (_, SpecialCase::NoForce) => &[("g_mf", "Gamma_mf = 0"), ("g_sf", "Gamma_sf = 0")],
+    };
+    let mut ok = true;
+    for (key, value) in set {
+        if let Some(loc) = gains.key_loc(key) {
+            cx.error(
+                loc,
+                &gains.field(key),
+                format!(
+                    "special_case {} sets {key} ({value}, which depends on the posture); remove it",
+                    case.name()
+                ),
+            );
+            ok = false;
+        }
+    }
+    if case == SpecialCase::NoForce
+        && let Some(loc) = impedance.and_then(|z| z.key_loc("lambda"))
+    {
+        cx.error(
+            loc,
+            &impedance.map_or_else(String::new, |z| z.field("lambda")),
+            "special_case no_force sets A~ = 2 M_ms^-1 (a full matrix that depends on the posture); remove lambda",
+        );
+        ok = false;
+    }
+    ok.then_some(Some(case))
+}
+
+/// Whether the two arms have the same inertia matrix (both loaded): equal
+/// mass matrices at a few joint vectors, to 1e-9 of their size.
+fn same_dynamics(master: Option<&Arm>, slave: Option<&Arm>) -> bool {
+    let (Some(m), Some(s)) = (master, slave) else {
+        return true;
+    };
+    if m.model.dof() != s.model.dof() {
+        return false;
+    }
+    let n = m.model.dof();
+    [0.0, 0.3, -1.1].iter().all(|&x| {
+        let q: Vec<f64> = (0..n).map(|i| x * (1.0 + i as f64 * 0.37)).collect();
+        let (a, b) = (mass_matrix(&m.model, &q), mass_matrix(&s.model, &q));
+        let size = a.iter().flatten().fold(0.0f64, |t, v| t.max(v.abs()));
+        a.iter()
+            .flatten()
+            .zip(b.iter().flatten())
+            .all(|(x, y)| (x - y).abs() <= 1e-9 * size.max(1.0))
+    })
+}
+
+/// Whether `model`'s mass matrix is positive definite at a few joint vectors
+/// (every pivot of its `L D L^T` above 1e-12 of its size).
+fn invertible_inertia(model: &Model<f64>) -> bool {
+    let n = model.dof();
+    [0.0, 0.7, -1.3].iter().all(|&x| {
+        let q: Vec<f64> = (0..n).map(|i| x * (1.0 + i as f64 * 0.41)).collect();
+        let mut a = mass_matrix(model, &q);
+        let size = a.iter().flatten().fold(0.0f64, |t, v| t.max(v.abs()));
+        for k in 0..n {
+            let pivot = a[k][k];
+            if pivot.is_nan() || pivot <= 1e-12 * size {
+                return false;
+            }
+            for i in k + 1..n {
+                let f = a[i][k] / pivot;
+                for j in k..n {
+                    a[i][j] -= f * a[k][j];
+                }
+            }
+        }
+        true
+    })
 }
 
 /// A rest pose as written: its position and rotation, each if given.

@@ -249,6 +249,7 @@ fn symbolic_law(law: &Law<f64>, virtual_arm: Option<&FramedRobot>, leaves: &mut 
                 rest: pose(&z.rest),
             }),
             correspondence: t.correspondence,
+            special: t.special,
         }),
         Law::Isomorphic(i) => {
             let gains = JointGains {
@@ -269,7 +270,11 @@ fn symbolic_law(law: &Law<f64>, virtual_arm: Option<&FramedRobot>, leaves: &mut 
                     |_, v| Expr::constant(v),
                 ),
             });
-            Law::Isomorphic(IsomorphicLaw { gains, virtual_arm })
+            Law::Isomorphic(IsomorphicLaw {
+                gains,
+                virtual_arm,
+                special: i.special,
+            })
         }
     }
 }
@@ -779,6 +784,7 @@ mod tests {
                 rest: Pose::identity(),
             }),
             correspondence,
+            special: None,
         }
     }
 
@@ -798,6 +804,7 @@ mod tests {
                 lambda: v(0.1),
                 rest: v(0.1),
             }),
+            special: None,
         }
     }
 
@@ -1019,6 +1026,7 @@ mod special_cases {
                     rest: Pose::identity(),
                 }),
                 correspondence: Correspondence::IDENTITY,
+                special: None,
             })
         };
         let x = Task::of(&[TaskComponent::X]);

@@ -24,8 +24,8 @@
 use nalgebra::{DMatrix, DVector};
 use symdyn::control::Task;
 use symdyn::control::bilateral::{
-    self, Correspondence, Impedance, IsomorphicLaw, JointGains, Law, OneDofLaw, Pair, Scale, Signals, TaskGains,
-    TaskLaw, VirtualArm,
+    self, Correspondence, Impedance, IsomorphicLaw, JointGains, Law, OneDofLaw, Pair, Scale, Signals, SpecialCase,
+    TaskGains, TaskLaw, VirtualArm, control,
 };
 use symdyn::control::rac::orientation_error;
 use symdyn::control::solve::Damping;
@@ -563,6 +563,32 @@ fn task_residuals(law: &TaskLaw<f64>, task: &Task, map: &Map, m: &Arm, s: &Arm, 
     )
 }
 
+/// The generic law's torques are the same whatever accelerations are
+/// measured (the no-acceleration special cases), bit for bit.
+fn reads_no_acceleration(pair: &Pair, m: &Arm, s: &Arm, rng: &mut Rng) {
+    let signals = |arm: &Arm, qdd: Vec<f64>, wrench: [f64; 6]| Signals {
+        q: arm.q.clone(),
+        qd: arm.qd.clone(),
+        qdd,
+        wrench,
+    };
+    let (wm, ws): ([f64; 6], [f64; 6]) = (
+        std::array::from_fn(|_| rng.uniform(-20.0, 20.0)),
+        std::array::from_fn(|_| rng.uniform(-20.0, 20.0)),
+    );
+    let (nm, ns) = (m.q.len(), s.q.len());
+    let at = |rng: &mut Rng| {
+        control(
+            pair,
+            &signals(m, rng.vec(nm, -5.0, 5.0), wm),
+            &signals(s, rng.vec(ns, -5.0, 5.0), ws),
+        )
+        .expect("the law runs")
+    };
+    let (a, b) = (at(rng), at(rng));
+    assert_eq!(a, b, "a no-acceleration law read the accelerations");
+}
+
 fn task_pair(master: &Robot, slave: &Robot, task: &Task, law: TaskLaw<f64>) -> Pair {
     Pair {
         master: numeric(master),
@@ -584,6 +610,7 @@ fn task_case(
     task: &Task,
     scale: Option<Scale>,
     intervenient: bool,
+    special: Option<SpecialCase>,
     w_min: f64,
     (force, dynamics): (&str, &str),
 ) {
@@ -604,8 +631,12 @@ fn task_case(
                 impedance(rng, n, rest)
             }),
             correspondence,
+            special,
         };
         let pair = task_pair(master, slave, task, law.clone());
+        if special == Some(SpecialCase::NoAcceleration) {
+            reads_no_acceleration(&pair, m, s, rng);
+        }
         let lp = close(&pair, m, s, &Surroundings::random(rng), &[0, 1, 2, 3, 4, 5], worst);
         let (f, d) = task_residuals(&law, task, &map, m, s, &lp);
         let context = format!("{name}, q_m = {:?}, q_s = {:?}", m.q, s.q);
@@ -635,11 +666,64 @@ fn ideal_iii_gives_equal_forces_and_the_error_dynamics() {
             &task,
             None,
             false,
+            None,
             1e-3,
             properties,
         );
     }
     worst.report("ideal_iii");
+}
+
+#[test]
+fn the_intervenient_no_acceleration_case_gives_the_impedance_without_reading_accelerations() {
+    // CONTROL.md 2.6: K_mf = 2 Lambda_m M^-1 - E, K_sf = 2 Lambda_s M^-1 - E
+    // (Lambda = J^-T M J^-1) in (5.20)-(5.21), written as its own form: the
+    // same (5.18)-(5.19), and the torques do not change with the measured
+    // accelerations. Full 6-D tasks and a planar [x, y] task, scaled too.
+    let mut rng = Rng::new(0xb1_09);
+    let mut worst = Worst::default();
+    for name in SIX_D {
+        let master = reweighted(&robot(name), &mut rng, [1.0, 1.0], true);
+        let slave = reweighted(&master, &mut rng, [0.5, 1.8], true);
+        let task = Task::of_robot(&master).unwrap();
+        let properties = (
+            "(5.18) f_m - f_s = Phi, no acceleration",
+            "(5.19) e'' + K1 e' + K2 e = A_lam f_ms, no acceleration",
+        );
+        task_case(
+            &mut rng,
+            &mut worst,
+            [&master, &slave],
+            &task,
+            None,
+            true,
+            Some(SpecialCase::NoAcceleration),
+            1e-3,
+            properties,
+        );
+    }
+    let planar = robot("planar2");
+    let task = Task::of(&[TaskComponent::X, TaskComponent::Y]);
+    let scale = Scale {
+        position: 2.0,
+        force: 0.5,
+    };
+    let properties = (
+        "(5.18) on [x, y], scaled, no acceleration",
+        "(5.19) on [x, y], scaled, no acceleration",
+    );
+    task_case(
+        &mut rng,
+        &mut worst,
+        [&planar, &planar],
+        &task,
+        Some(scale),
+        true,
+        Some(SpecialCase::NoAcceleration),
+        1e-3,
+        properties,
+    );
+    worst.report("intervenient, no acceleration");
 }
 
 #[test]
@@ -660,6 +744,7 @@ fn the_intervenient_law_gives_the_impedance_and_the_error_dynamics() {
             &task,
             None,
             true,
+            None,
             1e-3,
             properties,
         );
@@ -693,9 +778,29 @@ fn a_smaller_task_holds_on_its_components_with_the_complement_wrench() {
         let master = reweighted(&r, &mut rng, [1.0, 1.0], true);
         let slave = reweighted(&master, &mut rng, [0.5, 1.8], true);
         let ideal = ("ideal III: (5.9) on the task", "ideal III: (5.12) on the task");
-        task_case(&mut rng, &mut worst, [&master, &slave], &task, None, false, 1e-3, ideal);
+        task_case(
+            &mut rng,
+            &mut worst,
+            [&master, &slave],
+            &task,
+            None,
+            false,
+            None,
+            1e-3,
+            ideal,
+        );
         let inter = ("intervenient: (5.18) on the task", "intervenient: (5.19) on the task");
-        task_case(&mut rng, &mut worst, [&master, &slave], &task, None, true, 1e-3, inter);
+        task_case(
+            &mut rng,
+            &mut worst,
+            [&master, &slave],
+            &task,
+            None,
+            true,
+            None,
+            1e-3,
+            inter,
+        );
     }
     worst.report("smaller task");
 }
@@ -733,6 +838,7 @@ fn without_the_complement_wrench_a_smaller_task_fails_unless_the_complement_does
                     gains: task_gains(rng, task.len()),
                     impedance: None,
                     correspondence: Correspondence::IDENTITY,
+                    special: None,
                 };
                 let pair = task_pair(&master, &slave, &task, law.clone());
                 let lp = close(&pair, m, s, &Surroundings::random(rng), task.rows(), &mut worst);
@@ -793,6 +899,7 @@ fn scaled_laws_give_zeta_f_times_the_slave_force_and_the_error_in_x_m_minus_zeta
                 &task,
                 Some(scale),
                 false,
+                None,
                 1e-3,
                 ideal,
             );
@@ -804,6 +911,7 @@ fn scaled_laws_give_zeta_f_times_the_slave_force_and_the_error_in_x_m_minus_zeta
                 &task,
                 Some(scale),
                 true,
+                None,
                 1e-3,
                 inter,
             );
@@ -829,6 +937,7 @@ fn different_arms_meet_at_their_poses_at_zero_with_the_intervenient_law() {
         &task,
         Some(Scale::ONE),
         true,
+        None,
         1e-3,
         inter,
     );
@@ -840,6 +949,7 @@ fn different_arms_meet_at_their_poses_at_zero_with_the_intervenient_law() {
         &task,
         Some(Scale::ONE),
         false,
+        None,
         1e-3,
         ideal,
     );
@@ -855,6 +965,7 @@ fn different_arms_meet_at_their_poses_at_zero_with_the_intervenient_law() {
         &task,
         Some(scale),
         true,
+        None,
         1e-3,
         scaled,
     );
@@ -888,6 +999,18 @@ const ISOMORPHIC: [&str; 3] = ["puma560", "panda", "planar2"];
 /// Psi, e'' + G1 e' + G2 e - A~ tau_fms)` relative, with `Psi = 0`, `A~ = 0`
 /// without a virtual arm.
 fn joint_residuals(law: &IsomorphicLaw<f64>, m: &Arm, s: &Arm, lp: &Loop) -> (f64, f64) {
+    joint_residuals_with(law, m, s, lp, None)
+}
+
+/// [`joint_residuals`], with `A~ tau_fms` given (the no-force case's `A~` is
+/// a full matrix) instead of the virtual arm's diagonal `A~` times `tau_fms`.
+fn joint_residuals_with(
+    law: &IsomorphicLaw<f64>,
+    m: &Arm,
+    s: &Arm,
+    lp: &Loop,
+    a_tau_fms: Option<&[f64]>,
+) -> (f64, f64) {
     let n = m.n();
     let (tfm, tfs) = (m.joint_force(&lp.f_m), s.joint_force(&lp.f_s));
     let mid = |a: &[f64], b: &[f64]| -> Vec<f64> { a.iter().zip(b).map(|(x, y)| (x + y) / 2.0).collect() };
@@ -907,7 +1030,11 @@ fn joint_residuals(law: &IsomorphicLaw<f64>, m: &Arm, s: &Arm, lp: &Loop) -> (f6
                     inertial + hv[i] + b + c
                 })
                 .collect();
-            (psi, (0..n).map(|i| v.lambda[i] * tau_fms[i]).collect(), pieces)
+            let lambda_f = match a_tau_fms {
+                Some(a) => a.to_vec(),
+                None => (0..n).map(|i| v.lambda[i] * tau_fms[i]).collect(),
+            };
+            (psi, lambda_f, pieces)
         }
     };
     let force: Vec<f64> = (0..n).map(|i| tfm[i] - tfs[i] - psi[i]).collect();
@@ -925,7 +1052,13 @@ fn joint_residuals(law: &IsomorphicLaw<f64>, m: &Arm, s: &Arm, lp: &Loop) -> (f6
     (relative(&force, &[&pieces]), relative(&dynamics, &[&dyn_pieces]))
 }
 
-fn isomorphic_case(rng: &mut Rng, worst: &mut Worst, with_virtual_arm: bool, (force, dynamics): (&str, &str)) {
+fn isomorphic_case(
+    rng: &mut Rng,
+    worst: &mut Worst,
+    with_virtual_arm: bool,
+    special: Option<SpecialCase>,
+    (force, dynamics): (&str, &str),
+) {
     for name in ISOMORPHIC {
         let master = reweighted(&robot(name), rng, [1.0, 1.0], true);
         let slave = reweighted(&master, rng, [0.5, 1.8], true);
@@ -944,6 +1077,7 @@ fn isomorphic_case(rng: &mut Rng, worst: &mut Worst, with_virtual_arm: bool, (fo
                     lambda: rng.vec(n, 0.0, 0.5),
                     rest: rng.vec(n, -1.0, 1.0),
                 }),
+                special,
             };
             let pair = Pair {
                 master: mm.clone(),
@@ -952,6 +1086,9 @@ fn isomorphic_case(rng: &mut Rng, worst: &mut Worst, with_virtual_arm: bool, (fo
                 law: Law::Isomorphic(law.clone()),
                 damping: Damping::NONE,
             };
+            if special == Some(SpecialCase::NoAcceleration) {
+                reads_no_acceleration(&pair, m, s, rng);
+            }
             let lp = close(&pair, m, s, &Surroundings::random(rng), &[0, 1, 2, 3, 4, 5], worst);
             let (f, d) = joint_residuals(&law, m, s, &lp);
             let context = format!("{name}, q_m = {:?}, q_s = {:?}", m.q, s.q);
@@ -968,7 +1105,7 @@ fn isomorphic_ideal_iii_gives_equal_joint_forces_and_the_joint_error_dynamics() 
     let mut rng = Rng::new(0xb1_07);
     let mut worst = Worst::default();
     let properties = ("(5.28) J_m^T f_m = J_s^T f_s", "(5.31) e'' + G1 e' + G2 e = 0");
-    isomorphic_case(&mut rng, &mut worst, false, properties);
+    isomorphic_case(&mut rng, &mut worst, false, None, properties);
     worst.report("isomorphic ideal III");
 }
 
@@ -983,8 +1120,98 @@ fn the_isomorphic_law_with_a_virtual_arm_gives_its_impedance_and_the_joint_error
         "(5.37) J_m^T f_m - J_s^T f_s = Psi",
         "(5.38) e'' + G1 e' + G2 e = A~ tau_fms",
     );
-    isomorphic_case(&mut rng, &mut worst, true, properties);
+    isomorphic_case(&mut rng, &mut worst, true, None, properties);
     worst.report("isomorphic virtual arm");
+}
+
+#[test]
+fn the_isomorphic_no_acceleration_case_gives_the_virtual_arms_impedance_without_reading_accelerations() {
+    // L1772, CONTROL.md 2.7: G_mf = 2 M_m M~^-1 - E, G_sf = 2 M_s M~^-1 - E,
+    // written as its own form of (5.39)-(5.40): the same (5.37)-(5.38), for
+    // any A~, and the torques do not change with the measured accelerations.
+    let mut rng = Rng::new(0xb1_0a);
+    let mut worst = Worst::default();
+    let properties = (
+        "(5.37) J_m^T f_m - J_s^T f_s = Psi, no acceleration",
+        "(5.38) e'' + G1 e' + G2 e = A~ tau_fms, no acceleration",
+    );
+    isomorphic_case(
+        &mut rng,
+        &mut worst,
+        true,
+        Some(SpecialCase::NoAcceleration),
+        properties,
+    );
+    worst.report("isomorphic virtual arm, no acceleration");
+}
+
+#[test]
+fn the_isomorphic_no_force_case_gives_the_virtual_arms_impedance_without_reading_forces() {
+    // L1772, CONTROL.md 2.7: G_mf = G_sf = 0, A~ = 2 M_ms^-1 with M_m = M_s =
+    // M_ms: master and slave of one file at the same joint values (their
+    // velocities differ), so that M_m = M_s. (5.37) and (5.38) with that A~
+    // hold, and the torques do not change with the measured wrenches.
+    let mut rng = Rng::new(0xb1_0b);
+    let mut worst = Worst::default();
+    for name in ISOMORPHIC {
+        let arm = reweighted(&robot(name), &mut rng, [1.0, 1.0], true);
+        let virtual_arm = virtual_robot(&arm, &mut rng);
+        let model = numeric(&arm);
+        let n = arm.dof();
+        for _ in 0..STATES {
+            let (q, qd_m, _) = random_state(&mut rng, &arm);
+            let qd_s = rng.vec(n, -2.0, 2.0);
+            let (m, s) = (Arm::at(&model, &q, &qd_m), Arm::at(&model, &q, &qd_s));
+            let law = IsomorphicLaw {
+                gains: joint_gains(&mut rng, n),
+                virtual_arm: Some(VirtualArm {
+                    model: numeric(&virtual_arm),
+                    b: rng.vec(n, 0.0, 5.0),
+                    c: rng.vec(n, 0.0, 50.0),
+                    lambda: vec![0.0; n],
+                    rest: rng.vec(n, -1.0, 1.0),
+                }),
+                special: Some(SpecialCase::NoForce),
+            };
+            let pair = Pair {
+                master: model.clone(),
+                slave: model.clone(),
+                task: Task::full(),
+                law: Law::Isomorphic(law.clone()),
+                damping: Damping::NONE,
+            };
+            // The wrenches are not read.
+            let signals = |arm: &Arm, qdd: &[f64], wrench: [f64; 6]| Signals {
+                q: arm.q.clone(),
+                qd: arm.qd.clone(),
+                qdd: qdd.to_vec(),
+                wrench,
+            };
+            let qdd = rng.vec(n, -3.0, 3.0);
+            let mut wrench = || -> [f64; 6] { std::array::from_fn(|_| rng.uniform(-20.0, 20.0)) };
+            let (w1, w2) = (wrench(), wrench());
+            let a = control(&pair, &signals(&m, &qdd, w1), &signals(&s, &qdd, w2)).unwrap();
+            let b = control(&pair, &signals(&m, &qdd, w2), &signals(&s, &qdd, w1)).unwrap();
+            assert_eq!(a, b, "{name}: the no-force law read a wrench");
+            let lp = close(
+                &pair,
+                &m,
+                &s,
+                &Surroundings::random(&mut rng),
+                &[0, 1, 2, 3, 4, 5],
+                &mut worst,
+            );
+            // A~ tau_fms with A~ = 2 M^-1: the law's lambda is replaced by it.
+            let (tfm, tfs) = (m.joint_force(&lp.f_m), s.joint_force(&lp.f_s));
+            let tau_fms = DVector::from_fn(n, |i, _| (tfm[i] + tfs[i]) / 2.0);
+            let a_tau = m.mass.clone().lu().solve(&(tau_fms * 2.0)).expect("M is invertible");
+            let (f, d) = joint_residuals_with(&law, &m, &s, &lp, Some(a_tau.as_slice()));
+            let context = format!("{name}, q = {q:?}");
+            worst.see("(5.37) J_m^T f_m - J_s^T f_s = Psi, no force", f, &context);
+            worst.see("(5.38) e'' + G1 e' + G2 e = 2 M^-1 tau_fms, no force", d, &context);
+        }
+    }
+    worst.report("isomorphic virtual arm, no force");
 }
 
 /// The arm parameters and the designed response of (3.22)-(3.23).

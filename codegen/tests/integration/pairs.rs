@@ -13,7 +13,7 @@
 use std::path::PathBuf;
 
 use symdyn::analysis::{Arms, ConventionalScheme, GeneralLaw, IntervenientParams};
-use symdyn::control::bilateral::{self, Law, OneDofLaw, Signals};
+use symdyn::control::bilateral::{self, Law, OneDofLaw, Signals, SpecialCase};
 use symdyn::{PairError, PairSpec, Severity};
 
 use super::helpers::{Rng, assert_close, random_state, workspace_root};
@@ -61,9 +61,12 @@ fn every_shipped_pair_loads() {
             "ch6_kappa_0_5",
             "ch6_kappa_0_8",
             "ch6_position_servo",
+            "planar2_intervenient_no_acceleration",
             "planar2_isomorphic",
             "planar2_task",
             "planar2_virtual",
+            "planar2_virtual_no_acceleration",
+            "planar2_virtual_no_force",
             "planar3_operator",
             "puma560_stanford",
             "slider1_force_reflecting_servo",
@@ -316,7 +319,14 @@ impl TempDir {
     fn new(name: &str) -> TempDir {
         let dir = std::env::temp_dir().join(format!("symdyn-pairs-{}-{name}", std::process::id()));
         std::fs::create_dir_all(dir.join("pairs")).unwrap();
-        for robot in ["slider1", "planar2", "planar3", "planar3_bent", "puma560"] {
+        for robot in [
+            "slider1",
+            "planar2",
+            "planar3",
+            "planar3_bent",
+            "puma560",
+            "planar2_virtual",
+        ] {
             std::fs::copy(
                 workspace_root().join(format!("robots/{robot}.yaml")),
                 dir.join(format!("{robot}.yaml")),
@@ -1139,4 +1149,108 @@ fn the_kappa_file_is_the_analysis_modules_kappa_law() {
         let got = bilateral::control(&generic, &m, &s).unwrap();
         assert_close(&[got.master[0], got.slave[0]], &[tm, ts], 1e-12, 1e-9, "kappa torques");
     }
+}
+
+// ---------------------------------------------------------------------------
+// The special cases of CONTROL.md 2.6 and 2.7.
+
+/// An intervenient pair of slider1 arms in the no-acceleration case.
+const NO_ACCELERATION: &str = "\
+name: p
+master: ../slider1.yaml
+slave: ../slider1.yaml
+law: intervenient
+gains: { k1: 20, k2: 100, special_case: no_acceleration }
+impedance: { m: 4, b: 1, c: 0, lambda: 0.1 }
+";
+
+/// An isomorphic pair of planar2 arms with a virtual arm in the no-force case.
+const NO_FORCE: &str = "\
+name: p
+master: ../planar2.yaml
+slave: ../planar2.yaml
+law: isomorphic_virtual
+gains: { g1: [20, 20], g2: [100, 100], special_case: no_force }
+impedance: { b: [1, 1], c: [0, 0] }
+virtual_arm: ../planar2_virtual.yaml
+";
+
+#[test]
+fn the_special_cases_load() {
+    let dir = TempDir::new("special-good");
+    for (name, text, case) in [
+        ("a.yaml", NO_ACCELERATION, SpecialCase::NoAcceleration),
+        ("f.yaml", NO_FORCE, SpecialCase::NoForce),
+    ] {
+        let pair = PairSpec::from_yaml_file(dir.write(name, text)).unwrap_or_else(|e| panic!("{e}"));
+        let special = match &pair.law {
+            Law::Task(t) => t.special,
+            Law::Isomorphic(i) => i.special,
+            Law::OneDof(..) => None,
+        };
+        assert_eq!(special, Some(case), "{name}");
+    }
+}
+
+#[test]
+fn a_special_case_sets_the_force_gains_so_the_file_does_not() {
+    let text = NO_ACCELERATION.replace(
+        "special_case: no_acceleration",
+        "k_mf: 0, special_case: no_acceleration",
+    );
+    let (got, _) = errors("special-k-mf", &text);
+    assert_eq!(got.len(), 1, "{got:?}");
+    assert!(
+        got[0].contains("bad.yaml:5:")
+            && got[0].contains("gains.k_mf")
+            && got[0].contains("special_case no_acceleration sets k_mf (K_mf = 2 Lambda_m M^-1 - E"),
+        "{}",
+        got[0]
+    );
+    let text = NO_FORCE.replace("c: [0, 0] }", "c: [0, 0], lambda: [0, 0] }");
+    let (got, _) = errors("special-lambda", &text);
+    assert_eq!(got.len(), 1, "{got:?}");
+    assert!(
+        got[0].contains("bad.yaml:6:") && got[0].contains("impedance.lambda") && got[0].contains("A~ = 2 M_ms^-1"),
+        "{}",
+        got[0]
+    );
+}
+
+#[test]
+fn no_force_is_not_a_task_space_case_and_needs_one_inertia() {
+    let text = NO_ACCELERATION.replace("special_case: no_acceleration", "special_case: no_force");
+    let (got, _) = errors("special-task-no-force", &text);
+    assert_eq!(got.len(), 1, "{got:?}");
+    assert!(
+        got[0].contains("gains.special_case") && got[0].contains("no_acceleration"),
+        "{}",
+        got[0]
+    );
+    // The slave: planar2 with other masses (the same kinematics).
+    let dir = TempDir::new("special-heavier");
+    let heavier = std::fs::read_to_string(workspace_root().join("robots/planar2.yaml"))
+        .unwrap()
+        .replace("mass: 2.0", "mass: 3.0");
+    std::fs::write(dir.0.join("heavier.yaml"), heavier).unwrap();
+    let text = NO_FORCE.replace("slave: ../planar2.yaml", "slave: ../heavier.yaml");
+    let err = PairSpec::from_yaml_file(dir.write("bad.yaml", &text))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("bad.yaml:5:") && err.contains("special_case no_force needs the master's and the slave's inertia"),
+        "{err}"
+    );
+}
+
+#[test]
+fn no_acceleration_needs_an_intervenient_mass() {
+    let text = NO_ACCELERATION.replace("m: 4,", "m: 0,");
+    let (got, _) = errors("special-massless", &text);
+    assert_eq!(got.len(), 1, "{got:?}");
+    assert!(
+        got[0].contains("bad.yaml:6:") && got[0].contains("impedance.m") && got[0].contains("must be > 0"),
+        "{}",
+        got[0]
+    );
 }

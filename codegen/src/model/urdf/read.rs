@@ -8,10 +8,10 @@ use roxmltree::{Document, Node, ParsingOptions};
 
 use super::{AXIS_SNAP, LENGTH_SNAP, matrix_rpy, rpy_matrix, snap_angle};
 use crate::error::LoadError;
-use crate::spatial::geometry::{EPS, Line, closest_points, normalize, parallel, project, snap_unit};
 use crate::model::yaml::{Cx, Loc, MAX_MAGNITUDE, check_limits};
 use crate::model::{Angle, Convention, Inertial, Joint, JointKind, Robot, Transform, validate};
 use crate::spatial::Vec3;
+use crate::spatial::geometry::{EPS, Line, closest_points, normalize, parallel, project, snap_unit};
 
 type Mat = [[f64; 3]; 3];
 
