@@ -11,7 +11,9 @@
 //! equals `symdyn control` on the edited pair.
 //!
 //! The crates build with `--offline` into `target/as-a-user`, so they reuse the
-//! registry cache and do not contend with the outer cargo's lock.
+//! registry cache and do not contend with the outer cargo's lock. The
+//! mutation test's crate of mutated robots' modules uses the same helpers
+//! and target directory.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -41,34 +43,50 @@ fn main() {
 "#;
 
 fn manifest(name: &str, root: &Path, build: bool) -> String {
-    let nalgebra = "nalgebra = \"0.35.0\"";
-    let (deps, build_deps) = if build {
-        (
-            String::new(),
-            format!(
-                "[build-dependencies]\nsymdyn = {{ path = \"{}\" }}\n",
-                root.join("codegen").display()
-            ),
-        )
+    if build {
+        let build_deps = format!(
+            "[build-dependencies]\nsymdyn = {{ path = \"{}\" }}\n",
+            root.join("codegen").display()
+        );
+        manifest_with(name, root, "", &build_deps)
     } else {
-        (
-            format!("symdyn-macros = {{ path = \"{}\" }}\n", root.join("macros").display()),
-            String::new(),
-        )
-    };
+        let deps = format!("symdyn-macros = {{ path = \"{}\" }}\n", root.join("macros").display());
+        manifest_with(name, root, &deps, "")
+    }
+}
+
+/// A throwaway crate's Cargo.toml: nalgebra as the workspace pins it, `deps`
+/// beside it, `build_deps`, and a `[workspace]` of its own.
+pub(super) fn manifest_with(name: &str, root: &Path, deps: &str, build_deps: &str) -> String {
+    let nalgebra = nalgebra_dependency(root);
     format!(
         "[package]\nname = \"{name}\"\nversion = \"0.1.0\"\nedition = \"2024\"\npublish = false\n\n\
          [dependencies]\n{nalgebra}\n{deps}\n{build_deps}\n[workspace]\n"
     )
 }
 
-fn write(path: &Path, text: &str) {
+/// The workspace's `nalgebra = ...` line (its `[workspace.dependencies]`).
+fn nalgebra_dependency(root: &Path) -> String {
+    let toml = std::fs::read_to_string(root.join("Cargo.toml")).unwrap();
+    let line = toml.lines().find(|l| l.starts_with("nalgebra = ")).unwrap_or_else(|| {
+        panic!("the workspace's Cargo.toml pins no `nalgebra = ...`");
+    });
+    line.to_string()
+}
+
+/// The target directory the throwaway crates share (nalgebra built once).
+pub(super) fn target_dir(root: &Path) -> PathBuf {
+    root.join("target/as-a-user")
+}
+
+pub(super) fn write(path: &Path, text: &str) {
     std::fs::create_dir_all(path.parent().unwrap()).unwrap();
     std::fs::write(path, text).unwrap();
 }
 
-/// Builds and runs the crate, returning what it printed.
-fn run(dir: &Path, target: &Path) -> Vec<f64> {
+/// `cargo run --quiet --offline --release` in `dir`, into `target`: what
+/// the program printed (panics with cargo's stderr if it fails).
+pub(super) fn cargo_run(dir: &Path, target: &Path) -> Vec<u8> {
     let out = Command::new(env!("CARGO"))
         .args(["run", "--quiet", "--offline", "--release"])
         .current_dir(dir)
@@ -82,7 +100,12 @@ fn run(dir: &Path, target: &Path) -> Vec<f64> {
         dir.display(),
         String::from_utf8_lossy(&out.stderr)
     );
-    serde_json::from_slice(&out.stdout).unwrap()
+    out.stdout
+}
+
+/// Builds and runs the crate, returning what it printed.
+fn run(dir: &Path, target: &Path) -> Vec<f64> {
+    serde_json::from_slice(&cargo_run(dir, target)).unwrap()
 }
 
 fn eval(yaml: &Path) -> Vec<f64> {
@@ -110,7 +133,7 @@ fn assert_close(a: &[f64], b: &[f64], what: &str) {
 fn a_new_users_crates_with_the_macro_and_with_builder() {
     let root = super::helpers::workspace_root();
     let base: PathBuf = std::env::temp_dir().join(format!("symdyn-as-a-user-{}", std::process::id()));
-    let target = root.join("target/as-a-user");
+    let target = target_dir(&root);
     let _ = std::fs::remove_dir_all(&base);
 
     // The macro crate.
@@ -256,7 +279,7 @@ fn assert_pair_close(a: &[f64], b: &[f64], what: &str) {
 fn a_new_users_crate_with_the_pair_macro() {
     let root = super::helpers::workspace_root();
     let base: PathBuf = std::env::temp_dir().join(format!("symdyn-as-a-user-pair-{}", std::process::id()));
-    let target = root.join("target/as-a-user");
+    let target = target_dir(&root);
     let _ = std::fs::remove_dir_all(&base);
 
     let (pair, master, slave) = user_pair(&root);

@@ -13,7 +13,8 @@
 //!   and `symdyn simulate`, `symdyn analyze`;
 //! - `plot`: the figures' files (with the `plot` feature);
 //! - [`mutation`]: seeded mutations of every shipped robot, pair and scenario file through the
-//!   loaders and the pipeline: no panic, no hang, a located error or a module that parses (issue 17);
+//!   loaders and the pipeline: no panic, no hang, a located error or a module that parses, a few
+//!   such modules compiled by cargo under `deny(warnings)` (issue 17);
 //! - [`reliability`]: bounded generation, file limits, the macros' entry on mutated files, robot files
 //!   named outside the crate, the same bytes in every run (issue 17);
 //! - [`toolbox`]: the generic recursion against Robotics Toolbox for Python;

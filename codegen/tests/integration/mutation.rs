@@ -23,6 +23,14 @@
 //! module, parsed likewise; a scenario loaded. Pair and scenario files are loaded
 //! beside copies of the shipped files, so the files they name resolve.
 //!
+//! A few of the emitted modules are also compiled: the first four valid
+//! robot cases whose module's code differs from their shipped file's (each
+//! of a different file, up to 3 joints) are built by cargo into one crate
+//! under `#![deny(warnings)]`, each module's `inverse_dynamics` and
+//! `forward_kinematics` called by a program that runs
+//! (`mutation_some_emitted_modules_compile_under_deny_warnings`, the throwaway
+//! crates' helpers of [`super::as_a_user`]).
+//!
 //! `cargo test --release -p symdyn --test integration mutation -- --nocapture`
 //! prints the counts and the time.
 
@@ -589,9 +597,7 @@ fn run_case(tally: &mut Tally, what: &str, text: String, case: fn(&str, &Path) -
     }
 }
 
-/// `cases` mutated files of `files`, seeded: case k uses the seed
-/// `(k, 4096)` (arbtest's seed: the random seed in the high 32 bits, the
-/// size of the bytes the mutations draw from in the low).
+/// `cases` mutated files of `files`, seeded: case k uses [`seed`]`(k)`.
 fn property(
     files: &[(String, String)],
     cases: u64,
@@ -601,28 +607,47 @@ fn property(
 ) -> Tally {
     let mut tally = Tally::default();
     for k in 0..cases {
-        let seed = ((0x5eed_0000 + k) << 32) | 4096;
         arbtest::arbtest(|u| {
-            let (name, text) = &files[u.choose_index(files.len())?];
-            let mut text = text.clone();
-            let mut what = vec![name.clone()];
-            if k < 3 {
-                let (said, mutated) = heavy(u, &text, k)?;
-                what.push(said);
-                text = mutated;
-            }
-            for _ in 0..u.int_in_range(1u8..=3)? {
-                let (said, mutated) = mutate(u, &text, robot)?;
-                what.push(said);
-                text = mutated;
-            }
-            run_case(&mut tally, &what.join(", "), text, case, path);
+            let (_, what, text) = mutated(u, files, k, robot)?;
+            run_case(&mut tally, &what, text, case, path);
             Ok(())
         })
-        .seed(seed)
+        .seed(seed(k))
         .run();
     }
     tally
+}
+
+/// The seed of case `k`: `(k, 4096)` (arbtest's seed: the random seed in the
+/// high 32 bits, the size of the bytes the mutations draw from in the low).
+fn seed(k: u64) -> u64 {
+    ((0x5eed_0000 + k) << 32) | 4096
+}
+
+/// Case `k`'s mutated file, drawn from `u`: the index in `files` of the
+/// shipped file it mutates, what was done to it, and its text. The first
+/// three cases apply one of the [`heavy`] mutations first.
+fn mutated(
+    u: &mut Unstructured,
+    files: &[(String, String)],
+    k: u64,
+    robot: bool,
+) -> arbitrary::Result<(usize, String, String)> {
+    let index = u.choose_index(files.len())?;
+    let (name, text) = &files[index];
+    let mut text = text.clone();
+    let mut what = vec![name.clone()];
+    if k < 3 {
+        let (said, mutated) = heavy(u, &text, k)?;
+        what.push(said);
+        text = mutated;
+    }
+    for _ in 0..u.int_in_range(1u8..=3)? {
+        let (said, mutated) = mutate(u, &text, robot)?;
+        what.push(said);
+        text = mutated;
+    }
+    Ok((index, what.join(", "), text))
 }
 
 fn report(format: &str, tally: &Tally, took: Duration) {
@@ -679,5 +704,124 @@ fn mutation_scenario_files_never_panic_and_give_a_located_error_or_a_scenario() 
     report("scenario files", &tally, start.elapsed());
     assert_eq!(tally.cases, 1000);
     assert!(tally.errors > 200 && tally.loaded > 100, "{tally:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// How many mutated robot modules
+/// `mutation_some_emitted_modules_compile_under_deny_warnings` compiles.
+const COMPILED: usize = 4;
+
+/// The code of a generated file: its lines without the comments and docs
+/// (which name the file and quote its description).
+fn code(contents: &str) -> String {
+    contents
+        .lines()
+        .filter(|l| !l.trim_start().starts_with("//"))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// The first [`COMPILED`] robot cases of [`property`]'s sequence (after the
+/// heavy three) that load, have at most [`SMALL_DOF`] joints and emit a
+/// module whose code differs from that of the shipped file they mutate (a
+/// number, a name, a joint changed: not a shipped robot again), each from a
+/// different shipped file, built by cargo into one crate under
+/// `#![deny(warnings)]`, every module's `inverse_dynamics` and
+/// `forward_kinematics` called by a program that runs.
+#[test]
+fn mutation_some_emitted_modules_compile_under_deny_warnings() {
+    use super::as_a_user::{cargo_run, manifest_with, target_dir, write};
+    let start = Instant::now();
+    let root = workspace_root();
+    let files = shipped("robots");
+    let file = "mutated.yaml";
+    let emit = |text: &str| {
+        Builder::new()
+            .generate(&[Source { file, text }])
+            .unwrap_or_else(|e| panic!("a valid robot file does not generate: {e}"))
+    };
+    // (shipped file, what was done, module, joints, the generated file).
+    let mut chosen: Vec<(String, String, String, usize, String)> = Vec::new();
+    let mut k = 3;
+    while chosen.len() < COMPILED {
+        assert!(k < 500, "only {} modules in {k} cases", chosen.len());
+        arbtest::arbtest(|u| {
+            let (index, what, text) = mutated(u, &files, k, true)?;
+            let shipped_name = &files[index].0;
+            if chosen.iter().any(|c| &c.0 == shipped_name) {
+                return Ok(());
+            }
+            let Ok(robot) = Robot::from_yaml_str(&text, file) else {
+                return Ok(());
+            };
+            if robot.dof() > SMALL_DOF {
+                return Ok(());
+            }
+            let generated = emit(&text);
+            if code(&generated.contents) == code(&emit(&files[index].1).contents) {
+                return Ok(());
+            }
+            let module = generated.modules[0].clone();
+            chosen.push((shipped_name.clone(), what, module, robot.dof(), generated.contents));
+            Ok(())
+        })
+        .seed(seed(k))
+        .run();
+        k += 1;
+    }
+    let searched = start.elapsed();
+
+    // The crate: module `m{i}` holds case i's generated file, `evaluate`
+    // calls each, and the program prints how many numbers each gave.
+    let dir = std::env::temp_dir().join(format!("symdyn-mutation-compile-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    write(
+        &dir.join("Cargo.toml"),
+        &manifest_with("mutated_modules", &root, "", ""),
+    );
+    let mut lib = String::from("//! Mutated robot files' modules (symdyn's mutation test).\n#![deny(warnings)]\n\n");
+    let mut calls = String::new();
+    for (i, (_, what, module, _, contents)) in chosen.iter().enumerate() {
+        write(&dir.join(format!("src/m{i}.rs")), contents);
+        lib.push_str(&format!("// {}\npub mod m{i};\n", what.replace('\n', " ")));
+        calls.push_str(&format!(
+            "    {{\n        use m{i}::{module} as m;\n        \
+             let tau = m::inverse_dynamics(&[0.3; m::DOF], &[0.2; m::DOF], &[0.1; m::DOF], &[1.0; 6]);\n        \
+             let pose = m::forward_kinematics(&[0.3; m::DOF]);\n        \
+             out.push(tau.iter().chain(pose.position.iter()).chain(pose.rotation.iter()).copied().collect());\n    }}\n"
+        ));
+    }
+    lib.push_str(&format!(
+        "\n/// Every module's torques, tool position and rotation at one state.\n\
+         pub fn evaluate() -> Vec<Vec<f64>> {{\n    let mut out = Vec::new();\n{calls}    out\n}}\n"
+    ));
+    write(&dir.join("src/lib.rs"), &lib);
+    write(
+        &dir.join("src/main.rs"),
+        "#![deny(warnings)]\n\nfn main() {\n    \
+         let lengths: Vec<String> = mutated_modules::evaluate().iter().map(|v| v.len().to_string()).collect();\n    \
+         println!(\"{}\", lengths.join(\" \"));\n}\n",
+    );
+    let printed = String::from_utf8(cargo_run(&dir, &target_dir(&root))).unwrap();
+
+    // Not vacuous: every chosen module was compiled, called and printed.
+    let summary: Vec<String> = chosen.iter().map(|c| format!("{}::{} ({})", c.0, c.2, c.1)).collect();
+    let expected: Vec<String> = chosen.iter().map(|c| (c.3 + 3 + 9).to_string()).collect();
+    assert_eq!(printed.trim(), expected.join(" "), "{summary:#?}");
+    assert!(chosen.len() >= 3);
+    for (i, (shipped_name, what, module, dof, contents)) in chosen.iter().enumerate() {
+        assert!(
+            contents.contains(&format!("pub mod {module} {{")),
+            "m{i}: {shipped_name}: no module {module}"
+        );
+        eprintln!("m{i}::{module} ({dof} joints): {what}");
+    }
+    eprintln!(
+        "{} mutated robot modules compiled under deny(warnings) and run, {} cases searched in {searched:.1?}, \
+         {:.1?} in all",
+        chosen.len(),
+        k - 3,
+        start.elapsed()
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
