@@ -635,3 +635,20 @@ fn urdf_too_many_joints() {
         "{got:?}"
     );
 }
+
+/// The axis of a fixed joint is not read (URDF ignores it): a zero axis
+/// there, as example-robot-data's Kinova arm writes, loads; on a moving
+/// joint it is still an error.
+#[test]
+fn urdf_fixed_joint_axis_is_ignored() {
+    let text = with(
+        "</robot>",
+        "  <link name=\"flange\"/>\n  <joint name=\"mount\" type=\"fixed\">\n    <parent link=\"lower\"/>\n    \
+         <child link=\"flange\"/>\n    <origin xyz=\"0.3 0 0\"/>\n    <axis xyz=\"0 0 0\"/>\n  </joint>\n</robot>",
+    );
+    let r = Robot::from_source(&text, "good.urdf", Some("flange")).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(r.dof(), 2);
+    let moving = with("<axis xyz=\"0 0 1\"/>\n  </joint>\n</robot>", "<axis xyz=\"0 0 0\"/>\n  </joint>\n</robot>");
+    let got = headlines(&moving, None);
+    assert!(got.len() == 1 && got[0].contains("the axis is the zero vector"), "{got:?}");
+}

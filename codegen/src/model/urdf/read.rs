@@ -486,6 +486,9 @@ impl<'d, 's> Reader<'d, 's> {
         let child_link = link_of(self, "child");
         let origin = self.origin(node, true);
         let axis = match child(node, "axis") {
+            // URDF ignores the axis of a fixed or floating joint (published
+            // files write a zero one there, e.g. example-robot-data's Kinova).
+            _ if matches!(kind, Some(Type::Fixed | Type::Floating)) => Some([1.0, 0.0, 0.0]),
             None => Some([1.0, 0.0, 0.0]),
             Some(a) => self
                 .required(a, "xyz", "the axis direction x y z")
