@@ -86,6 +86,7 @@ fn main() -> Result<(), symdyn::Error> {
     for (name, file, tip) in [
         ("urdf_ur5", "ur5.urdf", None),
         ("urdf_panda", "panda.urdf", Some("panda_link8")),
+        ("urdf_xarm7", "xarm7.urdf", None),
     ] {
         for (suffix, mode) in [("", ParamMode::Folded), ("_runtime", ParamMode::Runtime)] {
             let mut builder = Builder::new();
@@ -95,7 +96,7 @@ fn main() -> Result<(), symdyn::Error> {
             builder
                 .params(mode)
                 .out_dir(out.join(format!("{name}{suffix}")))
-                .print_warnings(false) // the Panda's fingers are locked off the chain, as they should be
+                .print_warnings(false) // the Panda's fingers are locked off the chain, as they should be; the xArm7's Coulomb friction is ignored
                 .compile(&[urdf.join(file)])?;
             lib.push_str(&format!(
                 "/// robots/urdf/{file}: {} parameters, optimal frames.\npub mod {name}{suffix} {{ include!(\"{name}{suffix}/robots.rs\"); }}\n",

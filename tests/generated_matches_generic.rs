@@ -157,13 +157,15 @@ robot_tests!(
 );
 
 /// The code generated from the URDF files of robots/urdf/ (build.rs: the
-/// UR5 with its default tip, the Panda with tip panda_link8) equals the
-/// generic recursion on the robot read from the same file.
+/// UR5 and the xArm7 with their default tips, the Panda with tip
+/// panda_link8) equals the generic recursion on the robot read from the same
+/// file.
 #[test]
 fn urdf_arms() {
     for (file, tip) in [
         ("robots/urdf/ur5.urdf", None),
         ("robots/urdf/panda.urdf", Some("panda_link8")),
+        ("robots/urdf/xarm7.urdf", None),
     ] {
         let robot = Robot::from_file(workspace_root().join(file), tip).unwrap_or_else(|e| panic!("{e}"));
         let model = numeric(&robot);
@@ -177,7 +179,7 @@ fn urdf_arms() {
                 "ur5.urdf runtime",
                 &params
             );
-        } else {
+        } else if file.contains("panda") {
             check_module!(symdyn_generated::urdf_panda::panda, &model, &robot, "panda.urdf folded");
             let params = symdyn_generated::urdf_panda_runtime::panda::Params::default();
             check_module!(
@@ -185,6 +187,22 @@ fn urdf_arms() {
                 &model,
                 &robot,
                 "panda.urdf runtime",
+                &params
+            );
+        } else {
+            // The file names its robot `UF_ROBOT`, and so its module.
+            check_module!(
+                symdyn_generated::urdf_xarm7::UF_ROBOT,
+                &model,
+                &robot,
+                "xarm7.urdf folded"
+            );
+            let params = symdyn_generated::urdf_xarm7_runtime::UF_ROBOT::Params::default();
+            check_module!(
+                symdyn_generated::urdf_xarm7_runtime::UF_ROBOT,
+                &model,
+                &robot,
+                "xarm7.urdf runtime",
                 &params
             );
         }

@@ -28,14 +28,14 @@ const REL: f64 = 1e-9;
 
 /// Pose, Jacobian (LOCAL_WORLD_ALIGNED), tip velocity, classical
 /// acceleration, rnea + damping + J^T wrench, and crba, from Pinocchio, for
-/// the UR5 and the Panda with two tips each, in the file's Craig frames and
-/// in the optimal frames.
+/// the UR5, the Panda and the xArm7 with two tips each, in the file's Craig
+/// frames and in the optimal frames.
 #[test]
 fn urdf_generic_recursion_matches_pinocchio() {
     let path = workspace_root().join("codegen/tests/fixtures/urdf/pinocchio.json");
     let fixture: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
     let cases = fixture["cases"].as_array().unwrap();
-    assert_eq!(cases.len(), 4);
+    assert_eq!(cases.len(), 6);
     for case in cases {
         let file = case["file"].as_str().unwrap();
         let tip = case["tip"].as_str().unwrap();
