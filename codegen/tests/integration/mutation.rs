@@ -825,3 +825,380 @@ fn mutation_some_emitted_modules_compile_under_deny_warnings() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+// ---------------------------------------------------------------------------
+// URDF files (issue 18): the same property on structural mutations of the
+// shipped URDFs of robots/urdf/.
+
+/// The shipped URDF files with the tip each is read with (the Panda's
+/// fingers make two chains: its flange is named).
+fn shipped_urdf() -> Vec<(String, String)> {
+    let mut files: Vec<(String, String)> = std::fs::read_dir(workspace_root().join("robots/urdf"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "urdf"))
+        .map(|p| {
+            let name = p.file_name().unwrap().to_string_lossy().into_owned();
+            (name, std::fs::read_to_string(&p).unwrap())
+        })
+        .collect();
+    files.sort();
+    assert!(files.len() >= 3, "the shipped URDF files: {files:?}");
+    files
+}
+
+/// The tip a shipped URDF file is read with.
+fn urdf_tip(text: &str) -> Option<&'static str> {
+    text.contains("panda_link8").then_some("panda_link8")
+}
+
+/// Every attribute `name="value"` of `text`: the byte ranges of the whole
+/// attribute (with its leading space), its name and its value (inside the
+/// quotes).
+fn attributes(text: &str) -> Vec<[std::ops::Range<usize>; 3]> {
+    let bytes = text.as_bytes();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while let Some(at) = text[i..].find("=\"").map(|k| k + i) {
+        let mut start = at;
+        while start > 0 && (bytes[start - 1].is_ascii_alphanumeric() || matches!(bytes[start - 1], b'_' | b':' | b'-'))
+        {
+            start -= 1;
+        }
+        let Some(close) = text[at + 2..].find('"').map(|k| k + at + 2) else {
+            break;
+        };
+        if start < at && start > 0 && bytes[start - 1] == b' ' {
+            out.push([start - 1..close + 1, start..at, at + 2..close]);
+        }
+        i = close + 1;
+    }
+    out
+}
+
+/// The byte ranges of the elements `<tag ...>...</tag>` or `<tag .../>`
+/// of `text` whose tag is one of `tags`.
+fn elements(text: &str, tags: &[&str]) -> Vec<std::ops::Range<usize>> {
+    let mut out = Vec::new();
+    for tag in tags {
+        let open = format!("<{tag} ");
+        let close = format!("</{tag}>");
+        let mut i = 0;
+        while let Some(at) = text[i..].find(&open).map(|k| k + i) {
+            let head_end = match text[at..].find('>') {
+                Some(k) => at + k + 1,
+                None => break,
+            };
+            let end = if text[..head_end].ends_with("/>") {
+                head_end
+            } else {
+                match text[head_end..].find(&close) {
+                    Some(k) => head_end + k + close.len(),
+                    None => break,
+                }
+            };
+            out.push(at..end);
+            i = head_end;
+        }
+    }
+    out
+}
+
+/// The numbers a URDF mutation writes.
+const URDF_NUMBERS: [&str; 13] = [
+    "0", "-0", "1e-300", "1e300", "-1e300", "NaN", "nan", "inf", "-inf", "1e309", "4.9e-324", "-1", "0x10",
+];
+
+/// The values of another kind a URDF mutation writes in an attribute.
+const URDF_VALUES: [&str; 12] = [
+    "",
+    " ",
+    "text",
+    "1 2",
+    "1 2 3 4",
+    "1,2,3",
+    "ünï",
+    "1 2 three",
+    "&amp;",
+    "&#x30;",
+    "1\t2\t3",
+    "  0  0  1  ",
+];
+
+/// Joint types a mutation writes.
+const JOINT_TYPES: [&str; 10] = [
+    "floating",
+    "planar",
+    "spherical",
+    "ball",
+    "Revolute",
+    "",
+    "fixed",
+    "prismatic",
+    "continuous",
+    "revolute ",
+];
+
+/// One structural mutation of a URDF `text`, drawn from `u`.
+fn urdf_mutation(u: &mut Unstructured, text: &str) -> arbitrary::Result<(String, String)> {
+    let attrs = attributes(text);
+    let lines: Vec<&str> = text.split('\n').collect();
+    let pick = |u: &mut Unstructured| -> arbitrary::Result<[std::ops::Range<usize>; 3]> {
+        Ok(attrs[u.choose_index(attrs.len())?].clone())
+    };
+    let splice = |r: std::ops::Range<usize>, with: &str| {
+        let mut out = text.to_string();
+        out.replace_range(r, with);
+        out
+    };
+    let kind = u.int_in_range(0u8..=13)?;
+    if attrs.is_empty() && kind <= 5 {
+        return Ok(("nothing".to_string(), text.to_string()));
+    }
+    Ok(match kind {
+        0 => {
+            let [all, name, _] = pick(u)?;
+            (format!("attribute {} dropped", &text[name]), splice(all, ""))
+        }
+        1 => {
+            let [all, name, _] = pick(u)?;
+            let copy = text[all.clone()].to_string();
+            (
+                format!("attribute {} duplicated", &text[name]),
+                splice(all.end..all.end, &copy),
+            )
+        }
+        2 => {
+            let [_, name, value] = pick(u)?;
+            let v = *u.choose(&URDF_VALUES)?;
+            (format!("{} = {v:?}", &text[name]), splice(value, v))
+        }
+        3 | 4 => {
+            // One number of a numeric attribute (xyz, rpy, value, ixx, ...).
+            let [_, name, value] = pick(u)?;
+            let words: Vec<&str> = text[value.clone()].split(' ').collect();
+            let k = u.choose_index(words.len())?;
+            let v = *u.choose(&URDF_NUMBERS)?;
+            let mut new = words.clone();
+            new[k] = v;
+            (format!("{} word {k} = {v}", &text[name]), splice(value, &new.join(" ")))
+        }
+        5 => {
+            // A name made long, unicode or a keyword: every occurrence in quotes
+            // (its element's name and the references to it).
+            let names: Vec<&[std::ops::Range<usize>; 3]> = attrs
+                .iter()
+                .filter(|a| ["name", "link"].contains(&&text[a[1].clone()]))
+                .collect();
+            if names.is_empty() {
+                return Ok(("nothing".to_string(), text.to_string()));
+            }
+            let old = text[names[u.choose_index(names.len())?][2].clone()].to_string();
+            let new = match u.int_in_range(0u8..=2)? {
+                0 => long_name(*u.choose(&[65usize, 300, 5000, 100_000])?),
+                1 => (*u.choose(&NAMES)?).to_string(),
+                _ => format!("{}_{}", u.choose(&NAMES)?, long_name(40)),
+            };
+            (
+                format!("name {old} = {new:.40}"),
+                text.replace(&format!("\"{old}\""), &format!("\"{new}\"")),
+            )
+        }
+        6 | 7 => {
+            let found = elements(
+                text,
+                &[
+                    "joint", "link", "inertial", "origin", "axis", "limit", "dynamics", "mass", "inertia", "parent",
+                    "child", "mimic",
+                ],
+            );
+            if found.is_empty() {
+                return Ok(("nothing".to_string(), text.to_string()));
+            }
+            let r = found[u.choose_index(found.len())?].clone();
+            let head: String = text[r.clone()].chars().take(40).collect();
+            if u.int_in_range(0u8..=1)? == 0 {
+                (format!("element {head} dropped"), splice(r, ""))
+            } else {
+                let copy = text[r.clone()].to_string();
+                (format!("element {head} duplicated"), splice(r.end..r.end, &copy))
+            }
+        }
+        8 => {
+            let types: Vec<&[std::ops::Range<usize>; 3]> =
+                attrs.iter().filter(|a| &text[a[1].clone()] == "type").collect();
+            if types.is_empty() {
+                return Ok(("nothing".to_string(), text.to_string()));
+            }
+            let r = types[u.choose_index(types.len())?][2].clone();
+            let t = *u.choose(&JOINT_TYPES)?;
+            (format!("type {} = {t:?}", &text[r.clone()]), splice(r, t))
+        }
+        9 => {
+            // A <mimic> on a joint, or a joint naming a parent it already has as a child (a loop).
+            let joints = elements(text, &["joint"]);
+            if joints.is_empty() {
+                return Ok(("nothing".to_string(), text.to_string()));
+            }
+            let r = joints[u.choose_index(joints.len())?].clone();
+            let insert = match u.int_in_range(0u8..=1)? {
+                0 => "<mimic joint=\"other\" multiplier=\"1\"/>",
+                _ => "<parent link=\"world\"/><child link=\"world\"/>",
+            };
+            let at = text[r.clone()].find('>').map_or(r.start, |k| r.start + k + 1);
+            (format!("{insert} inserted"), splice(at..at, insert))
+        }
+        10 => {
+            let k = u.choose_index(lines.len())?;
+            let mut out = lines.clone();
+            if u.int_in_range(0u8..=1)? == 0 {
+                out.remove(k);
+                (format!("line {} dropped", k + 1), out.join("\n"))
+            } else {
+                out.insert(k, lines[k]);
+                (format!("line {} duplicated", k + 1), out.join("\n"))
+            }
+        }
+        11 => {
+            let mut k = u.int_in_range(0..=text.len())?;
+            while !text.is_char_boundary(k) {
+                k -= 1;
+            }
+            (format!("truncated at {k}"), text[..k].to_string())
+        }
+        12 => {
+            let mut k = u.int_in_range(0..=text.len())?;
+            while !text.is_char_boundary(k) {
+                k -= 1;
+            }
+            let c = *u.choose(&[
+                "<",
+                ">",
+                "&",
+                "\"",
+                "'",
+                "\0",
+                "\u{feff}",
+                "\u{202e}",
+                "ü",
+                "]]>",
+                "<!--",
+                "-->",
+                "<?x?>",
+                "&nowhere;",
+                "&amp;",
+                "<![CDATA[x]]>",
+                "</robot>",
+                "<robot>",
+            ])?;
+            let mut out = text.to_string();
+            out.insert_str(k, c);
+            (format!("{c:?} at {k}"), out)
+        }
+        _ => {
+            let (what, out) = match u.int_in_range(0u8..=5)? {
+                0 => ("CRLF", text.replace('\n', "\r\n")),
+                1 => ("a byte-order mark", format!("\u{feff}{text}")),
+                2 => (
+                    "an external entity",
+                    text.replacen(
+                        "?>",
+                        "?>\n<!DOCTYPE robot [<!ENTITY e SYSTEM \"file:///etc/passwd\">]>",
+                        1,
+                    )
+                    .replacen("<link name=\"", "<link name=\"&e;", 1),
+                ),
+                3 => ("two robots", format!("{text}\n{text}")),
+                4 => ("tabs", text.replace("  ", "\t")),
+                _ => ("empty", String::new()),
+            };
+            (what.to_string(), out)
+        }
+    })
+}
+
+/// A URDF file's text through load (with its shipped tip), its file's,
+/// D-H's and Craig's frames and, for one in four (by a hash of the text),
+/// the emission of its module in the file's frames, parsed by `syn`.
+fn urdf_case(text: &str, tip: Option<&str>) -> Outcome {
+    let file = "mutated.urdf";
+    let robot = match Robot::from_source(text, file, tip) {
+        Ok(r) => r,
+        Err(e) => {
+            let _ = e.to_string();
+            assert_located(&e.errors(), "urdf");
+            return Outcome::Error;
+        }
+    };
+    for w in &robot.warnings {
+        let _ = w.to_string();
+    }
+    let choices: &[FrameChoice] = if robot.dof() <= EMITTED_DOF {
+        &[FrameChoice::AsWritten, FrameChoice::Dh, FrameChoice::Craig]
+    } else {
+        &[FrameChoice::AsWritten]
+    };
+    for &choice in choices {
+        let framed = symdyn::framed(&robot, choice, ParamMode::Folded);
+        let _ = symdyn::recursions::Model::numeric(&framed);
+    }
+    let frames = match robot.dof() {
+        0..=SMALL_DOF => FrameChoice::Optimal,
+        _ if robot.dof() <= EMITTED_DOF && fnv(text.as_bytes()).is_multiple_of(4) => FrameChoice::AsWritten,
+        _ => return Outcome::Loaded,
+    };
+    let mut builder = Builder::new();
+    if let Some(tip) = tip {
+        builder.tip(tip);
+    }
+    let generated = builder
+        .frames(frames)
+        .print_warnings(false)
+        .generate(&[Source { file, text }])
+        .unwrap_or_else(|e| panic!("a valid URDF file does not generate: {e}"));
+    syn::parse_file(&generated.contents).unwrap_or_else(|e| panic!("the module does not parse: {e}"));
+    Outcome::Generated
+}
+
+/// How many mutated URDF files the property tries.
+const URDF_CASES: u64 = 400;
+
+#[test]
+fn mutation_urdf_files_never_panic_and_give_a_located_error_or_a_module() {
+    let start = Instant::now();
+    let files = shipped_urdf();
+    let mut tally = Tally::default();
+    for k in 0..URDF_CASES {
+        arbtest::arbtest(|u| {
+            let (name, text) = &files[u.choose_index(files.len())?];
+            let tip = urdf_tip(text);
+            let mut text = text.clone();
+            let mut what = vec![name.clone()];
+            if k == 0 {
+                what.push("past 1 MiB".to_string());
+                text.push_str(&format!("\n<!-- {} -->\n", "x".repeat(1 << 20)));
+            }
+            for _ in 0..u.int_in_range(1u8..=3)? {
+                let (said, mutated) = urdf_mutation(u, &text)?;
+                what.push(said);
+                text = mutated;
+            }
+            // The tip is a `&'static str`: the case function takes it by its file.
+            let case: fn(&str, &Path) -> Outcome = if tip.is_some() {
+                |text, _| urdf_case(text, Some("panda_link8"))
+            } else {
+                |text, _| urdf_case(text, None)
+            };
+            run_case(&mut tally, &what.join(", "), text, case, Path::new(""));
+            Ok(())
+        })
+        .seed(seed(k))
+        .run();
+    }
+    report("URDF files", &tally, start.elapsed());
+    assert_eq!(tally.cases, URDF_CASES as usize);
+    assert!(
+        tally.errors > 100 && tally.loaded > 50 && tally.generated > 10,
+        "{tally:?}"
+    );
+}
