@@ -106,6 +106,58 @@ pub fn robot(text: &str) {
     }
 }
 
+/// A URDF file's text (named `fuzz_input.urdf`) through load, frames and
+/// generation, as [`robot`] does for YAML. It is read with the default tip
+/// and, when it names the Panda's flange `panda_link8` (the Panda's fingers
+/// make two chains, so its default tip is an error), with that tip as well.
+pub fn urdf(text: &str) {
+    let file = "fuzz_input.urdf";
+    let flange = text.contains("\"panda_link8\"").then_some("panda_link8");
+    urdf_with_tip(text, file, None);
+    if flange.is_some() {
+        urdf_with_tip(text, file, flange);
+    }
+}
+
+fn urdf_with_tip(text: &str, file: &str, tip: Option<&str>) {
+    let robot = match Robot::from_source(text, file, tip) {
+        Ok(robot) => robot,
+        Err(e) => {
+            let _ = e.to_string();
+            check_located(&e.errors(), "urdf");
+            return;
+        }
+    };
+    for w in &robot.warnings {
+        let _ = w.to_string();
+    }
+    for choice in [FrameChoice::AsWritten, FrameChoice::Dh, FrameChoice::Craig] {
+        let framed = symdyn::framed(&robot, choice, ParamMode::Folded);
+        let _ = symdyn::recursions::Model::numeric(&framed);
+    }
+    if robot.dof() > MAX_GENERATED_DOF {
+        return;
+    }
+    for (params, frames) in [
+        (ParamMode::Folded, FrameChoice::Optimal),
+        (ParamMode::Runtime, FrameChoice::AsWritten),
+    ] {
+        let mut builder = Builder::new();
+        if let Some(tip) = tip {
+            builder.tip(tip);
+        }
+        let generated = builder
+            .params(params)
+            .frames(frames)
+            .print_warnings(false)
+            .generate(&[Source { file, text }])
+            .unwrap_or_else(|e| panic!("a valid URDF file fails to generate ({params:?}, {frames:?}): {e}"));
+        if let Err(e) = syn::parse_file(&generated.contents) {
+            panic!("the generated module does not parse ({params:?}, {frames:?}): {e}");
+        }
+    }
+}
+
 /// The signals of an arm of `n` joints, all zero but `q` at `value`.
 fn signals(n: usize, value: f64) -> Signals<f64> {
     Signals {
