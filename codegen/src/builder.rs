@@ -59,6 +59,7 @@ pub struct Builder {
     tip: Option<String>,
     fma: Fma,
     lanes: usize,
+    trig_inputs: bool,
 }
 
 impl Default for Builder {
@@ -82,6 +83,7 @@ impl Builder {
             tip: None,
             fma: Fma::Off,
             lanes: 1,
+            trig_inputs: false,
         }
     }
 
@@ -176,12 +178,49 @@ impl Builder {
         self
     }
 
+    /// Trigonometry supplied by the caller (default `false`): with `true`,
+    /// every function also comes as a variant that takes the sines and
+    /// cosines of the joint angles first, `<function>_trig(sin_q, cos_q,
+    /// q, ...)` (`forward_kinematics_trig`, `jacobian_trig`,
+    /// `tip_velocity_trig`, `jdot_qdot_trig`, `inverse_dynamics_trig`,
+    /// `mass_matrix_trig`, `unified_trig`, and the control cycle's
+    /// `rac_trig` and `rac_with_damping_trig`), for callers who have them
+    /// already (resolvers, a previous cycle, an outer loop over the same
+    /// posture). `sin_q` and `cos_q` are `&[f64; DOF]` indexed by joint:
+    /// entry `j` is read for a revolute joint whose angle is `q[j]` itself,
+    /// and `q[j]` for a prismatic joint (and for a revolute joint whose angle
+    /// has a constant offset in the module's link frames, that is a D-H theta
+    /// that is not a multiple of 90 degrees, or any nonzero theta in
+    /// [`ParamMode::General`]: its sine and cosine are computed from `q` as in
+    /// the normal function); each function's doc lists the entries it reads,
+    /// so passing the whole `q` with its sines and cosines is always right.
+    /// The body is the normal function's with its `sin_cos` of those angles
+    /// replaced by the inputs, with a `<FUNCTION>_TRIG_COUNTS` constant each
+    /// (the counts but those angles' trig); given the module's own
+    /// `sin_cos(*q)` it returns exactly what the normal function returns. The
+    /// other functions are unchanged; with [`lanes`](Builder::lanes) the
+    /// four-lane functions have no such variant.
+    ///
+    /// ```
+    /// let files = symdyn::Builder::new()
+    ///     .trig_inputs(true)
+    ///     .generate(&[symdyn::Source { file: "arm.yaml", text: symdyn::EXAMPLE_YAML }])
+    ///     .unwrap();
+    /// assert!(files.contents.contains("pub fn inverse_dynamics_trig("));
+    /// assert!(files.contents.contains("pub const INVERSE_DYNAMICS_TRIG_COUNTS: OpCounts"));
+    /// ```
+    pub fn trig_inputs(&mut self, yes: bool) -> &mut Self {
+        self.trig_inputs = yes;
+        self
+    }
+
     /// The code options, or the error for an unsupported lane count.
     fn code_options(&self) -> Result<CodeOptions, Error> {
         match self.lanes {
             1 | 4 => Ok(CodeOptions {
                 fma: self.fma,
                 lanes: self.lanes == 4,
+                trig_inputs: self.trig_inputs,
             }),
             n => Err(Error::Usage {
                 message: format!("lanes: {n} states per call is not supported; expected 1 or 4"),

@@ -61,6 +61,11 @@ pub enum Command {
         /// (`inverse_dynamics_x4`, ...: four states in struct-of-arrays form).
         #[arg(long, default_value_t = 1, value_parser = parse_lanes)]
         lanes: usize,
+        /// Trigonometry supplied by the caller: every function also as
+        /// `<function>_trig(sin_q, cos_q, q, ...)`, taking the joint angles'
+        /// sines and cosines instead of computing them.
+        #[arg(long)]
+        trig_inputs: bool,
         /// The tip link of a URDF file's chain (default: the child link of
         /// its last movable joint, where its movable joints form one chain).
         #[arg(long, value_name = "LINK")]
@@ -325,6 +330,7 @@ pub fn execute(command: &Command) -> Result<(), Error> {
             tip,
             fma,
             lanes,
+            trig_inputs,
         } => {
             check_tip(robot, tip.as_deref())?;
             let file = robot.display().to_string();
@@ -348,6 +354,7 @@ pub fn execute(command: &Command) -> Result<(), Error> {
                         crate::emit::Fma::Off
                     },
                     lanes: *lanes == 4,
+                    trig_inputs: *trig_inputs,
                 };
                 let (robots, generated) =
                     pipeline::generate(&[source], (*params).into(), *frames, tip.as_deref(), options)?;

@@ -27,6 +27,8 @@ pub struct MacroOptions {
     pub fma: bool,
     /// States per call: 1, or 4 for the four-lane functions too ([`Builder::lanes`]).
     pub lanes: usize,
+    /// The `_trig` variants taking the joint angles' sines and cosines ([`Builder::trig_inputs`]).
+    pub trig_inputs: bool,
 }
 
 /// The result of a successful expansion.
@@ -60,7 +62,8 @@ pub fn expand(options: &MacroOptions, manifest_dir: &Path, calling_dir: Option<&
         .params(options.params)
         .frames(options.frames)
         .fma(options.fma)
-        .lanes(options.lanes);
+        .lanes(options.lanes)
+        .trig_inputs(options.trig_inputs);
     if let Some(tip) = &options.tip {
         builder.tip(tip.clone());
     }

@@ -22,7 +22,11 @@
 //! where its movable joints form one chain), `fma` (`true` or `false`;
 //! default `false`: fused multiply-add under `cfg(target_feature = "fma")`,
 //! as `Builder::fma`), `lanes` (`1` or `4`; default `1`: with 4, the
-//! four-lane functions `inverse_dynamics_x4`, ... too, as `Builder::lanes`).
+//! four-lane functions `inverse_dynamics_x4`, ... too, as `Builder::lanes`),
+//! `trig_inputs` (`true` or `false`; default `false`: with `true`, the
+//! functions taking the joint angles' sines and cosines,
+//! `inverse_dynamics_trig(sin_q, cos_q, q, ...)`, ... too, as
+//! `Builder::trig_inputs`).
 //!
 //! `pair!(path = "robots/pairs/planar2_task.yaml")` (or `pair!("...")`) expands
 //! likewise to a master-slave pair's `pub mod <pair>` (as `Builder::compile_pairs`
@@ -49,6 +53,7 @@ struct Args {
     tip: Option<LitStr>,
     fma: bool,
     lanes: usize,
+    trig_inputs: bool,
 }
 
 impl Parse for Args {
@@ -65,6 +70,7 @@ impl Parse for Args {
                 tip: None,
                 fma: false,
                 lanes: 1,
+                trig_inputs: false,
             });
         }
         let mut path = None;
@@ -73,6 +79,7 @@ impl Parse for Args {
         let mut frames = FrameChoice::Optimal;
         let mut fma = false;
         let mut lanes = 1;
+        let mut trig_inputs = false;
         while !input.is_empty() {
             let key: Ident = input.parse()?;
             input.parse::<Token![=]>()?;
@@ -91,6 +98,7 @@ impl Parse for Args {
                     })?;
                 }
                 "fma" => fma = input.parse::<syn::LitBool>()?.value,
+                "trig_inputs" => trig_inputs = input.parse::<syn::LitBool>()?.value,
                 "lanes" => {
                     let v: syn::LitInt = input.parse()?;
                     lanes = match v.base10_parse::<usize>() {
@@ -106,7 +114,9 @@ impl Parse for Args {
                 other => {
                     return Err(syn::Error::new(
                         key.span(),
-                        format!("unknown option `{other}`; expected `path`, `frames`, `params`, `tip`, `fma`, `lanes`"),
+                        format!(
+                            "unknown option `{other}`; expected `path`, `frames`, `params`, `tip`, `fma`, `lanes`, `trig_inputs`"
+                        ),
                     ));
                 }
             }
@@ -122,6 +132,7 @@ impl Parse for Args {
             tip,
             fma,
             lanes,
+            trig_inputs,
         })
     }
 }
@@ -251,6 +262,7 @@ pub fn robot(input: TokenStream) -> TokenStream {
         tip: args.tip.as_ref().map(LitStr::value),
         fma: args.fma,
         lanes: args.lanes,
+        trig_inputs: args.trig_inputs,
     };
     let expanded = guarded(&args.path, || {
         let (manifest_dir, calling_dir) = directories(&args.path);

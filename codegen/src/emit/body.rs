@@ -52,6 +52,11 @@ pub(crate) struct Style {
     /// rebound to lanes before the body, the joint angles' sines and cosines
     /// come from `sin_cos_x4`.
     pub(crate) lanes: bool,
+    /// The sines and cosines of the joint angles that are a joint variable
+    /// `q[j]` itself are read from the arguments `sin_q[j]` and `cos_q[j]`
+    /// instead of the batched `sin_cos` (any other angle is computed as
+    /// without it).
+    pub(crate) trig_inputs: bool,
 }
 
 /// The emitted statements and, for each output, an expression naming it.
@@ -68,6 +73,12 @@ pub(crate) struct Body {
     pub(crate) uses_batched_trig: bool,
     /// The products fused into a sum (`mul_add` calls).
     pub(crate) fused: usize,
+    /// The joints `j` whose `q[j]` the body reads.
+    pub(crate) reads_q: BTreeSet<usize>,
+    /// With [`Style::trig_inputs`]: the joints `j` whose `sin_q[j]` or
+    /// `cos_q[j]` the body reads (each one angle fewer to take the sine and
+    /// cosine of).
+    pub(crate) reads_trig: BTreeSet<usize>,
 }
 
 #[derive(Clone, Copy, PartialEq, PartialOrd)]
@@ -92,6 +103,8 @@ struct Emitter<'a> {
     uses_arg: BTreeSet<Arg>,
     uses_params: bool,
     uses_batched_trig: bool,
+    reads_q: BTreeSet<usize>,
+    reads_trig: BTreeSet<usize>,
     /// The calls' statements, and for each node the number of calls it comes after.
     calls: Option<(Vec<TokenStream>, Vec<usize>)>,
     /// For each sum, the operand fused into it, if any.
@@ -149,6 +162,8 @@ pub(crate) fn body(
         uses_arg: BTreeSet::new(),
         uses_params: false,
         uses_batched_trig: false,
+        reads_q: BTreeSet::new(),
+        reads_trig: BTreeSet::new(),
         calls: None,
         fusion: if style.fuse { fusion(g, &ids) } else { Vec::new() },
         style,
@@ -235,6 +250,8 @@ pub(crate) fn body(
         uses_params: e.uses_params,
         uses_batched_trig: e.uses_batched_trig,
         fused,
+        reads_q: e.reads_q,
+        reads_trig: e.reads_trig,
     }
 }
 
@@ -361,6 +378,9 @@ impl Emitter<'_> {
                 if let Some(arg) = input.arg() {
                     self.uses_arg.insert(arg);
                 }
+                if input == Input::Q {
+                    self.reads_q.insert(i);
+                }
                 access(input, i)
             }
             Leaf::Param(q) => {
@@ -413,6 +433,32 @@ impl Emitter<'_> {
                 angles[k].1 = name;
             } else {
                 angles[k].2 = name;
+            }
+        }
+        if self.style.trig_inputs && !self.style.lanes {
+            // An angle that is `q[j]` itself: its sine and cosine are the
+            // arguments `sin_q[j]`, `cos_q[j]`; the others stay below.
+            let mut supplied = TokenStream::new();
+            angles.retain(|(a, s, c)| {
+                let Node::Leaf(k) = self.g.node(*a) else { return true };
+                let Leaf::Input(Input::Q, j) = self.leaves.get(k) else {
+                    return true;
+                };
+                let index = Literal::usize_unsuffixed(j);
+                if let Some(s) = s {
+                    supplied.extend(quote! { let #s = sin_q[#index]; });
+                }
+                if let Some(c) = c {
+                    supplied.extend(quote! { let #c = cos_q[#index]; });
+                }
+                self.reads_trig.insert(j);
+                false
+            });
+            if !supplied.is_empty() {
+                let text = labels::TRIG_INPUTS;
+                out.extend(quote! { #marker!(#text); });
+                out.extend(supplied);
+                current = Some(trig_section);
             }
         }
         if !angles.is_empty() {

@@ -212,10 +212,24 @@ pub(crate) struct Emitted {
     pub(crate) tokens: TokenStream,
     /// Whether it calls the batched `sin_cos`.
     pub(crate) batched_trig: bool,
+    /// The angles whose sines and cosines it reads from `sin_q`, `cos_q`
+    /// (a `_trig` function's trig operations fewer than its normal function's).
+    pub(crate) supplied_angles: usize,
+}
+
+/// The joints `[0, 2]` as `` joints `0` (`j1`) and `2` (`j3`) `` (`no joint` when empty).
+fn joint_list(joints: &std::collections::BTreeSet<usize>, names: &[String]) -> String {
+    let items: Vec<String> = joints.iter().map(|&j| format!("`{j}` (`{}`)", names[j])).collect();
+    match items.as_slice() {
+        [] => "no joint".to_string(),
+        [one] => format!("joint {one}"),
+        [init @ .., last] => format!("joints {} and {last}", init.join(", ")),
+    }
 }
 
 /// The function `rec` as tokens, written in `style` (four lanes: the name
-/// gets `_x4`), each item under `cfg` if given.
+/// gets `_x4`; the sines and cosines supplied: `_trig`, with the arguments
+/// `sin_q` and `cos_q` first), each item under `cfg` if given.
 /// The control cycle is `rac_with_damping` (its body) and `rac` (the same
 /// with [`Damping::DEFAULT`](crate::control::solve::Damping::DEFAULT)).
 pub(crate) fn function(
@@ -243,11 +257,19 @@ pub(crate) fn function(
     let b = body::body(&r.graph, &r.leaves, &named, joint_names, param_name, calls, style);
     let is_rac = rec.function == Function::Rac;
     let lanes = style.lanes;
-    let name = match (is_rac, lanes) {
-        (true, _) => format_ident!("rac_with_damping"),
-        (false, false) => format_ident!("{}", rec.function.name()),
-        (false, true) => format_ident!("{}_x4", rec.function.name()),
+    let trig = style.trig_inputs && !lanes;
+    let base = match is_rac {
+        true => "rac_with_damping",
+        false => rec.function.name(),
     };
+    let name = match (lanes, trig) {
+        (true, _) => format_ident!("{base}_x4"),
+        (false, true) => format_ident!("{base}_trig"),
+        (false, false) => format_ident!("{base}"),
+    };
+    // The supplied sines and cosines come first.
+    let trig_args = trig.then(|| quote!(sin_q: &[f64; DOF], cos_q: &[f64; DOF],));
+    let trig_unused = (trig && b.reads_trig.is_empty()).then(|| quote!(let _ = (sin_q, cos_q);));
     let arg_names =
         |args: &[Arg]| -> Vec<Ident> { args.iter().map(|a| Ident::new(a.name(), Span::call_site())).collect() };
     let args = rec.function.args().iter().map(|&arg| {
@@ -313,9 +335,13 @@ pub(crate) fn function(
             (quote!(#s), quote!(#s { #(#inits),* }))
         }
     };
-    let counts = match is_rac {
-        true => format!("{} here; the numeric solve adds its own (`RAC_COUNTS`)", r.counts),
-        false => r.counts.to_string(),
+    // A `_trig` function: the counts but the supplied angles' trig.
+    let mut shown = r.counts;
+    shown.trig -= b.reads_trig.len();
+    let counts = match (is_rac, trig) {
+        (true, false) => format!("{shown} here; the numeric solve adds its own (`RAC_COUNTS`)"),
+        (true, true) => format!("{shown} here; the numeric solve adds its own (`RAC_TRIG_COUNTS`)"),
+        (false, _) => shown.to_string(),
     };
     let what = match lanes {
         false => what(rec.function).to_string(),
@@ -338,6 +364,39 @@ pub(crate) fn function(
             b.fused
         ),
     };
+    let what = match trig {
+        false => what,
+        true => {
+            let counts_name = match is_rac {
+                true => "RAC_TRIG_COUNTS".to_string(),
+                false => format!("{}_TRIG_COUNTS", rec.function.name().to_uppercase()),
+            };
+            let same = match b.reads_trig.is_empty() {
+                true => format!(
+                    "The body is [`{base}`]'s: it has no joint angle whose sine and cosine it could read, \
+                     and returns exactly what [`{base}`] returns."
+                ),
+                false => format!(
+                    "The body is [`{base}`]'s with its sines and cosines of those angles replaced by the \
+                     inputs: the same operations but the trig of {} angles (`{counts_name}`). With \
+                     `(sin_q, cos_q) = sin_cos(*q)` (this module's [`sin_cos`], as [`{base}`] computes \
+                     them) it returns exactly what [`{base}`] returns, bit for bit.",
+                    b.reads_trig.len()
+                ),
+            };
+            format!(
+                "[`{base}`] with the sines and cosines of the joint angles supplied by the caller: `sin_q[j]` \
+                 and `cos_q[j]` are the sine and cosine of `q[j]`.\n\n\
+                 Reads `sin_q` and `cos_q` at {} (the revolute joints whose angle is `q[j]` itself), `q` at \
+                 {} (prismatic joints, and a revolute joint whose angle has a constant offset in these link \
+                 frames, such as a D-H theta in general mode: its sine and cosine are computed from `q` as in \
+                 [`{base}`]), and no other entry: passing the whole `q` with its sines and cosines is always \
+                 right.\n\n{same}",
+                joint_list(&b.reads_trig, joint_names),
+                joint_list(&b.reads_q, joint_names),
+            )
+        }
+    };
     let docs = doc(&format!(
         "{}\n\nAlgorithm: {}.\nOperations: {counts}.{}",
         what,
@@ -352,7 +411,8 @@ pub(crate) fn function(
     let mut tokens = quote! {
         #docs
         #cfg
-        pub fn #name(#(#args),* #params_arg) -> #ret {
+        pub fn #name(#trig_args #(#args),* #params_arg) -> #ret {
+            #trig_unused
             #(let _ = #unused;)*
             #params_unused
             #(let #to_lanes = to_lanes(#to_lanes);)*
@@ -375,20 +435,29 @@ pub(crate) fn function(
         });
         let pass = arg_names(&short);
         let params_pass = runtime.then(|| quote!(, params));
-        let d = doc(
-            "[`rac_with_damping`] with [`Damping::DEFAULT`]: the singularity-robust inverse below a \
-             manipulability of 0.01.",
-        );
+        let (rac, with_damping, trig_pass) = match trig {
+            false => (format_ident!("rac"), format_ident!("rac_with_damping"), None),
+            true => (
+                format_ident!("rac_trig"),
+                format_ident!("rac_with_damping_trig"),
+                Some(quote!(sin_q, cos_q,)),
+            ),
+        };
+        let d = doc(&format!(
+            "[`{with_damping}`] with [`Damping::DEFAULT`]: the singularity-robust inverse below a \
+             manipulability of 0.01."
+        ));
         tokens.extend(quote! {
             #d
             #cfg
-            pub fn rac(#(#sig),* #params_arg) -> Rac {
-                rac_with_damping(#(#pass),*, &Damping::DEFAULT #params_pass)
+            pub fn #rac(#trig_args #(#sig),* #params_arg) -> Rac {
+                #with_damping(#trig_pass #(#pass),*, &Damping::DEFAULT #params_pass)
             }
         });
     }
     Emitted {
         tokens,
         batched_trig: b.uses_batched_trig,
+        supplied_angles: b.reads_trig.len(),
     }
 }

@@ -16,6 +16,9 @@ pub(crate) enum Block {
 /// The comment over the batched `sin_cos` call.
 pub(crate) const TRIG: &str = "sin and cos of the joint angles";
 
+/// The comment over the sines and cosines a `_trig` function reads from its arguments.
+pub(crate) const TRIG_INPUTS: &str = "sin and cos of the joint angles, as given";
+
 /// The comment over a control cycle's numeric solve.
 pub(crate) const SOLVE: &str = "the numeric solve of (7.8): J qdd = rhs on the task rows";
 

@@ -53,6 +53,8 @@ pub(crate) struct CodeOptions {
     pub(crate) fma: Fma,
     /// Four-lane variants (`inverse_dynamics_x4`, ...) beside the scalar functions.
     pub(crate) lanes: bool,
+    /// Variants taking the joint angles' sines and cosines (`inverse_dynamics_trig`, ...).
+    pub(crate) trig_inputs: bool,
 }
 pub(crate) use params::{field as param_field, runtime_params};
 
@@ -433,20 +435,73 @@ pub(crate) fn module(
         Fma::Target => vec![(true, Some(&fused_cfg)), (false, Some(&unfused_cfg))],
         Fma::Always => vec![(true, None)],
     };
-    let lane_modes: &[bool] = if options.lanes { &[false, true] } else { &[false] };
-    for &lanes in lane_modes {
-        for rec in functions {
+    // (lanes, trig inputs): the scalar functions, those taking sines and
+    // cosines, the four-lane ones.
+    let mut styles = vec![(false, false)];
+    if options.trig_inputs {
+        styles.push((false, true));
+    }
+    if options.lanes {
+        styles.push((true, false));
+    }
+    let mut bodies = TokenStream::new();
+    // The angles each function's `_trig` variant reads (the same in each variant).
+    let mut supplied: Vec<Option<usize>> = vec![None; functions.len()];
+    for &(lanes, trig_inputs) in &styles {
+        for (k, rec) in functions.iter().enumerate() {
             if lanes && rec.function == Function::Rac {
                 continue;
             }
             for &(fuse, cfg) in &variants {
-                let style = body::Style { fuse, lanes };
+                let style = body::Style {
+                    fuse,
+                    lanes,
+                    trig_inputs,
+                };
                 let f = function::function(rec, &joint_names, runtime, &param_ident, style, cfg);
-                items.extend(f.tokens);
+                bodies.extend(f.tokens);
                 uses_batched_trig |= f.batched_trig && !lanes;
+                if trig_inputs {
+                    supplied[k] = Some(f.supplied_angles);
+                }
             }
         }
     }
+    // `<FUNCTION>_TRIG_COUNTS`: the counts less the supplied angles' trig.
+    let mut trig_counts = TokenStream::new();
+    for (rec, supplied) in functions.iter().zip(&supplied) {
+        let Some(n) = *supplied else { continue };
+        let name = rec.function.name();
+        let counts_name = format_ident!("{}_TRIG_COUNTS", name.to_uppercase());
+        if rec.function == Function::Rac {
+            let mut c = cycle_counts(rec);
+            let part = if c.kinematics.trig >= n {
+                &mut c.kinematics
+            } else {
+                &mut c.dynamics
+            };
+            part.trig -= n;
+            let counts = cycle_counts_tokens(&c);
+            let d = format!(
+                " Operations of [`rac_with_damping_trig`], by part: `RAC_COUNTS` but the sines and cosines of \
+                 the {n} angles it reads from its arguments; {} in all away from singularities.",
+                c.total()
+            );
+            trig_counts.extend(quote! { #[doc = #d] pub const #counts_name: RacCounts = #counts; });
+            continue;
+        }
+        let mut c = rec.counts();
+        c.trig -= n;
+        let counts = counts_tokens(&c);
+        let d = format!(
+            " Operations of [`{name}_trig`]: `{}_COUNTS` but the sines and cosines of the {n} angles it \
+             reads from its arguments: {c}.",
+            name.to_uppercase()
+        );
+        trig_counts.extend(quote! { #[doc = #d] pub const #counts_name: OpCounts = #counts; });
+    }
+    items.extend(trig_counts);
+    items.extend(bodies);
     let has_lanes = options.lanes;
     let start = robot_items(framed.dof(), common, uses_batched_trig, has_control, has_lanes);
     // A module standing alone carries the shared items itself, after its API.

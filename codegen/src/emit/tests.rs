@@ -123,7 +123,9 @@ impl<'ast> Visit<'ast> for Operators {
             },
             // The control cycle's numeric solve, counted on its own (RAC_COUNTS.solve),
             // and `rac`'s call of `rac_with_damping`.
-            "solve" | "solve_block" | "solve_blocks" | "rac_with_damping" => self.calls.push(path.clone()),
+            "solve" | "solve_block" | "solve_blocks" | "rac_with_damping" | "rac_with_damping_trig" => {
+                self.calls.push(path.clone())
+            }
             // The module's batched sin_cos: one trig operation per angle (a
             // literal is the padding to an even count, not an angle).
             "sin_cos" => match e.args.first() {
@@ -176,12 +178,12 @@ fn emitted_count_constants(file: &syn::File) -> BTreeMap<String, OpCounts> {
             && let syn::Expr::Struct(s) = &*c.expr
         {
             let function = function.to_lowercase();
-            if function == "rac" {
+            if function == "rac" || function == "rac_trig" {
                 for f in &s.fields {
                     let (syn::Member::Named(part), syn::Expr::Struct(inner)) = (&f.member, &f.expr) else {
                         panic!("RAC_COUNTS: parts are OpCounts literals")
                     };
-                    out.insert(format!("rac.{part}"), counts_literal(inner));
+                    out.insert(format!("{function}.{part}"), counts_literal(inner));
                 }
             } else {
                 out.insert(function, counts_literal(s));
@@ -283,6 +285,7 @@ fn fused_and_lane_functions_emit_exactly_their_counted_operations() {
     let options = emit::CodeOptions {
         fma: emit::Fma::Target,
         lanes: true,
+        trig_inputs: false,
     };
     for path in robot_files() {
         for mode in [Mode::Folded, Mode::Runtime] {
@@ -356,6 +359,151 @@ fn fused_and_lane_functions_emit_exactly_their_counted_operations() {
             // Seven functions, their four-lane forms, the control cycle: each fused and not.
             assert_eq!(seen.len(), 15, "{}: {seen:?}", path.display());
             assert!(seen.values().all(|&n| n == 2), "{}: {seen:?}", path.display());
+        }
+    }
+}
+
+/// With `trig_inputs`: every function also as `<function>_trig`, whose body
+/// emits exactly the normal function's counted operations but the trig of
+/// the joint angles (its `_TRIG_COUNTS`: the counts but those angles), reads
+/// no `q[j]` of a revolute joint, and reads `sin_q[j]`, `cos_q[j]` only for
+/// revolute joints; without the `_trig` items the module is the default one.
+#[test]
+fn trig_input_functions_emit_the_counts_but_the_trig_and_add_only_themselves() {
+    let options = emit::CodeOptions {
+        trig_inputs: true,
+        ..Default::default()
+    };
+    let strings =
+        |items: &[syn::Item]| -> Vec<String> { items.iter().map(|i| quote::quote!(#i).to_string()).collect() };
+    for path in robot_files() {
+        for mode in MODES {
+            let (resolved, text) = generate_with(&path, mode, options);
+            let file = syn::parse_file(&text).expect("emitted code parses");
+            let constants = emitted_count_constants(&file);
+            let syn::Item::Mod(m) = &file.items[0] else {
+                panic!("first item is the module")
+            };
+            let items = &m.content.as_ref().unwrap().1;
+            let revolute: Vec<usize> = (resolved.candidate.robot.links.iter().enumerate())
+                .filter(|(_, l)| l.kind == crate::model::JointKind::Revolute)
+                .map(|(j, _)| j)
+                .collect();
+            let mut seen = 0;
+            for item in items {
+                let syn::Item::Fn(f) = item else { continue };
+                let name = f.sig.ident.to_string();
+                let Some(base) = name.strip_suffix("_trig") else {
+                    continue;
+                };
+                let what = format!("{} {} {name}", path.display(), mode.name());
+                let args: Vec<String> = f
+                    .sig
+                    .inputs
+                    .iter()
+                    .take(3)
+                    .map(|a| quote::quote!(#a).to_string())
+                    .collect();
+                assert_eq!(
+                    args,
+                    ["sin_q : & [f64 ; DOF]", "cos_q : & [f64 ; DOF]", "q : & [f64 ; DOF]"],
+                    "{what}: sin_q, cos_q, q first"
+                );
+                let mut ops = Operators::default();
+                ops.visit_block(&f.block);
+                assert!(ops.other.is_empty(), "{what}: unexpected operations {:?}", ops.other);
+                if name == "rac_trig" {
+                    assert_eq!(
+                        (ops.counts, ops.calls.as_slice()),
+                        (OpCounts::default(), &["rac_with_damping_trig".to_string()][..]),
+                        "{what}"
+                    );
+                    continue;
+                }
+                let function = if base == "rac_with_damping" { "rac" } else { base };
+                let recorded = resolved
+                    .functions
+                    .iter()
+                    .find(|r| r.function.name() == function)
+                    .unwrap();
+                let (with, without) = if function == "rac" {
+                    (constants["rac.total"], constants["rac_trig.total"])
+                } else {
+                    (constants[function], constants[&format!("{function}_trig")])
+                };
+                let supplied = with.trig - without.trig;
+                assert_eq!(
+                    without,
+                    OpCounts {
+                        trig: without.trig,
+                        ..with
+                    },
+                    "{what}: the _TRIG_COUNTS constant"
+                );
+                let want = OpCounts {
+                    trig: recorded.counts().trig - supplied,
+                    ..recorded.counts()
+                };
+                assert_eq!(ops.counts, want, "{what}: the normal function's operators but the trig");
+                // Folded and runtime, for these files (every D-H theta a multiple
+                // of 90 degrees, an exact rotation step in the optimal frames):
+                // no trig is left. In general mode a nonzero theta is an offset
+                // of the angle, whose sine and cosine are computed from `q` as in
+                // the normal function.
+                let plain = matches!(mode, Mode::Folded | Mode::Runtime);
+                if plain {
+                    assert_eq!(ops.counts.trig, 0, "{what}: trig left");
+                }
+                let body: Vec<String> = quote::quote!(#f)
+                    .to_string()
+                    .split_whitespace()
+                    .map(String::from)
+                    .collect();
+                let mut read: BTreeMap<usize, BTreeMap<String, ()>> = BTreeMap::new();
+                for w in body.windows(4) {
+                    if w[1] == "[" && w[3] == "]" && ["q", "sin_q", "cos_q"].contains(&w[0].as_str()) {
+                        let j: usize = w[2].parse().unwrap();
+                        let is_revolute = revolute.contains(&j);
+                        if w[0] != "q" || plain {
+                            assert_eq!(w[0] == "q", !is_revolute, "{what}: reads {}[{j}]", w[0]);
+                        }
+                        read.entry(j)
+                            .or_default()
+                            .insert(if w[0] == "q" { "q" } else { "trig" }.to_string(), ());
+                    }
+                }
+                assert!(
+                    read.values().all(|r| r.len() == 1),
+                    "{what}: a joint both ways: {read:?}"
+                );
+                seen += 1;
+            }
+            assert_eq!(
+                seen,
+                resolved.functions.len(),
+                "{}: a _trig variant of each function",
+                path.display()
+            );
+            let default = syn::parse_file(&generate(&path, mode).1).unwrap();
+            let syn::Item::Mod(d) = &default.items[0] else {
+                unreachable!()
+            };
+            let kept: Vec<syn::Item> = items
+                .iter()
+                .filter(|i| match i {
+                    syn::Item::Fn(f) => !f.sig.ident.to_string().ends_with("_trig"),
+                    syn::Item::Const(c) => !c.ident.to_string().ends_with("_TRIG_COUNTS"),
+                    _ => true,
+                })
+                .cloned()
+                .collect();
+            assert_eq!(
+                strings(&kept),
+                strings(&d.content.as_ref().unwrap().1),
+                "{} {}: the module but its _trig items",
+                path.display(),
+                mode.name()
+            );
         }
     }
 }
@@ -651,9 +799,10 @@ fn emitted_code_cannot_panic_allocate_or_be_unsafe() {
         let options = emit::CodeOptions {
             fma: emit::Fma::Target,
             lanes: true,
+            trig_inputs: true,
         };
         for mode in [Mode::Folded, Mode::Runtime] {
-            let what = format!("{} {} fma lanes", path.display(), mode.name());
+            let what = format!("{} {} fma lanes trig_inputs", path.display(), mode.name());
             texts.push((what, generate_with(&path, mode, options).1));
         }
     }

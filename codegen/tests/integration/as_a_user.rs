@@ -172,29 +172,41 @@ fn macro_and_builder_generate_the_same_bytes() {
     for path in super::helpers::robot_files() {
         let rel = path.strip_prefix(&root).unwrap().to_str().unwrap().to_string();
         let text = std::fs::read_to_string(&path).unwrap();
-        for (params, frames) in [
-            (ParamMode::Folded, FrameChoice::Optimal),
-            (ParamMode::Runtime, FrameChoice::Optimal),
-            (ParamMode::Folded, FrameChoice::Dh),
+        // (params, frames, fma, lanes, trig_inputs)
+        for (params, frames, fma, lanes, trig_inputs) in [
+            (ParamMode::Folded, FrameChoice::Optimal, false, 1, false),
+            (ParamMode::Runtime, FrameChoice::Optimal, false, 1, false),
+            (ParamMode::Folded, FrameChoice::Dh, false, 1, false),
+            (ParamMode::Folded, FrameChoice::Optimal, true, 4, true),
+            (ParamMode::Runtime, FrameChoice::Optimal, false, 1, true),
         ] {
             let options = MacroOptions {
                 path: rel.clone(),
                 params,
                 frames,
                 tip: None,
-                fma: false,
-                lanes: 1,
+                fma,
+                lanes,
+                trig_inputs,
             };
             let by_macro = expand(&options, &root, None).unwrap();
             let by_builder = Builder::new()
                 .params(params)
                 .frames(frames)
+                .fma(fma)
+                .lanes(lanes)
+                .trig_inputs(trig_inputs)
                 .generate(&[Source {
                     file: &rel,
                     text: &text,
                 }])
                 .unwrap();
-            assert_eq!(by_macro.source, by_builder.contents, "{rel} {}", params.name());
+            assert_eq!(
+                by_macro.source,
+                by_builder.contents,
+                "{rel} {} fma {fma} lanes {lanes} trig_inputs {trig_inputs}",
+                params.name()
+            );
             assert_eq!(by_macro.file, path.canonicalize().unwrap());
         }
     }

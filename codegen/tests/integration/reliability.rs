@@ -182,6 +182,7 @@ fn a_file_over_one_mebibyte_is_rejected_located_before_it_is_parsed() {
         tip: None,
         fma: false,
         lanes: 1,
+        trig_inputs: false,
     };
     let e = expand(&options, &dir, None).unwrap_err().to_string();
     assert!(e.contains("big.yaml:2:") && e.contains("1 MiB"), "{e}");
@@ -388,6 +389,7 @@ fn the_macro_expansions_never_panic_on_mutated_files() {
             tip: None,
             fma: false,
             lanes: 1,
+            trig_inputs: false,
         };
         let result = std::panic::catch_unwind(|| expand(&options, &dir, None))
             .unwrap_or_else(|_| panic!("expand panicked on {what}:\n{text}"));
@@ -599,6 +601,40 @@ fn emit_gives_the_same_bytes_in_two_processes_and_on_one_core() {
     }
 }
 
+/// `symdyn emit --fma --lanes 4 --trig-inputs` prints the Builder's bytes
+/// for the same options (issue 16 item 6: each option named the same way on
+/// the Builder, the macro and the command line), and `--trig-inputs` adds
+/// the `_trig` functions.
+#[test]
+fn emit_options_give_the_builders_bytes() {
+    for (args, fma, lanes, trig_inputs) in [
+        (&["robots/stanford.yaml", "--trig-inputs"][..], false, 1, true),
+        (
+            &["robots/puma560.yaml", "--fma", "--lanes", "4", "--trig-inputs"][..],
+            true,
+            4,
+            true,
+        ),
+        (&["robots/puma560.yaml", "--fma"][..], true, 1, false),
+    ] {
+        let file = args[0];
+        let text = std::fs::read_to_string(workspace_root().join(file)).unwrap();
+        let by_builder = symdyn::Builder::new()
+            .fma(fma)
+            .lanes(lanes)
+            .trig_inputs(trig_inputs)
+            .generate(&[symdyn::Source { file, text: &text }])
+            .unwrap();
+        let printed = String::from_utf8(emit(args, false)).unwrap();
+        assert!(printed == by_builder.contents, "{args:?}: emit vs Builder");
+        assert_eq!(
+            printed.contains("pub fn inverse_dynamics_trig("),
+            trig_inputs,
+            "{args:?}"
+        );
+    }
+}
+
 /// The text of each `pub mod <name> {` block at the top level of a generated
 /// file (brace-matched), by name.
 fn modules(text: &str) -> Vec<(String, String)> {
@@ -682,6 +718,7 @@ fn every_shipped_file_mutated_never_panics() {
                 tip: None,
                 fma: false,
                 lanes: 1,
+                trig_inputs: false,
             };
             let result = std::panic::catch_unwind(|| expand(&options, &dir, None))
                 .unwrap_or_else(|_| panic!("expand panicked on {stem} {what}:\n{text}"));
