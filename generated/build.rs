@@ -59,6 +59,20 @@ fn main() -> Result<(), symdyn::Error> {
             "/// The PUMA 560 and the Stanford arm, folded, optimal frames, with four-lane functions: {what}.\npub mod {name} {{ include!(\"{name}/robots.rs\"); }}\n"
         ));
     }
+    // Trigonometry supplied by the caller (issue 16 item 4): the `_trig`
+    // variants beside every function, folded and runtime.
+    for (name, mode) in [("trig", ParamMode::Folded), ("trig_runtime", ParamMode::Runtime)] {
+        Builder::new()
+            .params(mode)
+            .trig_inputs(true)
+            .out_dir(out.join(name))
+            .print_warnings(false)
+            .compile(&arms)?;
+        lib.push_str(&format!(
+            "/// The PUMA 560 and the Stanford arm, {} parameters, optimal frames, with the `_trig` functions taking the joint angles' sines and cosines.\npub mod {name} {{ include!(\"{name}/robots.rs\"); }}\n",
+            mode.name()
+        ));
+    }
     // Every master-slave pair of robots/pairs/, generated with its controller.
     let pairs_dir = robots.join("pairs");
     println!("cargo:rerun-if-changed={}", pairs_dir.display());

@@ -1,7 +1,8 @@
 //! Issue 17, item 4: the generated code never panics and never allocates.
 //! Every generated function of every robot module (folded, runtime, thesis
 //! frames and general mode, from crate `symdyn-generated`), every pair
-//! controller (folded and runtime) with its arms' modules, and the shared
+//! controller (folded and runtime) with its arms' modules, the fused,
+//! four-lane and `_trig` functions (issue 16), and the shared
 //! numeric solves and `sin_cos`, run on NaN, infinite, huge (1e300) and
 //! subnormal inputs (every input so, and one input so among ordinary ones;
 //! the parameters, gains, targets and damping too) under a counting global
@@ -187,6 +188,63 @@ macro_rules! lane_module {
             }
         }
     }};
+}
+
+/// The `_trig` functions of one module (issue 16 item 4), `sin_q`, `cos_q`
+/// and `q` every entry so, or one entry so among ordinary values.
+macro_rules! trig_module {
+    ($tally:expr, $m:path, $label:expr $(, $params:expr)?) => {{
+        use $m as g;
+        let tally: &mut Tally = $tally;
+        for v in VALUES {
+            for one in [None, Some(0), Some(g::DOF - 1)] {
+                $(let p = $params(v);)?
+                let q: [f64; g::DOF] = fill(v, one);
+                let w: [f64; 6] = fill(v, one);
+                let (s, c) = (q, q);
+                let what = |f: &'static str| move || format!("{} {f} at {v:e} ({one:?})", $label);
+                tally.check(what("forward_kinematics_trig"), || g::forward_kinematics_trig(&s, &c, &q $(, { let _ = $params; &p })?));
+                tally.check(what("jacobian_trig"), || g::jacobian_trig(&s, &c, &q $(, { let _ = $params; &p })?));
+                tally.check(what("tip_velocity_trig"), || g::tip_velocity_trig(&s, &c, &q, &q $(, { let _ = $params; &p })?));
+                tally.check(what("jdot_qdot_trig"), || g::jdot_qdot_trig(&s, &c, &q, &q $(, { let _ = $params; &p })?));
+                tally.check(what("inverse_dynamics_trig"), || g::inverse_dynamics_trig(&s, &c, &q, &q, &q, &w $(, { let _ = $params; &p })?));
+                tally.check(what("mass_matrix_trig"), || g::mass_matrix_trig(&s, &c, &q $(, { let _ = $params; &p })?));
+                tally.check(what("unified_trig"), || g::unified_trig(&s, &c, &q, &q, &q, &w $(, { let _ = $params; &p })?));
+                let target = g::Target {
+                    position: Vector3::from(fill::<3>(v, one)),
+                    rotation: Matrix3::from_fn(|r, c| if one.is_none() || r == c { v } else { 0.0 }),
+                    velocity: Vector6::from(w),
+                    acceleration: Vector6::from(w),
+                };
+                let gains = g::Gains { k1: w, k2: w };
+                tally.check(what("rac_trig"), || g::rac_trig(&s, &c, &q, &q, &w, &target, &gains $(, { let _ = $params; &p })?));
+                let damping = g::Damping { w0: v, k0: v };
+                tally.check(what("rac_with_damping_trig"), || {
+                    g::rac_with_damping_trig(&s, &c, &q, &q, &w, &target, &gains, &damping $(, { let _ = $params; &p })?)
+                });
+            }
+        }
+    }};
+}
+
+/// The `_trig` functions and the normal ones of the PUMA 560 and the
+/// Stanford arm built with `trig_inputs`, folded and runtime.
+#[test]
+fn trig_input_functions_on_extreme_inputs_neither_panic_nor_allocate() {
+    use symdyn_generated::{trig, trig_runtime};
+    let mut tally = Tally::default();
+    trig_module!(&mut tally, trig::puma560, "puma560 trig");
+    trig_module!(&mut tally, trig::stanford, "stanford trig");
+    trig_module!(&mut tally, trig_runtime::puma560, "puma560 trig_runtime", |v: f64| {
+        trig_runtime::puma560::Params::from_array([v; trig_runtime::puma560::Params::LEN])
+    });
+    trig_module!(&mut tally, trig_runtime::stanford, "stanford trig_runtime", |v: f64| {
+        trig_runtime::stanford::Params::from_array([v; trig_runtime::stanford::Params::LEN])
+    });
+    robot_module!(&mut tally, trig::puma560, "puma560 trig (normal functions)");
+    robot_module!(&mut tally, trig::stanford, "stanford trig (normal functions)");
+    tally.assert_clean("trig-input functions");
+    assert!(tally.calls > 1000, "{} calls", tally.calls);
 }
 
 /// The fused modules (scalar and four-lane) of the PUMA 560 and the Stanford arm.

@@ -459,7 +459,7 @@ fn trig_input_functions_emit_the_counts_but_the_trig_and_add_only_themselves() {
                     .split_whitespace()
                     .map(String::from)
                     .collect();
-                let mut read: BTreeMap<usize, BTreeMap<String, ()>> = BTreeMap::new();
+                let mut read: BTreeMap<usize, std::collections::BTreeSet<&str>> = BTreeMap::new();
                 for w in body.windows(4) {
                     if w[1] == "[" && w[3] == "]" && ["q", "sin_q", "cos_q"].contains(&w[0].as_str()) {
                         let j: usize = w[2].parse().unwrap();
@@ -469,7 +469,7 @@ fn trig_input_functions_emit_the_counts_but_the_trig_and_add_only_themselves() {
                         }
                         read.entry(j)
                             .or_default()
-                            .insert(if w[0] == "q" { "q" } else { "trig" }.to_string(), ());
+                            .insert(if w[0] == "q" { "q" } else { "trig" });
                     }
                 }
                 assert!(
