@@ -408,9 +408,12 @@ pub(crate) fn function(
         }
     ));
     let statements = &b.statements;
+    // The control cycle's `_trig` forms take two arguments more than clippy's limit allows.
+    let many = (trig && is_rac).then(|| quote!(#[allow(clippy::too_many_arguments)]));
     let mut tokens = quote! {
         #docs
         #cfg
+        #many
         pub fn #name(#trig_args #(#args),* #params_arg) -> #ret {
             #trig_unused
             #(let _ = #unused;)*
@@ -450,6 +453,7 @@ pub(crate) fn function(
         tokens.extend(quote! {
             #d
             #cfg
+            #many
             pub fn #rac(#trig_args #(#sig),* #params_arg) -> Rac {
                 #with_damping(#trig_pass #(#pass),*, &Damping::DEFAULT #params_pass)
             }
