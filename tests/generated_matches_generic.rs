@@ -108,6 +108,34 @@ macro_rules! check_module {
     }};
 }
 
+/// The identification regressor of one generated module (`$m`, with optional
+/// trailing `params`): `regressor * base_parameter_values()` equals the
+/// generic inverse dynamics without a tip wrench (gravity and friction
+/// included) on the same states, `BASE_PARAMETERS` names every column, and
+/// the counts constants describe the functions.
+macro_rules! check_regressor {
+    ($m:path, $model:expr, $robot:expr, $label:expr $(, $params:expr)?) => {{
+        use $m as g;
+        let model: &Model<f64> = $model;
+        let values = g::base_parameter_values($($params)?);
+        assert_eq!(values.len(), g::BASE_PARAMETERS.len(), "{}", $label);
+        assert!(g::REGRESSOR_COUNTS.div == 0 && g::BASE_PARAMETER_VALUES_COUNTS.div == 0, "{}", $label);
+        for (name, terms) in g::BASE_PARAMETERS {
+            assert!(!terms.is_empty() && terms.iter().all(|(_, c)| c.is_finite()), "{}: {name}", $label);
+        }
+        for (k, (q, qd, qdd, _)) in states($robot).into_iter().enumerate() {
+            let what = format!("{} state {k}: regressor * base_parameter_values", $label);
+            let qa: [f64; g::DOF] = q.clone().try_into().unwrap();
+            let qda: [f64; g::DOF] = qd.clone().try_into().unwrap();
+            let qdda: [f64; g::DOF] = qdd.clone().try_into().unwrap();
+            let want = unified::unified(model, &q, &qd, &qdd, None).tau;
+            let y = g::regressor(&qa, &qda, &qdda $(, $params)?);
+            let tau: Vec<f64> = (y * values).iter().copied().collect();
+            assert_close(&tau, &want, REL, FLOOR, &what);
+        }
+    }};
+}
+
 macro_rules! robot_tests {
     ($($name:ident),* $(,)?) => {
         $(
@@ -120,6 +148,9 @@ macro_rules! robot_tests {
                 check_module!(thesis::$name, &model, &robot, concat!(stringify!($name), " thesis frames"));
                 let params = runtime::$name::Params::default();
                 check_module!(runtime::$name, &model, &robot, concat!(stringify!($name), " runtime"), &params);
+                check_regressor!(folded::$name, &model, &robot, concat!(stringify!($name), " folded"));
+                check_regressor!(thesis::$name, &model, &robot, concat!(stringify!($name), " thesis frames"));
+                check_regressor!(runtime::$name, &model, &robot, concat!(stringify!($name), " runtime"), &params);
             }
         )*
 
@@ -169,7 +200,15 @@ fn urdf_arms() {
         let model = numeric(&robot);
         if file.contains("ur5") {
             check_module!(symdyn_generated::urdf_ur5::ur5, &model, &robot, "ur5.urdf folded");
+            check_regressor!(symdyn_generated::urdf_ur5::ur5, &model, &robot, "ur5.urdf folded");
             let params = symdyn_generated::urdf_ur5_runtime::ur5::Params::default();
+            check_regressor!(
+                symdyn_generated::urdf_ur5_runtime::ur5,
+                &model,
+                &robot,
+                "ur5.urdf runtime",
+                &params
+            );
             check_module!(
                 symdyn_generated::urdf_ur5_runtime::ur5,
                 &model,
@@ -179,7 +218,15 @@ fn urdf_arms() {
             );
         } else {
             check_module!(symdyn_generated::urdf_panda::panda, &model, &robot, "panda.urdf folded");
+            check_regressor!(symdyn_generated::urdf_panda::panda, &model, &robot, "panda.urdf folded");
             let params = symdyn_generated::urdf_panda_runtime::panda::Params::default();
+            check_regressor!(
+                symdyn_generated::urdf_panda_runtime::panda,
+                &model,
+                &robot,
+                "panda.urdf runtime",
+                &params
+            );
             check_module!(
                 symdyn_generated::urdf_panda_runtime::panda,
                 &model,

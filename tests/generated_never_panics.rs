@@ -1,6 +1,7 @@
 //! Issue 17, item 4: the generated code never panics and never allocates.
 //! Every generated function of every robot module (folded, runtime, thesis
-//! frames and general mode, from crate `symdyn-generated`), every pair
+//! frames and general mode, from crate `symdyn-generated`; the regressor and
+//! the base parameters' values where a module has them: not general mode), every pair
 //! controller (folded and runtime) with its arms' modules, and the shared
 //! numeric solves and `sin_cos`, run on NaN, infinite, huge (1e300) and
 //! subnormal inputs (every input so, and one input so among ordinary ones;
@@ -162,6 +163,25 @@ macro_rules! robot_module {
     }};
 }
 
+/// The identification regressor and the base parameters' values of one
+/// module (folded and runtime modes; general mode has none), as
+/// [`robot_module`].
+macro_rules! regressor_module {
+    ($tally:expr, $m:path, $label:expr $(, $params:expr)?) => {{
+        use $m as g;
+        let tally: &mut Tally = $tally;
+        for v in VALUES {
+            for one in [None, Some(0), Some(g::DOF - 1)] {
+                $(let p = $params(v);)?
+                let q: [f64; g::DOF] = fill(v, one);
+                let what = |f: &'static str| move || format!("{} {f} at {v:e} ({one:?})", $label);
+                tally.check(what("regressor"), || g::regressor(&q, &q, &q $(, { let _ = $params; &p })?));
+                tally.check(what("base_parameter_values"), || g::base_parameter_values($({ let _ = $params; &p })?));
+            }
+        }
+    }};
+}
+
 /// The four-lane functions of one module (issue 16), every lane so, or one
 /// input's first lane so among ordinary values.
 macro_rules! lane_module {
@@ -197,6 +217,10 @@ fn fused_and_lane_functions_on_extreme_inputs_neither_panic_nor_allocate() {
     robot_module!(&mut tally, fma_always::puma560, "puma560 fma_always");
     robot_module!(&mut tally, fma::stanford, "stanford fma");
     robot_module!(&mut tally, fma_always::stanford, "stanford fma_always");
+    regressor_module!(&mut tally, fma::puma560, "puma560 fma");
+    regressor_module!(&mut tally, fma_always::puma560, "puma560 fma_always");
+    regressor_module!(&mut tally, fma::stanford, "stanford fma");
+    regressor_module!(&mut tally, fma_always::stanford, "stanford fma_always");
     lane_module!(&mut tally, fma::puma560, "puma560 fma");
     lane_module!(&mut tally, fma_always::puma560, "puma560 fma_always");
     lane_module!(&mut tally, fma::stanford, "stanford fma");
@@ -217,6 +241,12 @@ macro_rules! robots {
                 robot_module!(&mut tally, runtime::$name, concat!(stringify!($name), " runtime (defaults)"),
                     |_: f64| runtime::$name::Params::default());
                 robot_module!(&mut tally, runtime::$name, concat!(stringify!($name), " runtime"),
+                    |v: f64| runtime::$name::Params::from_array([v; runtime::$name::Params::LEN]));
+                regressor_module!(&mut tally, folded::$name, concat!(stringify!($name), " folded"));
+                regressor_module!(&mut tally, thesis::$name, concat!(stringify!($name), " thesis"));
+                regressor_module!(&mut tally, runtime::$name, concat!(stringify!($name), " runtime (defaults)"),
+                    |_: f64| runtime::$name::Params::default());
+                regressor_module!(&mut tally, runtime::$name, concat!(stringify!($name), " runtime"),
                     |v: f64| runtime::$name::Params::from_array([v; runtime::$name::Params::LEN]));
                 robot_module!(&mut tally, general::$name, concat!(stringify!($name), " general"),
                     |v: f64| general::$name::Params::from_array([v; general::$name::Params::LEN]));

@@ -49,7 +49,12 @@ macro_rules! same {
             (s::INVERSE_DYNAMICS_COUNTS, g::INVERSE_DYNAMICS_COUNTS),
             (s::MASS_MATRIX_COUNTS, g::MASS_MATRIX_COUNTS),
             (s::UNIFIED_COUNTS, g::UNIFIED_COUNTS),
+            (s::REGRESSOR_COUNTS, g::REGRESSOR_COUNTS),
+            (s::BASE_PARAMETER_VALUES_COUNTS, g::BASE_PARAMETER_VALUES_COUNTS),
         ];
+        assert_eq!(s::regressor(&Q, &QD, &QDD $(, $sp)?), g::regressor(&Q, &QD, &QDD $(, $gp)?));
+        assert_eq!(s::base_parameter_values($($sp)?), g::base_parameter_values($($gp)?));
+        assert_eq!(s::BASE_PARAMETERS, g::BASE_PARAMETERS);
         let (sr, gr) = (s::RAC_COUNTS, g::RAC_COUNTS);
         let parts = [
             (sr.kinematics, gr.kinematics),

@@ -20,6 +20,9 @@ pub(crate) struct Resolved {
     /// What the search's budget cut short, said for a warning (`None` for
     /// every arm of up to 8 joints: their search is whole).
     pub(crate) bounded: Option<String>,
+    /// The regrouping behind the module's identification regressor, when
+    /// its functions include it (`BASE_PARAMETERS`).
+    pub(crate) regrouping: Option<crate::recursions::base_parameters::Regrouping>,
 }
 
 /// The counts of a whole module, summed over its functions.
@@ -160,6 +163,7 @@ pub(crate) fn resolve(robot: &Robot, choice: FrameChoice, mode: Mode) -> Resolve
                 candidate,
                 functions,
                 bounded: None,
+                regrouping: None,
             }
         }
         FrameChoice::Optimal | FrameChoice::Thesis => {
@@ -181,6 +185,7 @@ pub(crate) fn resolve(robot: &Robot, choice: FrameChoice, mode: Mode) -> Resolve
                 candidate,
                 functions,
                 bounded,
+                regrouping: None,
             }
         }
     }

@@ -12,7 +12,9 @@ use crate::error::{Error, LoadError};
 use crate::frames::enumerate::{FrameChoice, general_candidate};
 use crate::model::Robot;
 use crate::pair::PairSpec;
-use crate::record::{Mode, ParamMode, record_all, record_rac, regrouped_parameters};
+use crate::record::{
+    Mode, ParamMode, record_all, record_rac, record_regressor, regressor_regrouping, regrouped_parameters,
+};
 
 /// A robot description given as text.
 #[derive(Clone, Copy, Debug)]
@@ -38,8 +40,16 @@ pub(crate) fn load_source(source: &Source, tip: Option<&str>) -> Result<Robot, L
 /// runs in the file's own D-H structure with every step kept; the others
 /// resolve `frames` (recording each candidate they must compare). A robot
 /// with a task ([`Task::of_robot`]) also gets its control cycle, recorded in
-/// the frames chosen by the other functions.
+/// the frames chosen by the other functions; in folded and runtime modes the
+/// module also gets the identification regressor ([`add_regressor`]).
 pub(crate) fn resolve(robot: &Robot, frames: FrameChoice, mode: Mode) -> Resolved {
+    let mut resolved = resolve_with_control(robot, frames, mode);
+    add_regressor(&mut resolved, mode);
+    resolved
+}
+
+/// [`resolve`] without the regressor (a pair's arms).
+fn resolve_with_control(robot: &Robot, frames: FrameChoice, mode: Mode) -> Resolved {
     let mut resolved = resolve_frames(robot, frames, mode);
     if let Some(task) = Task::of_robot(robot) {
         let framed = &resolved.candidate.robot;
@@ -49,6 +59,17 @@ pub(crate) fn resolve(robot: &Robot, frames: FrameChoice, mode: Mode) -> Resolve
             .push(record_rac(framed, mode, &task, base.as_deref()));
     }
     resolved
+}
+
+/// Adds the identification regressor and the base parameters' values to a
+/// robot's resolved functions, in its chosen frames (folded and runtime
+/// modes, where the regrouping is found; [`regressor_regrouping`]).
+fn add_regressor(resolved: &mut Resolved, mode: Mode) {
+    let framed = &resolved.candidate.robot;
+    if let Some(regrouping) = regressor_regrouping(framed, mode) {
+        resolved.functions.extend(record_regressor(framed, mode, &regrouping));
+        resolved.regrouping = Some(regrouping);
+    }
 }
 
 /// [`resolve`] without the control cycle.
@@ -61,6 +82,7 @@ fn resolve_frames(robot: &Robot, frames: FrameChoice, mode: Mode) -> Resolved {
                 candidate,
                 functions,
                 bounded: None,
+                regrouping: None,
             }
         }
         _ => choose::resolve(robot, frames, mode),
@@ -166,7 +188,7 @@ pub(crate) fn pair_module(spec: &PairSpec, source: &str, mode: Mode) -> proc_mac
     let arm = |robot: &Robot, name: &str| {
         let mut renamed = robot.clone();
         renamed.name = name.to_string();
-        let resolved = resolve(&renamed, FrameChoice::Optimal, mode);
+        let resolved = resolve_with_control(&renamed, FrameChoice::Optimal, mode);
         let module = emit::module(
             &renamed,
             &resolved,

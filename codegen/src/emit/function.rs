@@ -34,6 +34,22 @@ fn what(f: Function) -> &'static str {
              unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as \
              [`inverse_dynamics`]) and M(q)."
         }
+        Function::Regressor => {
+            "The identification regressor `Y(q, qd, qdd)`, `DOF x BASE_PARAMETERS.len()`: the joint torques \
+             (forces) are `Y * base_parameter_values()`, exactly those of [`inverse_dynamics`] without a tip \
+             wrench, gravity and viscous friction included. Column `k` is the torque per unit of base parameter \
+             `BASE_PARAMETERS[k]`: the first columns are the regrouped inertial parameters (linear in the \
+             torques, each a combination of the links' standard parameters that the torques depend on only \
+             through it), the last `DOF` the viscous friction coefficients (`qd_i` in row `i`). It does not \
+             depend on any inertial value, only on the kinematics and gravity; stacking it over the samples of \
+             a recorded trajectory gives the least-squares problem of identification (docs/identification.md). \
+             The regrouping holds for gravity along the file's direction (any magnitude, zero included)."
+        }
+        Function::BaseParameterValues => {
+            "The values of the base parameters (`BASE_PARAMETERS`, in its order): the file's inertial \
+             parameters, combined as `BASE_PARAMETERS` says, then the viscous friction coefficients; \
+             [`regressor`] times them is the joint torques."
+        }
         Function::Rac => {
             "One cycle of resolved acceleration control (thesis (7.4)-(7.10), (8.1)-(8.2)), with the \
              singularity-robust inverse as `damping` says: the error `e = [p_d - p; e_o]`, the adjusted \
@@ -82,10 +98,11 @@ fn value(v: &Value, o: &[TokenStream], dof: usize) -> (TokenStream, TokenStream)
                 quote!([#(#col),*])
             });
             let (rt, ct) = (dim(*rows), dim(*cols));
-            (
-                quote!(SMatrix<f64, #rt, #ct>),
-                quote!(SMatrix::from_array_storage(ArrayStorage([#(#columns),*]))),
-            )
+            let ty = match cols {
+                Dim::Fixed(1) => quote!(SVector<f64, #rt>),
+                _ => quote!(SMatrix<f64, #rt, #ct>),
+            };
+            (ty, quote!(SMatrix::from_array_storage(ArrayStorage([#(#columns),*]))))
         }
         Value::Six { .. } => (quote!(Vector6<f64>), quote!(Vector6::new(#(#o),*))),
         Value::Labelled { ids, .. } => {
@@ -272,8 +289,9 @@ pub(crate) fn function(
             .collect::<Vec<_>>(),
     );
     let (params_arg, params_unused) = if runtime {
+        let comma = (!rec.function.args().is_empty()).then(|| quote!(,));
         (
-            quote!(, params: &Params),
+            quote!(#comma params: &Params),
             (!b.uses_params).then(|| quote!(let _ = params;)),
         )
     } else {

@@ -424,6 +424,9 @@ pub(crate) fn module(
             items.extend(quote! { #[doc = #d] pub const #name: usize = #fused; });
         }
     }
+    if let Some(regrouping) = &resolved.regrouping {
+        items.extend(base_parameters_const(regrouping, framed.dof(), runtime));
+    }
     let has_control = functions.iter().any(|f| f.function == Function::Rac);
     let mut uses_batched_trig = false;
     let fused_cfg = quote!(#[cfg(target_feature = "fma")]);
@@ -436,7 +439,12 @@ pub(crate) fn module(
     let lane_modes: &[bool] = if options.lanes { &[false, true] } else { &[false] };
     for &lanes in lane_modes {
         for rec in functions {
-            if lanes && rec.function == Function::Rac {
+            if lanes
+                && matches!(
+                    rec.function,
+                    Function::Rac | Function::Regressor | Function::BaseParameterValues
+                )
+            {
                 continue;
             }
             for &(fuse, cfg) in &variants {
@@ -467,6 +475,62 @@ pub(crate) fn module(
         uses_batched_trig,
         has_control,
         has_lanes,
+    }
+}
+
+/// The names of a regrouping's base parameters, each with the standard
+/// parameters it combines (Khalil's names, `R` for a regrouped one), then the
+/// viscous friction coefficients `FV1`, ...
+pub(crate) fn base_parameter_names(
+    regrouping: &crate::recursions::base_parameters::Regrouping,
+    dof: usize,
+) -> Vec<(String, Vec<(String, f64)>)> {
+    use crate::recursions::base_parameters::standard_name;
+    let inertial = regrouping.base.iter().map(|b| {
+        let name = standard_name(b.index);
+        let name = if b.terms.len() > 1 { format!("{name}R") } else { name };
+        (name, b.terms.iter().map(|&(k, c)| (standard_name(k), c)).collect())
+    });
+    let friction = (1..=dof).map(|j| (format!("FV{j}"), vec![(format!("FV{j}"), 1.0)]));
+    inertial.chain(friction).collect()
+}
+
+/// `BASE_PARAMETERS`: what each column of the regressor stands for.
+fn base_parameters_const(
+    regrouping: &crate::recursions::base_parameters::Regrouping,
+    dof: usize,
+    runtime: bool,
+) -> TokenStream {
+    let names = base_parameter_names(regrouping, dof);
+    let count = Literal::usize_unsuffixed(names.len());
+    let entries = names.iter().map(|(name, terms)| {
+        let terms = terms.iter().map(|(k, c)| {
+            let c = literal(*c);
+            quote!((#k, #c))
+        });
+        quote!((#name, &[#(#terms),*]))
+    });
+    let values = if runtime {
+        "the `Params`' inertial values (the file's, about each link's centre of mass in the file's frames) \
+         carried into these frames"
+    } else {
+        "the file's inertial values in these frames"
+    };
+    let d = doc(&format!(
+        "The base parameters: column `k` of [`regressor`] and entry `k` of [`base_parameter_values`] are \
+         `BASE_PARAMETERS[k]`, a name and the linear combination `sum c * p` of the standard parameters \
+         `(p, c)` it stands for.\n\n\
+         The standard parameters of link `i` (from 1, joint `i`'s link) are Khalil's, about the origin of the \
+         link frame this module uses, in its axes: `XXi`, `YYi`, `ZZi`, `XYi`, `XZi`, `YZi` the inertia \
+         about the origin (`I_c + m (|c|^2 E - c c^T)`), `MXi`, `MYi`, `MZi` the first moment `m c`, `Mi` the \
+         mass (from {values}); `FVi` is joint `i`'s viscous friction coefficient. A name ending in `R` is a \
+         regrouped parameter: the torques depend on the standard parameters only through these \
+         combinations, so these are what identification can find. Standard parameters missing from every \
+         combination do not act on the torques at all."
+    ));
+    quote! {
+        #d
+        pub const BASE_PARAMETERS: [(&str, &[(&str, f64)]); #count] = [#(#entries),*];
     }
 }
 

@@ -269,7 +269,14 @@ fn emitted_operators_equal_the_counts_for_every_robot() {
                 }
                 seen += 1;
             }
-            assert_eq!(seen, 8, "{}: seven functions and the control cycle", path.display());
+            // Folded and runtime modes also have the regressor and the base parameters' values.
+            let want = if matches!(mode, Mode::Folded | Mode::Runtime) { 10 } else { 8 };
+            assert_eq!(
+                seen,
+                want,
+                "{}: seven functions, the control cycle (and the regressor, the base parameters' values)",
+                path.display()
+            );
         }
     }
 }
@@ -353,8 +360,9 @@ fn fused_and_lane_functions_emit_exactly_their_counted_operations() {
                 }
                 *seen.entry(name).or_insert(0) += 1;
             }
-            // Seven functions, their four-lane forms, the control cycle: each fused and not.
-            assert_eq!(seen.len(), 15, "{}: {seen:?}", path.display());
+            // Seven functions, their four-lane forms, the control cycle, the
+            // regressor and the base parameters' values: each fused and not.
+            assert_eq!(seen.len(), 17, "{}: {seen:?}", path.display());
             assert!(seen.values().all(|&n| n == 2), "{}: {seen:?}", path.display());
         }
     }

@@ -1,12 +1,12 @@
 //! One variant of one function, recorded: the recursions called with symbolic
 //! inputs, their results typed as [`Outputs`].
 
-use super::outputs::{Blocks, DiagonalBlock, System};
+use super::outputs::{Blocks, DiagonalBlock, Dim, System};
 use super::{Function, IdAlgorithm, Input, Leaf, Leaves, MassAlgorithm, Mode, Outputs, Rate, Target, Value, Variant};
 use crate::control::Task;
 use crate::control::rac::{self, Gains, Target as Desired};
 use crate::frames::FramedRobot;
-use crate::recursions::base_parameters::OriginInertia;
+use crate::recursions::base_parameters::{self, BaseParameter, OriginInertia};
 use crate::recursions::jacobian::{Jacobian, Rates};
 use crate::recursions::kinematics::{Kinematics, kinematics, kinematics_in_frame};
 use crate::recursions::mass_matrix::{composite_mass_matrix, crba, crba_about_origins};
@@ -182,6 +182,70 @@ pub(super) fn rac_branches(
     });
 }
 
+/// The regressor's variants (one per form of Luh's recursion) in one session
+/// ([`branches`]): for each base parameter of `base`, the torques with that
+/// standard parameter alone equal to 1 and no friction (the model's gravity:
+/// a parameter in runtime mode), then for each joint the column of its
+/// viscous friction, `qd_i` in row `i`. Row-major, `DOF x (base + DOF)`.
+pub(super) fn regressor_branches(
+    robot: &FramedRobot,
+    mode: Mode,
+    base: &[BaseParameter],
+    variants: &[Variant],
+    finish: &mut super::Branches,
+) {
+    let mut leaves = Leaves::default();
+    crate::symbolic::record(|| {
+        let model = super::symbolic_model(robot, mode, &mut leaves);
+        let n = model.dof();
+        let (q, qd, qdd) = (
+            leaves.inputs(Input::Q, n),
+            leaves.inputs(Input::Qd, n),
+            leaves.inputs(Input::Qdd, n),
+        );
+        let start = mark();
+        for (k, v) in variants.iter().enumerate() {
+            let Variant::Regressor(form) = *v else {
+                unreachable!("regressor variants only")
+            };
+            truncate(start);
+            let columns = base_parameters::regressor(&model, base, &q, &qd, &qdd, form);
+            let cols = columns.len();
+            let ids = (0..n).flat_map(|r| columns.iter().map(move |c| c[r].id())).collect();
+            let outputs = Outputs::one(Value::Matrix {
+                element: "regressor",
+                rows: Dim::Dof,
+                cols: Dim::Fixed(cols),
+                ids,
+            });
+            with_graph(|g| finish(k, g, &leaves, outputs));
+        }
+    });
+}
+
+/// The base parameters' values (one variant, [`base_parameters::base_values`]
+/// on the symbolic model: in runtime mode the `Params` fields, carried into
+/// the module's frames).
+pub(super) fn base_values_branch(
+    robot: &FramedRobot,
+    mode: Mode,
+    base: &[BaseParameter],
+    finish: &mut super::Branches,
+) {
+    let mut leaves = Leaves::default();
+    crate::symbolic::record(|| {
+        let model = super::symbolic_model(robot, mode, &mut leaves);
+        let values = base_parameters::base_values(&model, base);
+        let outputs = Outputs::one(Value::Matrix {
+            element: "base",
+            rows: Dim::Fixed(values.len()),
+            cols: Dim::Fixed(1),
+            ids: values.iter().map(|v| v.id()).collect(),
+        });
+        with_graph(|g| finish(0, g, &leaves, outputs));
+    });
+}
+
 /// For a square task Jacobian whose zeros make it block lower triangular
 /// ([`super::blocks::block_triangular`], more than one block): the blocks,
 /// the right-hand side of each less the columns of the blocks before it
@@ -304,6 +368,9 @@ impl Context<'_> {
             }
             (Variant::Unified { .. }, _) => unreachable!("unified variants belong to the unified function"),
             (Variant::Rac { .. }, _) => unreachable!("control cycle variants are recorded by rac_branches"),
+            (Variant::Regressor(_) | Variant::BaseParameterValues, _) => {
+                unreachable!("the regressor is recorded by regressor_branches")
+            }
         }
     }
 

@@ -19,7 +19,7 @@ use crate::control::Task;
 use crate::count::OpCounts;
 use crate::frames::FramedRobot;
 use crate::passes::factor::factored_live;
-use crate::recursions::base_parameters::{OriginInertia, regrouped};
+use crate::recursions::base_parameters::{OriginInertia, Regrouping, regrouped, regrouping};
 use crate::recursions::{Inertials, Model, Quantity, luh};
 use crate::symbolic::{Expr, Graph};
 
@@ -154,6 +154,11 @@ pub(crate) enum Function {
     /// the desired motion (recorded for robots with a task, after the frames
     /// are chosen).
     Rac,
+    /// The identification regressor on the base parameters (recorded after
+    /// the frames are chosen, folded and runtime modes).
+    Regressor,
+    /// The base parameters' values (with [`Function::Regressor`]).
+    BaseParameterValues,
 }
 
 impl Function {
@@ -179,6 +184,8 @@ impl Function {
             Function::MassMatrix => "mass_matrix",
             Function::Unified => "unified",
             Function::Rac => "rac",
+            Function::Regressor => "regressor",
+            Function::BaseParameterValues => "base_parameter_values",
         }
     }
 
@@ -190,6 +197,8 @@ impl Function {
             Function::TipVelocity | Function::JdotQdot => &[Q, Qd],
             Function::InverseDynamics | Function::Unified => &[Q, Qd, Qdd, Wrench],
             Function::Rac => &[Q, Qd, Wrench, Target, Gains, Damping],
+            Function::Regressor => &[Q, Qd, Qdd],
+            Function::BaseParameterValues => &[],
         }
     }
 
@@ -273,6 +282,46 @@ pub(crate) fn regrouped_parameters(robot: &FramedRobot, mode: Mode) -> Option<Ve
         Mode::Folded => regrouped(&Model::numeric(robot)),
         _ => None,
     }
+}
+
+/// The regrouping behind the identification regressor of `robot` in `mode`:
+/// folded and runtime modes fold the geometry, so the kept columns (which
+/// depend on the kinematics and the gravity's direction only) are known;
+/// `None` in general mode, or where the regrouping declines.
+pub(crate) fn regressor_regrouping(robot: &FramedRobot, mode: Mode) -> Option<Regrouping> {
+    match mode {
+        Mode::Folded | Mode::Runtime => regrouping(&Model::numeric(robot)),
+        _ => None,
+    }
+}
+
+/// The identification regressor on the base parameters of `regrouping` (its
+/// cheapest form of Luh's recursion) and the base parameters' values.
+pub(crate) fn record_regressor(robot: &FramedRobot, mode: Mode, regrouping: &Regrouping) -> [Recorded; 2] {
+    let candidates = variants(robot, Target::Function(Function::Regressor), false);
+    let mut best: Option<(Variant, Recording)> = None;
+    keep_cheapest(&candidates, &mut best, |finish| {
+        functions::regressor_branches(robot, mode, &regrouping.base, &candidates, finish)
+    });
+    let (variant, recording) = best.expect("at least one variant");
+    let values_variant = variants(robot, Target::Function(Function::BaseParameterValues), false);
+    let mut values: Option<(Variant, Recording)> = None;
+    keep_cheapest(&values_variant, &mut values, |finish| {
+        functions::base_values_branch(robot, mode, &regrouping.base, finish)
+    });
+    let (values_variant, values) = values.expect("one variant");
+    [
+        Recorded {
+            function: Function::Regressor,
+            variant,
+            recording,
+        },
+        Recorded {
+            function: Function::BaseParameterValues,
+            variant: values_variant,
+            recording: values,
+        },
+    ]
 }
 
 /// The graph with its sums factored ([`crate::passes::factor`]) if that makes
@@ -413,6 +462,8 @@ fn variants(robot: &FramedRobot, target: Target, regrouped: bool) -> Vec<Variant
             .into_iter()
             .map(|id| Variant::Rac { id })
             .collect(),
+        Target::Function(Function::Regressor) => luh::Form::ALL.iter().map(|&f| Variant::Regressor(f)).collect(),
+        Target::Function(Function::BaseParameterValues) => vec![Variant::BaseParameterValues],
     }
 }
 

@@ -75,6 +75,13 @@ pub(crate) enum Variant {
         /// The inverse dynamics of (8.2), reusing the cycle's kinematics.
         id: IdAlgorithm,
     },
+    /// The identification regressor: one column per base parameter, each
+    /// Luh's recursion (in one form) with that parameter alone equal to 1,
+    /// then one column of `qd_i` per joint for viscous friction.
+    Regressor(Form),
+    /// The base parameters' values: the standard parameters of each link
+    /// about its frame origin, combined as the regrouping says.
+    BaseParameterValues,
 }
 
 /// The inverse dynamics algorithms, in the order they are tried (ties keep the first).
@@ -160,6 +167,17 @@ impl fmt::Display for Variant {
                     Some(j) => write!(f, "; J, J qdot and Jdot qdot in link frame {j}, rotated into the world"),
                 }
             }
+            Variant::Regressor(form) => write!(
+                f,
+                "one column per base parameter, Luh's recursion in link coordinates {} with that parameter \
+                 alone equal to 1 (no friction), then `qd_i` per joint for viscous friction",
+                form_name(form)
+            ),
+            Variant::BaseParameterValues => write!(
+                f,
+                "each link's standard parameters about its frame origin (`h = m c`, `I_o = I_c + m (|c|^2 E - c \
+                 c^T)`), combined as `BASE_PARAMETERS` says"
+            ),
             Variant::Rac { id } => write!(
                 f,
                 "error and adjusted acceleration (7.4)-(7.10), the numeric solve of (7.8), torques (8.2) by {id}"

@@ -92,7 +92,7 @@ impl<S: Scalar> OriginInertia<S> {
 
 /// Parameters per link in the layout of [`regrouped`]'s regressor: the inertia
 /// entries ([`ENTRIES`]), the first moment x, y, z, the mass.
-const PER_LINK: usize = 10;
+pub const PER_LINK: usize = 10;
 /// The independent entries `(row, column)` of a symmetric 3x3 matrix: xx, yy, zz, xy, xz, yz.
 pub const ENTRIES: [(usize, usize); 6] = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
 
@@ -233,6 +233,130 @@ const CHECK: f64 = 1e-12;
 /// the dependence would be exact without it, can be taken as dependent; the
 /// check catches it.)
 pub fn regrouped(model: &Model<f64>) -> Option<Vec<OriginInertia<f64>>> {
+    regrouping(model).map(|r| r.values)
+}
+
+/// One regrouped (base) parameter: a standard parameter kept (an index into
+/// the layout of [`standard_name`], ten per link) and the linear
+/// combination of standard parameters it stands for.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BaseParameter {
+    /// The kept standard parameter (link `index / 10`, entry `index % 10`).
+    pub index: usize,
+    /// `(standard parameter, coefficient)`: the kept one first, with 1, then
+    /// those regrouped onto it.
+    pub terms: Vec<(usize, f64)>,
+}
+
+/// The regrouping of [`regrouped`] in full: which columns of the regressor
+/// are kept, what each kept parameter stands for, and the regrouped values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Regrouping {
+    /// The base parameters, in the order their columns were kept (base to tip).
+    pub base: Vec<BaseParameter>,
+    /// The regrouped parameters of every link ([`regrouped`]).
+    pub values: Vec<OriginInertia<f64>>,
+}
+
+/// The name of standard parameter `index` (ten per link, in the layout of
+/// [`regrouping`]), Khalil's: `XX`, `YY`, `ZZ`, `XY`, `XZ`, `YZ` (inertia
+/// about the link frame's origin), `MX`, `MY`, `MZ` (first moment), `M`
+/// (mass), followed by the link's number from 1.
+pub fn standard_name(index: usize) -> String {
+    const NAMES: [&str; PER_LINK] = ["XX", "YY", "ZZ", "XY", "XZ", "YZ", "MX", "MY", "MZ", "M"];
+    format!("{}{}", NAMES[index % PER_LINK], index / PER_LINK + 1)
+}
+
+/// The standard parameters of `inertia` in the layout of [`regrouping`]
+/// (the inertia entries of [`ENTRIES`], the first moment, the mass).
+pub fn standard_parameters<S: Scalar>(inertia: &OriginInertia<S>) -> [S; PER_LINK] {
+    let i = inertia.inertia.rows();
+    let h = inertia.first_moment.to_array();
+    let mut a = [S::zero(); PER_LINK];
+    for (k, &(r, c)) in ENTRIES.iter().enumerate() {
+        a[k] = i[r][c];
+    }
+    a[6..9].copy_from_slice(&h);
+    a[9] = inertia.mass;
+    a
+}
+
+/// The inertial parameters of `links` links with standard parameter `index`
+/// (in the layout of [`standard_name`]) equal to 1 and every other 0: the
+/// parameters whose torques are column `index` of the regressor.
+pub fn unit_parameters(links: usize, index: usize) -> Vec<OriginInertia<f64>> {
+    let mut phi = vec![0.0; links * PER_LINK];
+    phi[index] = 1.0;
+    phi.chunks(PER_LINK).map(OriginInertia::from_array).collect()
+}
+
+/// The identification regressor on the base parameters `base`, in columns:
+/// for each base parameter, the torques of Luh's recursion (in `form`) with
+/// its kept standard parameter alone equal to 1 and no friction (gravity as
+/// the model's); then one column per joint for its viscous friction, `qd_i`
+/// in row `i`. With the values of [`base_values`], `sum_k column_k value_k`
+/// is the model's inverse dynamics without a tip wrench.
+pub fn regressor<S: Scalar>(
+    model: &Model<S>,
+    base: &[BaseParameter],
+    q: &[S],
+    qd: &[S],
+    qdd: &[S],
+    form: Form,
+) -> Vec<Vec<S>> {
+    let n = model.dof();
+    let mut unit = model.clone();
+    for l in &mut unit.links {
+        l.viscous = S::zero();
+    }
+    let mut columns: Vec<Vec<S>> = base
+        .iter()
+        .map(|b| {
+            let p: Vec<OriginInertia<S>> = unit_parameters(n, b.index).iter().map(|p| p.map(S::constant)).collect();
+            luh::inverse_dynamics_about_origins(&unit, &p, q, qd, qdd, None, form)
+        })
+        .collect();
+    columns.extend((0..n).map(|j| {
+        let mut c = vec![S::zero(); n];
+        c[j] = qd[j];
+        c
+    }));
+    columns
+}
+
+/// The values of the base parameters `base` for `model`'s inertials: each
+/// link's standard parameters about its frame origin ([`OriginInertia::of`]),
+/// combined as each [`BaseParameter`] says; then each joint's viscous friction.
+pub fn base_values<S: Scalar>(model: &Model<S>, base: &[BaseParameter]) -> Vec<S> {
+    let standard: Vec<S> = model
+        .links
+        .iter()
+        .flat_map(|l| standard_parameters(&OriginInertia::of(l)))
+        .collect();
+    let mut values: Vec<S> = base
+        .iter()
+        .map(|b| {
+            b.terms
+                .iter()
+                .map(|&(k, c)| {
+                    if c == 1.0 {
+                        standard[k]
+                    } else {
+                        S::constant(c) * standard[k]
+                    }
+                })
+                .reduce(|a, b| a + b)
+                .unwrap_or_else(S::zero)
+        })
+        .collect();
+    values.extend(model.links.iter().map(|l| l.viscous));
+    values
+}
+
+/// [`regrouped`] with what it found: the kept columns and the combination
+/// each stands for ([`Regrouping`]). The kept columns depend only on the
+/// kinematics and the gravity's direction, never on the inertial values.
+pub fn regrouping(model: &Model<f64>) -> Option<Regrouping> {
     let n = model.dof();
     let cols = n * PER_LINK;
     let mut unit = model.map(Sample);
@@ -305,6 +429,7 @@ pub fn regrouped(model: &Model<f64>) -> Option<Vec<OriginInertia<f64>>> {
         .collect();
     let mut phi = original.clone();
     let size = original.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    let mut terms: Vec<Vec<(usize, f64)>> = kept.iter().map(|&j| vec![(j, 1.0)]).collect();
     for (k, coef) in &dependent {
         let mut beta = vec![0.0; coef.len()];
         for t in (0..coef.len()).rev() {
@@ -319,6 +444,7 @@ pub fn regrouped(model: &Model<f64>) -> Option<Vec<OriginInertia<f64>>> {
             // beta_t is a ratio of column norms; drop the rounding of an exact zero.
             if b.abs() * norm(&y[j]) > ROUNDING * col_scale {
                 phi[j] += b * value;
+                terms[t].push((*k, significant(*b)));
             }
         }
     }
@@ -381,7 +507,14 @@ pub fn regrouped(model: &Model<f64>) -> Option<Vec<OriginInertia<f64>>> {
             .zip(&tolerance)
             .all(|((x, y), tol)| (x - y).abs() <= *tol)
     });
-    same.then(|| phi.chunks(PER_LINK).map(OriginInertia::from_array).collect())
+    same.then(|| Regrouping {
+        base: kept
+            .iter()
+            .zip(terms)
+            .map(|(&index, terms)| BaseParameter { index, terms })
+            .collect(),
+        values: phi.chunks(PER_LINK).map(OriginInertia::from_array).collect(),
+    })
 }
 
 /// Significant digits kept of a regrouped value. Each is an exact sum of

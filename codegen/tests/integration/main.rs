@@ -18,6 +18,7 @@
 //!   named outside the crate, the same bytes in every run (issue 17);
 //! - [`toolbox`]: the generic recursion against Robotics Toolbox for Python;
 //! - [`base_parameters`]: the regrouped inertial parameters;
+//! - [`regressor`]: the identification regressor against the torques' changes with each parameter;
 //! - [`yaml_errors`]: one test per kind of bad input, each message whole;
 //! - [`urdf`]: URDF import against Pinocchio, its zeros, its entry points and its located errors;
 //! - [`cli`]: the command line as a user runs it;
@@ -36,6 +37,7 @@ mod pairs;
 mod physics;
 #[cfg(feature = "plot")]
 mod plot;
+mod regressor;
 mod reliability;
 mod scenarios;
 mod simulation;

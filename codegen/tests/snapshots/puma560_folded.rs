@@ -178,6 +178,157 @@ pub mod puma560 {
         },
     };
 
+    /// Operations of [`regressor`]: 548 mul, 377 add, 25 neg, 5 sin/cos.
+    pub const REGRESSOR_COUNTS: OpCounts = OpCounts {
+        mul: 548,
+        add: 377,
+        neg: 25,
+        div: 0,
+        sqrt: 0,
+        trig: 5,
+    };
+
+    /// Operations of [`base_parameter_values`]: 0 mul, 0 add, 6 neg.
+    pub const BASE_PARAMETER_VALUES_COUNTS: OpCounts = OpCounts {
+        mul: 0,
+        add: 0,
+        neg: 6,
+        div: 0,
+        sqrt: 0,
+        trig: 0,
+    };
+
+    /// The base parameters: column `k` of [`regressor`] and entry `k` of [`base_parameter_values`] are `BASE_PARAMETERS[k]`, a name and the linear combination `sum c * p` of the standard parameters `(p, c)` it stands for.
+    ///
+    /// The standard parameters of link `i` (from 1, joint `i`'s link) are Khalil's, about the origin of the link frame this module uses, in its axes: `XXi`, `YYi`, `ZZi`, `XYi`, `XZi`, `YZi` the inertia about the origin (`I_c + m (|c|^2 E - c c^T)`), `MXi`, `MYi`, `MZi` the first moment `m c`, `Mi` the mass (from the file's inertial values in these frames); `FVi` is joint `i`'s viscous friction coefficient. A name ending in `R` is a regrouped parameter: the torques depend on the standard parameters only through these combinations, so these are what identification can find. Standard parameters missing from every combination do not act on the torques at all.
+    pub const BASE_PARAMETERS: [(&str, &[(&str, f64)]); 42] = [
+        (
+            "ZZ1R",
+            &[
+                ("ZZ1", 1.0),
+                ("YY2", 1.0),
+                ("YY3", 1.0),
+                ("MZ3", 0.3001),
+                ("M3", 0.2089662425),
+                ("M4", 0.2093783325),
+                ("M5", 0.2093783325),
+                ("M6", 0.2093783325),
+            ],
+        ),
+        (
+            "XX2R",
+            &[
+                ("XX2", 1.0),
+                ("YY2", -1.0),
+                ("M3", -0.18645124),
+                ("M4", -0.18645124),
+                ("M5", -0.18645124),
+                ("M6", -0.18645124),
+            ],
+        ),
+        (
+            "ZZ2R",
+            &[
+                ("ZZ2", 1.0),
+                ("M3", 0.18645124),
+                ("M4", 0.18645124),
+                ("M5", 0.18645124),
+                ("M6", 0.18645124),
+            ],
+        ),
+        ("XY2", &[("XY2", 1.0)]),
+        (
+            "XZ2R",
+            &[
+                ("XZ2", 1.0),
+                ("MZ3", -0.4318),
+                ("M3", -0.06479159),
+                ("M4", -0.06479159),
+                ("M5", -0.06479159),
+                ("M6", -0.06479159),
+            ],
+        ),
+        ("YZ2", &[("YZ2", 1.0)]),
+        (
+            "MX2R",
+            &[
+                ("MX2", 1.0),
+                ("M3", 0.4318),
+                ("M4", 0.4318),
+                ("M5", 0.4318),
+                ("M6", 0.4318),
+            ],
+        ),
+        ("MY2", &[("MY2", 1.0)]),
+        (
+            "XX3R",
+            &[
+                ("XX3", 1.0),
+                ("YY3", -1.0),
+                ("YY4", 1.0),
+                ("MZ4", 0.8636),
+                ("M4", 0.18603915),
+                ("M5", 0.18603915),
+                ("M6", 0.18603915),
+            ],
+        ),
+        (
+            "ZZ3R",
+            &[
+                ("ZZ3", 1.0),
+                ("YY4", 1.0),
+                ("MZ4", 0.8636),
+                ("M4", 0.18686333),
+                ("M5", 0.18686333),
+                ("M6", 0.18686333),
+            ],
+        ),
+        (
+            "XY3R",
+            &[
+                ("XY3", 1.0),
+                ("MZ4", -0.0203),
+                ("M4", -0.00876554),
+                ("M5", -0.00876554),
+                ("M6", -0.00876554),
+            ],
+        ),
+        ("XZ3", &[("XZ3", 1.0)]),
+        ("YZ3", &[("YZ3", 1.0)]),
+        ("MX3R", &[("MX3", 1.0), ("M4", 0.0203), ("M5", 0.0203), ("M6", 0.0203)]),
+        (
+            "MY3R",
+            &[("MY3", 1.0), ("MZ4", 1.0), ("M4", 0.4318), ("M5", 0.4318), ("M6", 0.4318)],
+        ),
+        ("XX4R", &[("XX4", 1.0), ("YY4", -1.0), ("YY5", 1.0)]),
+        ("ZZ4R", &[("ZZ4", 1.0), ("YY5", 1.0)]),
+        ("XY4", &[("XY4", 1.0)]),
+        ("XZ4", &[("XZ4", 1.0)]),
+        ("YZ4", &[("YZ4", 1.0)]),
+        ("MX4", &[("MX4", 1.0)]),
+        ("MY4R", &[("MY4", 1.0), ("MZ5", -1.0)]),
+        ("XX5R", &[("XX5", 1.0), ("YY5", -1.0), ("YY6", 1.0)]),
+        ("ZZ5R", &[("ZZ5", 1.0), ("YY6", 1.0)]),
+        ("XY5", &[("XY5", 1.0)]),
+        ("XZ5", &[("XZ5", 1.0)]),
+        ("YZ5", &[("YZ5", 1.0)]),
+        ("MX5", &[("MX5", 1.0)]),
+        ("MY5R", &[("MY5", 1.0), ("MZ6", 1.0)]),
+        ("XX6R", &[("XX6", 1.0), ("YY6", -1.0)]),
+        ("ZZ6", &[("ZZ6", 1.0)]),
+        ("XY6", &[("XY6", 1.0)]),
+        ("XZ6", &[("XZ6", 1.0)]),
+        ("YZ6", &[("YZ6", 1.0)]),
+        ("MX6", &[("MX6", 1.0)]),
+        ("MY6", &[("MY6", 1.0)]),
+        ("FV1", &[("FV1", 1.0)]),
+        ("FV2", &[("FV2", 1.0)]),
+        ("FV3", &[("FV3", 1.0)]),
+        ("FV4", &[("FV4", 1.0)]),
+        ("FV5", &[("FV5", 1.0)]),
+        ("FV6", &[("FV6", 1.0)]),
+    ];
+
     /// The pose of the tool frame in the world frame.
     ///
     /// Algorithm: (7.11)-(7.13) in two halves: base to link frame 1, link frame 1 to the tool.
@@ -1814,6 +1965,960 @@ pub mod puma560 {
         gains: &Gains,
     ) -> Rac {
         rac_with_damping(q, qd, wrench, target, gains, &Damping::DEFAULT)
+    }
+
+    /// The identification regressor `Y(q, qd, qdd)`, `DOF x BASE_PARAMETERS.len()`: the joint torques (forces) are `Y * base_parameter_values()`, exactly those of [`inverse_dynamics`] without a tip wrench, gravity and viscous friction included. Column `k` is the torque per unit of base parameter `BASE_PARAMETERS[k]`: the first columns are the regrouped inertial parameters (linear in the torques, each a combination of the links' standard parameters that the torques depend on only through it), the last `DOF` the viscous friction coefficients (`qd_i` in row `i`). It does not depend on any inertial value, only on the kinematics and gravity; stacking it over the samples of a recorded trajectory gives the least-squares problem of identification (docs/identification.md). The regrouping holds for gravity along the file's direction (any magnitude, zero included).
+    ///
+    /// Algorithm: one column per base parameter, Luh's recursion in link coordinates (acceleration operator, gyroscopic products) with that parameter alone equal to 1 (no friction), then `qd_i` per joint for viscous friction.
+    /// Operations: 548 mul, 377 add, 25 neg, 5 sin/cos.
+    pub fn regressor(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+    ) -> SMatrix<f64, DOF, 42> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[1], q[2], q[3], q[4], q[5], 0.0]);
+        let [s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel, _] = sin;
+        let [c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel, _] = cos;
+
+        // link 2 (shoulder): forward recursion
+        let t1 = qd[0] * qd[1];
+        let t2 = qd[0] * s_shoulder;
+        let t3 = qd[0] * c_shoulder;
+        let t4 = c_shoulder * t1 + qdd[0] * s_shoulder;
+        let t5 = qdd[0] * c_shoulder - s_shoulder * t1;
+        let t6 = s_shoulder * 9.81;
+        let regressor_1_6 = c_shoulder * 9.81;
+        let t7 = t2 * t2;
+        let t8 = t3 * t3;
+        let t9 = qd[1] * qd[1];
+        let t10 = t2 * t3;
+        let t11 = qd[1] * t2;
+        let t12 = qd[1] * t3;
+        let t13 = t8 + t9;
+        let regressor_1_5 = t5 + t11;
+        let t14 = qdd[1] + t10;
+        let t15 = t12 - t4;
+        let t16 = t11 - t5;
+        let t17 = t4 + t12;
+        let t18 = t7 + t8;
+        let t19 = t8 - t9;
+        let t20 = t9 - t7;
+        let regressor_1_3 = t7 - t8;
+
+        // link 3 (elbow): forward recursion
+        let t21 = t16 * 0.4318;
+        let t22 = t18 * 0.15005;
+        let t23 = t21 - t22;
+        let t24 = t6 + (regressor_1_5 * 0.15005 - t13 * 0.4318);
+        let t25 = regressor_1_6 + (t14 * 0.4318 + t15 * 0.15005);
+        let t26 = qd[1] + qd[2];
+        let regressor_1_9 = qdd[1] + qdd[2];
+        let t27 = t4 + qd[2] * t3;
+        let t28 = t5 - qd[2] * t2;
+        let t29 = t2 * c_elbow + t3 * s_elbow;
+        let t30 = t3 * c_elbow - t2 * s_elbow;
+        let t31 = c_elbow * t27 + s_elbow * t28;
+        let t32 = c_elbow * t28 - s_elbow * t27;
+        let t33 = t24 * c_elbow + t25 * s_elbow;
+        let regressor_2_13 = t25 * c_elbow - t24 * s_elbow;
+        let t34 = t29 * t29;
+        let t35 = t30 * t30;
+        let t36 = t26 * t26;
+        let t37 = t29 * t30;
+        let t38 = t26 * t29;
+        let t39 = t26 * t30;
+        let t40 = t35 + t36;
+        let t41 = t37 - regressor_1_9;
+        let regressor_1_12 = t32 + t38;
+        let t42 = regressor_1_9 + t37;
+        let t43 = t34 + t36;
+        let t44 = t38 - t32;
+        let t45 = t31 + t39;
+        let t46 = t35 - t36;
+        let t47 = t36 - t34;
+        let regressor_1_10 = t34 - t35;
+
+        // link 4 (wrist_roll): forward recursion
+        let t48 = t22 - t21;
+        let t49 = t32 - t38;
+        let regressor_1_11 = t31 - t39;
+        let t50 = t45 * 0.4318;
+        let t51 = t33 + (t41 * 0.4318 - t40 * 0.0203);
+        let t52 = t48 + (t49 * 0.0203 - t50);
+        let t53 = regressor_2_13 + (t42 * 0.0203 - t43 * 0.4318);
+        let t54 = qd[3] + t30;
+        let regressor_3_16 = qdd[3] + t32;
+        let t55 = t31 - qd[3] * t26;
+        let t56 = regressor_1_9 + qd[3] * t29;
+        let t57 = t29 * c_wrist_roll - t26 * s_wrist_roll;
+        let t58 = t26 * c_wrist_roll + t29 * s_wrist_roll;
+        let t59 = c_wrist_roll * t55 - s_wrist_roll * t56;
+        let t60 = c_wrist_roll * t56 + s_wrist_roll * t55;
+        let t61 = t51 * c_wrist_roll + t52 * s_wrist_roll;
+        let t62 = t52 * c_wrist_roll;
+        let t63 = t51 * s_wrist_roll;
+        let regressor_3_20 = t62 - t63;
+        let t64 = t57 * t57;
+        let t65 = t58 * t58;
+        let t66 = t54 * t54;
+        let regressor_3_15 = t57 * t58;
+        let t67 = t54 * t57;
+        let t68 = t54 * t58;
+        let t69 = t65 + t66;
+        let t70 = regressor_3_16 + regressor_3_15;
+        let regressor_3_19 = t67 - t60;
+        let t71 = regressor_3_16 - regressor_3_15;
+        let t72 = t64 + t66;
+        let regressor_3_18 = t59 + t68;
+        let t73 = t60 + t67;
+        let t74 = t59 - t68;
+        let t75 = t65 - t66;
+        let t76 = t66 - t64;
+        let regressor_3_17 = t64 - t65;
+
+        // link 5 (wrist_bend): forward recursion
+        let t77 = t63 - t62;
+        let t78 = qd[4] + t58;
+        let regressor_4_23 = qdd[4] + t60;
+        let t79 = t59 + qd[4] * t54;
+        let t80 = regressor_3_16 - qd[4] * t57;
+        let t81 = t57 * c_wrist_bend + t54 * s_wrist_bend;
+        let t82 = t54 * c_wrist_bend - t57 * s_wrist_bend;
+        let t83 = c_wrist_bend * t79 + s_wrist_bend * t80;
+        let t84 = c_wrist_bend * t80 - s_wrist_bend * t79;
+        let t85 = t61 * c_wrist_bend + t53 * s_wrist_bend;
+        let t86 = t53 * c_wrist_bend;
+        let t87 = t61 * s_wrist_bend;
+        let regressor_4_27 = t86 - t87;
+        let t88 = t81 * t81;
+        let t89 = t82 * t82;
+        let t90 = t78 * t78;
+        let t91 = t81 * t82;
+        let t92 = t78 * t81;
+        let t93 = t78 * t82;
+        let t94 = t89 + t90;
+        let t95 = t91 - regressor_4_23;
+        let regressor_4_26 = t84 + t92;
+        let t96 = regressor_4_23 + t91;
+        let t97 = t88 + t90;
+        let t98 = t93 - t83;
+        let t99 = t83 + t93;
+        let t100 = t89 - t90;
+        let t101 = t90 - t88;
+        let regressor_4_24 = t88 - t89;
+
+        // link 6 (wrist_swivel): forward recursion
+        let t102 = t87 - t86;
+        let t103 = qd[5] + t82;
+        let regressor_5_30 = qdd[5] + t84;
+        let t104 = t83 - qd[5] * t78;
+        let t105 = regressor_4_23 + qd[5] * t81;
+        let t106 = t81 * c_wrist_swivel - t78 * s_wrist_swivel;
+        let t107 = t78 * c_wrist_swivel + t81 * s_wrist_swivel;
+        let t108 = c_wrist_swivel * t104 - s_wrist_swivel * t105;
+        let t109 = c_wrist_swivel * t105 + s_wrist_swivel * t104;
+        let t110 = t85 * c_wrist_swivel + regressor_3_20 * s_wrist_swivel;
+        let regressor_5_34 = regressor_3_20 * c_wrist_swivel - t85 * s_wrist_swivel;
+        let t111 = t106 * t106;
+        let t112 = t107 * t107;
+        let t113 = t103 * t103;
+        let regressor_5_29 = t106 * t107;
+        let t114 = t103 * t106;
+        let t115 = t103 * t107;
+        let t116 = t112 + t113;
+        let t117 = regressor_5_30 + regressor_5_29;
+        let regressor_5_33 = t114 - t109;
+        let t118 = regressor_5_30 - regressor_5_29;
+        let t119 = t111 + t113;
+        let regressor_5_32 = t108 + t115;
+        let t120 = t109 + t114;
+        let t121 = t108 - t115;
+        let t122 = t112 - t113;
+        let t123 = t113 - t111;
+        let regressor_5_31 = t111 - t112;
+
+        // link 2 (shoulder): forward recursion
+        let regressor_1_1 = -t10;
+
+        // link 2 (shoulder): backward recursion
+        let t124 = c_shoulder * t11;
+        let regressor_0_1 = s_shoulder * t4 + t124;
+        let regressor_0_2 = s_shoulder * t12 - t124;
+
+        // link 2 (shoulder): forward recursion
+        let t125 = t5 - t11;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_3 = s_shoulder * t125 + c_shoulder * t17;
+
+        // link 2 (shoulder): forward recursion
+        let regressor_1_4 = t4 - t12;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_4 = s_shoulder * t14 + c_shoulder * t20;
+
+        // link 2 (shoulder): forward recursion
+        let t126 = qdd[1] - t10;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_5 = s_shoulder * t19 + c_shoulder * t126;
+
+        // link 2 (shoulder): forward recursion
+        let regressor_1_7 = -t6;
+
+        // link 3 (elbow): forward recursion
+        let regressor_1_8 = -t37;
+
+        // link 3 (elbow): backward recursion
+        let t127 = s_elbow * t38;
+        let t128 = c_elbow * t31 - t127;
+        let t129 = c_elbow * t38;
+        let t130 = s_elbow * t31 + t129;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_8 = s_shoulder * t128 + c_shoulder * t130;
+
+        // link 3 (elbow): backward recursion
+        let t131 = t127 + c_elbow * t39;
+        let t132 = s_elbow * t39 - t129;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_9 = s_shoulder * t131 + c_shoulder * t132;
+
+        // link 3 (elbow): backward recursion
+        let t133 = c_elbow * t49 - s_elbow * t45;
+        let t134 = s_elbow * t49 + c_elbow * t45;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_10 = s_shoulder * t133 + c_shoulder * t134;
+
+        // link 3 (elbow): backward recursion
+        let t135 = c_elbow * t42;
+        let t136 = t135 - s_elbow * t47;
+        let t137 = s_elbow * t42;
+        let t138 = t137 + c_elbow * t47;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_11 = s_shoulder * t136 + c_shoulder * t138;
+
+        // link 3 (elbow): forward recursion
+        let t139 = regressor_1_9 - t37;
+
+        // link 3 (elbow): backward recursion
+        let t140 = c_elbow * t46 - s_elbow * t139;
+        let t141 = s_elbow * t46 + c_elbow * t139;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_12 = s_shoulder * t140 + c_shoulder * t141;
+
+        // link 3 (elbow): backward recursion
+        let t142 = t135 - s_elbow * t40;
+        let t143 = s_elbow * t48 + t142 * 0.15005;
+        let t144 = c_elbow * t48 - ((t137 + c_elbow * t40) * 0.15005 + t44 * 0.4318);
+        let regressor_1_13 = regressor_2_13 + t142 * 0.4318;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_13 = c_shoulder * t144 - s_shoulder * t143;
+
+        // link 3 (elbow): forward recursion
+        let regressor_2_14 = -t33;
+
+        // link 3 (elbow): backward recursion
+        let t145 = s_elbow * t41 - c_elbow * t43;
+        let t146 = t23 * c_elbow - t145 * 0.15005;
+        let t147 = t23 * s_elbow + ((c_elbow * t41 + s_elbow * t43) * 0.15005 - t50);
+        let regressor_1_14 = t145 * 0.4318 - t33;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_14 = s_shoulder * t146 + c_shoulder * t147;
+
+        // link 4 (wrist_roll): backward recursion
+        let t148 = s_wrist_roll * t67;
+        let t149 = c_wrist_roll * t59 - t148;
+        let t150 = c_wrist_roll * t67;
+        let regressor_1_15 = -(s_wrist_roll * t59 + t150);
+
+        // link 3 (elbow): backward recursion
+        let t151 = c_elbow * t149 - s_elbow * regressor_3_15;
+        let t152 = s_elbow * t149 + c_elbow * regressor_3_15;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_15 = s_shoulder * t151 + c_shoulder * t152;
+
+        // link 4 (wrist_roll): backward recursion
+        let t153 = t148 - c_wrist_roll * t68;
+        let regressor_1_16 = t150 + s_wrist_roll * t68;
+
+        // link 3 (elbow): backward recursion
+        let t154 = c_elbow * t153 - s_elbow * regressor_3_16;
+        let t155 = s_elbow * t153 + c_elbow * regressor_3_16;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_16 = s_shoulder * t154 + c_shoulder * t155;
+
+        // link 4 (wrist_roll): backward recursion
+        let t156 = c_wrist_roll * t73 + s_wrist_roll * t74;
+        let regressor_1_17 = s_wrist_roll * t73 - c_wrist_roll * t74;
+
+        // link 3 (elbow): backward recursion
+        let t157 = c_elbow * t156 + s_elbow * regressor_3_17;
+        let t158 = c_elbow * regressor_3_17 - s_elbow * t156;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_17 = c_shoulder * t158 - s_shoulder * t157;
+
+        // link 4 (wrist_roll): backward recursion
+        let t159 = c_wrist_roll * t71;
+        let t160 = t159 - s_wrist_roll * t76;
+        let t161 = s_wrist_roll * t71;
+        let regressor_1_18 = -(t161 + c_wrist_roll * t76);
+
+        // link 3 (elbow): backward recursion
+        let t162 = c_elbow * t160 - s_elbow * regressor_3_18;
+        let t163 = s_elbow * t160 + c_elbow * regressor_3_18;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_18 = s_shoulder * t162 + c_shoulder * t163;
+
+        // link 4 (wrist_roll): backward recursion
+        let t164 = s_wrist_roll * t70;
+        let t165 = c_wrist_roll * t75 - t164;
+        let t166 = c_wrist_roll * t70;
+        let regressor_1_19 = -(s_wrist_roll * t75 + t166);
+
+        // link 3 (elbow): backward recursion
+        let t167 = c_elbow * t165 - s_elbow * regressor_3_19;
+        let t168 = s_elbow * t165 + c_elbow * regressor_3_19;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_19 = s_shoulder * t167 + c_shoulder * t168;
+
+        // link 4 (wrist_roll): backward recursion
+        let t169 = t161 + c_wrist_roll * t69;
+        let t170 = s_wrist_roll * t69;
+        let t171 = t159 - t170;
+        let t172 = t53 * s_wrist_roll;
+        let t173 = t53 * c_wrist_roll;
+        let t174 = t172 - t171 * 0.4318;
+        let regressor_2_20 = t173 + (t169 * 0.4318 + t73 * 0.0203);
+        let t175 = regressor_3_20 + t171 * 0.0203;
+        let t176 = t170 - t159;
+
+        // link 3 (elbow): backward recursion
+        let t177 = c_elbow * t73 - s_elbow * t169;
+        let t178 = c_elbow * t174 - s_elbow * t175 - t177 * 0.15005;
+        let t179 = s_elbow * t174 + c_elbow * t175
+            - ((c_elbow * t169 + s_elbow * t73) * 0.15005 + t176 * 0.4318);
+        let regressor_1_20 = regressor_2_20 + t177 * 0.4318;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_20 = s_shoulder * t178 + c_shoulder * t179;
+
+        // link 4 (wrist_roll): forward recursion
+        let regressor_3_21 = -t61;
+
+        // link 4 (wrist_roll): backward recursion
+        let t180 = s_wrist_roll * t72 - t166;
+        let t181 = t164 + c_wrist_roll * t72;
+        let t182 = t181 * 0.4318;
+        let t183 = t173 + t182;
+        let t184 = t172 + (t180 * 0.4318 - t74 * 0.0203);
+        let t185 = t61 + t181 * 0.0203;
+        let regressor_2_21 = -t184;
+
+        // link 3 (elbow): backward recursion
+        let t186 = s_elbow * t180 + c_elbow * t74;
+        let t187 = c_elbow * t183 + s_elbow * t185 - t186 * 0.15005;
+        let t188 = s_elbow * t183 - c_elbow * t185
+            + ((c_elbow * t180 - s_elbow * t74) * 0.15005 - t182);
+        let regressor_1_21 = t186 * 0.4318 - t184;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_21 = s_shoulder * t187 + c_shoulder * t188;
+
+        // link 5 (wrist_bend): forward recursion
+        let regressor_4_22 = -t91;
+
+        // link 5 (wrist_bend): backward recursion
+        let t189 = s_wrist_bend * t92;
+        let t190 = c_wrist_bend * t83 - t189;
+        let t191 = c_wrist_bend * t92;
+        let regressor_3_22 = s_wrist_bend * t83 + t191;
+
+        // link 4 (wrist_roll): backward recursion
+        let t192 = c_wrist_roll * t190 - s_wrist_roll * t91;
+        let regressor_1_22 = -(s_wrist_roll * t190 + c_wrist_roll * t91);
+
+        // link 3 (elbow): backward recursion
+        let t193 = c_elbow * t192 - s_elbow * regressor_3_22;
+        let t194 = s_elbow * t192 + c_elbow * regressor_3_22;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_22 = s_shoulder * t193 + c_shoulder * t194;
+
+        // link 5 (wrist_bend): backward recursion
+        let t195 = t189 + c_wrist_bend * t93;
+        let regressor_3_23 = s_wrist_bend * t93 - t191;
+
+        // link 4 (wrist_roll): backward recursion
+        let t196 = c_wrist_roll * t195 + s_wrist_roll * regressor_4_23;
+        let regressor_1_23 = c_wrist_roll * regressor_4_23 - s_wrist_roll * t195;
+
+        // link 3 (elbow): backward recursion
+        let t197 = c_elbow * t196 - s_elbow * regressor_3_23;
+        let t198 = s_elbow * t196 + c_elbow * regressor_3_23;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_23 = s_shoulder * t197 + c_shoulder * t198;
+
+        // link 5 (wrist_bend): forward recursion
+        let t199 = t84 - t92;
+
+        // link 5 (wrist_bend): backward recursion
+        let t200 = c_wrist_bend * t199 - s_wrist_bend * t99;
+        let regressor_3_24 = s_wrist_bend * t199 + c_wrist_bend * t99;
+        let t201 = t89 - t88;
+
+        // link 4 (wrist_roll): backward recursion
+        let t202 = c_wrist_roll * t200 - s_wrist_roll * t201;
+        let regressor_1_24 = -(s_wrist_roll * t200 + c_wrist_roll * t201);
+
+        // link 3 (elbow): backward recursion
+        let t203 = c_elbow * t202 - s_elbow * regressor_3_24;
+        let t204 = s_elbow * t202 + c_elbow * regressor_3_24;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_24 = s_shoulder * t203 + c_shoulder * t204;
+
+        // link 5 (wrist_bend): forward recursion
+        let regressor_4_25 = t83 - t93;
+
+        // link 5 (wrist_bend): backward recursion
+        let t205 = c_wrist_bend * t96;
+        let t206 = t205 - s_wrist_bend * t101;
+        let t207 = s_wrist_bend * t96;
+        let regressor_3_25 = t207 + c_wrist_bend * t101;
+
+        // link 4 (wrist_roll): backward recursion
+        let t208 = c_wrist_roll * t206 - s_wrist_roll * t98;
+        let regressor_1_25 = -(s_wrist_roll * t206 + c_wrist_roll * t98);
+
+        // link 3 (elbow): backward recursion
+        let t209 = c_elbow * t208 - s_elbow * regressor_3_25;
+        let t210 = s_elbow * t208 + c_elbow * regressor_3_25;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_25 = s_shoulder * t209 + c_shoulder * t210;
+
+        // link 5 (wrist_bend): forward recursion
+        let t211 = regressor_4_23 - t91;
+
+        // link 5 (wrist_bend): backward recursion
+        let t212 = c_wrist_bend * t100 - s_wrist_bend * t211;
+        let regressor_3_26 = s_wrist_bend * t100 + c_wrist_bend * t211;
+
+        // link 4 (wrist_roll): backward recursion
+        let t213 = c_wrist_roll * t212 + s_wrist_roll * regressor_4_26;
+        let regressor_1_26 = c_wrist_roll * regressor_4_26 - s_wrist_roll * t212;
+
+        // link 3 (elbow): backward recursion
+        let t214 = c_elbow * t213 - s_elbow * regressor_3_26;
+        let t215 = s_elbow * t213 + c_elbow * regressor_3_26;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_26 = s_shoulder * t214 + c_shoulder * t215;
+
+        // link 5 (wrist_bend): backward recursion
+        let t216 = t207 + c_wrist_bend * t94;
+        let t217 = t205 - s_wrist_bend * t94;
+        let t218 = regressor_3_20 * s_wrist_bend;
+        let regressor_3_27 = regressor_3_20 * c_wrist_bend;
+
+        // link 4 (wrist_roll): backward recursion
+        let t219 = c_wrist_roll * t216 + s_wrist_roll * t199;
+        let t220 = s_wrist_roll * t216;
+        let t221 = c_wrist_roll * t199;
+        let t222 = t221 - t220;
+        let t223 = c_wrist_roll * t218 + s_wrist_roll * t102 + t222 * 0.4318;
+        let t224 = regressor_3_27 + t222 * 0.0203;
+        let t225 = t220 - t221;
+        let regressor_2_27 = t219 * 0.4318 + t217 * 0.0203
+            - (c_wrist_roll * t102 - s_wrist_roll * t218);
+
+        // link 3 (elbow): backward recursion
+        let t226 = c_elbow * t217 - s_elbow * t219;
+        let t227 = c_elbow * t223 + s_elbow * t224 + t226 * 0.15005;
+        let t228 = c_elbow * t224 - s_elbow * t223
+            - ((c_elbow * t219 + s_elbow * t217) * 0.15005 + t225 * 0.4318);
+        let regressor_1_27 = regressor_2_27 + t226 * 0.4318;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_27 = c_shoulder * t228 - s_shoulder * t227;
+
+        // link 5 (wrist_bend): forward recursion
+        let regressor_4_28 = -t85;
+
+        // link 5 (wrist_bend): backward recursion
+        let t229 = c_wrist_bend * t95 + s_wrist_bend * t97;
+        let t230 = s_wrist_bend * t95 - c_wrist_bend * t97;
+        let t231 = t77 * c_wrist_bend;
+        let regressor_3_28 = t77 * s_wrist_bend;
+
+        // link 4 (wrist_roll): backward recursion
+        let t232 = c_wrist_roll * t229 + s_wrist_roll * t99;
+        let t233 = s_wrist_roll * t229;
+        let t234 = c_wrist_roll * t99;
+        let t235 = t233 - t234;
+        let t236 = c_wrist_roll * t231 - s_wrist_roll * t85 - t235 * 0.4318;
+        let t237 = s_wrist_roll * t231 + c_wrist_roll * t85
+            + (t232 * 0.4318 - t230 * 0.0203);
+        let t238 = regressor_3_28 + t235 * 0.0203;
+        let t239 = t234 - t233;
+        let regressor_2_28 = -t237;
+
+        // link 3 (elbow): backward recursion
+        let t240 = s_elbow * t232 + c_elbow * t230;
+        let t241 = c_elbow * t236 - s_elbow * t238 - t240 * 0.15005;
+        let t242 = s_elbow * t236 + c_elbow * t238
+            + ((c_elbow * t232 - s_elbow * t230) * 0.15005 - t239 * 0.4318);
+        let regressor_1_28 = t240 * 0.4318 - t237;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_28 = s_shoulder * t241 + c_shoulder * t242;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t243 = s_wrist_swivel * t114;
+        let t244 = c_wrist_swivel * t108 - t243;
+        let t245 = c_wrist_swivel * t114;
+        let t246 = s_wrist_swivel * t108 + t245;
+        let regressor_4_29 = -t246;
+
+        // link 5 (wrist_bend): backward recursion
+        let t247 = c_wrist_bend * t244 - s_wrist_bend * regressor_5_29;
+        let regressor_3_29 = s_wrist_bend * t244 + c_wrist_bend * regressor_5_29;
+
+        // link 4 (wrist_roll): backward recursion
+        let t248 = c_wrist_roll * t247 - s_wrist_roll * t246;
+        let regressor_1_29 = -(s_wrist_roll * t247 + c_wrist_roll * t246);
+
+        // link 3 (elbow): backward recursion
+        let t249 = c_elbow * t248 - s_elbow * regressor_3_29;
+        let t250 = s_elbow * t248 + c_elbow * regressor_3_29;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_29 = s_shoulder * t249 + c_shoulder * t250;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t251 = t243 - c_wrist_swivel * t115;
+        let regressor_4_30 = t245 + s_wrist_swivel * t115;
+
+        // link 5 (wrist_bend): backward recursion
+        let t252 = c_wrist_bend * t251 - s_wrist_bend * regressor_5_30;
+        let regressor_3_30 = s_wrist_bend * t251 + c_wrist_bend * regressor_5_30;
+
+        // link 4 (wrist_roll): backward recursion
+        let t253 = c_wrist_roll * t252 + s_wrist_roll * regressor_4_30;
+        let regressor_1_30 = c_wrist_roll * regressor_4_30 - s_wrist_roll * t252;
+
+        // link 3 (elbow): backward recursion
+        let t254 = c_elbow * t253 - s_elbow * regressor_3_30;
+        let t255 = s_elbow * t253 + c_elbow * regressor_3_30;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_30 = s_shoulder * t254 + c_shoulder * t255;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t256 = c_wrist_swivel * t120 + s_wrist_swivel * t121;
+        let t257 = s_wrist_swivel * t120;
+        let t258 = c_wrist_swivel * t121;
+        let t259 = t258 - t257;
+        let regressor_4_31 = t257 - t258;
+
+        // link 5 (wrist_bend): backward recursion
+        let t260 = c_wrist_bend * t256 + s_wrist_bend * regressor_5_31;
+        let regressor_3_31 = c_wrist_bend * regressor_5_31 - s_wrist_bend * t256;
+
+        // link 4 (wrist_roll): backward recursion
+        let t261 = c_wrist_roll * t260 + s_wrist_roll * t259;
+        let regressor_1_31 = s_wrist_roll * t260 - c_wrist_roll * t259;
+
+        // link 3 (elbow): backward recursion
+        let t262 = c_elbow * t261 + s_elbow * regressor_3_31;
+        let t263 = c_elbow * regressor_3_31 - s_elbow * t261;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_31 = c_shoulder * t263 - s_shoulder * t262;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t264 = c_wrist_swivel * t118;
+        let t265 = t264 - s_wrist_swivel * t123;
+        let t266 = s_wrist_swivel * t118;
+        let t267 = t266 + c_wrist_swivel * t123;
+        let regressor_4_32 = -t267;
+
+        // link 5 (wrist_bend): backward recursion
+        let t268 = c_wrist_bend * t265 - s_wrist_bend * regressor_5_32;
+        let regressor_3_32 = s_wrist_bend * t265 + c_wrist_bend * regressor_5_32;
+
+        // link 4 (wrist_roll): backward recursion
+        let t269 = c_wrist_roll * t268 - s_wrist_roll * t267;
+        let regressor_1_32 = -(s_wrist_roll * t268 + c_wrist_roll * t267);
+
+        // link 3 (elbow): backward recursion
+        let t270 = c_elbow * t269 - s_elbow * regressor_3_32;
+        let t271 = s_elbow * t269 + c_elbow * regressor_3_32;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_32 = s_shoulder * t270 + c_shoulder * t271;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t272 = s_wrist_swivel * t117;
+        let t273 = c_wrist_swivel * t122 - t272;
+        let t274 = c_wrist_swivel * t117;
+        let t275 = s_wrist_swivel * t122 + t274;
+        let regressor_4_33 = -t275;
+
+        // link 5 (wrist_bend): backward recursion
+        let t276 = c_wrist_bend * t273 - s_wrist_bend * regressor_5_33;
+        let regressor_3_33 = s_wrist_bend * t273 + c_wrist_bend * regressor_5_33;
+
+        // link 4 (wrist_roll): backward recursion
+        let t277 = c_wrist_roll * t276 - s_wrist_roll * t275;
+        let regressor_1_33 = -(s_wrist_roll * t276 + c_wrist_roll * t275);
+
+        // link 3 (elbow): backward recursion
+        let t278 = c_elbow * t277 - s_elbow * regressor_3_33;
+        let t279 = s_elbow * t277 + c_elbow * regressor_3_33;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_33 = s_shoulder * t278 + c_shoulder * t279;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t280 = t266 + c_wrist_swivel * t116;
+        let t281 = t264 - s_wrist_swivel * t116;
+        let t282 = t102 * s_wrist_swivel;
+        let t283 = t102 * c_wrist_swivel;
+        let regressor_4_34 = -t283;
+
+        // link 5 (wrist_bend): backward recursion
+        let t284 = c_wrist_bend * t280 + s_wrist_bend * t120;
+        let t285 = c_wrist_bend * t120 - s_wrist_bend * t280;
+        let t286 = c_wrist_bend * t282 + s_wrist_bend * regressor_5_34;
+        let regressor_3_34 = c_wrist_bend * regressor_5_34 - s_wrist_bend * t282;
+
+        // link 4 (wrist_roll): backward recursion
+        let t287 = c_wrist_roll * t284 + s_wrist_roll * t281;
+        let t288 = s_wrist_roll * t284;
+        let t289 = c_wrist_roll * t281;
+        let t290 = t289 - t288;
+        let t291 = c_wrist_roll * t286 + s_wrist_roll * t283 + t290 * 0.4318;
+        let t292 = regressor_3_34 + t290 * 0.0203;
+        let t293 = t288 - t289;
+        let regressor_2_34 = t287 * 0.4318 + t285 * 0.0203
+            - (c_wrist_roll * t283 - s_wrist_roll * t286);
+
+        // link 3 (elbow): backward recursion
+        let t294 = c_elbow * t285 - s_elbow * t287;
+        let t295 = c_elbow * t291 + s_elbow * t292 + t294 * 0.15005;
+        let t296 = c_elbow * t292 - s_elbow * t291
+            - ((c_elbow * t287 + s_elbow * t285) * 0.15005 + t293 * 0.4318);
+        let regressor_1_34 = regressor_2_34 + t294 * 0.4318;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_34 = c_shoulder * t296 - s_shoulder * t295;
+
+        // link 6 (wrist_swivel): forward recursion
+        let regressor_5_35 = -t110;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t297 = s_wrist_swivel * t119 - t274;
+        let t298 = t272 + c_wrist_swivel * t119;
+        let t299 = regressor_4_27 * c_wrist_swivel;
+        let t300 = regressor_4_27 * s_wrist_swivel;
+        let regressor_4_35 = -t300;
+
+        // link 5 (wrist_bend): backward recursion
+        let t301 = c_wrist_bend * t297 - s_wrist_bend * t121;
+        let t302 = s_wrist_bend * t297 + c_wrist_bend * t121;
+        let t303 = c_wrist_bend * t299 + s_wrist_bend * t110;
+        let regressor_3_35 = s_wrist_bend * t299 - c_wrist_bend * t110;
+
+        // link 4 (wrist_roll): backward recursion
+        let t304 = c_wrist_roll * t301 + s_wrist_roll * t298;
+        let t305 = s_wrist_roll * t301;
+        let t306 = c_wrist_roll * t298;
+        let t307 = t305 - t306;
+        let t308 = c_wrist_roll * t303 - s_wrist_roll * t300 - t307 * 0.4318;
+        let t309 = s_wrist_roll * t303 + c_wrist_roll * t300
+            + (t304 * 0.4318 - t302 * 0.0203);
+        let t310 = regressor_3_35 + t307 * 0.0203;
+        let t311 = t306 - t305;
+        let regressor_2_35 = -t309;
+
+        // link 3 (elbow): backward recursion
+        let t312 = s_elbow * t304 + c_elbow * t302;
+        let t313 = c_elbow * t308 - s_elbow * t310 - t312 * 0.15005;
+        let t314 = s_elbow * t308 + c_elbow * t310
+            + ((c_elbow * t304 - s_elbow * t302) * 0.15005 - t311 * 0.4318);
+        let regressor_1_35 = t312 * 0.4318 - t309;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_35 = s_shoulder * t313 + c_shoulder * t314;
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [qdd[0], 0.0, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_1, regressor_1_1, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_2, qdd[1], 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_3, regressor_1_3, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_4, regressor_1_4, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_5, regressor_1_5, 0.0, 0.0, 0.0, 0.0],
+                [0.0, regressor_1_6, 0.0, 0.0, 0.0, 0.0],
+                [0.0, regressor_1_7, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_8, regressor_1_8, regressor_1_8, 0.0, 0.0, 0.0],
+                [regressor_0_9, regressor_1_9, regressor_1_9, 0.0, 0.0, 0.0],
+                [regressor_0_10, regressor_1_10, regressor_1_10, 0.0, 0.0, 0.0],
+                [regressor_0_11, regressor_1_11, regressor_1_11, 0.0, 0.0, 0.0],
+                [regressor_0_12, regressor_1_12, regressor_1_12, 0.0, 0.0, 0.0],
+                [regressor_0_13, regressor_1_13, regressor_2_13, 0.0, 0.0, 0.0],
+                [regressor_0_14, regressor_1_14, regressor_2_14, 0.0, 0.0, 0.0],
+                [
+                    regressor_0_15,
+                    regressor_1_15,
+                    regressor_1_15,
+                    regressor_3_15,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_16,
+                    regressor_1_16,
+                    regressor_1_16,
+                    regressor_3_16,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_17,
+                    regressor_1_17,
+                    regressor_1_17,
+                    regressor_3_17,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_18,
+                    regressor_1_18,
+                    regressor_1_18,
+                    regressor_3_18,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_19,
+                    regressor_1_19,
+                    regressor_1_19,
+                    regressor_3_19,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_20,
+                    regressor_1_20,
+                    regressor_2_20,
+                    regressor_3_20,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_21,
+                    regressor_1_21,
+                    regressor_2_21,
+                    regressor_3_21,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_22,
+                    regressor_1_22,
+                    regressor_1_22,
+                    regressor_3_22,
+                    regressor_4_22,
+                    0.0,
+                ],
+                [
+                    regressor_0_23,
+                    regressor_1_23,
+                    regressor_1_23,
+                    regressor_3_23,
+                    regressor_4_23,
+                    0.0,
+                ],
+                [
+                    regressor_0_24,
+                    regressor_1_24,
+                    regressor_1_24,
+                    regressor_3_24,
+                    regressor_4_24,
+                    0.0,
+                ],
+                [
+                    regressor_0_25,
+                    regressor_1_25,
+                    regressor_1_25,
+                    regressor_3_25,
+                    regressor_4_25,
+                    0.0,
+                ],
+                [
+                    regressor_0_26,
+                    regressor_1_26,
+                    regressor_1_26,
+                    regressor_3_26,
+                    regressor_4_26,
+                    0.0,
+                ],
+                [
+                    regressor_0_27,
+                    regressor_1_27,
+                    regressor_2_27,
+                    regressor_3_27,
+                    regressor_4_27,
+                    0.0,
+                ],
+                [
+                    regressor_0_28,
+                    regressor_1_28,
+                    regressor_2_28,
+                    regressor_3_28,
+                    regressor_4_28,
+                    0.0,
+                ],
+                [
+                    regressor_0_29,
+                    regressor_1_29,
+                    regressor_1_29,
+                    regressor_3_29,
+                    regressor_4_29,
+                    regressor_5_29,
+                ],
+                [
+                    regressor_0_30,
+                    regressor_1_30,
+                    regressor_1_30,
+                    regressor_3_30,
+                    regressor_4_30,
+                    regressor_5_30,
+                ],
+                [
+                    regressor_0_31,
+                    regressor_1_31,
+                    regressor_1_31,
+                    regressor_3_31,
+                    regressor_4_31,
+                    regressor_5_31,
+                ],
+                [
+                    regressor_0_32,
+                    regressor_1_32,
+                    regressor_1_32,
+                    regressor_3_32,
+                    regressor_4_32,
+                    regressor_5_32,
+                ],
+                [
+                    regressor_0_33,
+                    regressor_1_33,
+                    regressor_1_33,
+                    regressor_3_33,
+                    regressor_4_33,
+                    regressor_5_33,
+                ],
+                [
+                    regressor_0_34,
+                    regressor_1_34,
+                    regressor_2_34,
+                    regressor_3_34,
+                    regressor_4_34,
+                    regressor_5_34,
+                ],
+                [
+                    regressor_0_35,
+                    regressor_1_35,
+                    regressor_2_35,
+                    regressor_3_35,
+                    regressor_4_35,
+                    regressor_5_35,
+                ],
+                [qd[0], 0.0, 0.0, 0.0, 0.0, 0.0],
+                [0.0, qd[1], 0.0, 0.0, 0.0, 0.0],
+                [0.0, 0.0, qd[2], 0.0, 0.0, 0.0],
+                [0.0, 0.0, 0.0, qd[3], 0.0, 0.0],
+                [0.0, 0.0, 0.0, 0.0, qd[4], 0.0],
+                [0.0, 0.0, 0.0, 0.0, 0.0, qd[5]],
+            ]),
+        )
+    }
+
+    /// The values of the base parameters (`BASE_PARAMETERS`, in its order): the file's inertial parameters, combined as `BASE_PARAMETERS` says, then the viscous friction coefficients; [`regressor`] times them is the joint torques.
+    ///
+    /// Algorithm: each link's standard parameters about its frame origin (`h = m c`, `I_o = I_c + m (|c|^2 E - c c^T)`), combined as `BASE_PARAMETERS` says.
+    /// Operations: 0 mul, 0 add, 6 neg.
+    pub fn base_parameter_values() -> SVector<f64, 42> {
+        let base_3_0 = -0.0070992;
+        let base_5_0 = -0.023751;
+        let base_12_0 = -0.0047376;
+        let base_1_0 = -1.601861202;
+        let base_4_0 = -0.6903913435;
+        let base_10_0 = -0.011273199;
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [
+                    3.1535422856250004,
+                    base_1_0,
+                    1.748114002,
+                    base_3_0,
+                    base_4_0,
+                    base_5_0,
+                    3.79559,
+                    0.1044,
+                    0.3251198455,
+                    0.3586500705,
+                    base_10_0,
+                    0.0,
+                    base_12_0,
+                    0.025375,
+                    0.89133,
+                    0.0003,
+                    0.0016,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.00024216,
+                    0.00064216,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.00288,
+                    0.0,
+                    0.00004,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                ],
+            ]),
+        )
     }
 
     /// The types every robot module of this file shares (each re-exports

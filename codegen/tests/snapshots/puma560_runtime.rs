@@ -406,6 +406,172 @@ pub mod puma560 {
         },
     };
 
+    /// Operations of [`regressor`]: 543 mul, 375 add, 20 neg, 6 sin/cos.
+    pub const REGRESSOR_COUNTS: OpCounts = OpCounts {
+        mul: 543,
+        add: 375,
+        neg: 20,
+        div: 0,
+        sqrt: 0,
+        trig: 6,
+    };
+
+    /// Operations of [`base_parameter_values`]: 43 mul, 68 add, 6 neg.
+    pub const BASE_PARAMETER_VALUES_COUNTS: OpCounts = OpCounts {
+        mul: 43,
+        add: 68,
+        neg: 6,
+        div: 0,
+        sqrt: 0,
+        trig: 0,
+    };
+
+    /// The base parameters: column `k` of [`regressor`] and entry `k` of [`base_parameter_values`] are `BASE_PARAMETERS[k]`, a name and the linear combination `sum c * p` of the standard parameters `(p, c)` it stands for.
+    ///
+    /// The standard parameters of link `i` (from 1, joint `i`'s link) are Khalil's, about the origin of the link frame this module uses, in its axes: `XXi`, `YYi`, `ZZi`, `XYi`, `XZi`, `YZi` the inertia about the origin (`I_c + m (|c|^2 E - c c^T)`), `MXi`, `MYi`, `MZi` the first moment `m c`, `Mi` the mass (from the `Params`' inertial values (the file's, about each link's centre of mass in the file's frames) carried into these frames); `FVi` is joint `i`'s viscous friction coefficient. A name ending in `R` is a regrouped parameter: the torques depend on the standard parameters only through these combinations, so these are what identification can find. Standard parameters missing from every combination do not act on the torques at all.
+    pub const BASE_PARAMETERS: [(&str, &[(&str, f64)]); 42] = [
+        (
+            "ZZ1R",
+            &[
+                ("ZZ1", 1.0),
+                ("YY2", 1.0),
+                ("YY3", 1.0),
+                ("M3", 0.18645124),
+                ("M4", 0.2093783325),
+                ("M5", 0.2093783325),
+                ("M6", 0.2093783325),
+            ],
+        ),
+        (
+            "XX2R",
+            &[
+                ("XX2", 1.0),
+                ("YY2", -1.0),
+                ("M3", -0.18645124),
+                ("M4", -0.18645124),
+                ("M5", -0.18645124),
+                ("M6", -0.18645124),
+            ],
+        ),
+        (
+            "ZZ2R",
+            &[
+                ("ZZ2", 1.0),
+                ("M3", 0.18645124),
+                ("M4", 0.18645124),
+                ("M5", 0.18645124),
+                ("M6", 0.18645124),
+            ],
+        ),
+        ("XY2", &[("XY2", 1.0)]),
+        (
+            "XZ2R",
+            &[
+                ("XZ2", 1.0),
+                ("MZ3", -0.4318),
+                ("M4", -0.06479159),
+                ("M5", -0.06479159),
+                ("M6", -0.06479159),
+            ],
+        ),
+        ("YZ2", &[("YZ2", 1.0)]),
+        (
+            "MX2R",
+            &[
+                ("MX2", 1.0),
+                ("M3", 0.4318),
+                ("M4", 0.4318),
+                ("M5", 0.4318),
+                ("M6", 0.4318),
+            ],
+        ),
+        ("MY2", &[("MY2", 1.0)]),
+        (
+            "XX3R",
+            &[
+                ("XX3", 1.0),
+                ("YY3", -1.0),
+                ("YY4", 1.0),
+                ("MZ4", 0.8636),
+                ("M4", 0.18603915),
+                ("M5", 0.18603915),
+                ("M6", 0.18603915),
+            ],
+        ),
+        (
+            "ZZ3R",
+            &[
+                ("ZZ3", 1.0),
+                ("YY4", 1.0),
+                ("MZ4", 0.8636),
+                ("M4", 0.18686333),
+                ("M5", 0.18686333),
+                ("M6", 0.18686333),
+            ],
+        ),
+        (
+            "XY3R",
+            &[
+                ("XY3", 1.0),
+                ("MZ4", -0.0203),
+                ("M4", -0.00876554),
+                ("M5", -0.00876554),
+                ("M6", -0.00876554),
+            ],
+        ),
+        (
+            "XZ3R",
+            &[
+                ("XZ3", 1.0),
+                ("M4", -0.003046015),
+                ("M5", -0.003046015),
+                ("M6", -0.003046015),
+            ],
+        ),
+        (
+            "YZ3R",
+            &[
+                ("YZ3", 1.0),
+                ("MZ4", -0.15005),
+                ("M4", -0.06479159),
+                ("M5", -0.06479159),
+                ("M6", -0.06479159),
+            ],
+        ),
+        ("MX3R", &[("MX3", 1.0), ("M4", 0.0203), ("M5", 0.0203), ("M6", 0.0203)]),
+        (
+            "MY3R",
+            &[("MY3", 1.0), ("MZ4", 1.0), ("M4", 0.4318), ("M5", 0.4318), ("M6", 0.4318)],
+        ),
+        ("XX4R", &[("XX4", 1.0), ("YY4", -1.0), ("YY5", 1.0)]),
+        ("ZZ4R", &[("ZZ4", 1.0), ("YY5", 1.0)]),
+        ("XY4", &[("XY4", 1.0)]),
+        ("XZ4", &[("XZ4", 1.0)]),
+        ("YZ4", &[("YZ4", 1.0)]),
+        ("MX4", &[("MX4", 1.0)]),
+        ("MY4R", &[("MY4", 1.0), ("MZ5", -1.0)]),
+        ("XX5R", &[("XX5", 1.0), ("YY5", -1.0), ("YY6", 1.0)]),
+        ("ZZ5R", &[("ZZ5", 1.0), ("YY6", 1.0)]),
+        ("XY5", &[("XY5", 1.0)]),
+        ("XZ5", &[("XZ5", 1.0)]),
+        ("YZ5", &[("YZ5", 1.0)]),
+        ("MX5", &[("MX5", 1.0)]),
+        ("MY5R", &[("MY5", 1.0), ("MZ6", 1.0)]),
+        ("XX6R", &[("XX6", 1.0), ("YY6", -1.0)]),
+        ("ZZ6", &[("ZZ6", 1.0)]),
+        ("XY6", &[("XY6", 1.0)]),
+        ("XZ6", &[("XZ6", 1.0)]),
+        ("YZ6", &[("YZ6", 1.0)]),
+        ("MX6", &[("MX6", 1.0)]),
+        ("MY6", &[("MY6", 1.0)]),
+        ("FV1", &[("FV1", 1.0)]),
+        ("FV2", &[("FV2", 1.0)]),
+        ("FV3", &[("FV3", 1.0)]),
+        ("FV4", &[("FV4", 1.0)]),
+        ("FV5", &[("FV5", 1.0)]),
+        ("FV6", &[("FV6", 1.0)]),
+    ];
+
     /// The pose of the tool frame in the world frame.
     ///
     /// Algorithm: (7.11)-(7.13) in two halves: base to link frame 1, link frame 1 to the tool.
@@ -2377,6 +2543,1009 @@ pub mod puma560 {
         params: &Params,
     ) -> Rac {
         rac_with_damping(q, qd, wrench, target, gains, &Damping::DEFAULT, params)
+    }
+
+    /// The identification regressor `Y(q, qd, qdd)`, `DOF x BASE_PARAMETERS.len()`: the joint torques (forces) are `Y * base_parameter_values()`, exactly those of [`inverse_dynamics`] without a tip wrench, gravity and viscous friction included. Column `k` is the torque per unit of base parameter `BASE_PARAMETERS[k]`: the first columns are the regrouped inertial parameters (linear in the torques, each a combination of the links' standard parameters that the torques depend on only through it), the last `DOF` the viscous friction coefficients (`qd_i` in row `i`). It does not depend on any inertial value, only on the kinematics and gravity; stacking it over the samples of a recorded trajectory gives the least-squares problem of identification (docs/identification.md). The regrouping holds for gravity along the file's direction (any magnitude, zero included).
+    ///
+    /// Algorithm: one column per base parameter, Luh's recursion in link coordinates (acceleration operator, gyroscopic products) with that parameter alone equal to 1 (no friction), then `qd_i` per joint for viscous friction.
+    /// Operations: 543 mul, 375 add, 20 neg, 6 sin/cos.
+    /// Constants marked as parameters are read from `params`.
+    pub fn regressor(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+        params: &Params,
+    ) -> SMatrix<f64, DOF, 42> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
+
+        // link 1 (waist): forward recursion
+        let t1 = params.gravity_x * c_waist + params.gravity_y * s_waist;
+        let t2 = params.gravity_y * c_waist;
+        let t3 = params.gravity_x * s_waist;
+        let t4 = t3 - t2;
+
+        // link 2 (shoulder): forward recursion
+        let t5 = t2 - t3;
+        let t6 = qd[0] * qd[1];
+        let t7 = qd[0] * s_shoulder;
+        let t8 = qd[0] * c_shoulder;
+        let t9 = c_shoulder * t6 + qdd[0] * s_shoulder;
+        let t10 = qdd[0] * c_shoulder - s_shoulder * t6;
+        let regressor_1_7 = t1 * c_shoulder + params.gravity_z * s_shoulder;
+        let regressor_1_6 = t1 * s_shoulder - params.gravity_z * c_shoulder;
+        let t11 = t7 * t7;
+        let t12 = t8 * t8;
+        let t13 = qd[1] * qd[1];
+        let t14 = t7 * t8;
+        let t15 = qd[1] * t7;
+        let t16 = qd[1] * t8;
+        let t17 = t12 + t13;
+        let regressor_1_5 = t10 + t15;
+        let t18 = qdd[1] + t14;
+        let t19 = t15 - t10;
+        let t20 = t9 + t16;
+        let t21 = t12 - t13;
+        let t22 = t13 - t11;
+        let regressor_1_3 = t11 - t12;
+
+        // link 3 (elbow): forward recursion
+        let t23 = regressor_1_7 + t17 * 0.4318;
+        let t24 = regressor_1_6 + t18 * 0.4318;
+        let t25 = t5 + t19 * 0.4318;
+        let t26 = qd[1] + qd[2];
+        let regressor_1_9 = qdd[1] + qdd[2];
+        let t27 = t9 + qd[2] * t8;
+        let t28 = t10 - qd[2] * t7;
+        let t29 = t7 * c_elbow + t8 * s_elbow;
+        let t30 = t8 * c_elbow - t7 * s_elbow;
+        let t31 = c_elbow * t27 + s_elbow * t28;
+        let t32 = c_elbow * t28 - s_elbow * t27;
+        let t33 = t23 * c_elbow;
+        let t34 = t24 * s_elbow;
+        let t35 = t34 - t33;
+        let regressor_2_13 = t24 * c_elbow + t23 * s_elbow;
+        let t36 = t29 * t29;
+        let t37 = t30 * t30;
+        let t38 = t26 * t26;
+        let t39 = t29 * t30;
+        let t40 = t26 * t29;
+        let t41 = t26 * t30;
+        let t42 = t37 + t38;
+        let t43 = t39 - regressor_1_9;
+        let regressor_1_12 = t32 + t40;
+        let t44 = regressor_1_9 + t39;
+        let t45 = t36 + t38;
+        let t46 = t41 - t31;
+        let t47 = t40 - t32;
+        let t48 = t31 + t41;
+        let t49 = t36 + t37;
+        let t50 = t37 - t38;
+        let t51 = t38 - t36;
+        let regressor_1_10 = t36 - t37;
+
+        // link 4 (wrist_roll): forward recursion
+        let t52 = t32 - t40;
+        let regressor_1_11 = t31 - t41;
+        let t53 = t35 + regressor_1_12 * 0.15005 - t42 * 0.0203;
+        let t54 = t49 * 0.15005 - t25 + t52 * 0.0203;
+        let t55 = regressor_2_13 + t46 * 0.15005 + t44 * 0.0203;
+        let t56 = qd[3] + t30;
+        let regressor_3_16 = qdd[3] + t32;
+        let t57 = t31 - qd[3] * t26;
+        let t58 = regressor_1_9 + qd[3] * t29;
+        let t59 = t29 * c_wrist_roll - t26 * s_wrist_roll;
+        let t60 = t26 * c_wrist_roll + t29 * s_wrist_roll;
+        let t61 = c_wrist_roll * t57 - s_wrist_roll * t58;
+        let t62 = c_wrist_roll * t58 + s_wrist_roll * t57;
+        let t63 = t54 * c_wrist_roll - t53 * s_wrist_roll;
+        let t64 = t59 * t59;
+        let t65 = t60 * t60;
+        let t66 = t56 * t56;
+        let regressor_3_15 = t59 * t60;
+        let t67 = t56 * t59;
+        let t68 = t56 * t60;
+        let t69 = t65 + t66;
+        let t70 = regressor_3_16 + regressor_3_15;
+        let regressor_3_19 = t67 - t62;
+        let t71 = regressor_3_16 - regressor_3_15;
+        let t72 = t64 + t66;
+        let regressor_3_18 = t61 + t68;
+        let t73 = t62 + t67;
+        let t74 = t61 - t68;
+        let t75 = regressor_3_18 * 0.4318;
+        let t76 = (t64 + t65) * 0.4318;
+        let t77 = t53 * c_wrist_roll + t54 * s_wrist_roll + regressor_3_19 * 0.4318;
+        let regressor_3_20 = t63 - t75;
+        let t78 = t55 - t76;
+        let t79 = t65 - t66;
+        let t80 = t66 - t64;
+        let regressor_3_17 = t64 - t65;
+
+        // link 5 (wrist_bend): forward recursion
+        let t81 = t75 - t63;
+        let t82 = qd[4] + t60;
+        let regressor_4_23 = qdd[4] + t62;
+        let t83 = t61 + qd[4] * t56;
+        let t84 = regressor_3_16 - qd[4] * t59;
+        let t85 = t59 * c_wrist_bend + t56 * s_wrist_bend;
+        let t86 = t56 * c_wrist_bend - t59 * s_wrist_bend;
+        let t87 = c_wrist_bend * t83 + s_wrist_bend * t84;
+        let t88 = c_wrist_bend * t84 - s_wrist_bend * t83;
+        let t89 = t77 * c_wrist_bend + t78 * s_wrist_bend;
+        let t90 = t78 * c_wrist_bend;
+        let t91 = t77 * s_wrist_bend;
+        let regressor_4_27 = t90 - t91;
+        let t92 = t85 * t85;
+        let t93 = t86 * t86;
+        let t94 = t82 * t82;
+        let t95 = t85 * t86;
+        let t96 = t82 * t85;
+        let t97 = t82 * t86;
+        let t98 = t93 + t94;
+        let t99 = t95 - regressor_4_23;
+        let regressor_4_26 = t88 + t96;
+        let t100 = regressor_4_23 + t95;
+        let t101 = t92 + t94;
+        let t102 = t97 - t87;
+        let t103 = t87 + t97;
+        let t104 = t93 - t94;
+        let t105 = t94 - t92;
+        let regressor_4_24 = t92 - t93;
+
+        // link 6 (wrist_swivel): forward recursion
+        let t106 = t91 - t90;
+        let t107 = qd[5] + t86;
+        let regressor_5_30 = qdd[5] + t88;
+        let t108 = t87 - qd[5] * t82;
+        let t109 = regressor_4_23 + qd[5] * t85;
+        let t110 = t85 * c_wrist_swivel - t82 * s_wrist_swivel;
+        let t111 = t82 * c_wrist_swivel + t85 * s_wrist_swivel;
+        let t112 = c_wrist_swivel * t108 - s_wrist_swivel * t109;
+        let t113 = c_wrist_swivel * t109 + s_wrist_swivel * t108;
+        let t114 = t89 * c_wrist_swivel + regressor_3_20 * s_wrist_swivel;
+        let regressor_5_34 = regressor_3_20 * c_wrist_swivel - t89 * s_wrist_swivel;
+        let t115 = t110 * t110;
+        let t116 = t111 * t111;
+        let t117 = t107 * t107;
+        let regressor_5_29 = t110 * t111;
+        let t118 = t107 * t110;
+        let t119 = t107 * t111;
+        let t120 = t116 + t117;
+        let t121 = regressor_5_30 + regressor_5_29;
+        let regressor_5_33 = t118 - t113;
+        let t122 = regressor_5_30 - regressor_5_29;
+        let t123 = t115 + t117;
+        let regressor_5_32 = t112 + t119;
+        let t124 = t113 + t118;
+        let t125 = t112 - t119;
+        let t126 = t116 - t117;
+        let t127 = t117 - t115;
+        let regressor_5_31 = t115 - t116;
+
+        // link 2 (shoulder): forward recursion
+        let regressor_1_1 = -t14;
+
+        // link 2 (shoulder): backward recursion
+        let t128 = c_shoulder * t15;
+        let regressor_0_1 = s_shoulder * t9 + t128;
+        let regressor_0_2 = s_shoulder * t16 - t128;
+
+        // link 2 (shoulder): forward recursion
+        let t129 = t10 - t15;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_3 = s_shoulder * t129 + c_shoulder * t20;
+
+        // link 2 (shoulder): forward recursion
+        let regressor_1_4 = t9 - t16;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_4 = s_shoulder * t18 + c_shoulder * t22;
+
+        // link 2 (shoulder): forward recursion
+        let t130 = qdd[1] - t14;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_5 = s_shoulder * t21 + c_shoulder * t130;
+        let regressor_0_6 = t4 * c_shoulder;
+        let regressor_0_7 = t5 * s_shoulder;
+
+        // link 3 (elbow): forward recursion
+        let regressor_1_8 = -t39;
+
+        // link 3 (elbow): backward recursion
+        let t131 = s_elbow * t40;
+        let t132 = c_elbow * t31 - t131;
+        let t133 = c_elbow * t40;
+        let t134 = s_elbow * t31 + t133;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_8 = s_shoulder * t132 + c_shoulder * t134;
+
+        // link 3 (elbow): backward recursion
+        let t135 = t131 + c_elbow * t41;
+        let t136 = s_elbow * t41 - t133;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_9 = s_shoulder * t135 + c_shoulder * t136;
+
+        // link 3 (elbow): backward recursion
+        let t137 = c_elbow * t52 - s_elbow * t48;
+        let t138 = s_elbow * t52 + c_elbow * t48;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_10 = s_shoulder * t137 + c_shoulder * t138;
+
+        // link 3 (elbow): backward recursion
+        let t139 = c_elbow * t44;
+        let t140 = t139 - s_elbow * t51;
+        let t141 = s_elbow * t44 + c_elbow * t51;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_11 = s_shoulder * t140 + c_shoulder * t141;
+
+        // link 3 (elbow): forward recursion
+        let t142 = regressor_1_9 - t39;
+
+        // link 3 (elbow): backward recursion
+        let t143 = c_elbow * t50 - s_elbow * t142;
+        let t144 = s_elbow * t50 + c_elbow * t142;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_12 = s_shoulder * t143 + c_shoulder * t144;
+
+        // link 3 (elbow): backward recursion
+        let t145 = t25 * s_elbow;
+        let t146 = t25 * c_elbow;
+        let t147 = t146 + t47 * 0.4318;
+        let regressor_1_13 = regressor_2_13 + (t139 - s_elbow * t42) * 0.4318;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_13 = s_shoulder * t145 - c_shoulder * t147;
+
+        // link 3 (elbow): forward recursion
+        let regressor_2_14 = t33 - t34;
+
+        // link 3 (elbow): backward recursion
+        let t148 = t145 - t48 * 0.4318;
+        let regressor_1_14 = regressor_2_14 + (s_elbow * t43 - c_elbow * t45) * 0.4318;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_14 = s_shoulder * t146 + c_shoulder * t148;
+
+        // link 4 (wrist_roll): backward recursion
+        let t149 = s_wrist_roll * t67;
+        let t150 = c_wrist_roll * t61 - t149;
+        let t151 = c_wrist_roll * t67;
+        let regressor_1_15 = -(s_wrist_roll * t61 + t151);
+
+        // link 3 (elbow): backward recursion
+        let t152 = c_elbow * t150 - s_elbow * regressor_3_15;
+        let t153 = s_elbow * t150 + c_elbow * regressor_3_15;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_15 = s_shoulder * t152 + c_shoulder * t153;
+
+        // link 4 (wrist_roll): backward recursion
+        let t154 = t149 - c_wrist_roll * t68;
+        let regressor_1_16 = t151 + s_wrist_roll * t68;
+
+        // link 3 (elbow): backward recursion
+        let t155 = c_elbow * t154 - s_elbow * regressor_3_16;
+        let t156 = s_elbow * t154 + c_elbow * regressor_3_16;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_16 = s_shoulder * t155 + c_shoulder * t156;
+
+        // link 4 (wrist_roll): backward recursion
+        let t157 = c_wrist_roll * t73 + s_wrist_roll * t74;
+        let regressor_1_17 = s_wrist_roll * t73 - c_wrist_roll * t74;
+
+        // link 3 (elbow): backward recursion
+        let t158 = c_elbow * t157 + s_elbow * regressor_3_17;
+        let t159 = c_elbow * regressor_3_17 - s_elbow * t157;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_17 = c_shoulder * t159 - s_shoulder * t158;
+
+        // link 4 (wrist_roll): backward recursion
+        let t160 = c_wrist_roll * t71;
+        let t161 = t160 - s_wrist_roll * t80;
+        let t162 = s_wrist_roll * t71;
+        let regressor_1_18 = -(t162 + c_wrist_roll * t80);
+
+        // link 3 (elbow): backward recursion
+        let t163 = c_elbow * t161 - s_elbow * regressor_3_18;
+        let t164 = s_elbow * t161 + c_elbow * regressor_3_18;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_18 = s_shoulder * t163 + c_shoulder * t164;
+
+        // link 4 (wrist_roll): backward recursion
+        let t165 = s_wrist_roll * t70;
+        let t166 = c_wrist_roll * t79 - t165;
+        let t167 = c_wrist_roll * t70;
+        let regressor_1_19 = -(s_wrist_roll * t79 + t167);
+
+        // link 3 (elbow): backward recursion
+        let t168 = c_elbow * t166 - s_elbow * regressor_3_19;
+        let t169 = s_elbow * t166 + c_elbow * regressor_3_19;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_19 = s_shoulder * t168 + c_shoulder * t169;
+
+        // link 4 (wrist_roll): forward recursion
+        let t170 = t76 - t55;
+
+        // link 4 (wrist_roll): backward recursion
+        let t171 = t71 * 0.4318;
+        let t172 = t170 - t69 * 0.4318;
+        let t173 = t162 + c_wrist_roll * t69;
+        let t174 = s_wrist_roll * t69;
+        let t175 = t174 - t160;
+        let regressor_2_20 = t73 * 0.0203 - (c_wrist_roll * t172 - s_wrist_roll * t171);
+        let t176 = c_wrist_roll * t171 + s_wrist_roll * t172 + t73 * 0.15005;
+        let t177 = regressor_3_20 + (t160 - t174) * 0.0203 - t173 * 0.15005;
+
+        // link 3 (elbow): backward recursion
+        let t178 = c_elbow * t176 + s_elbow * t177;
+        let t179 = c_elbow * t177 - s_elbow * t176 - t175 * 0.4318;
+        let regressor_1_20 = regressor_2_20 + (c_elbow * t73 - s_elbow * t173) * 0.4318;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_20 = c_shoulder * t179 - s_shoulder * t178;
+
+        // link 4 (wrist_roll): forward recursion
+        let regressor_3_21 = -t77;
+
+        // link 4 (wrist_roll): backward recursion
+        let t180 = t70 * 0.4318;
+        let t181 = t78 + t72 * 0.4318;
+        let t182 = s_wrist_roll * t72 - t167;
+        let t183 = t165 + c_wrist_roll * t72;
+        let regressor_2_21 = t74 * 0.0203 - (s_wrist_roll * t181 - c_wrist_roll * t180);
+        let t184 = c_wrist_roll * t181 + s_wrist_roll * t180 - t74 * 0.15005;
+        let t185 = t182 * 0.15005 - (t77 + t183 * 0.0203);
+
+        // link 3 (elbow): backward recursion
+        let t186 = c_elbow * t184 - s_elbow * t185;
+        let t187 = s_elbow * t184 + c_elbow * t185 - t183 * 0.4318;
+        let regressor_1_21 = regressor_2_21 + (s_elbow * t182 + c_elbow * t74) * 0.4318;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_21 = s_shoulder * t186 + c_shoulder * t187;
+
+        // link 5 (wrist_bend): forward recursion
+        let regressor_4_22 = -t95;
+
+        // link 5 (wrist_bend): backward recursion
+        let t188 = s_wrist_bend * t96;
+        let t189 = c_wrist_bend * t87 - t188;
+        let t190 = c_wrist_bend * t96;
+        let regressor_3_22 = s_wrist_bend * t87 + t190;
+
+        // link 4 (wrist_roll): backward recursion
+        let t191 = c_wrist_roll * t189 - s_wrist_roll * t95;
+        let regressor_1_22 = -(s_wrist_roll * t189 + c_wrist_roll * t95);
+
+        // link 3 (elbow): backward recursion
+        let t192 = c_elbow * t191 - s_elbow * regressor_3_22;
+        let t193 = s_elbow * t191 + c_elbow * regressor_3_22;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_22 = s_shoulder * t192 + c_shoulder * t193;
+
+        // link 5 (wrist_bend): backward recursion
+        let t194 = t188 + c_wrist_bend * t97;
+        let regressor_3_23 = s_wrist_bend * t97 - t190;
+
+        // link 4 (wrist_roll): backward recursion
+        let t195 = c_wrist_roll * t194 + s_wrist_roll * regressor_4_23;
+        let regressor_1_23 = c_wrist_roll * regressor_4_23 - s_wrist_roll * t194;
+
+        // link 3 (elbow): backward recursion
+        let t196 = c_elbow * t195 - s_elbow * regressor_3_23;
+        let t197 = s_elbow * t195 + c_elbow * regressor_3_23;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_23 = s_shoulder * t196 + c_shoulder * t197;
+
+        // link 5 (wrist_bend): forward recursion
+        let t198 = t88 - t96;
+
+        // link 5 (wrist_bend): backward recursion
+        let t199 = c_wrist_bend * t198 - s_wrist_bend * t103;
+        let regressor_3_24 = s_wrist_bend * t198 + c_wrist_bend * t103;
+        let t200 = t93 - t92;
+
+        // link 4 (wrist_roll): backward recursion
+        let t201 = c_wrist_roll * t199 - s_wrist_roll * t200;
+        let regressor_1_24 = -(s_wrist_roll * t199 + c_wrist_roll * t200);
+
+        // link 3 (elbow): backward recursion
+        let t202 = c_elbow * t201 - s_elbow * regressor_3_24;
+        let t203 = s_elbow * t201 + c_elbow * regressor_3_24;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_24 = s_shoulder * t202 + c_shoulder * t203;
+
+        // link 5 (wrist_bend): forward recursion
+        let regressor_4_25 = t87 - t97;
+
+        // link 5 (wrist_bend): backward recursion
+        let t204 = c_wrist_bend * t100;
+        let t205 = t204 - s_wrist_bend * t105;
+        let t206 = s_wrist_bend * t100;
+        let regressor_3_25 = t206 + c_wrist_bend * t105;
+
+        // link 4 (wrist_roll): backward recursion
+        let t207 = c_wrist_roll * t205 - s_wrist_roll * t102;
+        let regressor_1_25 = -(s_wrist_roll * t205 + c_wrist_roll * t102);
+
+        // link 3 (elbow): backward recursion
+        let t208 = c_elbow * t207 - s_elbow * regressor_3_25;
+        let t209 = s_elbow * t207 + c_elbow * regressor_3_25;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_25 = s_shoulder * t208 + c_shoulder * t209;
+
+        // link 5 (wrist_bend): forward recursion
+        let t210 = regressor_4_23 - t95;
+
+        // link 5 (wrist_bend): backward recursion
+        let t211 = c_wrist_bend * t104 - s_wrist_bend * t210;
+        let regressor_3_26 = s_wrist_bend * t104 + c_wrist_bend * t210;
+
+        // link 4 (wrist_roll): backward recursion
+        let t212 = c_wrist_roll * t211 + s_wrist_roll * regressor_4_26;
+        let regressor_1_26 = c_wrist_roll * regressor_4_26 - s_wrist_roll * t211;
+
+        // link 3 (elbow): backward recursion
+        let t213 = c_elbow * t212 - s_elbow * regressor_3_26;
+        let t214 = s_elbow * t212 + c_elbow * regressor_3_26;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_26 = s_shoulder * t213 + c_shoulder * t214;
+
+        // link 5 (wrist_bend): backward recursion
+        let t215 = t206 + c_wrist_bend * t98;
+        let t216 = t204 - s_wrist_bend * t98;
+        let t217 = regressor_3_20 * s_wrist_bend;
+        let regressor_3_27 = regressor_3_20 * c_wrist_bend;
+
+        // link 4 (wrist_roll): backward recursion
+        let t218 = t217 + t198 * 0.4318;
+        let t219 = t106 - t215 * 0.4318;
+        let t220 = c_wrist_roll * t215 + s_wrist_roll * t198;
+        let t221 = s_wrist_roll * t215;
+        let t222 = c_wrist_roll * t198;
+        let t223 = t221 - t222;
+        let regressor_2_27 = t216 * 0.0203 - (c_wrist_roll * t219 - s_wrist_roll * t218);
+        let t224 = c_wrist_roll * t218 + s_wrist_roll * t219 + t216 * 0.15005;
+        let t225 = regressor_3_27 + (t222 - t221) * 0.0203 - t220 * 0.15005;
+
+        // link 3 (elbow): backward recursion
+        let t226 = c_elbow * t224 + s_elbow * t225;
+        let t227 = c_elbow * t225 - s_elbow * t224 - t223 * 0.4318;
+        let regressor_1_27 = regressor_2_27 + (c_elbow * t216 - s_elbow * t220) * 0.4318;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_27 = c_shoulder * t227 - s_shoulder * t226;
+
+        // link 5 (wrist_bend): forward recursion
+        let regressor_4_28 = -t89;
+
+        // link 5 (wrist_bend): backward recursion
+        let t228 = c_wrist_bend * t99 + s_wrist_bend * t101;
+        let t229 = s_wrist_bend * t99 - c_wrist_bend * t101;
+        let t230 = t81 * c_wrist_bend;
+        let regressor_3_28 = t81 * s_wrist_bend;
+
+        // link 4 (wrist_roll): backward recursion
+        let t231 = t230 + t103 * 0.4318;
+        let t232 = t89 + t228 * 0.4318;
+        let t233 = c_wrist_roll * t228 + s_wrist_roll * t103;
+        let t234 = s_wrist_roll * t228;
+        let t235 = c_wrist_roll * t103;
+        let t236 = t235 - t234;
+        let regressor_2_28 = t229 * 0.0203 - (s_wrist_roll * t231 + c_wrist_roll * t232);
+        let t237 = c_wrist_roll * t231 - s_wrist_roll * t232 - t229 * 0.15005;
+        let t238 = regressor_3_28 + (t234 - t235) * 0.0203 + t233 * 0.15005;
+
+        // link 3 (elbow): backward recursion
+        let t239 = c_elbow * t237 - s_elbow * t238;
+        let t240 = s_elbow * t237 + c_elbow * t238 - t236 * 0.4318;
+        let regressor_1_28 = regressor_2_28 + (s_elbow * t233 + c_elbow * t229) * 0.4318;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_28 = s_shoulder * t239 + c_shoulder * t240;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t241 = s_wrist_swivel * t118;
+        let t242 = c_wrist_swivel * t112 - t241;
+        let t243 = c_wrist_swivel * t118;
+        let t244 = s_wrist_swivel * t112 + t243;
+        let regressor_4_29 = -t244;
+
+        // link 5 (wrist_bend): backward recursion
+        let t245 = c_wrist_bend * t242 - s_wrist_bend * regressor_5_29;
+        let regressor_3_29 = s_wrist_bend * t242 + c_wrist_bend * regressor_5_29;
+
+        // link 4 (wrist_roll): backward recursion
+        let t246 = c_wrist_roll * t245 - s_wrist_roll * t244;
+        let regressor_1_29 = -(s_wrist_roll * t245 + c_wrist_roll * t244);
+
+        // link 3 (elbow): backward recursion
+        let t247 = c_elbow * t246 - s_elbow * regressor_3_29;
+        let t248 = s_elbow * t246 + c_elbow * regressor_3_29;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_29 = s_shoulder * t247 + c_shoulder * t248;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t249 = t241 - c_wrist_swivel * t119;
+        let regressor_4_30 = t243 + s_wrist_swivel * t119;
+
+        // link 5 (wrist_bend): backward recursion
+        let t250 = c_wrist_bend * t249 - s_wrist_bend * regressor_5_30;
+        let regressor_3_30 = s_wrist_bend * t249 + c_wrist_bend * regressor_5_30;
+
+        // link 4 (wrist_roll): backward recursion
+        let t251 = c_wrist_roll * t250 + s_wrist_roll * regressor_4_30;
+        let regressor_1_30 = c_wrist_roll * regressor_4_30 - s_wrist_roll * t250;
+
+        // link 3 (elbow): backward recursion
+        let t252 = c_elbow * t251 - s_elbow * regressor_3_30;
+        let t253 = s_elbow * t251 + c_elbow * regressor_3_30;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_30 = s_shoulder * t252 + c_shoulder * t253;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t254 = c_wrist_swivel * t124 + s_wrist_swivel * t125;
+        let t255 = s_wrist_swivel * t124;
+        let t256 = c_wrist_swivel * t125;
+        let t257 = t256 - t255;
+        let regressor_4_31 = t255 - t256;
+
+        // link 5 (wrist_bend): backward recursion
+        let t258 = c_wrist_bend * t254 + s_wrist_bend * regressor_5_31;
+        let regressor_3_31 = c_wrist_bend * regressor_5_31 - s_wrist_bend * t254;
+
+        // link 4 (wrist_roll): backward recursion
+        let t259 = c_wrist_roll * t258 + s_wrist_roll * t257;
+        let regressor_1_31 = s_wrist_roll * t258 - c_wrist_roll * t257;
+
+        // link 3 (elbow): backward recursion
+        let t260 = c_elbow * t259 + s_elbow * regressor_3_31;
+        let t261 = c_elbow * regressor_3_31 - s_elbow * t259;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_31 = c_shoulder * t261 - s_shoulder * t260;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t262 = c_wrist_swivel * t122;
+        let t263 = t262 - s_wrist_swivel * t127;
+        let t264 = s_wrist_swivel * t122;
+        let t265 = t264 + c_wrist_swivel * t127;
+        let regressor_4_32 = -t265;
+
+        // link 5 (wrist_bend): backward recursion
+        let t266 = c_wrist_bend * t263 - s_wrist_bend * regressor_5_32;
+        let regressor_3_32 = s_wrist_bend * t263 + c_wrist_bend * regressor_5_32;
+
+        // link 4 (wrist_roll): backward recursion
+        let t267 = c_wrist_roll * t266 - s_wrist_roll * t265;
+        let regressor_1_32 = -(s_wrist_roll * t266 + c_wrist_roll * t265);
+
+        // link 3 (elbow): backward recursion
+        let t268 = c_elbow * t267 - s_elbow * regressor_3_32;
+        let t269 = s_elbow * t267 + c_elbow * regressor_3_32;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_32 = s_shoulder * t268 + c_shoulder * t269;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t270 = s_wrist_swivel * t121;
+        let t271 = c_wrist_swivel * t126 - t270;
+        let t272 = c_wrist_swivel * t121;
+        let t273 = s_wrist_swivel * t126 + t272;
+        let regressor_4_33 = -t273;
+
+        // link 5 (wrist_bend): backward recursion
+        let t274 = c_wrist_bend * t271 - s_wrist_bend * regressor_5_33;
+        let regressor_3_33 = s_wrist_bend * t271 + c_wrist_bend * regressor_5_33;
+
+        // link 4 (wrist_roll): backward recursion
+        let t275 = c_wrist_roll * t274 - s_wrist_roll * t273;
+        let regressor_1_33 = -(s_wrist_roll * t274 + c_wrist_roll * t273);
+
+        // link 3 (elbow): backward recursion
+        let t276 = c_elbow * t275 - s_elbow * regressor_3_33;
+        let t277 = s_elbow * t275 + c_elbow * regressor_3_33;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_33 = s_shoulder * t276 + c_shoulder * t277;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t278 = t264 + c_wrist_swivel * t120;
+        let t279 = t262 - s_wrist_swivel * t120;
+        let t280 = t106 * s_wrist_swivel;
+        let t281 = t106 * c_wrist_swivel;
+        let regressor_4_34 = -t281;
+
+        // link 5 (wrist_bend): backward recursion
+        let t282 = c_wrist_bend * t278 + s_wrist_bend * t124;
+        let t283 = c_wrist_bend * t124 - s_wrist_bend * t278;
+        let t284 = c_wrist_bend * t280 + s_wrist_bend * regressor_5_34;
+        let regressor_3_34 = c_wrist_bend * regressor_5_34 - s_wrist_bend * t280;
+
+        // link 4 (wrist_roll): backward recursion
+        let t285 = t284 + t279 * 0.4318;
+        let t286 = t281 - t282 * 0.4318;
+        let t287 = c_wrist_roll * t282 + s_wrist_roll * t279;
+        let t288 = s_wrist_roll * t282;
+        let t289 = c_wrist_roll * t279;
+        let t290 = t288 - t289;
+        let regressor_2_34 = t283 * 0.0203 - (c_wrist_roll * t286 - s_wrist_roll * t285);
+        let t291 = c_wrist_roll * t285 + s_wrist_roll * t286 + t283 * 0.15005;
+        let t292 = regressor_3_34 + (t289 - t288) * 0.0203 - t287 * 0.15005;
+
+        // link 3 (elbow): backward recursion
+        let t293 = c_elbow * t291 + s_elbow * t292;
+        let t294 = c_elbow * t292 - s_elbow * t291 - t290 * 0.4318;
+        let regressor_1_34 = regressor_2_34 + (c_elbow * t283 - s_elbow * t287) * 0.4318;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_34 = c_shoulder * t294 - s_shoulder * t293;
+
+        // link 6 (wrist_swivel): forward recursion
+        let regressor_5_35 = -t114;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t295 = s_wrist_swivel * t123 - t272;
+        let t296 = t270 + c_wrist_swivel * t123;
+        let t297 = regressor_4_27 * c_wrist_swivel;
+        let t298 = regressor_4_27 * s_wrist_swivel;
+        let regressor_4_35 = -t298;
+
+        // link 5 (wrist_bend): backward recursion
+        let t299 = c_wrist_bend * t295 - s_wrist_bend * t125;
+        let t300 = s_wrist_bend * t295 + c_wrist_bend * t125;
+        let t301 = c_wrist_bend * t297 + s_wrist_bend * t114;
+        let regressor_3_35 = s_wrist_bend * t297 - c_wrist_bend * t114;
+
+        // link 4 (wrist_roll): backward recursion
+        let t302 = t301 + t296 * 0.4318;
+        let t303 = t298 + t299 * 0.4318;
+        let t304 = c_wrist_roll * t299 + s_wrist_roll * t296;
+        let t305 = s_wrist_roll * t299;
+        let t306 = c_wrist_roll * t296;
+        let t307 = t306 - t305;
+        let regressor_2_35 = t300 * 0.0203 - (s_wrist_roll * t302 + c_wrist_roll * t303);
+        let t308 = c_wrist_roll * t302 - s_wrist_roll * t303 - t300 * 0.15005;
+        let t309 = regressor_3_35 + (t305 - t306) * 0.0203 + t304 * 0.15005;
+
+        // link 3 (elbow): backward recursion
+        let t310 = c_elbow * t308 - s_elbow * t309;
+        let t311 = s_elbow * t308 + c_elbow * t309 - t307 * 0.4318;
+        let regressor_1_35 = regressor_2_35 + (s_elbow * t304 + c_elbow * t300) * 0.4318;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_35 = s_shoulder * t310 + c_shoulder * t311;
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [qdd[0], 0.0, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_1, regressor_1_1, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_2, qdd[1], 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_3, regressor_1_3, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_4, regressor_1_4, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_5, regressor_1_5, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_6, regressor_1_6, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_7, regressor_1_7, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_8, regressor_1_8, regressor_1_8, 0.0, 0.0, 0.0],
+                [regressor_0_9, regressor_1_9, regressor_1_9, 0.0, 0.0, 0.0],
+                [regressor_0_10, regressor_1_10, regressor_1_10, 0.0, 0.0, 0.0],
+                [regressor_0_11, regressor_1_11, regressor_1_11, 0.0, 0.0, 0.0],
+                [regressor_0_12, regressor_1_12, regressor_1_12, 0.0, 0.0, 0.0],
+                [regressor_0_13, regressor_1_13, regressor_2_13, 0.0, 0.0, 0.0],
+                [regressor_0_14, regressor_1_14, regressor_2_14, 0.0, 0.0, 0.0],
+                [
+                    regressor_0_15,
+                    regressor_1_15,
+                    regressor_1_15,
+                    regressor_3_15,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_16,
+                    regressor_1_16,
+                    regressor_1_16,
+                    regressor_3_16,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_17,
+                    regressor_1_17,
+                    regressor_1_17,
+                    regressor_3_17,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_18,
+                    regressor_1_18,
+                    regressor_1_18,
+                    regressor_3_18,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_19,
+                    regressor_1_19,
+                    regressor_1_19,
+                    regressor_3_19,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_20,
+                    regressor_1_20,
+                    regressor_2_20,
+                    regressor_3_20,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_21,
+                    regressor_1_21,
+                    regressor_2_21,
+                    regressor_3_21,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_22,
+                    regressor_1_22,
+                    regressor_1_22,
+                    regressor_3_22,
+                    regressor_4_22,
+                    0.0,
+                ],
+                [
+                    regressor_0_23,
+                    regressor_1_23,
+                    regressor_1_23,
+                    regressor_3_23,
+                    regressor_4_23,
+                    0.0,
+                ],
+                [
+                    regressor_0_24,
+                    regressor_1_24,
+                    regressor_1_24,
+                    regressor_3_24,
+                    regressor_4_24,
+                    0.0,
+                ],
+                [
+                    regressor_0_25,
+                    regressor_1_25,
+                    regressor_1_25,
+                    regressor_3_25,
+                    regressor_4_25,
+                    0.0,
+                ],
+                [
+                    regressor_0_26,
+                    regressor_1_26,
+                    regressor_1_26,
+                    regressor_3_26,
+                    regressor_4_26,
+                    0.0,
+                ],
+                [
+                    regressor_0_27,
+                    regressor_1_27,
+                    regressor_2_27,
+                    regressor_3_27,
+                    regressor_4_27,
+                    0.0,
+                ],
+                [
+                    regressor_0_28,
+                    regressor_1_28,
+                    regressor_2_28,
+                    regressor_3_28,
+                    regressor_4_28,
+                    0.0,
+                ],
+                [
+                    regressor_0_29,
+                    regressor_1_29,
+                    regressor_1_29,
+                    regressor_3_29,
+                    regressor_4_29,
+                    regressor_5_29,
+                ],
+                [
+                    regressor_0_30,
+                    regressor_1_30,
+                    regressor_1_30,
+                    regressor_3_30,
+                    regressor_4_30,
+                    regressor_5_30,
+                ],
+                [
+                    regressor_0_31,
+                    regressor_1_31,
+                    regressor_1_31,
+                    regressor_3_31,
+                    regressor_4_31,
+                    regressor_5_31,
+                ],
+                [
+                    regressor_0_32,
+                    regressor_1_32,
+                    regressor_1_32,
+                    regressor_3_32,
+                    regressor_4_32,
+                    regressor_5_32,
+                ],
+                [
+                    regressor_0_33,
+                    regressor_1_33,
+                    regressor_1_33,
+                    regressor_3_33,
+                    regressor_4_33,
+                    regressor_5_33,
+                ],
+                [
+                    regressor_0_34,
+                    regressor_1_34,
+                    regressor_2_34,
+                    regressor_3_34,
+                    regressor_4_34,
+                    regressor_5_34,
+                ],
+                [
+                    regressor_0_35,
+                    regressor_1_35,
+                    regressor_2_35,
+                    regressor_3_35,
+                    regressor_4_35,
+                    regressor_5_35,
+                ],
+                [qd[0], 0.0, 0.0, 0.0, 0.0, 0.0],
+                [0.0, qd[1], 0.0, 0.0, 0.0, 0.0],
+                [0.0, 0.0, qd[2], 0.0, 0.0, 0.0],
+                [0.0, 0.0, 0.0, qd[3], 0.0, 0.0],
+                [0.0, 0.0, 0.0, 0.0, qd[4], 0.0],
+                [0.0, 0.0, 0.0, 0.0, 0.0, qd[5]],
+            ]),
+        )
+    }
+
+    /// The values of the base parameters (`BASE_PARAMETERS`, in its order): the file's inertial parameters, combined as `BASE_PARAMETERS` says, then the viscous friction coefficients; [`regressor`] times them is the joint torques.
+    ///
+    /// Algorithm: each link's standard parameters about its frame origin (`h = m c`, `I_o = I_c + m (|c|^2 E - c c^T)`), combined as `BASE_PARAMETERS` says.
+    /// Operations: 43 mul, 68 add, 6 neg.
+    /// Constants marked as parameters are read from `params`.
+    pub fn base_parameter_values(params: &Params) -> SVector<f64, 42> {
+        let t1 = params.shoulder_com_x + 0.4318;
+        let t2 = params.elbow_com_x + 0.0203;
+        let t3 = 0.15005 - params.elbow_com_y;
+        let t4 = params.shoulder_mass * t1;
+        let base_7_0 = params.shoulder_mass * params.shoulder_com_y;
+        let t5 = params.shoulder_com_y * base_7_0;
+        let t6 = params.shoulder_com_z * (params.shoulder_mass * params.shoulder_com_z);
+        let t7 = t1 * t4;
+        let t8 = t7 + (params.shoulder_inertia_yy + t6);
+        let base_3_0 = -(params.shoulder_com_y * t4);
+        let base_5_0 = -(params.shoulder_com_z * base_7_0);
+        let t9 = params.elbow_mass * t2;
+        let t10 = params.elbow_mass * params.elbow_com_z;
+        let t11 = params.elbow_mass * t3;
+        let t12 = params.elbow_com_z * t10;
+        let t13 = t3 * t11;
+        let t14 = t2 * t9;
+        let t15 = t14 + (params.elbow_inertia_zz + t13);
+        let t16 = params.wrist_roll_mass * params.wrist_roll_com_y;
+        let t17 = params.wrist_roll_com_y * t16;
+        let t18 = params.wrist_roll_inertia_zz + t17;
+        let base_28_0 = params.wrist_swivel_mass * params.wrist_swivel_com_z;
+        let t19 = params.wrist_swivel_com_z * base_28_0;
+        let t20 = params.wrist_swivel_inertia_yy + t19;
+        let t21 = params.elbow_mass * 0.18645124;
+        let t22 = params.wrist_swivel_mass
+            + (params.wrist_roll_mass + params.wrist_bend_mass);
+        let base_0_0 = t21 + (t8 + (params.waist_inertia_yy + t15)) + t22 * 0.2093783325;
+        let t23 = params.wrist_roll_mass * 0.18645124;
+        let t24 = params.wrist_bend_mass * 0.18645124;
+        let t25 = params.wrist_swivel_mass * 0.18645124;
+        let base_1_0 = t6 + (params.shoulder_inertia_xx + t5) - t8 - t21 - t23 - t24
+            - t25;
+        let base_2_0 = t21
+            + (t7 + (t5 + (params.shoulder_inertia_zz + (t23 + (t24 + t25)))));
+        let t26 = params.wrist_roll_mass * 0.06479159;
+        let t27 = params.wrist_bend_mass * 0.06479159;
+        let t28 = params.wrist_swivel_mass * 0.06479159;
+        let base_4_0 = -(t28
+            + (t27 + (t26 + (params.shoulder_com_z * t4 + t11 * 0.4318))));
+        let t29 = params.wrist_roll_mass * 0.4318;
+        let t30 = params.wrist_bend_mass * 0.4318;
+        let t31 = params.wrist_swivel_mass * 0.4318;
+        let base_6_0 = t31 + (t30 + (t29 + (t4 + params.elbow_mass * 0.4318)));
+        let t32 = t16 * 0.8636;
+        let base_8_0 = t32 + (t13 + (t12 + (params.elbow_inertia_xx + t18)) - t15)
+            + t22 * 0.18603915;
+        let base_9_0 = t18 + (t14 + (t12 + (params.elbow_inertia_yy + t32)))
+            + t22 * 0.18686333;
+        let base_10_0 = -(params.elbow_com_z * t9 + t16 * 0.0203 + t22 * 0.00876554);
+        let base_11_0 = -(t3 * t9 + t22 * 0.003046015);
+        let base_12_0 = -(t16 * 0.15005 + (t3 * t10 + (t26 + (t27 + t28))));
+        let base_13_0 = t9 + t22 * 0.0203;
+        let base_14_0 = t16 + (t10 + (t29 + (t30 + t31)));
+        let base_15_0 = t17
+            + (params.wrist_roll_inertia_xx + params.wrist_bend_inertia_zz) - t18;
+        let base_16_0 = params.wrist_roll_inertia_yy + params.wrist_bend_inertia_zz;
+        let base_22_0 = params.wrist_bend_inertia_xx + t20
+            - params.wrist_bend_inertia_zz;
+        let base_23_0 = params.wrist_bend_inertia_yy + t20;
+        let base_29_0 = params.wrist_swivel_inertia_xx + t19 - t20;
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [
+                    base_0_0,
+                    base_1_0,
+                    base_2_0,
+                    base_3_0,
+                    base_4_0,
+                    base_5_0,
+                    base_6_0,
+                    base_7_0,
+                    base_8_0,
+                    base_9_0,
+                    base_10_0,
+                    base_11_0,
+                    base_12_0,
+                    base_13_0,
+                    base_14_0,
+                    base_15_0,
+                    base_16_0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    base_22_0,
+                    base_23_0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    base_28_0,
+                    base_29_0,
+                    params.wrist_swivel_inertia_zz,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                ],
+            ]),
+        )
     }
 
     /// The types every robot module of this file shares (each re-exports

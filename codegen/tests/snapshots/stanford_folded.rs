@@ -178,6 +178,83 @@ pub mod stanford {
         },
     };
 
+    /// Operations of [`regressor`]: 369 mul, 274 add, 50 neg, 4 sin/cos.
+    pub const REGRESSOR_COUNTS: OpCounts = OpCounts {
+        mul: 369,
+        add: 274,
+        neg: 50,
+        div: 0,
+        sqrt: 0,
+        trig: 4,
+    };
+
+    /// Operations of [`base_parameter_values`]: 0 mul, 0 add, 2 neg.
+    pub const BASE_PARAMETER_VALUES_COUNTS: OpCounts = OpCounts {
+        mul: 0,
+        add: 0,
+        neg: 2,
+        div: 0,
+        sqrt: 0,
+        trig: 0,
+    };
+
+    /// The base parameters: column `k` of [`regressor`] and entry `k` of [`base_parameter_values`] are `BASE_PARAMETERS[k]`, a name and the linear combination `sum c * p` of the standard parameters `(p, c)` it stands for.
+    ///
+    /// The standard parameters of link `i` (from 1, joint `i`'s link) are Khalil's, about the origin of the link frame this module uses, in its axes: `XXi`, `YYi`, `ZZi`, `XYi`, `XZi`, `YZi` the inertia about the origin (`I_c + m (|c|^2 E - c c^T)`), `MXi`, `MYi`, `MZi` the first moment `m c`, `Mi` the mass (from the file's inertial values in these frames); `FVi` is joint `i`'s viscous friction coefficient. A name ending in `R` is a regrouped parameter: the torques depend on the standard parameters only through these combinations, so these are what identification can find. Standard parameters missing from every combination do not act on the torques at all.
+    pub const BASE_PARAMETERS: [(&str, &[(&str, f64)]); 39] = [
+        (
+            "YY1R",
+            &[
+                ("YY1", 1.0),
+                ("ZZ2", 1.0),
+                ("MY2", 0.2674),
+                ("M2", 0.01787569),
+                ("ZZ3", 1.0),
+            ],
+        ),
+        (
+            "XX2R",
+            &[("XX2", 1.0), ("ZZ2", -1.0), ("YY3", 1.0), ("ZZ3", -1.0), ("ZZ4", 1.0)],
+        ),
+        ("YY2R", &[("YY2", 1.0), ("XX3", 1.0), ("ZZ4", 1.0)]),
+        ("XY2R", &[("XY2", 1.0), ("XY3", -1.0)]),
+        ("XZ2R", &[("XZ2", 1.0), ("YZ3", 1.0)]),
+        ("YZ2R", &[("YZ2", 1.0), ("XZ3", -1.0)]),
+        ("MX2", &[("MX2", 1.0)]),
+        ("MZ2", &[("MZ2", 1.0)]),
+        ("MX3", &[("MX3", 1.0)]),
+        ("MY3", &[("MY3", 1.0)]),
+        ("MZ3R", &[("MZ3", 1.0), ("MY4", -1.0)]),
+        ("M3R", &[("M3", 1.0), ("M4", 1.0), ("M5", 1.0), ("M6", 1.0)]),
+        ("XX4R", &[("XX4", 1.0), ("ZZ4", -1.0), ("ZZ5", 1.0)]),
+        ("YY4R", &[("YY4", 1.0), ("ZZ5", 1.0)]),
+        ("XY4", &[("XY4", 1.0)]),
+        ("XZ4", &[("XZ4", 1.0)]),
+        ("YZ4", &[("YZ4", 1.0)]),
+        ("MX4", &[("MX4", 1.0)]),
+        ("MZ4R", &[("MZ4", 1.0), ("MY5", 1.0)]),
+        ("XX5R", &[("XX5", 1.0), ("ZZ5", -1.0), ("YY6", 1.0)]),
+        ("YY5R", &[("YY5", 1.0), ("YY6", 1.0)]),
+        ("XY5", &[("XY5", 1.0)]),
+        ("XZ5", &[("XZ5", 1.0)]),
+        ("YZ5", &[("YZ5", 1.0)]),
+        ("MX5", &[("MX5", 1.0)]),
+        ("MZ5R", &[("MZ5", 1.0), ("MZ6", 1.0)]),
+        ("XX6R", &[("XX6", 1.0), ("YY6", -1.0)]),
+        ("ZZ6", &[("ZZ6", 1.0)]),
+        ("XY6", &[("XY6", 1.0)]),
+        ("XZ6", &[("XZ6", 1.0)]),
+        ("YZ6", &[("YZ6", 1.0)]),
+        ("MX6", &[("MX6", 1.0)]),
+        ("MY6", &[("MY6", 1.0)]),
+        ("FV1", &[("FV1", 1.0)]),
+        ("FV2", &[("FV2", 1.0)]),
+        ("FV3", &[("FV3", 1.0)]),
+        ("FV4", &[("FV4", 1.0)]),
+        ("FV5", &[("FV5", 1.0)]),
+        ("FV6", &[("FV6", 1.0)]),
+    ];
+
     /// The pose of the tool frame in the world frame.
     ///
     /// Algorithm: (7.11)-(7.13).
@@ -1552,6 +1629,918 @@ pub mod stanford {
         gains: &Gains,
     ) -> Rac {
         rac_with_damping(q, qd, wrench, target, gains, &Damping::DEFAULT)
+    }
+
+    /// The identification regressor `Y(q, qd, qdd)`, `DOF x BASE_PARAMETERS.len()`: the joint torques (forces) are `Y * base_parameter_values()`, exactly those of [`inverse_dynamics`] without a tip wrench, gravity and viscous friction included. Column `k` is the torque per unit of base parameter `BASE_PARAMETERS[k]`: the first columns are the regrouped inertial parameters (linear in the torques, each a combination of the links' standard parameters that the torques depend on only through it), the last `DOF` the viscous friction coefficients (`qd_i` in row `i`). It does not depend on any inertial value, only on the kinematics and gravity; stacking it over the samples of a recorded trajectory gives the least-squares problem of identification (docs/identification.md). The regrouping holds for gravity along the file's direction (any magnitude, zero included).
+    ///
+    /// Algorithm: one column per base parameter, Luh's recursion in link coordinates (acceleration operator, gyroscopic products) with that parameter alone equal to 1 (no friction), then `qd_i` per joint for viscous friction.
+    /// Operations: 369 mul, 274 add, 50 neg, 4 sin/cos.
+    pub fn regressor(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+    ) -> SMatrix<f64, DOF, 39> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[1], q[3], q[4], q[5]]);
+        let [s_j2, s_j4, s_j5, s_j6] = sin;
+        let [c_j2, c_j4, c_j5, c_j6] = cos;
+
+        // link 2 (j2): forward recursion
+        let t1 = qd[0] * qd[1];
+        let t2 = qd[0] * s_j2;
+        let t3 = qd[0] * c_j2;
+        let t4 = c_j2 * t1 + qdd[0] * s_j2;
+        let t5 = qdd[0] * c_j2;
+        let t6 = s_j2 * t1;
+        let t7 = c_j2 * 9.81;
+        let t8 = t2 * t2;
+        let t9 = t3 * t3;
+        let t10 = qd[1] * qd[1];
+        let t11 = t2 * t3;
+        let regressor_1_1 = -t11;
+        let t12 = qd[1] * t2;
+        let t13 = qd[1] * t3;
+        let t14 = t9 + t10;
+        let t15 = t11 - qdd[1];
+        let t16 = qdd[1] + t11;
+        let t17 = t8 + t10;
+        let regressor_2_10 = -t17;
+        let regressor_2_8 = t4 - t13;
+        let t18 = t4 + t13;
+        let t19 = t8 + t9;
+        let t20 = regressor_2_8 * 0.1337;
+        let t21 = t19 * 0.1337;
+        let regressor_1_7 = (t6 - t5 - t12) * 0.1337 - s_j2 * 9.81;
+        let regressor_1_6 = t20 - t7;
+        let t22 = t5 - t6;
+        let t23 = t7 - t20;
+        let regressor_1_5 = t12 + t22;
+        let t24 = qdd[1] - t11;
+        let t25 = t22 - t12;
+        let regressor_2_9 = -t16;
+        let regressor_1_3 = t13 - t4;
+        let t26 = t10 - t9;
+        let regressor_1_4 = t9 - t8;
+
+        // link 3 (j3): forward recursion
+        let t27 = t12 - t22;
+        let t28 = q[2] * t18;
+        let t29 = q[2] * t24;
+        let t30 = qd[2] * t2;
+        let t31 = qd[1] * qd[2];
+        let t32 = t21 - t28 - t30 - t30;
+        let t33 = t31 + (regressor_1_7 + t29 + t31);
+        let regressor_2_11 = qdd[2] + (t23 - q[2] * t17);
+        let t34 = t10 - t8;
+
+        // link 4 (j4): forward recursion
+        let t35 = qd[3] + t3;
+        let regressor_3_13 = qdd[3] + t22;
+        let t36 = qdd[1] + qd[3] * t2;
+        let t37 = qd[1] * qd[3] - t4;
+        let t38 = qd[1] * c_j4 + t2 * s_j4;
+        let t39 = qd[1] * s_j4 - t2 * c_j4;
+        let t40 = s_j4 * t37 - c_j4 * t36;
+        let t41 = c_j4 * t37 + s_j4 * t36;
+        let t42 = t32 * c_j4 + t33 * s_j4;
+        let t43 = t33 * c_j4;
+        let t44 = t32 * s_j4;
+        let regressor_3_17 = t43 - t44;
+        let t45 = t44 - t43;
+        let t46 = t38 * t38;
+        let t47 = t35 * t35;
+        let t48 = t39 * t39;
+        let t49 = t35 * t38;
+        let regressor_3_12 = t38 * t39;
+        let t50 = t35 * t39;
+        let t51 = t47 + t48;
+        let regressor_3_16 = t49 - t41;
+        let t52 = regressor_3_13 + regressor_3_12;
+        let t53 = t41 + t49;
+        let regressor_2_18 = t40 + t50;
+        let t54 = regressor_3_13 - regressor_3_12;
+        let t55 = t40 - t50;
+        let t56 = t46 + t47;
+        let t57 = t47 - t48;
+        let t58 = t48 - t46;
+        let t59 = t46 - t47;
+
+        // link 5 (j5): forward recursion
+        let t60 = qd[4] + t39;
+        let regressor_4_20 = qdd[4] + t41;
+        let t61 = t40 - qd[4] * t35;
+        let t62 = qd[4] * t38 - regressor_3_13;
+        let t63 = t38 * c_j5 + t35 * s_j5;
+        let t64 = c_j5 * t61 + s_j5 * t62;
+        let regressor_4_25 = t42 * c_j5 - regressor_2_11 * s_j5;
+        let t65 = regressor_2_11 * c_j5 + t42 * s_j5;
+        let regressor_4_24 = -t65;
+        let t66 = t35 * c_j5 - t38 * s_j5;
+        let t67 = s_j5 * t61 - c_j5 * t62;
+        let t68 = t63 * t63;
+        let t69 = t60 * t60;
+        let t70 = t66 * t66;
+        let t71 = t60 * t63;
+        let t72 = t63 * t66;
+        let regressor_4_19 = -t72;
+        let t73 = t60 * t66;
+        let t74 = t69 + t70;
+        let regressor_4_23 = t67 + t71;
+        let t75 = regressor_4_20 - t72;
+        let t76 = t67 - t71;
+        let t77 = t73 - t64;
+        let t78 = regressor_4_20 + t72;
+        let regressor_4_21 = t64 + t73;
+        let t79 = t68 + t69;
+        let t80 = t69 - t70;
+        let regressor_4_22 = t70 - t68;
+
+        // link 6 (j6): forward recursion
+        let t81 = qd[5] + t66;
+        let regressor_5_27 = qdd[5] + t67;
+        let t82 = t64 + qd[5] * t60;
+        let t83 = regressor_4_20 + qd[5] * t63;
+        let t84 = t60 * s_j6 - t63 * c_j6;
+        let t85 = t60 * c_j6 + t63 * s_j6;
+        let t86 = c_j6 * t82 + s_j6 * t83;
+        let t87 = c_j6 * t83 - s_j6 * t82;
+        let t88 = regressor_4_25 * c_j6 + regressor_3_17 * s_j6;
+        let t89 = regressor_3_17 * c_j6;
+        let t90 = regressor_4_25 * s_j6;
+        let regressor_5_31 = t89 - t90;
+        let t91 = t84 * t84;
+        let t92 = t85 * t85;
+        let t93 = t81 * t81;
+        let t94 = t84 * t85;
+        let t95 = t81 * t84;
+        let t96 = t81 * t85;
+        let t97 = t92 + t93;
+        let t98 = t94 - regressor_5_27;
+        let regressor_5_30 = t87 + t95;
+        let t99 = regressor_5_27 + t94;
+        let t100 = t91 + t93;
+        let t101 = t96 - t86;
+        let t102 = t86 + t96;
+        let t103 = t92 - t93;
+        let t104 = t93 - t91;
+        let regressor_5_28 = t91 - t92;
+
+        // link 2 (j2): backward recursion
+        let t105 = c_j2 * t12;
+        let regressor_0_1 = s_j2 * t4 + t105;
+        let t106 = s_j2 * t13;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_2 = t106 - t105;
+
+        // link 2 (j2): backward recursion
+        let t107 = s_j2 * t16 + c_j2 * t34;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_3 = -t107;
+
+        // link 2 (j2): backward recursion
+        let t108 = s_j2 * t25 + c_j2 * t18;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_4 = -t108;
+
+        // link 2 (j2): backward recursion
+        let t109 = s_j2 * t26 + c_j2 * t15;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_5 = -t109;
+
+        // link 2 (j2): backward recursion
+        let t110 = t16 * 0.1337;
+        let t111 = t14 * 0.1337;
+        let t112 = s_j2 * t110;
+        let t113 = c_j2 * (t21 - t111);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_6 = t112 - t113;
+
+        // link 2 (j2): backward recursion
+        let t114 = t17 * 0.1337;
+        let t115 = c_j2 * (t24 * 0.1337);
+        let t116 = s_j2 * (t21 - t114) + t115;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_7 = -t116;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_8 = q[2] * regressor_1_5;
+        let t117 = regressor_2_11 + q[2] * t19;
+
+        // link 2 (j2): backward recursion
+        let t118 = s_j2 * (t117 + regressor_1_3 * 0.1337);
+        let t119 = c_j2 * (regressor_1_5 * 0.1337 - t33);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_8 = t118 - t119;
+
+        // link 3 (j3): backward recursion
+        let t120 = q[2] * t27;
+        let regressor_1_9 = -(regressor_2_11 + q[2] * t14);
+
+        // link 2 (j2): backward recursion
+        let t121 = s_j2 * (t120 - t110) + c_j2 * (t32 - t111);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_9 = -t121;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_10 = t29 + t33;
+        let t122 = t32 - t28;
+
+        // link 2 (j2): backward recursion
+        let t123 = t115 + s_j2 * (t122 - t114);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_10 = -t123;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_11 = q[2] * t33;
+        let t124 = q[2] * t32;
+
+        // link 2 (j2): backward recursion
+        let t125 = s_j2 * (t124 + regressor_2_11 * 0.1337) + c_j2 * (t33 * 0.1337);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_11 = -t125;
+
+        // link 4 (j4): backward recursion
+        let t126 = s_j4 * t49;
+        let t127 = c_j4 * t40 + t126;
+        let t128 = c_j4 * t49;
+        let t129 = s_j4 * t40 - t128;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_12 = -t127;
+
+        // link 2 (j2): backward recursion
+        let t130 = s_j2 * t129;
+        let t131 = c_j2 * regressor_3_12;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_12 = t131 - t130;
+
+        // link 4 (j4): backward recursion
+        let t132 = c_j4 * t50;
+        let t133 = t128 + s_j4 * t50;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_13 = t126 - t132;
+
+        // link 2 (j2): backward recursion
+        let t134 = s_j2 * t133;
+        let t135 = c_j2 * regressor_3_13;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_13 = t135 - t134;
+
+        // link 4 (j4): forward recursion
+        let t136 = regressor_3_12 - regressor_3_13;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_14 = t50 - t40;
+        let t137 = c_j4 * t136;
+        let t138 = s_j4 * t59;
+        let t139 = s_j4 * t136 + c_j4 * t59;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_14 = t138 - t137;
+
+        // link 2 (j2): backward recursion
+        let t140 = s_j2 * t139 + c_j2 * t55;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_14 = -t140;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_15 = t46 - t48;
+        let t141 = c_j4 * t53;
+        let t142 = s_j4 * regressor_2_18;
+        let t143 = s_j4 * t53 + c_j4 * regressor_2_18;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_15 = t142 - t141;
+
+        // link 2 (j2): backward recursion
+        let t144 = s_j2 * t143 + c_j2 * t58;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_15 = -t144;
+
+        // link 4 (j4): forward recursion
+        let t145 = t41 - t49;
+
+        // link 4 (j4): backward recursion
+        let t146 = s_j4 * t52;
+        let t147 = c_j4 * t57 + t146;
+        let t148 = c_j4 * t52;
+        let t149 = s_j4 * t57 - t148;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_16 = -t147;
+
+        // link 2 (j2): backward recursion
+        let t150 = s_j2 * t149 + c_j2 * t145;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_16 = -t150;
+
+        // link 4 (j4): backward recursion
+        let regressor_2_17 = -t53;
+        let t151 = c_j4 * t51 + s_j4 * t54;
+        let t152 = c_j4 * t54 - s_j4 * t51;
+        let t153 = regressor_2_11 * s_j4;
+        let t154 = regressor_2_11 * c_j4;
+
+        // link 3 (j3): backward recursion
+        let t155 = t154 + q[2] * t151;
+        let regressor_1_17 = q[2] * t152 - t153;
+
+        // link 2 (j2): backward recursion
+        let t156 = s_j2 * (t155 + t53 * 0.1337);
+        let t157 = c_j2 * (t45 + t152 * 0.1337);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_17 = t156 - t157;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_18 = -t42;
+        let t158 = s_j4 * t56 - t148;
+        let t159 = t146 + c_j4 * t56;
+
+        // link 3 (j3): backward recursion
+        let t160 = t153 + q[2] * t158;
+        let regressor_1_18 = -(t154 + q[2] * t159);
+
+        // link 2 (j2): backward recursion
+        let t161 = s_j2 * (t160 + regressor_2_18 * 0.1337)
+            + c_j2 * (t42 - t159 * 0.1337);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_18 = -t161;
+
+        // link 5 (j5): backward recursion
+        let t162 = s_j5 * t71;
+        let t163 = c_j5 * t64 + t162;
+        let t164 = s_j5 * t64;
+        let t165 = c_j5 * t71;
+        let t166 = t164 - t165;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_19 = t165 - t164;
+        let t167 = c_j4 * t163 + s_j4 * t72;
+        let t168 = s_j4 * t163 - c_j4 * t72;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_19 = -t167;
+
+        // link 2 (j2): backward recursion
+        let t169 = s_j2 * t168 + c_j2 * t166;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_19 = -t169;
+
+        // link 5 (j5): backward recursion
+        let t170 = t162 + c_j5 * t73;
+        let t171 = s_j5 * t73;
+        let t172 = t165 - t171;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_20 = t171 - t165;
+        let regressor_1_20 = c_j4 * t170 + s_j4 * regressor_4_20;
+        let t173 = c_j4 * regressor_4_20 - s_j4 * t170;
+
+        // link 2 (j2): backward recursion
+        let t174 = s_j2 * t173 + c_j2 * t172;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_20 = -t174;
+
+        // link 5 (j5): backward recursion
+        let t175 = t69 - t68;
+        let t176 = c_j5 * t78;
+        let t177 = t176 - s_j5 * t175;
+        let t178 = s_j5 * t78;
+        let t179 = t178 + c_j5 * t175;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_21 = -t179;
+        let t180 = c_j4 * t177;
+        let t181 = s_j4 * regressor_4_21;
+        let t182 = s_j4 * t177 + c_j4 * regressor_4_21;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_21 = t181 - t180;
+
+        // link 2 (j2): backward recursion
+        let t183 = s_j2 * t182 + c_j2 * t179;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_21 = -t183;
+
+        // link 5 (j5): backward recursion
+        let t184 = c_j5 * t76 - s_j5 * t77;
+        let t185 = s_j5 * t76 + c_j5 * t77;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_22 = -t185;
+        let t186 = c_j4 * t184;
+        let t187 = s_j4 * regressor_4_22;
+        let t188 = s_j4 * t184 + c_j4 * regressor_4_22;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_22 = t187 - t186;
+
+        // link 2 (j2): backward recursion
+        let t189 = s_j2 * t188 + c_j2 * t185;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_22 = -t189;
+
+        // link 5 (j5): backward recursion
+        let t190 = t72 - regressor_4_20;
+        let t191 = c_j5 * t80 - s_j5 * t190;
+        let t192 = s_j5 * t80 + c_j5 * t190;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_23 = -t192;
+        let t193 = c_j4 * t191;
+        let t194 = s_j4 * regressor_4_23;
+        let t195 = s_j4 * t191 + c_j4 * regressor_4_23;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_23 = t194 - t193;
+
+        // link 2 (j2): backward recursion
+        let t196 = s_j2 * t195 + c_j2 * t192;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_23 = -t196;
+
+        // link 5 (j5): backward recursion
+        let t197 = t178 + c_j5 * t74;
+        let t198 = s_j5 * t74;
+        let t199 = t176 - t198;
+        let t200 = t45 * s_j5;
+        let regressor_3_25 = -t200;
+        let t201 = t45 * c_j5;
+
+        // link 4 (j4): backward recursion
+        let regressor_2_24 = t198 - t176;
+        let regressor_3_24 = -t201;
+        let t202 = c_j4 * t197 + s_j4 * t76;
+        let t203 = c_j4 * t76 - s_j4 * t197;
+        let t204 = s_j4 * t65 - c_j4 * t200;
+        let t205 = s_j4 * t200 + c_j4 * t65;
+
+        // link 3 (j3): backward recursion
+        let t206 = t205 + q[2] * t202;
+        let regressor_1_24 = q[2] * t203 - t204;
+
+        // link 2 (j2): backward recursion
+        let t207 = s_j2 * (t206 + t199 * 0.1337);
+        let t208 = c_j2 * (t201 + t203 * 0.1337);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_24 = t207 - t208;
+
+        // link 5 (j5): backward recursion
+        let t209 = c_j5 * t75 - s_j5 * t79;
+        let t210 = s_j5 * t75 + c_j5 * t79;
+
+        // link 4 (j4): backward recursion
+        let regressor_2_25 = -t210;
+        let t211 = c_j4 * t209 - s_j4 * t77;
+        let t212 = s_j4 * t209 + c_j4 * t77;
+        let t213 = c_j4 * t201 - s_j4 * regressor_4_25;
+        let t214 = s_j4 * t201 + c_j4 * regressor_4_25;
+
+        // link 3 (j3): backward recursion
+        let t215 = t214 + q[2] * t211;
+        let regressor_1_25 = q[2] * t212 - t213;
+
+        // link 2 (j2): backward recursion
+        let t216 = s_j2 * (t215 - t210 * 0.1337) + c_j2 * (t200 + t212 * 0.1337);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_25 = -t216;
+
+        // link 6 (j6): forward recursion
+        let regressor_5_26 = -t94;
+
+        // link 6 (j6): backward recursion
+        let t217 = s_j6 * t95;
+        let t218 = c_j6 * t86 - t217;
+        let t219 = c_j6 * t95;
+        let regressor_4_26 = s_j6 * t86 + t219;
+
+        // link 5 (j5): backward recursion
+        let t220 = c_j5 * t218 - s_j5 * t94;
+        let t221 = s_j5 * t218 + c_j5 * t94;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_26 = -t221;
+        let t222 = c_j4 * t220;
+        let t223 = s_j4 * regressor_4_26;
+        let t224 = s_j4 * t220 + c_j4 * regressor_4_26;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_26 = t223 - t222;
+
+        // link 2 (j2): backward recursion
+        let t225 = s_j2 * t224 + c_j2 * t221;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_26 = -t225;
+
+        // link 6 (j6): backward recursion
+        let t226 = t217 + c_j6 * t96;
+        let regressor_4_27 = s_j6 * t96 - t219;
+
+        // link 5 (j5): backward recursion
+        let t227 = c_j5 * t226 + s_j5 * regressor_5_27;
+        let t228 = s_j5 * t226;
+        let t229 = c_j5 * regressor_5_27;
+        let t230 = t228 - t229;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_27 = t229 - t228;
+        let t231 = c_j4 * t227;
+        let t232 = s_j4 * regressor_4_27;
+        let t233 = s_j4 * t227 + c_j4 * regressor_4_27;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_27 = t232 - t231;
+
+        // link 2 (j2): backward recursion
+        let t234 = s_j2 * t233 + c_j2 * t230;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_27 = -t234;
+
+        // link 6 (j6): forward recursion
+        let t235 = t87 - t95;
+
+        // link 6 (j6): backward recursion
+        let t236 = c_j6 * t235 - s_j6 * t102;
+        let regressor_4_28 = s_j6 * t235 + c_j6 * t102;
+
+        // link 5 (j5): backward recursion
+        let t237 = t92 - t91;
+        let t238 = c_j5 * t236 - s_j5 * t237;
+        let t239 = s_j5 * t236 + c_j5 * t237;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_28 = -t239;
+        let t240 = c_j4 * t238;
+        let t241 = s_j4 * regressor_4_28;
+        let t242 = s_j4 * t238 + c_j4 * regressor_4_28;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_28 = t241 - t240;
+
+        // link 2 (j2): backward recursion
+        let t243 = s_j2 * t242 + c_j2 * t239;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_28 = -t243;
+
+        // link 6 (j6): forward recursion
+        let regressor_5_29 = t86 - t96;
+
+        // link 6 (j6): backward recursion
+        let t244 = c_j6 * t99;
+        let t245 = t244 - s_j6 * t104;
+        let t246 = s_j6 * t99;
+        let regressor_4_29 = t246 + c_j6 * t104;
+
+        // link 5 (j5): backward recursion
+        let t247 = c_j5 * t245 - s_j5 * t101;
+        let t248 = s_j5 * t245 + c_j5 * t101;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_29 = -t248;
+        let t249 = c_j4 * t247;
+        let t250 = s_j4 * regressor_4_29;
+        let t251 = s_j4 * t247 + c_j4 * regressor_4_29;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_29 = t250 - t249;
+
+        // link 2 (j2): backward recursion
+        let t252 = s_j2 * t251 + c_j2 * t248;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_29 = -t252;
+
+        // link 6 (j6): forward recursion
+        let t253 = regressor_5_27 - t94;
+
+        // link 6 (j6): backward recursion
+        let t254 = c_j6 * t103 - s_j6 * t253;
+        let regressor_4_30 = s_j6 * t103 + c_j6 * t253;
+
+        // link 5 (j5): backward recursion
+        let t255 = c_j5 * t254 + s_j5 * regressor_5_30;
+        let t256 = s_j5 * t254;
+        let t257 = c_j5 * regressor_5_30;
+        let t258 = t256 - t257;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_30 = t257 - t256;
+        let t259 = c_j4 * t255;
+        let t260 = s_j4 * regressor_4_30;
+        let t261 = s_j4 * t255 + c_j4 * regressor_4_30;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_30 = t260 - t259;
+
+        // link 2 (j2): backward recursion
+        let t262 = s_j2 * t261 + c_j2 * t258;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_30 = -t262;
+
+        // link 6 (j6): backward recursion
+        let t263 = t246 + c_j6 * t97;
+        let t264 = t244 - s_j6 * t97;
+        let regressor_4_32 = t65 * s_j6;
+        let t265 = t65 * c_j6;
+        let regressor_4_31 = -t265;
+
+        // link 5 (j5): backward recursion
+        let t266 = t90 - t89;
+        let t267 = c_j5 * t263 + s_j5 * t235;
+        let t268 = s_j5 * t263;
+        let t269 = c_j5 * t235;
+        let t270 = t269 - t268;
+        let t271 = c_j5 * regressor_4_32 - s_j5 * t266;
+        let t272 = s_j5 * regressor_4_32 + c_j5 * t266;
+
+        // link 4 (j4): backward recursion
+        let regressor_2_31 = t268 - t269;
+        let regressor_3_31 = -t272;
+        let t273 = c_j4 * t267 + s_j4 * t264;
+        let t274 = c_j4 * t264 - s_j4 * t267;
+        let t275 = c_j4 * t271 + s_j4 * t265;
+        let t276 = s_j4 * t271 - c_j4 * t265;
+
+        // link 3 (j3): backward recursion
+        let t277 = t276 - q[2] * t273;
+        let regressor_1_31 = q[2] * t274 - t275;
+
+        // link 2 (j2): backward recursion
+        let t278 = s_j2 * (t277 - t270 * 0.1337) + c_j2 * (t272 + t274 * 0.1337);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_31 = -t278;
+
+        // link 6 (j6): forward recursion
+        let regressor_5_32 = -t88;
+
+        // link 6 (j6): backward recursion
+        let t279 = c_j6 * t98 + s_j6 * t100;
+        let t280 = s_j6 * t98 - c_j6 * t100;
+
+        // link 5 (j5): backward recursion
+        let t281 = c_j5 * t279 + s_j5 * t102;
+        let t282 = s_j5 * t279;
+        let t283 = c_j5 * t102;
+        let t284 = t282 - t283;
+        let t285 = c_j5 * t265 - s_j5 * t88;
+        let t286 = s_j5 * t265 + c_j5 * t88;
+
+        // link 4 (j4): backward recursion
+        let regressor_2_32 = t283 - t282;
+        let regressor_3_32 = -t286;
+        let t287 = c_j4 * t281 - s_j4 * t280;
+        let t288 = s_j4 * t281 + c_j4 * t280;
+        let t289 = c_j4 * t285 - s_j4 * regressor_4_32;
+        let t290 = s_j4 * t285 + c_j4 * regressor_4_32;
+
+        // link 3 (j3): backward recursion
+        let t291 = t290 + q[2] * t287;
+        let regressor_1_32 = q[2] * t288 - t289;
+
+        // link 2 (j2): backward recursion
+        let t292 = s_j2 * (t291 - t284 * 0.1337) + c_j2 * (t286 + t288 * 0.1337);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_32 = -t292;
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [qdd[0], 0.0, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_1, regressor_1_1, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_2, qdd[1], 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_3, regressor_1_3, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_4, regressor_1_4, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_5, regressor_1_5, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_6, regressor_1_6, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_7, regressor_1_7, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_8, regressor_1_8, regressor_2_8, 0.0, 0.0, 0.0],
+                [regressor_0_9, regressor_1_9, regressor_2_9, 0.0, 0.0, 0.0],
+                [regressor_0_10, regressor_1_10, regressor_2_10, 0.0, 0.0, 0.0],
+                [regressor_0_11, regressor_1_11, regressor_2_11, 0.0, 0.0, 0.0],
+                [regressor_0_12, regressor_1_12, 0.0, regressor_3_12, 0.0, 0.0],
+                [regressor_0_13, regressor_1_13, 0.0, regressor_3_13, 0.0, 0.0],
+                [regressor_0_14, regressor_1_14, 0.0, regressor_3_14, 0.0, 0.0],
+                [regressor_0_15, regressor_1_15, 0.0, regressor_3_15, 0.0, 0.0],
+                [regressor_0_16, regressor_1_16, 0.0, regressor_3_16, 0.0, 0.0],
+                [
+                    regressor_0_17,
+                    regressor_1_17,
+                    regressor_2_17,
+                    regressor_3_17,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_18,
+                    regressor_1_18,
+                    regressor_2_18,
+                    regressor_3_18,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_19,
+                    regressor_1_19,
+                    0.0,
+                    regressor_3_19,
+                    regressor_4_19,
+                    0.0,
+                ],
+                [
+                    regressor_0_20,
+                    regressor_1_20,
+                    0.0,
+                    regressor_3_20,
+                    regressor_4_20,
+                    0.0,
+                ],
+                [
+                    regressor_0_21,
+                    regressor_1_21,
+                    0.0,
+                    regressor_3_21,
+                    regressor_4_21,
+                    0.0,
+                ],
+                [
+                    regressor_0_22,
+                    regressor_1_22,
+                    0.0,
+                    regressor_3_22,
+                    regressor_4_22,
+                    0.0,
+                ],
+                [
+                    regressor_0_23,
+                    regressor_1_23,
+                    0.0,
+                    regressor_3_23,
+                    regressor_4_23,
+                    0.0,
+                ],
+                [
+                    regressor_0_24,
+                    regressor_1_24,
+                    regressor_2_24,
+                    regressor_3_24,
+                    regressor_4_24,
+                    0.0,
+                ],
+                [
+                    regressor_0_25,
+                    regressor_1_25,
+                    regressor_2_25,
+                    regressor_3_25,
+                    regressor_4_25,
+                    0.0,
+                ],
+                [
+                    regressor_0_26,
+                    regressor_1_26,
+                    0.0,
+                    regressor_3_26,
+                    regressor_4_26,
+                    regressor_5_26,
+                ],
+                [
+                    regressor_0_27,
+                    regressor_1_27,
+                    0.0,
+                    regressor_3_27,
+                    regressor_4_27,
+                    regressor_5_27,
+                ],
+                [
+                    regressor_0_28,
+                    regressor_1_28,
+                    0.0,
+                    regressor_3_28,
+                    regressor_4_28,
+                    regressor_5_28,
+                ],
+                [
+                    regressor_0_29,
+                    regressor_1_29,
+                    0.0,
+                    regressor_3_29,
+                    regressor_4_29,
+                    regressor_5_29,
+                ],
+                [
+                    regressor_0_30,
+                    regressor_1_30,
+                    0.0,
+                    regressor_3_30,
+                    regressor_4_30,
+                    regressor_5_30,
+                ],
+                [
+                    regressor_0_31,
+                    regressor_1_31,
+                    regressor_2_31,
+                    regressor_3_31,
+                    regressor_4_31,
+                    regressor_5_31,
+                ],
+                [
+                    regressor_0_32,
+                    regressor_1_32,
+                    regressor_2_32,
+                    regressor_3_32,
+                    regressor_4_32,
+                    regressor_5_32,
+                ],
+                [qd[0], 0.0, 0.0, 0.0, 0.0, 0.0],
+                [0.0, qd[1], 0.0, 0.0, 0.0, 0.0],
+                [0.0, 0.0, qd[2], 0.0, 0.0, 0.0],
+                [0.0, 0.0, 0.0, qd[3], 0.0, 0.0],
+                [0.0, 0.0, 0.0, 0.0, qd[4], 0.0],
+                [0.0, 0.0, 0.0, 0.0, 0.0, qd[5]],
+            ]),
+        )
+    }
+
+    /// The values of the base parameters (`BASE_PARAMETERS`, in its order): the file's inertial parameters, combined as `BASE_PARAMETERS` says, then the viscous friction coefficients; [`regressor`] times them is the joint torques.
+    ///
+    /// Algorithm: each link's standard parameters about its frame origin (`h = m c`, `I_o = I_c + m (|c|^2 E - c c^T)`), combined as `BASE_PARAMETERS` says.
+    /// Operations: 0 mul, 0 add, 2 neg.
+    pub fn base_parameter_values() -> SVector<f64, 39> {
+        let base_23_0 = -0.00106974;
+        let base_10_0 = -27.49911;
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [
+                    4.5325332225,
+                    179.16832937,
+                    179.18432937,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    base_10_0,
+                    6.47,
+                    0.20597356,
+                    0.20597356,
+                    0.0,
+                    0.0,
+                    0.00536544,
+                    0.0,
+                    0.29826,
+                    1.24761283,
+                    1.24501283,
+                    0.0,
+                    0.0,
+                    base_23_0,
+                    0.0,
+                    0.79443,
+                    0.0,
+                    0.0003,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                ],
+            ]),
+        )
     }
 
     /// The types every robot module of this file shares (each re-exports

@@ -424,6 +424,74 @@ pub mod stanford {
         },
     };
 
+    /// Operations of [`regressor`]: 376 mul, 277 add, 47 neg, 5 sin/cos.
+    pub const REGRESSOR_COUNTS: OpCounts = OpCounts {
+        mul: 376,
+        add: 277,
+        neg: 47,
+        div: 0,
+        sqrt: 0,
+        trig: 5,
+    };
+
+    /// Operations of [`base_parameter_values`]: 18 mul, 34 add, 1 neg.
+    pub const BASE_PARAMETER_VALUES_COUNTS: OpCounts = OpCounts {
+        mul: 18,
+        add: 34,
+        neg: 1,
+        div: 0,
+        sqrt: 0,
+        trig: 0,
+    };
+
+    /// The base parameters: column `k` of [`regressor`] and entry `k` of [`base_parameter_values`] are `BASE_PARAMETERS[k]`, a name and the linear combination `sum c * p` of the standard parameters `(p, c)` it stands for.
+    ///
+    /// The standard parameters of link `i` (from 1, joint `i`'s link) are Khalil's, about the origin of the link frame this module uses, in its axes: `XXi`, `YYi`, `ZZi`, `XYi`, `XZi`, `YZi` the inertia about the origin (`I_c + m (|c|^2 E - c c^T)`), `MXi`, `MYi`, `MZi` the first moment `m c`, `Mi` the mass (from the `Params`' inertial values (the file's, about each link's centre of mass in the file's frames) carried into these frames); `FVi` is joint `i`'s viscous friction coefficient. A name ending in `R` is a regrouped parameter: the torques depend on the standard parameters only through these combinations, so these are what identification can find. Standard parameters missing from every combination do not act on the torques at all.
+    pub const BASE_PARAMETERS: [(&str, &[(&str, f64)]); 39] = [
+        ("ZZ1R", &[("ZZ1", 1.0), ("YY2", 1.0), ("ZZ3", 1.0)]),
+        (
+            "XX2R",
+            &[("XX2", 1.0), ("YY2", -1.0), ("YY3", 1.0), ("ZZ3", -1.0), ("YY4", 1.0)],
+        ),
+        ("ZZ2R", &[("ZZ2", 1.0), ("XX3", 1.0), ("YY4", 1.0)]),
+        ("XY2R", &[("XY2", 1.0), ("YZ3", -1.0)]),
+        ("XZ2R", &[("XZ2", 1.0), ("XY3", -1.0)]),
+        ("YZ2R", &[("YZ2", 1.0), ("XZ3", 1.0)]),
+        ("MX2", &[("MX2", 1.0)]),
+        ("MY2", &[("MY2", 1.0)]),
+        ("MX3", &[("MX3", 1.0)]),
+        ("MY3", &[("MY3", 1.0)]),
+        ("MZ3R", &[("MZ3", 1.0), ("MZ4", 1.0)]),
+        ("M3R", &[("M3", 1.0), ("M4", 1.0), ("M5", 1.0), ("M6", 1.0)]),
+        ("XX4R", &[("XX4", 1.0), ("YY4", -1.0), ("YY5", 1.0)]),
+        ("ZZ4R", &[("ZZ4", 1.0), ("YY5", 1.0)]),
+        ("XY4", &[("XY4", 1.0)]),
+        ("XZ4", &[("XZ4", 1.0)]),
+        ("YZ4", &[("YZ4", 1.0)]),
+        ("MX4", &[("MX4", 1.0)]),
+        ("MY4R", &[("MY4", 1.0), ("MZ5", 1.0)]),
+        ("XX5R", &[("XX5", 1.0), ("YY5", -1.0), ("YY6", 1.0)]),
+        ("ZZ5R", &[("ZZ5", 1.0), ("YY6", 1.0)]),
+        ("XY5", &[("XY5", 1.0)]),
+        ("XZ5", &[("XZ5", 1.0)]),
+        ("YZ5", &[("YZ5", 1.0)]),
+        ("MX5", &[("MX5", 1.0)]),
+        ("MY5R", &[("MY5", 1.0), ("MZ6", -1.0)]),
+        ("XX6R", &[("XX6", 1.0), ("YY6", -1.0)]),
+        ("ZZ6", &[("ZZ6", 1.0)]),
+        ("XY6", &[("XY6", 1.0)]),
+        ("XZ6", &[("XZ6", 1.0)]),
+        ("YZ6", &[("YZ6", 1.0)]),
+        ("MX6", &[("MX6", 1.0)]),
+        ("MY6", &[("MY6", 1.0)]),
+        ("FV1", &[("FV1", 1.0)]),
+        ("FV2", &[("FV2", 1.0)]),
+        ("FV3", &[("FV3", 1.0)]),
+        ("FV4", &[("FV4", 1.0)]),
+        ("FV5", &[("FV5", 1.0)]),
+        ("FV6", &[("FV6", 1.0)]),
+    ];
+
     /// The pose of the tool frame in the world frame.
     ///
     /// Algorithm: (7.11)-(7.13).
@@ -2100,6 +2168,888 @@ pub mod stanford {
         params: &Params,
     ) -> Rac {
         rac_with_damping(q, qd, wrench, target, gains, &Damping::DEFAULT, params)
+    }
+
+    /// The identification regressor `Y(q, qd, qdd)`, `DOF x BASE_PARAMETERS.len()`: the joint torques (forces) are `Y * base_parameter_values()`, exactly those of [`inverse_dynamics`] without a tip wrench, gravity and viscous friction included. Column `k` is the torque per unit of base parameter `BASE_PARAMETERS[k]`: the first columns are the regrouped inertial parameters (linear in the torques, each a combination of the links' standard parameters that the torques depend on only through it), the last `DOF` the viscous friction coefficients (`qd_i` in row `i`). It does not depend on any inertial value, only on the kinematics and gravity; stacking it over the samples of a recorded trajectory gives the least-squares problem of identification (docs/identification.md). The regrouping holds for gravity along the file's direction (any magnitude, zero included).
+    ///
+    /// Algorithm: one column per base parameter, Luh's recursion in link coordinates (acceleration operator, gyroscopic products) with that parameter alone equal to 1 (no friction), then `qd_i` per joint for viscous friction.
+    /// Operations: 376 mul, 277 add, 47 neg, 5 sin/cos.
+    /// Constants marked as parameters are read from `params`.
+    pub fn regressor(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+        params: &Params,
+    ) -> SMatrix<f64, DOF, 39> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
+
+        // link 1 (j1): forward recursion
+        let t1 = params.gravity_x * c_j1 + params.gravity_y * s_j1;
+        let t2 = params.gravity_y * c_j1;
+        let t3 = params.gravity_x * s_j1;
+        let t4 = t3 - t2;
+
+        // link 2 (j2): forward recursion
+        let t5 = t2 - t3;
+        let t6 = qd[0] * qd[1];
+        let t7 = qd[0] * s_j2;
+        let t8 = qd[0] * c_j2;
+        let t9 = c_j2 * t6 + qdd[0] * s_j2;
+        let t10 = qdd[0] * c_j2;
+        let t11 = s_j2 * t6;
+        let t12 = t11 - t10;
+        let t13 = t1 * c_j2;
+        let t14 = params.gravity_z * s_j2;
+        let t15 = t14 - t13;
+        let regressor_1_6 = params.gravity_z * c_j2 + t1 * s_j2;
+        let t16 = t7 * t7;
+        let t17 = t8 * t8;
+        let t18 = qd[1] * qd[1];
+        let t19 = t7 * t8;
+        let regressor_1_1 = -t19;
+        let t20 = qd[1] * t7;
+        let t21 = qd[1] * t8;
+        let t22 = t17 + t18;
+        let regressor_1_5 = t12 - t20;
+        let t23 = qdd[1] + t19;
+        let t24 = t16 + t18;
+        let regressor_2_10 = -t24;
+        let regressor_2_8 = t9 - t21;
+        let t25 = t12 + t20;
+        let t26 = t9 + t21;
+        let t27 = t16 + t17;
+        let t28 = t17 - t18;
+        let t29 = t18 - t16;
+        let regressor_1_3 = t16 - t17;
+
+        // link 3 (j3): forward recursion
+        let t30 = t10 - t11;
+        let t31 = t20 - t30;
+        let t32 = t20 + t30;
+        let t33 = qdd[1] - t19;
+        let regressor_2_9 = -t23;
+        let t34 = q[2] * t26;
+        let t35 = q[2] * t33;
+        let t36 = q[2] * t24 + (regressor_1_6 + regressor_2_8 * 0.1337);
+        let t37 = qd[2] * t7;
+        let t38 = qd[1] * qd[2];
+        let t39 = t27 * 0.1337 - t4 - t34 - t37 - t37;
+        let t40 = t38 + (t35 + (regressor_1_5 * 0.1337 + (t15 + t38)));
+        let regressor_2_11 = qdd[2] - t36;
+
+        // link 4 (j4): forward recursion
+        let t41 = qd[3] + t8;
+        let regressor_3_13 = qdd[3] + t30;
+        let t42 = qdd[1] + qd[3] * t7;
+        let t43 = qd[1] * qd[3] - t9;
+        let t44 = qd[1] * c_j4 + t7 * s_j4;
+        let t45 = qd[1] * s_j4 - t7 * c_j4;
+        let t46 = s_j4 * t43 - c_j4 * t42;
+        let t47 = c_j4 * t43 + s_j4 * t42;
+        let t48 = t39 * c_j4 + t40 * s_j4;
+        let t49 = t40 * c_j4;
+        let t50 = t39 * s_j4;
+        let regressor_3_17 = t49 - t50;
+        let t51 = t44 * t44;
+        let t52 = t45 * t45;
+        let t53 = t41 * t41;
+        let regressor_3_12 = t44 * t45;
+        let t54 = t41 * t44;
+        let t55 = t41 * t45;
+        let t56 = t52 + t53;
+        let t57 = regressor_3_13 + regressor_3_12;
+        let regressor_3_16 = t47 - t54;
+        let t58 = regressor_3_13 - regressor_3_12;
+        let t59 = t51 + t53;
+        let t60 = t55 - t46;
+        let t61 = t47 + t54;
+        let regressor_2_17 = -t61;
+        let regressor_2_18 = t46 + t55;
+        let t62 = t52 - t53;
+        let t63 = t53 - t51;
+        let regressor_3_14 = t51 - t52;
+
+        // link 5 (j5): forward recursion
+        let t64 = t36 - qdd[2];
+        let t65 = t50 - t49;
+        let t66 = qd[4] + t45;
+        let regressor_4_20 = qdd[4] + t47;
+        let t67 = t46 - qd[4] * t41;
+        let t68 = qd[4] * t44 - regressor_3_13;
+        let t69 = t44 * c_j5 + t41 * s_j5;
+        let t70 = t41 * c_j5;
+        let t71 = t44 * s_j5;
+        let t72 = t71 - t70;
+        let t73 = c_j5 * t67 + s_j5 * t68;
+        let t74 = c_j5 * t68;
+        let t75 = s_j5 * t67;
+        let t76 = t74 - t75;
+        let t77 = t48 * c_j5 + t64 * s_j5;
+        let t78 = t64 * c_j5;
+        let t79 = t48 * s_j5;
+        let regressor_4_24 = t78 - t79;
+        let t80 = t69 * t69;
+        let t81 = t72 * t72;
+        let t82 = t66 * t66;
+        let regressor_4_19 = t69 * t72;
+        let t83 = t66 * t69;
+        let t84 = t66 * t72;
+        let t85 = t81 + t82;
+        let t86 = regressor_4_20 + regressor_4_19;
+        let regressor_4_23 = t76 - t83;
+        let t87 = regressor_4_20 - regressor_4_19;
+        let t88 = t80 + t82;
+        let t89 = t76 + t83;
+        let t90 = t73 + t84;
+        let t91 = t81 - t82;
+        let t92 = t82 - t80;
+        let regressor_4_21 = t80 - t81;
+
+        // link 6 (j6): forward recursion
+        let t93 = t79 - t78;
+        let t94 = qd[5] + t70 - t71;
+        let regressor_5_27 = qdd[5] + t75 - t74;
+        let t95 = t73 + qd[5] * t66;
+        let t96 = regressor_4_20 + qd[5] * t69;
+        let t97 = t66 * s_j6 - t69 * c_j6;
+        let t98 = t66 * c_j6 + t69 * s_j6;
+        let t99 = c_j6 * t95 + s_j6 * t96;
+        let t100 = c_j6 * t96 - s_j6 * t95;
+        let t101 = t77 * c_j6 + regressor_3_17 * s_j6;
+        let t102 = regressor_3_17 * c_j6;
+        let t103 = t77 * s_j6;
+        let regressor_5_31 = t102 - t103;
+        let t104 = t97 * t97;
+        let t105 = t98 * t98;
+        let t106 = t94 * t94;
+        let t107 = t97 * t98;
+        let t108 = t94 * t97;
+        let t109 = t94 * t98;
+        let t110 = t105 + t106;
+        let t111 = t107 - regressor_5_27;
+        let regressor_5_30 = t100 + t108;
+        let t112 = regressor_5_27 + t107;
+        let t113 = t104 + t106;
+        let t114 = t109 - t99;
+        let t115 = t99 + t109;
+        let t116 = t105 - t106;
+        let t117 = t106 - t104;
+        let regressor_5_28 = t104 - t105;
+
+        // link 2 (j2): backward recursion
+        let t118 = c_j2 * t20;
+        let regressor_0_1 = s_j2 * t9 + t118;
+        let regressor_0_2 = s_j2 * t21 - t118;
+        let regressor_0_3 = c_j2 * t26 - s_j2 * t25;
+
+        // link 2 (j2): forward recursion
+        let regressor_1_4 = t21 - t9;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_4 = -(s_j2 * t23 + c_j2 * t29);
+        let regressor_0_5 = -(s_j2 * t28 + c_j2 * t33);
+        let regressor_0_6 = -(t5 * c_j2);
+
+        // link 2 (j2): forward recursion
+        let regressor_1_7 = t13 - t14;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_7 = -(t4 * s_j2);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_8 = q[2] * t32;
+        let t119 = t64 - q[2] * t27 - regressor_1_4 * 0.1337;
+        let t120 = t32 * 0.1337 - t40;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_8 = -(s_j2 * t119 + c_j2 * t120);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_9 = t64 - q[2] * t22;
+        let t121 = q[2] * t31 - t23 * 0.1337;
+        let t122 = t39 - t22 * 0.1337;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_9 = -(s_j2 * t121 + c_j2 * t122);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_10 = t35 + t40;
+        let t123 = t33 * 0.1337;
+        let t124 = t39 - t34 - t24 * 0.1337;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_10 = -(s_j2 * t124 + c_j2 * t123);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_11 = q[2] * t40;
+        let t125 = t40 * 0.1337;
+        let t126 = q[2] * t39 - t64 * 0.1337;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_11 = -(s_j2 * t126 + c_j2 * t125);
+
+        // link 4 (j4): backward recursion
+        let t127 = s_j4 * t54;
+        let t128 = c_j4 * t46 + t127;
+        let t129 = c_j4 * t54;
+        let t130 = s_j4 * t46 - t129;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_12 = -t128;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_12 = c_j2 * regressor_3_12 - s_j2 * t130;
+
+        // link 4 (j4): backward recursion
+        let t131 = c_j4 * t55;
+        let t132 = t129 + s_j4 * t55;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_13 = t127 - t131;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_13 = c_j2 * regressor_3_13 - s_j2 * t132;
+
+        // link 4 (j4): backward recursion
+        let t133 = c_j4 * t61;
+        let t134 = s_j4 * regressor_2_18;
+        let t135 = s_j4 * t61 + c_j4 * regressor_2_18;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_14 = t134 - t133;
+        let t136 = t52 - t51;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_14 = -(s_j2 * t135 + c_j2 * t136);
+
+        // link 4 (j4): forward recursion
+        let regressor_3_15 = t46 - t55;
+
+        // link 4 (j4): backward recursion
+        let t137 = c_j4 * t58;
+        let t138 = s_j4 * t63;
+        let t139 = s_j4 * t58;
+        let t140 = t139 + c_j4 * t63;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_15 = t138 - t137;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_15 = -(s_j2 * t140 + c_j2 * t60);
+
+        // link 4 (j4): backward recursion
+        let t141 = c_j4 * t62;
+        let t142 = s_j4 * t57;
+        let t143 = c_j4 * t57;
+        let t144 = s_j4 * t62 + t143;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_16 = t142 - t141;
+        let t145 = t54 - t47;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_16 = -(s_j2 * t144 + c_j2 * t145);
+
+        // link 4 (j4): backward recursion
+        let t146 = t139 + c_j4 * t56;
+        let t147 = t137 - s_j4 * t56;
+        let t148 = s_j4 * t64;
+        let t149 = c_j4 * t64;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_17 = t148 + q[2] * t147;
+        let t150 = t149 - q[2] * t146 - t61 * 0.1337;
+        let t151 = t65 + t147 * 0.1337;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_17 = -(s_j2 * t150 + c_j2 * t151);
+
+        // link 4 (j4): forward recursion
+        let regressor_3_18 = -t48;
+
+        // link 4 (j4): backward recursion
+        let t152 = s_j4 * t59 - t143;
+        let t153 = t142 + c_j4 * t59;
+        let t154 = regressor_2_11 * c_j4;
+        let t155 = regressor_2_11 * s_j4;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_18 = -(t154 + q[2] * t153);
+        let t156 = regressor_2_18 * 0.1337 + (t155 + q[2] * t152);
+        let t157 = t48 - t153 * 0.1337;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_18 = -(s_j2 * t156 + c_j2 * t157);
+
+        // link 5 (j5): backward recursion
+        let t158 = s_j5 * t83;
+        let t159 = c_j5 * t73 + t158;
+        let t160 = s_j5 * t73;
+        let t161 = c_j5 * t83;
+        let t162 = t160 - t161;
+        let regressor_3_19 = t161 - t160;
+
+        // link 4 (j4): backward recursion
+        let t163 = c_j4 * t159;
+        let t164 = s_j4 * regressor_4_19;
+        let t165 = s_j4 * t159 + c_j4 * regressor_4_19;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_19 = t164 - t163;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_19 = -(s_j2 * t165 + c_j2 * t162);
+
+        // link 5 (j5): backward recursion
+        let t166 = c_j5 * t84 - t158;
+        let t167 = t161 + s_j5 * t84;
+        let regressor_3_20 = -t167;
+
+        // link 4 (j4): backward recursion
+        let t168 = c_j4 * t166;
+        let t169 = s_j4 * regressor_4_20;
+        let t170 = s_j4 * t166 + c_j4 * regressor_4_20;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_20 = t169 - t168;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_20 = -(s_j2 * t170 + c_j2 * t167);
+
+        // link 5 (j5): backward recursion
+        let t171 = c_j5 * t89 - s_j5 * t90;
+        let t172 = s_j5 * t89 + c_j5 * t90;
+        let regressor_3_21 = -t172;
+
+        // link 4 (j4): backward recursion
+        let t173 = c_j4 * t171;
+        let t174 = s_j4 * regressor_4_21;
+        let t175 = s_j4 * t171 + c_j4 * regressor_4_21;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_21 = t174 - t173;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_21 = -(s_j2 * t175 + c_j2 * t172);
+
+        // link 5 (j5): forward recursion
+        let regressor_4_22 = t73 - t84;
+
+        // link 5 (j5): backward recursion
+        let t176 = c_j5 * t87;
+        let t177 = t176 - s_j5 * t92;
+        let t178 = s_j5 * t87;
+        let t179 = t178 + c_j5 * t92;
+        let regressor_3_22 = -t179;
+
+        // link 4 (j4): backward recursion
+        let t180 = c_j4 * t177;
+        let t181 = s_j4 * regressor_4_22;
+        let t182 = s_j4 * t177 + c_j4 * regressor_4_22;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_22 = t181 - t180;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_22 = -(s_j2 * t182 + c_j2 * t179);
+
+        // link 5 (j5): backward recursion
+        let t183 = s_j5 * t86;
+        let t184 = c_j5 * t91 - t183;
+        let t185 = c_j5 * t86;
+        let t186 = s_j5 * t91 + t185;
+        let regressor_3_23 = -t186;
+
+        // link 4 (j4): backward recursion
+        let t187 = c_j4 * t184;
+        let t188 = s_j4 * regressor_4_23;
+        let t189 = s_j4 * t184 + c_j4 * regressor_4_23;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_23 = t188 - t187;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_23 = -(s_j2 * t189 + c_j2 * t186);
+
+        // link 5 (j5): backward recursion
+        let t190 = t178 + c_j5 * t85;
+        let t191 = s_j5 * t85;
+        let t192 = t176 - t191;
+        let t193 = t65 * s_j5;
+        let t194 = t65 * c_j5;
+        let regressor_2_24 = t191 - t176;
+        let regressor_3_24 = -t194;
+
+        // link 4 (j4): backward recursion
+        let t195 = s_j4 * t89 - c_j4 * t190;
+        let t196 = s_j4 * t190 + c_j4 * t89;
+        let t197 = c_j4 * t193 + s_j4 * regressor_4_24;
+        let t198 = c_j4 * regressor_4_24 - s_j4 * t193;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_24 = t197 - q[2] * t196;
+        let t199 = t198 + q[2] * t195 - t192 * 0.1337;
+        let t200 = t194 - t196 * 0.1337;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_24 = -(s_j2 * t199 + c_j2 * t200);
+
+        // link 5 (j5): forward recursion
+        let regressor_4_25 = -t77;
+
+        // link 5 (j5): backward recursion
+        let t201 = s_j5 * t88 - t185;
+        let regressor_2_25 = t183 + c_j5 * t88;
+        let t202 = regressor_3_17 * c_j5;
+        let t203 = regressor_3_17 * s_j5;
+        let regressor_3_25 = -t203;
+
+        // link 4 (j4): backward recursion
+        let t204 = c_j4 * t201 - s_j4 * t90;
+        let t205 = s_j4 * t201 + c_j4 * t90;
+        let t206 = c_j4 * t202 + s_j4 * t77;
+        let t207 = s_j4 * t202 - c_j4 * t77;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_25 = q[2] * t205 - t206;
+        let t208 = regressor_2_25 * 0.1337 + (t207 + q[2] * t204);
+        let t209 = t203 + t205 * 0.1337;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_25 = -(s_j2 * t208 + c_j2 * t209);
+
+        // link 6 (j6): forward recursion
+        let regressor_5_26 = -t107;
+
+        // link 6 (j6): backward recursion
+        let t210 = s_j6 * t108;
+        let t211 = c_j6 * t99 - t210;
+        let t212 = c_j6 * t108;
+        let regressor_4_26 = s_j6 * t99 + t212;
+
+        // link 5 (j5): backward recursion
+        let t213 = c_j5 * t211 - s_j5 * t107;
+        let t214 = s_j5 * t211 + c_j5 * t107;
+        let regressor_3_26 = -t214;
+
+        // link 4 (j4): backward recursion
+        let t215 = c_j4 * t213;
+        let t216 = s_j4 * regressor_4_26;
+        let t217 = s_j4 * t213 + c_j4 * regressor_4_26;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_26 = t216 - t215;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_26 = -(s_j2 * t217 + c_j2 * t214);
+
+        // link 6 (j6): backward recursion
+        let t218 = t210 + c_j6 * t109;
+        let regressor_4_27 = s_j6 * t109 - t212;
+
+        // link 5 (j5): backward recursion
+        let t219 = c_j5 * t218 + s_j5 * regressor_5_27;
+        let t220 = s_j5 * t218;
+        let t221 = c_j5 * regressor_5_27;
+        let t222 = t220 - t221;
+        let regressor_3_27 = t221 - t220;
+
+        // link 4 (j4): backward recursion
+        let t223 = c_j4 * t219;
+        let t224 = s_j4 * regressor_4_27;
+        let t225 = s_j4 * t219 + c_j4 * regressor_4_27;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_27 = t224 - t223;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_27 = -(s_j2 * t225 + c_j2 * t222);
+
+        // link 6 (j6): forward recursion
+        let t226 = t100 - t108;
+
+        // link 6 (j6): backward recursion
+        let t227 = c_j6 * t226 - s_j6 * t115;
+        let regressor_4_28 = s_j6 * t226 + c_j6 * t115;
+        let t228 = t105 - t104;
+
+        // link 5 (j5): backward recursion
+        let t229 = c_j5 * t227 - s_j5 * t228;
+        let t230 = s_j5 * t227 + c_j5 * t228;
+        let regressor_3_28 = -t230;
+
+        // link 4 (j4): backward recursion
+        let t231 = c_j4 * t229;
+        let t232 = s_j4 * regressor_4_28;
+        let t233 = s_j4 * t229 + c_j4 * regressor_4_28;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_28 = t232 - t231;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_28 = -(s_j2 * t233 + c_j2 * t230);
+
+        // link 6 (j6): forward recursion
+        let regressor_5_29 = t99 - t109;
+
+        // link 6 (j6): backward recursion
+        let t234 = c_j6 * t112;
+        let t235 = t234 - s_j6 * t117;
+        let t236 = s_j6 * t112;
+        let regressor_4_29 = t236 + c_j6 * t117;
+
+        // link 5 (j5): backward recursion
+        let t237 = c_j5 * t235 - s_j5 * t114;
+        let t238 = s_j5 * t235 + c_j5 * t114;
+        let regressor_3_29 = -t238;
+
+        // link 4 (j4): backward recursion
+        let t239 = c_j4 * t237;
+        let t240 = s_j4 * regressor_4_29;
+        let t241 = s_j4 * t237 + c_j4 * regressor_4_29;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_29 = t240 - t239;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_29 = -(s_j2 * t241 + c_j2 * t238);
+
+        // link 6 (j6): forward recursion
+        let t242 = regressor_5_27 - t107;
+
+        // link 6 (j6): backward recursion
+        let t243 = c_j6 * t116 - s_j6 * t242;
+        let regressor_4_30 = s_j6 * t116 + c_j6 * t242;
+
+        // link 5 (j5): backward recursion
+        let t244 = c_j5 * t243 + s_j5 * regressor_5_30;
+        let t245 = s_j5 * t243;
+        let t246 = c_j5 * regressor_5_30;
+        let t247 = t245 - t246;
+        let regressor_3_30 = t246 - t245;
+
+        // link 4 (j4): backward recursion
+        let t248 = c_j4 * t244;
+        let t249 = s_j4 * regressor_4_30;
+        let t250 = s_j4 * t244 + c_j4 * regressor_4_30;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_30 = t249 - t248;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_30 = -(s_j2 * t250 + c_j2 * t247);
+
+        // link 6 (j6): backward recursion
+        let t251 = t236 + c_j6 * t110;
+        let t252 = t234 - s_j6 * t110;
+        let t253 = regressor_4_24 * s_j6;
+        let regressor_4_31 = regressor_4_24 * c_j6;
+        let t254 = t103 - t102;
+
+        // link 5 (j5): backward recursion
+        let t255 = c_j5 * t251 + s_j5 * t226;
+        let t256 = s_j5 * t251;
+        let t257 = c_j5 * t226;
+        let t258 = t257 - t256;
+        let t259 = c_j5 * t253 + s_j5 * t254;
+        let t260 = s_j5 * t253;
+        let t261 = c_j5 * t254;
+        let t262 = t261 - t260;
+        let regressor_2_31 = t256 - t257;
+        let regressor_3_31 = t260 - t261;
+
+        // link 4 (j4): backward recursion
+        let t263 = c_j4 * t255 + s_j4 * t252;
+        let t264 = c_j4 * t252 - s_j4 * t255;
+        let t265 = c_j4 * t259 + s_j4 * regressor_4_31;
+        let t266 = c_j4 * regressor_4_31 - s_j4 * t259;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_31 = t265 + q[2] * t264;
+        let t267 = t266 - q[2] * t263 - t258 * 0.1337;
+        let t268 = t262 + t264 * 0.1337;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_31 = -(s_j2 * t267 + c_j2 * t268);
+
+        // link 6 (j6): forward recursion
+        let regressor_5_32 = -t101;
+
+        // link 6 (j6): backward recursion
+        let t269 = c_j6 * t111 + s_j6 * t113;
+        let t270 = s_j6 * t111 - c_j6 * t113;
+        let t271 = t93 * c_j6;
+        let regressor_4_32 = t93 * s_j6;
+
+        // link 5 (j5): backward recursion
+        let t272 = c_j5 * t269 + s_j5 * t115;
+        let t273 = s_j5 * t269;
+        let t274 = c_j5 * t115;
+        let t275 = t273 - t274;
+        let t276 = c_j5 * t271 - s_j5 * t101;
+        let t277 = s_j5 * t271 + c_j5 * t101;
+        let regressor_2_32 = t274 - t273;
+        let regressor_3_32 = -t277;
+
+        // link 4 (j4): backward recursion
+        let t278 = c_j4 * t272 - s_j4 * t270;
+        let t279 = s_j4 * t272 + c_j4 * t270;
+        let t280 = c_j4 * t276 - s_j4 * regressor_4_32;
+        let t281 = s_j4 * t276 + c_j4 * regressor_4_32;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_32 = q[2] * t279 - t280;
+        let t282 = t281 + q[2] * t278 - t275 * 0.1337;
+        let t283 = t277 + t279 * 0.1337;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_32 = -(s_j2 * t282 + c_j2 * t283);
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [qdd[0], 0.0, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_1, regressor_1_1, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_2, qdd[1], 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_3, regressor_1_3, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_4, regressor_1_4, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_5, regressor_1_5, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_6, regressor_1_6, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_7, regressor_1_7, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_8, regressor_1_8, regressor_2_8, 0.0, 0.0, 0.0],
+                [regressor_0_9, regressor_1_9, regressor_2_9, 0.0, 0.0, 0.0],
+                [regressor_0_10, regressor_1_10, regressor_2_10, 0.0, 0.0, 0.0],
+                [regressor_0_11, regressor_1_11, regressor_2_11, 0.0, 0.0, 0.0],
+                [regressor_0_12, regressor_1_12, 0.0, regressor_3_12, 0.0, 0.0],
+                [regressor_0_13, regressor_1_13, 0.0, regressor_3_13, 0.0, 0.0],
+                [regressor_0_14, regressor_1_14, 0.0, regressor_3_14, 0.0, 0.0],
+                [regressor_0_15, regressor_1_15, 0.0, regressor_3_15, 0.0, 0.0],
+                [regressor_0_16, regressor_1_16, 0.0, regressor_3_16, 0.0, 0.0],
+                [
+                    regressor_0_17,
+                    regressor_1_17,
+                    regressor_2_17,
+                    regressor_3_17,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_18,
+                    regressor_1_18,
+                    regressor_2_18,
+                    regressor_3_18,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_19,
+                    regressor_1_19,
+                    0.0,
+                    regressor_3_19,
+                    regressor_4_19,
+                    0.0,
+                ],
+                [
+                    regressor_0_20,
+                    regressor_1_20,
+                    0.0,
+                    regressor_3_20,
+                    regressor_4_20,
+                    0.0,
+                ],
+                [
+                    regressor_0_21,
+                    regressor_1_21,
+                    0.0,
+                    regressor_3_21,
+                    regressor_4_21,
+                    0.0,
+                ],
+                [
+                    regressor_0_22,
+                    regressor_1_22,
+                    0.0,
+                    regressor_3_22,
+                    regressor_4_22,
+                    0.0,
+                ],
+                [
+                    regressor_0_23,
+                    regressor_1_23,
+                    0.0,
+                    regressor_3_23,
+                    regressor_4_23,
+                    0.0,
+                ],
+                [
+                    regressor_0_24,
+                    regressor_1_24,
+                    regressor_2_24,
+                    regressor_3_24,
+                    regressor_4_24,
+                    0.0,
+                ],
+                [
+                    regressor_0_25,
+                    regressor_1_25,
+                    regressor_2_25,
+                    regressor_3_25,
+                    regressor_4_25,
+                    0.0,
+                ],
+                [
+                    regressor_0_26,
+                    regressor_1_26,
+                    0.0,
+                    regressor_3_26,
+                    regressor_4_26,
+                    regressor_5_26,
+                ],
+                [
+                    regressor_0_27,
+                    regressor_1_27,
+                    0.0,
+                    regressor_3_27,
+                    regressor_4_27,
+                    regressor_5_27,
+                ],
+                [
+                    regressor_0_28,
+                    regressor_1_28,
+                    0.0,
+                    regressor_3_28,
+                    regressor_4_28,
+                    regressor_5_28,
+                ],
+                [
+                    regressor_0_29,
+                    regressor_1_29,
+                    0.0,
+                    regressor_3_29,
+                    regressor_4_29,
+                    regressor_5_29,
+                ],
+                [
+                    regressor_0_30,
+                    regressor_1_30,
+                    0.0,
+                    regressor_3_30,
+                    regressor_4_30,
+                    regressor_5_30,
+                ],
+                [
+                    regressor_0_31,
+                    regressor_1_31,
+                    regressor_2_31,
+                    regressor_3_31,
+                    regressor_4_31,
+                    regressor_5_31,
+                ],
+                [
+                    regressor_0_32,
+                    regressor_1_32,
+                    regressor_2_32,
+                    regressor_3_32,
+                    regressor_4_32,
+                    regressor_5_32,
+                ],
+                [qd[0], 0.0, 0.0, 0.0, 0.0, 0.0],
+                [0.0, qd[1], 0.0, 0.0, 0.0, 0.0],
+                [0.0, 0.0, qd[2], 0.0, 0.0, 0.0],
+                [0.0, 0.0, 0.0, qd[3], 0.0, 0.0],
+                [0.0, 0.0, 0.0, 0.0, qd[4], 0.0],
+                [0.0, 0.0, 0.0, 0.0, 0.0, qd[5]],
+            ]),
+        )
+    }
+
+    /// The values of the base parameters (`BASE_PARAMETERS`, in its order): the file's inertial parameters, combined as `BASE_PARAMETERS` says, then the viscous friction coefficients; [`regressor`] times them is the joint torques.
+    ///
+    /// Algorithm: each link's standard parameters about its frame origin (`h = m c`, `I_o = I_c + m (|c|^2 E - c c^T)`), combined as `BASE_PARAMETERS` says.
+    /// Operations: 18 mul, 34 add, 1 neg.
+    /// Constants marked as parameters are read from `params`.
+    pub fn base_parameter_values(params: &Params) -> SVector<f64, 39> {
+        let t1 = params.j2_com_y + 0.154;
+        let t2 = t1 * (params.j2_mass * t1);
+        let t3 = params.j2_inertia_zz + t2;
+        let t4 = params.j3_mass * params.j3_com_z;
+        let t5 = params.j3_com_z * t4;
+        let t6 = params.j4_mass * params.j4_com_z;
+        let t7 = params.j4_mass * params.j4_com_y;
+        let t8 = params.j4_com_z * t6;
+        let t9 = params.j4_com_y * t7;
+        let t10 = params.j4_inertia_zz + t9;
+        let base_16_0 = params.j4_com_y * t6;
+        let t11 = params.j5_mass * params.j5_com_z;
+        let t12 = params.j5_mass * params.j5_com_y;
+        let t13 = params.j5_com_z * t11;
+        let t14 = params.j5_com_y * t12;
+        let base_23_0 = params.j5_com_y * t11;
+        let t15 = params.j6_mass * params.j6_com_z;
+        let t16 = params.j6_com_z * t15;
+        let t17 = params.j6_inertia_yy + t16;
+        let base_0_0 = t3
+            + (params.j1_com_z * (params.j1_mass * params.j1_com_z)
+                + (params.j1_inertia_yy + params.j3_inertia_zz));
+        let base_1_0 = t2 + (params.j2_inertia_xx + (t5 + (params.j3_inertia_yy + t10)))
+            - t3 - params.j3_inertia_zz;
+        let base_2_0 = t5 + (params.j3_inertia_xx + (params.j2_inertia_yy + t10));
+        let base_10_0 = t4 - t7;
+        let base_11_0 = params.j4_mass
+            + (params.j3_mass + (params.j5_mass + params.j6_mass));
+        let base_12_0 = t9 + (t8 + (params.j4_inertia_xx + t14)) - t10;
+        let base_13_0 = t14 + (params.j4_inertia_yy + t8);
+        let base_18_0 = t6 + t12;
+        let base_19_0 = t13 + (params.j5_inertia_xx + t17);
+        let base_20_0 = t17 + (params.j5_inertia_yy + t13);
+        let base_25_0 = -(t11 + t15);
+        let base_26_0 = params.j6_inertia_xx + t16 - t17;
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [
+                    base_0_0,
+                    base_1_0,
+                    base_2_0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    base_10_0,
+                    base_11_0,
+                    base_12_0,
+                    base_13_0,
+                    0.0,
+                    0.0,
+                    base_16_0,
+                    0.0,
+                    base_18_0,
+                    base_19_0,
+                    base_20_0,
+                    0.0,
+                    0.0,
+                    base_23_0,
+                    0.0,
+                    base_25_0,
+                    base_26_0,
+                    params.j6_inertia_zz,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                ],
+            ]),
+        )
     }
 
     /// The types every robot module of this file shares (each re-exports

@@ -14,7 +14,7 @@ use crate::frames::enumerate::{FrameChoice, enumerate, uniform};
 use crate::model::Robot;
 use crate::record::{
     Mode, Recorded, Target, Variant, cycle_counts, luh_without_wrench, luh_without_wrench_in_form, record_rac,
-    record_target, regrouped_parameters,
+    record_regressor, record_target, regressor_regrouping, regrouped_parameters,
 };
 use crate::recursions::luh;
 
@@ -270,6 +270,23 @@ pub(super) fn functions(robot: &Robot, folded: &Resolved, runtime: &Resolved) ->
             anchors: anchors_for(&robot.name, Row::InverseDynamicsWithoutWrench),
         },
     );
+    // The identification regressor and the base parameters' values, in the same frames.
+    let regressor = |resolved: &Resolved, mode: Mode| {
+        let robot = &resolved.candidate.robot;
+        regressor_regrouping(robot, mode).map(|r| record_regressor(robot, mode, &r))
+    };
+    if let (Some(f), Some(r)) = (regressor(folded, Mode::Folded), regressor(runtime, Mode::Runtime)) {
+        for (f, r) in f.iter().zip(&r) {
+            rows.push(FunctionRow {
+                function: f.function.name().to_string(),
+                folded: f.counts(),
+                fused: fused(&f.recording),
+                runtime: r.counts(),
+                algorithm: f.variant.to_string(),
+                anchors: anchors_for(&robot.name, Row::Function(f.function)),
+            });
+        }
+    }
     (folded.candidate.label.clone(), rows)
 }
 
