@@ -270,7 +270,11 @@ fn emitted_operators_equal_the_counts_for_every_robot() {
                 seen += 1;
             }
             // Folded and runtime modes also have the regressor and the base parameters' values.
-            let want = if matches!(mode, Mode::Folded | Mode::Runtime) { 10 } else { 8 };
+            let want = if matches!(mode, Mode::Folded | Mode::Runtime) {
+                10
+            } else {
+                8
+            };
             assert_eq!(
                 seen,
                 want,
