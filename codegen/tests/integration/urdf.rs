@@ -648,7 +648,13 @@ fn urdf_fixed_joint_axis_is_ignored() {
     );
     let r = Robot::from_source(&text, "good.urdf", Some("flange")).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(r.dof(), 2);
-    let moving = with("<axis xyz=\"0 0 1\"/>\n  </joint>\n</robot>", "<axis xyz=\"0 0 0\"/>\n  </joint>\n</robot>");
+    let moving = with(
+        "<axis xyz=\"0 0 1\"/>\n  </joint>\n</robot>",
+        "<axis xyz=\"0 0 0\"/>\n  </joint>\n</robot>",
+    );
     let got = headlines(&moving, None);
-    assert!(got.len() == 1 && got[0].contains("the axis is the zero vector"), "{got:?}");
+    assert!(
+        got.len() == 1 && got[0].contains("the axis is the zero vector"),
+        "{got:?}"
+    );
 }
