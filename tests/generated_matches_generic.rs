@@ -244,7 +244,20 @@ fn urdf_arms() {
                 &robot,
                 "xarm7.urdf folded"
             );
+            check_regressor!(
+                symdyn_generated::urdf_xarm7::UF_ROBOT,
+                &model,
+                &robot,
+                "xarm7.urdf folded"
+            );
             let params = symdyn_generated::urdf_xarm7_runtime::UF_ROBOT::Params::default();
+            check_regressor!(
+                symdyn_generated::urdf_xarm7_runtime::UF_ROBOT,
+                &model,
+                &robot,
+                "xarm7.urdf runtime",
+                &params
+            );
             check_module!(
                 symdyn_generated::urdf_xarm7_runtime::UF_ROBOT,
                 &model,

@@ -346,6 +346,34 @@ robots!(
     stanford,
 );
 
+/// The arms read from URDF files (robots/urdf/), folded and runtime, their
+/// regressors included.
+#[test]
+fn every_urdf_arm_function_on_extreme_inputs_neither_panics_nor_allocates() {
+    use symdyn_generated::{
+        urdf_panda, urdf_panda_runtime, urdf_ur5, urdf_ur5_runtime, urdf_xarm7, urdf_xarm7_runtime,
+    };
+    let mut tally = Tally::default();
+    macro_rules! arm {
+        ($folded:path, $runtime:path, $label:expr) => {{
+            use $runtime as r;
+            robot_module!(&mut tally, $folded, concat!($label, " folded"));
+            regressor_module!(&mut tally, $folded, concat!($label, " folded"));
+            robot_module!(&mut tally, $runtime, concat!($label, " runtime"), |v: f64| {
+                r::Params::from_array([v; r::Params::LEN])
+            });
+            regressor_module!(&mut tally, $runtime, concat!($label, " runtime"), |v: f64| {
+                r::Params::from_array([v; r::Params::LEN])
+            });
+        }};
+    }
+    arm!(urdf_ur5::ur5, urdf_ur5_runtime::ur5, "ur5.urdf");
+    arm!(urdf_panda::panda, urdf_panda_runtime::panda, "panda.urdf");
+    arm!(urdf_xarm7::UF_ROBOT, urdf_xarm7_runtime::UF_ROBOT, "xarm7.urdf");
+    tally.assert_clean("URDF arm modules");
+    assert!(tally.calls > 1000, "{} calls", tally.calls);
+}
+
 /// Every pair's controller, folded and runtime, and its arms' modules.
 macro_rules! pairs {
     ($($name:ident),* $(,)?) => {

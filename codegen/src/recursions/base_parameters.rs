@@ -217,8 +217,12 @@ const DEPENDENT: f64 = 1e-9;
 /// Coefficients and regrouped values this small, relative to their scale, are
 /// rounding of an exact zero.
 const ROUNDING: f64 = 1e-12;
-/// The closing check's tolerance, relative to each joint's (each entry's) largest value over the checked states.
-const CHECK: f64 = 1e-12;
+/// The closing check's tolerance, relative to each joint's (each entry's)
+/// largest value over the checked states. A wrong regrouping moves an output by
+/// the value of a parameter it misplaces; a right one by rounding only, which
+/// for a file of full-precision numbers (a URDF's) reaches about 2e-11 of a
+/// small wrist entry of M (the xArm7's M_55 in some frames).
+const CHECK: f64 = 1e-10;
 
 /// Regrouped parameters of every link of `model`: the same joint torques and
 /// M(q) as the model's own (viscous friction aside, which is not inertial) at

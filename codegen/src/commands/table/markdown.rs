@@ -224,6 +224,21 @@ fn table_9_text(s: &mut String, t9: &TypeTable) {
     );
 }
 
+/// One robot's section: its heading, generated functions, Tables 7.1, 7.2 and
+/// 9.x analogues and control cycle.
+pub(crate) fn robot_text(s: &mut String, r: &RobotTables) {
+    let _ = write!(s, "\n## {} ({}, {} DOF)\n", r.robot, r.file, r.dof);
+    functions_table(s, r);
+    table_7_1_text(s, r);
+    table_7_2_text(s, r);
+    if let Some(t9) = &r.table_9 {
+        table_9_text(s, t9);
+    }
+    if let Some(c) = &r.rac {
+        rac_text(s, c);
+    }
+}
+
 /// The tables as Markdown (a function of [`Tables`] alone).
 pub(crate) fn markdown(t: &Tables) -> String {
     let mut s = String::new();
@@ -233,16 +248,7 @@ pub(crate) fn markdown(t: &Tables) -> String {
          or square root occurs in any of these computations (they would be shown beside the counts).\n",
     );
     for r in &t.robots {
-        let _ = write!(s, "\n## {} ({}, {} DOF)\n", r.robot, r.file, r.dof);
-        functions_table(&mut s, r);
-        table_7_1_text(&mut s, r);
-        table_7_2_text(&mut s, r);
-        if let Some(t9) = &r.table_9 {
-            table_9_text(&mut s, t9);
-        }
-        if let Some(c) = &r.rac {
-            rac_text(&mut s, c);
-        }
+        robot_text(&mut s, r);
     }
     for p in &t.pairs {
         pair_text(&mut s, p);
