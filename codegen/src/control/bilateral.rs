@@ -34,6 +34,7 @@ use super::Task;
 use super::rac::orientation_error;
 use super::solve::Damping;
 use super::solve_sized;
+use crate::recursions::forward::ldlt_solve;
 use crate::recursions::jacobian::{Jacobian, Rates};
 use crate::recursions::kinematics::{Kinematics, forward_kinematics, kinematics};
 use crate::recursions::mass_matrix::mass_matrix;
@@ -628,7 +629,7 @@ fn isomorphic_special<S: Scalar>(
             let mass = mass_matrix(&v.model, &q_ms);
             S::section(Section::BilateralLaw);
             let load: Vec<S> = (0..n).map(|i| h[i] + spring(i) + tau_fs[i] - tau_fm[i]).collect();
-            let w = solve_symmetric(&mass, &load);
+            let w = ldlt_solve(&mass, &load);
             let mut out = [(Vec::new(), Vec::new()), (Vec::new(), Vec::new())];
             for i in 0..n {
                 let lambda_f = v.lambda[i] * (tau_fm[i] + tau_fs[i]) * half * half;
@@ -657,44 +658,6 @@ fn isomorphic_special<S: Scalar>(
             ]
         }
     }
-}
-
-/// `x` with `a x = b` for a symmetric positive definite `a` (an inertia
-/// matrix), by `L D L^T` without pivoting: straight-line, so that it
-/// records (no branch on a value), and stable for such matrices.
-fn solve_symmetric<S: Scalar>(a: &[Vec<S>], b: &[S]) -> Vec<S> {
-    let n = b.len();
-    let mut l = vec![vec![S::zero(); n]; n];
-    let mut d = vec![S::zero(); n];
-    for j in 0..n {
-        let mut djj = a[j][j];
-        for k in 0..j {
-            djj = djj - l[j][k] * l[j][k] * d[k];
-        }
-        d[j] = djj;
-        for i in j + 1..n {
-            let mut x = a[i][j];
-            for k in 0..j {
-                x = x - l[i][k] * l[j][k] * d[k];
-            }
-            l[i][j] = x / djj;
-        }
-    }
-    let mut x = b.to_vec();
-    for i in 0..n {
-        for k in 0..i {
-            x[i] = x[i] - l[i][k] * x[k];
-        }
-    }
-    for i in 0..n {
-        x[i] = x[i] / d[i];
-    }
-    for i in (0..n).rev() {
-        for k in i + 1..n {
-            x[i] = x[i] - l[k][i] * x[k];
-        }
-    }
-    x
 }
 
 /// The torques `ID(q, qd, qdd, w)` of an arm whose kinematics at `(q, qd)`
