@@ -54,7 +54,7 @@ fn same(got: &[f64], want: &[f64], what: &str) {
 /// Every output of a module's functions at one state, in a fixed order:
 /// each function of the list called with `pre` arguments first and `post` last.
 macro_rules! outputs {
-    ($rac_ty:ty, [$fk:path, $jac:path, $tv:path, $jd:path, $id:path, $mm:path, $un:path, $rac:path, $racd:path],
+    ($rac_ty:ty, [$fk:path, $jac:path, $tv:path, $jd:path, $id:path, $mm:path, $un:path, $rac:path, $racd:path, $reg:path],
      [$($pre:expr),*], $q:expr, $qd:expr, $qdd:expr, $w:expr, $target:expr, $gains:expr, $damping:expr, [$($post:expr)?]) => {{
         let pose = $fk($($pre,)* &$q $(, $post)?);
         let u = $un($($pre,)* &$q, &$qd, &$qdd, &$w $(, $post)?);
@@ -92,6 +92,7 @@ macro_rules! outputs {
             ),
             ("rac", rac(&r)),
             ("rac_with_damping", rac(&rd)),
+            ("regressor", rows(&$reg($($pre,)* &$q, &$qd, &$qdd $(, $post)?))),
         ]
     }};
 }
@@ -117,7 +118,7 @@ macro_rules! check_trig {
             let want = outputs!(
                 g::Rac,
                 [g::forward_kinematics, g::jacobian, g::tip_velocity, g::jdot_qdot, g::inverse_dynamics,
-                 g::mass_matrix, g::unified, g::rac, g::rac_with_damping],
+                 g::mass_matrix, g::unified, g::rac, g::rac_with_damping, g::regressor],
                 [], q, qd, qdd, w, target, gains, damping, [$({ let _ = $params; &p })?]
             );
             let default_target = d::Target::at_rest(&d::forward_kinematics(&q_target $(, { let _ = $params; &dp })?));
@@ -126,7 +127,7 @@ macro_rules! check_trig {
             let by_default = outputs!(
                 d::Rac,
                 [d::forward_kinematics, d::jacobian, d::tip_velocity, d::jdot_qdot, d::inverse_dynamics,
-                 d::mass_matrix, d::unified, d::rac, d::rac_with_damping],
+                 d::mass_matrix, d::unified, d::rac, d::rac_with_damping, d::regressor],
                 [], q, qd, qdd, w, default_target, default_gains, default_damping, [$({ let _ = $params; &dp })?]
             );
             for ((f, a), (_, b)) in want.iter().zip(&by_default) {
@@ -138,7 +139,7 @@ macro_rules! check_trig {
                         g::Rac,
                         [g::forward_kinematics_trig, g::jacobian_trig, g::tip_velocity_trig, g::jdot_qdot_trig,
                          g::inverse_dynamics_trig, g::mass_matrix_trig, g::unified_trig, g::rac_trig,
-                         g::rac_with_damping_trig],
+                         g::rac_with_damping_trig, g::regressor_trig],
                         [&$sin_q, &$cos_q], $q, qd, qdd, w, target, gains, damping, [$({ let _ = $params; &p })?]
                     )
                 };

@@ -183,8 +183,9 @@ impl Builder {
     /// cosines of the joint angles first, `<function>_trig(sin_q, cos_q,
     /// q, ...)` (`forward_kinematics_trig`, `jacobian_trig`,
     /// `tip_velocity_trig`, `jdot_qdot_trig`, `inverse_dynamics_trig`,
-    /// `mass_matrix_trig`, `unified_trig`, and the control cycle's
-    /// `rac_trig` and `rac_with_damping_trig`), for callers who have them
+    /// `mass_matrix_trig`, `unified_trig`, the control cycle's `rac_trig`
+    /// and `rac_with_damping_trig`, and the identification regressor's
+    /// `regressor_trig`), for callers who have them
     /// already (resolvers, a previous cycle, an outer loop over the same
     /// posture). `sin_q` and `cos_q` are `&[f64; DOF]` indexed by joint:
     /// entry `j` is read for a revolute joint whose angle is `q[j]` itself,

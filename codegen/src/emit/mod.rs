@@ -453,9 +453,12 @@ pub(crate) fn module(
     for &(lanes, trig_inputs) in &styles {
         for (k, rec) in functions.iter().enumerate() {
             // Not over lanes: the cycle and the identification functions;
-            // not from supplied trigonometry: the identification functions.
+            // not from supplied trigonometry: the base parameters' values,
+            // which read no joint angle.
             let identification = matches!(rec.function, Function::Regressor | Function::BaseParameterValues);
-            if (lanes && (rec.function == Function::Rac || identification)) || (trig_inputs && identification) {
+            if (lanes && (rec.function == Function::Rac || identification))
+                || (trig_inputs && rec.function == Function::BaseParameterValues)
+            {
                 continue;
             }
             for &(fuse, cfg) in &variants {

@@ -490,16 +490,11 @@ fn trig_input_functions_emit_the_counts_but_the_trig_and_add_only_themselves() {
                 );
                 seen += 1;
             }
-            // Every function but the identification ones (no `_trig` variant).
+            // Every function but the base parameters' values (no joint angle, no `_trig` variant).
             let with_trig = resolved
                 .functions
                 .iter()
-                .filter(|r| {
-                    !matches!(
-                        r.function,
-                        crate::record::Function::Regressor | crate::record::Function::BaseParameterValues
-                    )
-                })
+                .filter(|r| r.function != crate::record::Function::BaseParameterValues)
                 .count();
             assert_eq!(seen, with_trig, "{}: a _trig variant of each function", path.display());
             let default = syn::parse_file(&generate(&path, mode).1).unwrap();
