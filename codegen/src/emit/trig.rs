@@ -9,8 +9,15 @@
 //! are exact; sin r and cos r are fdlibm's minimax polynomials (k_sin.c and
 //! k_cos.c of fdlibm, Sun Microsystems, 1993; the split of pi/2 from its
 //! e_rem_pio2.c), and k mod 4 picks and signs them. Angles beyond 2^19 rad,
-//! infinities and NaN take `f64::sin_cos`. Accuracy against `f64::sin_cos`
-//! (tests/batched_trig.rs): within 1 ulp for |x| <= 100, 2 ulps up to 2^19.
+//! infinities and NaN take `f64::sin_cos`. On targets with FMA
+//! (`cfg(target_feature = "fma")`) the same steps are fused multiply-adds and
+//! the polynomials are evaluated by Estrin's scheme rather than Horner's
+//! (about half the dependency chain); elsewhere they are fdlibm's, unfused.
+//! With AVX the angles go four, then two, then one per instruction, so the
+//! compiler needs no masked loads or stores (slow on AMD's Zen) for a
+//! count that is not a multiple of four. Accuracy against `f64::sin_cos`
+//! (tests/batched_trig.rs, on either kind of target): within 1 ulp for
+//! |x| <= 100, 2 ulps up to 2^19.
 
 use proc_macro2::TokenStream;
 
@@ -48,16 +55,9 @@ fn lit(v: f64) -> String {
     format!("{v:e}")
 }
 
-/// The helper's item.
+/// The helper's items: the batched `sin_cos` and `sin_cos_one`, its steps for
+/// one angle.
 pub(crate) fn helper() -> TokenStream {
-    let constants = |prefix: &str, values: &[f64; 6]| {
-        values
-            .iter()
-            .enumerate()
-            .map(|(k, v)| format!("const {prefix}{}: f64 = {};", k + 1, lit(*v)))
-            .collect::<Vec<_>>()
-            .join("\n")
-    };
     let marker = super::body::SECTION_MARKER;
     let source = format!(
         r#"
@@ -67,48 +67,84 @@ pub(crate) fn helper() -> TokenStream {
         /// of this. Each angle is reduced by the nearest multiple k of pi/2 (pi/2 in three parts, the first two
         /// of 33 significant bits, so that their products with k are exact for |k| < 2^19), fdlibm's
         /// minimax polynomials give sin and cos of the remainder on [-pi/4, pi/4], and k mod 4 picks and
-        /// signs them: the same branch-free steps for every element, which the compiler evaluates two
-        /// angles per SSE2 instruction (the generated functions pass an even number of angles, padding with
-        /// 0.0, since an odd count's loop stays scalar). The results are within one unit in the last place
-        /// of `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured by symdyn's tests);
+        /// signs them: the same branch-free steps for every element, which the compiler evaluates several
+        /// angles per SIMD instruction (two per SSE2 instruction on the x86-64 baseline, where the generated
+        /// functions pass an even number of angles, padding with 0.0; with AVX four, then two, then one,
+        /// so that no masked loads or stores are needed). Where the target has FMA
+        /// (`cfg(target_feature = "fma")`), the reduction and the polynomials are fused multiply-adds
+        /// and the polynomials are evaluated by Estrin's scheme (shorter dependency chains); elsewhere they
+        /// are fdlibm's Horner forms, unfused. The results are within one unit in the last place of
+        /// `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured by symdyn's tests);
         /// larger angles, infinities and NaN are passed to `f64::sin_cos`.
         #[inline(always)]
         pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {{
-            {marker}!("adding SHIFT = 1.5 * 2^52 rounds to an integer");
-            const SHIFT: f64 = {shift};
             {marker}!("beyond LIMIT, products with k are inexact");
             const LIMIT: f64 = 524288.0;
-            {marker}!("pi/2 = PIO2_1 + PIO2_2 + PIO2_3");
-            const PIO2_1: f64 = {p1};
-            const PIO2_2: f64 = {p2};
-            const PIO2_3: f64 = {p3};
-            {marker}!("fdlibm's minimax coefficients, |r| <= pi/4");
-            {s}
-            {c}
             if !x.iter().all(|v| v.abs() <= LIMIT) {{
                 return (x.map(f64::sin), x.map(f64::cos));
             }}
             let mut sin = [0.0; N];
             let mut cos = [0.0; N];
+            {marker}!("with AVX four angles per instruction, then two, then one: no masked loads or stores");
+            #[cfg(target_feature = "avx")]
+            {{
+                let (x4, x) = x.as_chunks::<4>();
+                let (sin4, sin) = sin.as_chunks_mut::<4>();
+                let (cos4, cos) = cos.as_chunks_mut::<4>();
+                for ((x, sin), cos) in x4.iter().zip(sin4).zip(cos4) {{
+                    for ((x, sin), cos) in x.iter().zip(sin).zip(cos) {{
+                        (*sin, *cos) = sin_cos_one(*x);
+                    }}
+                }}
+                let (x2, x) = x.as_chunks::<2>();
+                let (sin2, sin) = sin.as_chunks_mut::<2>();
+                let (cos2, cos) = cos.as_chunks_mut::<2>();
+                for ((x, sin), cos) in x2.iter().zip(sin2).zip(cos2) {{
+                    for ((x, sin), cos) in x.iter().zip(sin).zip(cos) {{
+                        (*sin, *cos) = sin_cos_one(*x);
+                    }}
+                }}
+                for ((x, sin), cos) in x.iter().zip(sin).zip(cos) {{
+                    (*sin, *cos) = sin_cos_one(*x);
+                }}
+            }}
+            #[cfg(not(target_feature = "avx"))]
             for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {{
-                {kernel}
+                (*sin, *cos) = sin_cos_one(*x);
             }}
             (sin, cos)
         }}
+
+        /// The steps of [`sin_cos`] for one angle, |x| <= 2^19.
+        #[inline(always)]
+        fn sin_cos_one(x: f64) -> (f64, f64) {{
+            {constants}
+            #[cfg(target_feature = "fma")]
+            let (quadrant, sin_r, cos_r) = {{
+                {fused}
+            }};
+            #[cfg(not(target_feature = "fma"))]
+            let (quadrant, sin_r, cos_r) = {{
+                {unfused}
+            }};
+            {marker}!("k mod 4 picks and signs them");
+            let (s, c) = if quadrant & 1 == 0 {{ (sin_r, cos_r) }} else {{ (cos_r, sin_r) }};
+            let sin = f64::from_bits(s.to_bits() ^ ((quadrant & 2) << 62));
+            let cos = f64::from_bits(c.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62));
+            (sin, cos)
+        }}
         "#,
-        shift = lit(SHIFT),
-        p1 = lit(PIO2_1),
-        p2 = lit(PIO2_2),
-        p3 = lit(PIO2_3),
-        s = constants("S", &S),
-        c = constants("C", &C),
-        kernel = kernel(),
+        constants = constant_items(),
+        fused = fused_kernel(),
+        unfused = unfused_kernel(),
     );
     source.parse().expect("the sin_cos template is Rust")
 }
 
-/// The constants' items (`SHIFT`, `LIMIT`, the parts of pi/2, the coefficients).
+/// The constants' items of `sin_cos_one` (`SHIFT`, the parts of pi/2, the
+/// coefficients), each with its comment.
 fn constant_items() -> String {
+    let marker = super::body::SECTION_MARKER;
     let constants = |prefix: &str, values: &[f64; 6]| {
         values
             .iter()
@@ -118,26 +154,33 @@ fn constant_items() -> String {
             .join("\n")
     };
     format!(
-        "const SHIFT: f64 = {}; const LIMIT: f64 = 524288.0; const PIO2_1: f64 = {}; const PIO2_2: f64 = {}; \
-         const PIO2_3: f64 = {}; {} {}",
-        lit(SHIFT),
-        lit(PIO2_1),
-        lit(PIO2_2),
-        lit(PIO2_3),
-        constants("S", &S),
-        constants("C", &C)
+        r#"{marker}!("adding SHIFT = 1.5 * 2^52 rounds to an integer");
+        const SHIFT: f64 = {shift};
+        {marker}!("pi/2 = PIO2_1 + PIO2_2 + PIO2_3");
+        const PIO2_1: f64 = {p1};
+        const PIO2_2: f64 = {p2};
+        const PIO2_3: f64 = {p3};
+        {marker}!("fdlibm's minimax coefficients, |r| <= pi/4");
+        {s}
+        {c}"#,
+        shift = lit(SHIFT),
+        p1 = lit(PIO2_1),
+        p2 = lit(PIO2_2),
+        p3 = lit(PIO2_3),
+        s = constants("S", &S),
+        c = constants("C", &C)
     )
 }
 
-/// The steps for one angle `x` (a `&f64`), writing `*sin` and `*cos`.
-fn kernel() -> String {
+/// fdlibm's steps (Horner's scheme, no fused operations): `(quadrant, sin r,
+/// cos r)` for `x`.
+fn unfused_kernel() -> String {
     let marker = super::body::SECTION_MARKER;
     format!(
         r#"
                 {marker}!("x = k pi/2 + r with |r| <= pi/4");
                 let t = x * ::core::f64::consts::FRAC_2_PI + SHIFT;
                 let k = t - SHIFT;
-                let quadrant = t.to_bits();
                 let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
                 {marker}!("sin r and cos r");
                 let z = r * r;
@@ -145,49 +188,74 @@ fn kernel() -> String {
                 let half = 0.5 * z;
                 let w = 1.0 - half;
                 let cos_r = w + (((1.0 - w) - half) + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
-                {marker}!("k mod 4 picks and signs them");
-                let (s, c) = if quadrant & 1 == 0 {{ (sin_r, cos_r) }} else {{ (cos_r, sin_r) }};
-                *sin = f64::from_bits(s.to_bits() ^ ((quadrant & 2) << 62));
-                *cos = f64::from_bits(c.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62));
+                (t.to_bits(), sin_r, cos_r)
         "#
     )
 }
 
-/// `sin_cos_x4` of the lane items: the same steps as [`helper`]'s for each
-/// lane of each angle; angles beyond 2^19 rad, infinities and NaN go to a
+/// The same steps fused (`f64::mul_add`), the polynomials by Estrin's
+/// scheme: `(quadrant, sin r, cos r)` for `x`.
+fn fused_kernel() -> String {
+    let marker = super::body::SECTION_MARKER;
+    format!(
+        r#"
+                {marker}!("x = k pi/2 + r with |r| <= pi/4");
+                let t = x.mul_add(::core::f64::consts::FRAC_2_PI, SHIFT);
+                let k = t - SHIFT;
+                let r = (-k).mul_add(PIO2_3, (-k).mul_add(PIO2_2, (-k).mul_add(PIO2_1, x)));
+                {marker}!("sin r and cos r, the polynomials in z = r^2 by Estrin's scheme");
+                let z = r * r;
+                let z2 = z * z;
+                let z4 = z2 * z2;
+                let p = z4.mul_add(z.mul_add(S6, S5), z2.mul_add(z.mul_add(S4, S3), z.mul_add(S2, S1)));
+                let q = z4.mul_add(z.mul_add(C6, C5), z2.mul_add(z.mul_add(C4, C3), z.mul_add(C2, C1)));
+                let sin_r = (r * z).mul_add(p, r);
+                let half = 0.5 * z;
+                let w = 1.0 - half;
+                let cos_r = w + z2.mul_add(q, (1.0 - w) - half);
+                (t.to_bits(), sin_r, cos_r)
+        "#
+    )
+}
+
+/// `sin_cos_x4` of the lane items: [`helper`]'s `sin_cos_one` for each lane
+/// of each angle; angles beyond 2^19 rad, infinities and NaN go to a
 /// function of their own that is never inlined, so that the compiler cannot
 /// evaluate its `f64::sin_cos` calls speculatively on the common path (it
-/// may for calls written inline, since they have no side effects).
+/// may for calls written inline, since they have no side effects). The
+/// range check is one test of all lanes, so the common path has one branch.
 pub(crate) fn lane_helper() -> TokenStream {
-    let source = format!(
-        r#"
+    let source = r#"
         /// `sin_cos` of four lanes per angle: `(sin, cos)` element by element, by the steps of the
         /// batched [`sin_cos`] (the same results lane by lane).
         #[inline(always)]
-        pub fn sin_cos_x4<const N: usize>(x: [F64x4; N]) -> ([F64x4; N], [F64x4; N]) {{
-            {constants}
-            if !x.iter().all(|v| v.0.iter().all(|a| a.abs() <= LIMIT)) {{
+        pub fn sin_cos_x4<const N: usize>(x: [F64x4; N]) -> ([F64x4; N], [F64x4; N]) {
+            const LIMIT: f64 = 524288.0;
+            let mut within = true;
+            for v in &x {
+                for a in &v.0 {
+                    within &= a.abs() <= LIMIT;
+                }
+            }
+            if !within {
                 return sin_cos_x4_beyond(x);
-            }}
+            }
             let mut sin = [F64x4([0.0; 4]); N];
             let mut cos = [F64x4([0.0; 4]); N];
-            for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {{
-                for ((x, sin), cos) in x.0.iter().zip(&mut sin.0).zip(&mut cos.0) {{
-                    {kernel}
-                }}
-            }}
+            for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {
+                for ((x, sin), cos) in x.0.iter().zip(&mut sin.0).zip(&mut cos.0) {
+                    (*sin, *cos) = sin_cos_one(*x);
+                }
+            }
             (sin, cos)
-        }}
+        }
 
         /// [`sin_cos_x4`] by `f64::sin` and `f64::cos`, for angles beyond 2^19 rad, infinities and NaN.
         #[cold]
         #[inline(never)]
-        pub fn sin_cos_x4_beyond<const N: usize>(x: [F64x4; N]) -> ([F64x4; N], [F64x4; N]) {{
+        pub fn sin_cos_x4_beyond<const N: usize>(x: [F64x4; N]) -> ([F64x4; N], [F64x4; N]) {
             (x.map(|v| F64x4(v.0.map(f64::sin))), x.map(|v| F64x4(v.0.map(f64::cos))))
-        }}
-        "#,
-        constants = constant_items(),
-        kernel = kernel(),
-    );
+        }
+        "#;
     source.parse().expect("the sin_cos_x4 template is Rust")
 }

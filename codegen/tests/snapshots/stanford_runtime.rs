@@ -3092,18 +3092,60 @@ pub mod stanford {
         /// of this. Each angle is reduced by the nearest multiple k of pi/2 (pi/2 in three parts, the first two
         /// of 33 significant bits, so that their products with k are exact for |k| < 2^19), fdlibm's
         /// minimax polynomials give sin and cos of the remainder on [-pi/4, pi/4], and k mod 4 picks and
-        /// signs them: the same branch-free steps for every element, which the compiler evaluates two
-        /// angles per SSE2 instruction (the generated functions pass an even number of angles, padding with
-        /// 0.0, since an odd count's loop stays scalar). The results are within one unit in the last place
-        /// of `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured by symdyn's tests);
+        /// signs them: the same branch-free steps for every element, which the compiler evaluates several
+        /// angles per SIMD instruction (two per SSE2 instruction on the x86-64 baseline, where the generated
+        /// functions pass an even number of angles, padding with 0.0; with AVX four, then two, then one,
+        /// so that no masked loads or stores are needed). Where the target has FMA
+        /// (`cfg(target_feature = "fma")`), the reduction and the polynomials are fused multiply-adds
+        /// and the polynomials are evaluated by Estrin's scheme (shorter dependency chains); elsewhere they
+        /// are fdlibm's Horner forms, unfused. The results are within one unit in the last place of
+        /// `f64::sin_cos` for |x| <= 100 rad and two up to 2^19 rad (measured by symdyn's tests);
         /// larger angles, infinities and NaN are passed to `f64::sin_cos`.
         #[inline(always)]
         pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
-            // adding SHIFT = 1.5 * 2^52 rounds to an integer
-            const SHIFT: f64 = 6.755399441055744e15;
-
             // beyond LIMIT, products with k are inexact
             const LIMIT: f64 = 524288.0;
+            if !x.iter().all(|v| v.abs() <= LIMIT) {
+                return (x.map(f64::sin), x.map(f64::cos));
+            }
+            let mut sin = [0.0; N];
+            let mut cos = [0.0; N];
+
+            // with AVX four angles per instruction, then two, then one: no masked loads or stores
+            #[cfg(target_feature = "avx")]
+            {
+                let (x4, x) = x.as_chunks::<4>();
+                let (sin4, sin) = sin.as_chunks_mut::<4>();
+                let (cos4, cos) = cos.as_chunks_mut::<4>();
+                for ((x, sin), cos) in x4.iter().zip(sin4).zip(cos4) {
+                    for ((x, sin), cos) in x.iter().zip(sin).zip(cos) {
+                        (*sin, *cos) = sin_cos_one(*x);
+                    }
+                }
+                let (x2, x) = x.as_chunks::<2>();
+                let (sin2, sin) = sin.as_chunks_mut::<2>();
+                let (cos2, cos) = cos.as_chunks_mut::<2>();
+                for ((x, sin), cos) in x2.iter().zip(sin2).zip(cos2) {
+                    for ((x, sin), cos) in x.iter().zip(sin).zip(cos) {
+                        (*sin, *cos) = sin_cos_one(*x);
+                    }
+                }
+                for ((x, sin), cos) in x.iter().zip(sin).zip(cos) {
+                    (*sin, *cos) = sin_cos_one(*x);
+                }
+            }
+            #[cfg(not(target_feature = "avx"))]
+            for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {
+                (*sin, *cos) = sin_cos_one(*x);
+            }
+            (sin, cos)
+        }
+
+        /// The steps of [`sin_cos`] for one angle, |x| <= 2^19.
+        #[inline(always)]
+        fn sin_cos_one(x: f64) -> (f64, f64) {
+            // adding SHIFT = 1.5 * 2^52 rounds to an integer
+            const SHIFT: f64 = 6.755399441055744e15;
 
             // pi/2 = PIO2_1 + PIO2_2 + PIO2_3
             const PIO2_1: f64 = 1.5707963267341256e0;
@@ -3123,16 +3165,39 @@ pub mod stanford {
             const C4: f64 = -2.7557314351390663e-7;
             const C5: f64 = 2.087572321298175e-9;
             const C6: f64 = -1.1359647557788195e-11;
-            if !x.iter().all(|v| v.abs() <= LIMIT) {
-                return (x.map(f64::sin), x.map(f64::cos));
-            }
-            let mut sin = [0.0; N];
-            let mut cos = [0.0; N];
-            for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {
+            #[cfg(target_feature = "fma")]
+            let (quadrant, sin_r, cos_r) = {
+                // x = k pi/2 + r with |r| <= pi/4
+                let t = x.mul_add(::core::f64::consts::FRAC_2_PI, SHIFT);
+                let k = t - SHIFT;
+                let r = (-k)
+                    .mul_add(PIO2_3, (-k).mul_add(PIO2_2, (-k).mul_add(PIO2_1, x)));
+
+                // sin r and cos r, the polynomials in z = r^2 by Estrin's scheme
+                let z = r * r;
+                let z2 = z * z;
+                let z4 = z2 * z2;
+                let p = z4
+                    .mul_add(
+                        z.mul_add(S6, S5),
+                        z2.mul_add(z.mul_add(S4, S3), z.mul_add(S2, S1)),
+                    );
+                let q = z4
+                    .mul_add(
+                        z.mul_add(C6, C5),
+                        z2.mul_add(z.mul_add(C4, C3), z.mul_add(C2, C1)),
+                    );
+                let sin_r = (r * z).mul_add(p, r);
+                let half = 0.5 * z;
+                let w = 1.0 - half;
+                let cos_r = w + z2.mul_add(q, (1.0 - w) - half);
+                (t.to_bits(), sin_r, cos_r)
+            };
+            #[cfg(not(target_feature = "fma"))]
+            let (quadrant, sin_r, cos_r) = {
                 // x = k pi/2 + r with |r| <= pi/4
                 let t = x * ::core::f64::consts::FRAC_2_PI + SHIFT;
                 let k = t - SHIFT;
-                let quadrant = t.to_bits();
                 let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
 
                 // sin r and cos r
@@ -3145,18 +3210,15 @@ pub mod stanford {
                     + (((1.0 - w) - half)
                         + z * z
                             * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
+                (t.to_bits(), sin_r, cos_r)
+            };
 
-                // k mod 4 picks and signs them
-                let (s, c) = if quadrant & 1 == 0 {
-                    (sin_r, cos_r)
-                } else {
-                    (cos_r, sin_r)
-                };
-                *sin = f64::from_bits(s.to_bits() ^ ((quadrant & 2) << 62));
-                *cos = f64::from_bits(
-                    c.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62),
-                );
-            }
+            // k mod 4 picks and signs them
+            let (s, c) = if quadrant & 1 == 0 { (sin_r, cos_r) } else { (cos_r, sin_r) };
+            let sin = f64::from_bits(s.to_bits() ^ ((quadrant & 2) << 62));
+            let cos = f64::from_bits(
+                c.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62),
+            );
             (sin, cos)
         }
 
