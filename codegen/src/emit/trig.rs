@@ -120,23 +120,22 @@ pub(crate) fn helper() -> TokenStream {
         fn sin_cos_one(x: f64) -> (f64, f64) {{
             {constants}
             #[cfg(target_feature = "fma")]
-            let (quadrant, sin_r, cos_r) = {{
+            let (t, sin_r, cos_r) = {{
                 {fused}
             }};
             #[cfg(not(target_feature = "fma"))]
-            let (quadrant, sin_r, cos_r) = {{
+            let (t, sin_r, cos_r) = {{
                 {unfused}
             }};
             {marker}!("k mod 4 picks and signs them");
-            let (s, c) = if quadrant & 1 == 0 {{ (sin_r, cos_r) }} else {{ (cos_r, sin_r) }};
-            let sin = f64::from_bits(s.to_bits() ^ ((quadrant & 2) << 62));
-            let cos = f64::from_bits(c.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62));
+            {pick}
             (sin, cos)
         }}
         "#,
         constants = constant_items(),
-        fused = fused_kernel(),
+        fused = fused_kernel("f64::mul_add"),
         unfused = unfused_kernel(),
+        pick = pick(),
     );
     source.parse().expect("the sin_cos template is Rust")
 }
@@ -172,8 +171,18 @@ fn constant_items() -> String {
     )
 }
 
-/// fdlibm's steps (Horner's scheme, no fused operations): `(quadrant, sin r,
-/// cos r)` for `x`.
+/// The last step for one angle: `sin` and `cos` from `t` (whose low bits
+/// are k), `sin_r` and `cos_r`.
+fn pick() -> &'static str {
+    "let quadrant = t.to_bits();
+    let (s, c) = if quadrant & 1 == 0 { (sin_r, cos_r) } else { (cos_r, sin_r) };
+    let sin = f64::from_bits(s.to_bits() ^ ((quadrant & 2) << 62));
+    let cos = f64::from_bits(c.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62));"
+}
+
+/// fdlibm's steps (Horner's scheme, no fused operations): `(t, sin r, cos r)`
+/// for `x`, `t`'s low bits holding k; the same text for an `f64` and for an
+/// `F64x4` (whose operators take `f64` constants).
 fn unfused_kernel() -> String {
     let marker = super::body::SECTION_MARKER;
     format!(
@@ -188,38 +197,44 @@ fn unfused_kernel() -> String {
                 let half = 0.5 * z;
                 let w = 1.0 - half;
                 let cos_r = w + (((1.0 - w) - half) + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
-                (t.to_bits(), sin_r, cos_r)
+                (t, sin_r, cos_r)
         "#
     )
 }
 
-/// The same steps fused (`f64::mul_add`), the polynomials by Estrin's
-/// scheme: `(quadrant, sin r, cos r)` for `x`.
-fn fused_kernel() -> String {
+/// The same steps fused (`mul_add`, the function `f64::mul_add` or
+/// `F64x4::mul_add`), the polynomials by Estrin's scheme: `(t, sin r, cos r)`
+/// for `x`.
+fn fused_kernel(mul_add: &str) -> String {
     let marker = super::body::SECTION_MARKER;
     format!(
         r#"
                 {marker}!("x = k pi/2 + r with |r| <= pi/4");
-                let t = x.mul_add(::core::f64::consts::FRAC_2_PI, SHIFT);
+                let t = {m}(x, ::core::f64::consts::FRAC_2_PI, SHIFT);
                 let k = t - SHIFT;
-                let r = (-k).mul_add(PIO2_3, (-k).mul_add(PIO2_2, (-k).mul_add(PIO2_1, x)));
+                let r = {m}(-k, PIO2_3, {m}(-k, PIO2_2, {m}(-k, PIO2_1, x)));
                 {marker}!("sin r and cos r, the polynomials in z = r^2 by Estrin's scheme");
                 let z = r * r;
                 let z2 = z * z;
                 let z4 = z2 * z2;
-                let p = z4.mul_add(z.mul_add(S6, S5), z2.mul_add(z.mul_add(S4, S3), z.mul_add(S2, S1)));
-                let q = z4.mul_add(z.mul_add(C6, C5), z2.mul_add(z.mul_add(C4, C3), z.mul_add(C2, C1)));
-                let sin_r = (r * z).mul_add(p, r);
+                let p = {m}(z4, {m}(z, S6, S5), {m}(z2, {m}(z, S4, S3), {m}(z, S2, S1)));
+                let q = {m}(z4, {m}(z, C6, C5), {m}(z2, {m}(z, C4, C3), {m}(z, C2, C1)));
+                let sin_r = {m}(r * z, p, r);
                 let half = 0.5 * z;
                 let w = 1.0 - half;
-                let cos_r = w + z2.mul_add(q, (1.0 - w) - half);
-                (t.to_bits(), sin_r, cos_r)
-        "#
+                let cos_r = w + {m}(z2, q, (1.0 - w) - half);
+                (t, sin_r, cos_r)
+        "#,
+        m = mul_add
     )
 }
 
-/// `sin_cos_x4` of the lane items: [`helper`]'s `sin_cos_one` for each lane
-/// of each angle; angles beyond 2^19 rad, infinities and NaN go to a
+/// `sin_cos_x4` of the lane items: with AVX [`helper`]'s `sin_cos_one` lane
+/// by lane (which LLVM packs into one instruction per step), elsewhere the
+/// same steps written over `F64x4` (`sin_cos_one_x4`, each step one operation
+/// of the four lanes as in the four-lane functions; a loop over lanes LLVM
+/// vectorized across angles, with shuffles, on SSE2: slower per state than
+/// the scalar `sin_cos`); angles beyond 2^19 rad, infinities and NaN go to a
 /// function of their own that is never inlined, so that the compiler cannot
 /// evaluate its `f64::sin_cos` calls speculatively on the common path (it
 /// may for calls written inline, since they have no side effects). The
@@ -242,12 +257,43 @@ pub(crate) fn lane_helper() -> TokenStream {
             }
             let mut sin = [F64x4([0.0; 4]); N];
             let mut cos = [F64x4([0.0; 4]); N];
+            {marker}!("with AVX lane by lane (LLVM packs the four lanes), elsewhere over F64x4");
+            #[cfg(target_feature = "avx")]
             for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {
                 for ((x, sin), cos) in x.0.iter().zip(&mut sin.0).zip(&mut cos.0) {
                     (*sin, *cos) = sin_cos_one(*x);
                 }
             }
+            #[cfg(not(target_feature = "avx"))]
+            for ((x, sin), cos) in x.iter().zip(&mut sin).zip(&mut cos) {
+                (*sin, *cos) = sin_cos_one_x4(*x);
+            }
             (sin, cos)
+        }
+
+        /// The steps of `sin_cos_one` for four lanes, written over `F64x4` so that each is one
+        /// operation of all lanes (the same operations lane by lane).
+        #[cfg(not(target_feature = "avx"))]
+        #[inline(always)]
+        fn sin_cos_one_x4(x: F64x4) -> (F64x4, F64x4) {
+            {constants}
+            #[cfg(target_feature = "fma")]
+            let (t, sin_r, cos_r) = {
+                {fused}
+            };
+            #[cfg(not(target_feature = "fma"))]
+            let (t, sin_r, cos_r) = {
+                {unfused}
+            };
+            {marker}!("k mod 4 picks and signs them, lane by lane");
+            let mut sin = [0.0; 4];
+            let mut cos = [0.0; 4];
+            let lanes = sin.iter_mut().zip(&mut cos).zip(t.0).zip(sin_r.0).zip(cos_r.0);
+            for ((((s_out, c_out), t), sin_r), cos_r) in lanes {
+                {pick}
+                (*s_out, *c_out) = (sin, cos);
+            }
+            (F64x4(sin), F64x4(cos))
         }
 
         /// [`sin_cos_x4`] by `f64::sin` and `f64::cos`, for angles beyond 2^19 rad, infinities and NaN.
@@ -256,6 +302,11 @@ pub(crate) fn lane_helper() -> TokenStream {
         pub fn sin_cos_x4_beyond<const N: usize>(x: [F64x4; N]) -> ([F64x4; N], [F64x4; N]) {
             (x.map(|v| F64x4(v.0.map(f64::sin))), x.map(|v| F64x4(v.0.map(f64::cos))))
         }
-        "#;
+        "#
+    .replace("{constants}", &constant_items())
+    .replace("{fused}", &fused_kernel("F64x4::mul_add"))
+    .replace("{unfused}", &unfused_kernel())
+    .replace("{pick}", pick())
+    .replace("{marker}", super::body::SECTION_MARKER);
     source.parse().expect("the sin_cos_x4 template is Rust")
 }

@@ -3166,35 +3166,38 @@ pub mod stanford {
             const C5: f64 = 2.087572321298175e-9;
             const C6: f64 = -1.1359647557788195e-11;
             #[cfg(target_feature = "fma")]
-            let (quadrant, sin_r, cos_r) = {
+            let (t, sin_r, cos_r) = {
                 // x = k pi/2 + r with |r| <= pi/4
-                let t = x.mul_add(::core::f64::consts::FRAC_2_PI, SHIFT);
+                let t = f64::mul_add(x, ::core::f64::consts::FRAC_2_PI, SHIFT);
                 let k = t - SHIFT;
-                let r = (-k)
-                    .mul_add(PIO2_3, (-k).mul_add(PIO2_2, (-k).mul_add(PIO2_1, x)));
+                let r = f64::mul_add(
+                    -k,
+                    PIO2_3,
+                    f64::mul_add(-k, PIO2_2, f64::mul_add(-k, PIO2_1, x)),
+                );
 
                 // sin r and cos r, the polynomials in z = r^2 by Estrin's scheme
                 let z = r * r;
                 let z2 = z * z;
                 let z4 = z2 * z2;
-                let p = z4
-                    .mul_add(
-                        z.mul_add(S6, S5),
-                        z2.mul_add(z.mul_add(S4, S3), z.mul_add(S2, S1)),
-                    );
-                let q = z4
-                    .mul_add(
-                        z.mul_add(C6, C5),
-                        z2.mul_add(z.mul_add(C4, C3), z.mul_add(C2, C1)),
-                    );
-                let sin_r = (r * z).mul_add(p, r);
+                let p = f64::mul_add(
+                    z4,
+                    f64::mul_add(z, S6, S5),
+                    f64::mul_add(z2, f64::mul_add(z, S4, S3), f64::mul_add(z, S2, S1)),
+                );
+                let q = f64::mul_add(
+                    z4,
+                    f64::mul_add(z, C6, C5),
+                    f64::mul_add(z2, f64::mul_add(z, C4, C3), f64::mul_add(z, C2, C1)),
+                );
+                let sin_r = f64::mul_add(r * z, p, r);
                 let half = 0.5 * z;
                 let w = 1.0 - half;
-                let cos_r = w + z2.mul_add(q, (1.0 - w) - half);
-                (t.to_bits(), sin_r, cos_r)
+                let cos_r = w + f64::mul_add(z2, q, (1.0 - w) - half);
+                (t, sin_r, cos_r)
             };
             #[cfg(not(target_feature = "fma"))]
-            let (quadrant, sin_r, cos_r) = {
+            let (t, sin_r, cos_r) = {
                 // x = k pi/2 + r with |r| <= pi/4
                 let t = x * ::core::f64::consts::FRAC_2_PI + SHIFT;
                 let k = t - SHIFT;
@@ -3210,10 +3213,11 @@ pub mod stanford {
                     + (((1.0 - w) - half)
                         + z * z
                             * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
-                (t.to_bits(), sin_r, cos_r)
+                (t, sin_r, cos_r)
             };
 
             // k mod 4 picks and signs them
+            let quadrant = t.to_bits();
             let (s, c) = if quadrant & 1 == 0 { (sin_r, cos_r) } else { (cos_r, sin_r) };
             let sin = f64::from_bits(s.to_bits() ^ ((quadrant & 2) << 62));
             let cos = f64::from_bits(
