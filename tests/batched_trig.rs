@@ -2,7 +2,12 @@
 //! angles go through it) against the standard library's `f64::sin_cos`
 //! (glibc's correctly rounded sin and cos here): random angles over several
 //! ranges, angles at and next to multiples of pi/2, the fast path's limit,
-//! non-finite input, and every array length used.
+//! non-finite input, and every array length used. The steps differ by target
+//! (fused multiply-adds and Estrin's scheme under `target_feature = "fma"`,
+//! fdlibm's unfused Horner forms elsewhere; four, two, one angles at a time
+//! with AVX): run these tests both on the baseline build and with
+//! `RUSTFLAGS="-C target-cpu=native"` on a CPU with FMA; the bounds are the
+//! same for both.
 
 use symdyn_generated::folded::puma560::sin_cos;
 use symdyn_test_support::Rng;
@@ -47,7 +52,10 @@ fn random_angles_are_within_two_ulps_of_std() {
     {
         let angles = Rng::new(k as u64 + 1).vec(600_000, -scale, scale);
         let (s, c, at) = worst(&angles);
-        eprintln!("|x| <= {scale}: worst sin {s:.3} ulps, cos {c:.3} ulps");
+        eprintln!(
+            "|x| <= {scale}: worst sin {s:.3} ulps, cos {c:.3} ulps (fused: {})",
+            cfg!(target_feature = "fma")
+        );
         let bound = if k == 0 { 1.0 } else { 2.0 };
         assert!(
             s <= bound && c <= bound,

@@ -115,6 +115,8 @@ batches! {
     batch_fk_fma: |w, k| { let p = fma::forward_kinematics(&w.q[k]); p.rotation.sum() + p.position.sum() };
     batch_unified_default: |w, k| { let u = folded::unified(&w.q[k], &w.qd[k], &w.qdd[k], &W0); u.tau.sum() + u.mass_matrix.sum() + u.jacobian.sum() + u.jdot_qdot.sum() };
     batch_unified_fma: |w, k| { let u = fma::unified(&w.q[k], &w.qd[k], &w.qdd[k], &W0); u.tau.sum() + u.mass_matrix.sum() + u.jacobian.sum() + u.jdot_qdot.sum() };
+    batch_sc: |w, k| { let (s, c) = fma::sin_cos(w.q[k]); s.iter().sum::<f64>() + c.iter().sum::<f64>() };
+    batch_sc_std: |w, k| w.q[k].iter().map(|x| { let (s, c) = x.sin_cos(); s + c }).sum::<f64>();
 }
 
 lane_batches! {
@@ -122,12 +124,13 @@ lane_batches! {
     batch_mm_x4: |l| fma::mass_matrix_x4(&l[0]).iter().map(sum4).sum::<f64>();
     batch_fk_x4: |l| { let p = fma::forward_kinematics_x4(&l[0]); p.rotation.iter().map(sum4).sum::<f64>() + sum4(&p.position) };
     batch_unified_x4: |l| { let u = fma::unified_x4(&l[0], &l[1], &l[2], &W0X4); sum4(&u.tau) + u.mass_matrix.iter().map(sum4).sum::<f64>() + u.jacobian.iter().map(sum4).sum::<f64>() + sum4(&u.jdot_qdot) };
+    batch_sc_x4: |l| { let (s, c) = fma::sin_cos_x4(fma::to_lanes(&l[0])); s.iter().chain(&c).map(|v| v.0.iter().sum::<f64>()).sum::<f64>() };
 }
 
 type Batch = fn(&Work) -> f64;
 
 /// (row name, what is compared, left batch, right batch): ratio = right / left.
-const ROWS: [(&str, &str, Batch, Batch); 12] = [
+const ROWS: [(&str, &str, Batch, Batch); 14] = [
     (
         "id_fma",
         "inverse_dynamics: fma vs default",
@@ -177,6 +180,18 @@ const ROWS: [(&str, &str, Batch, Batch); 12] = [
         "unified: fma x4 vs fma scalar",
         batch_unified_x4,
         batch_unified_fma,
+    ),
+    (
+        "sc",
+        "sin and cos of the 6 angles: batched sin_cos vs f64::sin_cos",
+        batch_sc,
+        batch_sc_std,
+    ),
+    (
+        "sc_x4",
+        "sin and cos of the 6 angles: sin_cos_x4 vs batched sin_cos",
+        batch_sc_x4,
+        batch_sc,
     ),
     (
         "id_default",
