@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use symdyn::{Builder, FrameChoice, ParamMode};
+use symdyn::{Builder, FrameChoice, ParamMode, Scalar};
 
 fn main() -> Result<(), symdyn::Error> {
     let out = PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"));
@@ -73,6 +73,27 @@ fn main() -> Result<(), symdyn::Error> {
             mode.name()
         ));
     }
+    // Single precision (issue 16 item 5): the PUMA 560, the Stanford arm and
+    // the Panda, folded with the `_trig` functions, and the PUMA 560 with
+    // runtime parameters; the URDF arms below.
+    let single: Vec<PathBuf> = ["puma560.yaml", "stanford.yaml", "panda.yaml"]
+        .iter()
+        .map(|f| robots.join(f))
+        .collect();
+    Builder::new()
+        .scalar(Scalar::F32)
+        .trig_inputs(true)
+        .out_dir(out.join("f32"))
+        .print_warnings(false)
+        .compile(&single)?;
+    lib.push_str("/// The PUMA 560, the Stanford arm and the Panda in `f32`: folded parameters, optimal frames, with the `_trig` functions.\npub mod f32 { include!(\"f32/robots.rs\"); }\n");
+    Builder::new()
+        .scalar(Scalar::F32)
+        .params(ParamMode::Runtime)
+        .out_dir(out.join("f32_runtime"))
+        .print_warnings(false)
+        .compile(&[robots.join("puma560.yaml")])?;
+    lib.push_str("/// The PUMA 560 in `f32`: runtime parameters, optimal frames.\npub mod f32_runtime { include!(\"f32_runtime/robots.rs\"); }\n");
     // Every master-slave pair of robots/pairs/, generated with its controller.
     let pairs_dir = robots.join("pairs");
     println!("cargo:rerun-if-changed={}", pairs_dir.display());
@@ -102,19 +123,25 @@ fn main() -> Result<(), symdyn::Error> {
         ("urdf_panda", "panda.urdf", Some("panda_link8")),
         ("urdf_xarm7", "xarm7.urdf", None),
     ] {
-        for (suffix, mode) in [("", ParamMode::Folded), ("_runtime", ParamMode::Runtime)] {
+        for (suffix, mode, scalar) in [
+            ("", ParamMode::Folded, Scalar::F64),
+            ("_runtime", ParamMode::Runtime, Scalar::F64),
+            ("_f32", ParamMode::Folded, Scalar::F32),
+        ] {
             let mut builder = Builder::new();
             if let Some(tip) = tip {
                 builder.tip(tip);
             }
             builder
                 .params(mode)
+                .scalar(scalar)
                 .out_dir(out.join(format!("{name}{suffix}")))
                 .print_warnings(false) // the Panda's fingers are locked off the chain, as they should be; the xArm7's Coulomb friction is ignored
                 .compile(&[urdf.join(file)])?;
             lib.push_str(&format!(
-                "/// robots/urdf/{file}: {} parameters, optimal frames.\npub mod {name}{suffix} {{ include!(\"{name}{suffix}/robots.rs\"); }}\n",
-                mode.name()
+                "/// robots/urdf/{file}: {} parameters, optimal frames, `{}`.\npub mod {name}{suffix} {{ include!(\"{name}{suffix}/robots.rs\"); }}\n",
+                mode.name(),
+                scalar.name()
             ));
         }
     }

@@ -17,7 +17,7 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use crate::emit::{CodeOptions, Fma};
+use crate::emit::{CodeOptions, Fma, Scalar};
 use crate::error::{Diagnostic, Error, Severity};
 use crate::frames::enumerate::FrameChoice;
 use crate::pipeline::{self, Source};
@@ -60,6 +60,7 @@ pub struct Builder {
     fma: Fma,
     lanes: usize,
     trig_inputs: bool,
+    scalar: Scalar,
 }
 
 impl Default for Builder {
@@ -84,6 +85,7 @@ impl Builder {
             fma: Fma::Off,
             lanes: 1,
             trig_inputs: false,
+            scalar: Scalar::F64,
         }
     }
 
@@ -214,14 +216,45 @@ impl Builder {
         self
     }
 
-    /// The code options, or the error for an unsupported lane count.
+    /// The floating-point type of the generated code (default
+    /// [`Scalar::F64`]): with [`Scalar::F32`] every constant, input, output
+    /// and intermediate value is `f32` (for microcontrollers whose FPU has
+    /// single precision only), the bodies the `f64` ones operation for
+    /// operation (the same `<FUNCTION>_COUNTS`), and the module's `sin_cos` a
+    /// float32 kernel in `f32` arithmetic (within 1e-7 of the exact values
+    /// for |x| <= 4096 rad, its doc says how). The module has
+    /// every function but the identification ones (`regressor`,
+    /// `base_parameter_values`: identification is a least-squares fit over
+    /// recorded data, offline and in `f64`); [`trig_inputs`](Builder::trig_inputs)
+    /// combines with it, [`lanes`](Builder::lanes) and [`fma`](Builder::fma)
+    /// do not (an error of [`generate`](Builder::generate)). Accuracy against
+    /// the `f64` recursion, and the tolerances: docs/f32.md.
+    ///
+    /// ```
+    /// use symdyn::Scalar;
+    /// let files = symdyn::Builder::new()
+    ///     .scalar(Scalar::F32)
+    ///     .generate(&[symdyn::Source { file: "arm.yaml", text: symdyn::EXAMPLE_YAML }])
+    ///     .unwrap();
+    /// assert!(files.contents.contains("pub fn inverse_dynamics(q: &[f32; DOF]"));
+    /// assert!(!files.contents.contains("f64"));
+    /// assert!(symdyn::Builder::new().scalar(Scalar::F32).lanes(4).generate(&[]).is_err());
+    /// ```
+    pub fn scalar(&mut self, scalar: Scalar) -> &mut Self {
+        self.scalar = scalar;
+        self
+    }
+
+    /// The code options, or the error for an unsupported lane count or combination.
     fn code_options(&self) -> Result<CodeOptions, Error> {
         match self.lanes {
-            1 | 4 => Ok(CodeOptions {
+            1 | 4 => CodeOptions {
                 fma: self.fma,
                 lanes: self.lanes == 4,
                 trig_inputs: self.trig_inputs,
-            }),
+                scalar: self.scalar,
+            }
+            .check(),
             n => Err(Error::Usage {
                 message: format!("lanes: {n} states per call is not supported; expected 1 or 4"),
             }),

@@ -9,6 +9,7 @@ use clap::{Parser, Subcommand};
 use crate::commands::{analyze, control, eval, frames, rac, simulate, table};
 use crate::control::Task;
 use crate::control::solve::Damping;
+use crate::emit::Scalar;
 use crate::error::Error;
 use crate::frames::enumerate::FrameChoice;
 use crate::model::{Robot, TaskComponent};
@@ -66,6 +67,10 @@ pub enum Command {
         /// sines and cosines instead of computing them.
         #[arg(long)]
         trig_inputs: bool,
+        /// The floating-point type: f64, or f32 (single precision for
+        /// microcontrollers; not with --lanes 4 or --fma).
+        #[arg(long, default_value = "f64", value_parser = parse_scalar)]
+        scalar: Scalar,
         /// The tip link of a URDF file's chain (default: the child link of
         /// its last movable joint, where its movable joints form one chain).
         #[arg(long, value_name = "LINK")]
@@ -220,6 +225,10 @@ fn parse_lanes(s: &str) -> Result<usize, String> {
     }
 }
 
+fn parse_scalar(s: &str) -> Result<Scalar, String> {
+    Scalar::from_name(s).ok_or_else(|| format!("unknown scalar `{s}`; expected {}", Scalar::expected()))
+}
+
 fn parse_frames(s: &str) -> Result<FrameChoice, String> {
     FrameChoice::from_name(s).ok_or_else(|| {
         let names: Vec<&str> = FrameChoice::ALL.iter().map(|c| c.name()).collect();
@@ -331,11 +340,20 @@ pub fn execute(command: &Command) -> Result<(), Error> {
             fma,
             lanes,
             trig_inputs,
+            scalar,
         } => {
             check_tip(robot, tip.as_deref())?;
             let file = robot.display().to_string();
             let text = read(robot, "read the robot description")?;
             if !crate::model::urdf::is_urdf(&file) && is_pair_file(&text) {
+                if *scalar != Scalar::F64 {
+                    return Err(Error::Usage {
+                        message: format!(
+                            "emit: --scalar {} applies to robots; a pair's module is f64",
+                            scalar.name()
+                        ),
+                    });
+                }
                 // A pair: optimal frames, folded or runtime.
                 let (specs, generated) = pipeline::generate_pairs(&[robot.as_path()], (*params).into())?;
                 for w in specs.iter().flat_map(|s| &s.warnings) {
@@ -355,6 +373,7 @@ pub fn execute(command: &Command) -> Result<(), Error> {
                     },
                     lanes: *lanes == 4,
                     trig_inputs: *trig_inputs,
+                    scalar: *scalar,
                 };
                 let (robots, generated) =
                     pipeline::generate(&[source], (*params).into(), *frames, tip.as_deref(), options)?;

@@ -29,6 +29,8 @@ pub struct MacroOptions {
     pub lanes: usize,
     /// The `_trig` variants taking the joint angles' sines and cosines ([`Builder::trig_inputs`]).
     pub trig_inputs: bool,
+    /// The floating-point type ([`Builder::scalar`]).
+    pub scalar: crate::Scalar,
 }
 
 /// The result of a successful expansion.
@@ -63,7 +65,8 @@ pub fn expand(options: &MacroOptions, manifest_dir: &Path, calling_dir: Option<&
         .frames(options.frames)
         .fma(options.fma)
         .lanes(options.lanes)
-        .trig_inputs(options.trig_inputs);
+        .trig_inputs(options.trig_inputs)
+        .scalar(options.scalar);
     if let Some(tip) = &options.tip {
         builder.tip(tip.clone());
     }

@@ -99,6 +99,7 @@ pub(crate) fn generate(
     tip: Option<&str>,
     options: emit::CodeOptions,
 ) -> Result<(Vec<Robot>, String), Error> {
+    let options = options.check()?;
     let mut robots: Vec<(&Source, Robot)> = Vec::new();
     for s in sources {
         let robot = load_source(s, tip)?;
@@ -118,7 +119,11 @@ pub(crate) fn generate(
     let mut modules: Vec<Module> = Vec::new();
     for (s, robot) in &mut robots {
         let mode = params.into();
-        let resolved = resolve(robot, frames, mode);
+        // No identification functions in f32 (docs/f32.md).
+        let resolved = match options.scalar {
+            emit::Scalar::F64 => resolve(robot, frames, mode),
+            emit::Scalar::F32 => resolve_with_control(robot, frames, mode),
+        };
         if let Some(message) = &resolved.bounded {
             robot.warnings.push(generation_warning(s, message));
         }

@@ -26,7 +26,9 @@
 //! `trig_inputs` (`true` or `false`; default `false`: with `true`, the
 //! functions taking the joint angles' sines and cosines,
 //! `inverse_dynamics_trig(sin_q, cos_q, q, ...)`, ... too, as
-//! `Builder::trig_inputs`).
+//! `Builder::trig_inputs`), `scalar` (`f64` or `f32`; default `f64`: with
+//! `f32`, single-precision code for microcontrollers, as `Builder::scalar`;
+//! not with `lanes = 4` or `fma = true`).
 //!
 //! `pair!(path = "robots/pairs/planar2_task.yaml")` (or `pair!("...")`) expands
 //! likewise to a master-slave pair's `pub mod <pair>` (as `Builder::compile_pairs`
@@ -44,7 +46,7 @@ use syn::parse::{Parse, ParseStream};
 use syn::{Ident, LitStr, Token};
 
 use symdyn::macro_support::{MacroOptions, expand, expand_pair_with};
-use symdyn::{FrameChoice, ParamMode};
+use symdyn::{FrameChoice, ParamMode, Scalar};
 
 struct Args {
     path: LitStr,
@@ -54,6 +56,7 @@ struct Args {
     fma: bool,
     lanes: usize,
     trig_inputs: bool,
+    scalar: Scalar,
 }
 
 impl Parse for Args {
@@ -71,6 +74,7 @@ impl Parse for Args {
                 fma: false,
                 lanes: 1,
                 trig_inputs: false,
+                scalar: Scalar::F64,
             });
         }
         let mut path = None;
@@ -80,6 +84,7 @@ impl Parse for Args {
         let mut fma = false;
         let mut lanes = 1;
         let mut trig_inputs = false;
+        let mut scalar = Scalar::F64;
         while !input.is_empty() {
             let key: Ident = input.parse()?;
             input.parse::<Token![=]>()?;
@@ -99,6 +104,15 @@ impl Parse for Args {
                 }
                 "fma" => fma = input.parse::<syn::LitBool>()?.value,
                 "trig_inputs" => trig_inputs = input.parse::<syn::LitBool>()?.value,
+                "scalar" => {
+                    let v: Ident = input.parse()?;
+                    scalar = Scalar::from_name(&v.to_string()).ok_or_else(|| {
+                        syn::Error::new(
+                            v.span(),
+                            format!("unknown scalar `{v}`; expected {}", Scalar::expected()),
+                        )
+                    })?;
+                }
                 "lanes" => {
                     let v: syn::LitInt = input.parse()?;
                     lanes = match v.base10_parse::<usize>() {
@@ -115,7 +129,7 @@ impl Parse for Args {
                     return Err(syn::Error::new(
                         key.span(),
                         format!(
-                            "unknown option `{other}`; expected `path`, `frames`, `params`, `tip`, `fma`, `lanes`, `trig_inputs`"
+                            "unknown option `{other}`; expected `path`, `frames`, `params`, `tip`, `fma`, `lanes`, `trig_inputs`, `scalar`"
                         ),
                     ));
                 }
@@ -133,6 +147,7 @@ impl Parse for Args {
             fma,
             lanes,
             trig_inputs,
+            scalar,
         })
     }
 }
@@ -263,6 +278,7 @@ pub fn robot(input: TokenStream) -> TokenStream {
         fma: args.fma,
         lanes: args.lanes,
         trig_inputs: args.trig_inputs,
+        scalar: args.scalar,
     };
     let expanded = guarded(&args.path, || {
         let (manifest_dir, calling_dir) = directories(&args.path);

@@ -79,6 +79,10 @@ pub(crate) struct Body {
     /// `cos_q[j]` the body reads (each one angle fewer to take the sine and
     /// cosine of).
     pub(crate) reads_trig: BTreeSet<usize>,
+    /// Whether a float method that `core` lacks is called (`sqrt`, `sin_cos`,
+    /// `sin`, `cos`, `mul_add`): in a `#![no_std]` crate it is nalgebra's
+    /// `ComplexField`'s, which the module then imports ([`super::no_std_import`]).
+    pub(crate) float_methods: bool,
 }
 
 #[derive(Clone, Copy, PartialEq, PartialOrd)]
@@ -105,6 +109,7 @@ struct Emitter<'a> {
     uses_batched_trig: bool,
     reads_q: BTreeSet<usize>,
     reads_trig: BTreeSet<usize>,
+    float_methods: bool,
     /// The calls' statements, and for each node the number of calls it comes after.
     calls: Option<(Vec<TokenStream>, Vec<usize>)>,
     /// For each sum, the operand fused into it, if any.
@@ -164,6 +169,7 @@ pub(crate) fn body(
         uses_batched_trig: false,
         reads_q: BTreeSet::new(),
         reads_trig: BTreeSet::new(),
+        float_methods: false,
         calls: None,
         fusion: if style.fuse { fusion(g, &ids) } else { Vec::new() },
         style,
@@ -252,6 +258,7 @@ pub(crate) fn body(
         fused,
         reads_q: e.reads_q,
         reads_trig: e.reads_trig,
+        float_methods: e.float_methods,
     }
 }
 
@@ -352,6 +359,7 @@ impl Emitter<'_> {
         let y = self.fma_arg(y, false);
         let c = self.fma_arg(addend, negate_addend);
         let ty = if self.style.lanes { quote!(F64x4) } else { quote!(f64) };
+        self.float_methods |= !self.style.lanes;
         quote!(#ty::mul_add(#x, #y, #c))
     }
 
@@ -548,6 +556,7 @@ impl Emitter<'_> {
                                 }
                         });
                         let arg = self.operand(a, Prec::Atom);
+                        self.float_methods |= !self.style.lanes;
                         match partner {
                             Some(k) => {
                                 done_trig[k] = true;
@@ -617,6 +626,7 @@ impl Emitter<'_> {
                 (quote!(-#x), Prec::Unary)
             }
             Node::Sqrt(a) => {
+                self.float_methods |= !self.style.lanes;
                 let x = self.operand(a, Prec::Atom);
                 (quote!(#x.sqrt()), Prec::Atom)
             }

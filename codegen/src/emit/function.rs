@@ -232,6 +232,8 @@ pub(crate) struct Emitted {
     /// The angles whose sines and cosines it reads from `sin_q`, `cos_q`
     /// (a `_trig` function's trig operations fewer than its normal function's).
     pub(crate) supplied_angles: usize,
+    /// Whether it calls a float method that `core` lacks ([`body::Body::float_methods`]).
+    pub(crate) float_methods: bool,
 }
 
 /// The joints `[0, 2]` as `` joints `0` (`j1`) and `2` (`j3`) `` (`no joint` when empty).
@@ -481,5 +483,6 @@ pub(crate) fn function(
         tokens,
         batched_trig: b.uses_batched_trig,
         supplied_angles: b.reads_trig.len(),
+        float_methods: b.float_methods,
     }
 }

@@ -18,9 +18,11 @@ mod labels;
 mod lanes;
 mod pair;
 mod params;
+mod single;
 #[cfg(test)]
 mod tests;
 mod trig;
+mod trig_f32;
 
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -46,6 +48,49 @@ pub(crate) enum Fma {
     Always,
 }
 
+/// The floating-point type of the generated code: every literal, input,
+/// output and intermediate value ([`Builder::scalar`](crate::Builder::scalar),
+/// the macro's `scalar = f32`, `symdyn emit --scalar f32`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Scalar {
+    /// Double precision (the default).
+    #[default]
+    F64,
+    /// Single precision, for microcontrollers whose FPU has `f32` only: the
+    /// module's `sin_cos` is a float32 kernel evaluated in `f32` arithmetic,
+    /// and the identification functions are not generated (docs/f32.md).
+    F32,
+}
+
+impl Scalar {
+    /// Every scalar type, in the order error messages list them.
+    pub const ALL: [Scalar; 2] = [Scalar::F64, Scalar::F32];
+
+    /// The name used by the macro and the command line: `f64` or `f32`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Scalar::F64 => "f64",
+            Scalar::F32 => "f32",
+        }
+    }
+
+    /// The scalar type named `name` (`f64` or `f32`).
+    ///
+    /// ```
+    /// assert_eq!(symdyn::Scalar::from_name("f32"), Some(symdyn::Scalar::F32));
+    /// assert_eq!(symdyn::Scalar::from_name("f16"), None);
+    /// ```
+    pub fn from_name(name: &str) -> Option<Scalar> {
+        Scalar::ALL.into_iter().find(|s| s.name() == name)
+    }
+
+    /// The names, as an error message lists what is accepted: `f64 or f32`.
+    pub fn expected() -> String {
+        let names: Vec<&str> = Scalar::ALL.iter().map(|s| s.name()).collect();
+        names.join(" or ")
+    }
+}
+
 /// How the functions are written, beyond the parameters and frames.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub(crate) struct CodeOptions {
@@ -55,6 +100,45 @@ pub(crate) struct CodeOptions {
     pub(crate) lanes: bool,
     /// Variants taking the joint angles' sines and cosines (`inverse_dynamics_trig`, ...).
     pub(crate) trig_inputs: bool,
+    /// The floating-point type.
+    pub(crate) scalar: Scalar,
+}
+
+impl CodeOptions {
+    /// The options, or the error for a combination that is not supported:
+    /// `f32` code has neither four-lane nor fused variants.
+    pub(crate) fn check(self) -> Result<CodeOptions, crate::Error> {
+        let refused = |option: &str, why: &str| crate::Error::Usage {
+            message: format!("scalar f32 with {option} is not supported: {why}; use scalar f64 for {option}"),
+        };
+        if self.scalar == Scalar::F32 {
+            if self.lanes {
+                return Err(refused(
+                    "lanes 4",
+                    "the four-lane functions are f64 only (their `F64x4` lanes)",
+                ));
+            }
+            if self.fma != Fma::Off {
+                return Err(refused("fma", "the fused variants are f64 only"));
+            }
+        }
+        Ok(self)
+    }
+}
+
+/// The import that gives `core`'s floats the methods `core` lacks (`sqrt`,
+/// `sin`, `cos`, `sin_cos`, `mul_add`) in a `#![no_std]` crate: nalgebra's
+/// `ComplexField` (nalgebra with `default-features = false, features =
+/// ["libm"]`). With `std`, the inherent methods take precedence (so the import
+/// is unused there, and allowed to be), and the code is what it was.
+pub(crate) fn no_std_import() -> TokenStream {
+    let marker = proc_macro2::Ident::new(body::SECTION_MARKER, proc_macro2::Span::call_site());
+    let text = "In a `#![no_std]` crate, the float methods that `core` lacks are nalgebra's (its `libm` feature).";
+    quote! {
+        #marker!(#text);
+        #[allow(unused_imports)]
+        use ::nalgebra::ComplexField as _;
+    }
 }
 pub(crate) use params::{field as param_field, runtime_params};
 
@@ -68,6 +152,8 @@ pub(crate) struct Module {
     has_control: bool,
     /// Whether it has four-lane functions (and so uses the lane items).
     has_lanes: bool,
+    /// The floating-point type.
+    scalar: Scalar,
 }
 
 /// Where a module finds the items shared by a file's modules.
@@ -133,7 +219,15 @@ fn doc(text: &str) -> TokenStream {
 /// The control items of the `common` module: the control cycle's inputs and
 /// counts, and the numeric solve (the text of [`crate::control::solve`]).
 fn control_items() -> TokenStream {
-    let solve: syn::File = syn::parse_str(include_str!("../control/solve.rs")).expect("the solver's source parses");
+    // The one float method of the solver that `core` lacks, called through
+    // nalgebra's `ComplexField` (std's `f64::sqrt` with `std`, libm's in a
+    // `#![no_std]` crate): a plain `f64::sqrt` there would be ambiguous
+    // between `Real` and the module's `ComplexField` import.
+    let text = include_str!("../control/solve.rs");
+    let sqrt = "f64::sqrt(self)";
+    debug_assert!(text.contains(sqrt), "the solver's square root");
+    let text = text.replace(sqrt, "::nalgebra::ComplexField::sqrt(self)");
+    let solve: syn::File = syn::parse_str(&text).expect("the solver's source parses");
     let solve = solve.items;
     quote! {
         /// The desired motion of the tool frame, world coordinates (a control cycle's input).
@@ -210,9 +304,16 @@ fn control_items() -> TokenStream {
     }
 }
 
-/// The `common` module: the types and helper every robot module of a file shares.
-fn common_module(batched_trig: bool, control: bool, lanes: bool) -> TokenStream {
-    let trig = (batched_trig || lanes).then(trig::helper);
+/// The `common` module: the types and helper every robot module of a file
+/// shares, in `scalar` (the `f32` items are the `f64` ones with the type
+/// replaced, [`single::to_f32`], and the float32 `sin_cos` of [`trig_f32`]).
+fn common_module(batched_trig: bool, control: bool, lanes: bool, scalar: Scalar) -> TokenStream {
+    let trig = (batched_trig || lanes).then(|| match scalar {
+        Scalar::F64 => trig::helper(),
+        Scalar::F32 => trig_f32::helper(),
+    });
+    // The trig helper's fallback, the solve's `sqrt`, the lanes' methods.
+    let float_methods = (batched_trig || control || lanes).then(no_std_import);
     let control = control.then(control_items);
     let lanes = lanes.then(lanes::items);
     let nalgebra = match control {
@@ -223,12 +324,13 @@ fn common_module(batched_trig: bool, control: bool, lanes: bool) -> TokenStream 
             use ::nalgebra::{Matrix3, Vector3};
         ),
     };
-    quote! {
-        /// The types every robot module of this file shares (each re-exports
-        /// them), and the batched `sin_cos` their functions call.
-        pub mod common {
-            #nalgebra
-
+    let single = |t: TokenStream| match scalar {
+        Scalar::F64 => t,
+        Scalar::F32 => single::to_f32(t),
+    };
+    let nalgebra = single(nalgebra);
+    let control = control.map(single);
+    let shared = single(quote! {
             /// Arithmetic operations of one generated function, as emitted: `add`
             /// counts additions and subtractions, `trig` counts the angles whose
             /// sine and cosine are taken (by the batched `sin_cos`, or a
@@ -257,6 +359,16 @@ fn common_module(batched_trig: bool, control: bool, lanes: bool) -> TokenStream 
                 /// Position of the tool point, world coordinates (m).
                 pub position: Vector3<f64>,
             }
+    });
+    quote! {
+        /// The types every robot module of this file shares (each re-exports
+        /// them), and the batched `sin_cos` their functions call.
+        pub mod common {
+            #nalgebra
+
+            #float_methods
+
+            #shared
 
             #trig
 
@@ -268,7 +380,14 @@ fn common_module(batched_trig: bool, control: bool, lanes: bool) -> TokenStream 
 }
 
 /// The items every robot module starts with: the shared items, `DOF`, `Unified`.
-fn robot_items(dof: usize, common: Common, batched_trig: bool, control: bool, lanes: bool) -> TokenStream {
+fn robot_items(
+    dof: usize,
+    common: Common,
+    batched_trig: bool,
+    control: bool,
+    lanes: bool,
+    float_methods: bool,
+) -> TokenStream {
     let dof = Literal::usize_unsuffixed(dof);
     let path = match common {
         Common::Inside => quote!(self),
@@ -319,9 +438,12 @@ fn robot_items(dof: usize, common: Common, batched_trig: bool, control: bool, la
             }
         }
     });
+    let float_methods = float_methods.then(no_std_import);
     quote! {
         pub use #path::common::{OpCounts, Pose #trig #shared_control #shared_lanes};
         use ::nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3, Vector6};
+
+        #float_methods
 
         /// Number of joints.
         pub const DOF: usize = #dof;
@@ -350,16 +472,25 @@ fn robot_items(dof: usize, common: Common, batched_trig: bool, control: bool, la
 }
 
 /// The module's doc comment.
-fn header(robot: &Robot, label: &str, frames: FrameChoice, mode: Mode, source: &str) -> TokenStream {
+fn header(robot: &Robot, label: &str, frames: FrameChoice, mode: Mode, source: &str, scalar: Scalar) -> TokenStream {
     let convention = match robot.convention {
         Convention::Standard => "standard",
         Convention::Modified => "modified",
+    };
+    let single = match scalar {
+        Scalar::F64 => "",
+        Scalar::F32 => {
+            "\n\nSingle precision: every constant, input, output and intermediate value is `f32`, the joint \
+             angles' sines and cosines a float32 kernel in `f32` arithmetic (its error bound in [`sin_cos`]'s \
+             doc); the identification functions are not generated in `f32`. Accuracy against the `f64` \
+             recursion: docs/f32.md."
+        }
     };
     doc(&format!(
         "Kinematics and dynamics of `{}`, generated by symdyn {} from `{}`.\n\n\
          {}\n\n\
          D-H convention of the file: {convention}; link frames: {} ({label}); \
-         parameters: {}. Inputs are SI (rad, m); outputs in world coordinates: see each function.",
+         parameters: {}. Inputs are SI (rad, m); outputs in world coordinates: see each function.{single}",
         robot.name,
         env!("CARGO_PKG_VERSION"),
         source,
@@ -383,6 +514,13 @@ pub(crate) fn module(
     let Resolved {
         candidate, functions, ..
     } = resolved;
+    // No identification functions in f32: identification is a least-squares
+    // fit over recorded data, offline and in f64.
+    let identification = |f: Function| matches!(f, Function::Regressor | Function::BaseParameterValues);
+    let functions: &[&crate::record::Recorded] = &functions
+        .iter()
+        .filter(|rec| options.scalar == Scalar::F64 || !identification(rec.function))
+        .collect::<Vec<_>>();
     let framed = &candidate.robot;
     let joint_names: Vec<String> = framed.links.iter().map(|l| l.name.clone()).collect();
     let runtime = mode != Mode::Folded;
@@ -426,11 +564,12 @@ pub(crate) fn module(
             items.extend(quote! { #[doc = #d] pub const #name: usize = #fused; });
         }
     }
-    if let Some(regrouping) = &resolved.regrouping {
+    if let Some(regrouping) = resolved.regrouping.as_ref().filter(|_| options.scalar == Scalar::F64) {
         items.extend(base_parameters_const(regrouping, framed.dof(), runtime));
     }
     let has_control = functions.iter().any(|f| f.function == Function::Rac);
     let mut uses_batched_trig = false;
+    let mut float_methods = false;
     let fused_cfg = quote!(#[cfg(target_feature = "fma")]);
     let unfused_cfg = quote!(#[cfg(not(target_feature = "fma"))]);
     let variants: Vec<(bool, Option<&TokenStream>)> = match options.fma {
@@ -454,7 +593,7 @@ pub(crate) fn module(
         for (k, rec) in functions.iter().enumerate() {
             // Not over lanes: the cycle and the identification functions;
             // not from supplied trigonometry: the identification functions.
-            let identification = matches!(rec.function, Function::Regressor | Function::BaseParameterValues);
+            let identification = identification(rec.function);
             if (lanes && (rec.function == Function::Rac || identification)) || (trig_inputs && identification) {
                 continue;
             }
@@ -467,6 +606,7 @@ pub(crate) fn module(
                 let f = function::function(rec, &joint_names, runtime, &param_ident, style, cfg);
                 bodies.extend(f.tokens);
                 uses_batched_trig |= f.batched_trig && !lanes;
+                float_methods |= f.float_methods;
                 if trig_inputs {
                     supplied[k] = Some(f.supplied_angles);
                 }
@@ -509,11 +649,24 @@ pub(crate) fn module(
     items.extend(trig_counts);
     items.extend(bodies);
     let has_lanes = options.lanes;
-    let start = robot_items(framed.dof(), common, uses_batched_trig, has_control, has_lanes);
+    let scalar = options.scalar;
+    let mut start = robot_items(
+        framed.dof(),
+        common,
+        uses_batched_trig,
+        has_control,
+        has_lanes,
+        float_methods,
+    );
+    if scalar == Scalar::F32 {
+        start = single::to_f32(start);
+        items = single::to_f32(items);
+    }
     // A module standing alone carries the shared items itself, after its API.
-    let inside = (common == Common::Inside).then(|| common_module(uses_batched_trig, has_control, has_lanes));
+    let inside =
+        (common == Common::Inside).then(|| common_module(uses_batched_trig, has_control, has_lanes, scalar));
     let name = format_ident!("{}", robot.name);
-    let header = header(robot, &candidate.label, frames, mode, source);
+    let header = header(robot, &candidate.label, frames, mode, source, scalar);
     let tokens = quote! {
         #header
         #[allow(non_snake_case, clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
@@ -528,6 +681,7 @@ pub(crate) fn module(
         uses_batched_trig,
         has_control,
         has_lanes,
+        scalar,
     }
 }
 
@@ -604,6 +758,7 @@ pub(crate) fn generated_file(modules: &[Module]) -> String {
             modules.iter().any(|m| m.uses_batched_trig),
             modules.iter().any(|m| m.has_control),
             modules.iter().any(|m| m.has_lanes),
+            modules.first().map_or(Scalar::F64, |m| m.scalar),
         ));
     }
     for m in modules {
@@ -654,6 +809,9 @@ fn format(tokens: TokenStream) -> String {
                 out.push('\n');
             }
             out.push_str(&format!("{indent}// {label}\n"));
+            // What follows a comment belongs to it: no blank line between.
+            previous = "";
+            continue;
         } else {
             let uses = |l: &str| ["use ", "pub use "].iter().any(|u| l.trim_start().starts_with(u));
             if among_items && starts_item(trimmed) && ends_item(previous, indent) && !(uses(previous) && uses(trimmed))

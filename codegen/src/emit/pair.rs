@@ -139,8 +139,11 @@ fn controller(
             use self::common::sin_cos;
         )
     });
+    let float_methods = b.float_methods.then(super::no_std_import);
     let tokens = quote! {
         #trig
+
+        #float_methods
 
         #[doc = #counts_doc]
         pub const CONTROL_COUNTS: ControlCounts = ControlCounts {
@@ -193,7 +196,12 @@ pub(crate) fn pair_module(
     let (control, trig) = controller(r, counts, task, header.law, frames, gains.is_some());
     let gains_struct = gains.map(gains_struct);
     let (w0, k0) = (super::literal(header.damping.w0), super::literal(header.damping.k0));
-    let common = common_module(trig || arms.iter().any(|m| m.uses_batched_trig), true, false);
+    let common = common_module(
+        trig || arms.iter().any(|m| m.uses_batched_trig),
+        true,
+        false,
+        super::Scalar::F64,
+    );
     let (master, slave) = (&arms[0].tokens, &arms[1].tokens);
     let name = format_ident!("{}", header.name);
     let (nm, ns) = (Literal::usize_unsuffixed(dofs[0]), Literal::usize_unsuffixed(dofs[1]));

@@ -556,6 +556,21 @@ fn snapshots_are_current() {
             }
         }
     }
+    // The f32 modules (also the `#![no_std]` crate's, no-std/).
+    for robot in ["puma560", "stanford"] {
+        let path = workspace_root().join(format!("robots/{robot}.yaml"));
+        let options = emit::CodeOptions {
+            scalar: emit::Scalar::F32,
+            ..Default::default()
+        };
+        let text = generate_with(&path, Mode::Folded, options).1;
+        let snapshot = dir.join(format!("{robot}_f32.rs"));
+        if bless {
+            std::fs::write(&snapshot, &text).unwrap();
+        } else if std::fs::read_to_string(&snapshot).ok().as_deref() != Some(text.as_str()) {
+            stale.push(snapshot.display().to_string());
+        }
+    }
     assert!(
         stale.is_empty(),
         "snapshots differ from the generated code: {stale:?}\nreview the change, then run SYMDYN_BLESS=1 cargo test -p symdyn --lib emit::tests"

@@ -190,18 +190,19 @@ fn a_new_users_crates_with_the_macro_and_with_builder() {
 #[test]
 fn macro_and_builder_generate_the_same_bytes() {
     use symdyn::macro_support::{MacroOptions, expand};
-    use symdyn::{Builder, FrameChoice, ParamMode, Source};
+    use symdyn::{Builder, FrameChoice, ParamMode, Scalar, Source};
     let root = super::helpers::workspace_root();
     for path in super::helpers::robot_files() {
         let rel = path.strip_prefix(&root).unwrap().to_str().unwrap().to_string();
         let text = std::fs::read_to_string(&path).unwrap();
-        // (params, frames, fma, lanes, trig_inputs)
-        for (params, frames, fma, lanes, trig_inputs) in [
-            (ParamMode::Folded, FrameChoice::Optimal, false, 1, false),
-            (ParamMode::Runtime, FrameChoice::Optimal, false, 1, false),
-            (ParamMode::Folded, FrameChoice::Dh, false, 1, false),
-            (ParamMode::Folded, FrameChoice::Optimal, true, 4, true),
-            (ParamMode::Runtime, FrameChoice::Optimal, false, 1, true),
+        // (params, frames, fma, lanes, trig_inputs, scalar)
+        for (params, frames, fma, lanes, trig_inputs, scalar) in [
+            (ParamMode::Folded, FrameChoice::Optimal, false, 1, false, Scalar::F64),
+            (ParamMode::Runtime, FrameChoice::Optimal, false, 1, false, Scalar::F64),
+            (ParamMode::Folded, FrameChoice::Dh, false, 1, false, Scalar::F64),
+            (ParamMode::Folded, FrameChoice::Optimal, true, 4, true, Scalar::F64),
+            (ParamMode::Runtime, FrameChoice::Optimal, false, 1, true, Scalar::F64),
+            (ParamMode::Folded, FrameChoice::Optimal, false, 1, true, Scalar::F32),
         ] {
             let options = MacroOptions {
                 path: rel.clone(),
@@ -211,6 +212,7 @@ fn macro_and_builder_generate_the_same_bytes() {
                 fma,
                 lanes,
                 trig_inputs,
+                scalar,
             };
             let by_macro = expand(&options, &root, None).unwrap();
             let by_builder = Builder::new()
@@ -219,6 +221,7 @@ fn macro_and_builder_generate_the_same_bytes() {
                 .fma(fma)
                 .lanes(lanes)
                 .trig_inputs(trig_inputs)
+                .scalar(scalar)
                 .generate(&[Source {
                     file: &rel,
                     text: &text,
@@ -227,8 +230,9 @@ fn macro_and_builder_generate_the_same_bytes() {
             assert_eq!(
                 by_macro.source,
                 by_builder.contents,
-                "{rel} {} fma {fma} lanes {lanes} trig_inputs {trig_inputs}",
-                params.name()
+                "{rel} {} fma {fma} lanes {lanes} trig_inputs {trig_inputs} scalar {}",
+                params.name(),
+                scalar.name()
             );
             assert_eq!(by_macro.file, path.canonicalize().unwrap());
         }

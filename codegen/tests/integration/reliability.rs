@@ -183,6 +183,7 @@ fn a_file_over_one_mebibyte_is_rejected_located_before_it_is_parsed() {
         fma: false,
         lanes: 1,
         trig_inputs: false,
+        scalar: symdyn::Scalar::F64,
     };
     let e = expand(&options, &dir, None).unwrap_err().to_string();
     assert!(e.contains("big.yaml:2:") && e.contains("1 MiB"), "{e}");
@@ -390,6 +391,7 @@ fn the_macro_expansions_never_panic_on_mutated_files() {
             fma: false,
             lanes: 1,
             trig_inputs: false,
+            scalar: symdyn::Scalar::F64,
         };
         let result = std::panic::catch_unwind(|| expand(&options, &dir, None))
             .unwrap_or_else(|_| panic!("expand panicked on {what}:\n{text}"));
@@ -607,15 +609,24 @@ fn emit_gives_the_same_bytes_in_two_processes_and_on_one_core() {
 /// the `_trig` functions.
 #[test]
 fn emit_options_give_the_builders_bytes() {
-    for (args, fma, lanes, trig_inputs) in [
-        (&["robots/stanford.yaml", "--trig-inputs"][..], false, 1, true),
+    use symdyn::Scalar;
+    for (args, fma, lanes, trig_inputs, scalar) in [
+        (&["robots/stanford.yaml", "--trig-inputs"][..], false, 1, true, Scalar::F64),
         (
             &["robots/puma560.yaml", "--fma", "--lanes", "4", "--trig-inputs"][..],
             true,
             4,
             true,
+            Scalar::F64,
         ),
-        (&["robots/puma560.yaml", "--fma"][..], true, 1, false),
+        (&["robots/puma560.yaml", "--fma"][..], true, 1, false, Scalar::F64),
+        (
+            &["robots/puma560.yaml", "--scalar", "f32", "--trig-inputs"][..],
+            false,
+            1,
+            true,
+            Scalar::F32,
+        ),
     ] {
         let file = args[0];
         let text = std::fs::read_to_string(workspace_root().join(file)).unwrap();
@@ -623,6 +634,7 @@ fn emit_options_give_the_builders_bytes() {
             .fma(fma)
             .lanes(lanes)
             .trig_inputs(trig_inputs)
+            .scalar(scalar)
             .generate(&[symdyn::Source { file, text: &text }])
             .unwrap();
         let printed = String::from_utf8(emit(args, false)).unwrap();
@@ -633,6 +645,30 @@ fn emit_options_give_the_builders_bytes() {
             "{args:?}"
         );
     }
+}
+
+/// `--scalar` names what it accepts for an unknown type, and `--scalar f32`
+/// with `--lanes 4` or `--fma` is refused, saying why and what to use.
+#[test]
+fn emit_scalar_errors_say_what_is_accepted() {
+    let run = |args: &[&str]| {
+        let out = Command::new(env!("CARGO_BIN_EXE_symdyn"))
+            .arg("emit")
+            .args(args)
+            .current_dir(workspace_root())
+            .output()
+            .unwrap();
+        assert!(!out.status.success(), "{args:?} fails");
+        String::from_utf8_lossy(&out.stderr).into_owned()
+    };
+    let e = run(&["robots/puma560.yaml", "--scalar", "f16"]);
+    assert!(e.contains("unknown scalar `f16`; expected f64 or f32"), "{e}");
+    let e = run(&["robots/puma560.yaml", "--scalar", "f32", "--lanes", "4"]);
+    assert!(e.contains("scalar f32 with lanes 4 is not supported"), "{e}");
+    let e = run(&["robots/puma560.yaml", "--scalar", "f32", "--fma"]);
+    assert!(e.contains("scalar f32 with fma is not supported"), "{e}");
+    let e = run(&["robots/pairs/puma560_stanford.yaml", "--scalar", "f32"]);
+    assert!(e.contains("a pair's module is f64"), "{e}");
 }
 
 /// The text of each `pub mod <name> {` block at the top level of a generated
@@ -719,6 +755,7 @@ fn every_shipped_file_mutated_never_panics() {
                 fma: false,
                 lanes: 1,
                 trig_inputs: false,
+                scalar: symdyn::Scalar::F64,
             };
             let result = std::panic::catch_unwind(|| expand(&options, &dir, None))
                 .unwrap_or_else(|_| panic!("expand panicked on {stem} {what}:\n{text}"));

@@ -2548,6 +2548,10 @@ pub mod stanford {
     pub mod common {
         use ::nalgebra::{Matrix3, Vector3, Vector6};
 
+        // In a `#![no_std]` crate, the float methods that `core` lacks are nalgebra's (its `libm` feature).
+        #[allow(unused_imports)]
+        use ::nalgebra::ComplexField as _;
+
         /// Arithmetic operations of one generated function, as emitted: `add`
         /// counts additions and subtractions, `trig` counts the angles whose
         /// sine and cosine are taken (by the batched `sin_cos`, or a
@@ -2746,7 +2750,7 @@ pub mod stanford {
 
             #[inline(always)]
             fn sqrt(self) -> Self {
-                f64::sqrt(self)
+                ::nalgebra::ComplexField::sqrt(self)
             }
 
             #[inline(always)]

@@ -1,0 +1,3 @@
+symdyn_macros::robot!(path = "good.yaml", scalar = f16);
+
+fn main() {}
