@@ -482,8 +482,8 @@ fn header(robot: &Robot, label: &str, frames: FrameChoice, mode: Mode, source: &
         Scalar::F32 => {
             "\n\nSingle precision: every constant, input, output and intermediate value is `f32`, the joint \
              angles' sines and cosines a float32 kernel in `f32` arithmetic (its error bound in [`sin_cos`]'s \
-             doc); the identification functions are not generated in `f32`. Accuracy against the `f64` \
-             recursion: docs/f32.md."
+             doc); the identification functions are not generated in `f32`. Accuracy against the \
+             double-precision recursion: docs/f32.md."
         }
     };
     doc(&format!(
