@@ -38,7 +38,10 @@ fn f32_trig_functions_equal_the_normal_ones_given_the_modules_sin_cos() {
         let qd: [f32; 6] = state.1.clone().try_into().unwrap();
         let qdd: [f32; 6] = state.2.clone().try_into().unwrap();
         let (s, c) = g::sin_cos(q);
-        assert_eq!(g::inverse_dynamics_trig(&s, &c, &q, &qd, &qdd, &state.3), g::inverse_dynamics(&q, &qd, &qdd, &state.3));
+        assert_eq!(
+            g::inverse_dynamics_trig(&s, &c, &q, &qd, &qdd, &state.3),
+            g::inverse_dynamics(&q, &qd, &qdd, &state.3)
+        );
         assert_eq!(g::mass_matrix_trig(&s, &c, &q), g::mass_matrix(&q));
         assert_eq!(g::jacobian_trig(&s, &c, &q), g::jacobian(&q));
     }
@@ -61,9 +64,17 @@ fn f32_runtime_parameters_match_the_folded_module() {
         let r = accuracy::reference(&model, &state);
         let tau = |t: nalgebra::SVector<f32, 6>| t.iter().map(|&x| f64::from(x)).collect::<Vec<f64>>();
         let bound = ops!(runtime::INVERSE_DYNAMICS_COUNTS) as f64 * accuracy::U;
-        let (e, _) = accuracy::error(&tau(runtime::inverse_dynamics(&q, &qd, &qdd, &state.3, &params)), &r.tau, r.scales[4]);
+        let (e, _) = accuracy::error(
+            &tau(runtime::inverse_dynamics(&q, &qd, &qdd, &state.3, &params)),
+            &r.tau,
+            r.scales[4],
+        );
         assert!(e <= bound, "runtime inverse_dynamics: {e:e} > {bound:e}");
-        let (e, _) = accuracy::error(&tau(folded::inverse_dynamics(&q, &qd, &qdd, &state.3)), &r.tau, r.scales[4]);
+        let (e, _) = accuracy::error(
+            &tau(folded::inverse_dynamics(&q, &qd, &qdd, &state.3)),
+            &r.tau,
+            r.scales[4],
+        );
         assert!(e <= bound, "folded inverse_dynamics: {e:e} > {bound:e}");
         let m = accuracy::rows(&runtime::mass_matrix(&q, &params));
         let bound = ops!(runtime::MASS_MATRIX_COUNTS) as f64 * accuracy::U;

@@ -56,7 +56,11 @@ fn within_one_and_a_half_ulps_below_pi_over_four() {
 
 #[test]
 fn within_1e_7_up_to_4096_rad() {
-    for (lo, hi, n) in [(-10.0, 10.0, 1_000_000), (-100.0, 100.0, 1_000_000), (-4096.0, 4096.0, 2_000_000)] {
+    for (lo, hi, n) in [
+        (-10.0, 10.0, 1_000_000),
+        (-100.0, 100.0, 1_000_000),
+        (-4096.0, 4096.0, 2_000_000),
+    ] {
         let (abs, _, _) = errors(sweep(lo, hi, n));
         assert!(abs <= 1e-7, "[{lo}, {hi}]: {abs:e}");
     }

@@ -60,10 +60,16 @@ const W: [f64; 6] = [3.0, -1.0, 2.0, 0.2, 0.1, -0.3];
 fn the_no_std_modules_compute_what_the_generated_crate_computes() {
     use symdyn_generated::{f32 as single, folded, runtime};
     use symdyn_no_std::{puma560_f32, puma560_f64, puma560_runtime_f64, stanford_f32, stanford_f64};
-    let (a, b) = (puma560_f64::puma560::inverse_dynamics(&Q, &QD, &QDD, &W), folded::puma560::inverse_dynamics(&Q, &QD, &QDD, &W));
+    let (a, b) = (
+        puma560_f64::puma560::inverse_dynamics(&Q, &QD, &QDD, &W),
+        folded::puma560::inverse_dynamics(&Q, &QD, &QDD, &W),
+    );
     assert_eq!(a, b);
     assert_eq!(puma560_f64::puma560::mass_matrix(&Q), folded::puma560::mass_matrix(&Q));
-    let (a, b) = (stanford_f64::stanford::unified(&Q, &QD, &QDD, &W), folded::stanford::unified(&Q, &QD, &QDD, &W));
+    let (a, b) = (
+        stanford_f64::stanford::unified(&Q, &QD, &QDD, &W),
+        folded::stanford::unified(&Q, &QD, &QDD, &W),
+    );
     assert_eq!((a.jacobian, a.tau, a.mass_matrix), (b.jacobian, b.tau, b.mass_matrix));
     let params = puma560_runtime_f64::puma560::Params::default();
     let gp = runtime::puma560::Params::default();
@@ -80,12 +86,28 @@ fn the_no_std_modules_compute_what_the_generated_crate_computes() {
     let ggains = folded::puma560::Gains::critically_damped(10.0);
     let rac64 = folded::puma560::rac(&Q, &QD, &W, &gtarget, &ggains);
     let rac = puma560_f64::puma560::rac(&Q, &QD, &W, &target, &gains);
-    assert_eq!((rac.tau, rac.qdd, rac.manipulability), (rac64.tau, rac64.qdd, rac64.manipulability));
-    let (q, qd, qdd, w) = (Q.map(|x| x as f32), QD.map(|x| x as f32), QDD.map(|x| x as f32), W.map(|x| x as f32));
+    assert_eq!(
+        (rac.tau, rac.qdd, rac.manipulability),
+        (rac64.tau, rac64.qdd, rac64.manipulability)
+    );
+    let (q, qd, qdd, w) = (
+        Q.map(|x| x as f32),
+        QD.map(|x| x as f32),
+        QDD.map(|x| x as f32),
+        W.map(|x| x as f32),
+    );
     let tau32 = puma560_f32::puma560::inverse_dynamics(&q, &qd, &qdd, &w);
     assert_eq!(tau32, single::puma560::inverse_dynamics(&q, &qd, &qdd, &w));
-    assert_eq!(stanford_f32::stanford::mass_matrix(&q), single::stanford::mass_matrix(&q));
-    let tau64 = folded::puma560::inverse_dynamics(&q.map(f64::from), &qd.map(f64::from), &qdd.map(f64::from), &w.map(f64::from));
+    assert_eq!(
+        stanford_f32::stanford::mass_matrix(&q),
+        single::stanford::mass_matrix(&q)
+    );
+    let tau64 = folded::puma560::inverse_dynamics(
+        &q.map(f64::from),
+        &qd.map(f64::from),
+        &qdd.map(f64::from),
+        &w.map(f64::from),
+    );
     let scale = tau64.iter().fold(1.0f64, |m, x| m.max(x.abs()));
     for (a, b) in tau32.iter().zip(tau64.iter()) {
         assert!((f64::from(*a) - b).abs() <= 1e-5 * scale, "{tau32} vs {tau64}");
@@ -106,6 +128,11 @@ fn the_no_std_modules_compute_what_the_generated_crate_computes() {
     assert_eq!((rac32.tau, rac32.qdd), (generated.tau, generated.qdd));
     let scale = rac64.tau.iter().fold(1.0f64, |m, x| m.max(x.abs()));
     for (a, b) in rac32.tau.iter().zip(rac64.tau.iter()) {
-        assert!((f64::from(*a) - b).abs() <= 1e-4 * scale, "{} vs {}", rac32.tau, rac64.tau);
+        assert!(
+            (f64::from(*a) - b).abs() <= 1e-4 * scale,
+            "{} vs {}",
+            rac32.tau,
+            rac64.tau
+        );
     }
 }

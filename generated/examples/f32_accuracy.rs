@@ -11,7 +11,9 @@
 mod accuracy;
 
 fn main() {
-    let count: usize = std::env::args().nth(1).map_or(10_000, |s| s.parse().expect("STATES is a number"));
+    let count: usize = std::env::args()
+        .nth(1)
+        .map_or(10_000, |s| s.parse().expect("STATES is a number"));
     println!("{count} random states per robot; u = 2^-24 = {:.3e}.\n", accuracy::U);
     println!("| robot | function | ops n | max error / S | median error / S | bound n u | max error / \\|y\\| |");
     println!("|---|---|---:|---:|---:|---:|---:|");

@@ -663,8 +663,7 @@ pub(crate) fn module(
         items = single::to_f32(items);
     }
     // A module standing alone carries the shared items itself, after its API.
-    let inside =
-        (common == Common::Inside).then(|| common_module(uses_batched_trig, has_control, has_lanes, scalar));
+    let inside = (common == Common::Inside).then(|| common_module(uses_batched_trig, has_control, has_lanes, scalar));
     let name = format_ident!("{}", robot.name);
     let header = header(robot, &candidate.label, frames, mode, source, scalar);
     let tokens = quote! {

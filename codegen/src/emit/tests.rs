@@ -287,6 +287,81 @@ fn emitted_operators_equal_the_counts_for_every_robot() {
     }
 }
 
+/// Single precision: the same functions but the identification ones, each
+/// emitting exactly its counted operations (the f64 bodies, operation for
+/// operation), and no `f64` anywhere in the text.
+#[test]
+fn f32_functions_emit_exactly_their_counted_operations() {
+    let options = emit::CodeOptions {
+        scalar: emit::Scalar::F32,
+        ..Default::default()
+    };
+    for path in robot_files() {
+        for mode in [Mode::Folded, Mode::Runtime] {
+            let (resolved, text) = generate_with(&path, mode, options);
+            let what = format!("{} {} f32", path.display(), mode.name());
+            assert!(!text.contains("f64"), "{what}: f64 in the f32 module");
+            let file = syn::parse_file(&text).expect("emitted code parses");
+            let constants = emitted_count_constants(&file);
+            let syn::Item::Mod(m) = &file.items[0] else {
+                panic!("first item is the module")
+            };
+            let mut names = Vec::new();
+            for item in &m.content.as_ref().unwrap().1 {
+                let syn::Item::Fn(f) = item else { continue };
+                let name = f.sig.ident.to_string();
+                if name == "sin_cos" || name == "rac" {
+                    continue;
+                }
+                let mut ops = Operators::default();
+                ops.visit_block(&f.block);
+                assert!(
+                    ops.other.is_empty(),
+                    "{what} {name}: unexpected operations {:?}",
+                    ops.other
+                );
+                let function = if name == "rac_with_damping" {
+                    "rac"
+                } else {
+                    name.as_str()
+                };
+                let recorded = resolved
+                    .functions
+                    .iter()
+                    .find(|r| r.function.name() == function)
+                    .unwrap();
+                assert_eq!(
+                    ops.counts,
+                    recorded.counts(),
+                    "{what} {name}: emitted operators vs the counts"
+                );
+                if function != "rac" {
+                    assert_eq!(
+                        constants[&name],
+                        recorded.counts(),
+                        "{what} {name}: the _COUNTS constant"
+                    );
+                }
+                names.push(name);
+            }
+            assert_eq!(
+                names,
+                [
+                    "forward_kinematics",
+                    "jacobian",
+                    "tip_velocity",
+                    "jdot_qdot",
+                    "inverse_dynamics",
+                    "mass_matrix",
+                    "unified",
+                    "rac_with_damping"
+                ],
+                "{what}: every function but the identification ones"
+            );
+        }
+    }
+}
+
 /// With fused multiply-add under `cfg` and four lanes: every function four
 /// times (scalar and lanes, fused and not); each emits exactly the counted
 /// operations (a `mul_add` one mul and one add), the fused ones exactly
@@ -297,6 +372,7 @@ fn fused_and_lane_functions_emit_exactly_their_counted_operations() {
         fma: emit::Fma::Target,
         lanes: true,
         trig_inputs: false,
+        scalar: emit::Scalar::F64,
     };
     for path in robot_files() {
         for mode in [Mode::Folded, Mode::Runtime] {
@@ -833,9 +909,20 @@ fn emitted_code_cannot_panic_allocate_or_be_unsafe() {
             fma: emit::Fma::Target,
             lanes: true,
             trig_inputs: true,
+            scalar: emit::Scalar::F64,
         };
         for mode in [Mode::Folded, Mode::Runtime] {
             let what = format!("{} {} fma lanes trig_inputs", path.display(), mode.name());
+            texts.push((what, generate_with(&path, mode, options).1));
+        }
+        // Single precision, with the `_trig` functions.
+        let options = emit::CodeOptions {
+            trig_inputs: true,
+            scalar: emit::Scalar::F32,
+            ..Default::default()
+        };
+        for mode in [Mode::Folded, Mode::Runtime] {
+            let what = format!("{} {} f32 trig_inputs", path.display(), mode.name());
             texts.push((what, generate_with(&path, mode, options).1));
         }
     }

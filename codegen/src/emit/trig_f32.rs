@@ -59,20 +59,22 @@ pub(crate) fn pio2() -> [f32; 3] {
     [p1, p2, p3]
 }
 
+// The coefficients by their bits: the f64 values of FreeBSD's and musl's
+// hexadecimal literals (in the comments), so each can be checked there.
 /// sin r = r + S1 r^3 + S2 r^5 + S3 r^7 + S4 r^9 (FreeBSD k_sinf.c; musl __sindf.c).
 pub(crate) const S: [f64; 4] = [
-    -0.166666666416265235595,  // -0x15555554cbac77.0p-55
-    0.0083333293858894631756,  //  0x111110896efbb2.0p-59
-    -0.000198393348360966317347, // -0x1a00f9e2cae774.0p-65
-    0.0000027183114939898219064, //  0x16cd878c3b46a7.0p-71
+    f64::from_bits(0xBFC55555_54CBAC77), // -0x15555554cbac77.0p-55
+    f64::from_bits(0x3F811110_896EFBB2), //  0x111110896efbb2.0p-59
+    f64::from_bits(0xBF2A00F9_E2CAE774), // -0x1a00f9e2cae774.0p-65
+    f64::from_bits(0x3EC6CD87_8C3B46A7), //  0x16cd878c3b46a7.0p-71
 ];
 
 /// cos r = 1 + C0 r^2 + C1 r^4 + C2 r^6 + C3 r^8 (FreeBSD k_cosf.c; musl __cosdf.c).
 pub(crate) const C: [f64; 4] = [
-    -0.499999997251031003120,   // -0x1ffffffd0c5e81.0p-54
-    0.0416666233237390631894,   //  0x155553e1053a42.0p-57
-    -0.00138867637746099294692, // -0x16c087e80f1e27.0p-62
-    0.0000243904487962774090654, //  0x199342e0ee5069.0p-68
+    f64::from_bits(0xBFDFFFFF_FD0C5E81), // -0x1ffffffd0c5e81.0p-54
+    f64::from_bits(0x3FA55553_E1053A42), //  0x155553e1053a42.0p-57
+    f64::from_bits(0xBF56C087_E80F1E27), // -0x16c087e80f1e27.0p-62
+    f64::from_bits(0x3EF99342_E0EE5069), //  0x199342e0ee5069.0p-68
 ];
 
 /// The shortest scientific literal that reads back as `v` (an `f32`).
@@ -157,6 +159,25 @@ pub(crate) fn helper() -> TokenStream {
 mod tests {
     use super::*;
 
+    /// The coefficients are the hexadecimal literals of the comments:
+    /// significand times a power of two, exactly.
+    #[test]
+    fn coefficients_are_freebsds() {
+        let hex = [
+            (0x15555554cbac77u64, -55, -1.0),
+            (0x111110896efbb2, -59, 1.0),
+            (0x1a00f9e2cae774, -65, -1.0),
+            (0x16cd878c3b46a7, -71, 1.0),
+            (0x1ffffffd0c5e81, -54, -1.0),
+            (0x155553e1053a42, -57, 1.0),
+            (0x16c087e80f1e27, -62, -1.0),
+            (0x199342e0ee5069, -68, 1.0),
+        ];
+        for ((m, e, sign), c) in hex.into_iter().zip(S.iter().chain(&C)) {
+            assert_eq!(sign * m as f64 * 2f64.powi(e), *c);
+        }
+    }
+
     /// The parts of pi/2: the first two short enough that their products
     /// with any |k| < 2^12 are exact, the sum pi/2 to 2^-47 relative.
     #[test]
@@ -164,9 +185,17 @@ mod tests {
         let [p1, p2, p3] = pio2();
         for p in [p1, p2] {
             let significand = p.to_bits() & 0x7F_FFFF;
-            assert_eq!(significand & ((1 << (24 - SPLIT_BITS)) - 1), 0, "{p:e} has at most 12 bits");
+            assert_eq!(
+                significand & ((1 << (24 - SPLIT_BITS)) - 1),
+                0,
+                "{p:e} has at most 12 bits"
+            );
             for k in [1.0f32, 3.0, 1023.0, 2608.0, 4095.0] {
-                assert_eq!(f64::from(k * p), f64::from(k) * f64::from(p), "k = {k}: k * {p:e} is exact");
+                assert_eq!(
+                    f64::from(k * p),
+                    f64::from(k) * f64::from(p),
+                    "k = {k}: k * {p:e} is exact"
+                );
             }
         }
         let sum = f64::from(p1) + f64::from(p2) + f64::from(p3);

@@ -611,7 +611,13 @@ fn emit_gives_the_same_bytes_in_two_processes_and_on_one_core() {
 fn emit_options_give_the_builders_bytes() {
     use symdyn::Scalar;
     for (args, fma, lanes, trig_inputs, scalar) in [
-        (&["robots/stanford.yaml", "--trig-inputs"][..], false, 1, true, Scalar::F64),
+        (
+            &["robots/stanford.yaml", "--trig-inputs"][..],
+            false,
+            1,
+            true,
+            Scalar::F64,
+        ),
         (
             &["robots/puma560.yaml", "--fma", "--lanes", "4", "--trig-inputs"][..],
             true,
