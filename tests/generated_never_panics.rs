@@ -3,7 +3,7 @@
 //! frames and general mode, from crate `symdyn-generated`; the regressor and
 //! the base parameters' values where a module has them: not general mode), every pair
 //! controller (folded and runtime) with its arms' modules, the fused,
-//! four-lane and `_trig` functions (issue 16), and the shared
+//! four-lane, `_trig` and `f32` functions (issue 16), and the shared
 //! numeric solves and `sin_cos`, run on NaN, infinite, huge (1e300) and
 //! subnormal inputs (every input so, and one input so among ordinary ones;
 //! the parameters, gains, targets and damping too) under a counting global
@@ -264,6 +264,91 @@ fn trig_input_functions_on_extreme_inputs_neither_panic_nor_allocate() {
     robot_module!(&mut tally, trig::puma560, "puma560 trig (normal functions)");
     robot_module!(&mut tally, trig::stanford, "stanford trig (normal functions)");
     tally.assert_clean("trig-input functions");
+    assert!(tally.calls > 1000, "{} calls", tally.calls);
+}
+
+/// Every function of one `f32` module (with its `_trig` forms where it has
+/// them), as [`robot_module`] with the values in `f32` (1e300 overflows to
+/// infinity; the smallest `f32` subnormal added).
+macro_rules! f32_module {
+    ($tally:expr, $m:path, $label:expr $(, $params:expr)?) => {{
+        use $m as g;
+        let tally: &mut Tally = $tally;
+        let values = VALUES.map(|v| v as f32);
+        for v in values.into_iter().chain([f32::from_bits(1)]) {
+            for one in [None, Some(0), Some(g::DOF - 1)] {
+                $(let p = $params(v);)?
+                let q: [f32; g::DOF] = fill(f64::from(v), one).map(|x| x as f32);
+                let w: [f32; 6] = fill(f64::from(v), one).map(|x| x as f32);
+                let what = |f: &'static str| move || format!("{} {f} at {v:e} ({one:?})", $label);
+                tally.check(what("forward_kinematics"), || g::forward_kinematics(&q $(, { let _ = $params; &p })?));
+                tally.check(what("jacobian"), || g::jacobian(&q $(, { let _ = $params; &p })?));
+                tally.check(what("tip_velocity"), || g::tip_velocity(&q, &q $(, { let _ = $params; &p })?));
+                tally.check(what("jdot_qdot"), || g::jdot_qdot(&q, &q $(, { let _ = $params; &p })?));
+                tally.check(what("inverse_dynamics"), || g::inverse_dynamics(&q, &q, &q, &w $(, { let _ = $params; &p })?));
+                tally.check(what("mass_matrix"), || g::mass_matrix(&q $(, { let _ = $params; &p })?));
+                tally.check(what("unified"), || g::unified(&q, &q, &q, &w $(, { let _ = $params; &p })?));
+                tally.check(what("sin_cos"), || g::sin_cos(q));
+                let target = g::Target {
+                    position: Vector3::from(fill::<3>(f64::from(v), one).map(|x| x as f32)),
+                    rotation: Matrix3::from_fn(|r, c| if one.is_none() || r == c { v } else { 0.0 }),
+                    velocity: Vector6::from(w),
+                    acceleration: Vector6::from(w),
+                };
+                let gains = g::Gains { k1: w, k2: w };
+                tally.check(what("rac"), || g::rac(&q, &q, &w, &target, &gains $(, { let _ = $params; &p })?));
+                let damping = g::Damping { w0: v, k0: v };
+                tally.check(what("rac_with_damping"), || {
+                    g::rac_with_damping(&q, &q, &w, &target, &gains, &damping $(, { let _ = $params; &p })?)
+                });
+            }
+        }
+    }};
+}
+
+/// The `_trig` functions of one folded `f32` module, as [`f32_module`].
+macro_rules! f32_trig_module {
+    ($tally:expr, $m:path, $label:expr) => {{
+        use $m as g;
+        let tally: &mut Tally = $tally;
+        for v in VALUES.map(|v| v as f32) {
+            for one in [None, Some(0), Some(g::DOF - 1)] {
+                let q: [f32; g::DOF] = fill(f64::from(v), one).map(|x| x as f32);
+                let w: [f32; 6] = fill(f64::from(v), one).map(|x| x as f32);
+                let what = |f: &'static str| move || format!("{} {f} at {v:e} ({one:?})", $label);
+                tally.check(what("forward_kinematics_trig"), || {
+                    g::forward_kinematics_trig(&q, &q, &q)
+                });
+                tally.check(what("inverse_dynamics_trig"), || {
+                    g::inverse_dynamics_trig(&q, &q, &q, &q, &q, &w)
+                });
+                tally.check(what("mass_matrix_trig"), || g::mass_matrix_trig(&q, &q, &q));
+                tally.check(what("unified_trig"), || g::unified_trig(&q, &q, &q, &q, &q, &w));
+            }
+        }
+    }};
+}
+
+/// The `f32` modules of `symdyn-generated`: the PUMA 560, the Stanford arm
+/// and the Panda (with their `_trig` forms), the PUMA 560 with runtime
+/// parameters, the URDF arms.
+#[test]
+fn f32_functions_on_extreme_inputs_neither_panic_nor_allocate() {
+    use symdyn_generated::{f32 as single, f32_runtime, urdf_panda_f32, urdf_ur5_f32, urdf_xarm7_f32};
+    let mut tally = Tally::default();
+    f32_module!(&mut tally, single::puma560, "puma560 f32");
+    f32_module!(&mut tally, single::stanford, "stanford f32");
+    f32_module!(&mut tally, single::panda, "panda f32");
+    f32_trig_module!(&mut tally, single::puma560, "puma560 f32");
+    f32_trig_module!(&mut tally, single::stanford, "stanford f32");
+    f32_trig_module!(&mut tally, single::panda, "panda f32");
+    f32_module!(&mut tally, f32_runtime::puma560, "puma560 f32_runtime", |v: f32| {
+        f32_runtime::puma560::Params::from_array([v; f32_runtime::puma560::Params::LEN])
+    });
+    f32_module!(&mut tally, urdf_ur5_f32::ur5, "ur5 f32");
+    f32_module!(&mut tally, urdf_panda_f32::panda, "panda.urdf f32");
+    f32_module!(&mut tally, urdf_xarm7_f32::UF_ROBOT, "xarm7 f32");
+    tally.assert_clean("f32 functions");
     assert!(tally.calls > 1000, "{} calls", tally.calls);
 }
 

@@ -36,7 +36,8 @@ fn is_dot(p: &Punct) -> bool {
 /// A literal in `f32`: a float its nearest `f32`, a string with `f64` read as `f32`.
 fn literal(l: Literal) -> Literal {
     let text = l.to_string();
-    if text.starts_with('"') {
+    // A string, raw (`r"..."`, as `///` comments become) or not.
+    if text.starts_with('"') || text.starts_with('r') {
         return match syn::parse_str::<syn::LitStr>(&text) {
             Ok(s) if s.value().contains("f64") => {
                 let mut new = Literal::string(&s.value().replace("f64", "f32"));
