@@ -236,7 +236,7 @@ impl Builder {
     ///     .scalar(Scalar::F32)
     ///     .generate(&[symdyn::Source { file: "arm.yaml", text: symdyn::EXAMPLE_YAML }])
     ///     .unwrap();
-    /// assert!(files.contents.contains("pub fn inverse_dynamics(q: &[f32; DOF]"));
+    /// assert!(files.contents.contains("pub fn mass_matrix(q: &[f32; DOF]) -> SMatrix<f32, DOF, DOF>"));
     /// assert!(!files.contents.contains("f64"));
     /// assert!(symdyn::Builder::new().scalar(Scalar::F32).lanes(4).generate(&[]).is_err());
     /// ```

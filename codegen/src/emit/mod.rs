@@ -481,8 +481,8 @@ fn header(robot: &Robot, label: &str, frames: FrameChoice, mode: Mode, source: &
         Scalar::F64 => "",
         Scalar::F32 => {
             "\n\nSingle precision: every constant, input, output and intermediate value is `f32`, the joint \
-             angles' sines and cosines a float32 kernel in `f32` arithmetic (its error bound in [`sin_cos`]'s \
-             doc); the identification functions are not generated in `f32`. Accuracy against the \
+             angles' sines and cosines a float32 kernel in `f32` arithmetic (its error bound in the doc of \
+             the module's `sin_cos`); the identification functions are not generated in `f32`. Accuracy against the \
              double-precision recursion: docs/f32.md."
         }
     };

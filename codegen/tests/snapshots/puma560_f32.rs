@@ -6,7 +6,7 @@
 ///
 /// D-H convention of the file: standard; link frames: optimal (I I' I I I I; parallel 2-3 backward; translations merged); parameters: folded. Inputs are SI (rad, m); outputs in world coordinates: see each function.
 ///
-/// Single precision: every constant, input, output and intermediate value is `f32`, the joint angles' sines and cosines a float32 kernel in `f32` arithmetic (its error bound in [`sin_cos`]'s doc); the identification functions are not generated in `f32`. Accuracy against the double-precision recursion: docs/f32.md.
+/// Single precision: every constant, input, output and intermediate value is `f32`, the joint angles' sines and cosines a float32 kernel in `f32` arithmetic (its error bound in the doc of the module's `sin_cos`); the identification functions are not generated in `f32`. Accuracy against the double-precision recursion: docs/f32.md.
 #[allow(
     non_snake_case,
     clippy::approx_constant,
