@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use symdyn::{Builder, FrameChoice, ParamMode, Scalar};
+use symdyn::{Builder, FrameChoice, ParamMode, ScalarType};
 
 fn main() -> Result<(), symdyn::Error> {
     let out = PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"));
@@ -81,14 +81,14 @@ fn main() -> Result<(), symdyn::Error> {
         .map(|f| robots.join(f))
         .collect();
     Builder::new()
-        .scalar(Scalar::F32)
+        .scalar(ScalarType::F32)
         .trig_inputs(true)
         .out_dir(out.join("f32"))
         .print_warnings(false)
         .compile(&single)?;
     lib.push_str("/// The PUMA 560, the Stanford arm and the Panda in `f32`: folded parameters, optimal frames, with the `_trig` functions.\npub mod f32 { include!(\"f32/robots.rs\"); }\n");
     Builder::new()
-        .scalar(Scalar::F32)
+        .scalar(ScalarType::F32)
         .params(ParamMode::Runtime)
         .out_dir(out.join("f32_runtime"))
         .print_warnings(false)
@@ -124,9 +124,9 @@ fn main() -> Result<(), symdyn::Error> {
         ("urdf_xarm7", "xarm7.urdf", None),
     ] {
         for (suffix, mode, scalar) in [
-            ("", ParamMode::Folded, Scalar::F64),
-            ("_runtime", ParamMode::Runtime, Scalar::F64),
-            ("_f32", ParamMode::Folded, Scalar::F32),
+            ("", ParamMode::Folded, ScalarType::F64),
+            ("_runtime", ParamMode::Runtime, ScalarType::F64),
+            ("_f32", ParamMode::Folded, ScalarType::F32),
         ] {
             let mut builder = Builder::new();
             if let Some(tip) = tip {

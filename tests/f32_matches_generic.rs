@@ -1,4 +1,4 @@
-//! The `f32` modules (crate `symdyn-generated`, `Builder::scalar(Scalar::F32)`)
+//! The `f32` modules (crate `symdyn-generated`, `Builder::scalar(ScalarType::F32)`)
 //! against the generic `f64` recursion, for the PUMA 560, the Stanford arm,
 //! the Panda and the URDF arms of robots/urdf/, on 1,000 random states each:
 //! every function's error is within `n u` of the scale of its terms (`n` its

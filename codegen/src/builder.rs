@@ -17,7 +17,7 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use crate::emit::{CodeOptions, Fma, Scalar};
+use crate::emit::{CodeOptions, Fma, ScalarType};
 use crate::error::{Diagnostic, Error, Severity};
 use crate::frames::enumerate::FrameChoice;
 use crate::pipeline::{self, Source};
@@ -60,7 +60,7 @@ pub struct Builder {
     fma: Fma,
     lanes: usize,
     trig_inputs: bool,
-    scalar: Scalar,
+    scalar: ScalarType,
 }
 
 impl Default for Builder {
@@ -85,7 +85,7 @@ impl Builder {
             fma: Fma::Off,
             lanes: 1,
             trig_inputs: false,
-            scalar: Scalar::F64,
+            scalar: ScalarType::F64,
         }
     }
 
@@ -218,7 +218,7 @@ impl Builder {
     }
 
     /// The floating-point type of the generated code (default
-    /// [`Scalar::F64`]): with [`Scalar::F32`] every constant, input, output
+    /// [`ScalarType::F64`]): with [`ScalarType::F32`] every constant, input, output
     /// and intermediate value is `f32` (for microcontrollers whose FPU has
     /// single precision only), the bodies the `f64` ones operation for
     /// operation (the same `<FUNCTION>_COUNTS`), and the module's `sin_cos` a
@@ -232,16 +232,16 @@ impl Builder {
     /// the `f64` recursion, and the tolerances: docs/f32.md.
     ///
     /// ```
-    /// use symdyn::Scalar;
+    /// use symdyn::ScalarType;
     /// let files = symdyn::Builder::new()
-    ///     .scalar(Scalar::F32)
+    ///     .scalar(ScalarType::F32)
     ///     .generate(&[symdyn::Source { file: "arm.yaml", text: symdyn::EXAMPLE_YAML }])
     ///     .unwrap();
     /// assert!(files.contents.contains("pub fn mass_matrix(q: &[f32; DOF]) -> SMatrix<f32, DOF, DOF>"));
     /// assert!(!files.contents.contains("f64"));
-    /// assert!(symdyn::Builder::new().scalar(Scalar::F32).lanes(4).generate(&[]).is_err());
+    /// assert!(symdyn::Builder::new().scalar(ScalarType::F32).lanes(4).generate(&[]).is_err());
     /// ```
-    pub fn scalar(&mut self, scalar: Scalar) -> &mut Self {
+    pub fn scalar(&mut self, scalar: ScalarType) -> &mut Self {
         self.scalar = scalar;
         self
     }

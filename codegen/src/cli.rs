@@ -9,7 +9,7 @@ use clap::{Parser, Subcommand};
 use crate::commands::{analyze, control, eval, frames, rac, simulate, table};
 use crate::control::Task;
 use crate::control::solve::Damping;
-use crate::emit::Scalar;
+use crate::emit::ScalarType;
 use crate::error::Error;
 use crate::frames::enumerate::FrameChoice;
 use crate::model::{Robot, TaskComponent};
@@ -70,7 +70,7 @@ pub enum Command {
         /// The floating-point type: f64, or f32 (single precision for
         /// microcontrollers; not with --lanes 4 or --fma).
         #[arg(long, default_value = "f64", value_parser = parse_scalar)]
-        scalar: Scalar,
+        scalar: ScalarType,
         /// The tip link of a URDF file's chain (default: the child link of
         /// its last movable joint, where its movable joints form one chain).
         #[arg(long, value_name = "LINK")]
@@ -225,8 +225,8 @@ fn parse_lanes(s: &str) -> Result<usize, String> {
     }
 }
 
-fn parse_scalar(s: &str) -> Result<Scalar, String> {
-    Scalar::from_name(s).ok_or_else(|| format!("unknown scalar `{s}`; expected {}", Scalar::expected()))
+fn parse_scalar(s: &str) -> Result<ScalarType, String> {
+    ScalarType::from_name(s).ok_or_else(|| format!("unknown scalar `{s}`; expected {}", ScalarType::expected()))
 }
 
 fn parse_frames(s: &str) -> Result<FrameChoice, String> {
@@ -346,7 +346,7 @@ pub fn execute(command: &Command) -> Result<(), Error> {
             let file = robot.display().to_string();
             let text = read(robot, "read the robot description")?;
             if !crate::model::urdf::is_urdf(&file) && is_pair_file(&text) {
-                if *scalar != Scalar::F64 {
+                if *scalar != ScalarType::F64 {
                     return Err(Error::Usage {
                         message: format!(
                             "emit: --scalar {} applies to robots; a pair's module is f64",

@@ -145,7 +145,7 @@ mod symbolic;
 mod tests;
 
 pub use builder::{Builder, EXAMPLE_YAML, GeneratedFile};
-pub use emit::Scalar;
+pub use emit::ScalarType;
 pub use error::{Diagnostic, Error, LoadError, PairError, ScenarioError, Severity, StateProblem};
 pub use frames::FramedRobot;
 pub use frames::enumerate::FrameChoice;

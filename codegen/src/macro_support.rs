@@ -30,7 +30,7 @@ pub struct MacroOptions {
     /// The `_trig` variants taking the joint angles' sines and cosines ([`Builder::trig_inputs`]).
     pub trig_inputs: bool,
     /// The floating-point type ([`Builder::scalar`]).
-    pub scalar: crate::Scalar,
+    pub scalar: crate::ScalarType,
 }
 
 /// The result of a successful expansion.

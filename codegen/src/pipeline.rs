@@ -121,8 +121,8 @@ pub(crate) fn generate(
         let mode = params.into();
         // No identification functions in f32 (docs/f32.md).
         let resolved = match options.scalar {
-            emit::Scalar::F64 => resolve(robot, frames, mode),
-            emit::Scalar::F32 => resolve_with_control(robot, frames, mode),
+            emit::ScalarType::F64 => resolve(robot, frames, mode),
+            emit::ScalarType::F32 => resolve_with_control(robot, frames, mode),
         };
         if let Some(message) = &resolved.bounded {
             robot.warnings.push(generation_warning(s, message));

@@ -46,7 +46,7 @@ use syn::parse::{Parse, ParseStream};
 use syn::{Ident, LitStr, Token};
 
 use symdyn::macro_support::{MacroOptions, expand, expand_pair_with};
-use symdyn::{FrameChoice, ParamMode, Scalar};
+use symdyn::{FrameChoice, ParamMode, ScalarType};
 
 struct Args {
     path: LitStr,
@@ -56,7 +56,7 @@ struct Args {
     fma: bool,
     lanes: usize,
     trig_inputs: bool,
-    scalar: Scalar,
+    scalar: ScalarType,
 }
 
 impl Parse for Args {
@@ -74,7 +74,7 @@ impl Parse for Args {
                 fma: false,
                 lanes: 1,
                 trig_inputs: false,
-                scalar: Scalar::F64,
+                scalar: ScalarType::F64,
             });
         }
         let mut path = None;
@@ -84,7 +84,7 @@ impl Parse for Args {
         let mut fma = false;
         let mut lanes = 1;
         let mut trig_inputs = false;
-        let mut scalar = Scalar::F64;
+        let mut scalar = ScalarType::F64;
         while !input.is_empty() {
             let key: Ident = input.parse()?;
             input.parse::<Token![=]>()?;
@@ -106,10 +106,10 @@ impl Parse for Args {
                 "trig_inputs" => trig_inputs = input.parse::<syn::LitBool>()?.value,
                 "scalar" => {
                     let v: Ident = input.parse()?;
-                    scalar = Scalar::from_name(&v.to_string()).ok_or_else(|| {
+                    scalar = ScalarType::from_name(&v.to_string()).ok_or_else(|| {
                         syn::Error::new(
                             v.span(),
-                            format!("unknown scalar `{v}`; expected {}", Scalar::expected()),
+                            format!("unknown scalar `{v}`; expected {}", ScalarType::expected()),
                         )
                     })?;
                 }

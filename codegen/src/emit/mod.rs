@@ -52,7 +52,7 @@ pub(crate) enum Fma {
 /// output and intermediate value ([`Builder::scalar`](crate::Builder::scalar),
 /// the macro's `scalar = f32`, `symdyn emit --scalar f32`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub enum Scalar {
+pub enum ScalarType {
     /// Double precision (the default).
     #[default]
     F64,
@@ -62,31 +62,31 @@ pub enum Scalar {
     F32,
 }
 
-impl Scalar {
+impl ScalarType {
     /// Every scalar type, in the order error messages list them.
-    pub const ALL: [Scalar; 2] = [Scalar::F64, Scalar::F32];
+    pub const ALL: [ScalarType; 2] = [ScalarType::F64, ScalarType::F32];
 
     /// The name used by the macro and the command line: `f64` or `f32`.
     pub fn name(self) -> &'static str {
         match self {
-            Scalar::F64 => "f64",
-            Scalar::F32 => "f32",
+            ScalarType::F64 => "f64",
+            ScalarType::F32 => "f32",
         }
     }
 
     /// The scalar type named `name` (`f64` or `f32`).
     ///
     /// ```
-    /// assert_eq!(symdyn::Scalar::from_name("f32"), Some(symdyn::Scalar::F32));
-    /// assert_eq!(symdyn::Scalar::from_name("f16"), None);
+    /// assert_eq!(symdyn::ScalarType::from_name("f32"), Some(symdyn::ScalarType::F32));
+    /// assert_eq!(symdyn::ScalarType::from_name("f16"), None);
     /// ```
-    pub fn from_name(name: &str) -> Option<Scalar> {
-        Scalar::ALL.into_iter().find(|s| s.name() == name)
+    pub fn from_name(name: &str) -> Option<ScalarType> {
+        ScalarType::ALL.into_iter().find(|s| s.name() == name)
     }
 
     /// The names, as an error message lists what is accepted: `f64 or f32`.
     pub fn expected() -> String {
-        let names: Vec<&str> = Scalar::ALL.iter().map(|s| s.name()).collect();
+        let names: Vec<&str> = ScalarType::ALL.iter().map(|s| s.name()).collect();
         names.join(" or ")
     }
 }
@@ -101,7 +101,7 @@ pub(crate) struct CodeOptions {
     /// Variants taking the joint angles' sines and cosines (`inverse_dynamics_trig`, ...).
     pub(crate) trig_inputs: bool,
     /// The floating-point type.
-    pub(crate) scalar: Scalar,
+    pub(crate) scalar: ScalarType,
 }
 
 impl CodeOptions {
@@ -111,7 +111,7 @@ impl CodeOptions {
         let refused = |option: &str, why: &str| crate::Error::Usage {
             message: format!("scalar f32 with {option} is not supported: {why}; use scalar f64 for {option}"),
         };
-        if self.scalar == Scalar::F32 {
+        if self.scalar == ScalarType::F32 {
             if self.lanes {
                 return Err(refused(
                     "lanes 4",
@@ -153,7 +153,7 @@ pub(crate) struct Module {
     /// Whether it has four-lane functions (and so uses the lane items).
     has_lanes: bool,
     /// The floating-point type.
-    scalar: Scalar,
+    scalar: ScalarType,
 }
 
 /// Where a module finds the items shared by a file's modules.
@@ -307,10 +307,10 @@ fn control_items() -> TokenStream {
 /// The `common` module: the types and helper every robot module of a file
 /// shares, in `scalar` (the `f32` items are the `f64` ones with the type
 /// replaced, [`single::to_f32`], and the float32 `sin_cos` of [`trig_f32`]).
-fn common_module(batched_trig: bool, control: bool, lanes: bool, scalar: Scalar) -> TokenStream {
+fn common_module(batched_trig: bool, control: bool, lanes: bool, scalar: ScalarType) -> TokenStream {
     let trig = (batched_trig || lanes).then(|| match scalar {
-        Scalar::F64 => trig::helper(),
-        Scalar::F32 => trig_f32::helper(),
+        ScalarType::F64 => trig::helper(),
+        ScalarType::F32 => trig_f32::helper(),
     });
     // The trig helper's fallback, the solve's `sqrt`, the lanes' methods.
     let float_methods = (batched_trig || control || lanes).then(no_std_import);
@@ -325,8 +325,8 @@ fn common_module(batched_trig: bool, control: bool, lanes: bool, scalar: Scalar)
         ),
     };
     let single = |t: TokenStream| match scalar {
-        Scalar::F64 => t,
-        Scalar::F32 => single::to_f32(t),
+        ScalarType::F64 => t,
+        ScalarType::F32 => single::to_f32(t),
     };
     let nalgebra = single(nalgebra);
     let control = control.map(single);
@@ -472,14 +472,21 @@ fn robot_items(
 }
 
 /// The module's doc comment.
-fn header(robot: &Robot, label: &str, frames: FrameChoice, mode: Mode, source: &str, scalar: Scalar) -> TokenStream {
+fn header(
+    robot: &Robot,
+    label: &str,
+    frames: FrameChoice,
+    mode: Mode,
+    source: &str,
+    scalar: ScalarType,
+) -> TokenStream {
     let convention = match robot.convention {
         Convention::Standard => "standard",
         Convention::Modified => "modified",
     };
     let single = match scalar {
-        Scalar::F64 => "",
-        Scalar::F32 => {
+        ScalarType::F64 => "",
+        ScalarType::F32 => {
             "\n\nSingle precision: every constant, input, output and intermediate value is `f32`, the joint \
              angles' sines and cosines a float32 kernel in `f32` arithmetic (its error bound in the doc of \
              the module's `sin_cos`); the identification functions are not generated in `f32`. Accuracy against the \
@@ -519,7 +526,7 @@ pub(crate) fn module(
     let identification = |f: Function| matches!(f, Function::Regressor | Function::BaseParameterValues);
     let functions: &[&crate::record::Recorded] = &functions
         .iter()
-        .filter(|rec| options.scalar == Scalar::F64 || !identification(rec.function))
+        .filter(|rec| options.scalar == ScalarType::F64 || !identification(rec.function))
         .collect::<Vec<_>>();
     let framed = &candidate.robot;
     let joint_names: Vec<String> = framed.links.iter().map(|l| l.name.clone()).collect();
@@ -564,7 +571,11 @@ pub(crate) fn module(
             items.extend(quote! { #[doc = #d] pub const #name: usize = #fused; });
         }
     }
-    if let Some(regrouping) = resolved.regrouping.as_ref().filter(|_| options.scalar == Scalar::F64) {
+    if let Some(regrouping) = resolved
+        .regrouping
+        .as_ref()
+        .filter(|_| options.scalar == ScalarType::F64)
+    {
         items.extend(base_parameters_const(regrouping, framed.dof(), runtime));
     }
     let has_control = functions.iter().any(|f| f.function == Function::Rac);
@@ -661,7 +672,7 @@ pub(crate) fn module(
         has_lanes,
         float_methods,
     );
-    if scalar == Scalar::F32 {
+    if scalar == ScalarType::F32 {
         start = single::to_f32(start);
         items = single::to_f32(items);
     }
@@ -760,7 +771,7 @@ pub(crate) fn generated_file(modules: &[Module]) -> String {
             modules.iter().any(|m| m.uses_batched_trig),
             modules.iter().any(|m| m.has_control),
             modules.iter().any(|m| m.has_lanes),
-            modules.first().map_or(Scalar::F64, |m| m.scalar),
+            modules.first().map_or(ScalarType::F64, |m| m.scalar),
         ));
     }
     for m in modules {

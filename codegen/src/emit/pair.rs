@@ -200,7 +200,7 @@ pub(crate) fn pair_module(
         trig || arms.iter().any(|m| m.uses_batched_trig),
         true,
         false,
-        super::Scalar::F64,
+        super::ScalarType::F64,
     );
     let (master, slave) = (&arms[0].tokens, &arms[1].tokens);
     let name = format_ident!("{}", header.name);

@@ -1,4 +1,4 @@
-//! `f32` code from the `f64` code's tokens ([`Scalar::F32`](super::Scalar::F32)):
+//! `f32` code from the `f64` code's tokens ([`ScalarType::F32`](super::ScalarType::F32)):
 //! every `f64` type becomes `f32`, every floating-point literal the nearest
 //! `f32` written in its shortest form, and `f64` in doc text `f32`. The
 //! bodies are the `f64` module's, operation for operation (the same counts);

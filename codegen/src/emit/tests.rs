@@ -293,7 +293,7 @@ fn emitted_operators_equal_the_counts_for_every_robot() {
 #[test]
 fn f32_functions_emit_exactly_their_counted_operations() {
     let options = emit::CodeOptions {
-        scalar: emit::Scalar::F32,
+        scalar: emit::ScalarType::F32,
         ..Default::default()
     };
     for path in robot_files() {
@@ -372,7 +372,7 @@ fn fused_and_lane_functions_emit_exactly_their_counted_operations() {
         fma: emit::Fma::Target,
         lanes: true,
         trig_inputs: false,
-        scalar: emit::Scalar::F64,
+        scalar: emit::ScalarType::F64,
     };
     for path in robot_files() {
         for mode in [Mode::Folded, Mode::Runtime] {
@@ -631,7 +631,7 @@ fn snapshots_are_current() {
     for robot in ["puma560", "stanford"] {
         let path = workspace_root().join(format!("robots/{robot}.yaml"));
         let options = emit::CodeOptions {
-            scalar: emit::Scalar::F32,
+            scalar: emit::ScalarType::F32,
             ..Default::default()
         };
         let text = generate_with(&path, Mode::Folded, options).1;
@@ -904,7 +904,7 @@ fn emitted_code_cannot_panic_allocate_or_be_unsafe() {
             fma: emit::Fma::Target,
             lanes: true,
             trig_inputs: true,
-            scalar: emit::Scalar::F64,
+            scalar: emit::ScalarType::F64,
         };
         for mode in [Mode::Folded, Mode::Runtime] {
             let what = format!("{} {} fma lanes trig_inputs", path.display(), mode.name());
@@ -913,7 +913,7 @@ fn emitted_code_cannot_panic_allocate_or_be_unsafe() {
         // Single precision, with the `_trig` functions.
         let options = emit::CodeOptions {
             trig_inputs: true,
-            scalar: emit::Scalar::F32,
+            scalar: emit::ScalarType::F32,
             ..Default::default()
         };
         for mode in [Mode::Folded, Mode::Runtime] {

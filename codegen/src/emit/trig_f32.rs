@@ -1,4 +1,4 @@
-//! The batched `sin_cos` of an `f32` module ([`Scalar::F32`](super::Scalar::F32)):
+//! The batched `sin_cos` of an `f32` module ([`ScalarType::F32`](super::ScalarType::F32)):
 //! the sines and cosines of a function's joint angles in one call, every step
 //! in `f32` arithmetic (a microcontroller whose FPU has single precision only
 //! has no `f64` hardware), the same branch-free steps for every element.

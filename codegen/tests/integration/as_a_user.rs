@@ -190,19 +190,40 @@ fn a_new_users_crates_with_the_macro_and_with_builder() {
 #[test]
 fn macro_and_builder_generate_the_same_bytes() {
     use symdyn::macro_support::{MacroOptions, expand};
-    use symdyn::{Builder, FrameChoice, ParamMode, Scalar, Source};
+    use symdyn::{Builder, FrameChoice, ParamMode, ScalarType, Source};
     let root = super::helpers::workspace_root();
     for path in super::helpers::robot_files() {
         let rel = path.strip_prefix(&root).unwrap().to_str().unwrap().to_string();
         let text = std::fs::read_to_string(&path).unwrap();
         // (params, frames, fma, lanes, trig_inputs, scalar)
         for (params, frames, fma, lanes, trig_inputs, scalar) in [
-            (ParamMode::Folded, FrameChoice::Optimal, false, 1, false, Scalar::F64),
-            (ParamMode::Runtime, FrameChoice::Optimal, false, 1, false, Scalar::F64),
-            (ParamMode::Folded, FrameChoice::Dh, false, 1, false, Scalar::F64),
-            (ParamMode::Folded, FrameChoice::Optimal, true, 4, true, Scalar::F64),
-            (ParamMode::Runtime, FrameChoice::Optimal, false, 1, true, Scalar::F64),
-            (ParamMode::Folded, FrameChoice::Optimal, false, 1, true, Scalar::F32),
+            (
+                ParamMode::Folded,
+                FrameChoice::Optimal,
+                false,
+                1,
+                false,
+                ScalarType::F64,
+            ),
+            (
+                ParamMode::Runtime,
+                FrameChoice::Optimal,
+                false,
+                1,
+                false,
+                ScalarType::F64,
+            ),
+            (ParamMode::Folded, FrameChoice::Dh, false, 1, false, ScalarType::F64),
+            (ParamMode::Folded, FrameChoice::Optimal, true, 4, true, ScalarType::F64),
+            (
+                ParamMode::Runtime,
+                FrameChoice::Optimal,
+                false,
+                1,
+                true,
+                ScalarType::F64,
+            ),
+            (ParamMode::Folded, FrameChoice::Optimal, false, 1, true, ScalarType::F32),
         ] {
             let options = MacroOptions {
                 path: rel.clone(),

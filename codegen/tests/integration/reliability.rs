@@ -183,7 +183,7 @@ fn a_file_over_one_mebibyte_is_rejected_located_before_it_is_parsed() {
         fma: false,
         lanes: 1,
         trig_inputs: false,
-        scalar: symdyn::Scalar::F64,
+        scalar: symdyn::ScalarType::F64,
     };
     let e = expand(&options, &dir, None).unwrap_err().to_string();
     assert!(e.contains("big.yaml:2:") && e.contains("1 MiB"), "{e}");
@@ -391,7 +391,7 @@ fn the_macro_expansions_never_panic_on_mutated_files() {
             fma: false,
             lanes: 1,
             trig_inputs: false,
-            scalar: symdyn::Scalar::F64,
+            scalar: symdyn::ScalarType::F64,
         };
         let result = std::panic::catch_unwind(|| expand(&options, &dir, None))
             .unwrap_or_else(|_| panic!("expand panicked on {what}:\n{text}"));
@@ -609,29 +609,29 @@ fn emit_gives_the_same_bytes_in_two_processes_and_on_one_core() {
 /// the `_trig` functions.
 #[test]
 fn emit_options_give_the_builders_bytes() {
-    use symdyn::Scalar;
+    use symdyn::ScalarType;
     for (args, fma, lanes, trig_inputs, scalar) in [
         (
             &["robots/stanford.yaml", "--trig-inputs"][..],
             false,
             1,
             true,
-            Scalar::F64,
+            ScalarType::F64,
         ),
         (
             &["robots/puma560.yaml", "--fma", "--lanes", "4", "--trig-inputs"][..],
             true,
             4,
             true,
-            Scalar::F64,
+            ScalarType::F64,
         ),
-        (&["robots/puma560.yaml", "--fma"][..], true, 1, false, Scalar::F64),
+        (&["robots/puma560.yaml", "--fma"][..], true, 1, false, ScalarType::F64),
         (
             &["robots/puma560.yaml", "--scalar", "f32", "--trig-inputs"][..],
             false,
             1,
             true,
-            Scalar::F32,
+            ScalarType::F32,
         ),
     ] {
         let file = args[0];
@@ -761,7 +761,7 @@ fn every_shipped_file_mutated_never_panics() {
                 fma: false,
                 lanes: 1,
                 trig_inputs: false,
-                scalar: symdyn::Scalar::F64,
+                scalar: symdyn::ScalarType::F64,
             };
             let result = std::panic::catch_unwind(|| expand(&options, &dir, None))
                 .unwrap_or_else(|_| panic!("expand panicked on {stem} {what}:\n{text}"));
