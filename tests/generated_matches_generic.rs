@@ -89,6 +89,10 @@ macro_rules! check_module {
             assert_close(&a, &u.jdot_qdot, REL, FLOOR, &what("jdot_qdot"));
             let tau: Vec<f64> = g::inverse_dynamics(&qa, &qda, &qdda, &w $(, $params)?).iter().copied().collect();
             assert_close(&tau, &u.tau, REL, FLOOR, &what("inverse_dynamics"));
+            let free = unified::unified(model, &q, &qd, &qdd, None);
+            let tau: Vec<f64> =
+                g::inverse_dynamics_without_wrench(&qa, &qda, &qdda $(, $params)?).iter().copied().collect();
+            assert_close(&tau, &free.tau, REL, FLOOR, &what("inverse_dynamics_without_wrench"));
             let m = rows(&g::mass_matrix(&qa $(, $params)?));
             assert_close(&m, &u.mass_matrix.concat(), REL, FLOOR, &what("mass_matrix"));
             let all = g::unified(&qa, &qda, &qdda, &w $(, $params)?);

@@ -145,6 +145,7 @@ macro_rules! robot_module {
                 tally.check(what("tip_velocity"), || g::tip_velocity(&q, &q $(, { let _ = $params; &p })?));
                 tally.check(what("jdot_qdot"), || g::jdot_qdot(&q, &q $(, { let _ = $params; &p })?));
                 tally.check(what("inverse_dynamics"), || g::inverse_dynamics(&q, &q, &q, &w $(, { let _ = $params; &p })?));
+                tally.check(what("inverse_dynamics_without_wrench"), || g::inverse_dynamics_without_wrench(&q, &q, &q $(, { let _ = $params; &p })?));
                 tally.check(what("mass_matrix"), || g::mass_matrix(&q $(, { let _ = $params; &p })?));
                 tally.check(what("unified"), || g::unified(&q, &q, &q, &w $(, { let _ = $params; &p })?));
                 let target = g::Target {
@@ -286,6 +287,7 @@ macro_rules! f32_module {
                 tally.check(what("tip_velocity"), || g::tip_velocity(&q, &q $(, { let _ = $params; &p })?));
                 tally.check(what("jdot_qdot"), || g::jdot_qdot(&q, &q $(, { let _ = $params; &p })?));
                 tally.check(what("inverse_dynamics"), || g::inverse_dynamics(&q, &q, &q, &w $(, { let _ = $params; &p })?));
+                tally.check(what("inverse_dynamics_without_wrench"), || g::inverse_dynamics_without_wrench(&q, &q, &q $(, { let _ = $params; &p })?));
                 tally.check(what("mass_matrix"), || g::mass_matrix(&q $(, { let _ = $params; &p })?));
                 tally.check(what("unified"), || g::unified(&q, &q, &q, &w $(, { let _ = $params; &p })?));
                 tally.check(what("sin_cos"), || g::sin_cos(q));

@@ -13,7 +13,8 @@ use crate::frames::enumerate::{FrameChoice, general_candidate};
 use crate::model::Robot;
 use crate::pair::PairSpec;
 use crate::record::{
-    Mode, ParamMode, record_all, record_rac, record_regressor, regressor_regrouping, regrouped_parameters,
+    Function, Mode, ParamMode, record_all, record_function, record_rac, record_regressor, regressor_regrouping,
+    regrouped_parameters,
 };
 
 /// A robot description given as text.
@@ -43,8 +44,26 @@ pub(crate) fn load_source(source: &Source, tip: Option<&str>) -> Result<Robot, L
 /// the frames chosen by the other functions; in folded and runtime modes the
 /// module also gets the identification regressor ([`add_regressor`]).
 pub(crate) fn resolve(robot: &Robot, frames: FrameChoice, mode: Mode) -> Resolved {
-    let mut resolved = resolve_with_control(robot, frames, mode);
+    let mut resolved = resolve_robot(robot, frames, mode);
     add_regressor(&mut resolved, mode);
+    resolved
+}
+
+/// [`resolve`] without the regressor (an `f32` module, a pair's arms): the control cycle and
+/// the inverse dynamics without a tip wrench, recorded in the frames chosen
+/// by the other functions (so the choice is that of the seven functions of
+/// [`crate::record::Function::ALL`]) and emitted after `inverse_dynamics`.
+fn resolve_robot(robot: &Robot, frames: FrameChoice, mode: Mode) -> Resolved {
+    let mut resolved = resolve_with_control(robot, frames, mode);
+    let framed = &resolved.candidate.robot;
+    let base = regrouped_parameters(framed, mode);
+    let free = record_function(framed, mode, Function::InverseDynamicsWithoutWrench, base.as_deref());
+    let at = resolved
+        .functions
+        .iter()
+        .position(|r| r.function == Function::InverseDynamics)
+        .map_or(resolved.functions.len(), |k| k + 1);
+    resolved.functions.insert(at, free);
     resolved
 }
 
@@ -122,7 +141,7 @@ pub(crate) fn generate(
         // No identification functions in f32 (docs/f32.md).
         let resolved = match options.scalar {
             emit::ScalarType::F64 => resolve(robot, frames, mode),
-            emit::ScalarType::F32 => resolve_with_control(robot, frames, mode),
+            emit::ScalarType::F32 => resolve_robot(robot, frames, mode),
         };
         if let Some(message) = &resolved.bounded {
             robot.warnings.push(generation_warning(s, message));
@@ -193,7 +212,7 @@ pub(crate) fn pair_module(spec: &PairSpec, source: &str, mode: Mode) -> proc_mac
     let arm = |robot: &Robot, name: &str| {
         let mut renamed = robot.clone();
         renamed.name = name.to_string();
-        let resolved = resolve_with_control(&renamed, FrameChoice::Optimal, mode);
+        let resolved = resolve_robot(&renamed, FrameChoice::Optimal, mode);
         let module = emit::module(
             &renamed,
             &resolved,

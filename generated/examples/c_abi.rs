@@ -135,6 +135,30 @@ pub unsafe extern "C" fn symdyn_puma560_inverse_dynamics(
     }
 }
 
+/// `tau[k] = inverse_dynamics_without_wrench(q[k], qd[k], qdd[k])` for `k < n`
+/// by the generated code (as [`symdyn_puma560_inverse_dynamics`], the tool
+/// free). Rows of 6 doubles; nothing is read or written if `n == 0`.
+///
+/// # Safety
+/// For `n > 0`, as for [`rows`] with rows of 6 doubles in and out.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn symdyn_puma560_inverse_dynamics_without_wrench(
+    n: usize,
+    q: *const f64,
+    qd: *const f64,
+    qdd: *const f64,
+    tau: *mut f64,
+) {
+    if n == 0 {
+        return;
+    }
+    // SAFETY: forwarded from the caller, n > 0.
+    let ([q, qd, qdd], tau) = unsafe { rows::<3, 6, 6>(n, [q, qd, qdd], tau) };
+    for k in 0..n {
+        tau[k] = folded::inverse_dynamics_without_wrench(&q[k], &qd[k], &qdd[k]).into();
+    }
+}
+
 /// As [`symdyn_puma560_inverse_dynamics`], by the generic Luh recursion on
 /// `f64` (robots/puma560.yaml in its own frames). Returns 0; 1 if the file
 /// cannot be read (then nothing is written).

@@ -185,7 +185,7 @@ int main(int argc, char **argv) {
                     cse ? "option cse" : "default options");
         std::printf("| CasADi Function / symdyn function | CasADi instructions | mul (of which x*x) | add (of which 2x) | neg | div | sin / cos | trig | sqrt | other | symdyn mul | add | neg | div | sqrt | trig |\n");
         std::printf("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n");
-        print_row("rnea without wrench / inverse_dynamics without wrench (counted, not emitted)", count(functions[0]), id_without_wrench);
+        print_row("rnea without wrench / inverse_dynamics_without_wrench", count(functions[0]), id_without_wrench);
         print_row("rnea with fext from the tool wrench / inverse_dynamics", count(functions[1]), symdyn_counts(1));
         print_row("forwardKinematics + updateFramePlacement / forward_kinematics", count(functions[2]), symdyn_counts(0));
         print_row("crba (LOCAL), lower triangle copied / mass_matrix", count(functions[3]), symdyn_counts(2));

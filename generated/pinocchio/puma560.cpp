@@ -252,8 +252,10 @@ int main(int argc, char **argv) {
 
   std::vector<Suite> suites;
   {
-    Suite id{"inverse dynamics without wrench (symdyn's functions get a zero wrench)", kDof, {}};
-    id.codes.push_back({"symdyn generated inverse_dynamics",
+    Suite id{"inverse dynamics without wrench (symdyn's inverse_dynamics and generic recursion get a zero wrench)", kDof, {}};
+    id.codes.push_back({"symdyn generated inverse_dynamics_without_wrench",
+                        [&] { symdyn_puma560_inverse_dynamics_without_wrench(kStates, q[0].data(), qd[0].data(), qdd[0].data(), out.data()); }});
+    id.codes.push_back({"symdyn generated inverse_dynamics, zero wrench",
                         [&] { symdyn_puma560_inverse_dynamics(kStates, q[0].data(), qd[0].data(), qdd[0].data(), zero[0].data(), out.data()); }});
     id.codes.push_back({"symdyn generic Luh recursion", [&] {
                           if (symdyn_puma560_generic_luh(kStates, q[0].data(), qd[0].data(), qdd[0].data(), zero[0].data(), out.data())) {

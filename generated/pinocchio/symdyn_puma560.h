@@ -30,6 +30,9 @@ int symdyn_puma560_links(double *out);
 // tau[k] = generated inverse_dynamics(q[k], qd[k], qdd[k], wrench[k]), k < n.
 void symdyn_puma560_inverse_dynamics(size_t n, const double *q, const double *qd, const double *qdd,
                                      const double *wrench, double *tau);
+// tau[k] = generated inverse_dynamics_without_wrench(q[k], qd[k], qdd[k]), k < n.
+void symdyn_puma560_inverse_dynamics_without_wrench(size_t n, const double *q, const double *qd, const double *qdd,
+                                                    double *tau);
 // The same by the generic Luh recursion. Returns 0; 1 if the YAML cannot be
 // read (nothing is written then).
 int symdyn_puma560_generic_luh(size_t n, const double *q, const double *qd, const double *qdd,

@@ -28,6 +28,11 @@ fn what(f: Function) -> &'static str {
              viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at \
              the tool point) to the environment."
         }
+        Function::InverseDynamicsWithoutWrench => {
+            "Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity \
+             and viscous friction, the tool free (no wrench): [`inverse_dynamics`] with a zero wrench, without \
+             the wrench's work."
+        }
         Function::MassMatrix => "The joint-space inertia matrix M(q).",
         Function::Unified => {
             "Every output for one state, computed in one body that shares all common work (the thesis's \

@@ -273,14 +273,15 @@ fn emitted_operators_equal_the_counts_for_every_robot() {
             }
             // Folded and runtime modes also have the regressor and the base parameters' values.
             let want = if matches!(mode, Mode::Folded | Mode::Runtime) {
-                10
+                11
             } else {
-                8
+                9
             };
             assert_eq!(
                 seen,
                 want,
-                "{}: seven functions, the control cycle (and the regressor, the base parameters' values)",
+                "{}: seven functions, the torques without a wrench, the control cycle (and the regressor, \
+                 the base parameters' values)",
                 path.display()
             );
         }
@@ -352,6 +353,7 @@ fn f32_functions_emit_exactly_their_counted_operations() {
                     "tip_velocity",
                     "jdot_qdot",
                     "inverse_dynamics",
+                    "inverse_dynamics_without_wrench",
                     "mass_matrix",
                     "unified",
                     "rac_with_damping"
@@ -443,9 +445,10 @@ fn fused_and_lane_functions_emit_exactly_their_counted_operations() {
                 }
                 *seen.entry(name).or_insert(0) += 1;
             }
-            // Seven functions, their four-lane forms, the control cycle, the
-            // regressor and the base parameters' values: each fused and not.
-            assert_eq!(seen.len(), 17, "{}: {seen:?}", path.display());
+            // Seven functions and the torques without a wrench, their
+            // four-lane forms, the control cycle, the regressor and the base
+            // parameters' values: each fused and not.
+            assert_eq!(seen.len(), 19, "{}: {seen:?}", path.display());
             assert!(seen.values().all(|&n| n == 2), "{}: {seen:?}", path.display());
         }
     }

@@ -347,7 +347,7 @@ type WorldRates = (Jacobian<Expr>, [Expr; 6], [Expr; 6]);
 impl Context<'_> {
     /// One variant of `target` (after the model and inputs).
     fn variant(&self, target: Target, variant: &Variant) -> Outputs {
-        let with_wrench = target != Target::InverseDynamicsWithoutWrench;
+        let with_wrench = target != Target::INVERSE_DYNAMICS_WITHOUT_WRENCH;
         match (*variant, target) {
             (Variant::Pose { halves_at }, _) => Outputs::one(Value::pose(&self.pose(halves_at))),
             (Variant::Rates { rate, frame }, _) => self.rates(rate, frame),

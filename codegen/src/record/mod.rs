@@ -146,6 +146,10 @@ pub(crate) enum Function {
     JdotQdot,
     /// Joint torques.
     InverseDynamics,
+    /// Joint torques without a tip wrench (recorded after the frames are
+    /// chosen, so the frame choice and its tables are those of the seven
+    /// functions of [`Function::ALL`]).
+    InverseDynamicsWithoutWrench,
     /// M(q).
     MassMatrix,
     /// Everything of one state, sharing work.
@@ -181,6 +185,7 @@ impl Function {
             Function::TipVelocity => "tip_velocity",
             Function::JdotQdot => "jdot_qdot",
             Function::InverseDynamics => "inverse_dynamics",
+            Function::InverseDynamicsWithoutWrench => "inverse_dynamics_without_wrench",
             Function::MassMatrix => "mass_matrix",
             Function::Unified => "unified",
             Function::Rac => "rac",
@@ -197,7 +202,7 @@ impl Function {
             Function::TipVelocity | Function::JdotQdot => &[Q, Qd],
             Function::InverseDynamics | Function::Unified => &[Q, Qd, Qdd, Wrench],
             Function::Rac => &[Q, Qd, Wrench, Target, Gains, Damping],
-            Function::Regressor => &[Q, Qd, Qdd],
+            Function::Regressor | Function::InverseDynamicsWithoutWrench => &[Q, Qd, Qdd],
             Function::BaseParameterValues => &[],
         }
     }
@@ -206,27 +211,30 @@ impl Function {
     fn is_dynamics(self) -> bool {
         matches!(
             self,
-            Function::InverseDynamics | Function::MassMatrix | Function::Unified | Function::Rac
+            Function::InverseDynamics
+                | Function::InverseDynamicsWithoutWrench
+                | Function::MassMatrix
+                | Function::Unified
+                | Function::Rac
         )
     }
 }
 
-/// What is recorded: a generated function, or the inverse dynamics without a
-/// tip wrench, which is never emitted but counted beside published counts that
-/// have no external force.
+/// What is recorded: a generated function.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Target {
     /// A generated function.
     Function(Function),
-    /// Joint torques without a tip wrench.
-    InverseDynamicsWithoutWrench,
 }
 
 impl Target {
+    /// The inverse dynamics without a tip wrench, counted beside published
+    /// counts that have no external force.
+    pub(crate) const INVERSE_DYNAMICS_WITHOUT_WRENCH: Target = Target::Function(Function::InverseDynamicsWithoutWrench);
+
     fn is_dynamics(self) -> bool {
         match self {
             Target::Function(f) => f.is_dynamics(),
-            Target::InverseDynamicsWithoutWrench => true,
         }
     }
 }
@@ -436,7 +444,7 @@ fn variants(robot: &FramedRobot, target: Target, regrouped: bool) -> Vec<Variant
         Target::Function(Function::Jacobian) => rates(Rate::Jacobian),
         Target::Function(Function::TipVelocity) => rates(Rate::TipVelocity),
         Target::Function(Function::JdotQdot) => rates(Rate::JdotQdot),
-        Target::Function(Function::InverseDynamics) | Target::InverseDynamicsWithoutWrench => {
+        Target::Function(Function::InverseDynamics | Function::InverseDynamicsWithoutWrench) => {
             variants::id_algorithms(regrouped)
                 .into_iter()
                 .map(Variant::InverseDynamics)

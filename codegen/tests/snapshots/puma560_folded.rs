@@ -106,6 +106,16 @@ pub mod puma560 {
         trig: 6,
     };
 
+    /// Operations of [`inverse_dynamics_without_wrench`]: 181 mul, 145 add, 0 neg, 5 sin/cos.
+    pub const INVERSE_DYNAMICS_WITHOUT_WRENCH_COUNTS: OpCounts = OpCounts {
+        mul: 181,
+        add: 145,
+        neg: 0,
+        div: 0,
+        sqrt: 0,
+        trig: 5,
+    };
+
     /// Operations of [`mass_matrix`]: 109 mul, 99 add, 1 neg, 4 sin/cos.
     pub const MASS_MATRIX_COUNTS: OpCounts = OpCounts {
         mul: 109,
@@ -809,6 +819,195 @@ pub mod puma560 {
 
         // link 1 (waist): backward recursion
         let tau_waist = t5 + t149;
+        SVector::from_array_storage(
+            ArrayStorage([
+                [
+                    tau_waist,
+                    tau_shoulder,
+                    tau_elbow,
+                    tau_wrist_roll,
+                    tau_wrist_bend,
+                    tau_wrist_swivel,
+                ],
+            ]),
+        )
+    }
+
+    /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity and viscous friction, the tool free (no wrench): [`inverse_dynamics`] with a zero wrench, without the wrench's work.
+    ///
+    /// Algorithm: Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
+    /// Operations: 181 mul, 145 add, 0 neg, 5 sin/cos.
+    pub fn inverse_dynamics_without_wrench(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+    ) -> SVector<f64, DOF> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[1], q[2], q[3], q[4], q[5], 0.0]);
+        let [s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel, _] = sin;
+        let [c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel, _] = cos;
+
+        // link 1 (waist): forward recursion
+        let t1 = qdd[0] * 3.153542285625;
+
+        // link 2 (shoulder): forward recursion
+        let t2 = qd[0] * qd[1];
+        let t3 = qd[0] * s_shoulder;
+        let t4 = qd[0] * c_shoulder;
+        let t5 = c_shoulder * t2 + qdd[0] * s_shoulder;
+        let t6 = qdd[0] * c_shoulder - s_shoulder * t2;
+        let t7 = s_shoulder * 9.81;
+        let t8 = c_shoulder * 9.81;
+        let t9 = t3 * t3;
+        let t10 = t4 * t4;
+        let t11 = qd[1] * qd[1];
+        let t12 = t3 * t4;
+        let t13 = qd[1] * t3;
+        let t14 = qd[1] * t4;
+        let t15 = t10 + t11;
+        let t16 = t6 + t13;
+        let t17 = qdd[1] + t12;
+        let t18 = t14 - t5;
+        let t19 = t13 - t6;
+        let t20 = t9 + t10;
+        let t21 = t14 * 1.748114002 + (t19 * 0.0070992 - t17 * 0.6903913435)
+            - (t10 - t11) * 0.023751 - t5 * 1.601861202;
+        let t22 = (t12 - qdd[1]) * 0.023751 - (t5 + t14) * 0.0070992 - t13 * 3.349975204
+            - (t11 - t9) * 0.6903913435;
+        let t23 = c_shoulder * 37.2347379
+            + (qdd[1] * 1.748114002
+                + (t12 * 1.601861202 + (t18 * 0.6903913435 - t16 * 0.023751)
+                    - (t9 - t10) * 0.0070992)) - s_shoulder * 1.024164;
+
+        // link 3 (elbow): forward recursion
+        let t24 = t19 * 0.4318;
+        let t25 = t20 * 0.15005;
+        let t26 = t24 - t25;
+        let t27 = t7 + t16 * 0.15005 - t15 * 0.4318;
+        let t28 = t18 * 0.15005 + (t8 + t17 * 0.4318);
+        let t29 = qd[1] + qd[2];
+        let t30 = qdd[1] + qdd[2];
+        let t31 = t5 + qd[2] * t4;
+        let t32 = t6 - qd[2] * t3;
+        let t33 = t3 * c_elbow + t4 * s_elbow;
+        let t34 = t4 * c_elbow - t3 * s_elbow;
+        let t35 = c_elbow * t31 + s_elbow * t32;
+        let t36 = c_elbow * t32 - s_elbow * t31;
+        let t37 = t27 * c_elbow + t28 * s_elbow;
+        let t38 = t28 * c_elbow - t27 * s_elbow;
+        let t39 = t33 * t33;
+        let t40 = t34 * t34;
+        let t41 = t29 * t29;
+        let t42 = t33 * t34;
+        let t43 = t29 * t33;
+        let t44 = t29 * t34;
+        let t45 = t40 + t41;
+        let t46 = t42 - t30;
+        let t47 = t30 + t42;
+        let t48 = t39 + t41;
+        let t49 = t43 - t36;
+        let t50 = t35 + t44;
+        let t51 = t46 * 0.89133 - t45 * 0.025375;
+        let t52 = t47 * 0.025375 - t48 * 0.89133;
+        let t53 = t49 * 0.025375 + t50 * 0.89133;
+        let t54 = t26 * 0.89133
+            + (t35 * 0.3251198455
+                + (t44 * 0.3586500705 + t49 * 0.011273199 - (t40 - t41) * 0.0047376));
+        let t55 = t46 * 0.0047376 - t50 * 0.011273199 - t43 * 0.033530225
+            - t26 * 0.025375;
+        let t56 = t38 * 0.025375
+            + (t30 * 0.3586500705 - (t36 + t43) * 0.0047376 - t42 * 0.3251198455
+                - (t39 - t40) * 0.011273199) - t37 * 0.89133;
+
+        // link 4 (wrist_roll): forward recursion
+        let t57 = t37 + t46 * 0.4318 - t45 * 0.0203;
+        let t58 = (t36 - t43) * 0.0203 + (t25 - t24) - t50 * 0.4318;
+        let t59 = t38 + t47 * 0.0203 - t48 * 0.4318;
+        let t60 = qd[3] + t34;
+        let t61 = qdd[3] + t36;
+        let t62 = t35 - qd[3] * t29;
+        let t63 = t30 + qd[3] * t33;
+        let t64 = t33 * c_wrist_roll - t29 * s_wrist_roll;
+        let t65 = t29 * c_wrist_roll + t33 * s_wrist_roll;
+        let t66 = c_wrist_roll * t62 - s_wrist_roll * t63;
+        let t67 = c_wrist_roll * t63 + s_wrist_roll * t62;
+        let t68 = t57 * c_wrist_roll + t58 * s_wrist_roll;
+        let t69 = t58 * c_wrist_roll;
+        let t70 = t57 * s_wrist_roll;
+        let t71 = t60 * t64 * 0.0013;
+        let t72 = t66 * 0.0003 - t60 * t65 * 0.0016;
+        let t73 = t64 * t65 * 0.0003 + t61 * 0.0016;
+
+        // link 5 (wrist_bend): forward recursion
+        let t74 = qd[4] + t65;
+        let t75 = qdd[4] + t67;
+        let t76 = t66 + qd[4] * t60;
+        let t77 = t61 - qd[4] * t64;
+        let t78 = t64 * c_wrist_bend + t60 * s_wrist_bend;
+        let t79 = t60 * c_wrist_bend - t64 * s_wrist_bend;
+        let t80 = c_wrist_bend * t76 + s_wrist_bend * t77;
+        let t81 = c_wrist_bend * t77 - s_wrist_bend * t76;
+        let t82 = t78 * t79;
+        let t83 = t74 * t79;
+        let t84 = (t82 - t75) * 0.00288;
+        let t85 = (t78 * t78 + t74 * t74) * 0.00288;
+        let t86 = (t80 + t83) * 0.00288;
+        let t87 = t74 * t78 * 0.0004;
+        let t88 = (t70 - t69) * 0.00288 + (t83 * 0.00064216 + t80 * 0.00024216);
+        let t89 = t75 * 0.00064216 - t82 * 0.00024216
+            - (t68 * c_wrist_bend + t59 * s_wrist_bend) * 0.00288;
+
+        // link 6 (wrist_swivel): forward recursion
+        let t90 = qd[5] + t79;
+        let t91 = t90 * (t74 * c_wrist_swivel + t78 * s_wrist_swivel) * 0.00004;
+        let t92 = t90 * (t78 * c_wrist_swivel - t74 * s_wrist_swivel) * 0.00004;
+        let tau_wrist_swivel = (qdd[5] + t81) * 0.00004;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t93 = s_wrist_swivel * t92 - c_wrist_swivel * t91;
+        let t94 = s_wrist_swivel * t91 + c_wrist_swivel * t92;
+
+        // link 5 (wrist_bend): backward recursion
+        let t95 = t88 + t93;
+        let t96 = tau_wrist_swivel - t87;
+        let tau_wrist_bend = t89 + t94;
+        let t97 = c_wrist_bend * t84 + s_wrist_bend * t85;
+        let t98 = s_wrist_bend * t84 - c_wrist_bend * t85;
+        let t99 = c_wrist_bend * t95 - s_wrist_bend * t96;
+        let t100 = s_wrist_bend * t95 + c_wrist_bend * t96;
+
+        // link 4 (wrist_roll): backward recursion
+        let t101 = t72 + t99;
+        let t102 = t71 + tau_wrist_bend;
+        let tau_wrist_roll = t73 + t100;
+        let t103 = c_wrist_roll * t97 + s_wrist_roll * t86;
+        let t104 = s_wrist_roll * t97;
+        let t105 = c_wrist_roll * t86;
+        let t106 = t104 - t105;
+        let t107 = c_wrist_roll * t101 + s_wrist_roll * t102 - t106 * 0.4318;
+        let t108 = t103 * 0.4318 + (s_wrist_roll * t101 - c_wrist_roll * t102)
+            - t98 * 0.0203;
+        let t109 = tau_wrist_roll + t106 * 0.0203;
+        let t110 = t105 - t104;
+
+        // link 3 (elbow): backward recursion
+        let t111 = t51 + t103;
+        let t112 = t52 + t98;
+        let t113 = t54 + t107;
+        let t114 = t55 + t109;
+        let tau_elbow = t56 - t108;
+        let t115 = s_elbow * t111 + c_elbow * t112;
+        let t116 = c_elbow * t113 - s_elbow * t114 - t115 * 0.15005;
+        let t117 = (c_elbow * t111 - s_elbow * t112) * 0.15005
+            + (s_elbow * t113 + c_elbow * t114) - (t53 + t110) * 0.4318;
+        let t118 = tau_elbow + t115 * 0.4318;
+
+        // link 2 (shoulder): backward recursion
+        let tau_shoulder = t23 + t118;
+        let t119 = s_shoulder * (t21 + t116) + c_shoulder * (t22 + t117);
+
+        // link 1 (waist): backward recursion
+        let tau_waist = t1 + t119;
         SVector::from_array_storage(
             ArrayStorage([
                 [

@@ -334,6 +334,16 @@ pub mod puma560 {
         trig: 6,
     };
 
+    /// Operations of [`inverse_dynamics_without_wrench`]: 234 mul, 204 add, 0 neg, 6 sin/cos.
+    pub const INVERSE_DYNAMICS_WITHOUT_WRENCH_COUNTS: OpCounts = OpCounts {
+        mul: 234,
+        add: 204,
+        neg: 0,
+        div: 0,
+        sqrt: 0,
+        trig: 6,
+    };
+
     /// Operations of [`mass_matrix`]: 150 mul, 145 add, 2 neg, 5 sin/cos.
     pub const MASS_MATRIX_COUNTS: OpCounts = OpCounts {
         mul: 150,
@@ -1159,6 +1169,253 @@ pub mod puma560 {
 
         // link 1 (waist): backward recursion
         let tau_waist = t11 + t176;
+        SVector::from_array_storage(
+            ArrayStorage([
+                [
+                    tau_waist,
+                    tau_shoulder,
+                    tau_elbow,
+                    tau_wrist_roll,
+                    tau_wrist_bend,
+                    tau_wrist_swivel,
+                ],
+            ]),
+        )
+    }
+
+    /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity and viscous friction, the tool free (no wrench): [`inverse_dynamics`] with a zero wrench, without the wrench's work.
+    ///
+    /// Algorithm: Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
+    /// Operations: 234 mul, 204 add, 0 neg, 6 sin/cos.
+    /// Constants marked as parameters are read from `params`.
+    pub fn inverse_dynamics_without_wrench(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+        params: &Params,
+    ) -> SVector<f64, DOF> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
+        let t1 = params.shoulder_com_x + 0.4318;
+        let t2 = params.elbow_com_x + 0.0203;
+        let t3 = 0.15005 - params.elbow_com_y;
+
+        // link 1 (waist): forward recursion
+        let t4 = params.gravity_x * c_waist + params.gravity_y * s_waist;
+        let t5 = params.gravity_y * c_waist;
+        let t6 = params.gravity_x * s_waist;
+        let t7 = params.waist_inertia_yy * qdd[0];
+
+        // link 2 (shoulder): forward recursion
+        let t8 = t5 - t6;
+        let t9 = qd[0] * qd[1];
+        let t10 = qd[0] * s_shoulder;
+        let t11 = qd[0] * c_shoulder;
+        let t12 = c_shoulder * t9 + qdd[0] * s_shoulder;
+        let t13 = qdd[0] * c_shoulder - s_shoulder * t9;
+        let t14 = t4 * c_shoulder + params.gravity_z * s_shoulder;
+        let t15 = t4 * s_shoulder - params.gravity_z * c_shoulder;
+        let t16 = t10 * t10;
+        let t17 = t11 * t11;
+        let t18 = qd[1] * qd[1];
+        let t19 = t10 * t11;
+        let t20 = qd[1] * t10;
+        let t21 = qd[1] * t11;
+        let t22 = t17 + t18;
+        let t23 = qdd[1] + t19;
+        let t24 = t20 - t13;
+        let t25 = params.shoulder_mass
+            * (params.shoulder_com_y * (t19 - qdd[1]) - t1 * t22
+                + params.shoulder_com_z * (t13 + t20) - t14);
+        let t26 = params.shoulder_mass
+            * (t15
+                + (t1 * t23 - params.shoulder_com_y * (t16 + t18)
+                    + params.shoulder_com_z * (t21 - t12)));
+        let t27 = params.shoulder_mass
+            * (t8
+                + (t1 * t24 + params.shoulder_com_y * (t12 + t21)
+                    - params.shoulder_com_z * (t16 + t17)));
+        let t28 = t21 * (params.shoulder_inertia_zz - params.shoulder_inertia_yy)
+            + params.shoulder_inertia_xx * t12
+            + (params.shoulder_com_y * t27 - params.shoulder_com_z * t26);
+        let t29 = t20 * (params.shoulder_inertia_xx - params.shoulder_inertia_zz)
+            + params.shoulder_inertia_yy * t13
+            + (params.shoulder_com_z * t25 - t1 * t27);
+        let t30 = t19 * (params.shoulder_inertia_yy - params.shoulder_inertia_xx)
+            + params.shoulder_inertia_zz * qdd[1]
+            + (t1 * t26 - params.shoulder_com_y * t25);
+
+        // link 3 (elbow): forward recursion
+        let t31 = t14 + t22 * 0.4318;
+        let t32 = t15 + t23 * 0.4318;
+        let t33 = t8 + t24 * 0.4318;
+        let t34 = qd[1] + qd[2];
+        let t35 = qdd[1] + qdd[2];
+        let t36 = t12 + qd[2] * t11;
+        let t37 = t13 - qd[2] * t10;
+        let t38 = t10 * c_elbow + t11 * s_elbow;
+        let t39 = t11 * c_elbow - t10 * s_elbow;
+        let t40 = c_elbow * t36 + s_elbow * t37;
+        let t41 = c_elbow * t37 - s_elbow * t36;
+        let t42 = t32 * s_elbow - t31 * c_elbow;
+        let t43 = t32 * c_elbow + t31 * s_elbow;
+        let t44 = t38 * t38;
+        let t45 = t39 * t39;
+        let t46 = t34 * t34;
+        let t47 = t38 * t39;
+        let t48 = t34 * t38;
+        let t49 = t34 * t39;
+        let t50 = t45 + t46;
+        let t51 = t41 + t48;
+        let t52 = t35 + t47;
+        let t53 = t49 - t40;
+        let t54 = t44 + t45;
+        let t55 = params.elbow_mass
+            * (t42 + (params.elbow_com_z * (t47 - t35) - t2 * t50 + t3 * t51));
+        let t56 = params.elbow_mass
+            * (t43 + (t2 * t52 - params.elbow_com_z * (t44 + t46) + t3 * t53));
+        let t57 = params.elbow_mass
+            * (t33 + (t2 * (t48 - t41) + params.elbow_com_z * (t40 + t49) - t3 * t54));
+        let t58 = t49 * (params.elbow_inertia_yy - params.elbow_inertia_zz)
+            + params.elbow_inertia_xx * t40 + (params.elbow_com_z * t57 - t3 * t56);
+        let t59 = t48 * (params.elbow_inertia_xx - params.elbow_inertia_yy)
+            + params.elbow_inertia_zz * t41 + (t3 * t55 - t2 * t57);
+        let t60 = t47 * (params.elbow_inertia_zz - params.elbow_inertia_xx)
+            + params.elbow_inertia_yy * t35 + (t2 * t56 - params.elbow_com_z * t55);
+
+        // link 4 (wrist_roll): forward recursion
+        let t61 = t42 + t51 * 0.15005 - t50 * 0.0203;
+        let t62 = t54 * 0.15005 - t33 + (t41 - t48) * 0.0203;
+        let t63 = qd[3] + t39;
+        let t64 = qdd[3] + t41;
+        let t65 = t40 - qd[3] * t34;
+        let t66 = t35 + qd[3] * t38;
+        let t67 = t38 * c_wrist_roll - t34 * s_wrist_roll;
+        let t68 = t34 * c_wrist_roll + t38 * s_wrist_roll;
+        let t69 = c_wrist_roll * t65 - s_wrist_roll * t66;
+        let t70 = c_wrist_roll * t66 + s_wrist_roll * t65;
+        let t71 = t62 * c_wrist_roll - t61 * s_wrist_roll;
+        let t72 = t63 * t67;
+        let t73 = t63 * t68;
+        let t74 = t72 - t70;
+        let t75 = t69 + t73;
+        let t76 = t67 * t67 + t68 * t68;
+        let t77 = t75 * 0.4318;
+        let t78 = t61 * c_wrist_roll + t62 * s_wrist_roll + t74 * 0.4318;
+        let t79 = t71 - t77;
+        let t80 = t43 + t53 * 0.15005 + t52 * 0.0203 - t76 * 0.4318;
+        let t81 = params.wrist_roll_mass * (t78 + params.wrist_roll_com_y * t74);
+        let t82 = params.wrist_roll_mass * (t79 - params.wrist_roll_com_y * t75);
+        let t83 = params.wrist_roll_mass * (t80 - params.wrist_roll_com_y * t76);
+        let t84 = params.wrist_roll_inertia_yy * t64
+            - t67 * t68 * (params.wrist_roll_inertia_zz - params.wrist_roll_inertia_xx);
+        let t85 = params.wrist_roll_inertia_xx * t69
+            - t73 * (params.wrist_roll_inertia_yy - params.wrist_roll_inertia_zz)
+            - params.wrist_roll_com_y * t82;
+        let t86 = t72 * (params.wrist_roll_inertia_xx - params.wrist_roll_inertia_yy)
+            - params.wrist_roll_inertia_zz * t70 + params.wrist_roll_com_y * t81;
+
+        // link 5 (wrist_bend): forward recursion
+        let t87 = qd[4] + t68;
+        let t88 = qdd[4] + t70;
+        let t89 = t69 + qd[4] * t63;
+        let t90 = t64 - qd[4] * t67;
+        let t91 = t67 * c_wrist_bend + t63 * s_wrist_bend;
+        let t92 = t63 * c_wrist_bend - t67 * s_wrist_bend;
+        let t93 = c_wrist_bend * t89 + s_wrist_bend * t90;
+        let t94 = c_wrist_bend * t90 - s_wrist_bend * t89;
+        let t95 = t78 * c_wrist_bend + t80 * s_wrist_bend;
+        let t96 = t80 * c_wrist_bend - t78 * s_wrist_bend;
+        let t97 = params.wrist_bend_mass * t95;
+        let t98 = params.wrist_bend_mass * t96;
+        let t99 = params.wrist_bend_mass * (t77 - t71);
+        let t100 = t87 * t92
+            * (params.wrist_bend_inertia_yy - params.wrist_bend_inertia_zz)
+            + params.wrist_bend_inertia_xx * t93;
+        let t101 = t87 * t91
+            * (params.wrist_bend_inertia_xx - params.wrist_bend_inertia_yy)
+            + params.wrist_bend_inertia_zz * t94;
+        let t102 = t91 * t92
+            * (params.wrist_bend_inertia_zz - params.wrist_bend_inertia_xx)
+            + params.wrist_bend_inertia_yy * t88;
+
+        // link 6 (wrist_swivel): forward recursion
+        let t103 = qd[5] + t92;
+        let t104 = t93 - qd[5] * t87;
+        let t105 = t88 + qd[5] * t91;
+        let t106 = t91 * c_wrist_swivel - t87 * s_wrist_swivel;
+        let t107 = t87 * c_wrist_swivel + t91 * s_wrist_swivel;
+        let t108 = c_wrist_swivel * t104 - s_wrist_swivel * t105;
+        let t109 = c_wrist_swivel * t105 + s_wrist_swivel * t104;
+        let t110 = t103 * t106;
+        let t111 = t103 * t107;
+        let t112 = params.wrist_swivel_mass
+            * (t95 * c_wrist_swivel + t79 * s_wrist_swivel
+                + params.wrist_swivel_com_z * (t110 - t109));
+        let t113 = params.wrist_swivel_mass
+            * (t79 * c_wrist_swivel - t95 * s_wrist_swivel
+                - params.wrist_swivel_com_z * (t108 + t111));
+        let t114 = params.wrist_swivel_mass
+            * (t96 - params.wrist_swivel_com_z * (t106 * t106 + t107 * t107));
+        let tau_wrist_swivel = params.wrist_swivel_inertia_zz * (qdd[5] + t94)
+            - t106 * t107
+                * (params.wrist_swivel_inertia_yy - params.wrist_swivel_inertia_xx);
+        let t115 = params.wrist_swivel_inertia_xx * t108
+            - t111 * (params.wrist_swivel_inertia_zz - params.wrist_swivel_inertia_yy)
+            - params.wrist_swivel_com_z * t113;
+        let t116 = t110
+            * (params.wrist_swivel_inertia_xx - params.wrist_swivel_inertia_zz)
+            - params.wrist_swivel_inertia_yy * t109 + params.wrist_swivel_com_z * t112;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t117 = c_wrist_swivel * t112 - s_wrist_swivel * t113;
+        let t118 = s_wrist_swivel * t112 + c_wrist_swivel * t113;
+        let t119 = c_wrist_swivel * t115 - s_wrist_swivel * t116;
+        let t120 = s_wrist_swivel * t115 + c_wrist_swivel * t116;
+
+        // link 5 (wrist_bend): backward recursion
+        let t121 = t97 + t117;
+        let t122 = t98 + t114;
+        let t123 = t100 + t119;
+        let t124 = t101 + tau_wrist_swivel;
+        let tau_wrist_bend = t102 - t120;
+        let t125 = c_wrist_bend * t121 - s_wrist_bend * t122;
+        let t126 = s_wrist_bend * t121 + c_wrist_bend * t122;
+        let t127 = c_wrist_bend * t123 - s_wrist_bend * t124;
+        let t128 = s_wrist_bend * t123 + c_wrist_bend * t124;
+        let t129 = t118 - t99;
+        let t130 = t120 - t102;
+
+        // link 4 (wrist_roll): backward recursion
+        let t131 = t81 + t125;
+        let t132 = t82 + t129;
+        let t133 = t83 + t126;
+        let tau_wrist_roll = t84 + t128;
+        let t134 = t85 + t127 - t132 * 0.4318;
+        let t135 = t86 + t130 + t131 * 0.4318;
+        let t136 = c_wrist_roll * t131 - s_wrist_roll * t132;
+        let t137 = s_wrist_roll * t131 + c_wrist_roll * t132;
+        let t138 = t133 * 0.0203 - (s_wrist_roll * t134 + c_wrist_roll * t135);
+        let t139 = c_wrist_roll * t134 - s_wrist_roll * t135 - t133 * 0.15005;
+        let t140 = tau_wrist_roll + t137 * 0.0203 + t136 * 0.15005;
+
+        // link 3 (elbow): backward recursion
+        let t141 = t58 + t139;
+        let t142 = t59 + t140;
+        let tau_elbow = t60 + t138;
+        let t143 = c_elbow * t141 - s_elbow * t142;
+        let t144 = s_elbow * t141 + c_elbow * t142 - (t57 - t137) * 0.4318;
+        let t145 = tau_elbow
+            + (s_elbow * (t55 + t136) + c_elbow * (t56 + t133)) * 0.4318;
+
+        // link 2 (shoulder): backward recursion
+        let tau_shoulder = t30 + t145;
+        let t146 = s_shoulder * (t28 + t143) + c_shoulder * (t29 + t144);
+
+        // link 1 (waist): backward recursion
+        let tau_waist = t7 + t146;
         SVector::from_array_storage(
             ArrayStorage([
                 [

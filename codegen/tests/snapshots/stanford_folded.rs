@@ -106,6 +106,16 @@ pub mod stanford {
         trig: 5,
     };
 
+    /// Operations of [`inverse_dynamics_without_wrench`]: 133 mul, 102 add, 1 neg, 4 sin/cos.
+    pub const INVERSE_DYNAMICS_WITHOUT_WRENCH_COUNTS: OpCounts = OpCounts {
+        mul: 133,
+        add: 102,
+        neg: 1,
+        div: 0,
+        sqrt: 0,
+        trig: 4,
+    };
+
     /// Operations of [`mass_matrix`]: 71 mul, 66 add, 7 neg, 3 sin/cos.
     pub const MASS_MATRIX_COUNTS: OpCounts = OpCounts {
         mul: 71,
@@ -677,6 +687,150 @@ pub mod stanford {
 
         // link 1 (j1): backward recursion
         let tau_j1 = t5 - t121;
+        SVector::from_array_storage(
+            ArrayStorage([[tau_j1, tau_j2, tau_j3, tau_j4, tau_j5, tau_j6]]),
+        )
+    }
+
+    /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity and viscous friction, the tool free (no wrench): [`inverse_dynamics`] with a zero wrench, without the wrench's work.
+    ///
+    /// Algorithm: Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
+    /// Operations: 133 mul, 102 add, 1 neg, 4 sin/cos.
+    pub fn inverse_dynamics_without_wrench(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+    ) -> SVector<f64, DOF> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[1], q[3], q[4], q[5]]);
+        let [s_j2, s_j4, s_j5, s_j6] = sin;
+        let [c_j2, c_j4, c_j5, c_j6] = cos;
+
+        // link 1 (j1): forward recursion
+        let t1 = qdd[0] * 4.5325332225;
+
+        // link 2 (j2): forward recursion
+        let t2 = qd[0] * qd[1];
+        let t3 = qd[0] * s_j2;
+        let t4 = qd[0] * c_j2;
+        let t5 = c_j2 * t2 + qdd[0] * s_j2;
+        let t6 = qdd[0] * c_j2;
+        let t7 = s_j2 * t2;
+        let t8 = t3 * t3;
+        let t9 = t3 * t4;
+        let t10 = qd[1] * t3;
+        let t11 = qd[1] * t4;
+        let t12 = t8 + qd[1] * qd[1];
+        let t13 = t5 + t11;
+        let t14 = (t8 + t4 * t4) * 0.1337;
+        let t15 = (t7 - t6 - t10) * 0.1337 - s_j2 * 9.81;
+        let t16 = t6 - t7;
+        let t17 = c_j2 * 9.81 - (t5 - t11) * 0.1337;
+        let t18 = qdd[1] - t9;
+        let t19 = t10 * 0.015999999999991132;
+        let t20 = t11 * 179.18432937 + t5 * 179.16832937;
+        let t21 = qdd[1] * 179.18432937 - t9 * 179.16832937;
+
+        // link 3 (j3): forward recursion
+        let t22 = qd[2] * t3;
+        let t23 = qd[1] * qd[2];
+        let t24 = t14 - q[2] * t13 - t22 - t22;
+        let t25 = t23 + (q[2] * t18 + (t15 + t23));
+        let t26 = qdd[2] + t17 - q[2] * t12;
+        let t27 = t24 * 6.47 + t13 * 27.49911;
+        let t28 = t25 * 6.47 - t18 * 27.49911;
+        let t29 = t26 * 6.47 + t12 * 27.49911;
+        let t30 = t25 * 27.49911;
+        let t31 = t24 * 27.49911;
+
+        // link 4 (j4): forward recursion
+        let t32 = qd[3] + t4;
+        let t33 = qdd[3] + t16;
+        let t34 = qdd[1] + qd[3] * t3;
+        let t35 = qd[1] * qd[3] - t5;
+        let t36 = qd[1] * c_j4 + t3 * s_j4;
+        let t37 = qd[1] * s_j4 - t3 * c_j4;
+        let t38 = s_j4 * t35 - c_j4 * t34;
+        let t39 = c_j4 * t35 + s_j4 * t34;
+        let t40 = t24 * c_j4 + t25 * s_j4;
+        let t41 = t25 * c_j4 - t24 * s_j4;
+        let t42 = t32 * t32;
+        let t43 = t33 + t36 * t37;
+        let t44 = t38 + t32 * t37;
+        let t45 = t43 * 0.29826;
+        let t46 = t44 * 0.29826;
+        let t47 = (t36 * t36 + t42) * 0.29826;
+        let t48 = t43 * 0.00536544;
+        let t49 = t26 * 0.29826 + ((t42 - t37 * t37) * 0.00536544 + t44 * 0.20597356);
+        let t50 = t40 * 0.29826 + ((t39 - t32 * t36) * 0.00536544 - t43 * 0.20597356);
+
+        // link 5 (j5): forward recursion
+        let t51 = qd[4] + t37;
+        let t52 = qdd[4] + t39;
+        let t53 = t38 - qd[4] * t32;
+        let t54 = qd[4] * t36 - t33;
+        let t55 = t36 * c_j5 + t32 * s_j5;
+        let t56 = c_j5 * t53 + s_j5 * t54;
+        let t57 = t32 * c_j5 - t36 * s_j5;
+        let t58 = s_j5 * t53 - c_j5 * t54;
+        let t59 = t51 * t51;
+        let t60 = t51 * t55;
+        let t61 = t55 * t57;
+        let t62 = t51 * t57;
+        let t63 = (t52 - t61) * 0.79443;
+        let t64 = (t62 - t56) * 0.79443;
+        let t65 = (t55 * t55 + t59) * 0.79443;
+        let t66 = t60 * 0.0025999999999999357 + (t61 - t52) * 0.00106974;
+        let t67 = t56 * 1.24761283 - t62 * 1.24501283 - (t59 - t57 * t57) * 0.00106974
+            - t41 * 0.79443;
+        let t68 = (t40 * c_j5 - t26 * s_j5) * 0.79443
+            + (t52 * 1.24501283 - (t58 + t60) * 0.00106974 - t61 * 1.24761283);
+
+        // link 6 (j6): forward recursion
+        let t69 = qd[5] + t57;
+        let t70 = t69 * (t51 * c_j6 + t55 * s_j6) * 0.0003;
+        let t71 = t69 * (t51 * s_j6 - t55 * c_j6) * 0.0003;
+        let tau_j6 = (qdd[5] + t58) * 0.0003;
+
+        // link 6 (j6): backward recursion
+        let t72 = c_j6 * t70 + s_j6 * t71;
+        let t73 = s_j6 * t70 - c_j6 * t71;
+
+        // link 5 (j5): backward recursion
+        let t74 = t67 + t72;
+        let tau_j5 = t68 + t73;
+        let t75 = t66 + tau_j6;
+        let t76 = c_j5 * t63 - s_j5 * t65;
+        let t77 = s_j5 * t63 + c_j5 * t65;
+        let t78 = c_j5 * t74 + s_j5 * t75;
+        let t79 = s_j5 * t74 - c_j5 * t75;
+
+        // link 4 (j4): backward recursion
+        let t80 = t76 - t45;
+        let t81 = t64 - t47;
+        let t82 = t49 + t78;
+        let t83 = t50 + t79;
+        let t84 = tau_j5 - t48;
+        let t85 = t46 - t77;
+        let tau_j4 = -t83;
+        let t86 = c_j4 * t80 - s_j4 * t81;
+        let t87 = s_j4 * t80 + c_j4 * t81;
+        let t88 = c_j4 * t82 - s_j4 * t84;
+        let t89 = s_j4 * t82 + c_j4 * t84;
+
+        // link 3 (j3): backward recursion
+        let t90 = t28 + t87;
+        let tau_j3 = t29 + t85;
+        let t91 = q[2] * (t27 + t86) + (t89 - t31);
+        let t92 = q[2] * t90 - t30 - t88;
+
+        // link 2 (j2): backward recursion
+        let tau_j2 = t21 + t92;
+        let t93 = s_j2 * (tau_j3 * 0.1337 + (t91 - t20))
+            + c_j2 * (t90 * 0.1337 + (t19 + t83));
+
+        // link 1 (j1): backward recursion
+        let tau_j1 = t1 - t93;
         SVector::from_array_storage(
             ArrayStorage([[tau_j1, tau_j2, tau_j3, tau_j4, tau_j5, tau_j6]]),
         )

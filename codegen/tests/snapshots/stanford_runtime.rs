@@ -352,6 +352,16 @@ pub mod stanford {
         trig: 5,
     };
 
+    /// Operations of [`inverse_dynamics_without_wrench`]: 199 mul, 176 add, 0 neg, 5 sin/cos.
+    pub const INVERSE_DYNAMICS_WITHOUT_WRENCH_COUNTS: OpCounts = OpCounts {
+        mul: 199,
+        add: 176,
+        neg: 0,
+        div: 0,
+        sqrt: 0,
+        trig: 5,
+    };
+
     /// Operations of [`mass_matrix`]: 104 mul, 109 add, 7 neg, 4 sin/cos.
     pub const MASS_MATRIX_COUNTS: OpCounts = OpCounts {
         mul: 104,
@@ -1004,6 +1014,216 @@ pub mod stanford {
 
         // link 1 (j1): backward recursion
         let tau_j1 = t10 - t155;
+        SVector::from_array_storage(
+            ArrayStorage([[tau_j1, tau_j2, tau_j3, tau_j4, tau_j5, tau_j6]]),
+        )
+    }
+
+    /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity and viscous friction, the tool free (no wrench): [`inverse_dynamics`] with a zero wrench, without the wrench's work.
+    ///
+    /// Algorithm: Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
+    /// Operations: 199 mul, 176 add, 0 neg, 5 sin/cos.
+    /// Constants marked as parameters are read from `params`.
+    pub fn inverse_dynamics_without_wrench(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+        params: &Params,
+    ) -> SVector<f64, DOF> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
+        let t1 = params.j2_com_y + 0.154;
+
+        // link 1 (j1): forward recursion
+        let t2 = params.gravity_x * c_j1 + params.gravity_y * s_j1;
+        let t3 = params.gravity_x * s_j1 - params.gravity_y * c_j1;
+        let t4 = params.j1_inertia_yy * qdd[0]
+            + params.j1_com_z * (params.j1_mass * (t2 + params.j1_com_z * qdd[0]));
+
+        // link 2 (j2): forward recursion
+        let t5 = qd[0] * qd[1];
+        let t6 = qd[0] * s_j2;
+        let t7 = qd[0] * c_j2;
+        let t8 = c_j2 * t5 + qdd[0] * s_j2;
+        let t9 = qdd[0] * c_j2;
+        let t10 = s_j2 * t5;
+        let t11 = t10 - t9;
+        let t12 = params.gravity_z * s_j2 - t2 * c_j2;
+        let t13 = params.gravity_z * c_j2 + t2 * s_j2;
+        let t14 = t6 * t6;
+        let t15 = t6 * t7;
+        let t16 = qd[1] * t6;
+        let t17 = qd[1] * t7;
+        let t18 = t11 - t16;
+        let t19 = t14 + qd[1] * qd[1];
+        let t20 = t8 - t17;
+        let t21 = t8 + t17;
+        let t22 = t14 + t7 * t7;
+        let t23 = t15 * (params.j2_inertia_zz - params.j2_inertia_xx)
+            + params.j2_inertia_yy * qdd[1];
+        let t24 = t17 * (params.j2_inertia_yy - params.j2_inertia_zz)
+            + params.j2_inertia_xx * t8 + t1 * (params.j2_mass * (t13 + t1 * t20));
+        let t25 = params.j2_inertia_zz * t11
+            - t16 * (params.j2_inertia_xx - params.j2_inertia_yy)
+            + t1 * (params.j2_mass * (t12 + t1 * t18));
+
+        // link 3 (j3): forward recursion
+        let t26 = t9 - t10;
+        let t27 = qdd[1] - t15;
+        let t28 = t13 + t20 * 0.1337 + q[2] * t19;
+        let t29 = qd[2] * t6;
+        let t30 = qd[1] * qd[2];
+        let t31 = t22 * 0.1337 - t3 - q[2] * t21 - t29 - t29;
+        let t32 = t30 + (t12 + t18 * 0.1337 + q[2] * t27 + t30);
+        let t33 = qdd[2] - t28;
+        let t34 = params.j3_mass * (t31 - params.j3_com_z * t21);
+        let t35 = params.j3_mass * (t32 + params.j3_com_z * t27);
+        let t36 = params.j3_mass * (t33 - params.j3_com_z * t19);
+        let t37 = t16 * (params.j3_inertia_yy - params.j3_inertia_xx)
+            + params.j3_inertia_zz * t26;
+        let t38 = t15 * (params.j3_inertia_zz - params.j3_inertia_yy)
+            + params.j3_inertia_xx * qdd[1] + params.j3_com_z * t35;
+        let t39 = params.j3_com_z * t34
+            - (t17 * (params.j3_inertia_xx - params.j3_inertia_zz)
+                + params.j3_inertia_yy * t8);
+
+        // link 4 (j4): forward recursion
+        let t40 = qd[3] + t7;
+        let t41 = qdd[3] + t26;
+        let t42 = qdd[1] + qd[3] * t6;
+        let t43 = qd[1] * qd[3] - t8;
+        let t44 = qd[1] * c_j4 + t6 * s_j4;
+        let t45 = qd[1] * s_j4 - t6 * c_j4;
+        let t46 = s_j4 * t43 - c_j4 * t42;
+        let t47 = c_j4 * t43 + s_j4 * t42;
+        let t48 = t31 * c_j4 + t32 * s_j4;
+        let t49 = t32 * c_j4 - t31 * s_j4;
+        let t50 = t44 * t44;
+        let t51 = t44 * t45;
+        let t52 = t40 * t44;
+        let t53 = t40 * t45;
+        let t54 = params.j4_mass
+            * (t48 - (params.j4_com_z * (t41 + t51) + params.j4_com_y * (t47 - t52)));
+        let t55 = params.j4_mass
+            * (t49
+                - (params.j4_com_z * (t50 + t40 * t40) + params.j4_com_y * (t53 - t46)));
+        let t56 = params.j4_mass
+            * (t33
+                + (params.j4_com_z * (t46 + t53) + params.j4_com_y * (t50 + t45 * t45)));
+        let t57 = t53 * (params.j4_inertia_yy - params.j4_inertia_zz)
+            + params.j4_inertia_xx * t46
+            + (params.j4_com_z * t56 + params.j4_com_y * t55);
+        let t58 = params.j4_inertia_zz * t47
+            - t52 * (params.j4_inertia_xx - params.j4_inertia_yy)
+            - params.j4_com_y * t54;
+        let t59 = params.j4_inertia_yy * t41
+            - t51 * (params.j4_inertia_zz - params.j4_inertia_xx)
+            - params.j4_com_z * t54;
+
+        // link 5 (j5): forward recursion
+        let t60 = t28 - qdd[2];
+        let t61 = qd[4] + t45;
+        let t62 = qdd[4] + t47;
+        let t63 = t46 - qd[4] * t40;
+        let t64 = qd[4] * t44 - t41;
+        let t65 = t44 * c_j5 + t40 * s_j5;
+        let t66 = t40 * c_j5;
+        let t67 = t44 * s_j5;
+        let t68 = t67 - t66;
+        let t69 = c_j5 * t63 + s_j5 * t64;
+        let t70 = c_j5 * t64;
+        let t71 = s_j5 * t63;
+        let t72 = t48 * c_j5 + t60 * s_j5;
+        let t73 = t60 * c_j5;
+        let t74 = t48 * s_j5;
+        let t75 = t65 * t65;
+        let t76 = t65 * t68;
+        let t77 = t61 * t65;
+        let t78 = t61 * t68;
+        let t79 = params.j5_mass
+            * (t72
+                + (params.j5_com_z * (t62 + t76) + params.j5_com_y * (t70 - t71 - t77)));
+        let t80 = params.j5_mass
+            * (t73 - t74
+                + (params.j5_com_z * (t75 + t61 * t61) + params.j5_com_y * (t78 - t69)));
+        let t81 = params.j5_mass
+            * (t49
+                - (params.j5_com_z * (t69 + t78) + params.j5_com_y * (t75 + t68 * t68)));
+        let t82 = params.j5_inertia_yy * t78 + params.j5_inertia_xx * t69
+            - (params.j5_com_z * t81 + params.j5_com_y * t80);
+        let t83 = params.j5_com_y * t79
+            - t77 * (params.j5_inertia_xx - params.j5_inertia_yy);
+        let t84 = params.j5_inertia_xx * t76 + params.j5_inertia_yy * t62
+            + params.j5_com_z * t79;
+
+        // link 6 (j6): forward recursion
+        let t85 = qd[5] + (t66 - t67);
+        let t86 = t69 + qd[5] * t61;
+        let t87 = t62 + qd[5] * t65;
+        let t88 = t61 * s_j6 - t65 * c_j6;
+        let t89 = t61 * c_j6 + t65 * s_j6;
+        let t90 = c_j6 * t86 + s_j6 * t87;
+        let t91 = c_j6 * t87 - s_j6 * t86;
+        let t92 = t85 * t88;
+        let t93 = t85 * t89;
+        let t94 = params.j6_mass
+            * (t72 * c_j6 + t49 * s_j6 + params.j6_com_z * (t91 + t92));
+        let t95 = params.j6_mass
+            * (t49 * c_j6 - t72 * s_j6 + params.j6_com_z * (t93 - t90));
+        let t96 = params.j6_mass
+            * (t74 - t73 - params.j6_com_z * (t88 * t88 + t89 * t89));
+        let tau_j6 = t88 * t89 * (params.j6_inertia_yy - params.j6_inertia_xx)
+            + params.j6_inertia_zz * (qdd[5] + (t71 - t70));
+        let t97 = t93 * (params.j6_inertia_zz - params.j6_inertia_yy)
+            + params.j6_inertia_xx * t90 - params.j6_com_z * t95;
+        let t98 = t92 * (params.j6_inertia_xx - params.j6_inertia_zz)
+            + params.j6_inertia_yy * t91 + params.j6_com_z * t94;
+
+        // link 6 (j6): backward recursion
+        let t99 = c_j6 * t94 - s_j6 * t95;
+        let t100 = s_j6 * t94 + c_j6 * t95;
+        let t101 = c_j6 * t97 - s_j6 * t98;
+        let t102 = s_j6 * t97 + c_j6 * t98;
+
+        // link 5 (j5): backward recursion
+        let t103 = t79 + t99;
+        let t104 = t80 - t96;
+        let t105 = t81 + t100;
+        let t106 = t82 + t101;
+        let t107 = t83 - tau_j6;
+        let tau_j5 = t84 + t102;
+        let t108 = c_j5 * t103 - s_j5 * t104;
+        let t109 = s_j5 * t103 + c_j5 * t104;
+        let t110 = c_j5 * t106 - s_j5 * t107;
+        let t111 = s_j5 * t106 + c_j5 * t107;
+
+        // link 4 (j4): backward recursion
+        let t112 = t54 + t108;
+        let t113 = t55 + t105;
+        let t114 = t56 - t109;
+        let t115 = t57 + t110;
+        let t116 = t58 + tau_j5;
+        let tau_j4 = t59 - t111;
+        let t117 = c_j4 * t112 - s_j4 * t113;
+        let t118 = s_j4 * t112 + c_j4 * t113;
+        let t119 = c_j4 * t115 - s_j4 * t116;
+        let t120 = s_j4 * t115 + c_j4 * t116;
+
+        // link 3 (j3): backward recursion
+        let t121 = t35 + t118;
+        let tau_j3 = t36 + t114;
+        let t122 = q[2] * t121 - (t119 - t38);
+        let t123 = t39 + t120 + q[2] * (t34 + t117) + tau_j3 * 0.1337;
+        let t124 = t121 * 0.1337 - (t37 + tau_j4);
+
+        // link 2 (j2): backward recursion
+        let tau_j2 = t23 + t122;
+        let t125 = s_j2 * (t123 - t24) + c_j2 * (t25 + t124);
+
+        // link 1 (j1): backward recursion
+        let tau_j1 = t4 - t125;
         SVector::from_array_storage(
             ArrayStorage([[tau_j1, tau_j2, tau_j3, tau_j4, tau_j5, tau_j6]]),
         )

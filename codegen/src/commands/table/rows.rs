@@ -253,7 +253,7 @@ pub(super) fn functions(robot: &Robot, folded: &Resolved, runtime: &Resolved) ->
     let without_wrench = |resolved: &Resolved, mode: Mode| {
         let robot = &resolved.candidate.robot;
         let base = regrouped_parameters(robot, mode);
-        record_target(robot, mode, Target::InverseDynamicsWithoutWrench, base.as_deref())
+        record_target(robot, mode, Target::INVERSE_DYNAMICS_WITHOUT_WRENCH, base.as_deref())
     };
     let ((variant, folded_id), (_, runtime_id)) = (
         without_wrench(folded, Mode::Folded),
