@@ -37,6 +37,10 @@ macro_rules! same {
         assert_eq!(s::tip_velocity(&Q, &QD $(, $sp)?), g::tip_velocity(&Q, &QD $(, $gp)?));
         assert_eq!(s::jdot_qdot(&Q, &QD $(, $sp)?), g::jdot_qdot(&Q, &QD $(, $gp)?));
         assert_eq!(s::inverse_dynamics(&Q, &QD, &QDD, &W $(, $sp)?), g::inverse_dynamics(&Q, &QD, &QDD, &W $(, $gp)?));
+        assert_eq!(
+            s::inverse_dynamics_without_wrench(&Q, &QD, &QDD $(, $sp)?),
+            g::inverse_dynamics_without_wrench(&Q, &QD, &QDD $(, $gp)?)
+        );
         assert_eq!(s::mass_matrix(&Q $(, $sp)?), g::mass_matrix(&Q $(, $gp)?));
         let (su, gu) = (s::unified(&Q, &QD, &QDD, &W $(, $sp)?), g::unified(&Q, &QD, &QDD, &W $(, $gp)?));
         assert_eq!((su.pose.rotation, su.pose.position), (gu.pose.rotation, gu.pose.position));
@@ -47,6 +51,7 @@ macro_rules! same {
             (s::TIP_VELOCITY_COUNTS, g::TIP_VELOCITY_COUNTS),
             (s::JDOT_QDOT_COUNTS, g::JDOT_QDOT_COUNTS),
             (s::INVERSE_DYNAMICS_COUNTS, g::INVERSE_DYNAMICS_COUNTS),
+            (s::INVERSE_DYNAMICS_WITHOUT_WRENCH_COUNTS, g::INVERSE_DYNAMICS_WITHOUT_WRENCH_COUNTS),
             (s::MASS_MATRIX_COUNTS, g::MASS_MATRIX_COUNTS),
             (s::UNIFIED_COUNTS, g::UNIFIED_COUNTS),
             (s::REGRESSOR_COUNTS, g::REGRESSOR_COUNTS),
