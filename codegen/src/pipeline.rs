@@ -49,34 +49,25 @@ pub(crate) fn resolve(robot: &Robot, frames: FrameChoice, mode: Mode) -> Resolve
     resolved
 }
 
-/// [`resolve`] without the regressor (an `f32` module, a pair's arms): the control cycle and
-/// the inverse dynamics without a tip wrench, recorded in the frames chosen
-/// by the other functions (so the choice is that of the seven functions of
-/// [`crate::record::Function::ALL`]) and emitted after `inverse_dynamics`.
+/// [`resolve`] without the regressor (an `f32` module, a pair's arms): the
+/// inverse dynamics without a tip wrench and, for a robot with a task, the
+/// control cycle, both recorded in the frames chosen by the other functions
+/// (so the choice is that of the seven functions of
+/// [`crate::record::Function::ALL`]) on the regrouped parameters found once;
+/// the former emitted after `inverse_dynamics`.
 fn resolve_robot(robot: &Robot, frames: FrameChoice, mode: Mode) -> Resolved {
-    let mut resolved = resolve_with_control(robot, frames, mode);
+    let mut resolved = resolve_frames(robot, frames, mode);
     let framed = &resolved.candidate.robot;
     let base = regrouped_parameters(framed, mode);
     let free = record_function(framed, mode, Function::InverseDynamicsWithoutWrench, base.as_deref());
+    let rac = Task::of_robot(robot).map(|task| record_rac(framed, mode, &task, base.as_deref()));
     let at = resolved
         .functions
         .iter()
         .position(|r| r.function == Function::InverseDynamics)
         .map_or(resolved.functions.len(), |k| k + 1);
     resolved.functions.insert(at, free);
-    resolved
-}
-
-/// [`resolve`] without the regressor (a pair's arms).
-fn resolve_with_control(robot: &Robot, frames: FrameChoice, mode: Mode) -> Resolved {
-    let mut resolved = resolve_frames(robot, frames, mode);
-    if let Some(task) = Task::of_robot(robot) {
-        let framed = &resolved.candidate.robot;
-        let base = regrouped_parameters(framed, mode);
-        resolved
-            .functions
-            .push(record_rac(framed, mode, &task, base.as_deref()));
-    }
+    resolved.functions.extend(rac);
     resolved
 }
 
