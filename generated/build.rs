@@ -39,21 +39,26 @@ fn main() -> Result<(), symdyn::Error> {
     }
     // Fused multiply-add and four lanes (issue 16), for the PUMA 560 and the
     // Stanford arm: `fma` as a user would build it (fused under
-    // cfg(target_feature = "fma"), unfused otherwise), `fma_always` the fused
-    // code whatever the target, so that the tests check it on any host.
+    // cfg(target_feature = "fma"), unfused otherwise; the default, asked for
+    // explicitly), `fma_always` the fused code whatever the target, so that
+    // the tests check it on any host, and `unfused` without fusion, so that a
+    // build for the CPU can time the fused code against the unfused one.
     let arms: Vec<PathBuf> = ["puma560.yaml", "stanford.yaml"]
         .iter()
         .map(|f| robots.join(f))
         .collect();
-    for (name, always, what) in [
-        ("fma", false, "fused multiply-add where the target has FMA"),
-        ("fma_always", true, "fused multiply-add on every target"),
+    for (name, what) in [
+        ("fma", "fused multiply-add where the target has FMA (the default)"),
+        ("fma_always", "fused multiply-add on every target"),
+        ("unfused", "never fused (`Builder::fma(false)`)"),
     ] {
         let mut b = Builder::new();
-        b.fma(true).lanes(4).out_dir(out.join(name)).print_warnings(false);
-        if always {
-            b.fma_unconditional();
-        }
+        b.lanes(4).out_dir(out.join(name)).print_warnings(false);
+        match name {
+            "fma" => b.fma(true),
+            "fma_always" => b.fma_unconditional(),
+            _ => b.fma(false),
+        };
         b.compile(&arms)?;
         lib.push_str(&format!(
             "/// The PUMA 560 and the Stanford arm, folded, optimal frames, with four-lane functions: {what}.\npub mod {name} {{ include!(\"{name}/robots.rs\"); }}\n"
@@ -114,6 +119,25 @@ fn main() -> Result<(), symdyn::Error> {
             mode.name()
         ));
     }
+    // Four pairs with the fused code on every target (each `mul_add` a
+    // library call without hardware FMA), so that the tests check the fused
+    // controllers on any host: the 6-DOF pair, a task-space law with its
+    // solve, a three-joint operator and a chapter 6 law.
+    let fused_pairs: Vec<PathBuf> = [
+        "puma560_stanford.yaml",
+        "planar2_task.yaml",
+        "planar3_operator.yaml",
+        "ch6_force_reflection.yaml",
+    ]
+    .iter()
+    .map(|f| pairs_dir.join(f))
+    .collect();
+    Builder::new()
+        .fma_unconditional()
+        .out_dir(out.join("pairs_fma_always"))
+        .print_warnings(false)
+        .compile_pairs(&fused_pairs)?;
+    lib.push_str("/// Four master-slave pairs, folded, fused multiply-add on every target.\npub mod pairs_fma_always { include!(\"pairs_fma_always/pairs.rs\"); }\n");
     // The URDF arms of robots/urdf/, each with its tip, folded and runtime
     // in the optimal frames (issue 18: the same pipeline from a URDF file).
     let urdf = robots.join("urdf");

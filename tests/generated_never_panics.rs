@@ -18,7 +18,7 @@ use std::hint::black_box;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use nalgebra::{Matrix3, Vector3, Vector6};
-use symdyn_generated::{fma, fma_always, folded, general, pairs, pairs_runtime, runtime, thesis};
+use symdyn_generated::{fma, fma_always, folded, general, pairs, pairs_fma_always, pairs_runtime, runtime, thesis};
 use symdyn_test_support::{robot_files, workspace_root};
 
 /// The system allocator, counting this thread's allocations.
@@ -542,6 +542,28 @@ pairs!(
     slider1_no_force,
     slider1_position_servo,
 );
+
+/// The fused controllers (`mul_add` on every target) of `pairs_fma_always`.
+#[test]
+fn fused_pair_controllers_on_extreme_inputs_neither_panic_nor_allocate() {
+    let mut tally = Tally::default();
+    macro_rules! fused {
+        ($($name:ident),*) => {$({
+            use pairs_fma_always::$name as f;
+            for v in VALUES {
+                for one in [None, Some(0), Some(5)] {
+                    let what = move || format!("{} fused control at {v:e} ({one:?})", stringify!($name));
+                    let master = f::ArmSignals::<{ f::MASTER_DOF }> { q: fill(v, one), qd: fill(v, one), qdd: fill(v, one), wrench: fill(v, one) };
+                    let slave = f::ArmSignals::<{ f::SLAVE_DOF }> { q: fill(v, one), qd: fill(v, one), qdd: fill(v, one), wrench: fill(v, one) };
+                    let damping = f::Damping { w0: v, k0: v };
+                    tally.check(what, || f::control_with_damping(&master, &slave, &damping));
+                }
+            }
+        })*};
+    }
+    fused!(puma560_stanford, planar2_task, planar3_operator, ch6_force_reflection);
+    tally.assert_clean("fused pair controllers");
+}
 
 /// The numeric solves every module shares (`common`), and `sin_cos`, at
 /// the sizes in use (1 to 7 unknowns, 1 to 6 equations, square or not).

@@ -6,7 +6,7 @@
 //! always and in `fma` when the build has FMA).
 
 use symdyn::{JointKind, Robot};
-use symdyn_generated::{fma, fma_always};
+use symdyn_generated::{fma, fma_always, unfused};
 use symdyn_test_support::{Rng, joint_range, workspace_root};
 
 const STATES: usize = 400;
@@ -136,6 +136,7 @@ fn puma560_lanes_equal_four_scalar_calls() {
     let robot = symdyn::load(workspace_root().join("robots/puma560.yaml")).unwrap();
     check_lanes!(fma::puma560, &robot, "puma560 fma");
     check_lanes!(fma_always::puma560, &robot, "puma560 fma_always");
+    check_lanes!(unfused::puma560, &robot, "puma560 unfused");
 }
 
 #[test]
@@ -143,34 +144,35 @@ fn stanford_lanes_equal_four_scalar_calls() {
     let robot = symdyn::load(workspace_root().join("robots/stanford.yaml")).unwrap();
     check_lanes!(fma::stanford, &robot, "stanford fma");
     check_lanes!(fma_always::stanford, &robot, "stanford fma_always");
+    check_lanes!(unfused::stanford, &robot, "stanford unfused");
 }
 
 /// On a build without FMA, the module built with `fma` (its unfused
-/// fallback, scalar and four-lane) computes exactly what the default module
-/// computes: the option changes nothing else.
+/// fallback, scalar and four-lane) computes exactly what the module built
+/// with `fma(false)` computes: the option changes nothing else.
 #[cfg(not(target_feature = "fma"))]
 #[test]
-fn unfused_fallback_is_the_default_code() {
-    use symdyn_generated::folded::puma560 as default;
+fn unfused_fallback_is_the_unfused_code() {
+    use symdyn_generated::unfused::puma560 as default;
     let robot = symdyn::load(workspace_root().join("robots/puma560.yaml")).unwrap();
     for (lanes, wrench, states) in batches(&robot, 7) {
         let [q, qd, qdd] = &lanes;
         let tau = fma::puma560::inverse_dynamics_x4(q, qd, qdd, &wrench);
         for (k, (q, qd, qdd, w)) in states.iter().enumerate() {
             let want: Vec<f64> = default::inverse_dynamics(q, qd, qdd, w).iter().copied().collect();
-            same(&lane(&tau, k), &want, "fma::puma560 x4 vs folded::puma560");
+            same(&lane(&tau, k), &want, "fma::puma560 x4 vs unfused::puma560");
             let got: Vec<f64> = fma::puma560::inverse_dynamics(q, qd, qdd, w).iter().copied().collect();
-            same(&got, &want, "fma::puma560 vs folded::puma560 inverse_dynamics");
+            same(&got, &want, "fma::puma560 vs unfused::puma560 inverse_dynamics");
             same(
                 &rows(&fma::puma560::mass_matrix(q)),
                 &rows(&default::mass_matrix(q)),
-                "fma::puma560 vs folded::puma560 mass_matrix",
+                "fma::puma560 vs unfused::puma560 mass_matrix",
             );
             let (a, b) = (fma::puma560::forward_kinematics(q), default::forward_kinematics(q));
             same(
                 &[rows(&a.rotation), rows(&a.position)].concat(),
                 &[rows(&b.rotation), rows(&b.position)].concat(),
-                "fma::puma560 vs folded::puma560 forward_kinematics",
+                "fma::puma560 vs unfused::puma560 forward_kinematics",
             );
         }
     }

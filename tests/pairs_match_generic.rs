@@ -9,7 +9,7 @@
 use symdyn::PairSpec;
 use symdyn::control::bilateral::{GENERAL_GAIN_NAMES, Law, OneDofLaw, Signals, control};
 use symdyn::{JointKind, Robot};
-use symdyn_generated::{pairs, pairs_runtime};
+use symdyn_generated::{pairs, pairs_fma_always, pairs_runtime};
 use symdyn_test_support::{Rng, assert_close, joint_range, random_state, workspace_root};
 
 /// As the control cycle's check: the solves amplify rounding by the task
@@ -259,6 +259,54 @@ pair_test!(slider1_kappa);
 pair_test!(slider1_no_acceleration);
 pair_test!(slider1_no_force);
 pair_test!(slider1_position_servo);
+
+/// The fused controllers (`mul_add` on every target, `pairs_fma_always`)
+/// equal the generic law as the unfused ones do.
+macro_rules! fused_pair_test {
+    ($name:ident) => {{
+        use pairs_fma_always::$name as fused;
+        let spec = load(stringify!($name));
+        let pair = spec.generic();
+        let d = fused::DAMPING;
+        let damping = fused::Damping { w0: d.w0, k0: d.k0 };
+        assert!(fused::CONTROL_FUSED > 0, "{}: nothing fused", stringify!($name));
+        let mut rng = Rng::new(0xF0_5ED);
+        for k in 0..200 {
+            let (m, s) = (signals(&mut rng, &spec.master), signals(&mut rng, &spec.slave));
+            let want = control(&pair, &m, &s).expect("the state fits the arms");
+            let arm = |x: &Signals<f64>| fused::ArmSignals {
+                q: x.q.clone().try_into().expect("the arm's joints"),
+                qd: x.qd.clone().try_into().expect("the arm's joints"),
+                qdd: x.qdd.clone().try_into().expect("the arm's joints"),
+                wrench: x.wrench,
+            };
+            let got = fused::control_with_damping(&arm(&m), &arm(&s), &damping);
+            let what = format!("{} fused case {k}", stringify!($name));
+            assert_close(
+                got.tau_master.as_slice(),
+                &want.master,
+                REL,
+                FLOOR,
+                &format!("{what}: master"),
+            );
+            assert_close(
+                got.tau_slave.as_slice(),
+                &want.slave,
+                REL,
+                FLOOR,
+                &format!("{what}: slave"),
+            );
+        }
+    }};
+}
+
+#[test]
+fn fused_controllers_match_the_generic_law() {
+    fused_pair_test!(puma560_stanford);
+    fused_pair_test!(planar2_task);
+    fused_pair_test!(planar3_operator);
+    fused_pair_test!(ch6_force_reflection);
+}
 
 /// Every shipped pair file has a test above.
 #[test]

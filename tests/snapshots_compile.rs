@@ -57,6 +57,24 @@ macro_rules! same {
             (s::REGRESSOR_COUNTS, g::REGRESSOR_COUNTS),
             (s::BASE_PARAMETER_VALUES_COUNTS, g::BASE_PARAMETER_VALUES_COUNTS),
         ];
+        // The multiply-adds the fused functions compute as one `mul_add` each.
+        let fused = [
+            (s::FORWARD_KINEMATICS_FUSED, g::FORWARD_KINEMATICS_FUSED),
+            (s::JACOBIAN_FUSED, g::JACOBIAN_FUSED),
+            (s::TIP_VELOCITY_FUSED, g::TIP_VELOCITY_FUSED),
+            (s::JDOT_QDOT_FUSED, g::JDOT_QDOT_FUSED),
+            (s::INVERSE_DYNAMICS_FUSED, g::INVERSE_DYNAMICS_FUSED),
+            (s::INVERSE_DYNAMICS_WITHOUT_WRENCH_FUSED, g::INVERSE_DYNAMICS_WITHOUT_WRENCH_FUSED),
+            (s::MASS_MATRIX_FUSED, g::MASS_MATRIX_FUSED),
+            (s::UNIFIED_FUSED, g::UNIFIED_FUSED),
+            (s::RAC_FUSED, g::RAC_FUSED),
+            (s::REGRESSOR_FUSED, g::REGRESSOR_FUSED),
+            (s::BASE_PARAMETER_VALUES_FUSED, g::BASE_PARAMETER_VALUES_FUSED),
+        ];
+        for (a, b) in fused {
+            assert_eq!(a, b);
+        }
+        assert!(s::INVERSE_DYNAMICS_FUSED > 0);
         assert_eq!(s::regressor(&Q, &QD, &QDD $(, $sp)?), g::regressor(&Q, &QD, &QDD $(, $gp)?));
         assert_eq!(s::base_parameter_values($($sp)?), g::base_parameter_values($($gp)?));
         assert_eq!(s::BASE_PARAMETERS, g::BASE_PARAMETERS);

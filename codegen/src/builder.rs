@@ -57,7 +57,7 @@ pub struct Builder {
     print_warnings: bool,
     crate_dir: Option<PathBuf>,
     tip: Option<String>,
-    fma: Fma,
+    fma: Option<Fma>,
     lanes: usize,
     trig_inputs: bool,
     scalar: ScalarType,
@@ -82,7 +82,7 @@ impl Builder {
             print_warnings: true,
             crate_dir: None,
             tip: None,
-            fma: Fma::Off,
+            fma: None,
             lanes: 1,
             trig_inputs: false,
             scalar: ScalarType::F64,
@@ -120,28 +120,35 @@ impl Builder {
         self
     }
 
-    /// Fused multiply-add (default `false`): with `true`, every function is
+    /// Fused multiply-add (default `true` for `f64` code): every function is
     /// emitted twice in the same module, fused under
     /// `#[cfg(target_feature = "fma")]` (each product whose only reader is a
     /// sum becomes an `f64::mul_add` with it; a product with several readers
-    /// is kept, and a sum of two such products fuses its left one) and unfused under `#[cfg(not(target_feature = "fma"))]` (without
-    /// hardware FMA `f64::mul_add` is a slow library call), with a
-    /// `<FUNCTION>_FUSED` constant each: the pairs fused, each one
-    /// multiplication and one addition of `<FUNCTION>_COUNTS`. The fused code
-    /// is what a build with `-C target-cpu=native` (on a CPU with FMA) or
-    /// `-C target-feature=+fma` compiles; its results differ from the
-    /// unfused ones by rounding only.
+    /// is kept, and a sum of two such products fuses its left one) and
+    /// unfused under `#[cfg(not(target_feature = "fma"))]` (without hardware
+    /// FMA `f64::mul_add` is a slow library call), with a `<FUNCTION>_FUSED`
+    /// constant each: the pairs fused, each one multiplication and one
+    /// addition of `<FUNCTION>_COUNTS`. The fused code is what a build with
+    /// `-C target-cpu=native` (on a CPU with FMA) or `-C target-feature=+fma`
+    /// compiles; its results differ from the unfused ones by rounding only.
+    /// It is the default because it is faster there (PUMA 560
+    /// `inverse_dynamics`: 17 % fewer instructions, 1.09x the speed,
+    /// docs/benchmarks.md); a default build for the x86-64 baseline compiles
+    /// the unfused code. With `false`, the unfused functions alone, without
+    /// `cfg`. `f32` code is never fused: with [`scalar`](Builder::scalar)
+    /// `F32`, `fma(true)` is an error and the default is `false`.
     ///
     /// ```
-    /// let files = symdyn::Builder::new()
-    ///     .fma(true)
-    ///     .generate(&[symdyn::Source { file: "arm.yaml", text: symdyn::EXAMPLE_YAML }])
-    ///     .unwrap();
-    /// assert!(files.contents.contains("#[cfg(target_feature = \"fma\")]"));
-    /// assert!(files.contents.contains("f64::mul_add("));
+    /// let arm = [symdyn::Source { file: "arm.yaml", text: symdyn::EXAMPLE_YAML }];
+    /// let fused = symdyn::Builder::new().generate(&arm).unwrap().contents;
+    /// assert_eq!(fused.matches("pub fn mass_matrix(").count(), 2);
+    /// assert!(fused.contains("pub const MASS_MATRIX_FUSED: usize"));
+    /// let unfused = symdyn::Builder::new().fma(false).generate(&arm).unwrap().contents;
+    /// assert_eq!(unfused.matches("pub fn mass_matrix(").count(), 1);
+    /// assert!(!unfused.contains("MASS_MATRIX_FUSED"));
     /// ```
     pub fn fma(&mut self, yes: bool) -> &mut Self {
-        self.fma = if yes { Fma::Target } else { Fma::Off };
+        self.fma = Some(if yes { Fma::Target } else { Fma::Off });
         self
     }
 
@@ -150,7 +157,7 @@ impl Builder {
     /// `mul_add` is a library call, correct but slow). Not for production use.
     #[doc(hidden)]
     pub fn fma_unconditional(&mut self) -> &mut Self {
-        self.fma = Fma::Always;
+        self.fma = Some(Fma::Always);
         self
     }
 
@@ -227,8 +234,9 @@ impl Builder {
     /// every function but the identification ones (`regressor`,
     /// `base_parameter_values`: identification is a least-squares fit over
     /// recorded data, offline and in `f64`); [`trig_inputs`](Builder::trig_inputs)
-    /// combines with it, [`lanes`](Builder::lanes) and [`fma`](Builder::fma)
-    /// do not (an error of [`generate`](Builder::generate)). Accuracy against
+    /// combines with it, [`lanes`](Builder::lanes) and [`fma(true)`](Builder::fma)
+    /// do not (an error of [`generate`](Builder::generate); `f32` code is
+    /// unfused by default). Accuracy against
     /// the `f64` recursion, and the tolerances: docs/f32.md.
     ///
     /// ```
@@ -240,22 +248,23 @@ impl Builder {
     /// assert!(files.contents.contains("pub fn mass_matrix(q: &[f32; DOF]) -> SMatrix<f32, DOF, DOF>"));
     /// assert!(!files.contents.contains("f64"));
     /// assert!(symdyn::Builder::new().scalar(ScalarType::F32).lanes(4).generate(&[]).is_err());
+    /// assert!(symdyn::Builder::new().scalar(ScalarType::F32).fma(true).generate(&[]).is_err());
     /// ```
     pub fn scalar(&mut self, scalar: ScalarType) -> &mut Self {
         self.scalar = scalar;
         self
     }
 
+    /// The fusion of a pair's functions (pairs are `f64`): as asked, or the
+    /// default, fused under `cfg`.
+    fn pair_fma(&self) -> Fma {
+        self.fma.unwrap_or_default()
+    }
+
     /// The code options, or the error for an unsupported lane count or combination.
     fn code_options(&self) -> Result<CodeOptions, Error> {
         match self.lanes {
-            1 | 4 => CodeOptions {
-                fma: self.fma,
-                lanes: self.lanes == 4,
-                trig_inputs: self.trig_inputs,
-                scalar: self.scalar,
-            }
-            .check(),
+            1 | 4 => CodeOptions::new(self.fma, self.lanes == 4, self.trig_inputs, self.scalar),
             n => Err(Error::Usage {
                 message: format!("lanes: {n} states per call is not supported; expected 1 or 4"),
             }),
@@ -460,7 +469,10 @@ impl Builder {
     /// folded (the law's gains and both arms' numbers literals, so every zero
     /// folds; the default), or with [`ParamMode::Runtime`] the gains a
     /// `Gains` argument and both arms' inertial parameters `Params`
-    /// arguments (defaults: the files'). The frame option does not apply. Errors and rebuild tracking as [`compile`](Builder::compile),
+    /// arguments (defaults: the files'). [`fma`](Builder::fma) applies to the
+    /// controller and the arms' functions alike (fused under `cfg` by
+    /// default); the frame option does not apply, nor do lanes, `_trig`
+    /// variants or `f32`. Errors and rebuild tracking as [`compile`](Builder::compile),
     /// every file a pair reads tracked.
     pub fn compile_pairs(&self, paths: &[impl AsRef<Path>]) -> Result<(), Error> {
         let in_build_script = std::env::var_os("OUT_DIR").is_some();
@@ -477,7 +489,7 @@ impl Builder {
     /// pair files at `paths`, as text.
     pub fn generate_pairs(&self, paths: &[impl AsRef<Path>]) -> Result<String, Error> {
         let paths: Vec<&Path> = paths.iter().map(|p| p.as_ref()).collect();
-        Ok(pipeline::generate_pairs_within(&paths, self.params, self.pairs_crate_dir().as_deref())?.1)
+        Ok(pipeline::generate_pairs_within(&paths, self.params, self.pairs_crate_dir().as_deref(), self.pair_fma())?.1)
     }
 
     fn compile_pairs_inner(&self, paths: &[impl AsRef<Path>], in_build_script: bool) -> Result<(), Error> {
@@ -488,7 +500,7 @@ impl Builder {
         };
         let paths: Vec<&Path> = paths.iter().map(|p| p.as_ref()).collect();
         let (specs, contents) =
-            pipeline::generate_pairs_within(&paths, self.params, self.pairs_crate_dir().as_deref())?;
+            pipeline::generate_pairs_within(&paths, self.params, self.pairs_crate_dir().as_deref(), self.pair_fma())?;
         if in_build_script {
             for spec in &specs {
                 if self.rerun_if_changed {

@@ -54,10 +54,14 @@ pub enum Command {
         /// Link frames: optimal, thesis, dh, craig or as_written.
         #[arg(long, default_value = "optimal", value_parser = parse_frames)]
         frames: FrameChoice,
-        /// Fused multiply-add: every function also fused (`mul_add`) under
-        /// `cfg(target_feature = "fma")`, the unfused code the fallback.
-        #[arg(long)]
+        /// Fused multiply-add, the default for f64: every function also
+        /// fused (`mul_add`) under `cfg(target_feature = "fma")`, the unfused
+        /// code the fallback (with --scalar f32: an error).
+        #[arg(long, overrides_with = "no_fma")]
         fma: bool,
+        /// The unfused functions only, without `cfg` (the default for f32).
+        #[arg(long, overrides_with = "fma")]
+        no_fma: bool,
         /// States per call: 1, or 4 for the four-lane functions too
         /// (`inverse_dynamics_x4`, ...: four states in struct-of-arrays form).
         #[arg(long, default_value_t = 1, value_parser = parse_lanes)]
@@ -338,6 +342,7 @@ pub fn execute(command: &Command) -> Result<(), Error> {
             frames,
             tip,
             fma,
+            no_fma,
             lanes,
             trig_inputs,
             scalar,
@@ -355,7 +360,15 @@ pub fn execute(command: &Command) -> Result<(), Error> {
                     });
                 }
                 // A pair: optimal frames, folded or runtime.
-                let (specs, generated) = pipeline::generate_pairs(&[robot.as_path()], (*params).into())?;
+                let (specs, generated) = pipeline::generate_pairs(
+                    &[robot.as_path()],
+                    (*params).into(),
+                    if *no_fma {
+                        crate::emit::Fma::Off
+                    } else {
+                        crate::emit::Fma::Target
+                    },
+                )?;
                 for w in specs.iter().flat_map(|s| &s.warnings) {
                     eprintln!("{w}");
                 }
@@ -365,16 +378,12 @@ pub fn execute(command: &Command) -> Result<(), Error> {
                     file: &file,
                     text: &text,
                 };
-                let options = crate::emit::CodeOptions {
-                    fma: if *fma {
-                        crate::emit::Fma::Target
-                    } else {
-                        crate::emit::Fma::Off
-                    },
-                    lanes: *lanes == 4,
-                    trig_inputs: *trig_inputs,
-                    scalar: *scalar,
+                let fma = match (*fma, *no_fma) {
+                    (true, _) => Some(crate::emit::Fma::Target),
+                    (_, true) => Some(crate::emit::Fma::Off),
+                    _ => None,
                 };
+                let options = crate::emit::CodeOptions::new(fma, *lanes == 4, *trig_inputs, *scalar)?;
                 let (robots, generated) =
                     pipeline::generate(&[source], (*params).into(), *frames, tip.as_deref(), options)?;
                 for w in robots.iter().flat_map(|r| &r.warnings) {

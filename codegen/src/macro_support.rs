@@ -23,8 +23,9 @@ pub struct MacroOptions {
     pub frames: FrameChoice,
     /// The tip link of a URDF file's chain (default: its last movable joint's child link).
     pub tip: Option<String>,
-    /// Fused multiply-add under `cfg(target_feature = "fma")` ([`Builder::fma`]).
-    pub fma: bool,
+    /// Fused multiply-add under `cfg(target_feature = "fma")` ([`Builder::fma`]);
+    /// `None` the Builder's default.
+    pub fma: Option<bool>,
     /// States per call: 1, or 4 for the four-lane functions too ([`Builder::lanes`]).
     pub lanes: usize,
     /// The `_trig` variants taking the joint angles' sines and cosines ([`Builder::trig_inputs`]).
@@ -63,12 +64,14 @@ pub fn expand(options: &MacroOptions, manifest_dir: &Path, calling_dir: Option<&
     builder
         .params(options.params)
         .frames(options.frames)
-        .fma(options.fma)
         .lanes(options.lanes)
         .trig_inputs(options.trig_inputs)
         .scalar(options.scalar);
     if let Some(tip) = &options.tip {
         builder.tip(tip.clone());
+    }
+    if let Some(fma) = options.fma {
+        builder.fma(fma);
     }
     let files = builder.generate(&[Source {
         file: &options.path,

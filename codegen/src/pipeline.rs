@@ -199,7 +199,7 @@ pub fn runtime_parameters(robot: &Robot, params: ParamMode) -> Vec<(String, f64)
 /// gains and both arms' inertial parameters runtime values): the arms'
 /// modules as `master` and `slave`, and the controller recorded in each
 /// arm's optimal frames (the law's outputs do not depend on them).
-pub(crate) fn pair_module(spec: &PairSpec, source: &str, mode: Mode) -> proc_macro2::TokenStream {
+pub(crate) fn pair_module(spec: &PairSpec, source: &str, mode: Mode, fma: emit::Fma) -> proc_macro2::TokenStream {
     let arm = |robot: &Robot, name: &str| {
         let mut renamed = robot.clone();
         renamed.name = name.to_string();
@@ -211,7 +211,10 @@ pub(crate) fn pair_module(spec: &PairSpec, source: &str, mode: Mode) -> proc_mac
             mode,
             source,
             Common::Beside,
-            emit::CodeOptions::default(),
+            emit::CodeOptions {
+                fma,
+                ..Default::default()
+            },
         );
         (resolved.candidate.robot, module)
     };
@@ -233,6 +236,7 @@ pub(crate) fn pair_module(spec: &PairSpec, source: &str, mode: Mode) -> proc_mac
         law: spec.law_name,
         source,
         damping: spec.damping,
+        fma,
     };
     let gains = (mode == Mode::Runtime).then(|| crate::record::gain_fields(&spec.law));
     emit::pair_module(
@@ -249,10 +253,15 @@ pub(crate) fn pair_module(spec: &PairSpec, source: &str, mode: Mode) -> proc_mac
 /// One generated file for the pair files at `paths` (each loaded and
 /// checked first: nothing is generated unless all are valid; names must
 /// differ), and the pairs. `params`: folded, or runtime gains and inertial
-/// parameters (general mode is for single robots only: a usage error).
+/// parameters (general mode is for single robots only: a usage error);
+/// `fma`: the fused variants of the controller and the arms' functions.
 #[cfg_attr(not(feature = "cli"), allow(dead_code))] // the command line's `emit`
-pub(crate) fn generate_pairs(paths: &[&Path], params: ParamMode) -> Result<(Vec<PairSpec>, String), Error> {
-    generate_pairs_within(paths, params, None)
+pub(crate) fn generate_pairs(
+    paths: &[&Path],
+    params: ParamMode,
+    fma: emit::Fma,
+) -> Result<(Vec<PairSpec>, String), Error> {
+    generate_pairs_within(paths, params, None, fma)
 }
 
 /// [`generate_pairs`], each pair loaded with a warning for every robot file
@@ -261,6 +270,7 @@ pub(crate) fn generate_pairs_within(
     paths: &[&Path],
     params: ParamMode,
     crate_dir: Option<&Path>,
+    fma: emit::Fma,
 ) -> Result<(Vec<PairSpec>, String), Error> {
     let mode: Mode = params.into();
     if mode == Mode::General {
@@ -285,7 +295,7 @@ pub(crate) fn generate_pairs_within(
     let modules: Vec<_> = specs
         .iter()
         .zip(paths)
-        .map(|(spec, p)| pair_module(spec, &p.display().to_string(), mode))
+        .map(|(spec, p)| pair_module(spec, &p.display().to_string(), mode, fma))
         .collect();
     Ok((specs, emit::pairs_file(&modules)))
 }
@@ -294,5 +304,5 @@ pub(crate) fn generate_pairs_within(
 /// what [`generate_pairs`] makes of that one pair file named so (the
 /// `pair!()` macro's expansion).
 pub(crate) fn pair_file(spec: &PairSpec, source: &str, params: ParamMode) -> String {
-    emit::pairs_file(&[pair_module(spec, source, params.into())])
+    emit::pairs_file(&[pair_module(spec, source, params.into(), emit::Fma::default())])
 }

@@ -4,8 +4,9 @@
 //! can time them side by side with their own code in one process
 //! (`generated/pinocchio/run.sh` links it with Pinocchio's numeric algorithms,
 //! the C that Pinocchio's CasADi code generation writes, and a hand-written
-//! C++ recursion). The functions are those of a module generated with
-//! `fma` (issue 16): fused multiply-add when built for a CPU that has it.
+//! C++ recursion). The functions are those of the default module (folded
+//! parameters, optimal frames), which has fused multiply-add when built for
+//! a CPU that has it.
 //!
 //! Built as a static library:
 //! `cargo build --release -p symdyn-generated --example c_abi` gives
@@ -17,11 +18,9 @@ use std::sync::OnceLock;
 use symdyn::recursions::{Model, Wrench, luh};
 use symdyn::{Convention, JointKind};
 use symdyn::{FramedRobot, Robot};
-// The module built with `Builder::fma(true)`: the fused code when built for a
-// CPU with FMA (`-C target-cpu=native` here), otherwise the unfused fallback,
-// which is the default module's code (tests/lanes_match_scalar.rs checks it
-// equals `folded::puma560` bit for bit).
-use symdyn_generated::fma::puma560 as folded;
+// The default module: the fused code when built for a CPU with FMA (`-C
+// target-cpu=native` here), otherwise the unfused code.
+use symdyn_generated::folded::puma560 as folded;
 
 /// Values per joint written by [`symdyn_puma560_links`]: 8 + a 3 x 3 inertia.
 pub const LINK_VALUES: usize = 17;

@@ -1,9 +1,10 @@
 //! Fused multiply-add and four lanes (issue 16), PUMA 560, in one build:
-//! the default module (`folded::puma560`, never fused), the module built with
-//! `Builder::fma(true).lanes(4)` (`fma::puma560`: fused when the build has
-//! FMA, e.g. `RUSTFLAGS="-C target-cpu=native"` on a CPU with it; the
-//! unfused fallback otherwise, the same code as the default) and its
-//! four-lane functions, and `fma_always::puma560` (fused on every target:
+//! the module built with `Builder::fma(false)` (`unfused::puma560`, never
+//! fused; the default module was this before fusion became the default), the
+//! module built with `Builder::fma(true).lanes(4)` (`fma::puma560`, as the
+//! default: fused when the build has FMA, e.g. `RUSTFLAGS="-C
+//! target-cpu=native"` on a CPU with it; the unfused fallback otherwise) and
+//! its four-lane functions, and `fma_always::puma560` (fused on every target:
 //! without hardware FMA each `mul_add` is a library call).
 //!
 //! Timing: each row alternates two batches of 1,000 states (the order
@@ -24,7 +25,7 @@ use std::time::Instant;
 
 use symdyn_generated::fma::puma560 as fma;
 use symdyn_generated::fma_always::puma560 as always;
-use symdyn_generated::folded::puma560 as folded;
+use symdyn_generated::unfused::puma560 as unfused;
 
 const STATES: usize = 1000;
 
@@ -106,14 +107,14 @@ macro_rules! lane_batches {
 }
 
 batches! {
-    batch_id_default: |w, k| folded::inverse_dynamics(&w.q[k], &w.qd[k], &w.qdd[k], &W0).sum();
+    batch_id_unfused: |w, k| unfused::inverse_dynamics(&w.q[k], &w.qd[k], &w.qdd[k], &W0).sum();
     batch_id_fma: |w, k| fma::inverse_dynamics(&w.q[k], &w.qd[k], &w.qdd[k], &W0).sum();
     batch_id_always: |w, k| always::inverse_dynamics(&w.q[k], &w.qd[k], &w.qdd[k], &W0).sum();
-    batch_mm_default: |w, k| folded::mass_matrix(&w.q[k]).sum();
+    batch_mm_unfused: |w, k| unfused::mass_matrix(&w.q[k]).sum();
     batch_mm_fma: |w, k| fma::mass_matrix(&w.q[k]).sum();
-    batch_fk_default: |w, k| { let p = folded::forward_kinematics(&w.q[k]); p.rotation.sum() + p.position.sum() };
+    batch_fk_unfused: |w, k| { let p = unfused::forward_kinematics(&w.q[k]); p.rotation.sum() + p.position.sum() };
     batch_fk_fma: |w, k| { let p = fma::forward_kinematics(&w.q[k]); p.rotation.sum() + p.position.sum() };
-    batch_unified_default: |w, k| { let u = folded::unified(&w.q[k], &w.qd[k], &w.qdd[k], &W0); u.tau.sum() + u.mass_matrix.sum() + u.jacobian.sum() + u.jdot_qdot.sum() };
+    batch_unified_unfused: |w, k| { let u = unfused::unified(&w.q[k], &w.qd[k], &w.qdd[k], &W0); u.tau.sum() + u.mass_matrix.sum() + u.jacobian.sum() + u.jdot_qdot.sum() };
     batch_unified_fma: |w, k| { let u = fma::unified(&w.q[k], &w.qd[k], &w.qdd[k], &W0); u.tau.sum() + u.mass_matrix.sum() + u.jacobian.sum() + u.jdot_qdot.sum() };
     batch_sc: |w, k| { let (s, c) = fma::sin_cos(w.q[k]); s.iter().sum::<f64>() + c.iter().sum::<f64>() };
     batch_sc_std: |w, k| w.q[k].iter().map(|x| { let (s, c) = x.sin_cos(); s + c }).sum::<f64>();
@@ -133,28 +134,28 @@ type Batch = fn(&Work) -> f64;
 const ROWS: [(&str, &str, Batch, Batch); 14] = [
     (
         "id_fma",
-        "inverse_dynamics: fma vs default",
+        "inverse_dynamics: fma vs unfused",
         batch_id_fma,
-        batch_id_default,
+        batch_id_unfused,
     ),
     (
         "id_always",
-        "inverse_dynamics: fma_always vs default",
+        "inverse_dynamics: fma_always vs unfused",
         batch_id_always,
-        batch_id_default,
+        batch_id_unfused,
     ),
-    ("mm_fma", "mass_matrix: fma vs default", batch_mm_fma, batch_mm_default),
+    ("mm_fma", "mass_matrix: fma vs unfused", batch_mm_fma, batch_mm_unfused),
     (
         "fk_fma",
-        "forward_kinematics: fma vs default",
+        "forward_kinematics: fma vs unfused",
         batch_fk_fma,
-        batch_fk_default,
+        batch_fk_unfused,
     ),
     (
         "unified_fma",
-        "unified: fma vs default",
+        "unified: fma vs unfused",
         batch_unified_fma,
-        batch_unified_default,
+        batch_unified_unfused,
     ),
     (
         "id_x4",
@@ -163,10 +164,10 @@ const ROWS: [(&str, &str, Batch, Batch); 14] = [
         batch_id_fma,
     ),
     (
-        "id_x4_default",
-        "inverse_dynamics: fma x4 vs default scalar",
+        "id_x4_unfused",
+        "inverse_dynamics: fma x4 vs unfused scalar",
         batch_id_x4,
-        batch_id_default,
+        batch_id_unfused,
     ),
     ("mm_x4", "mass_matrix: fma x4 vs fma scalar", batch_mm_x4, batch_mm_fma),
     (
@@ -194,16 +195,16 @@ const ROWS: [(&str, &str, Batch, Batch); 14] = [
         batch_sc,
     ),
     (
-        "id_default",
-        "inverse_dynamics: default (for callgrind)",
-        batch_id_default,
-        batch_id_default,
+        "id_unfused",
+        "inverse_dynamics: unfused (for callgrind)",
+        batch_id_unfused,
+        batch_id_unfused,
     ),
     (
-        "mm_default",
-        "mass_matrix: default (for callgrind)",
-        batch_mm_default,
-        batch_mm_default,
+        "mm_unfused",
+        "mass_matrix: unfused (for callgrind)",
+        batch_mm_unfused,
+        batch_mm_unfused,
     ),
 ];
 

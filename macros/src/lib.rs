@@ -20,8 +20,8 @@
 //! (`folded` or `runtime`; default `folded`), `tip` (a string: the tip link
 //! of a URDF file's chain; default the child link of its last movable joint,
 //! where its movable joints form one chain), `fma` (`true` or `false`;
-//! default `false`: fused multiply-add under `cfg(target_feature = "fma")`,
-//! as `Builder::fma`), `lanes` (`1` or `4`; default `1`: with 4, the
+//! default `true` for `f64`: fused multiply-add under `cfg(target_feature =
+//! "fma")`, the unfused code otherwise, as `Builder::fma`), `lanes` (`1` or `4`; default `1`: with 4, the
 //! four-lane functions `inverse_dynamics_x4`, ... too, as `Builder::lanes`),
 //! `trig_inputs` (`true` or `false`; default `false`: with `true`, the
 //! functions taking the joint angles' sines and cosines,
@@ -53,7 +53,7 @@ struct Args {
     params: ParamMode,
     frames: FrameChoice,
     tip: Option<LitStr>,
-    fma: bool,
+    fma: Option<bool>,
     lanes: usize,
     trig_inputs: bool,
     scalar: ScalarType,
@@ -71,7 +71,7 @@ impl Parse for Args {
                 params: ParamMode::Folded,
                 frames: FrameChoice::Optimal,
                 tip: None,
-                fma: false,
+                fma: None,
                 lanes: 1,
                 trig_inputs: false,
                 scalar: ScalarType::F64,
@@ -81,7 +81,7 @@ impl Parse for Args {
         let mut tip = None;
         let mut params = ParamMode::Folded;
         let mut frames = FrameChoice::Optimal;
-        let mut fma = false;
+        let mut fma = None;
         let mut lanes = 1;
         let mut trig_inputs = false;
         let mut scalar = ScalarType::F64;
@@ -102,7 +102,7 @@ impl Parse for Args {
                         )
                     })?;
                 }
-                "fma" => fma = input.parse::<syn::LitBool>()?.value,
+                "fma" => fma = Some(input.parse::<syn::LitBool>()?.value),
                 "trig_inputs" => trig_inputs = input.parse::<syn::LitBool>()?.value,
                 "scalar" => {
                     let v: Ident = input.parse()?;

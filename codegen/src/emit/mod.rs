@@ -38,10 +38,12 @@ pub(crate) use pair::{PairHeader, pair_module, pairs_file};
 /// Fused multiply-add in the emitted functions.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub(crate) enum Fma {
-    /// Never (the default).
-    #[default]
+    /// Never.
     Off,
-    /// Each function twice: fused under `cfg(target_feature = "fma")`, unfused otherwise.
+    /// Each function twice: fused under `cfg(target_feature = "fma")`, unfused
+    /// otherwise (the default for `f64` code: on a CPU with FMA the fused code
+    /// is faster, docs/benchmarks.md; `f32` code is never fused).
+    #[default]
     Target,
     /// The fused functions only, whatever the target (for tests on a baseline build:
     /// without hardware FMA, `f64::mul_add` is a slow library call).
@@ -105,24 +107,58 @@ pub(crate) struct CodeOptions {
 }
 
 impl CodeOptions {
-    /// The options, or the error for a combination that is not supported:
-    /// `f32` code has neither four-lane nor fused variants.
-    pub(crate) fn check(self) -> Result<CodeOptions, crate::Error> {
-        let refused = |option: &str, why: &str| crate::Error::Usage {
-            message: format!("scalar f32 with {option} is not supported: {why}; use scalar f64 for {option}"),
+    /// The options the Builder, the macro and `symdyn emit` were given, or
+    /// the error for a combination that is not supported. `fma` is what was
+    /// asked for, `None` the default: fused under `cfg` for `f64` code, never
+    /// for `f32` code (asking for it there is the error).
+    pub(crate) fn new(
+        fma: Option<Fma>,
+        lanes: bool,
+        trig_inputs: bool,
+        scalar: ScalarType,
+    ) -> Result<CodeOptions, crate::Error> {
+        let fma = match (fma, scalar) {
+            (Some(Fma::Target | Fma::Always), ScalarType::F32) => {
+                return Err(refused_with_f32("fma", "the fused variants are f64 only"));
+            }
+            (Some(fma), _) => fma,
+            (None, ScalarType::F64) => Fma::Target,
+            (None, ScalarType::F32) => Fma::Off,
         };
-        if self.scalar == ScalarType::F32 {
-            if self.lanes {
-                return Err(refused(
-                    "lanes 4",
-                    "the four-lane functions are f64 only (their `F64x4` lanes)",
-                ));
-            }
-            if self.fma != Fma::Off {
-                return Err(refused("fma", "the fused variants are f64 only"));
-            }
+        CodeOptions {
+            fma,
+            lanes,
+            trig_inputs,
+            scalar,
+        }
+        .check()
+    }
+
+    /// The fusion the functions are emitted with: `f32` code is never fused.
+    fn fma(self) -> Fma {
+        match self.scalar {
+            ScalarType::F64 => self.fma,
+            ScalarType::F32 => Fma::Off,
+        }
+    }
+
+    /// The options, or the error for a combination that is not supported:
+    /// `f32` code has no four-lane variants (and is never fused).
+    pub(crate) fn check(self) -> Result<CodeOptions, crate::Error> {
+        if self.scalar == ScalarType::F32 && self.lanes {
+            return Err(refused_with_f32(
+                "lanes 4",
+                "the four-lane functions are f64 only (their `F64x4` lanes)",
+            ));
         }
         Ok(self)
+    }
+}
+
+/// The error for an option that `f32` code does not have.
+fn refused_with_f32(option: &str, why: &str) -> crate::Error {
+    crate::Error::Usage {
+        message: format!("scalar f32 with {option} is not supported: {why}; use scalar f64 for {option}"),
     }
 }
 
@@ -553,7 +589,7 @@ pub(crate) fn module(
         let d = format!(" Operations of [`{}`]: {}.", rec.function.name(), rec.counts());
         items.extend(quote! { #[doc = #d] pub const #counts_name: OpCounts = #counts; });
     }
-    if options.fma != Fma::Off {
+    if options.fma() != Fma::Off {
         for rec in functions {
             let r = &rec.recording;
             let ids: Vec<crate::symbolic::Id> = r.outputs.values().flat_map(|v| v.ids()).collect();
@@ -583,7 +619,7 @@ pub(crate) fn module(
     let mut float_methods = false;
     let fused_cfg = quote!(#[cfg(target_feature = "fma")]);
     let unfused_cfg = quote!(#[cfg(not(target_feature = "fma"))]);
-    let variants: Vec<(bool, Option<&TokenStream>)> = match options.fma {
+    let variants: Vec<(bool, Option<&TokenStream>)> = match options.fma() {
         Fma::Off => vec![(false, None)],
         Fma::Target => vec![(true, Some(&fused_cfg)), (false, Some(&unfused_cfg))],
         Fma::Always => vec![(true, None)],

@@ -14,7 +14,8 @@ use crate::frames::FramedRobot;
 use crate::record::{Arm, GainField, PairCounts, PairRecording};
 use crate::symbolic::Id;
 
-/// What the pair's file says of itself, for the module's doc.
+/// What the pair's file says of itself, for the module's doc, and how its
+/// controller is written.
 pub(crate) struct PairHeader<'a> {
     /// The module's name.
     pub(crate) name: &'a str,
@@ -26,10 +27,13 @@ pub(crate) struct PairHeader<'a> {
     pub(crate) source: &'a str,
     /// The damping of the task-space laws' solves, as the pair file sets it.
     pub(crate) damping: crate::control::solve::Damping,
+    /// The controller's fused variant (the arms' modules' own option).
+    pub(crate) fma: super::Fma,
 }
 
-/// The `control_with_damping` function and `CONTROL_COUNTS`, and whether
-/// the body calls the batched `sin_cos`.
+/// The `control_with_damping` function (with `fma`, fused under
+/// `cfg(target_feature = "fma")` and unfused otherwise), `CONTROL_COUNTS`
+/// (and `CONTROL_FUSED`), and whether the body calls the batched `sin_cos`.
 fn controller(
     r: &PairRecording,
     counts: &PairCounts,
@@ -37,6 +41,7 @@ fn controller(
     law: &str,
     frames: [&FramedRobot; 2],
     runtime: bool,
+    fma: super::Fma,
 ) -> (TokenStream, bool) {
     let dofs = [frames[0].dof(), frames[1].dof()];
     let components = task.components();
@@ -49,7 +54,6 @@ fn controller(
                 .map(|(j, &id)| (format!("tau_{}_{}", arm.name(), j + 1), id)),
         );
     }
-    let mut calls = Vec::new();
     for (arm, system) in arms.iter().zip(&r.systems) {
         let a = arm.name();
         for (k, c) in components.iter().enumerate() {
@@ -72,14 +76,21 @@ fn controller(
             named.extend(blocks.x.element_names(&[]).into_iter().zip(blocks.x.ids()));
             named.extend(blocks.det.element_names(&[]).into_iter().zip(blocks.det.ids()));
         }
-        calls.extend(solve_calls(
-            system.jacobian.clone(),
-            system.rhs.clone(),
-            system.rows,
-            system.blocks.as_ref(),
-            Some(*arm),
-        ));
     }
+    // The numeric solves, made afresh for each variant of the body.
+    let calls = || {
+        let mut calls = Vec::new();
+        for (arm, system) in arms.iter().zip(&r.systems) {
+            calls.extend(solve_calls(
+                system.jacobian.clone(),
+                system.rhs.clone(),
+                system.rows,
+                system.blocks.as_ref(),
+                Some(*arm),
+            ));
+        }
+        calls
+    };
     // Section labels name links by number: the two arms' joints differ.
     let most = dofs[0].max(dofs[1]);
     let joint_names: Vec<String> = (1..=most).map(|i| format!("joint {i}")).collect();
@@ -87,22 +98,24 @@ fn controller(
         let robot = if arm == Some(Arm::Slave) { frames[1] } else { frames[0] };
         super::params::ident(robot, q)
     };
-    let b = body::body(
-        &r.graph,
-        &r.leaves,
-        &named,
-        &joint_names,
-        &param_name,
-        calls,
-        body::Style::default(),
-    );
-    let statements = &b.statements;
-    let (tm, rest) = b.outputs.split_at(dofs[0]);
-    let ts = &rest[..dofs[1]];
-    let unused = arms
+    let fused_cfg = quote!(#[cfg(target_feature = "fma")]);
+    let unfused_cfg = quote!(#[cfg(not(target_feature = "fma"))]);
+    let variants: Vec<(bool, Option<&TokenStream>)> = match fma {
+        super::Fma::Off => vec![(false, None)],
+        super::Fma::Target => vec![(true, Some(&fused_cfg)), (false, Some(&unfused_cfg))],
+        super::Fma::Always => vec![(true, None)],
+    };
+    let bodies: Vec<(body::Body, Option<&TokenStream>)> = variants
         .iter()
-        .filter(|a| !b.uses_arg.contains(&crate::record::Arg::Arm(**a)))
-        .map(|a| format_ident!("{}", a.name()));
+        .map(|&(fuse, cfg)| {
+            let style = body::Style {
+                fuse,
+                ..Default::default()
+            };
+            let b = body::body(&r.graph, &r.leaves, &named, &joint_names, &param_name, calls(), style);
+            (b, cfg)
+        })
+        .collect();
     let damping_unused = r.systems.is_empty().then(|| quote!(let _ = damping;));
     // Runtime: the gains and both arms' parameters, read where the body needs them.
     let (runtime_args, runtime_pass, runtime_unused) = match runtime {
@@ -134,12 +147,54 @@ fn controller(
         " Operations of [`control`], by part: {} in all away from singularities.",
         counts.total()
     );
-    let trig = b.uses_batched_trig.then(|| {
+    let uses_batched_trig = bodies.iter().any(|(b, _)| b.uses_batched_trig);
+    let trig = uses_batched_trig.then(|| {
         quote!(
             use self::common::sin_cos;
         )
     });
-    let float_methods = b.float_methods.then(super::no_std_import);
+    let float_methods = bodies.iter().any(|(b, _)| b.float_methods).then(super::no_std_import);
+    let fused_const = bodies
+        .iter()
+        .zip(&variants)
+        .find(|(_, (fuse, _))| *fuse)
+        .map(|((b, _), _)| {
+            let n = Literal::usize_unsuffixed(b.fused);
+            quote! {
+                /// Multiply-adds that the fused [`control_with_damping`] (built with
+                /// `target_feature = "fma"`) computes as one `mul_add` each: each is
+                /// one multiplication and one addition of [`CONTROL_COUNTS`].
+                pub const CONTROL_FUSED: usize = #n;
+            }
+        });
+    let functions = bodies.iter().map(|(b, cfg)| {
+        let statements = &b.statements;
+        let (tm, rest) = b.outputs.split_at(dofs[0]);
+        let ts = &rest[..dofs[1]];
+        let unused = arms
+            .iter()
+            .filter(|a| !b.uses_arg.contains(&crate::record::Arg::Arm(**a)))
+            .map(|a| format_ident!("{}", a.name()));
+        quote! {
+            #docs
+            #cfg
+            pub fn control_with_damping(
+                master: &ArmSignals<MASTER_DOF>,
+                slave: &ArmSignals<SLAVE_DOF>,
+                #runtime_args
+                damping: &Damping,
+            ) -> Control {
+                #(let _ = #unused;)*
+                #damping_unused
+                #runtime_unused
+                #statements
+                Control {
+                    tau_master: SVector::from([#(#tm),*]),
+                    tau_slave: SVector::from([#(#ts),*]),
+                }
+            }
+        }
+    });
     let tokens = quote! {
         #trig
 
@@ -155,29 +210,16 @@ fn controller(
             total: #total,
         };
 
-        #docs
-        pub fn control_with_damping(
-            master: &ArmSignals<MASTER_DOF>,
-            slave: &ArmSignals<SLAVE_DOF>,
-            #runtime_args
-            damping: &Damping,
-        ) -> Control {
-            #(let _ = #unused;)*
-            #damping_unused
-            #runtime_unused
-            #statements
-            Control {
-                tau_master: SVector::from([#(#tm),*]),
-                tau_slave: SVector::from([#(#ts),*]),
-            }
-        }
+        #fused_const
+
+        #(#functions)*
 
         /// [`control_with_damping`] with the pair file's [`DAMPING`].
         pub fn control(master: &ArmSignals<MASTER_DOF>, slave: &ArmSignals<SLAVE_DOF>, #runtime_args) -> Control {
             control_with_damping(master, slave, #runtime_pass &DAMPING)
         }
     };
-    (tokens, b.uses_batched_trig)
+    (tokens, uses_batched_trig)
 }
 
 /// The generated module of a pair, not yet formatted: `arms` are the
@@ -193,7 +235,7 @@ pub(crate) fn pair_module(
     gains: Option<&[GainField]>,
 ) -> TokenStream {
     let dofs = [frames[0].dof(), frames[1].dof()];
-    let (control, trig) = controller(r, counts, task, header.law, frames, gains.is_some());
+    let (control, trig) = controller(r, counts, task, header.law, frames, gains.is_some(), header.fma);
     let gains_struct = gains.map(gains_struct);
     let (w0, k0) = (super::literal(header.damping.w0), super::literal(header.damping.k0));
     let common = common_module(

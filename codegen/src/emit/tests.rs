@@ -24,6 +24,16 @@ fn generate(path: &std::path::Path, mode: Mode) -> (Resolved, String) {
     generate_with(path, mode, emit::CodeOptions::default())
 }
 
+/// The code options without fused variants (each function once, as the
+/// tests that visit every function by name want; the fused ones have their
+/// own test).
+fn unfused() -> emit::CodeOptions {
+    emit::CodeOptions {
+        fma: emit::Fma::Off,
+        ..Default::default()
+    }
+}
+
 /// [`generate`] with code options.
 fn generate_with(path: &std::path::Path, mode: Mode, options: emit::CodeOptions) -> (Resolved, String) {
     let robot = Robot::from_yaml_file(path).unwrap_or_else(|e| panic!("{e}"));
@@ -197,7 +207,7 @@ fn emitted_count_constants(file: &syn::File) -> BTreeMap<String, OpCounts> {
 fn emitted_operators_equal_the_counts_for_every_robot() {
     for path in robot_files() {
         for mode in MODES {
-            let (resolved, text) = generate(&path, mode);
+            let (resolved, text) = generate_with(&path, mode, unfused());
             let file = syn::parse_file(&text).expect("emitted code parses");
             let constants = emitted_count_constants(&file);
             let syn::Item::Mod(m) = &file.items[0] else {
@@ -377,7 +387,7 @@ fn fused_and_lane_functions_emit_exactly_their_counted_operations() {
         scalar: emit::ScalarType::F64,
     };
     for path in robot_files() {
-        for mode in [Mode::Folded, Mode::Runtime] {
+        for mode in MODES {
             let (resolved, text) = generate_with(&path, mode, options);
             let file = syn::parse_file(&text).expect("emitted code parses");
             let syn::Item::Mod(m) = &file.items[0] else {
@@ -446,9 +456,15 @@ fn fused_and_lane_functions_emit_exactly_their_counted_operations() {
                 *seen.entry(name).or_insert(0) += 1;
             }
             // Seven functions and the torques without a wrench, their
-            // four-lane forms, the control cycle, the regressor and the base
-            // parameters' values: each fused and not.
-            assert_eq!(seen.len(), 19, "{}: {seen:?}", path.display());
+            // four-lane forms, the control cycle, and in folded and runtime
+            // modes the regressor and the base parameters' values: each fused
+            // and not.
+            let want = if matches!(mode, Mode::Folded | Mode::Runtime) {
+                19
+            } else {
+                17
+            };
+            assert_eq!(seen.len(), want, "{} {}: {seen:?}", path.display(), mode.name());
             assert!(seen.values().all(|&n| n == 2), "{}: {seen:?}", path.display());
         }
     }
@@ -458,12 +474,13 @@ fn fused_and_lane_functions_emit_exactly_their_counted_operations() {
 /// emits exactly the normal function's counted operations but the trig of
 /// the joint angles (its `_TRIG_COUNTS`: the counts but those angles), reads
 /// no `q[j]` of a revolute joint, and reads `sin_q[j]`, `cos_q[j]` only for
-/// revolute joints; without the `_trig` items the module is the default one.
+/// revolute joints; without the `_trig` items the module is the one without them
+/// (both unfused).
 #[test]
 fn trig_input_functions_emit_the_counts_but_the_trig_and_add_only_themselves() {
     let options = emit::CodeOptions {
         trig_inputs: true,
-        ..Default::default()
+        ..unfused()
     };
     let strings =
         |items: &[syn::Item]| -> Vec<String> { items.iter().map(|i| quote::quote!(#i).to_string()).collect() };
@@ -576,7 +593,7 @@ fn trig_input_functions_emit_the_counts_but_the_trig_and_add_only_themselves() {
                 .filter(|r| r.function != crate::record::Function::BaseParameterValues)
                 .count();
             assert_eq!(seen, with_trig, "{}: a _trig variant of each function", path.display());
-            let default = syn::parse_file(&generate(&path, mode).1).unwrap();
+            let default = syn::parse_file(&generate_with(&path, mode, unfused()).1).unwrap();
             let syn::Item::Mod(d) = &default.items[0] else {
                 unreachable!()
             };
@@ -691,22 +708,72 @@ fn pair_controllers_emit_exactly_their_counted_operations() {
     assert!(paths.len() >= 12, "the shipped pairs");
     for path in paths {
         let spec = PairSpec::from_yaml_file(&path).unwrap_or_else(|e| panic!("{e}"));
-        let text = emit::pairs_file(&[pipeline::pair_module(&spec, "pair.yaml", Mode::Folded)]);
+        let text = emit::pairs_file(&[pipeline::pair_module(
+            &spec,
+            "pair.yaml",
+            Mode::Folded,
+            emit::Fma::default(),
+        )]);
         let file = syn::parse_file(&text).expect("the pair's code parses");
         let syn::Item::Mod(m) = &file.items[0] else {
             panic!("the pair's module first")
         };
         let items = &m.content.as_ref().unwrap().1;
-        let mut ops = Operators::default();
-        for item in items {
-            if let syn::Item::Fn(f) = item
-                && f.sig.ident == "control_with_damping"
-            {
-                ops.visit_block(&f.block);
-            }
-        }
         let what = spec.name.clone();
-        assert!(ops.other.is_empty(), "{what}: unexpected operations {:?}", ops.other);
+        let fused_pairs = items
+            .iter()
+            .find_map(|item| match item {
+                syn::Item::Const(c) if c.ident == "CONTROL_FUSED" => match &*c.expr {
+                    syn::Expr::Lit(syn::ExprLit {
+                        lit: syn::Lit::Int(v), ..
+                    }) => Some(v.base10_parse::<usize>().unwrap()),
+                    _ => None,
+                },
+                _ => None,
+            })
+            .unwrap_or_else(|| panic!("{what}: CONTROL_FUSED"));
+        // Fused under `cfg(target_feature = "fma")`, unfused otherwise: each
+        // variant's operators, and whether it is the fused one.
+        let variants: Vec<(bool, Operators)> = items
+            .iter()
+            .filter_map(|item| match item {
+                syn::Item::Fn(f) if f.sig.ident == "control_with_damping" => Some(f),
+                _ => None,
+            })
+            .map(|f| {
+                let cfg: Vec<String> = f
+                    .attrs
+                    .iter()
+                    .filter(|a| a.path().is_ident("cfg"))
+                    .map(|a| quote::quote!(#a).to_string())
+                    .collect();
+                let fused = match cfg.as_slice() {
+                    [c] if c == "# [cfg (target_feature = \"fma\")]" => true,
+                    [c] if c == "# [cfg (not (target_feature = \"fma\"))]" => false,
+                    other => panic!("{what}: cfg {other:?}"),
+                };
+                let mut ops = Operators::default();
+                ops.visit_block(&f.block);
+                (fused, ops)
+            })
+            .collect();
+        let fused: Vec<bool> = variants.iter().map(|v| v.0).collect();
+        assert_eq!(fused, [true, false], "{what}: the fused and the unfused controller");
+        for (fused, ops) in &variants {
+            let want = if *fused { fused_pairs } else { 0 };
+            assert_eq!(ops.fused, want, "{what} fused {fused}: mul_add calls");
+        }
+        assert!(fused_pairs > 0, "{what}: nothing fused");
+        let ops = &variants[0].1;
+        assert_eq!(ops.counts, variants[1].1.counts, "{what}: both variants' operators");
+        assert_eq!(ops.calls, variants[1].1.calls, "{what}: both variants' calls");
+        for (fused, ops) in &variants {
+            assert!(
+                ops.other.is_empty(),
+                "{what} fused {fused}: unexpected operations {:?}",
+                ops.other
+            );
+        }
         let arm = |robot: &Robot| {
             pipeline::resolve(robot, FrameChoice::Optimal, Mode::Folded)
                 .candidate
@@ -934,7 +1001,7 @@ fn emitted_code_cannot_panic_allocate_or_be_unsafe() {
     for path in pairs {
         let spec = PairSpec::from_yaml_file(&path).unwrap_or_else(|e| panic!("{e}"));
         for mode in [Mode::Folded, Mode::Runtime] {
-            let text = emit::pairs_file(&[pipeline::pair_module(&spec, "pair.yaml", mode)]);
+            let text = emit::pairs_file(&[pipeline::pair_module(&spec, "pair.yaml", mode, emit::Fma::default())]);
             texts.push((format!("{} {}", path.display(), mode.name()), text));
         }
     }

@@ -195,35 +195,42 @@ fn macro_and_builder_generate_the_same_bytes() {
     for path in super::helpers::robot_files() {
         let rel = path.strip_prefix(&root).unwrap().to_str().unwrap().to_string();
         let text = std::fs::read_to_string(&path).unwrap();
-        // (params, frames, fma, lanes, trig_inputs, scalar)
+        // (params, frames, fma if set, lanes, trig_inputs, scalar)
         for (params, frames, fma, lanes, trig_inputs, scalar) in [
+            (ParamMode::Folded, FrameChoice::Optimal, None, 1, false, ScalarType::F64),
+            (
+                ParamMode::Runtime,
+                FrameChoice::Optimal,
+                None,
+                1,
+                false,
+                ScalarType::F64,
+            ),
+            (
+                ParamMode::Folded,
+                FrameChoice::Dh,
+                Some(false),
+                1,
+                false,
+                ScalarType::F64,
+            ),
             (
                 ParamMode::Folded,
                 FrameChoice::Optimal,
-                false,
-                1,
-                false,
+                Some(true),
+                4,
+                true,
                 ScalarType::F64,
             ),
             (
                 ParamMode::Runtime,
                 FrameChoice::Optimal,
-                false,
-                1,
-                false,
-                ScalarType::F64,
-            ),
-            (ParamMode::Folded, FrameChoice::Dh, false, 1, false, ScalarType::F64),
-            (ParamMode::Folded, FrameChoice::Optimal, true, 4, true, ScalarType::F64),
-            (
-                ParamMode::Runtime,
-                FrameChoice::Optimal,
-                false,
+                Some(false),
                 1,
                 true,
                 ScalarType::F64,
             ),
-            (ParamMode::Folded, FrameChoice::Optimal, false, 1, true, ScalarType::F32),
+            (ParamMode::Folded, FrameChoice::Optimal, None, 1, true, ScalarType::F32),
         ] {
             let options = MacroOptions {
                 path: rel.clone(),
@@ -236,13 +243,17 @@ fn macro_and_builder_generate_the_same_bytes() {
                 scalar,
             };
             let by_macro = expand(&options, &root, None).unwrap();
-            let by_builder = Builder::new()
+            let mut builder = Builder::new();
+            builder
                 .params(params)
                 .frames(frames)
-                .fma(fma)
                 .lanes(lanes)
                 .trig_inputs(trig_inputs)
-                .scalar(scalar)
+                .scalar(scalar);
+            if let Some(fma) = fma {
+                builder.fma(fma);
+            }
+            let by_builder = builder
                 .generate(&[Source {
                     file: &rel,
                     text: &text,
@@ -251,7 +262,7 @@ fn macro_and_builder_generate_the_same_bytes() {
             assert_eq!(
                 by_macro.source,
                 by_builder.contents,
-                "{rel} {} fma {fma} lanes {lanes} trig_inputs {trig_inputs} scalar {}",
+                "{rel} {} fma {fma:?} lanes {lanes} trig_inputs {trig_inputs} scalar {}",
                 params.name(),
                 scalar.name()
             );

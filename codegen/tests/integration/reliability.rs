@@ -180,7 +180,7 @@ fn a_file_over_one_mebibyte_is_rejected_located_before_it_is_parsed() {
         params: ParamMode::Folded,
         frames: FrameChoice::Optimal,
         tip: None,
-        fma: false,
+        fma: None,
         lanes: 1,
         trig_inputs: false,
         scalar: symdyn::ScalarType::F64,
@@ -388,7 +388,7 @@ fn the_macro_expansions_never_panic_on_mutated_files() {
             },
             frames: FrameChoice::Optimal,
             tip: None,
-            fma: false,
+            fma: None,
             lanes: 1,
             trig_inputs: false,
             scalar: symdyn::ScalarType::F64,
@@ -610,44 +610,72 @@ fn emit_gives_the_same_bytes_in_two_processes_and_on_one_core() {
 #[test]
 fn emit_options_give_the_builders_bytes() {
     use symdyn::ScalarType;
+    // (arguments, the Builder's fma if set, lanes, trig_inputs, scalar)
     for (args, fma, lanes, trig_inputs, scalar) in [
         (
             &["robots/stanford.yaml", "--trig-inputs"][..],
-            false,
+            None,
             1,
             true,
             ScalarType::F64,
         ),
         (
             &["robots/puma560.yaml", "--fma", "--lanes", "4", "--trig-inputs"][..],
-            true,
+            Some(true),
             4,
             true,
             ScalarType::F64,
         ),
-        (&["robots/puma560.yaml", "--fma"][..], true, 1, false, ScalarType::F64),
+        (
+            &["robots/puma560.yaml", "--fma"][..],
+            Some(true),
+            1,
+            false,
+            ScalarType::F64,
+        ),
+        (
+            &["robots/puma560.yaml", "--no-fma"][..],
+            Some(false),
+            1,
+            false,
+            ScalarType::F64,
+        ),
         (
             &["robots/puma560.yaml", "--scalar", "f32", "--trig-inputs"][..],
-            false,
+            None,
             1,
             true,
+            ScalarType::F32,
+        ),
+        (
+            &["robots/puma560.yaml", "--scalar", "f32", "--no-fma"][..],
+            Some(false),
+            1,
+            false,
             ScalarType::F32,
         ),
     ] {
         let file = args[0];
         let text = std::fs::read_to_string(workspace_root().join(file)).unwrap();
-        let by_builder = symdyn::Builder::new()
-            .fma(fma)
-            .lanes(lanes)
-            .trig_inputs(trig_inputs)
-            .scalar(scalar)
-            .generate(&[symdyn::Source { file, text: &text }])
-            .unwrap();
+        let mut builder = symdyn::Builder::new();
+        builder.lanes(lanes).trig_inputs(trig_inputs).scalar(scalar);
+        if let Some(fma) = fma {
+            builder.fma(fma);
+        }
+        let by_builder = builder.generate(&[symdyn::Source { file, text: &text }]).unwrap();
         let printed = String::from_utf8(emit(args, false)).unwrap();
         assert!(printed == by_builder.contents, "{args:?}: emit vs Builder");
         assert_eq!(
             printed.contains("pub fn inverse_dynamics_trig("),
             trig_inputs,
+            "{args:?}"
+        );
+        // Fused variants by default in f64, never in f32 or with --no-fma.
+        let fused = scalar == ScalarType::F64 && fma != Some(false);
+        assert_eq!(printed.contains("pub const INVERSE_DYNAMICS_FUSED"), fused, "{args:?}");
+        assert_eq!(
+            printed.matches("pub fn inverse_dynamics(").count(),
+            if fused { 2 } else { 1 },
             "{args:?}"
         );
     }
@@ -758,7 +786,7 @@ fn every_shipped_file_mutated_never_panics() {
                 params: ParamMode::Folded,
                 frames: FrameChoice::Optimal,
                 tip: None,
-                fma: false,
+                fma: None,
                 lanes: 1,
                 trig_inputs: false,
                 scalar: symdyn::ScalarType::F64,

@@ -19,6 +19,10 @@ pub mod puma560 {
 
     use ::nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3, Vector6};
 
+    // In a `#![no_std]` crate, the float methods that `core` lacks are nalgebra's (its `libm` feature).
+    #[allow(unused_imports)]
+    use ::nalgebra::ComplexField as _;
+
     /// Number of joints.
     pub const DOF: usize = 6;
 
@@ -208,6 +212,39 @@ pub mod puma560 {
         trig: 0,
     };
 
+    /// Multiply-adds that the fused [`forward_kinematics`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const FORWARD_KINEMATICS_FUSED: usize = 22;
+
+    /// Multiply-adds that the fused [`jacobian`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const JACOBIAN_FUSED: usize = 14;
+
+    /// Multiply-adds that the fused [`tip_velocity`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const TIP_VELOCITY_FUSED: usize = 22;
+
+    /// Multiply-adds that the fused [`jdot_qdot`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const JDOT_QDOT_FUSED: usize = 27;
+
+    /// Multiply-adds that the fused [`inverse_dynamics`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const INVERSE_DYNAMICS_FUSED: usize = 130;
+
+    /// Multiply-adds that the fused [`inverse_dynamics_without_wrench`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const INVERSE_DYNAMICS_WITHOUT_WRENCH_FUSED: usize = 97;
+
+    /// Multiply-adds that the fused [`mass_matrix`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const MASS_MATRIX_FUSED: usize = 48;
+
+    /// Multiply-adds that the fused [`unified`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const UNIFIED_FUSED: usize = 217;
+
+    /// Multiply-adds that the fused [`rac_with_damping`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const RAC_FUSED: usize = 200;
+
+    /// Multiply-adds that the fused [`regressor`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const REGRESSOR_FUSED: usize = 271;
+
+    /// Multiply-adds that the fused [`base_parameter_values`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const BASE_PARAMETER_VALUES_FUSED: usize = 0;
+
     /// The base parameters: column `k` of [`regressor`] and entry `k` of [`base_parameter_values`] are `BASE_PARAMETERS[k]`, a name and the linear combination `sum c * p` of the standard parameters `(p, c)` it stands for.
     ///
     /// The standard parameters of link `i` (from 1, joint `i`'s link) are Khalil's, about the origin of the link frame this module uses, in its axes: `XXi`, `YYi`, `ZZi`, `XYi`, `XZi`, `YZi` the inertia about the origin (`I_c + m (|c|^2 E - c c^T)`), `MXi`, `MYi`, `MZi` the first moment `m c`, `Mi` the mass (from the file's inertial values in these frames); `FVi` is joint `i`'s viscous friction coefficient. A name ending in `R` is a regrouped parameter: the torques depend on the standard parameters only through these combinations, so these are what identification can find. Standard parameters missing from every combination do not act on the torques at all.
@@ -342,7 +379,79 @@ pub mod puma560 {
     /// The pose of the tool frame in the world frame.
     ///
     /// Algorithm: (7.11)-(7.13) in two halves: base to link frame 1, link frame 1 to the tool.
+    /// Operations: 50 mul, 24 add, 3 neg, 6 sin/cos; 22 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn forward_kinematics(q: &[f64; DOF]) -> Pose {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
+
+        // link 3 (elbow): frame, in world coordinates
+        let t1 = c_waist * 0.15005;
+        let t2 = f64::mul_add(s_shoulder, c_elbow, c_shoulder * s_elbow);
+        let t3 = f64::mul_add(c_shoulder, c_elbow, -(s_shoulder * s_elbow));
+
+        // link 4 (wrist_roll): frame, in world coordinates
+        let position_z = f64::mul_add(t2, 0.0203, (s_shoulder + t3) * 0.4318);
+        let t4 = t2 * c_wrist_roll;
+        let t5 = t2 * s_wrist_roll;
+
+        // link 5 (wrist_bend): frame, in world coordinates
+        let t6 = f64::mul_add(t4, c_wrist_bend, t3 * s_wrist_bend);
+        let rotation_22 = f64::mul_add(t3, c_wrist_bend, -(t4 * s_wrist_bend));
+
+        // link 6 (wrist_swivel): frame, in world coordinates
+        let rotation_20 = f64::mul_add(t6, c_wrist_swivel, -(t5 * s_wrist_swivel));
+        let rotation_21 = -f64::mul_add(t5, c_wrist_swivel, t6 * s_wrist_swivel);
+
+        // link 4 (wrist_roll): frame, in link frame 1 coordinates
+        let t7 = f64::mul_add(t3, 0.0203, (c_shoulder - t2) * 0.4318);
+        let t8 = t3 * c_wrist_roll;
+        let t9 = t3 * s_wrist_roll;
+
+        // link 5 (wrist_bend): frame, in link frame 1 coordinates
+        let t10 = s_wrist_roll * c_wrist_bend;
+        let t11 = f64::mul_add(c_wrist_bend, t8, -(t2 * s_wrist_bend));
+        let t12 = s_wrist_roll * s_wrist_bend;
+        let t13 = f64::mul_add(t2, c_wrist_bend, s_wrist_bend * t8);
+
+        // link 6 (wrist_swivel): frame, in link frame 1 coordinates
+        let t14 = f64::mul_add(c_wrist_swivel, t11, -(s_wrist_swivel * t9));
+        let t15 = f64::mul_add(c_wrist_swivel, t10, c_wrist_roll * s_wrist_swivel);
+        let t16 = f64::mul_add(c_wrist_swivel, t9, s_wrist_swivel * t11);
+        let t17 = f64::mul_add(c_wrist_roll, c_wrist_swivel, -(s_wrist_swivel * t10));
+
+        // tool pose = link frame 1 (first half) * tool pose in link frame 1 (second half)
+        let rotation_00 = f64::mul_add(c_waist, t14, -(s_waist * t15));
+        let rotation_10 = f64::mul_add(s_waist, t14, c_waist * t15);
+        let rotation_01 = -f64::mul_add(c_waist, t16, s_waist * t17);
+        let rotation_11 = f64::mul_add(c_waist, t17, -(s_waist * t16));
+        let rotation_02 = f64::mul_add(s_waist, t12, -(c_waist * t13));
+        let rotation_12 = -f64::mul_add(s_waist, t13, c_waist * t12);
+        let position_x = f64::mul_add(s_waist, 0.15005, c_waist * t7);
+        let position_y = f64::mul_add(s_waist, t7, -t1);
+        Pose {
+            rotation: Matrix3::new(
+                rotation_00,
+                rotation_01,
+                rotation_02,
+                rotation_10,
+                rotation_11,
+                rotation_12,
+                rotation_20,
+                rotation_21,
+                rotation_22,
+            ),
+            position: Vector3::new(position_x, position_y, position_z),
+        }
+    }
+
+    /// The pose of the tool frame in the world frame.
+    ///
+    /// Algorithm: (7.11)-(7.13) in two halves: base to link frame 1, link frame 1 to the tool.
     /// Operations: 50 mul, 24 add, 3 neg, 6 sin/cos.
+    #[cfg(not(target_feature = "fma"))]
     pub fn forward_kinematics(q: &[f64; DOF]) -> Pose {
         // sin and cos of the joint angles
         let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
@@ -413,7 +522,68 @@ pub mod puma560 {
     /// The 6 x DOF Jacobian of the tool point in world coordinates: linear velocity on top, angular below.
     ///
     /// Algorithm: (7.14)-(7.16) in the coordinates of link frame 1, then rotated into the world.
+    /// Operations: 37 mul, 14 add, 8 neg, 5 sin/cos; 14 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn jacobian(q: &[f64; DOF]) -> SMatrix<f64, 6, DOF> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, _] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, _] = cos;
+
+        // link 3 (elbow): frame, in link frame 1 coordinates
+        let jacobian_5_3 = f64::mul_add(c_shoulder, c_elbow, -(s_shoulder * s_elbow));
+        let t1 = f64::mul_add(s_shoulder, c_elbow, c_shoulder * s_elbow);
+
+        // link 4 (wrist_roll): frame, in link frame 1 coordinates
+        let jacobian_2_2 = f64::mul_add(jacobian_5_3, 0.0203, -(t1 * 0.4318));
+        let t2 = f64::mul_add(t1, 0.0203, jacobian_5_3 * 0.4318);
+        let jacobian_2_1 = f64::mul_add(c_shoulder, 0.4318, jacobian_2_2);
+        let t3 = f64::mul_add(s_shoulder, 0.4318, t2);
+        let t4 = jacobian_5_3 * c_wrist_roll;
+        let t5 = t1 * c_wrist_roll;
+        let t6 = jacobian_5_3 * s_wrist_roll;
+        let jacobian_5_4 = t1 * s_wrist_roll;
+
+        // link 5 (wrist_bend): frame, in link frame 1 coordinates
+        let t7 = s_wrist_roll * s_wrist_bend;
+        let t8 = f64::mul_add(t1, c_wrist_bend, t4 * s_wrist_bend);
+        let jacobian_5_5 = f64::mul_add(
+            jacobian_5_3,
+            c_wrist_bend,
+            -(t5 * s_wrist_bend),
+        );
+
+        // into world coordinates
+        let jacobian_0_0 = f64::mul_add(c_waist, 0.15005, -(s_waist * jacobian_2_1));
+        let jacobian_1_0 = f64::mul_add(s_waist, 0.15005, c_waist * jacobian_2_1);
+        let jacobian_0_1 = -(c_waist * t3);
+        let jacobian_1_1 = -(s_waist * t3);
+        let jacobian_4_1 = -c_waist;
+        let jacobian_0_2 = -(c_waist * t2);
+        let jacobian_1_2 = -(s_waist * t2);
+        let jacobian_3_3 = -(c_waist * t1);
+        let jacobian_4_3 = -(s_waist * t1);
+        let jacobian_3_4 = f64::mul_add(c_waist, t6, s_waist * c_wrist_roll);
+        let jacobian_4_4 = f64::mul_add(s_waist, t6, -(c_waist * c_wrist_roll));
+        let jacobian_3_5 = f64::mul_add(s_waist, t7, -(c_waist * t8));
+        let jacobian_4_5 = -f64::mul_add(s_waist, t8, c_waist * t7);
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [jacobian_0_0, jacobian_1_0, 0.0, 0.0, 0.0, 1.0],
+                [jacobian_0_1, jacobian_1_1, jacobian_2_1, s_waist, jacobian_4_1, 0.0],
+                [jacobian_0_2, jacobian_1_2, jacobian_2_2, s_waist, jacobian_4_1, 0.0],
+                [0.0, 0.0, 0.0, jacobian_3_3, jacobian_4_3, jacobian_5_3],
+                [0.0, 0.0, 0.0, jacobian_3_4, jacobian_4_4, jacobian_5_4],
+                [0.0, 0.0, 0.0, jacobian_3_5, jacobian_4_5, jacobian_5_5],
+            ]),
+        )
+    }
+
+    /// The 6 x DOF Jacobian of the tool point in world coordinates: linear velocity on top, angular below.
+    ///
+    /// Algorithm: (7.14)-(7.16) in the coordinates of link frame 1, then rotated into the world.
     /// Operations: 37 mul, 14 add, 8 neg, 5 sin/cos.
+    #[cfg(not(target_feature = "fma"))]
     pub fn jacobian(q: &[f64; DOF]) -> SMatrix<f64, 6, DOF> {
         // sin and cos of the joint angles
         let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
@@ -470,7 +640,69 @@ pub mod puma560 {
     /// The tool velocity `J qd`: linear velocity of the tool point, then angular velocity, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.20) in the coordinates of link frame 1, then rotated into the world.
+    /// Operations: 41 mul, 23 add, 0 neg, 5 sin/cos; 22 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn tip_velocity(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, _] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, _] = cos;
+
+        // link 3 (elbow): frame, in link frame 1 coordinates
+        let t1 = f64::mul_add(c_shoulder, c_elbow, -(s_shoulder * s_elbow));
+        let t2 = f64::mul_add(s_shoulder, c_elbow, c_shoulder * s_elbow);
+
+        // link 4 (wrist_roll): frame, in link frame 1 coordinates
+        let t3 = f64::mul_add(t1, 0.0203, -(t2 * 0.4318));
+        let t4 = f64::mul_add(t2, 0.0203, t1 * 0.4318);
+        let t5 = f64::mul_add(c_shoulder, 0.4318, t3);
+        let t6 = f64::mul_add(s_shoulder, 0.4318, t4);
+        let t7 = t1 * c_wrist_roll;
+        let t8 = t2 * c_wrist_roll;
+        let t9 = t1 * s_wrist_roll;
+        let t10 = t2 * s_wrist_roll;
+
+        // link 5 (wrist_bend): frame, in link frame 1 coordinates
+        let t11 = s_wrist_roll * s_wrist_bend;
+        let t12 = f64::mul_add(t2, c_wrist_bend, t7 * s_wrist_bend);
+        let t13 = f64::mul_add(t1, c_wrist_bend, -(t8 * s_wrist_bend));
+
+        // velocity terms
+        let t14 = qd[0] * t5;
+        let t15 = f64::mul_add(-qd[2], t4, f64::mul_add(qd[0], 0.15005, -(qd[1] * t6)));
+        let velocity_2 = f64::mul_add(qd[1], t5, qd[2] * t3);
+        let t16 = f64::mul_add(-qd[5], t12, f64::mul_add(qd[4], t9, -(qd[3] * t2)));
+        let t17 = f64::mul_add(
+            qd[5],
+            t11,
+            f64::mul_add(qd[4], c_wrist_roll, qd[1] + qd[2]),
+        );
+        let velocity_5 = f64::mul_add(
+            qd[5],
+            t13,
+            f64::mul_add(qd[4], t10, f64::mul_add(qd[3], t1, qd[0])),
+        );
+
+        // into world coordinates
+        let velocity_0 = f64::mul_add(c_waist, t15, -(s_waist * t14));
+        let velocity_1 = f64::mul_add(s_waist, t15, c_waist * t14);
+        let velocity_3 = f64::mul_add(c_waist, t16, s_waist * t17);
+        let velocity_4 = f64::mul_add(s_waist, t16, -(c_waist * t17));
+        Vector6::new(
+            velocity_0,
+            velocity_1,
+            velocity_2,
+            velocity_3,
+            velocity_4,
+            velocity_5,
+        )
+    }
+
+    /// The tool velocity `J qd`: linear velocity of the tool point, then angular velocity, world coordinates.
+    ///
+    /// Algorithm: (7.14)-(7.20) in the coordinates of link frame 1, then rotated into the world.
     /// Operations: 41 mul, 23 add, 0 neg, 5 sin/cos.
+    #[cfg(not(target_feature = "fma"))]
     pub fn tip_velocity(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
         // sin and cos of the joint angles
         let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
@@ -524,7 +756,90 @@ pub mod puma560 {
     /// `Jdot qd`: the classical acceleration of the tool point (and the angular acceleration) at zero joint acceleration, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.24) in the coordinates of link frame 1, then rotated into the world.
+    /// Operations: 66 mul, 38 add, 2 neg, 5 sin/cos; 27 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn jdot_qdot(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, _] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, _] = cos;
+
+        // link 3 (elbow): frame, in link frame 1 coordinates
+        let t1 = f64::mul_add(c_shoulder, c_elbow, -(s_shoulder * s_elbow));
+        let t2 = f64::mul_add(s_shoulder, c_elbow, c_shoulder * s_elbow);
+
+        // link 4 (wrist_roll): frame, in link frame 1 coordinates
+        let t3 = f64::mul_add(t1, 0.0203, -(t2 * 0.4318));
+        let t4 = f64::mul_add(t2, 0.0203, t1 * 0.4318);
+        let t5 = f64::mul_add(c_shoulder, 0.4318, t3);
+        let t6 = f64::mul_add(s_shoulder, 0.4318, t4);
+        let t7 = t1 * c_wrist_roll;
+        let t8 = t2 * c_wrist_roll;
+        let t9 = t1 * s_wrist_roll;
+        let t10 = t2 * s_wrist_roll;
+
+        // link 5 (wrist_bend): frame, in link frame 1 coordinates
+        let t11 = s_wrist_roll * s_wrist_bend;
+        let t12 = f64::mul_add(t2, c_wrist_bend, t7 * s_wrist_bend);
+        let t13 = f64::mul_add(t1, c_wrist_bend, -(t8 * s_wrist_bend));
+
+        // velocity terms
+        let t14 = qd[1] * t6;
+        let t15 = qd[2] * t4;
+        let t16 = qd[3] * t2;
+        let t17 = qd[3] * t1;
+        let t18 = qd[4] * t9;
+        let t19 = qd[4] * c_wrist_roll;
+        let t20 = qd[4] * t10;
+        let t21 = qd[5] * t12;
+        let t22 = qd[5] * t11;
+        let t23 = qd[5] * t13;
+        let t24 = qd[0] + qd[0];
+        let t25 = qd[1] * (qd[1] * t5);
+        let t26 = t14 * t24;
+        let t27 = qd[1] + qd[2];
+        let t28 = qd[1] + t27;
+        let t29 = t15 * t28;
+        let t30 = qd[0] * qd[2];
+        let t31 = qd[0] + t17;
+        let t32 = t18 - t16;
+        let t33 = t19 + t27;
+        let t34 = t20 + t31;
+        let t35 = f64::mul_add(t19, t31, -(t20 * t27));
+        let t36 = f64::mul_add(t18, t31, t16 * t20);
+        let t37 = f64::mul_add(t16, t19, t18 * t27);
+        let t38 = f64::mul_add(t22, t34, -(t23 * t33));
+        let t39 = f64::mul_add(t21, t34, t23 * t32);
+        let t40 = f64::mul_add(t22, t32, t21 * t33);
+
+        // Jdot qdot
+        let t41 = f64::mul_add(qd[2] * t3, t28, f64::mul_add(qd[0], qd[0] * t5, t25));
+        let t42 = f64::mul_add(-t15, t24, f64::mul_add(qd[0], qd[0] * 0.15005, -t26));
+        let jdot_qdot_2 = -f64::mul_add(qd[1], t14, t29);
+        let t43 = t38 + (t35 + f64::mul_add(-t17, t27, f64::mul_add(qd[0], qd[1], t30)));
+        let t44 = f64::mul_add(-qd[0], t16, t36) - t39;
+        let jdot_qdot_5 = f64::mul_add(-t16, t27, t37) - t40;
+
+        // into world coordinates
+        let jdot_qdot_0 = -f64::mul_add(c_waist, t41, s_waist * t42);
+        let jdot_qdot_1 = f64::mul_add(c_waist, t42, -(s_waist * t41));
+        let jdot_qdot_3 = f64::mul_add(c_waist, t43, -(s_waist * t44));
+        let jdot_qdot_4 = f64::mul_add(s_waist, t43, c_waist * t44);
+        Vector6::new(
+            jdot_qdot_0,
+            jdot_qdot_1,
+            jdot_qdot_2,
+            jdot_qdot_3,
+            jdot_qdot_4,
+            jdot_qdot_5,
+        )
+    }
+
+    /// `Jdot qd`: the classical acceleration of the tool point (and the angular acceleration) at zero joint acceleration, world coordinates.
+    ///
+    /// Algorithm: (7.14)-(7.24) in the coordinates of link frame 1, then rotated into the world.
     /// Operations: 66 mul, 38 add, 2 neg, 5 sin/cos.
+    #[cfg(not(target_feature = "fma"))]
     pub fn jdot_qdot(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
         // sin and cos of the joint angles
         let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
@@ -616,7 +931,328 @@ pub mod puma560 {
     /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity, viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at the tool point) to the environment.
     ///
     /// Algorithm: Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
+    /// Operations: 233 mul, 177 add, 0 neg, 6 sin/cos; 130 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn inverse_dynamics(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+        wrench: &[f64; 6],
+    ) -> SVector<f64, DOF> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
+
+        // link 1 (waist): forward recursion
+        let t1 = f64::mul_add(wrench[0], c_waist, wrench[1] * s_waist);
+        let t2 = f64::mul_add(wrench[1], c_waist, -(wrench[0] * s_waist));
+        let t3 = f64::mul_add(wrench[3], c_waist, wrench[4] * s_waist);
+        let t4 = f64::mul_add(wrench[4], c_waist, -(wrench[3] * s_waist));
+
+        // link 2 (shoulder): forward recursion
+        let t5 = f64::mul_add(t1, c_shoulder, wrench[2] * s_shoulder);
+        let t6 = f64::mul_add(wrench[2], c_shoulder, -(t1 * s_shoulder));
+        let t7 = f64::mul_add(t3, c_shoulder, wrench[5] * s_shoulder);
+        let t8 = f64::mul_add(wrench[5], c_shoulder, -(t3 * s_shoulder));
+        let t9 = qd[0] * qd[1];
+        let t10 = qd[0] * s_shoulder;
+        let t11 = qd[0] * c_shoulder;
+        let t12 = f64::mul_add(c_shoulder, t9, qdd[0] * s_shoulder);
+        let t13 = f64::mul_add(qdd[0], c_shoulder, -(s_shoulder * t9));
+        let t14 = t10 * t10;
+        let t15 = t11 * t11;
+        let t16 = qd[1] * qd[1];
+        let t17 = t10 * t11;
+        let t18 = qd[1] * t10;
+        let t19 = qd[1] * t11;
+        let t20 = t15 + t16;
+        let t21 = t13 + t18;
+        let t22 = qdd[1] + t17;
+        let t23 = t19 - t12;
+        let t24 = t18 - t13;
+        let t25 = t14 + t15;
+        let t26 = f64::mul_add(
+            -1.601861202,
+            t12,
+            f64::mul_add(
+                -0.023751,
+                t15 - t16,
+                f64::mul_add(
+                    t19,
+                    1.748114002,
+                    f64::mul_add(t24, 0.0070992, -(t22 * 0.6903913435)),
+                ),
+            ),
+        );
+        let t27 = f64::mul_add(
+            -0.6903913435,
+            t16 - t14,
+            f64::mul_add(
+                -3.349975204,
+                t18,
+                f64::mul_add(t17 - qdd[1], 0.023751, -((t12 + t19) * 0.0070992)),
+            ),
+        );
+        let t28 = f64::mul_add(
+            -1.024164,
+            s_shoulder,
+            f64::mul_add(
+                c_shoulder,
+                37.2347379,
+                f64::mul_add(
+                    qdd[1],
+                    1.748114002,
+                    f64::mul_add(
+                        -0.0070992,
+                        t14 - t15,
+                        f64::mul_add(
+                            t17,
+                            1.601861202,
+                            f64::mul_add(t23, 0.6903913435, -(t21 * 0.023751)),
+                        ),
+                    ),
+                ),
+            ),
+        );
+
+        // link 3 (elbow): forward recursion
+        let t29 = t24 * 0.4318;
+        let t30 = t25 * 0.15005;
+        let t31 = t29 - t30;
+        let t32 = f64::mul_add(
+            -0.4318,
+            t20,
+            f64::mul_add(s_shoulder, 9.81, t21 * 0.15005),
+        );
+        let t33 = f64::mul_add(
+            t23,
+            0.15005,
+            f64::mul_add(c_shoulder, 9.81, t22 * 0.4318),
+        );
+        let t34 = f64::mul_add(t5, c_elbow, t6 * s_elbow);
+        let t35 = f64::mul_add(t6, c_elbow, -(t5 * s_elbow));
+        let t36 = f64::mul_add(t7, c_elbow, t8 * s_elbow);
+        let t37 = f64::mul_add(t8, c_elbow, -(t7 * s_elbow));
+        let t38 = qd[1] + qd[2];
+        let t39 = qdd[1] + qdd[2];
+        let t40 = f64::mul_add(qd[2], t11, t12);
+        let t41 = f64::mul_add(-qd[2], t10, t13);
+        let t42 = f64::mul_add(t10, c_elbow, t11 * s_elbow);
+        let t43 = f64::mul_add(t11, c_elbow, -(t10 * s_elbow));
+        let t44 = f64::mul_add(c_elbow, t40, s_elbow * t41);
+        let t45 = f64::mul_add(c_elbow, t41, -(s_elbow * t40));
+        let t46 = f64::mul_add(t32, c_elbow, t33 * s_elbow);
+        let t47 = f64::mul_add(t33, c_elbow, -(t32 * s_elbow));
+        let t48 = t42 * t42;
+        let t49 = t43 * t43;
+        let t50 = t38 * t38;
+        let t51 = t42 * t43;
+        let t52 = t38 * t42;
+        let t53 = t38 * t43;
+        let t54 = t49 + t50;
+        let t55 = t51 - t39;
+        let t56 = t39 + t51;
+        let t57 = t48 + t50;
+        let t58 = t52 - t45;
+        let t59 = t44 + t53;
+        let t60 = f64::mul_add(t55, 0.89133, -(t54 * 0.025375));
+        let t61 = f64::mul_add(t56, 0.025375, -(t57 * 0.89133));
+        let t62 = f64::mul_add(t58, 0.025375, t59 * 0.89133);
+        let t63 = f64::mul_add(
+            t31,
+            0.89133,
+            f64::mul_add(
+                t44,
+                0.3251198455,
+                f64::mul_add(
+                    -0.0047376,
+                    t49 - t50,
+                    f64::mul_add(t53, 0.3586500705, t58 * 0.011273199),
+                ),
+            ),
+        );
+        let t64 = f64::mul_add(
+            -0.025375,
+            t31,
+            f64::mul_add(
+                -0.033530225,
+                t52,
+                f64::mul_add(t55, 0.0047376, -(t59 * 0.011273199)),
+            ),
+        );
+        let t65 = f64::mul_add(
+            -0.89133,
+            t46,
+            f64::mul_add(
+                t47,
+                0.025375,
+                f64::mul_add(
+                    -0.011273199,
+                    t48 - t49,
+                    f64::mul_add(
+                        -0.3251198455,
+                        t51,
+                        f64::mul_add(t39, 0.3586500705, -((t45 + t52) * 0.0047376)),
+                    ),
+                ),
+            ),
+        );
+
+        // link 4 (wrist_roll): forward recursion
+        let t66 = f64::mul_add(-0.0203, t54, f64::mul_add(t55, 0.4318, t46));
+        let t67 = f64::mul_add(-0.4318, t59, f64::mul_add(t45 - t52, 0.0203, t30 - t29));
+        let t68 = f64::mul_add(-0.4318, t57, f64::mul_add(t56, 0.0203, t47));
+        let t69 = f64::mul_add(t34, c_wrist_roll, t2 * s_wrist_roll);
+        let t70 = f64::mul_add(t2, c_wrist_roll, -(t34 * s_wrist_roll));
+        let t71 = f64::mul_add(t36, c_wrist_roll, t4 * s_wrist_roll);
+        let t72 = f64::mul_add(t4, c_wrist_roll, -(t36 * s_wrist_roll));
+        let t73 = qd[3] + t43;
+        let t74 = qdd[3] + t45;
+        let t75 = f64::mul_add(-qd[3], t38, t44);
+        let t76 = f64::mul_add(qd[3], t42, t39);
+        let t77 = f64::mul_add(t42, c_wrist_roll, -(t38 * s_wrist_roll));
+        let t78 = f64::mul_add(t38, c_wrist_roll, t42 * s_wrist_roll);
+        let t79 = f64::mul_add(c_wrist_roll, t75, -(s_wrist_roll * t76));
+        let t80 = f64::mul_add(c_wrist_roll, t76, s_wrist_roll * t75);
+        let t81 = f64::mul_add(t66, c_wrist_roll, t67 * s_wrist_roll);
+        let t82 = t67 * c_wrist_roll;
+        let t83 = f64::mul_add(t79, 0.0003, -(t73 * t78 * 0.0016));
+        let t84 = f64::mul_add(t77 * t78, 0.0003, t74 * 0.0016);
+
+        // link 5 (wrist_bend): forward recursion
+        let t85 = f64::mul_add(t69, c_wrist_bend, t35 * s_wrist_bend);
+        let t86 = f64::mul_add(t35, c_wrist_bend, -(t69 * s_wrist_bend));
+        let t87 = f64::mul_add(t71, c_wrist_bend, t37 * s_wrist_bend);
+        let t88 = f64::mul_add(t37, c_wrist_bend, -(t71 * s_wrist_bend));
+        let t89 = qd[4] + t78;
+        let t90 = qdd[4] + t80;
+        let t91 = f64::mul_add(qd[4], t73, t79);
+        let t92 = f64::mul_add(-qd[4], t77, t74);
+        let t93 = f64::mul_add(t77, c_wrist_bend, t73 * s_wrist_bend);
+        let t94 = f64::mul_add(t73, c_wrist_bend, -(t77 * s_wrist_bend));
+        let t95 = f64::mul_add(c_wrist_bend, t91, s_wrist_bend * t92);
+        let t96 = f64::mul_add(c_wrist_bend, t92, -(s_wrist_bend * t91));
+        let t97 = t93 * t94;
+        let t98 = t89 * t94;
+        let t99 = f64::mul_add(
+            f64::mul_add(t66, s_wrist_roll, -t82),
+            0.00288,
+            f64::mul_add(t98, 0.00064216, t95 * 0.00024216),
+        );
+        let t100 = f64::mul_add(
+            -0.00288,
+            f64::mul_add(t81, c_wrist_bend, t68 * s_wrist_bend),
+            f64::mul_add(t90, 0.00064216, -(t97 * 0.00024216)),
+        );
+
+        // link 6 (wrist_swivel): forward recursion
+        let t101 = f64::mul_add(t85, c_wrist_swivel, t70 * s_wrist_swivel);
+        let t102 = f64::mul_add(t70, c_wrist_swivel, -(t85 * s_wrist_swivel));
+        let t103 = f64::mul_add(t87, c_wrist_swivel, t72 * s_wrist_swivel);
+        let t104 = f64::mul_add(t72, c_wrist_swivel, -(t87 * s_wrist_swivel));
+        let t105 = qd[5] + t94;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t106 = f64::mul_add(
+            -0.00004,
+            t105 * f64::mul_add(t89, c_wrist_swivel, t93 * s_wrist_swivel),
+            t103,
+        );
+        let t107 = f64::mul_add(
+            -0.00004,
+            t105 * f64::mul_add(t93, c_wrist_swivel, -(t89 * s_wrist_swivel)),
+            t104,
+        );
+        let tau_wrist_swivel = f64::mul_add(qdd[5] + t96, 0.00004, t88);
+        let t108 = f64::mul_add(c_wrist_swivel, t101, -(s_wrist_swivel * t102));
+        let t109 = f64::mul_add(s_wrist_swivel, t101, c_wrist_swivel * t102);
+        let t110 = f64::mul_add(c_wrist_swivel, t106, -(s_wrist_swivel * t107));
+        let t111 = f64::mul_add(s_wrist_swivel, t106, c_wrist_swivel * t107);
+
+        // link 5 (wrist_bend): backward recursion
+        let t112 = f64::mul_add(t97 - t90, 0.00288, t108);
+        let t113 = f64::mul_add(-0.00288, f64::mul_add(t93, t93, t89 * t89), t86);
+        let t114 = t99 + t110;
+        let t115 = f64::mul_add(-0.0004, t89 * t93, tau_wrist_swivel);
+        let tau_wrist_bend = t100 - t111;
+        let t116 = f64::mul_add(c_wrist_bend, t112, -(s_wrist_bend * t113));
+        let t117 = f64::mul_add(s_wrist_bend, t112, c_wrist_bend * t113);
+        let t118 = f64::mul_add(c_wrist_bend, t114, -(s_wrist_bend * t115));
+        let t119 = f64::mul_add(s_wrist_bend, t114, c_wrist_bend * t115);
+        let t120 = f64::mul_add(-0.00288, t95 + t98, t109);
+        let t121 = t111 - t100;
+
+        // link 4 (wrist_roll): backward recursion
+        let t122 = t83 + t118;
+        let t123 = f64::mul_add(-0.0013, t73 * t77, t121);
+        let tau_wrist_roll = t84 + t119;
+        let t124 = f64::mul_add(c_wrist_roll, t116, -(s_wrist_roll * t120));
+        let t125 = f64::mul_add(s_wrist_roll, t116, c_wrist_roll * t120);
+        let t126 = f64::mul_add(
+            -0.4318,
+            t125,
+            f64::mul_add(c_wrist_roll, t122, -(s_wrist_roll * t123)),
+        );
+        let t127 = f64::mul_add(
+            -0.0203,
+            t117,
+            f64::mul_add(
+                t124,
+                0.4318,
+                f64::mul_add(s_wrist_roll, t122, c_wrist_roll * t123),
+            ),
+        );
+        let t128 = f64::mul_add(t125, 0.0203, tau_wrist_roll);
+
+        // link 3 (elbow): backward recursion
+        let t129 = t60 + t124;
+        let t130 = t61 + t117;
+        let t131 = t63 + t126;
+        let t132 = t64 + t128;
+        let tau_elbow = t65 - t127;
+        let t133 = f64::mul_add(s_elbow, t129, c_elbow * t130);
+        let t134 = f64::mul_add(
+            -0.15005,
+            t133,
+            f64::mul_add(c_elbow, t131, -(s_elbow * t132)),
+        );
+        let t135 = f64::mul_add(
+            -0.4318,
+            t62 - t125,
+            f64::mul_add(
+                f64::mul_add(c_elbow, t129, -(s_elbow * t130)),
+                0.15005,
+                f64::mul_add(s_elbow, t131, c_elbow * t132),
+            ),
+        );
+        let t136 = f64::mul_add(t133, 0.4318, tau_elbow);
+
+        // link 2 (shoulder): backward recursion
+        let tau_shoulder = t28 + t136;
+        let t137 = f64::mul_add(s_shoulder, t26 + t134, c_shoulder * (t27 + t135));
+
+        // link 1 (waist): backward recursion
+        let tau_waist = f64::mul_add(qdd[0], 3.153542285625, t137);
+        SVector::from_array_storage(
+            ArrayStorage([
+                [
+                    tau_waist,
+                    tau_shoulder,
+                    tau_elbow,
+                    tau_wrist_roll,
+                    tau_wrist_bend,
+                    tau_wrist_swivel,
+                ],
+            ]),
+        )
+    }
+
+    /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity, viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at the tool point) to the environment.
+    ///
+    /// Algorithm: Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
     /// Operations: 233 mul, 177 add, 0 neg, 6 sin/cos.
+    #[cfg(not(target_feature = "fma"))]
     pub fn inverse_dynamics(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -836,7 +1472,295 @@ pub mod puma560 {
     /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity and viscous friction, the tool free (no wrench): [`inverse_dynamics`] with a zero wrench, without the wrench's work.
     ///
     /// Algorithm: Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
+    /// Operations: 181 mul, 145 add, 0 neg, 5 sin/cos; 97 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn inverse_dynamics_without_wrench(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+    ) -> SVector<f64, DOF> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[1], q[2], q[3], q[4], q[5], 0.0]);
+        let [s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel, _] = sin;
+        let [c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel, _] = cos;
+
+        // link 2 (shoulder): forward recursion
+        let t1 = qd[0] * qd[1];
+        let t2 = qd[0] * s_shoulder;
+        let t3 = qd[0] * c_shoulder;
+        let t4 = f64::mul_add(c_shoulder, t1, qdd[0] * s_shoulder);
+        let t5 = f64::mul_add(qdd[0], c_shoulder, -(s_shoulder * t1));
+        let t6 = t2 * t2;
+        let t7 = t3 * t3;
+        let t8 = qd[1] * qd[1];
+        let t9 = t2 * t3;
+        let t10 = qd[1] * t2;
+        let t11 = qd[1] * t3;
+        let t12 = t7 + t8;
+        let t13 = t5 + t10;
+        let t14 = qdd[1] + t9;
+        let t15 = t11 - t4;
+        let t16 = t10 - t5;
+        let t17 = t6 + t7;
+        let t18 = f64::mul_add(
+            -1.601861202,
+            t4,
+            f64::mul_add(
+                -0.023751,
+                t7 - t8,
+                f64::mul_add(
+                    t11,
+                    1.748114002,
+                    f64::mul_add(t16, 0.0070992, -(t14 * 0.6903913435)),
+                ),
+            ),
+        );
+        let t19 = f64::mul_add(
+            -0.6903913435,
+            t8 - t6,
+            f64::mul_add(
+                -3.349975204,
+                t10,
+                f64::mul_add(t9 - qdd[1], 0.023751, -((t4 + t11) * 0.0070992)),
+            ),
+        );
+        let t20 = f64::mul_add(
+            -1.024164,
+            s_shoulder,
+            f64::mul_add(
+                c_shoulder,
+                37.2347379,
+                f64::mul_add(
+                    qdd[1],
+                    1.748114002,
+                    f64::mul_add(
+                        -0.0070992,
+                        t6 - t7,
+                        f64::mul_add(
+                            t9,
+                            1.601861202,
+                            f64::mul_add(t15, 0.6903913435, -(t13 * 0.023751)),
+                        ),
+                    ),
+                ),
+            ),
+        );
+
+        // link 3 (elbow): forward recursion
+        let t21 = t16 * 0.4318;
+        let t22 = t17 * 0.15005;
+        let t23 = t21 - t22;
+        let t24 = f64::mul_add(
+            -0.4318,
+            t12,
+            f64::mul_add(s_shoulder, 9.81, t13 * 0.15005),
+        );
+        let t25 = f64::mul_add(
+            t15,
+            0.15005,
+            f64::mul_add(c_shoulder, 9.81, t14 * 0.4318),
+        );
+        let t26 = qd[1] + qd[2];
+        let t27 = qdd[1] + qdd[2];
+        let t28 = f64::mul_add(qd[2], t3, t4);
+        let t29 = f64::mul_add(-qd[2], t2, t5);
+        let t30 = f64::mul_add(t2, c_elbow, t3 * s_elbow);
+        let t31 = f64::mul_add(t3, c_elbow, -(t2 * s_elbow));
+        let t32 = f64::mul_add(c_elbow, t28, s_elbow * t29);
+        let t33 = f64::mul_add(c_elbow, t29, -(s_elbow * t28));
+        let t34 = f64::mul_add(t24, c_elbow, t25 * s_elbow);
+        let t35 = f64::mul_add(t25, c_elbow, -(t24 * s_elbow));
+        let t36 = t30 * t30;
+        let t37 = t31 * t31;
+        let t38 = t26 * t26;
+        let t39 = t30 * t31;
+        let t40 = t26 * t30;
+        let t41 = t26 * t31;
+        let t42 = t37 + t38;
+        let t43 = t39 - t27;
+        let t44 = t27 + t39;
+        let t45 = t36 + t38;
+        let t46 = t40 - t33;
+        let t47 = t32 + t41;
+        let t48 = f64::mul_add(t43, 0.89133, -(t42 * 0.025375));
+        let t49 = f64::mul_add(t44, 0.025375, -(t45 * 0.89133));
+        let t50 = f64::mul_add(t46, 0.025375, t47 * 0.89133);
+        let t51 = f64::mul_add(
+            t23,
+            0.89133,
+            f64::mul_add(
+                t32,
+                0.3251198455,
+                f64::mul_add(
+                    -0.0047376,
+                    t37 - t38,
+                    f64::mul_add(t41, 0.3586500705, t46 * 0.011273199),
+                ),
+            ),
+        );
+        let t52 = f64::mul_add(
+            -0.025375,
+            t23,
+            f64::mul_add(
+                -0.033530225,
+                t40,
+                f64::mul_add(t43, 0.0047376, -(t47 * 0.011273199)),
+            ),
+        );
+        let t53 = f64::mul_add(
+            -0.89133,
+            t34,
+            f64::mul_add(
+                t35,
+                0.025375,
+                f64::mul_add(
+                    -0.011273199,
+                    t36 - t37,
+                    f64::mul_add(
+                        -0.3251198455,
+                        t39,
+                        f64::mul_add(t27, 0.3586500705, -((t33 + t40) * 0.0047376)),
+                    ),
+                ),
+            ),
+        );
+
+        // link 4 (wrist_roll): forward recursion
+        let t54 = f64::mul_add(-0.0203, t42, f64::mul_add(t43, 0.4318, t34));
+        let t55 = f64::mul_add(-0.4318, t47, f64::mul_add(t33 - t40, 0.0203, t22 - t21));
+        let t56 = f64::mul_add(-0.4318, t45, f64::mul_add(t44, 0.0203, t35));
+        let t57 = qd[3] + t31;
+        let t58 = qdd[3] + t33;
+        let t59 = f64::mul_add(-qd[3], t26, t32);
+        let t60 = f64::mul_add(qd[3], t30, t27);
+        let t61 = f64::mul_add(t30, c_wrist_roll, -(t26 * s_wrist_roll));
+        let t62 = f64::mul_add(t26, c_wrist_roll, t30 * s_wrist_roll);
+        let t63 = f64::mul_add(c_wrist_roll, t59, -(s_wrist_roll * t60));
+        let t64 = f64::mul_add(c_wrist_roll, t60, s_wrist_roll * t59);
+        let t65 = f64::mul_add(t54, c_wrist_roll, t55 * s_wrist_roll);
+        let t66 = t55 * c_wrist_roll;
+        let t67 = f64::mul_add(t63, 0.0003, -(t57 * t62 * 0.0016));
+        let t68 = f64::mul_add(t61 * t62, 0.0003, t58 * 0.0016);
+
+        // link 5 (wrist_bend): forward recursion
+        let t69 = qd[4] + t62;
+        let t70 = qdd[4] + t64;
+        let t71 = f64::mul_add(qd[4], t57, t63);
+        let t72 = f64::mul_add(-qd[4], t61, t58);
+        let t73 = f64::mul_add(t61, c_wrist_bend, t57 * s_wrist_bend);
+        let t74 = f64::mul_add(t57, c_wrist_bend, -(t61 * s_wrist_bend));
+        let t75 = f64::mul_add(c_wrist_bend, t71, s_wrist_bend * t72);
+        let t76 = f64::mul_add(c_wrist_bend, t72, -(s_wrist_bend * t71));
+        let t77 = t73 * t74;
+        let t78 = t69 * t74;
+        let t79 = (t77 - t70) * 0.00288;
+        let t80 = f64::mul_add(t73, t73, t69 * t69) * 0.00288;
+        let t81 = (t75 + t78) * 0.00288;
+        let t82 = f64::mul_add(
+            f64::mul_add(t54, s_wrist_roll, -t66),
+            0.00288,
+            f64::mul_add(t78, 0.00064216, t75 * 0.00024216),
+        );
+        let t83 = f64::mul_add(
+            -0.00288,
+            f64::mul_add(t65, c_wrist_bend, t56 * s_wrist_bend),
+            f64::mul_add(t70, 0.00064216, -(t77 * 0.00024216)),
+        );
+
+        // link 6 (wrist_swivel): forward recursion
+        let t84 = qd[5] + t74;
+        let t85 = t84 * f64::mul_add(t69, c_wrist_swivel, t73 * s_wrist_swivel)
+            * 0.00004;
+        let t86 = t84 * f64::mul_add(t73, c_wrist_swivel, -(t69 * s_wrist_swivel))
+            * 0.00004;
+        let tau_wrist_swivel = (qdd[5] + t76) * 0.00004;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t87 = f64::mul_add(s_wrist_swivel, t86, -(c_wrist_swivel * t85));
+        let t88 = f64::mul_add(s_wrist_swivel, t85, c_wrist_swivel * t86);
+
+        // link 5 (wrist_bend): backward recursion
+        let t89 = t82 + t87;
+        let t90 = f64::mul_add(-0.0004, t69 * t73, tau_wrist_swivel);
+        let tau_wrist_bend = t83 + t88;
+        let t91 = f64::mul_add(c_wrist_bend, t79, s_wrist_bend * t80);
+        let t92 = f64::mul_add(s_wrist_bend, t79, -(c_wrist_bend * t80));
+        let t93 = f64::mul_add(c_wrist_bend, t89, -(s_wrist_bend * t90));
+        let t94 = f64::mul_add(s_wrist_bend, t89, c_wrist_bend * t90);
+
+        // link 4 (wrist_roll): backward recursion
+        let t95 = t67 + t93;
+        let t96 = f64::mul_add(t57 * t61, 0.0013, tau_wrist_bend);
+        let tau_wrist_roll = t68 + t94;
+        let t97 = f64::mul_add(c_wrist_roll, t91, s_wrist_roll * t81);
+        let t98 = s_wrist_roll * t91;
+        let t99 = c_wrist_roll * t81;
+        let t100 = t98 - t99;
+        let t101 = f64::mul_add(
+            -0.4318,
+            t100,
+            f64::mul_add(c_wrist_roll, t95, s_wrist_roll * t96),
+        );
+        let t102 = f64::mul_add(
+            -0.0203,
+            t92,
+            f64::mul_add(
+                t97,
+                0.4318,
+                f64::mul_add(s_wrist_roll, t95, -(c_wrist_roll * t96)),
+            ),
+        );
+        let t103 = f64::mul_add(t100, 0.0203, tau_wrist_roll);
+        let t104 = t99 - t98;
+
+        // link 3 (elbow): backward recursion
+        let t105 = t48 + t97;
+        let t106 = t49 + t92;
+        let t107 = t51 + t101;
+        let t108 = t52 + t103;
+        let tau_elbow = t53 - t102;
+        let t109 = f64::mul_add(s_elbow, t105, c_elbow * t106);
+        let t110 = f64::mul_add(
+            -0.15005,
+            t109,
+            f64::mul_add(c_elbow, t107, -(s_elbow * t108)),
+        );
+        let t111 = f64::mul_add(
+            -0.4318,
+            t50 + t104,
+            f64::mul_add(
+                f64::mul_add(c_elbow, t105, -(s_elbow * t106)),
+                0.15005,
+                f64::mul_add(s_elbow, t107, c_elbow * t108),
+            ),
+        );
+        let t112 = f64::mul_add(t109, 0.4318, tau_elbow);
+
+        // link 2 (shoulder): backward recursion
+        let tau_shoulder = t20 + t112;
+        let t113 = f64::mul_add(s_shoulder, t18 + t110, c_shoulder * (t19 + t111));
+
+        // link 1 (waist): backward recursion
+        let tau_waist = f64::mul_add(qdd[0], 3.153542285625, t113);
+        SVector::from_array_storage(
+            ArrayStorage([
+                [
+                    tau_waist,
+                    tau_shoulder,
+                    tau_elbow,
+                    tau_wrist_roll,
+                    tau_wrist_bend,
+                    tau_wrist_swivel,
+                ],
+            ]),
+        )
+    }
+
+    /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity and viscous friction, the tool free (no wrench): [`inverse_dynamics`] with a zero wrench, without the wrench's work.
+    ///
+    /// Algorithm: Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
     /// Operations: 181 mul, 145 add, 0 neg, 5 sin/cos.
+    #[cfg(not(target_feature = "fma"))]
     pub fn inverse_dynamics_without_wrench(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -1025,7 +1949,165 @@ pub mod puma560 {
     /// The joint-space inertia matrix M(q).
     ///
     /// Algorithm: the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
+    /// Operations: 109 mul, 99 add, 1 neg, 4 sin/cos; 48 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn mass_matrix(q: &[f64; DOF]) -> SMatrix<f64, DOF, DOF> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[1], q[2], q[3], q[4]]);
+        let [s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend] = sin;
+        let [c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend] = cos;
+
+        // link 5 (wrist_bend): composite inertia
+        let t1 = f64::mul_add(c_wrist_bend, c_wrist_bend, -(s_wrist_bend * s_wrist_bend))
+            * 0.00010108;
+        let t2 = 0.00014108 - t1;
+        let t3 = s_wrist_bend * c_wrist_bend * 0.00020216;
+        let t4 = s_wrist_bend * 0.00288;
+        let t5 = c_wrist_bend * 0.00288;
+        let t6 = s_wrist_bend * 0.00004;
+        let mass_3_5 = c_wrist_bend * 0.00004;
+        let t7 = t2 + 0.00064216;
+        let t8 = (t7 - (t2 - 0.00064216)) * 0.5;
+        let t9 = t7 - t8;
+
+        // link 4 (wrist_roll): composite inertia
+        let t10 = t1 + 0.00044108;
+        let mass_3_3 = t9 + 0.0016;
+        let t11 = t8 + t10;
+        let t12 = (t10 - t8) * 0.5;
+        let t13 = f64::mul_add(
+            t11,
+            0.5,
+            f64::mul_add(c_wrist_roll, c_wrist_roll, -(s_wrist_roll * s_wrist_roll))
+                * t12,
+        );
+        let t14 = c_wrist_roll * t3;
+        let t15 = c_wrist_roll * t4;
+        let t16 = s_wrist_roll * t4;
+        let t17 = c_wrist_roll * t6;
+        let mass_1_5 = s_wrist_roll * t6;
+        let t18 = c_wrist_roll * t5;
+        let t19 = s_wrist_roll * t5;
+        let t20 = t15 * 0.0203;
+        let t21 = f64::mul_add(c_wrist_bend, 0.001243584, -t20);
+        let t22 = t21 + t21;
+        let t23 = t22 + f64::mul_add(t15, 0.0406, t13);
+        let t24 = t22 + (t11 - t13);
+        let t25 = f64::mul_add(-0.002487168, c_wrist_bend, mass_3_3 + t22);
+        let t26 = f64::mul_add(s_wrist_roll * c_wrist_roll * 2.0, t12, t16 * 0.0203);
+        let t27 = t15 * 0.4318;
+        let t28 = t27 + f64::mul_add(-0.000058464, c_wrist_bend, t14);
+        let t29 = t16 * 0.4318;
+        let t30 = f64::mul_add(s_wrist_roll, t3, t29);
+        let t31 = t19 * 0.4318;
+        let t32 = t19 * 0.0203;
+        let t33 = f64::mul_add(s_wrist_roll, 0.00064216, t31);
+        let t34 = t14 + t27;
+        let t35 = mass_3_3 - t20;
+        let t36 = t24 + t25;
+        let t37 = (t36 - (t24 - t25)) * 0.5;
+        let t38 = t36 - t37;
+        let mass_2_3 = -t30;
+        let mass_2_4 = f64::mul_add(
+            t18,
+            0.4318,
+            f64::mul_add(c_wrist_roll, 0.00064216, -(s_wrist_bend * 0.000058464)),
+        );
+
+        // link 3 (elbow): composite inertia
+        let t39 = 0.025375 - t15;
+        let t40 = t5 + 0.89133;
+        let t41 = t23 + 0.3251198455;
+        let mass_2_2 = t38 + 0.3586500705;
+        let t42 = t28 - 0.011273199;
+        let t43 = t30 + 0.0047376;
+        let t44 = f64::mul_add(c_elbow, c_elbow, -(s_elbow * s_elbow));
+        let t45 = s_elbow * c_elbow * 2.0;
+        let t46 = t37 + t41;
+        let t47 = (t41 - t37) * 0.5;
+        let t48 = f64::mul_add(-t42, t45, f64::mul_add(t46, 0.5, t44 * t47));
+        let t49 = f64::mul_add(s_elbow, t43, -(c_elbow * t26));
+        let t50 = f64::mul_add(c_elbow, t39, -(s_elbow * t40));
+        let t51 = f64::mul_add(s_elbow, t39, c_elbow * t40);
+        let t52 = f64::mul_add(c_elbow, t17, s_elbow * mass_3_5);
+        let t53 = f64::mul_add(c_elbow, mass_3_5, -(s_elbow * t17));
+        let t54 = f64::mul_add(s_elbow, t18, c_elbow * t4);
+        let t55 = s_elbow * t16;
+        let t56 = t50 * 0.4318;
+        let t57 = f64::mul_add(t16, 0.15005, t56);
+        let t58 = t57 + t57;
+        let t59 = f64::mul_add(-0.8636, t50, t48 + t58);
+        let t60 = t58 + (t46 - t48);
+        let t61 = f64::mul_add(-0.3001, t16, mass_2_2 + t58);
+        let t62 = f64::mul_add(-0.4318, t51, f64::mul_add(t45, t47, t42 * t44));
+        let t63 = t50 * 0.15005;
+        let t64 = t49 - t29 - t63;
+        let t65 = f64::mul_add(t51, 0.15005, f64::mul_add(s_elbow, t26, c_elbow * t43));
+        let t66 = f64::mul_add(t54, 0.15005, f64::mul_add(c_elbow, t33, s_elbow * t32));
+        let t67 = f64::mul_add(
+            f64::mul_add(s_elbow, t4, -(c_elbow * t18)),
+            0.15005,
+            f64::mul_add(s_elbow, t33, -(c_elbow * t32)),
+        ) - t31;
+        let mass_1_4 = f64::mul_add(-0.4318, t54, mass_2_4);
+        let t68 = f64::mul_add(
+            -0.15005,
+            t55,
+            f64::mul_add(c_elbow, t34, -(s_elbow * t35)),
+        );
+        let t69 = f64::mul_add(
+            c_elbow * t16,
+            0.15005,
+            f64::mul_add(s_elbow, t34, c_elbow * t35),
+        ) - t27;
+        let mass_1_3 = f64::mul_add(t55, 0.4318, -t30);
+        let t70 = t49 - t63;
+        let mass_1_2 = mass_2_2 + t56;
+
+        // link 2 (shoulder): composite inertia
+        let t71 = t59 - 1.601861202;
+        let mass_1_1 = t61 + 1.748114002;
+        let t72 = f64::mul_add(
+            t62 - 0.0070992,
+            s_shoulder * c_shoulder * 2.0,
+            f64::mul_add(
+                t60 + t71,
+                0.5,
+                -(f64::mul_add(c_shoulder, c_shoulder, -(s_shoulder * s_shoulder))
+                    * ((t71 - t60) * 0.5)),
+            ),
+        );
+        let mass_0_1 = f64::mul_add(
+            s_shoulder,
+            t64 - 0.6903913435,
+            -(c_shoulder * (t65 + 0.023751)),
+        );
+        let mass_0_5 = f64::mul_add(c_shoulder, t53, -(s_shoulder * t52));
+        let mass_0_4 = f64::mul_add(s_shoulder, t66, c_shoulder * t67);
+        let mass_0_3 = f64::mul_add(s_shoulder, t68, c_shoulder * t69);
+        let mass_0_2 = f64::mul_add(s_shoulder, t70, -(c_shoulder * t65));
+        let t73 = mass_1_1 + t72;
+        let t74 = f64::mul_add(-0.5, t73 - (t72 - mass_1_1), t73);
+
+        // link 1 (waist): composite inertia
+        let mass_0_0 = t74 + 3.153542285625;
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [mass_0_0, mass_0_1, mass_0_2, mass_0_3, mass_0_4, mass_0_5],
+                [mass_0_1, mass_1_1, mass_1_2, mass_1_3, mass_1_4, mass_1_5],
+                [mass_0_2, mass_1_2, mass_2_2, mass_2_3, mass_2_4, mass_1_5],
+                [mass_0_3, mass_1_3, mass_2_3, mass_3_3, 0.0, mass_3_5],
+                [mass_0_4, mass_1_4, mass_2_4, 0.0, 0.00064216, 0.0],
+                [mass_0_5, mass_1_5, mass_1_5, mass_3_5, 0.0, 0.00004],
+            ]),
+        )
+    }
+
+    /// The joint-space inertia matrix M(q).
+    ///
+    /// Algorithm: the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
     /// Operations: 109 mul, 99 add, 1 neg, 4 sin/cos.
+    #[cfg(not(target_feature = "fma"))]
     pub fn mass_matrix(q: &[f64; DOF]) -> SMatrix<f64, DOF, DOF> {
         // sin and cos of the joint angles
         let (sin, cos) = sin_cos([q[1], q[2], q[3], q[4]]);
@@ -1153,7 +2235,701 @@ pub mod puma560 {
     /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
     ///
     /// Algorithm: inverse dynamics by Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
+    /// Operations: 440 mul, 348 add, 16 neg, 6 sin/cos; 217 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn unified(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+        wrench: &[f64; 6],
+    ) -> Unified {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
+
+        // link 2 (shoulder): frame, in world coordinates
+        let jacobian_4_1 = -c_waist;
+        let t1 = c_waist * c_shoulder;
+        let t2 = s_waist * c_shoulder;
+        let t3 = c_waist * s_shoulder;
+        let t4 = s_waist * s_shoulder;
+
+        // link 3 (elbow): frame, in world coordinates
+        let t5 = f64::mul_add(t1, 0.4318, s_waist * 0.15005);
+        let t6 = f64::mul_add(t2, 0.4318, -(c_waist * 0.15005));
+        let t7 = f64::mul_add(t1, c_elbow, -(t3 * s_elbow));
+        let t8 = f64::mul_add(t2, c_elbow, -(t4 * s_elbow));
+        let t9 = f64::mul_add(s_shoulder, c_elbow, c_shoulder * s_elbow);
+        let t10 = f64::mul_add(t3, c_elbow, t1 * s_elbow);
+        let jacobian_3_3 = -t10;
+        let t11 = f64::mul_add(t4, c_elbow, t2 * s_elbow);
+        let jacobian_4_3 = -t11;
+        let jacobian_5_3 = f64::mul_add(c_shoulder, c_elbow, -(s_shoulder * s_elbow));
+
+        // link 4 (wrist_roll): frame, in world coordinates
+        let t12 = f64::mul_add(t7, 0.0203, -(t10 * 0.4318));
+        let t13 = f64::mul_add(t8, 0.0203, -(t11 * 0.4318));
+        let t14 = f64::mul_add(t9, 0.0203, jacobian_5_3 * 0.4318);
+        let position_x = t5 + t12;
+        let position_y = t6 + t13;
+        let position_z = f64::mul_add(s_shoulder, 0.4318, t14);
+        let t15 = t9 * c_wrist_roll;
+        let t16 = f64::mul_add(t7, c_wrist_roll, -(s_waist * s_wrist_roll));
+        let t17 = f64::mul_add(t8, c_wrist_roll, c_waist * s_wrist_roll);
+        let t18 = c_waist * c_wrist_roll;
+        let t19 = t8 * s_wrist_roll;
+        let jacobian_5_4 = t9 * s_wrist_roll;
+        let jacobian_3_4 = f64::mul_add(s_waist, c_wrist_roll, t7 * s_wrist_roll);
+        let t20 = t18 - t19;
+
+        // link 5 (wrist_bend): frame, in world coordinates
+        let jacobian_4_4 = t19 - t18;
+        let t21 = f64::mul_add(t16, c_wrist_bend, -(t10 * s_wrist_bend));
+        let t22 = f64::mul_add(t17, c_wrist_bend, -(t11 * s_wrist_bend));
+        let t23 = f64::mul_add(t15, c_wrist_bend, jacobian_5_3 * s_wrist_bend);
+        let t24 = f64::mul_add(t10, c_wrist_bend, t16 * s_wrist_bend);
+        let rotation_02 = -t24;
+        let t25 = f64::mul_add(t11, c_wrist_bend, t17 * s_wrist_bend);
+        let rotation_12 = -t25;
+        let rotation_22 = f64::mul_add(
+            jacobian_5_3,
+            c_wrist_bend,
+            -(t15 * s_wrist_bend),
+        );
+
+        // link 6 (wrist_swivel): frame, in world coordinates
+        let rotation_00 = f64::mul_add(
+            t21,
+            c_wrist_swivel,
+            -(jacobian_3_4 * s_wrist_swivel),
+        );
+        let rotation_10 = f64::mul_add(t22, c_wrist_swivel, t20 * s_wrist_swivel);
+        let rotation_20 = f64::mul_add(
+            t23,
+            c_wrist_swivel,
+            -(jacobian_5_4 * s_wrist_swivel),
+        );
+        let t26 = f64::mul_add(jacobian_3_4, c_wrist_swivel, t21 * s_wrist_swivel);
+        let rotation_01 = -t26;
+        let rotation_11 = f64::mul_add(t20, c_wrist_swivel, -(t22 * s_wrist_swivel));
+        let t27 = f64::mul_add(jacobian_5_4, c_wrist_swivel, t23 * s_wrist_swivel);
+        let rotation_21 = -t27;
+
+        // link 1 (waist): Jacobian column
+        let jacobian_0_0 = -position_y;
+
+        // link 2 (shoulder): Jacobian column
+        let t28 = c_waist * position_z;
+        let jacobian_0_1 = -t28;
+        let t29 = s_waist * position_z;
+        let jacobian_1_1 = -t29;
+        let jacobian_2_1 = f64::mul_add(s_waist, position_y, c_waist * position_x);
+
+        // link 3 (elbow): Jacobian column
+        let t30 = c_waist * t14;
+        let jacobian_0_2 = -t30;
+        let t31 = s_waist * t14;
+        let jacobian_1_2 = -t31;
+        let jacobian_2_2 = f64::mul_add(s_waist, t13, c_waist * t12);
+
+        // velocity terms
+        let t32 = qd[0] * position_y;
+        let t33 = qd[0] * position_x;
+        let t34 = qd[1] * t28;
+        let t35 = qd[1] * t29;
+        let t36 = qd[1] * jacobian_2_1;
+        let t37 = qd[2] * t30;
+        let t38 = qd[2] * t31;
+        let t39 = qd[2] * jacobian_2_2;
+        let t40 = qd[1] * s_waist;
+        let t41 = qd[1] * c_waist;
+        let t42 = qd[2] * s_waist;
+        let t43 = qd[2] * c_waist;
+        let t44 = qd[3] * t10;
+        let t45 = qd[3] * t11;
+        let t46 = qd[3] * jacobian_5_3;
+        let t47 = qd[4] * jacobian_3_4;
+        let t48 = qd[4] * jacobian_4_4;
+        let t49 = qd[4] * jacobian_5_4;
+        let t50 = qd[5] * t24;
+        let t51 = qd[5] * t25;
+        let t52 = qd[5] * rotation_22;
+        let t53 = qd[0] + qd[0];
+        let t54 = f64::mul_add(t35, t53, -(t36 * t41));
+        let t55 = f64::mul_add(t34, t53, t36 * t40);
+        let t56 = f64::mul_add(t35, t40, t34 * t41);
+        let t57 = t40 + t42;
+        let t58 = t41 + t43;
+        let velocity_0 = -(t34 + (t32 + t37));
+        let velocity_1 = t33 - t35 - t38;
+        let velocity_2 = t36 + t39;
+        let t59 = t40 + t57;
+        let t60 = t41 + t58;
+        let t61 = f64::mul_add(t38, t53, -(t39 * t60));
+        let t62 = f64::mul_add(t37, t53, t39 * t59);
+        let t63 = f64::mul_add(t38, t59, t37 * t60);
+        let t64 = f64::mul_add(t41, t42, -(t40 * t43));
+        let t65 = t57 - t44;
+        let t66 = t45 + t58;
+        let t67 = qd[0] + t46;
+        let t68 = f64::mul_add(qd[0], t45, -(t46 * t58));
+        let t69 = f64::mul_add(qd[0], t44, t46 * t57);
+        let t70 = f64::mul_add(t45, t57, t44 * t58);
+        let t71 = t47 + t65;
+        let t72 = t48 - t66;
+        let t73 = t49 + t67;
+        let t74 = f64::mul_add(t49, t66, t48 * t67);
+        let t75 = f64::mul_add(t47, t67, -(t49 * t65));
+        let t76 = f64::mul_add(t48, t65, t47 * t66);
+        let velocity_3 = t71 - t50;
+        let velocity_4 = t72 - t51;
+        let velocity_5 = t52 + t73;
+        let t77 = f64::mul_add(t52, t72, t51 * t73);
+        let t78 = f64::mul_add(t50, t73, t52 * t71);
+        let t79 = f64::mul_add(t50, t72, -(t51 * t71));
+
+        // Jdot qdot
+        let jdot_qdot_0 = f64::mul_add(-qd[0], t33, t54 + t61);
+        let jdot_qdot_1 = -(t55 + f64::mul_add(qd[0], t32, t62));
+        let jdot_qdot_2 = -(t56 + t63);
+        let jdot_qdot_3 = f64::mul_add(qd[0], t43, f64::mul_add(qd[0], t41, t68 + t77))
+            - t74;
+        let jdot_qdot_4 = f64::mul_add(qd[0], t42, f64::mul_add(qd[0], t40, t75)) - t69
+            - t78;
+        let jdot_qdot_5 = t64 + (t76 + t79) - t70;
+
+        // link 2 (shoulder): forward recursion
+        let t80 = qd[0] * qd[1];
+        let t81 = qd[0] * s_shoulder;
+        let t82 = qd[0] * c_shoulder;
+        let t83 = f64::mul_add(c_shoulder, t80, qdd[0] * s_shoulder);
+        let t84 = f64::mul_add(qdd[0], c_shoulder, -(s_shoulder * t80));
+        let t85 = t81 * t81;
+        let t86 = t82 * t82;
+        let t87 = qd[1] * qd[1];
+        let t88 = t81 * t82;
+        let t89 = qd[1] * t81;
+        let t90 = qd[1] * t82;
+        let t91 = t86 + t87;
+        let t92 = t84 + t89;
+        let t93 = qdd[1] + t88;
+        let t94 = t90 - t83;
+        let t95 = t89 - t84;
+        let t96 = t85 + t86;
+        let t97 = f64::mul_add(
+            -1.601861202,
+            t83,
+            f64::mul_add(
+                -0.023751,
+                t86 - t87,
+                f64::mul_add(
+                    t90,
+                    1.748114002,
+                    f64::mul_add(t95, 0.0070992, -(t93 * 0.6903913435)),
+                ),
+            ),
+        );
+        let t98 = f64::mul_add(
+            -0.6903913435,
+            t87 - t85,
+            f64::mul_add(
+                -3.349975204,
+                t89,
+                f64::mul_add(t88 - qdd[1], 0.023751, -((t83 + t90) * 0.0070992)),
+            ),
+        );
+        let t99 = f64::mul_add(
+            -1.024164,
+            s_shoulder,
+            f64::mul_add(
+                c_shoulder,
+                37.2347379,
+                f64::mul_add(
+                    qdd[1],
+                    1.748114002,
+                    f64::mul_add(
+                        -0.0070992,
+                        t85 - t86,
+                        f64::mul_add(
+                            t88,
+                            1.601861202,
+                            f64::mul_add(t94, 0.6903913435, -(t92 * 0.023751)),
+                        ),
+                    ),
+                ),
+            ),
+        );
+
+        // link 3 (elbow): forward recursion
+        let t100 = t95 * 0.4318;
+        let t101 = t96 * 0.15005;
+        let t102 = t100 - t101;
+        let t103 = f64::mul_add(
+            -0.4318,
+            t91,
+            f64::mul_add(s_shoulder, 9.81, t92 * 0.15005),
+        );
+        let t104 = f64::mul_add(
+            t94,
+            0.15005,
+            f64::mul_add(c_shoulder, 9.81, t93 * 0.4318),
+        );
+        let t105 = qd[1] + qd[2];
+        let t106 = qdd[1] + qdd[2];
+        let t107 = f64::mul_add(qd[2], t82, t83);
+        let t108 = f64::mul_add(-qd[2], t81, t84);
+        let t109 = f64::mul_add(c_elbow, t81, s_elbow * t82);
+        let t110 = f64::mul_add(c_elbow, t82, -(s_elbow * t81));
+        let t111 = f64::mul_add(c_elbow, t107, s_elbow * t108);
+        let t112 = f64::mul_add(c_elbow, t108, -(s_elbow * t107));
+        let t113 = f64::mul_add(c_elbow, t103, s_elbow * t104);
+        let t114 = f64::mul_add(c_elbow, t104, -(s_elbow * t103));
+        let t115 = t109 * t109;
+        let t116 = t110 * t110;
+        let t117 = t105 * t105;
+        let t118 = t109 * t110;
+        let t119 = t105 * t109;
+        let t120 = t105 * t110;
+        let t121 = t116 + t117;
+        let t122 = t118 - t106;
+        let t123 = t106 + t118;
+        let t124 = t115 + t117;
+        let t125 = t119 - t112;
+        let t126 = t111 + t120;
+        let t127 = f64::mul_add(t122, 0.89133, -(t121 * 0.025375));
+        let t128 = f64::mul_add(t123, 0.025375, -(t124 * 0.89133));
+        let t129 = f64::mul_add(t125, 0.025375, t126 * 0.89133);
+        let t130 = f64::mul_add(
+            t102,
+            0.89133,
+            f64::mul_add(
+                t111,
+                0.3251198455,
+                f64::mul_add(
+                    -0.0047376,
+                    t116 - t117,
+                    f64::mul_add(t120, 0.3586500705, t125 * 0.011273199),
+                ),
+            ),
+        );
+        let t131 = f64::mul_add(
+            -0.025375,
+            t102,
+            f64::mul_add(
+                -0.033530225,
+                t119,
+                f64::mul_add(t122, 0.0047376, -(t126 * 0.011273199)),
+            ),
+        );
+        let t132 = f64::mul_add(
+            -0.89133,
+            t113,
+            f64::mul_add(
+                t114,
+                0.025375,
+                f64::mul_add(
+                    -0.011273199,
+                    t115 - t116,
+                    f64::mul_add(
+                        -0.3251198455,
+                        t118,
+                        f64::mul_add(t106, 0.3586500705, -((t112 + t119) * 0.0047376)),
+                    ),
+                ),
+            ),
+        );
+
+        // link 4 (wrist_roll): forward recursion
+        let t133 = f64::mul_add(-0.0203, t121, f64::mul_add(t122, 0.4318, t113));
+        let t134 = f64::mul_add(
+            -0.4318,
+            t126,
+            f64::mul_add(t112 - t119, 0.0203, t101 - t100),
+        );
+        let t135 = f64::mul_add(-0.4318, t124, f64::mul_add(t123, 0.0203, t114));
+        let t136 = qd[3] + t110;
+        let t137 = qdd[3] + t112;
+        let t138 = f64::mul_add(-qd[3], t105, t111);
+        let t139 = f64::mul_add(qd[3], t109, t106);
+        let t140 = f64::mul_add(c_wrist_roll, t109, -(s_wrist_roll * t105));
+        let t141 = f64::mul_add(c_wrist_roll, t105, s_wrist_roll * t109);
+        let t142 = f64::mul_add(c_wrist_roll, t138, -(s_wrist_roll * t139));
+        let t143 = f64::mul_add(c_wrist_roll, t139, s_wrist_roll * t138);
+        let t144 = f64::mul_add(c_wrist_roll, t133, s_wrist_roll * t134);
+        let t145 = c_wrist_roll * t134;
+        let t146 = f64::mul_add(t142, 0.0003, -(t136 * t141 * 0.0016));
+        let t147 = f64::mul_add(t140 * t141, 0.0003, t137 * 0.0016);
+
+        // link 5 (wrist_bend): forward recursion
+        let t148 = qd[4] + t141;
+        let t149 = qdd[4] + t143;
+        let t150 = f64::mul_add(qd[4], t136, t142);
+        let t151 = f64::mul_add(-qd[4], t140, t137);
+        let t152 = f64::mul_add(c_wrist_bend, t140, s_wrist_bend * t136);
+        let t153 = f64::mul_add(c_wrist_bend, t136, -(s_wrist_bend * t140));
+        let t154 = f64::mul_add(c_wrist_bend, t150, s_wrist_bend * t151);
+        let t155 = f64::mul_add(c_wrist_bend, t151, -(s_wrist_bend * t150));
+        let t156 = t152 * t153;
+        let t157 = t148 * t153;
+        let t158 = f64::mul_add(
+            f64::mul_add(s_wrist_roll, t133, -t145),
+            0.00288,
+            f64::mul_add(t157, 0.00064216, t154 * 0.00024216),
+        );
+        let t159 = f64::mul_add(
+            -0.00288,
+            f64::mul_add(c_wrist_bend, t144, s_wrist_bend * t135),
+            f64::mul_add(t149, 0.00064216, -(t156 * 0.00024216)),
+        );
+
+        // link 6 (wrist_swivel): forward recursion
+        let t160 = qd[5] + t153;
+
+        // tip wrench into the tool frame
+        let t161 = f64::mul_add(
+            wrench[2],
+            rotation_20,
+            f64::mul_add(wrench[0], rotation_00, wrench[1] * rotation_10),
+        );
+        let t162 = f64::mul_add(
+            -wrench[2],
+            t27,
+            f64::mul_add(wrench[1], rotation_11, -(wrench[0] * t26)),
+        );
+        let t163 = f64::mul_add(
+            -wrench[1],
+            t25,
+            f64::mul_add(wrench[2], rotation_22, -(wrench[0] * t24)),
+        );
+        let t164 = f64::mul_add(
+            wrench[5],
+            rotation_20,
+            f64::mul_add(wrench[3], rotation_00, wrench[4] * rotation_10),
+        );
+        let t165 = f64::mul_add(
+            -wrench[5],
+            t27,
+            f64::mul_add(wrench[4], rotation_11, -(wrench[3] * t26)),
+        );
+        let t166 = f64::mul_add(
+            -wrench[4],
+            t25,
+            f64::mul_add(wrench[5], rotation_22, -(wrench[3] * t24)),
+        );
+
+        // link 6 (wrist_swivel): backward recursion
+        let t167 = f64::mul_add(
+            -0.00004,
+            t160 * f64::mul_add(c_wrist_swivel, t148, s_wrist_swivel * t152),
+            t164,
+        );
+        let t168 = f64::mul_add(
+            -0.00004,
+            t160 * f64::mul_add(c_wrist_swivel, t152, -(s_wrist_swivel * t148)),
+            t165,
+        );
+        let tau_wrist_swivel = f64::mul_add(qdd[5] + t155, 0.00004, t166);
+        let t169 = f64::mul_add(c_wrist_swivel, t161, -(s_wrist_swivel * t162));
+        let t170 = f64::mul_add(s_wrist_swivel, t161, c_wrist_swivel * t162);
+        let t171 = f64::mul_add(c_wrist_swivel, t167, -(s_wrist_swivel * t168));
+        let t172 = f64::mul_add(s_wrist_swivel, t167, c_wrist_swivel * t168);
+
+        // link 5 (wrist_bend): backward recursion
+        let t173 = f64::mul_add(t156 - t149, 0.00288, t169);
+        let t174 = f64::mul_add(-0.00288, f64::mul_add(t152, t152, t148 * t148), t163);
+        let t175 = t158 + t171;
+        let t176 = f64::mul_add(-0.0004, t148 * t152, tau_wrist_swivel);
+        let tau_wrist_bend = t159 - t172;
+        let t177 = f64::mul_add(c_wrist_bend, t173, -(s_wrist_bend * t174));
+        let t178 = f64::mul_add(s_wrist_bend, t173, c_wrist_bend * t174);
+        let t179 = f64::mul_add(c_wrist_bend, t175, -(s_wrist_bend * t176));
+        let t180 = f64::mul_add(s_wrist_bend, t175, c_wrist_bend * t176);
+        let t181 = f64::mul_add(-0.00288, t154 + t157, t170);
+        let t182 = t172 - t159;
+
+        // link 4 (wrist_roll): backward recursion
+        let t183 = t146 + t179;
+        let t184 = f64::mul_add(-0.0013, t136 * t140, t182);
+        let tau_wrist_roll = t147 + t180;
+        let t185 = f64::mul_add(c_wrist_roll, t177, -(s_wrist_roll * t181));
+        let t186 = f64::mul_add(s_wrist_roll, t177, c_wrist_roll * t181);
+        let t187 = f64::mul_add(
+            -0.4318,
+            t186,
+            f64::mul_add(c_wrist_roll, t183, -(s_wrist_roll * t184)),
+        );
+        let t188 = f64::mul_add(
+            -0.0203,
+            t178,
+            f64::mul_add(
+                t185,
+                0.4318,
+                f64::mul_add(s_wrist_roll, t183, c_wrist_roll * t184),
+            ),
+        );
+        let t189 = f64::mul_add(t186, 0.0203, tau_wrist_roll);
+
+        // link 3 (elbow): backward recursion
+        let t190 = t127 + t185;
+        let t191 = t128 + t178;
+        let t192 = t130 + t187;
+        let t193 = t131 + t189;
+        let tau_elbow = t132 - t188;
+        let t194 = f64::mul_add(s_elbow, t190, c_elbow * t191);
+        let t195 = f64::mul_add(
+            -0.15005,
+            t194,
+            f64::mul_add(c_elbow, t192, -(s_elbow * t193)),
+        );
+        let t196 = f64::mul_add(
+            -0.4318,
+            t129 - t186,
+            f64::mul_add(
+                f64::mul_add(c_elbow, t190, -(s_elbow * t191)),
+                0.15005,
+                f64::mul_add(s_elbow, t192, c_elbow * t193),
+            ),
+        );
+        let t197 = f64::mul_add(t194, 0.4318, tau_elbow);
+
+        // link 2 (shoulder): backward recursion
+        let tau_shoulder = t99 + t197;
+        let t198 = f64::mul_add(s_shoulder, t97 + t195, c_shoulder * (t98 + t196));
+
+        // link 1 (waist): backward recursion
+        let tau_waist = f64::mul_add(qdd[0], 3.153542285625, t198);
+
+        // link 5 (wrist_bend): composite inertia
+        let t199 = f64::mul_add(
+            c_wrist_bend,
+            c_wrist_bend,
+            -(s_wrist_bend * s_wrist_bend),
+        ) * 0.00010108;
+        let t200 = 0.00014108 - t199;
+        let t201 = s_wrist_bend * c_wrist_bend * 0.00020216;
+        let t202 = s_wrist_bend * 0.00288;
+        let t203 = c_wrist_bend * 0.00288;
+        let t204 = s_wrist_bend * 0.00004;
+        let mass_3_5 = c_wrist_bend * 0.00004;
+        let t205 = t200 + 0.00064216;
+        let t206 = (t205 - (t200 - 0.00064216)) * 0.5;
+        let t207 = t205 - t206;
+
+        // link 4 (wrist_roll): composite inertia
+        let t208 = t199 + 0.00044108;
+        let mass_3_3 = t207 + 0.0016;
+        let t209 = t206 + t208;
+        let t210 = (t208 - t206) * 0.5;
+        let t211 = f64::mul_add(
+            t209,
+            0.5,
+            f64::mul_add(c_wrist_roll, c_wrist_roll, -(s_wrist_roll * s_wrist_roll))
+                * t210,
+        );
+        let t212 = c_wrist_roll * t201;
+        let t213 = c_wrist_roll * t202;
+        let t214 = s_wrist_roll * t202;
+        let t215 = c_wrist_roll * t204;
+        let mass_1_5 = s_wrist_roll * t204;
+        let t216 = c_wrist_roll * t203;
+        let t217 = s_wrist_roll * t203;
+        let t218 = t213 * 0.0203;
+        let t219 = f64::mul_add(c_wrist_bend, 0.001243584, -t218);
+        let t220 = t219 + t219;
+        let t221 = t220 + f64::mul_add(t213, 0.0406, t211);
+        let t222 = t220 + (t209 - t211);
+        let t223 = f64::mul_add(-0.002487168, c_wrist_bend, mass_3_3 + t220);
+        let t224 = f64::mul_add(s_wrist_roll * c_wrist_roll * 2.0, t210, t214 * 0.0203);
+        let t225 = t213 * 0.4318;
+        let t226 = t225 + f64::mul_add(-0.000058464, c_wrist_bend, t212);
+        let t227 = t214 * 0.4318;
+        let t228 = f64::mul_add(s_wrist_roll, t201, t227);
+        let t229 = t217 * 0.4318;
+        let t230 = t217 * 0.0203;
+        let t231 = f64::mul_add(s_wrist_roll, 0.00064216, t229);
+        let t232 = t212 + t225;
+        let t233 = mass_3_3 - t218;
+        let t234 = t222 + t223;
+        let t235 = (t234 - (t222 - t223)) * 0.5;
+        let t236 = t234 - t235;
+        let mass_2_3 = -t228;
+        let mass_2_4 = f64::mul_add(
+            t216,
+            0.4318,
+            f64::mul_add(c_wrist_roll, 0.00064216, -(s_wrist_bend * 0.000058464)),
+        );
+
+        // link 3 (elbow): composite inertia
+        let t237 = 0.025375 - t213;
+        let t238 = t203 + 0.89133;
+        let t239 = t221 + 0.3251198455;
+        let mass_2_2 = t236 + 0.3586500705;
+        let t240 = t226 - 0.011273199;
+        let t241 = t228 + 0.0047376;
+        let t242 = f64::mul_add(c_elbow, c_elbow, -(s_elbow * s_elbow));
+        let t243 = s_elbow * c_elbow * 2.0;
+        let t244 = t235 + t239;
+        let t245 = (t239 - t235) * 0.5;
+        let t246 = f64::mul_add(-t240, t243, f64::mul_add(t244, 0.5, t242 * t245));
+        let t247 = f64::mul_add(s_elbow, t241, -(c_elbow * t224));
+        let t248 = f64::mul_add(c_elbow, t237, -(s_elbow * t238));
+        let t249 = f64::mul_add(s_elbow, t237, c_elbow * t238);
+        let t250 = f64::mul_add(c_elbow, t215, s_elbow * mass_3_5);
+        let t251 = f64::mul_add(c_elbow, mass_3_5, -(s_elbow * t215));
+        let t252 = f64::mul_add(s_elbow, t216, c_elbow * t202);
+        let t253 = s_elbow * t214;
+        let t254 = t248 * 0.4318;
+        let t255 = f64::mul_add(t214, 0.15005, t254);
+        let t256 = t255 + t255;
+        let t257 = f64::mul_add(-0.8636, t248, t246 + t256);
+        let t258 = t256 + (t244 - t246);
+        let t259 = f64::mul_add(-0.3001, t214, mass_2_2 + t256);
+        let t260 = f64::mul_add(-0.4318, t249, f64::mul_add(t243, t245, t240 * t242));
+        let t261 = t248 * 0.15005;
+        let t262 = t247 - t227 - t261;
+        let t263 = f64::mul_add(
+            t249,
+            0.15005,
+            f64::mul_add(s_elbow, t224, c_elbow * t241),
+        );
+        let t264 = f64::mul_add(
+            t252,
+            0.15005,
+            f64::mul_add(c_elbow, t231, s_elbow * t230),
+        );
+        let t265 = f64::mul_add(
+            f64::mul_add(s_elbow, t202, -(c_elbow * t216)),
+            0.15005,
+            f64::mul_add(s_elbow, t231, -(c_elbow * t230)),
+        ) - t229;
+        let mass_1_4 = f64::mul_add(-0.4318, t252, mass_2_4);
+        let t266 = f64::mul_add(
+            -0.15005,
+            t253,
+            f64::mul_add(c_elbow, t232, -(s_elbow * t233)),
+        );
+        let t267 = f64::mul_add(
+            c_elbow * t214,
+            0.15005,
+            f64::mul_add(s_elbow, t232, c_elbow * t233),
+        ) - t225;
+        let mass_1_3 = f64::mul_add(t253, 0.4318, -t228);
+        let t268 = t247 - t261;
+        let mass_1_2 = mass_2_2 + t254;
+
+        // link 2 (shoulder): composite inertia
+        let t269 = t257 - 1.601861202;
+        let mass_1_1 = t259 + 1.748114002;
+        let t270 = f64::mul_add(
+            t260 - 0.0070992,
+            s_shoulder * c_shoulder * 2.0,
+            f64::mul_add(
+                t258 + t269,
+                0.5,
+                -(f64::mul_add(c_shoulder, c_shoulder, -(s_shoulder * s_shoulder))
+                    * ((t269 - t258) * 0.5)),
+            ),
+        );
+        let mass_0_1 = f64::mul_add(
+            s_shoulder,
+            t262 - 0.6903913435,
+            -(c_shoulder * (t263 + 0.023751)),
+        );
+        let mass_0_5 = f64::mul_add(c_shoulder, t251, -(s_shoulder * t250));
+        let mass_0_4 = f64::mul_add(s_shoulder, t264, c_shoulder * t265);
+        let mass_0_3 = f64::mul_add(s_shoulder, t266, c_shoulder * t267);
+        let mass_0_2 = f64::mul_add(s_shoulder, t268, -(c_shoulder * t263));
+        let t271 = mass_1_1 + t270;
+        let t272 = f64::mul_add(-0.5, t271 - (t270 - mass_1_1), t271);
+
+        // link 1 (waist): composite inertia
+        let mass_0_0 = t272 + 3.153542285625;
+        Unified {
+            pose: Pose {
+                rotation: Matrix3::new(
+                    rotation_00,
+                    rotation_01,
+                    rotation_02,
+                    rotation_10,
+                    rotation_11,
+                    rotation_12,
+                    rotation_20,
+                    rotation_21,
+                    rotation_22,
+                ),
+                position: Vector3::new(position_x, position_y, position_z),
+            },
+            jacobian: SMatrix::from_array_storage(
+                ArrayStorage([
+                    [jacobian_0_0, position_x, 0.0, 0.0, 0.0, 1.0],
+                    [
+                        jacobian_0_1,
+                        jacobian_1_1,
+                        jacobian_2_1,
+                        s_waist,
+                        jacobian_4_1,
+                        0.0,
+                    ],
+                    [
+                        jacobian_0_2,
+                        jacobian_1_2,
+                        jacobian_2_2,
+                        s_waist,
+                        jacobian_4_1,
+                        0.0,
+                    ],
+                    [0.0, 0.0, 0.0, jacobian_3_3, jacobian_4_3, jacobian_5_3],
+                    [0.0, 0.0, 0.0, jacobian_3_4, jacobian_4_4, jacobian_5_4],
+                    [0.0, 0.0, 0.0, rotation_02, rotation_12, rotation_22],
+                ]),
+            ),
+            velocity: Vector6::new(
+                velocity_0,
+                velocity_1,
+                velocity_2,
+                velocity_3,
+                velocity_4,
+                velocity_5,
+            ),
+            jdot_qdot: Vector6::new(
+                jdot_qdot_0,
+                jdot_qdot_1,
+                jdot_qdot_2,
+                jdot_qdot_3,
+                jdot_qdot_4,
+                jdot_qdot_5,
+            ),
+            tau: SVector::from_array_storage(
+                ArrayStorage([
+                    [
+                        tau_waist,
+                        tau_shoulder,
+                        tau_elbow,
+                        tau_wrist_roll,
+                        tau_wrist_bend,
+                        tau_wrist_swivel,
+                    ],
+                ]),
+            ),
+            mass_matrix: SMatrix::from_array_storage(
+                ArrayStorage([
+                    [mass_0_0, mass_0_1, mass_0_2, mass_0_3, mass_0_4, mass_0_5],
+                    [mass_0_1, mass_1_1, mass_1_2, mass_1_3, mass_1_4, mass_1_5],
+                    [mass_0_2, mass_1_2, mass_2_2, mass_2_3, mass_2_4, mass_1_5],
+                    [mass_0_3, mass_1_3, mass_2_3, mass_3_3, 0.0, mass_3_5],
+                    [mass_0_4, mass_1_4, mass_2_4, 0.0, 0.00064216, 0.0],
+                    [mass_0_5, mass_1_5, mass_1_5, mass_3_5, 0.0, 0.00004],
+                ]),
+            ),
+        }
+    }
+
+    /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
+    ///
+    /// Algorithm: inverse dynamics by Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
     /// Operations: 440 mul, 348 add, 16 neg, 6 sin/cos.
+    #[cfg(not(target_feature = "fma"))]
     pub fn unified(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -1678,7 +3454,700 @@ pub mod puma560 {
     /// One cycle of resolved acceleration control (thesis (7.4)-(7.10), (8.1)-(8.2)), with the singularity-robust inverse as `damping` says: the error `e = [p_d - p; e_o]`, the adjusted acceleration `rdd_adj = rdd_d + K1 (rdot_d - J qd) + K2 e`, `qdd` from `J qdd = rdd_adj - Jdot qd` on the task rows (the numeric [`solve`]), and the torques at `qdd` with the tool applying `wrench` (as [`inverse_dynamics`]). With an exact model the tool's error obeys `e'' + K1 e' + K2 e = 0`.
     ///
     /// Algorithm: error and adjusted acceleration (7.4)-(7.10), the numeric solve of (7.8), torques (8.2) by Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
+    /// Operations: 369 mul, 296 add, 10 neg, 6 sin/cos here; the numeric solve adds its own (`RAC_COUNTS`); 200 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn rac_with_damping(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        wrench: &[f64; 6],
+        target: &Target,
+        gains: &Gains,
+        damping: &Damping,
+    ) -> Rac {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
+
+        // link 2 (shoulder): frame, in world coordinates
+        let jacobian_ry_1 = -c_waist;
+        let t1 = c_waist * c_shoulder;
+        let t2 = s_waist * c_shoulder;
+        let t3 = c_waist * s_shoulder;
+        let t4 = s_waist * s_shoulder;
+
+        // link 3 (elbow): frame, in world coordinates
+        let t5 = f64::mul_add(t1, 0.4318, s_waist * 0.15005);
+        let t6 = f64::mul_add(t2, 0.4318, -(c_waist * 0.15005));
+        let t7 = f64::mul_add(t1, c_elbow, -(t3 * s_elbow));
+        let t8 = f64::mul_add(t2, c_elbow, -(t4 * s_elbow));
+        let t9 = f64::mul_add(s_shoulder, c_elbow, c_shoulder * s_elbow);
+        let t10 = f64::mul_add(t3, c_elbow, t1 * s_elbow);
+        let jacobian_rx_3 = -t10;
+        let t11 = f64::mul_add(t4, c_elbow, t2 * s_elbow);
+        let jacobian_ry_3 = -t11;
+        let jacobian_rz_3 = f64::mul_add(c_shoulder, c_elbow, -(s_shoulder * s_elbow));
+
+        // link 4 (wrist_roll): frame, in world coordinates
+        let t12 = f64::mul_add(t7, 0.0203, -(t10 * 0.4318));
+        let t13 = f64::mul_add(t8, 0.0203, -(t11 * 0.4318));
+        let t14 = f64::mul_add(t9, 0.0203, jacobian_rz_3 * 0.4318);
+        let jacobian_y_0 = t5 + t12;
+        let t15 = t6 + t13;
+        let t16 = f64::mul_add(s_shoulder, 0.4318, t14);
+        let t17 = t9 * c_wrist_roll;
+        let t18 = f64::mul_add(t7, c_wrist_roll, -(s_waist * s_wrist_roll));
+        let t19 = f64::mul_add(t8, c_wrist_roll, c_waist * s_wrist_roll);
+        let t20 = c_waist * c_wrist_roll;
+        let t21 = t8 * s_wrist_roll;
+        let jacobian_rz_4 = t9 * s_wrist_roll;
+        let jacobian_rx_4 = f64::mul_add(s_waist, c_wrist_roll, t7 * s_wrist_roll);
+        let t22 = t20 - t21;
+
+        // link 5 (wrist_bend): frame, in world coordinates
+        let jacobian_ry_4 = t21 - t20;
+        let t23 = f64::mul_add(t18, c_wrist_bend, -(t10 * s_wrist_bend));
+        let t24 = f64::mul_add(t19, c_wrist_bend, -(t11 * s_wrist_bend));
+        let t25 = f64::mul_add(t17, c_wrist_bend, jacobian_rz_3 * s_wrist_bend);
+        let t26 = f64::mul_add(t10, c_wrist_bend, t18 * s_wrist_bend);
+        let jacobian_rx_5 = -t26;
+        let t27 = f64::mul_add(t11, c_wrist_bend, t19 * s_wrist_bend);
+        let jacobian_ry_5 = -t27;
+        let jacobian_rz_5 = f64::mul_add(
+            jacobian_rz_3,
+            c_wrist_bend,
+            -(t17 * s_wrist_bend),
+        );
+
+        // link 6 (wrist_swivel): frame, in world coordinates
+        let t28 = f64::mul_add(t23, c_wrist_swivel, -(jacobian_rx_4 * s_wrist_swivel));
+        let t29 = f64::mul_add(t24, c_wrist_swivel, t22 * s_wrist_swivel);
+        let t30 = f64::mul_add(t25, c_wrist_swivel, -(jacobian_rz_4 * s_wrist_swivel));
+        let t31 = f64::mul_add(jacobian_rx_4, c_wrist_swivel, t23 * s_wrist_swivel);
+        let t32 = f64::mul_add(t22, c_wrist_swivel, -(t24 * s_wrist_swivel));
+        let t33 = f64::mul_add(jacobian_rz_4, c_wrist_swivel, t25 * s_wrist_swivel);
+
+        // link 1 (waist): Jacobian column
+        let jacobian_x_0 = -t15;
+
+        // link 2 (shoulder): Jacobian column
+        let t34 = c_waist * t16;
+        let jacobian_x_1 = -t34;
+        let t35 = s_waist * t16;
+        let jacobian_y_1 = -t35;
+        let jacobian_z_1 = f64::mul_add(s_waist, t15, c_waist * jacobian_y_0);
+
+        // link 3 (elbow): Jacobian column
+        let t36 = c_waist * t14;
+        let jacobian_x_2 = -t36;
+        let t37 = s_waist * t14;
+        let jacobian_y_2 = -t37;
+        let jacobian_z_2 = f64::mul_add(s_waist, t13, c_waist * t12);
+
+        // velocity terms
+        let t38 = qd[0] * t15;
+        let t39 = qd[0] * jacobian_y_0;
+        let t40 = qd[1] * t34;
+        let t41 = qd[1] * t35;
+        let t42 = qd[1] * jacobian_z_1;
+        let t43 = qd[2] * t36;
+        let t44 = qd[2] * t37;
+        let t45 = qd[2] * jacobian_z_2;
+        let t46 = qd[1] * s_waist;
+        let t47 = qd[1] * c_waist;
+        let t48 = qd[2] * s_waist;
+        let t49 = qd[2] * c_waist;
+        let t50 = qd[3] * t10;
+        let t51 = qd[3] * t11;
+        let t52 = qd[3] * jacobian_rz_3;
+        let t53 = qd[4] * jacobian_rx_4;
+        let t54 = qd[4] * jacobian_ry_4;
+        let t55 = qd[4] * jacobian_rz_4;
+        let t56 = qd[5] * t26;
+        let t57 = qd[5] * t27;
+        let t58 = qd[5] * jacobian_rz_5;
+        let t59 = qd[0] + qd[0];
+        let t60 = f64::mul_add(t41, t59, -(t42 * t47));
+        let t61 = f64::mul_add(t40, t59, t42 * t46);
+        let t62 = f64::mul_add(t41, t46, t40 * t47);
+        let t63 = t46 + t48;
+        let t64 = t47 + t49;
+        let t65 = t40 + (t38 + t43);
+        let t66 = t39 - t41 - t44;
+        let t67 = t42 + t45;
+        let t68 = t46 + t63;
+        let t69 = t47 + t64;
+        let t70 = f64::mul_add(t44, t59, -(t45 * t69));
+        let t71 = f64::mul_add(t43, t59, t45 * t68);
+        let t72 = f64::mul_add(t44, t68, t43 * t69);
+        let t73 = f64::mul_add(t47, t48, -(t46 * t49));
+        let t74 = t63 - t50;
+        let t75 = t51 + t64;
+        let t76 = qd[0] + t52;
+        let t77 = f64::mul_add(qd[0], t51, -(t52 * t64));
+        let t78 = f64::mul_add(qd[0], t50, t52 * t63);
+        let t79 = f64::mul_add(t51, t63, t50 * t64);
+        let t80 = t53 + t74;
+        let t81 = t54 - t75;
+        let t82 = t55 + t76;
+        let t83 = f64::mul_add(t55, t75, t54 * t76);
+        let t84 = f64::mul_add(t53, t76, -(t55 * t74));
+        let t85 = f64::mul_add(t54, t74, t53 * t75);
+        let t86 = t80 - t56;
+        let t87 = t81 - t57;
+        let t88 = t58 + t82;
+        let t89 = f64::mul_add(t58, t81, t57 * t82);
+        let t90 = f64::mul_add(t56, t82, t58 * t80);
+        let t91 = f64::mul_add(t56, t81, -(t57 * t80));
+
+        // Jdot qdot
+        let t92 = f64::mul_add(-qd[0], t39, t60 + t70);
+        let t93 = t61 + f64::mul_add(qd[0], t38, t71);
+        let t94 = t62 + t72;
+        let t95 = f64::mul_add(qd[0], t49, f64::mul_add(qd[0], t47, t77 + t89)) - t83;
+        let t96 = f64::mul_add(qd[0], t48, f64::mul_add(qd[0], t46, t84)) - t78 - t90;
+        let t97 = t73 + (t85 + t91) - t79;
+
+        // error: position difference, orientation error (7.9)-(7.10)
+        let error_3 = f64::mul_add(
+            -target.rotation[(1, 2)],
+            jacobian_rz_5,
+            f64::mul_add(
+                target.rotation[(1, 1)],
+                t33,
+                f64::mul_add(
+                    -target.rotation[(1, 0)],
+                    t30,
+                    f64::mul_add(
+                        -target.rotation[(2, 2)],
+                        t27,
+                        f64::mul_add(
+                            target.rotation[(2, 0)],
+                            t29,
+                            target.rotation[(2, 1)] * t32,
+                        ),
+                    ),
+                ),
+            ),
+        ) * 0.5;
+        let error_4 = f64::mul_add(
+            target.rotation[(2, 2)],
+            t26,
+            f64::mul_add(
+                target.rotation[(2, 1)],
+                t31,
+                f64::mul_add(
+                    -target.rotation[(2, 0)],
+                    t28,
+                    f64::mul_add(
+                        target.rotation[(0, 2)],
+                        jacobian_rz_5,
+                        f64::mul_add(
+                            target.rotation[(0, 0)],
+                            t30,
+                            -(target.rotation[(0, 1)] * t33),
+                        ),
+                    ),
+                ),
+            ),
+        ) * 0.5;
+        let error_5 = f64::mul_add(
+            target.rotation[(0, 2)],
+            t27,
+            f64::mul_add(
+                -target.rotation[(0, 1)],
+                t32,
+                f64::mul_add(
+                    -target.rotation[(0, 0)],
+                    t29,
+                    f64::mul_add(
+                        -target.rotation[(1, 2)],
+                        t26,
+                        f64::mul_add(
+                            target.rotation[(1, 0)],
+                            t28,
+                            -(target.rotation[(1, 1)] * t31),
+                        ),
+                    ),
+                ),
+            ),
+        ) * 0.5;
+        let error_0 = target.position[0] - jacobian_y_0;
+        let error_1 = target.position[1] - t15;
+        let error_2 = target.position[2] - t16;
+
+        // adjusted acceleration (7.4) and the right-hand side of (7.8)
+        let acceleration_0 = f64::mul_add(
+            gains.k2[0],
+            error_0,
+            f64::mul_add(gains.k1[0], target.velocity[0] + t65, target.acceleration[0]),
+        );
+        let acceleration_1 = f64::mul_add(
+            gains.k2[1],
+            error_1,
+            f64::mul_add(gains.k1[1], target.velocity[1] - t66, target.acceleration[1]),
+        );
+        let acceleration_2 = f64::mul_add(
+            gains.k2[2],
+            error_2,
+            f64::mul_add(gains.k1[2], target.velocity[2] - t67, target.acceleration[2]),
+        );
+        let acceleration_3 = f64::mul_add(
+            gains.k2[3],
+            error_3,
+            f64::mul_add(gains.k1[3], target.velocity[3] - t86, target.acceleration[3]),
+        );
+        let acceleration_4 = f64::mul_add(
+            gains.k2[4],
+            error_4,
+            f64::mul_add(gains.k1[4], target.velocity[4] - t87, target.acceleration[4]),
+        );
+        let acceleration_5 = f64::mul_add(
+            gains.k2[5],
+            error_5,
+            f64::mul_add(gains.k1[5], target.velocity[5] - t88, target.acceleration[5]),
+        );
+        let rhs_x = acceleration_0 - t92;
+        let rhs_y = t93 + acceleration_1;
+        let rhs_z = t94 + acceleration_2;
+        let rhs_rx = acceleration_3 - t95;
+        let rhs_ry = acceleration_4 - t96;
+        let rhs_rz = acceleration_5 - t97;
+
+        // link 2 (shoulder): forward recursion
+        let t98 = qd[0] * qd[1];
+        let t99 = qd[0] * s_shoulder;
+        let t100 = qd[0] * c_shoulder;
+        let t103 = t99 * t99;
+        let t104 = t100 * t100;
+        let t105 = qd[1] * qd[1];
+        let t106 = t99 * t100;
+        let t107 = qd[1] * t99;
+        let t108 = qd[1] * t100;
+        let t109 = t104 + t105;
+        let t114 = t103 + t104;
+
+        // link 3 (elbow): forward recursion
+        let t119 = t114 * 0.15005;
+        let t123 = qd[1] + qd[2];
+        let t127 = f64::mul_add(c_elbow, t99, s_elbow * t100);
+        let t128 = f64::mul_add(c_elbow, t100, -(s_elbow * t99));
+        let t133 = t127 * t127;
+        let t134 = t128 * t128;
+        let t135 = t123 * t123;
+        let t136 = t127 * t128;
+        let t137 = t123 * t127;
+        let t138 = t123 * t128;
+        let t139 = t134 + t135;
+        let t142 = t133 + t135;
+
+        // link 4 (wrist_roll): forward recursion
+        let t154 = qd[3] + t128;
+        let t158 = f64::mul_add(c_wrist_roll, t127, -(s_wrist_roll * t123));
+        let t159 = f64::mul_add(c_wrist_roll, t123, s_wrist_roll * t127);
+
+        // link 5 (wrist_bend): forward recursion
+        let t166 = qd[4] + t159;
+        let t170 = f64::mul_add(c_wrist_bend, t158, s_wrist_bend * t154);
+        let t171 = f64::mul_add(c_wrist_bend, t154, -(s_wrist_bend * t158));
+        let t174 = t170 * t171;
+        let t175 = t166 * t171;
+
+        // link 6 (wrist_swivel): forward recursion
+        let t178 = qd[5] + t171;
+
+        // tip wrench into the tool frame
+        let t179 = f64::mul_add(
+            wrench[2],
+            t30,
+            f64::mul_add(wrench[0], t28, wrench[1] * t29),
+        );
+        let t180 = f64::mul_add(
+            -wrench[2],
+            t33,
+            f64::mul_add(wrench[1], t32, -(wrench[0] * t31)),
+        );
+        let t181 = f64::mul_add(
+            -wrench[1],
+            t27,
+            f64::mul_add(wrench[2], jacobian_rz_5, -(wrench[0] * t26)),
+        );
+        let t182 = f64::mul_add(
+            wrench[5],
+            t30,
+            f64::mul_add(wrench[3], t28, wrench[4] * t29),
+        );
+        let t183 = f64::mul_add(
+            -wrench[5],
+            t33,
+            f64::mul_add(wrench[4], t32, -(wrench[3] * t31)),
+        );
+        let t184 = f64::mul_add(
+            -wrench[4],
+            t27,
+            f64::mul_add(wrench[5], jacobian_rz_5, -(wrench[3] * t26)),
+        );
+
+        // link 6 (wrist_swivel): backward recursion
+        let t185 = f64::mul_add(
+            -0.00004,
+            t178 * f64::mul_add(c_wrist_swivel, t166, s_wrist_swivel * t170),
+            t182,
+        );
+        let t186 = f64::mul_add(
+            -0.00004,
+            t178 * f64::mul_add(c_wrist_swivel, t170, -(s_wrist_swivel * t166)),
+            t183,
+        );
+        let t187 = f64::mul_add(c_wrist_swivel, t179, -(s_wrist_swivel * t180));
+        let t188 = f64::mul_add(s_wrist_swivel, t179, c_wrist_swivel * t180);
+        let t189 = f64::mul_add(c_wrist_swivel, t185, -(s_wrist_swivel * t186));
+        let t190 = f64::mul_add(s_wrist_swivel, t185, c_wrist_swivel * t186);
+
+        // link 5 (wrist_bend): backward recursion
+        let t192 = f64::mul_add(-0.00288, f64::mul_add(t170, t170, t166 * t166), t181);
+
+        // the numeric solve of (7.8): J qdd = rhs on the task rows
+        let block_1 = solve_block(
+            &[
+                [jacobian_x_0, jacobian_x_1, jacobian_x_2],
+                [jacobian_y_0, jacobian_y_1, jacobian_y_2],
+                [0.0, jacobian_z_1, jacobian_z_2],
+            ],
+            &[rhs_x, rhs_y, rhs_z],
+        );
+
+        // (7.8) by blocks: the next block's right-hand side less the joints solved; |det J|
+        let block_rhs_rx = f64::mul_add(
+            -s_waist,
+            block_1.x[2],
+            f64::mul_add(-s_waist, block_1.x[1], rhs_rx),
+        );
+        let block_rhs_ry = f64::mul_add(
+            c_waist,
+            block_1.x[2],
+            f64::mul_add(c_waist, block_1.x[1], rhs_ry),
+        );
+        let block_rhs_rz = rhs_rz - block_1.x[0];
+        let block_2 = solve_block(
+            &[
+                [jacobian_rx_3, jacobian_rx_4, jacobian_rx_5],
+                [jacobian_ry_3, jacobian_ry_4, jacobian_ry_5],
+                [jacobian_rz_3, jacobian_rz_4, jacobian_rz_5],
+            ],
+            &[block_rhs_rx, block_rhs_ry, block_rhs_rz],
+        );
+
+        // (7.8) by blocks: the next block's right-hand side less the joints solved; |det J|
+        let det_j = block_1.det * block_2.det;
+        let solution = solve_blocks(
+            [
+                block_1.x[0],
+                block_1.x[1],
+                block_1.x[2],
+                block_2.x[0],
+                block_2.x[1],
+                block_2.x[2],
+            ],
+            det_j,
+            &[
+                [jacobian_x_0, jacobian_x_1, jacobian_x_2, 0.0, 0.0, 0.0],
+                [jacobian_y_0, jacobian_y_1, jacobian_y_2, 0.0, 0.0, 0.0],
+                [0.0, jacobian_z_1, jacobian_z_2, 0.0, 0.0, 0.0],
+                [0.0, s_waist, s_waist, jacobian_rx_3, jacobian_rx_4, jacobian_rx_5],
+                [
+                    0.0,
+                    jacobian_ry_1,
+                    jacobian_ry_1,
+                    jacobian_ry_3,
+                    jacobian_ry_4,
+                    jacobian_ry_5,
+                ],
+                [1.0, 0.0, 0.0, jacobian_rz_3, jacobian_rz_4, jacobian_rz_5],
+            ],
+            &[rhs_x, rhs_y, rhs_z, rhs_rx, rhs_ry, rhs_rz],
+            damping,
+        );
+
+        // link 2 (shoulder): forward recursion
+        let t101 = f64::mul_add(c_shoulder, t98, solution.x[0] * s_shoulder);
+        let t102 = f64::mul_add(solution.x[0], c_shoulder, -(s_shoulder * t98));
+        let t110 = t102 + t107;
+        let t111 = solution.x[1] + t106;
+        let t112 = t108 - t101;
+        let t113 = t107 - t102;
+        let t115 = f64::mul_add(
+            -1.601861202,
+            t101,
+            f64::mul_add(
+                -0.023751,
+                t104 - t105,
+                f64::mul_add(
+                    t108,
+                    1.748114002,
+                    f64::mul_add(t113, 0.0070992, -(t111 * 0.6903913435)),
+                ),
+            ),
+        );
+        let t116 = f64::mul_add(
+            -0.6903913435,
+            t105 - t103,
+            f64::mul_add(
+                -3.349975204,
+                t107,
+                f64::mul_add(
+                    t106 - solution.x[1],
+                    0.023751,
+                    -((t101 + t108) * 0.0070992),
+                ),
+            ),
+        );
+        let t117 = f64::mul_add(
+            -1.024164,
+            s_shoulder,
+            f64::mul_add(
+                c_shoulder,
+                37.2347379,
+                f64::mul_add(
+                    solution.x[1],
+                    1.748114002,
+                    f64::mul_add(
+                        -0.0070992,
+                        t103 - t104,
+                        f64::mul_add(
+                            t106,
+                            1.601861202,
+                            f64::mul_add(t112, 0.6903913435, -(t110 * 0.023751)),
+                        ),
+                    ),
+                ),
+            ),
+        );
+
+        // link 3 (elbow): forward recursion
+        let t118 = t113 * 0.4318;
+        let t120 = t118 - t119;
+        let t121 = f64::mul_add(
+            -0.4318,
+            t109,
+            f64::mul_add(s_shoulder, 9.81, t110 * 0.15005),
+        );
+        let t122 = f64::mul_add(
+            t112,
+            0.15005,
+            f64::mul_add(c_shoulder, 9.81, t111 * 0.4318),
+        );
+        let t124 = solution.x[1] + solution.x[2];
+        let t125 = f64::mul_add(qd[2], t100, t101);
+        let t126 = f64::mul_add(-qd[2], t99, t102);
+        let t129 = f64::mul_add(c_elbow, t125, s_elbow * t126);
+        let t130 = f64::mul_add(c_elbow, t126, -(s_elbow * t125));
+        let t131 = f64::mul_add(c_elbow, t121, s_elbow * t122);
+        let t132 = f64::mul_add(c_elbow, t122, -(s_elbow * t121));
+        let t140 = t136 - t124;
+        let t141 = t124 + t136;
+        let t143 = t137 - t130;
+        let t144 = t129 + t138;
+        let t145 = f64::mul_add(t140, 0.89133, -(t139 * 0.025375));
+        let t146 = f64::mul_add(t141, 0.025375, -(t142 * 0.89133));
+        let t147 = f64::mul_add(t143, 0.025375, t144 * 0.89133);
+        let t148 = f64::mul_add(
+            t120,
+            0.89133,
+            f64::mul_add(
+                t129,
+                0.3251198455,
+                f64::mul_add(
+                    -0.0047376,
+                    t134 - t135,
+                    f64::mul_add(t138, 0.3586500705, t143 * 0.011273199),
+                ),
+            ),
+        );
+        let t149 = f64::mul_add(
+            -0.025375,
+            t120,
+            f64::mul_add(
+                -0.033530225,
+                t137,
+                f64::mul_add(t140, 0.0047376, -(t144 * 0.011273199)),
+            ),
+        );
+        let t150 = f64::mul_add(
+            -0.89133,
+            t131,
+            f64::mul_add(
+                t132,
+                0.025375,
+                f64::mul_add(
+                    -0.011273199,
+                    t133 - t134,
+                    f64::mul_add(
+                        -0.3251198455,
+                        t136,
+                        f64::mul_add(t124, 0.3586500705, -((t130 + t137) * 0.0047376)),
+                    ),
+                ),
+            ),
+        );
+
+        // link 4 (wrist_roll): forward recursion
+        let t151 = f64::mul_add(-0.0203, t139, f64::mul_add(t140, 0.4318, t131));
+        let t152 = f64::mul_add(
+            -0.4318,
+            t144,
+            f64::mul_add(t130 - t137, 0.0203, t119 - t118),
+        );
+        let t153 = f64::mul_add(-0.4318, t142, f64::mul_add(t141, 0.0203, t132));
+        let t155 = solution.x[3] + t130;
+        let t156 = f64::mul_add(-qd[3], t123, t129);
+        let t157 = f64::mul_add(qd[3], t127, t124);
+        let t160 = f64::mul_add(c_wrist_roll, t156, -(s_wrist_roll * t157));
+        let t161 = f64::mul_add(c_wrist_roll, t157, s_wrist_roll * t156);
+        let t162 = f64::mul_add(c_wrist_roll, t151, s_wrist_roll * t152);
+        let t163 = c_wrist_roll * t152;
+        let t164 = f64::mul_add(t160, 0.0003, -(t154 * t159 * 0.0016));
+        let t165 = f64::mul_add(t158 * t159, 0.0003, t155 * 0.0016);
+
+        // link 5 (wrist_bend): forward recursion
+        let t167 = solution.x[4] + t161;
+        let t168 = f64::mul_add(qd[4], t154, t160);
+        let t169 = f64::mul_add(-qd[4], t158, t155);
+        let t172 = f64::mul_add(c_wrist_bend, t168, s_wrist_bend * t169);
+        let t173 = f64::mul_add(c_wrist_bend, t169, -(s_wrist_bend * t168));
+        let t176 = f64::mul_add(
+            f64::mul_add(s_wrist_roll, t151, -t163),
+            0.00288,
+            f64::mul_add(t175, 0.00064216, t172 * 0.00024216),
+        );
+        let t177 = f64::mul_add(
+            -0.00288,
+            f64::mul_add(c_wrist_bend, t162, s_wrist_bend * t153),
+            f64::mul_add(t167, 0.00064216, -(t174 * 0.00024216)),
+        );
+
+        // link 6 (wrist_swivel): backward recursion
+        let tau_wrist_swivel = f64::mul_add(solution.x[5] + t173, 0.00004, t184);
+
+        // link 5 (wrist_bend): backward recursion
+        let t191 = f64::mul_add(t174 - t167, 0.00288, t187);
+        let t193 = t176 + t189;
+        let t194 = f64::mul_add(-0.0004, t166 * t170, tau_wrist_swivel);
+        let tau_wrist_bend = t177 - t190;
+        let t195 = f64::mul_add(c_wrist_bend, t191, -(s_wrist_bend * t192));
+        let t196 = f64::mul_add(s_wrist_bend, t191, c_wrist_bend * t192);
+        let t197 = f64::mul_add(c_wrist_bend, t193, -(s_wrist_bend * t194));
+        let t198 = f64::mul_add(s_wrist_bend, t193, c_wrist_bend * t194);
+        let t199 = f64::mul_add(-0.00288, t172 + t175, t188);
+        let t200 = t190 - t177;
+
+        // link 4 (wrist_roll): backward recursion
+        let t201 = t164 + t197;
+        let t202 = f64::mul_add(-0.0013, t154 * t158, t200);
+        let tau_wrist_roll = t165 + t198;
+        let t203 = f64::mul_add(c_wrist_roll, t195, -(s_wrist_roll * t199));
+        let t204 = f64::mul_add(s_wrist_roll, t195, c_wrist_roll * t199);
+        let t205 = f64::mul_add(
+            -0.4318,
+            t204,
+            f64::mul_add(c_wrist_roll, t201, -(s_wrist_roll * t202)),
+        );
+        let t206 = f64::mul_add(
+            -0.0203,
+            t196,
+            f64::mul_add(
+                t203,
+                0.4318,
+                f64::mul_add(s_wrist_roll, t201, c_wrist_roll * t202),
+            ),
+        );
+        let t207 = f64::mul_add(t204, 0.0203, tau_wrist_roll);
+
+        // link 3 (elbow): backward recursion
+        let t208 = t145 + t203;
+        let t209 = t146 + t196;
+        let t210 = t148 + t205;
+        let t211 = t149 + t207;
+        let tau_elbow = t150 - t206;
+        let t212 = f64::mul_add(s_elbow, t208, c_elbow * t209);
+        let t213 = f64::mul_add(
+            -0.15005,
+            t212,
+            f64::mul_add(c_elbow, t210, -(s_elbow * t211)),
+        );
+        let t214 = f64::mul_add(
+            -0.4318,
+            t147 - t204,
+            f64::mul_add(
+                f64::mul_add(c_elbow, t208, -(s_elbow * t209)),
+                0.15005,
+                f64::mul_add(s_elbow, t210, c_elbow * t211),
+            ),
+        );
+        let t215 = f64::mul_add(t212, 0.4318, tau_elbow);
+
+        // link 2 (shoulder): backward recursion
+        let tau_shoulder = t117 + t215;
+        let t216 = f64::mul_add(s_shoulder, t115 + t213, c_shoulder * (t116 + t214));
+
+        // link 1 (waist): backward recursion
+        let tau_waist = f64::mul_add(solution.x[0], 3.153542285625, t216);
+        Rac {
+            tau: SVector::from_array_storage(
+                ArrayStorage([
+                    [
+                        tau_waist,
+                        tau_shoulder,
+                        tau_elbow,
+                        tau_wrist_roll,
+                        tau_wrist_bend,
+                        tau_wrist_swivel,
+                    ],
+                ]),
+            ),
+            qdd: SVector::from_array_storage(
+                ArrayStorage([
+                    [
+                        solution.x[0],
+                        solution.x[1],
+                        solution.x[2],
+                        solution.x[3],
+                        solution.x[4],
+                        solution.x[5],
+                    ],
+                ]),
+            ),
+            acceleration: Vector6::new(
+                acceleration_0,
+                acceleration_1,
+                acceleration_2,
+                acceleration_3,
+                acceleration_4,
+                acceleration_5,
+            ),
+            error: Vector6::new(error_0, error_1, error_2, error_3, error_4, error_5),
+            manipulability: solution.manipulability,
+            damping: solution.damping,
+        }
+    }
+
+    /// [`rac_with_damping`] with [`Damping::DEFAULT`]: the singularity-robust inverse below a manipulability of 0.01.
+    #[cfg(target_feature = "fma")]
+    pub fn rac(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        wrench: &[f64; 6],
+        target: &Target,
+        gains: &Gains,
+    ) -> Rac {
+        rac_with_damping(q, qd, wrench, target, gains, &Damping::DEFAULT)
+    }
+
+    /// One cycle of resolved acceleration control (thesis (7.4)-(7.10), (8.1)-(8.2)), with the singularity-robust inverse as `damping` says: the error `e = [p_d - p; e_o]`, the adjusted acceleration `rdd_adj = rdd_d + K1 (rdot_d - J qd) + K2 e`, `qdd` from `J qdd = rdd_adj - Jdot qd` on the task rows (the numeric [`solve`]), and the torques at `qdd` with the tool applying `wrench` (as [`inverse_dynamics`]). With an exact model the tool's error obeys `e'' + K1 e' + K2 e = 0`.
+    ///
+    /// Algorithm: error and adjusted acceleration (7.4)-(7.10), the numeric solve of (7.8), torques (8.2) by Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
     /// Operations: 369 mul, 296 add, 10 neg, 6 sin/cos here; the numeric solve adds its own (`RAC_COUNTS`).
+    #[cfg(not(target_feature = "fma"))]
     pub fn rac_with_damping(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -2156,6 +4625,7 @@ pub mod puma560 {
     }
 
     /// [`rac_with_damping`] with [`Damping::DEFAULT`]: the singularity-robust inverse below a manipulability of 0.01.
+    #[cfg(not(target_feature = "fma"))]
     pub fn rac(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -2169,7 +4639,1014 @@ pub mod puma560 {
     /// The identification regressor `Y(q, qd, qdd)`, `DOF x BASE_PARAMETERS.len()`: the joint torques (forces) are `Y * base_parameter_values()`, exactly those of [`inverse_dynamics`] without a tip wrench, gravity and viscous friction included. Column `k` is the torque per unit of base parameter `BASE_PARAMETERS[k]`: the first columns are the regrouped inertial parameters (linear in the torques, each a combination of the links' standard parameters that the torques depend on only through it), the last `DOF` the viscous friction coefficients (`qd_i` in row `i`). It does not depend on any inertial value, only on the kinematics and gravity; stacking it over the samples of a recorded trajectory gives the least-squares problem of identification (docs/identification.md). The regrouping holds for gravity along the file's direction (any magnitude, zero included).
     ///
     /// Algorithm: one column per base parameter, Luh's recursion in link coordinates (acceleration operator, gyroscopic products) with that parameter alone equal to 1 (no friction), then `qd_i` per joint for viscous friction.
+    /// Operations: 548 mul, 377 add, 25 neg, 5 sin/cos; 271 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn regressor(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+    ) -> SMatrix<f64, DOF, 42> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[1], q[2], q[3], q[4], q[5], 0.0]);
+        let [s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel, _] = sin;
+        let [c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel, _] = cos;
+
+        // link 2 (shoulder): forward recursion
+        let t1 = qd[0] * qd[1];
+        let t2 = qd[0] * s_shoulder;
+        let t3 = qd[0] * c_shoulder;
+        let t4 = f64::mul_add(c_shoulder, t1, qdd[0] * s_shoulder);
+        let t5 = f64::mul_add(qdd[0], c_shoulder, -(s_shoulder * t1));
+        let t6 = s_shoulder * 9.81;
+        let regressor_1_6 = c_shoulder * 9.81;
+        let t7 = t2 * t2;
+        let t8 = t3 * t3;
+        let t9 = qd[1] * qd[1];
+        let t10 = t2 * t3;
+        let t11 = qd[1] * t2;
+        let t12 = qd[1] * t3;
+        let t13 = t8 + t9;
+        let regressor_1_5 = t5 + t11;
+        let t14 = qdd[1] + t10;
+        let t15 = t12 - t4;
+        let t16 = t11 - t5;
+        let t17 = t4 + t12;
+        let t18 = t7 + t8;
+        let t19 = t8 - t9;
+        let t20 = t9 - t7;
+        let regressor_1_3 = t7 - t8;
+
+        // link 3 (elbow): forward recursion
+        let t21 = t16 * 0.4318;
+        let t22 = t18 * 0.15005;
+        let t23 = t21 - t22;
+        let t24 = t6 + f64::mul_add(regressor_1_5, 0.15005, -(t13 * 0.4318));
+        let t25 = regressor_1_6 + f64::mul_add(t14, 0.4318, t15 * 0.15005);
+        let t26 = qd[1] + qd[2];
+        let regressor_1_9 = qdd[1] + qdd[2];
+        let t27 = f64::mul_add(qd[2], t3, t4);
+        let t28 = f64::mul_add(-qd[2], t2, t5);
+        let t29 = f64::mul_add(t2, c_elbow, t3 * s_elbow);
+        let t30 = f64::mul_add(t3, c_elbow, -(t2 * s_elbow));
+        let t31 = f64::mul_add(c_elbow, t27, s_elbow * t28);
+        let t32 = f64::mul_add(c_elbow, t28, -(s_elbow * t27));
+        let t33 = f64::mul_add(t24, c_elbow, t25 * s_elbow);
+        let regressor_2_13 = f64::mul_add(t25, c_elbow, -(t24 * s_elbow));
+        let t34 = t29 * t29;
+        let t35 = t30 * t30;
+        let t36 = t26 * t26;
+        let t37 = t29 * t30;
+        let t38 = t26 * t29;
+        let t39 = t26 * t30;
+        let t40 = t35 + t36;
+        let t41 = t37 - regressor_1_9;
+        let regressor_1_12 = t32 + t38;
+        let t42 = regressor_1_9 + t37;
+        let t43 = t34 + t36;
+        let t44 = t38 - t32;
+        let t45 = t31 + t39;
+        let t46 = t35 - t36;
+        let t47 = t36 - t34;
+        let regressor_1_10 = t34 - t35;
+
+        // link 4 (wrist_roll): forward recursion
+        let t48 = t22 - t21;
+        let t49 = t32 - t38;
+        let regressor_1_11 = t31 - t39;
+        let t50 = t45 * 0.4318;
+        let t51 = t33 + f64::mul_add(t41, 0.4318, -(t40 * 0.0203));
+        let t52 = t48 + f64::mul_add(t49, 0.0203, -t50);
+        let t53 = regressor_2_13 + f64::mul_add(t42, 0.0203, -(t43 * 0.4318));
+        let t54 = qd[3] + t30;
+        let regressor_3_16 = qdd[3] + t32;
+        let t55 = f64::mul_add(-qd[3], t26, t31);
+        let t56 = f64::mul_add(qd[3], t29, regressor_1_9);
+        let t57 = f64::mul_add(t29, c_wrist_roll, -(t26 * s_wrist_roll));
+        let t58 = f64::mul_add(t26, c_wrist_roll, t29 * s_wrist_roll);
+        let t59 = f64::mul_add(c_wrist_roll, t55, -(s_wrist_roll * t56));
+        let t60 = f64::mul_add(c_wrist_roll, t56, s_wrist_roll * t55);
+        let t61 = f64::mul_add(t51, c_wrist_roll, t52 * s_wrist_roll);
+        let t62 = t52 * c_wrist_roll;
+        let t63 = t51 * s_wrist_roll;
+        let regressor_3_20 = t62 - t63;
+        let t64 = t57 * t57;
+        let t65 = t58 * t58;
+        let t66 = t54 * t54;
+        let regressor_3_15 = t57 * t58;
+        let t67 = t54 * t57;
+        let t68 = t54 * t58;
+        let t69 = t65 + t66;
+        let t70 = regressor_3_16 + regressor_3_15;
+        let regressor_3_19 = t67 - t60;
+        let t71 = regressor_3_16 - regressor_3_15;
+        let t72 = t64 + t66;
+        let regressor_3_18 = t59 + t68;
+        let t73 = t60 + t67;
+        let t74 = t59 - t68;
+        let t75 = t65 - t66;
+        let t76 = t66 - t64;
+        let regressor_3_17 = t64 - t65;
+
+        // link 5 (wrist_bend): forward recursion
+        let t77 = t63 - t62;
+        let t78 = qd[4] + t58;
+        let regressor_4_23 = qdd[4] + t60;
+        let t79 = f64::mul_add(qd[4], t54, t59);
+        let t80 = f64::mul_add(-qd[4], t57, regressor_3_16);
+        let t81 = f64::mul_add(t57, c_wrist_bend, t54 * s_wrist_bend);
+        let t82 = f64::mul_add(t54, c_wrist_bend, -(t57 * s_wrist_bend));
+        let t83 = f64::mul_add(c_wrist_bend, t79, s_wrist_bend * t80);
+        let t84 = f64::mul_add(c_wrist_bend, t80, -(s_wrist_bend * t79));
+        let t85 = f64::mul_add(t61, c_wrist_bend, t53 * s_wrist_bend);
+        let t86 = t53 * c_wrist_bend;
+        let t87 = t61 * s_wrist_bend;
+        let regressor_4_27 = t86 - t87;
+        let t88 = t81 * t81;
+        let t89 = t82 * t82;
+        let t90 = t78 * t78;
+        let t91 = t81 * t82;
+        let t92 = t78 * t81;
+        let t93 = t78 * t82;
+        let t94 = t89 + t90;
+        let t95 = t91 - regressor_4_23;
+        let regressor_4_26 = t84 + t92;
+        let t96 = regressor_4_23 + t91;
+        let t97 = t88 + t90;
+        let t98 = t93 - t83;
+        let t99 = t83 + t93;
+        let t100 = t89 - t90;
+        let t101 = t90 - t88;
+        let regressor_4_24 = t88 - t89;
+
+        // link 6 (wrist_swivel): forward recursion
+        let t102 = t87 - t86;
+        let t103 = qd[5] + t82;
+        let regressor_5_30 = qdd[5] + t84;
+        let t104 = f64::mul_add(-qd[5], t78, t83);
+        let t105 = f64::mul_add(qd[5], t81, regressor_4_23);
+        let t106 = f64::mul_add(t81, c_wrist_swivel, -(t78 * s_wrist_swivel));
+        let t107 = f64::mul_add(t78, c_wrist_swivel, t81 * s_wrist_swivel);
+        let t108 = f64::mul_add(c_wrist_swivel, t104, -(s_wrist_swivel * t105));
+        let t109 = f64::mul_add(c_wrist_swivel, t105, s_wrist_swivel * t104);
+        let t110 = f64::mul_add(t85, c_wrist_swivel, regressor_3_20 * s_wrist_swivel);
+        let regressor_5_34 = f64::mul_add(
+            regressor_3_20,
+            c_wrist_swivel,
+            -(t85 * s_wrist_swivel),
+        );
+        let t111 = t106 * t106;
+        let t112 = t107 * t107;
+        let t113 = t103 * t103;
+        let regressor_5_29 = t106 * t107;
+        let t114 = t103 * t106;
+        let t115 = t103 * t107;
+        let t116 = t112 + t113;
+        let t117 = regressor_5_30 + regressor_5_29;
+        let regressor_5_33 = t114 - t109;
+        let t118 = regressor_5_30 - regressor_5_29;
+        let t119 = t111 + t113;
+        let regressor_5_32 = t108 + t115;
+        let t120 = t109 + t114;
+        let t121 = t108 - t115;
+        let t122 = t112 - t113;
+        let t123 = t113 - t111;
+        let regressor_5_31 = t111 - t112;
+
+        // link 2 (shoulder): forward recursion
+        let regressor_1_1 = -t10;
+
+        // link 2 (shoulder): backward recursion
+        let t124 = c_shoulder * t11;
+        let regressor_0_1 = f64::mul_add(s_shoulder, t4, t124);
+        let regressor_0_2 = f64::mul_add(s_shoulder, t12, -t124);
+
+        // link 2 (shoulder): forward recursion
+        let t125 = t5 - t11;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_3 = f64::mul_add(s_shoulder, t125, c_shoulder * t17);
+
+        // link 2 (shoulder): forward recursion
+        let regressor_1_4 = t4 - t12;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_4 = f64::mul_add(s_shoulder, t14, c_shoulder * t20);
+
+        // link 2 (shoulder): forward recursion
+        let t126 = qdd[1] - t10;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_5 = f64::mul_add(s_shoulder, t19, c_shoulder * t126);
+
+        // link 2 (shoulder): forward recursion
+        let regressor_1_7 = -t6;
+
+        // link 3 (elbow): forward recursion
+        let regressor_1_8 = -t37;
+
+        // link 3 (elbow): backward recursion
+        let t127 = s_elbow * t38;
+        let t128 = f64::mul_add(c_elbow, t31, -t127);
+        let t129 = c_elbow * t38;
+        let t130 = f64::mul_add(s_elbow, t31, t129);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_8 = f64::mul_add(s_shoulder, t128, c_shoulder * t130);
+
+        // link 3 (elbow): backward recursion
+        let t131 = f64::mul_add(c_elbow, t39, t127);
+        let t132 = f64::mul_add(s_elbow, t39, -t129);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_9 = f64::mul_add(s_shoulder, t131, c_shoulder * t132);
+
+        // link 3 (elbow): backward recursion
+        let t133 = f64::mul_add(c_elbow, t49, -(s_elbow * t45));
+        let t134 = f64::mul_add(s_elbow, t49, c_elbow * t45);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_10 = f64::mul_add(s_shoulder, t133, c_shoulder * t134);
+
+        // link 3 (elbow): backward recursion
+        let t135 = c_elbow * t42;
+        let t136 = f64::mul_add(-s_elbow, t47, t135);
+        let t137 = s_elbow * t42;
+        let t138 = f64::mul_add(c_elbow, t47, t137);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_11 = f64::mul_add(s_shoulder, t136, c_shoulder * t138);
+
+        // link 3 (elbow): forward recursion
+        let t139 = regressor_1_9 - t37;
+
+        // link 3 (elbow): backward recursion
+        let t140 = f64::mul_add(c_elbow, t46, -(s_elbow * t139));
+        let t141 = f64::mul_add(s_elbow, t46, c_elbow * t139);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_12 = f64::mul_add(s_shoulder, t140, c_shoulder * t141);
+
+        // link 3 (elbow): backward recursion
+        let t142 = f64::mul_add(-s_elbow, t40, t135);
+        let t143 = f64::mul_add(s_elbow, t48, t142 * 0.15005);
+        let t144 = f64::mul_add(
+            c_elbow,
+            t48,
+            -f64::mul_add(f64::mul_add(c_elbow, t40, t137), 0.15005, t44 * 0.4318),
+        );
+        let regressor_1_13 = f64::mul_add(t142, 0.4318, regressor_2_13);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_13 = f64::mul_add(c_shoulder, t144, -(s_shoulder * t143));
+
+        // link 3 (elbow): forward recursion
+        let regressor_2_14 = -t33;
+
+        // link 3 (elbow): backward recursion
+        let t145 = f64::mul_add(s_elbow, t41, -(c_elbow * t43));
+        let t146 = f64::mul_add(t23, c_elbow, -(t145 * 0.15005));
+        let t147 = f64::mul_add(
+            t23,
+            s_elbow,
+            f64::mul_add(f64::mul_add(c_elbow, t41, s_elbow * t43), 0.15005, -t50),
+        );
+        let regressor_1_14 = f64::mul_add(t145, 0.4318, -t33);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_14 = f64::mul_add(s_shoulder, t146, c_shoulder * t147);
+
+        // link 4 (wrist_roll): backward recursion
+        let t148 = s_wrist_roll * t67;
+        let t149 = f64::mul_add(c_wrist_roll, t59, -t148);
+        let t150 = c_wrist_roll * t67;
+        let regressor_1_15 = -f64::mul_add(s_wrist_roll, t59, t150);
+
+        // link 3 (elbow): backward recursion
+        let t151 = f64::mul_add(c_elbow, t149, -(s_elbow * regressor_3_15));
+        let t152 = f64::mul_add(s_elbow, t149, c_elbow * regressor_3_15);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_15 = f64::mul_add(s_shoulder, t151, c_shoulder * t152);
+
+        // link 4 (wrist_roll): backward recursion
+        let t153 = f64::mul_add(-c_wrist_roll, t68, t148);
+        let regressor_1_16 = f64::mul_add(s_wrist_roll, t68, t150);
+
+        // link 3 (elbow): backward recursion
+        let t154 = f64::mul_add(c_elbow, t153, -(s_elbow * regressor_3_16));
+        let t155 = f64::mul_add(s_elbow, t153, c_elbow * regressor_3_16);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_16 = f64::mul_add(s_shoulder, t154, c_shoulder * t155);
+
+        // link 4 (wrist_roll): backward recursion
+        let t156 = f64::mul_add(c_wrist_roll, t73, s_wrist_roll * t74);
+        let regressor_1_17 = f64::mul_add(s_wrist_roll, t73, -(c_wrist_roll * t74));
+
+        // link 3 (elbow): backward recursion
+        let t157 = f64::mul_add(c_elbow, t156, s_elbow * regressor_3_17);
+        let t158 = f64::mul_add(c_elbow, regressor_3_17, -(s_elbow * t156));
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_17 = f64::mul_add(c_shoulder, t158, -(s_shoulder * t157));
+
+        // link 4 (wrist_roll): backward recursion
+        let t159 = c_wrist_roll * t71;
+        let t160 = f64::mul_add(-s_wrist_roll, t76, t159);
+        let t161 = s_wrist_roll * t71;
+        let regressor_1_18 = -f64::mul_add(c_wrist_roll, t76, t161);
+
+        // link 3 (elbow): backward recursion
+        let t162 = f64::mul_add(c_elbow, t160, -(s_elbow * regressor_3_18));
+        let t163 = f64::mul_add(s_elbow, t160, c_elbow * regressor_3_18);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_18 = f64::mul_add(s_shoulder, t162, c_shoulder * t163);
+
+        // link 4 (wrist_roll): backward recursion
+        let t164 = s_wrist_roll * t70;
+        let t165 = f64::mul_add(c_wrist_roll, t75, -t164);
+        let t166 = c_wrist_roll * t70;
+        let regressor_1_19 = -f64::mul_add(s_wrist_roll, t75, t166);
+
+        // link 3 (elbow): backward recursion
+        let t167 = f64::mul_add(c_elbow, t165, -(s_elbow * regressor_3_19));
+        let t168 = f64::mul_add(s_elbow, t165, c_elbow * regressor_3_19);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_19 = f64::mul_add(s_shoulder, t167, c_shoulder * t168);
+
+        // link 4 (wrist_roll): backward recursion
+        let t169 = f64::mul_add(c_wrist_roll, t69, t161);
+        let t170 = s_wrist_roll * t69;
+        let t171 = t159 - t170;
+        let t172 = t53 * s_wrist_roll;
+        let t173 = t53 * c_wrist_roll;
+        let t174 = f64::mul_add(-0.4318, t171, t172);
+        let regressor_2_20 = t173 + f64::mul_add(t169, 0.4318, t73 * 0.0203);
+        let t175 = f64::mul_add(t171, 0.0203, regressor_3_20);
+        let t176 = t170 - t159;
+
+        // link 3 (elbow): backward recursion
+        let t177 = f64::mul_add(c_elbow, t73, -(s_elbow * t169));
+        let t178 = f64::mul_add(
+            -0.15005,
+            t177,
+            f64::mul_add(c_elbow, t174, -(s_elbow * t175)),
+        );
+        let t179 = f64::mul_add(s_elbow, t174, c_elbow * t175)
+            - f64::mul_add(
+                f64::mul_add(c_elbow, t169, s_elbow * t73),
+                0.15005,
+                t176 * 0.4318,
+            );
+        let regressor_1_20 = f64::mul_add(t177, 0.4318, regressor_2_20);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_20 = f64::mul_add(s_shoulder, t178, c_shoulder * t179);
+
+        // link 4 (wrist_roll): forward recursion
+        let regressor_3_21 = -t61;
+
+        // link 4 (wrist_roll): backward recursion
+        let t180 = f64::mul_add(s_wrist_roll, t72, -t166);
+        let t181 = f64::mul_add(c_wrist_roll, t72, t164);
+        let t182 = t181 * 0.4318;
+        let t183 = t173 + t182;
+        let t184 = t172 + f64::mul_add(t180, 0.4318, -(t74 * 0.0203));
+        let t185 = f64::mul_add(t181, 0.0203, t61);
+        let regressor_2_21 = -t184;
+
+        // link 3 (elbow): backward recursion
+        let t186 = f64::mul_add(s_elbow, t180, c_elbow * t74);
+        let t187 = f64::mul_add(
+            -0.15005,
+            t186,
+            f64::mul_add(c_elbow, t183, s_elbow * t185),
+        );
+        let t188 = f64::mul_add(s_elbow, t183, -(c_elbow * t185))
+            + f64::mul_add(
+                f64::mul_add(c_elbow, t180, -(s_elbow * t74)),
+                0.15005,
+                -t182,
+            );
+        let regressor_1_21 = f64::mul_add(t186, 0.4318, -t184);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_21 = f64::mul_add(s_shoulder, t187, c_shoulder * t188);
+
+        // link 5 (wrist_bend): forward recursion
+        let regressor_4_22 = -t91;
+
+        // link 5 (wrist_bend): backward recursion
+        let t189 = s_wrist_bend * t92;
+        let t190 = f64::mul_add(c_wrist_bend, t83, -t189);
+        let t191 = c_wrist_bend * t92;
+        let regressor_3_22 = f64::mul_add(s_wrist_bend, t83, t191);
+
+        // link 4 (wrist_roll): backward recursion
+        let t192 = f64::mul_add(c_wrist_roll, t190, -(s_wrist_roll * t91));
+        let regressor_1_22 = -f64::mul_add(s_wrist_roll, t190, c_wrist_roll * t91);
+
+        // link 3 (elbow): backward recursion
+        let t193 = f64::mul_add(c_elbow, t192, -(s_elbow * regressor_3_22));
+        let t194 = f64::mul_add(s_elbow, t192, c_elbow * regressor_3_22);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_22 = f64::mul_add(s_shoulder, t193, c_shoulder * t194);
+
+        // link 5 (wrist_bend): backward recursion
+        let t195 = f64::mul_add(c_wrist_bend, t93, t189);
+        let regressor_3_23 = f64::mul_add(s_wrist_bend, t93, -t191);
+
+        // link 4 (wrist_roll): backward recursion
+        let t196 = f64::mul_add(c_wrist_roll, t195, s_wrist_roll * regressor_4_23);
+        let regressor_1_23 = f64::mul_add(
+            c_wrist_roll,
+            regressor_4_23,
+            -(s_wrist_roll * t195),
+        );
+
+        // link 3 (elbow): backward recursion
+        let t197 = f64::mul_add(c_elbow, t196, -(s_elbow * regressor_3_23));
+        let t198 = f64::mul_add(s_elbow, t196, c_elbow * regressor_3_23);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_23 = f64::mul_add(s_shoulder, t197, c_shoulder * t198);
+
+        // link 5 (wrist_bend): forward recursion
+        let t199 = t84 - t92;
+
+        // link 5 (wrist_bend): backward recursion
+        let t200 = f64::mul_add(c_wrist_bend, t199, -(s_wrist_bend * t99));
+        let regressor_3_24 = f64::mul_add(s_wrist_bend, t199, c_wrist_bend * t99);
+        let t201 = t89 - t88;
+
+        // link 4 (wrist_roll): backward recursion
+        let t202 = f64::mul_add(c_wrist_roll, t200, -(s_wrist_roll * t201));
+        let regressor_1_24 = -f64::mul_add(s_wrist_roll, t200, c_wrist_roll * t201);
+
+        // link 3 (elbow): backward recursion
+        let t203 = f64::mul_add(c_elbow, t202, -(s_elbow * regressor_3_24));
+        let t204 = f64::mul_add(s_elbow, t202, c_elbow * regressor_3_24);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_24 = f64::mul_add(s_shoulder, t203, c_shoulder * t204);
+
+        // link 5 (wrist_bend): forward recursion
+        let regressor_4_25 = t83 - t93;
+
+        // link 5 (wrist_bend): backward recursion
+        let t205 = c_wrist_bend * t96;
+        let t206 = f64::mul_add(-s_wrist_bend, t101, t205);
+        let t207 = s_wrist_bend * t96;
+        let regressor_3_25 = f64::mul_add(c_wrist_bend, t101, t207);
+
+        // link 4 (wrist_roll): backward recursion
+        let t208 = f64::mul_add(c_wrist_roll, t206, -(s_wrist_roll * t98));
+        let regressor_1_25 = -f64::mul_add(s_wrist_roll, t206, c_wrist_roll * t98);
+
+        // link 3 (elbow): backward recursion
+        let t209 = f64::mul_add(c_elbow, t208, -(s_elbow * regressor_3_25));
+        let t210 = f64::mul_add(s_elbow, t208, c_elbow * regressor_3_25);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_25 = f64::mul_add(s_shoulder, t209, c_shoulder * t210);
+
+        // link 5 (wrist_bend): forward recursion
+        let t211 = regressor_4_23 - t91;
+
+        // link 5 (wrist_bend): backward recursion
+        let t212 = f64::mul_add(c_wrist_bend, t100, -(s_wrist_bend * t211));
+        let regressor_3_26 = f64::mul_add(s_wrist_bend, t100, c_wrist_bend * t211);
+
+        // link 4 (wrist_roll): backward recursion
+        let t213 = f64::mul_add(c_wrist_roll, t212, s_wrist_roll * regressor_4_26);
+        let regressor_1_26 = f64::mul_add(
+            c_wrist_roll,
+            regressor_4_26,
+            -(s_wrist_roll * t212),
+        );
+
+        // link 3 (elbow): backward recursion
+        let t214 = f64::mul_add(c_elbow, t213, -(s_elbow * regressor_3_26));
+        let t215 = f64::mul_add(s_elbow, t213, c_elbow * regressor_3_26);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_26 = f64::mul_add(s_shoulder, t214, c_shoulder * t215);
+
+        // link 5 (wrist_bend): backward recursion
+        let t216 = f64::mul_add(c_wrist_bend, t94, t207);
+        let t217 = f64::mul_add(-s_wrist_bend, t94, t205);
+        let t218 = regressor_3_20 * s_wrist_bend;
+        let regressor_3_27 = regressor_3_20 * c_wrist_bend;
+
+        // link 4 (wrist_roll): backward recursion
+        let t219 = f64::mul_add(c_wrist_roll, t216, s_wrist_roll * t199);
+        let t220 = s_wrist_roll * t216;
+        let t221 = c_wrist_roll * t199;
+        let t222 = t221 - t220;
+        let t223 = f64::mul_add(
+            t222,
+            0.4318,
+            f64::mul_add(c_wrist_roll, t218, s_wrist_roll * t102),
+        );
+        let t224 = f64::mul_add(t222, 0.0203, regressor_3_27);
+        let t225 = t220 - t221;
+        let regressor_2_27 = f64::mul_add(t219, 0.4318, t217 * 0.0203)
+            - f64::mul_add(c_wrist_roll, t102, -(s_wrist_roll * t218));
+
+        // link 3 (elbow): backward recursion
+        let t226 = f64::mul_add(c_elbow, t217, -(s_elbow * t219));
+        let t227 = f64::mul_add(
+            t226,
+            0.15005,
+            f64::mul_add(c_elbow, t223, s_elbow * t224),
+        );
+        let t228 = f64::mul_add(c_elbow, t224, -(s_elbow * t223))
+            - f64::mul_add(
+                f64::mul_add(c_elbow, t219, s_elbow * t217),
+                0.15005,
+                t225 * 0.4318,
+            );
+        let regressor_1_27 = f64::mul_add(t226, 0.4318, regressor_2_27);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_27 = f64::mul_add(c_shoulder, t228, -(s_shoulder * t227));
+
+        // link 5 (wrist_bend): forward recursion
+        let regressor_4_28 = -t85;
+
+        // link 5 (wrist_bend): backward recursion
+        let t229 = f64::mul_add(c_wrist_bend, t95, s_wrist_bend * t97);
+        let t230 = f64::mul_add(s_wrist_bend, t95, -(c_wrist_bend * t97));
+        let t231 = t77 * c_wrist_bend;
+        let regressor_3_28 = t77 * s_wrist_bend;
+
+        // link 4 (wrist_roll): backward recursion
+        let t232 = f64::mul_add(c_wrist_roll, t229, s_wrist_roll * t99);
+        let t233 = s_wrist_roll * t229;
+        let t234 = c_wrist_roll * t99;
+        let t235 = t233 - t234;
+        let t236 = f64::mul_add(
+            -0.4318,
+            t235,
+            f64::mul_add(c_wrist_roll, t231, -(s_wrist_roll * t85)),
+        );
+        let t237 = f64::mul_add(s_wrist_roll, t231, c_wrist_roll * t85)
+            + f64::mul_add(t232, 0.4318, -(t230 * 0.0203));
+        let t238 = f64::mul_add(t235, 0.0203, regressor_3_28);
+        let t239 = t234 - t233;
+        let regressor_2_28 = -t237;
+
+        // link 3 (elbow): backward recursion
+        let t240 = f64::mul_add(s_elbow, t232, c_elbow * t230);
+        let t241 = f64::mul_add(
+            -0.15005,
+            t240,
+            f64::mul_add(c_elbow, t236, -(s_elbow * t238)),
+        );
+        let t242 = f64::mul_add(s_elbow, t236, c_elbow * t238)
+            + f64::mul_add(
+                f64::mul_add(c_elbow, t232, -(s_elbow * t230)),
+                0.15005,
+                -(t239 * 0.4318),
+            );
+        let regressor_1_28 = f64::mul_add(t240, 0.4318, -t237);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_28 = f64::mul_add(s_shoulder, t241, c_shoulder * t242);
+
+        // link 6 (wrist_swivel): backward recursion
+        let t243 = s_wrist_swivel * t114;
+        let t244 = f64::mul_add(c_wrist_swivel, t108, -t243);
+        let t245 = c_wrist_swivel * t114;
+        let t246 = f64::mul_add(s_wrist_swivel, t108, t245);
+        let regressor_4_29 = -t246;
+
+        // link 5 (wrist_bend): backward recursion
+        let t247 = f64::mul_add(c_wrist_bend, t244, -(s_wrist_bend * regressor_5_29));
+        let regressor_3_29 = f64::mul_add(
+            s_wrist_bend,
+            t244,
+            c_wrist_bend * regressor_5_29,
+        );
+
+        // link 4 (wrist_roll): backward recursion
+        let t248 = f64::mul_add(c_wrist_roll, t247, -(s_wrist_roll * t246));
+        let regressor_1_29 = -f64::mul_add(s_wrist_roll, t247, c_wrist_roll * t246);
+
+        // link 3 (elbow): backward recursion
+        let t249 = f64::mul_add(c_elbow, t248, -(s_elbow * regressor_3_29));
+        let t250 = f64::mul_add(s_elbow, t248, c_elbow * regressor_3_29);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_29 = f64::mul_add(s_shoulder, t249, c_shoulder * t250);
+
+        // link 6 (wrist_swivel): backward recursion
+        let t251 = f64::mul_add(-c_wrist_swivel, t115, t243);
+        let regressor_4_30 = f64::mul_add(s_wrist_swivel, t115, t245);
+
+        // link 5 (wrist_bend): backward recursion
+        let t252 = f64::mul_add(c_wrist_bend, t251, -(s_wrist_bend * regressor_5_30));
+        let regressor_3_30 = f64::mul_add(
+            s_wrist_bend,
+            t251,
+            c_wrist_bend * regressor_5_30,
+        );
+
+        // link 4 (wrist_roll): backward recursion
+        let t253 = f64::mul_add(c_wrist_roll, t252, s_wrist_roll * regressor_4_30);
+        let regressor_1_30 = f64::mul_add(
+            c_wrist_roll,
+            regressor_4_30,
+            -(s_wrist_roll * t252),
+        );
+
+        // link 3 (elbow): backward recursion
+        let t254 = f64::mul_add(c_elbow, t253, -(s_elbow * regressor_3_30));
+        let t255 = f64::mul_add(s_elbow, t253, c_elbow * regressor_3_30);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_30 = f64::mul_add(s_shoulder, t254, c_shoulder * t255);
+
+        // link 6 (wrist_swivel): backward recursion
+        let t256 = f64::mul_add(c_wrist_swivel, t120, s_wrist_swivel * t121);
+        let t257 = s_wrist_swivel * t120;
+        let t258 = c_wrist_swivel * t121;
+        let t259 = t258 - t257;
+        let regressor_4_31 = t257 - t258;
+
+        // link 5 (wrist_bend): backward recursion
+        let t260 = f64::mul_add(c_wrist_bend, t256, s_wrist_bend * regressor_5_31);
+        let regressor_3_31 = f64::mul_add(
+            c_wrist_bend,
+            regressor_5_31,
+            -(s_wrist_bend * t256),
+        );
+
+        // link 4 (wrist_roll): backward recursion
+        let t261 = f64::mul_add(c_wrist_roll, t260, s_wrist_roll * t259);
+        let regressor_1_31 = f64::mul_add(s_wrist_roll, t260, -(c_wrist_roll * t259));
+
+        // link 3 (elbow): backward recursion
+        let t262 = f64::mul_add(c_elbow, t261, s_elbow * regressor_3_31);
+        let t263 = f64::mul_add(c_elbow, regressor_3_31, -(s_elbow * t261));
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_31 = f64::mul_add(c_shoulder, t263, -(s_shoulder * t262));
+
+        // link 6 (wrist_swivel): backward recursion
+        let t264 = c_wrist_swivel * t118;
+        let t265 = f64::mul_add(-s_wrist_swivel, t123, t264);
+        let t266 = s_wrist_swivel * t118;
+        let t267 = f64::mul_add(c_wrist_swivel, t123, t266);
+        let regressor_4_32 = -t267;
+
+        // link 5 (wrist_bend): backward recursion
+        let t268 = f64::mul_add(c_wrist_bend, t265, -(s_wrist_bend * regressor_5_32));
+        let regressor_3_32 = f64::mul_add(
+            s_wrist_bend,
+            t265,
+            c_wrist_bend * regressor_5_32,
+        );
+
+        // link 4 (wrist_roll): backward recursion
+        let t269 = f64::mul_add(c_wrist_roll, t268, -(s_wrist_roll * t267));
+        let regressor_1_32 = -f64::mul_add(s_wrist_roll, t268, c_wrist_roll * t267);
+
+        // link 3 (elbow): backward recursion
+        let t270 = f64::mul_add(c_elbow, t269, -(s_elbow * regressor_3_32));
+        let t271 = f64::mul_add(s_elbow, t269, c_elbow * regressor_3_32);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_32 = f64::mul_add(s_shoulder, t270, c_shoulder * t271);
+
+        // link 6 (wrist_swivel): backward recursion
+        let t272 = s_wrist_swivel * t117;
+        let t273 = f64::mul_add(c_wrist_swivel, t122, -t272);
+        let t274 = c_wrist_swivel * t117;
+        let t275 = f64::mul_add(s_wrist_swivel, t122, t274);
+        let regressor_4_33 = -t275;
+
+        // link 5 (wrist_bend): backward recursion
+        let t276 = f64::mul_add(c_wrist_bend, t273, -(s_wrist_bend * regressor_5_33));
+        let regressor_3_33 = f64::mul_add(
+            s_wrist_bend,
+            t273,
+            c_wrist_bend * regressor_5_33,
+        );
+
+        // link 4 (wrist_roll): backward recursion
+        let t277 = f64::mul_add(c_wrist_roll, t276, -(s_wrist_roll * t275));
+        let regressor_1_33 = -f64::mul_add(s_wrist_roll, t276, c_wrist_roll * t275);
+
+        // link 3 (elbow): backward recursion
+        let t278 = f64::mul_add(c_elbow, t277, -(s_elbow * regressor_3_33));
+        let t279 = f64::mul_add(s_elbow, t277, c_elbow * regressor_3_33);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_33 = f64::mul_add(s_shoulder, t278, c_shoulder * t279);
+
+        // link 6 (wrist_swivel): backward recursion
+        let t280 = f64::mul_add(c_wrist_swivel, t116, t266);
+        let t281 = f64::mul_add(-s_wrist_swivel, t116, t264);
+        let t282 = t102 * s_wrist_swivel;
+        let t283 = t102 * c_wrist_swivel;
+        let regressor_4_34 = -t283;
+
+        // link 5 (wrist_bend): backward recursion
+        let t284 = f64::mul_add(c_wrist_bend, t280, s_wrist_bend * t120);
+        let t285 = f64::mul_add(c_wrist_bend, t120, -(s_wrist_bend * t280));
+        let t286 = f64::mul_add(c_wrist_bend, t282, s_wrist_bend * regressor_5_34);
+        let regressor_3_34 = f64::mul_add(
+            c_wrist_bend,
+            regressor_5_34,
+            -(s_wrist_bend * t282),
+        );
+
+        // link 4 (wrist_roll): backward recursion
+        let t287 = f64::mul_add(c_wrist_roll, t284, s_wrist_roll * t281);
+        let t288 = s_wrist_roll * t284;
+        let t289 = c_wrist_roll * t281;
+        let t290 = t289 - t288;
+        let t291 = f64::mul_add(
+            t290,
+            0.4318,
+            f64::mul_add(c_wrist_roll, t286, s_wrist_roll * t283),
+        );
+        let t292 = f64::mul_add(t290, 0.0203, regressor_3_34);
+        let t293 = t288 - t289;
+        let regressor_2_34 = f64::mul_add(t287, 0.4318, t285 * 0.0203)
+            - f64::mul_add(c_wrist_roll, t283, -(s_wrist_roll * t286));
+
+        // link 3 (elbow): backward recursion
+        let t294 = f64::mul_add(c_elbow, t285, -(s_elbow * t287));
+        let t295 = f64::mul_add(
+            t294,
+            0.15005,
+            f64::mul_add(c_elbow, t291, s_elbow * t292),
+        );
+        let t296 = f64::mul_add(c_elbow, t292, -(s_elbow * t291))
+            - f64::mul_add(
+                f64::mul_add(c_elbow, t287, s_elbow * t285),
+                0.15005,
+                t293 * 0.4318,
+            );
+        let regressor_1_34 = f64::mul_add(t294, 0.4318, regressor_2_34);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_34 = f64::mul_add(c_shoulder, t296, -(s_shoulder * t295));
+
+        // link 6 (wrist_swivel): forward recursion
+        let regressor_5_35 = -t110;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t297 = f64::mul_add(s_wrist_swivel, t119, -t274);
+        let t298 = f64::mul_add(c_wrist_swivel, t119, t272);
+        let t299 = regressor_4_27 * c_wrist_swivel;
+        let t300 = regressor_4_27 * s_wrist_swivel;
+        let regressor_4_35 = -t300;
+
+        // link 5 (wrist_bend): backward recursion
+        let t301 = f64::mul_add(c_wrist_bend, t297, -(s_wrist_bend * t121));
+        let t302 = f64::mul_add(s_wrist_bend, t297, c_wrist_bend * t121);
+        let t303 = f64::mul_add(c_wrist_bend, t299, s_wrist_bend * t110);
+        let regressor_3_35 = f64::mul_add(s_wrist_bend, t299, -(c_wrist_bend * t110));
+
+        // link 4 (wrist_roll): backward recursion
+        let t304 = f64::mul_add(c_wrist_roll, t301, s_wrist_roll * t298);
+        let t305 = s_wrist_roll * t301;
+        let t306 = c_wrist_roll * t298;
+        let t307 = t305 - t306;
+        let t308 = f64::mul_add(
+            -0.4318,
+            t307,
+            f64::mul_add(c_wrist_roll, t303, -(s_wrist_roll * t300)),
+        );
+        let t309 = f64::mul_add(s_wrist_roll, t303, c_wrist_roll * t300)
+            + f64::mul_add(t304, 0.4318, -(t302 * 0.0203));
+        let t310 = f64::mul_add(t307, 0.0203, regressor_3_35);
+        let t311 = t306 - t305;
+        let regressor_2_35 = -t309;
+
+        // link 3 (elbow): backward recursion
+        let t312 = f64::mul_add(s_elbow, t304, c_elbow * t302);
+        let t313 = f64::mul_add(
+            -0.15005,
+            t312,
+            f64::mul_add(c_elbow, t308, -(s_elbow * t310)),
+        );
+        let t314 = f64::mul_add(s_elbow, t308, c_elbow * t310)
+            + f64::mul_add(
+                f64::mul_add(c_elbow, t304, -(s_elbow * t302)),
+                0.15005,
+                -(t311 * 0.4318),
+            );
+        let regressor_1_35 = f64::mul_add(t312, 0.4318, -t309);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_35 = f64::mul_add(s_shoulder, t313, c_shoulder * t314);
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [qdd[0], 0.0, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_1, regressor_1_1, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_2, qdd[1], 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_3, regressor_1_3, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_4, regressor_1_4, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_5, regressor_1_5, 0.0, 0.0, 0.0, 0.0],
+                [0.0, regressor_1_6, 0.0, 0.0, 0.0, 0.0],
+                [0.0, regressor_1_7, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_8, regressor_1_8, regressor_1_8, 0.0, 0.0, 0.0],
+                [regressor_0_9, regressor_1_9, regressor_1_9, 0.0, 0.0, 0.0],
+                [regressor_0_10, regressor_1_10, regressor_1_10, 0.0, 0.0, 0.0],
+                [regressor_0_11, regressor_1_11, regressor_1_11, 0.0, 0.0, 0.0],
+                [regressor_0_12, regressor_1_12, regressor_1_12, 0.0, 0.0, 0.0],
+                [regressor_0_13, regressor_1_13, regressor_2_13, 0.0, 0.0, 0.0],
+                [regressor_0_14, regressor_1_14, regressor_2_14, 0.0, 0.0, 0.0],
+                [
+                    regressor_0_15,
+                    regressor_1_15,
+                    regressor_1_15,
+                    regressor_3_15,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_16,
+                    regressor_1_16,
+                    regressor_1_16,
+                    regressor_3_16,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_17,
+                    regressor_1_17,
+                    regressor_1_17,
+                    regressor_3_17,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_18,
+                    regressor_1_18,
+                    regressor_1_18,
+                    regressor_3_18,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_19,
+                    regressor_1_19,
+                    regressor_1_19,
+                    regressor_3_19,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_20,
+                    regressor_1_20,
+                    regressor_2_20,
+                    regressor_3_20,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_21,
+                    regressor_1_21,
+                    regressor_2_21,
+                    regressor_3_21,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_22,
+                    regressor_1_22,
+                    regressor_1_22,
+                    regressor_3_22,
+                    regressor_4_22,
+                    0.0,
+                ],
+                [
+                    regressor_0_23,
+                    regressor_1_23,
+                    regressor_1_23,
+                    regressor_3_23,
+                    regressor_4_23,
+                    0.0,
+                ],
+                [
+                    regressor_0_24,
+                    regressor_1_24,
+                    regressor_1_24,
+                    regressor_3_24,
+                    regressor_4_24,
+                    0.0,
+                ],
+                [
+                    regressor_0_25,
+                    regressor_1_25,
+                    regressor_1_25,
+                    regressor_3_25,
+                    regressor_4_25,
+                    0.0,
+                ],
+                [
+                    regressor_0_26,
+                    regressor_1_26,
+                    regressor_1_26,
+                    regressor_3_26,
+                    regressor_4_26,
+                    0.0,
+                ],
+                [
+                    regressor_0_27,
+                    regressor_1_27,
+                    regressor_2_27,
+                    regressor_3_27,
+                    regressor_4_27,
+                    0.0,
+                ],
+                [
+                    regressor_0_28,
+                    regressor_1_28,
+                    regressor_2_28,
+                    regressor_3_28,
+                    regressor_4_28,
+                    0.0,
+                ],
+                [
+                    regressor_0_29,
+                    regressor_1_29,
+                    regressor_1_29,
+                    regressor_3_29,
+                    regressor_4_29,
+                    regressor_5_29,
+                ],
+                [
+                    regressor_0_30,
+                    regressor_1_30,
+                    regressor_1_30,
+                    regressor_3_30,
+                    regressor_4_30,
+                    regressor_5_30,
+                ],
+                [
+                    regressor_0_31,
+                    regressor_1_31,
+                    regressor_1_31,
+                    regressor_3_31,
+                    regressor_4_31,
+                    regressor_5_31,
+                ],
+                [
+                    regressor_0_32,
+                    regressor_1_32,
+                    regressor_1_32,
+                    regressor_3_32,
+                    regressor_4_32,
+                    regressor_5_32,
+                ],
+                [
+                    regressor_0_33,
+                    regressor_1_33,
+                    regressor_1_33,
+                    regressor_3_33,
+                    regressor_4_33,
+                    regressor_5_33,
+                ],
+                [
+                    regressor_0_34,
+                    regressor_1_34,
+                    regressor_2_34,
+                    regressor_3_34,
+                    regressor_4_34,
+                    regressor_5_34,
+                ],
+                [
+                    regressor_0_35,
+                    regressor_1_35,
+                    regressor_2_35,
+                    regressor_3_35,
+                    regressor_4_35,
+                    regressor_5_35,
+                ],
+                [qd[0], 0.0, 0.0, 0.0, 0.0, 0.0],
+                [0.0, qd[1], 0.0, 0.0, 0.0, 0.0],
+                [0.0, 0.0, qd[2], 0.0, 0.0, 0.0],
+                [0.0, 0.0, 0.0, qd[3], 0.0, 0.0],
+                [0.0, 0.0, 0.0, 0.0, qd[4], 0.0],
+                [0.0, 0.0, 0.0, 0.0, 0.0, qd[5]],
+            ]),
+        )
+    }
+
+    /// The identification regressor `Y(q, qd, qdd)`, `DOF x BASE_PARAMETERS.len()`: the joint torques (forces) are `Y * base_parameter_values()`, exactly those of [`inverse_dynamics`] without a tip wrench, gravity and viscous friction included. Column `k` is the torque per unit of base parameter `BASE_PARAMETERS[k]`: the first columns are the regrouped inertial parameters (linear in the torques, each a combination of the links' standard parameters that the torques depend on only through it), the last `DOF` the viscous friction coefficients (`qd_i` in row `i`). It does not depend on any inertial value, only on the kinematics and gravity; stacking it over the samples of a recorded trajectory gives the least-squares problem of identification (docs/identification.md). The regrouping holds for gravity along the file's direction (any magnitude, zero included).
+    ///
+    /// Algorithm: one column per base parameter, Luh's recursion in link coordinates (acceleration operator, gyroscopic products) with that parameter alone equal to 1 (no friction), then `qd_i` per joint for viscous friction.
     /// Operations: 548 mul, 377 add, 25 neg, 5 sin/cos.
+    #[cfg(not(target_feature = "fma"))]
     pub fn regressor(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -3062,7 +6539,70 @@ pub mod puma560 {
     /// The values of the base parameters (`BASE_PARAMETERS`, in its order): the file's inertial parameters, combined as `BASE_PARAMETERS` says, then the viscous friction coefficients; [`regressor`] times them is the joint torques.
     ///
     /// Algorithm: each link's standard parameters about its frame origin (`h = m c`, `I_o = I_c + m (|c|^2 E - c c^T)`), combined as `BASE_PARAMETERS` says.
+    /// Operations: 0 mul, 0 add, 6 neg; 0 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn base_parameter_values() -> SVector<f64, 42> {
+        let base_3_0 = -0.0070992;
+        let base_5_0 = -0.023751;
+        let base_12_0 = -0.0047376;
+        let base_1_0 = -1.601861202;
+        let base_4_0 = -0.6903913435;
+        let base_10_0 = -0.011273199;
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [
+                    3.1535422856250004,
+                    base_1_0,
+                    1.748114002,
+                    base_3_0,
+                    base_4_0,
+                    base_5_0,
+                    3.79559,
+                    0.1044,
+                    0.3251198455,
+                    0.3586500705,
+                    base_10_0,
+                    0.0,
+                    base_12_0,
+                    0.025375,
+                    0.89133,
+                    0.0003,
+                    0.0016,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.00024216,
+                    0.00064216,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.00288,
+                    0.0,
+                    0.00004,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                ],
+            ]),
+        )
+    }
+
+    /// The values of the base parameters (`BASE_PARAMETERS`, in its order): the file's inertial parameters, combined as `BASE_PARAMETERS` says, then the viscous friction coefficients; [`regressor`] times them is the joint torques.
+    ///
+    /// Algorithm: each link's standard parameters about its frame origin (`h = m c`, `I_o = I_c + m (|c|^2 E - c c^T)`), combined as `BASE_PARAMETERS` says.
     /// Operations: 0 mul, 0 add, 6 neg.
+    #[cfg(not(target_feature = "fma"))]
     pub fn base_parameter_values() -> SVector<f64, 42> {
         let base_3_0 = -0.0070992;
         let base_5_0 = -0.023751;

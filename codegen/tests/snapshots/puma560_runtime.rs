@@ -19,6 +19,10 @@ pub mod puma560 {
 
     use ::nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3, Vector6};
 
+    // In a `#![no_std]` crate, the float methods that `core` lacks are nalgebra's (its `libm` feature).
+    #[allow(unused_imports)]
+    use ::nalgebra::ComplexField as _;
+
     /// Number of joints.
     pub const DOF: usize = 6;
 
@@ -436,6 +440,39 @@ pub mod puma560 {
         trig: 0,
     };
 
+    /// Multiply-adds that the fused [`forward_kinematics`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const FORWARD_KINEMATICS_FUSED: usize = 22;
+
+    /// Multiply-adds that the fused [`jacobian`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const JACOBIAN_FUSED: usize = 14;
+
+    /// Multiply-adds that the fused [`tip_velocity`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const TIP_VELOCITY_FUSED: usize = 23;
+
+    /// Multiply-adds that the fused [`jdot_qdot`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const JDOT_QDOT_FUSED: usize = 29;
+
+    /// Multiply-adds that the fused [`inverse_dynamics`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const INVERSE_DYNAMICS_FUSED: usize = 148;
+
+    /// Multiply-adds that the fused [`inverse_dynamics_without_wrench`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const INVERSE_DYNAMICS_WITHOUT_WRENCH_FUSED: usize = 123;
+
+    /// Multiply-adds that the fused [`mass_matrix`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const MASS_MATRIX_FUSED: usize = 65;
+
+    /// Multiply-adds that the fused [`unified`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const UNIFIED_FUSED: usize = 274;
+
+    /// Multiply-adds that the fused [`rac_with_damping`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const RAC_FUSED: usize = 215;
+
+    /// Multiply-adds that the fused [`regressor`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const REGRESSOR_FUSED: usize = 282;
+
+    /// Multiply-adds that the fused [`base_parameter_values`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const BASE_PARAMETER_VALUES_FUSED: usize = 11;
+
     /// The base parameters: column `k` of [`regressor`] and entry `k` of [`base_parameter_values`] are `BASE_PARAMETERS[k]`, a name and the linear combination `sum c * p` of the standard parameters `(p, c)` it stands for.
     ///
     /// The standard parameters of link `i` (from 1, joint `i`'s link) are Khalil's, about the origin of the link frame this module uses, in its axes: `XXi`, `YYi`, `ZZi`, `XYi`, `XZi`, `YZi` the inertia about the origin (`I_c + m (|c|^2 E - c c^T)`), `MXi`, `MYi`, `MZi` the first moment `m c`, `Mi` the mass (from the `Params`' inertial values (the file's, about each link's centre of mass in the file's frames) carried into these frames); `FVi` is joint `i`'s viscous friction coefficient. A name ending in `R` is a regrouped parameter: the torques depend on the standard parameters only through these combinations, so these are what identification can find. Standard parameters missing from every combination do not act on the torques at all.
@@ -585,8 +622,83 @@ pub mod puma560 {
     /// The pose of the tool frame in the world frame.
     ///
     /// Algorithm: (7.11)-(7.13) in two halves: base to link frame 1, link frame 1 to the tool.
+    /// Operations: 50 mul, 24 add, 3 neg, 6 sin/cos; 22 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn forward_kinematics(q: &[f64; DOF], params: &Params) -> Pose {
+        let _ = params;
+
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
+
+        // link 3 (elbow): frame, in world coordinates
+        let t1 = f64::mul_add(s_shoulder, c_elbow, c_shoulder * s_elbow);
+        let t2 = f64::mul_add(c_shoulder, c_elbow, -(s_shoulder * s_elbow));
+
+        // link 4 (wrist_roll): frame, in world coordinates
+        let t3 = c_waist * 0.15005;
+        let t4 = t1 * c_wrist_roll;
+        let t5 = t1 * s_wrist_roll;
+        let position_z = f64::mul_add(t1, 0.0203, (s_shoulder + t2) * 0.4318);
+
+        // link 5 (wrist_bend): frame, in world coordinates
+        let t6 = f64::mul_add(t4, c_wrist_bend, t2 * s_wrist_bend);
+        let rotation_22 = f64::mul_add(t2, c_wrist_bend, -(t4 * s_wrist_bend));
+
+        // link 6 (wrist_swivel): frame, in world coordinates
+        let rotation_20 = f64::mul_add(t6, c_wrist_swivel, -(t5 * s_wrist_swivel));
+        let rotation_21 = -f64::mul_add(t5, c_wrist_swivel, t6 * s_wrist_swivel);
+
+        // link 4 (wrist_roll): frame, in link frame 1 coordinates
+        let t7 = t2 * c_wrist_roll;
+        let t8 = t2 * s_wrist_roll;
+        let t9 = f64::mul_add(t2, 0.0203, (c_shoulder - t1) * 0.4318);
+
+        // link 5 (wrist_bend): frame, in link frame 1 coordinates
+        let t10 = s_wrist_roll * c_wrist_bend;
+        let t11 = f64::mul_add(c_wrist_bend, t7, -(t1 * s_wrist_bend));
+        let t12 = s_wrist_roll * s_wrist_bend;
+        let t13 = f64::mul_add(t1, c_wrist_bend, s_wrist_bend * t7);
+
+        // link 6 (wrist_swivel): frame, in link frame 1 coordinates
+        let t14 = f64::mul_add(c_wrist_swivel, t11, -(s_wrist_swivel * t8));
+        let t15 = f64::mul_add(c_wrist_swivel, t10, c_wrist_roll * s_wrist_swivel);
+        let t16 = f64::mul_add(c_wrist_swivel, t8, s_wrist_swivel * t11);
+        let t17 = f64::mul_add(c_wrist_roll, c_wrist_swivel, -(s_wrist_swivel * t10));
+
+        // tool pose = link frame 1 (first half) * tool pose in link frame 1 (second half)
+        let rotation_00 = f64::mul_add(c_waist, t14, -(s_waist * t15));
+        let rotation_10 = f64::mul_add(s_waist, t14, c_waist * t15);
+        let rotation_01 = -f64::mul_add(c_waist, t16, s_waist * t17);
+        let rotation_11 = f64::mul_add(c_waist, t17, -(s_waist * t16));
+        let rotation_02 = f64::mul_add(s_waist, t12, -(c_waist * t13));
+        let rotation_12 = -f64::mul_add(s_waist, t13, c_waist * t12);
+        let position_x = f64::mul_add(s_waist, 0.15005, c_waist * t9);
+        let position_y = f64::mul_add(s_waist, t9, -t3);
+        Pose {
+            rotation: Matrix3::new(
+                rotation_00,
+                rotation_01,
+                rotation_02,
+                rotation_10,
+                rotation_11,
+                rotation_12,
+                rotation_20,
+                rotation_21,
+                rotation_22,
+            ),
+            position: Vector3::new(position_x, position_y, position_z),
+        }
+    }
+
+    /// The pose of the tool frame in the world frame.
+    ///
+    /// Algorithm: (7.11)-(7.13) in two halves: base to link frame 1, link frame 1 to the tool.
     /// Operations: 50 mul, 24 add, 3 neg, 6 sin/cos.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn forward_kinematics(q: &[f64; DOF], params: &Params) -> Pose {
         let _ = params;
 
@@ -659,8 +771,90 @@ pub mod puma560 {
     /// The 6 x DOF Jacobian of the tool point in world coordinates: linear velocity on top, angular below.
     ///
     /// Algorithm: (7.14)-(7.16) in the coordinates of link frame 1, then rotated into the world.
+    /// Operations: 41 mul, 18 add, 7 neg, 5 sin/cos; 14 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn jacobian(q: &[f64; DOF], params: &Params) -> SMatrix<f64, 6, DOF> {
+        let _ = params;
+
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, _] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, _] = cos;
+
+        // link 3 (elbow): frame, in link frame 1 coordinates
+        let t1 = c_shoulder * 0.4318;
+        let t2 = s_shoulder * 0.4318;
+        let jacobian_5_3 = f64::mul_add(c_shoulder, c_elbow, -(s_shoulder * s_elbow));
+        let t3 = f64::mul_add(s_shoulder, c_elbow, c_shoulder * s_elbow);
+
+        // link 4 (wrist_roll): frame, in link frame 1 coordinates
+        let t4 = f64::mul_add(jacobian_5_3, 0.0203, t1);
+        let t5 = jacobian_5_3 * c_wrist_roll;
+        let t6 = t3 * c_wrist_roll;
+        let t7 = jacobian_5_3 * s_wrist_roll;
+        let jacobian_5_4 = t3 * s_wrist_roll;
+        let t8 = jacobian_5_3 * 0.4318;
+        let jacobian_2_1 = f64::mul_add(-0.4318, t3, t4);
+        let t9 = f64::mul_add(t3, 0.0203, t2) + t8;
+
+        // link 5 (wrist_bend): frame, in link frame 1 coordinates
+        let t10 = s_wrist_roll * s_wrist_bend;
+        let t11 = f64::mul_add(t3, c_wrist_bend, t5 * s_wrist_bend);
+        let jacobian_5_5 = f64::mul_add(
+            jacobian_5_3,
+            c_wrist_bend,
+            -(t6 * s_wrist_bend),
+        );
+
+        // link 3 (elbow): Jacobian column
+        let jacobian_2_2 = jacobian_2_1 - t1;
+        let t12 = t2 - t9;
+
+        // link 4 (wrist_roll): Jacobian column
+        let t13 = f64::mul_add(jacobian_5_3, jacobian_2_1 - t4, t3 * t8);
+
+        // into world coordinates
+        let jacobian_0_0 = f64::mul_add(c_waist, 0.15005, -(s_waist * jacobian_2_1));
+        let jacobian_1_0 = f64::mul_add(s_waist, 0.15005, c_waist * jacobian_2_1);
+        let jacobian_0_1 = -(c_waist * t9);
+        let jacobian_1_1 = -(s_waist * t9);
+        let jacobian_4_1 = -c_waist;
+        let jacobian_0_2 = c_waist * t12;
+        let jacobian_1_2 = s_waist * t12;
+        let jacobian_0_3 = -(s_waist * t13);
+        let jacobian_1_3 = c_waist * t13;
+        let jacobian_3_3 = -(c_waist * t3);
+        let jacobian_4_3 = -(s_waist * t3);
+        let jacobian_3_4 = f64::mul_add(c_waist, t7, s_waist * c_wrist_roll);
+        let jacobian_4_4 = f64::mul_add(s_waist, t7, -(c_waist * c_wrist_roll));
+        let jacobian_3_5 = f64::mul_add(s_waist, t10, -(c_waist * t11));
+        let jacobian_4_5 = -f64::mul_add(s_waist, t11, c_waist * t10);
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [jacobian_0_0, jacobian_1_0, 0.0, 0.0, 0.0, 1.0],
+                [jacobian_0_1, jacobian_1_1, jacobian_2_1, s_waist, jacobian_4_1, 0.0],
+                [jacobian_0_2, jacobian_1_2, jacobian_2_2, s_waist, jacobian_4_1, 0.0],
+                [
+                    jacobian_0_3,
+                    jacobian_1_3,
+                    0.0,
+                    jacobian_3_3,
+                    jacobian_4_3,
+                    jacobian_5_3,
+                ],
+                [0.0, 0.0, 0.0, jacobian_3_4, jacobian_4_4, jacobian_5_4],
+                [0.0, 0.0, 0.0, jacobian_3_5, jacobian_4_5, jacobian_5_5],
+            ]),
+        )
+    }
+
+    /// The 6 x DOF Jacobian of the tool point in world coordinates: linear velocity on top, angular below.
+    ///
+    /// Algorithm: (7.14)-(7.16) in the coordinates of link frame 1, then rotated into the world.
     /// Operations: 41 mul, 18 add, 7 neg, 5 sin/cos.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn jacobian(q: &[f64; DOF], params: &Params) -> SMatrix<f64, 6, DOF> {
         let _ = params;
 
@@ -735,8 +929,86 @@ pub mod puma560 {
     /// The tool velocity `J qd`: linear velocity of the tool point, then angular velocity, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.20) in the coordinates of link frame 1, then rotated into the world.
+    /// Operations: 44 mul, 28 add, 0 neg, 5 sin/cos; 23 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn tip_velocity(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        params: &Params,
+    ) -> Vector6<f64> {
+        let _ = params;
+
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, _] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, _] = cos;
+
+        // link 3 (elbow): frame, in link frame 1 coordinates
+        let t1 = c_shoulder * 0.4318;
+        let t2 = s_shoulder * 0.4318;
+        let t3 = f64::mul_add(c_shoulder, c_elbow, -(s_shoulder * s_elbow));
+        let t4 = f64::mul_add(s_shoulder, c_elbow, c_shoulder * s_elbow);
+
+        // link 4 (wrist_roll): frame, in link frame 1 coordinates
+        let t5 = f64::mul_add(t3, 0.0203, t1);
+        let t6 = t3 * c_wrist_roll;
+        let t7 = t4 * c_wrist_roll;
+        let t8 = t3 * s_wrist_roll;
+        let t9 = t4 * s_wrist_roll;
+        let t10 = t3 * 0.4318;
+        let t11 = f64::mul_add(-0.4318, t4, t5);
+        let t12 = f64::mul_add(t4, 0.0203, t2) + t10;
+
+        // link 5 (wrist_bend): frame, in link frame 1 coordinates
+        let t13 = s_wrist_roll * s_wrist_bend;
+        let t14 = f64::mul_add(t4, c_wrist_bend, t6 * s_wrist_bend);
+        let t15 = f64::mul_add(t3, c_wrist_bend, -(t7 * s_wrist_bend));
+
+        // link 3 (elbow): Jacobian column
+        let t16 = t11 - t1;
+        let t17 = t2 - t12;
+
+        // link 4 (wrist_roll): Jacobian column
+        let t18 = f64::mul_add(t3, t11 - t5, t4 * t10);
+
+        // velocity terms
+        let t19 = f64::mul_add(qd[2], t17, f64::mul_add(qd[0], 0.15005, -(qd[1] * t12)));
+        let velocity_2 = f64::mul_add(qd[1], t11, qd[2] * t16);
+        let t20 = f64::mul_add(qd[0], t11, qd[3] * t18);
+        let t21 = f64::mul_add(-qd[5], t14, f64::mul_add(qd[4], t8, -(qd[3] * t4)));
+        let t22 = f64::mul_add(
+            qd[5],
+            t13,
+            f64::mul_add(qd[4], c_wrist_roll, qd[1] + qd[2]),
+        );
+        let velocity_5 = f64::mul_add(
+            qd[5],
+            t15,
+            f64::mul_add(qd[4], t9, f64::mul_add(qd[3], t3, qd[0])),
+        );
+
+        // into world coordinates
+        let velocity_0 = f64::mul_add(c_waist, t19, -(s_waist * t20));
+        let velocity_1 = f64::mul_add(s_waist, t19, c_waist * t20);
+        let velocity_3 = f64::mul_add(c_waist, t21, s_waist * t22);
+        let velocity_4 = f64::mul_add(s_waist, t21, -(c_waist * t22));
+        Vector6::new(
+            velocity_0,
+            velocity_1,
+            velocity_2,
+            velocity_3,
+            velocity_4,
+            velocity_5,
+        )
+    }
+
+    /// The tool velocity `J qd`: linear velocity of the tool point, then angular velocity, world coordinates.
+    ///
+    /// Algorithm: (7.14)-(7.20) in the coordinates of link frame 1, then rotated into the world.
     /// Operations: 44 mul, 28 add, 0 neg, 5 sin/cos.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn tip_velocity(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -803,8 +1075,108 @@ pub mod puma560 {
     /// `Jdot qd`: the classical acceleration of the tool point (and the angular acceleration) at zero joint acceleration, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.24) in the coordinates of link frame 1, then rotated into the world.
+    /// Operations: 71 mul, 45 add, 1 neg, 5 sin/cos; 29 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn jdot_qdot(q: &[f64; DOF], qd: &[f64; DOF], params: &Params) -> Vector6<f64> {
+        let _ = params;
+
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], 0.0]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, _] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, _] = cos;
+
+        // link 3 (elbow): frame, in link frame 1 coordinates
+        let t1 = c_shoulder * 0.4318;
+        let t2 = s_shoulder * 0.4318;
+        let t3 = f64::mul_add(c_shoulder, c_elbow, -(s_shoulder * s_elbow));
+        let t4 = f64::mul_add(s_shoulder, c_elbow, c_shoulder * s_elbow);
+
+        // link 4 (wrist_roll): frame, in link frame 1 coordinates
+        let t5 = f64::mul_add(t3, 0.0203, t1);
+        let t6 = t3 * c_wrist_roll;
+        let t7 = t4 * c_wrist_roll;
+        let t8 = t3 * s_wrist_roll;
+        let t9 = t4 * s_wrist_roll;
+        let t10 = t3 * 0.4318;
+        let t11 = f64::mul_add(-0.4318, t4, t5);
+        let t12 = f64::mul_add(t4, 0.0203, t2) + t10;
+
+        // link 5 (wrist_bend): frame, in link frame 1 coordinates
+        let t13 = s_wrist_roll * s_wrist_bend;
+        let t14 = f64::mul_add(t4, c_wrist_bend, t6 * s_wrist_bend);
+        let t15 = f64::mul_add(t3, c_wrist_bend, -(t7 * s_wrist_bend));
+
+        // link 3 (elbow): Jacobian column
+        let t16 = t11 - t1;
+        let t17 = t2 - t12;
+
+        // link 4 (wrist_roll): Jacobian column
+        let t18 = f64::mul_add(t3, t11 - t5, t4 * t10);
+
+        // velocity terms
+        let t19 = qd[1] * t12;
+        let t20 = qd[2] * t17;
+        let t21 = qd[3] * t18;
+        let t22 = qd[3] * t4;
+        let t23 = qd[3] * t3;
+        let t24 = qd[4] * t8;
+        let t25 = qd[4] * c_wrist_roll;
+        let t26 = qd[4] * t9;
+        let t27 = qd[5] * t14;
+        let t28 = qd[5] * t13;
+        let t29 = qd[5] * t15;
+        let t30 = qd[0] + qd[0];
+        let t31 = qd[1] * (qd[1] * t11);
+        let t32 = t19 * t30;
+        let t33 = qd[1] * t19;
+        let t34 = qd[1] + qd[2];
+        let t35 = qd[1] + t34;
+        let t36 = qd[0] * qd[2];
+        let t37 = qd[0] + t23;
+        let t38 = t24 - t22;
+        let t39 = t25 + t34;
+        let t40 = t26 + t37;
+        let t41 = f64::mul_add(t25, t37, -(t26 * t34));
+        let t42 = f64::mul_add(t24, t37, t22 * t26);
+        let t43 = f64::mul_add(t22, t25, t24 * t34);
+        let t44 = f64::mul_add(t28, t40, -(t29 * t39));
+        let t45 = f64::mul_add(t27, t40, t29 * t38);
+        let t46 = f64::mul_add(t28, t38, t27 * t39);
+
+        // Jdot qdot
+        let t47 = f64::mul_add(t20, t30, f64::mul_add(qd[0], qd[0] * 0.15005, -t32));
+        let t48 = f64::mul_add(
+            t21,
+            qd[0] + t37,
+            f64::mul_add(qd[2] * t16, t35, f64::mul_add(qd[0], qd[0] * t11, t31)),
+        );
+        let jdot_qdot_2 = f64::mul_add(-t21, t22, f64::mul_add(t20, t35, -t33));
+        let t49 = t44 + (t41 + f64::mul_add(-t23, t34, f64::mul_add(qd[0], qd[1], t36)));
+        let t50 = f64::mul_add(-qd[0], t22, t42) - t45;
+        let jdot_qdot_5 = f64::mul_add(-t22, t34, t43) - t46;
+
+        // into world coordinates
+        let jdot_qdot_0 = -f64::mul_add(c_waist, t48, s_waist * t47);
+        let jdot_qdot_1 = f64::mul_add(c_waist, t47, -(s_waist * t48));
+        let jdot_qdot_3 = f64::mul_add(c_waist, t49, -(s_waist * t50));
+        let jdot_qdot_4 = f64::mul_add(s_waist, t49, c_waist * t50);
+        Vector6::new(
+            jdot_qdot_0,
+            jdot_qdot_1,
+            jdot_qdot_2,
+            jdot_qdot_3,
+            jdot_qdot_4,
+            jdot_qdot_5,
+        )
+    }
+
+    /// `Jdot qd`: the classical acceleration of the tool point (and the angular acceleration) at zero joint acceleration, world coordinates.
+    ///
+    /// Algorithm: (7.14)-(7.24) in the coordinates of link frame 1, then rotated into the world.
     /// Operations: 71 mul, 45 add, 1 neg, 5 sin/cos.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn jdot_qdot(q: &[f64; DOF], qd: &[f64; DOF], params: &Params) -> Vector6<f64> {
         let _ = params;
 
@@ -908,8 +1280,404 @@ pub mod puma560 {
     /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity, viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at the tool point) to the environment.
     ///
     /// Algorithm: Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
+    /// Operations: 282 mul, 234 add, 0 neg, 6 sin/cos; 148 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn inverse_dynamics(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+        wrench: &[f64; 6],
+        params: &Params,
+    ) -> SVector<f64, DOF> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
+        let t1 = params.shoulder_com_x + 0.4318;
+        let t2 = params.elbow_com_x + 0.0203;
+        let t3 = 0.15005 - params.elbow_com_y;
+
+        // link 1 (waist): forward recursion
+        let t4 = f64::mul_add(wrench[0], c_waist, wrench[1] * s_waist);
+        let t5 = f64::mul_add(wrench[1], c_waist, -(wrench[0] * s_waist));
+        let t6 = f64::mul_add(wrench[3], c_waist, wrench[4] * s_waist);
+        let t7 = f64::mul_add(wrench[4], c_waist, -(wrench[3] * s_waist));
+        let t8 = f64::mul_add(params.gravity_x, c_waist, params.gravity_y * s_waist);
+        let t9 = params.gravity_x * s_waist;
+
+        // link 2 (shoulder): forward recursion
+        let t10 = f64::mul_add(params.gravity_y, c_waist, -t9);
+        let t11 = f64::mul_add(t4, c_shoulder, wrench[2] * s_shoulder);
+        let t12 = f64::mul_add(wrench[2], c_shoulder, -(t4 * s_shoulder));
+        let t13 = f64::mul_add(t6, c_shoulder, wrench[5] * s_shoulder);
+        let t14 = f64::mul_add(wrench[5], c_shoulder, -(t6 * s_shoulder));
+        let t15 = qd[0] * qd[1];
+        let t16 = qd[0] * s_shoulder;
+        let t17 = qd[0] * c_shoulder;
+        let t18 = f64::mul_add(c_shoulder, t15, qdd[0] * s_shoulder);
+        let t19 = f64::mul_add(qdd[0], c_shoulder, -(s_shoulder * t15));
+        let t20 = f64::mul_add(t8, c_shoulder, params.gravity_z * s_shoulder);
+        let t21 = f64::mul_add(t8, s_shoulder, -(params.gravity_z * c_shoulder));
+        let t22 = t16 * t16;
+        let t23 = t17 * t17;
+        let t24 = qd[1] * qd[1];
+        let t25 = t16 * t17;
+        let t26 = qd[1] * t16;
+        let t27 = qd[1] * t17;
+        let t28 = t23 + t24;
+        let t29 = qdd[1] + t25;
+        let t30 = t26 - t19;
+        let t31 = params.shoulder_mass
+            * (f64::mul_add(
+                params.shoulder_com_z,
+                t19 + t26,
+                f64::mul_add(params.shoulder_com_y, t25 - qdd[1], -(t1 * t28)),
+            ) - t20);
+        let t32 = params.shoulder_mass
+            * (t21
+                + f64::mul_add(
+                    params.shoulder_com_z,
+                    t27 - t18,
+                    f64::mul_add(t1, t29, -(params.shoulder_com_y * (t22 + t24))),
+                ));
+        let t33 = params.shoulder_mass
+            * (t10
+                + f64::mul_add(
+                    -params.shoulder_com_z,
+                    t22 + t23,
+                    f64::mul_add(t1, t30, params.shoulder_com_y * (t18 + t27)),
+                ));
+        let t34 = f64::mul_add(
+            t27,
+            params.shoulder_inertia_zz - params.shoulder_inertia_yy,
+            params.shoulder_inertia_xx * t18,
+        ) + f64::mul_add(params.shoulder_com_y, t33, -(params.shoulder_com_z * t32));
+        let t35 = f64::mul_add(
+            t26,
+            params.shoulder_inertia_xx - params.shoulder_inertia_zz,
+            params.shoulder_inertia_yy * t19,
+        ) + f64::mul_add(params.shoulder_com_z, t31, -(t1 * t33));
+        let t36 = f64::mul_add(
+            t25,
+            params.shoulder_inertia_yy - params.shoulder_inertia_xx,
+            params.shoulder_inertia_zz * qdd[1],
+        ) + f64::mul_add(t1, t32, -(params.shoulder_com_y * t31));
+
+        // link 3 (elbow): forward recursion
+        let t37 = f64::mul_add(t28, 0.4318, t20);
+        let t38 = f64::mul_add(t29, 0.4318, t21);
+        let t39 = f64::mul_add(t30, 0.4318, t10);
+        let t40 = f64::mul_add(t11, c_elbow, t12 * s_elbow);
+        let t41 = f64::mul_add(t12, c_elbow, -(t11 * s_elbow));
+        let t42 = f64::mul_add(t13, c_elbow, t14 * s_elbow);
+        let t43 = f64::mul_add(t14, c_elbow, -(t13 * s_elbow));
+        let t44 = qd[1] + qd[2];
+        let t45 = qdd[1] + qdd[2];
+        let t46 = f64::mul_add(qd[2], t17, t18);
+        let t47 = f64::mul_add(-qd[2], t16, t19);
+        let t48 = f64::mul_add(t16, c_elbow, t17 * s_elbow);
+        let t49 = f64::mul_add(t17, c_elbow, -(t16 * s_elbow));
+        let t50 = f64::mul_add(c_elbow, t46, s_elbow * t47);
+        let t51 = f64::mul_add(c_elbow, t47, -(s_elbow * t46));
+        let t52 = f64::mul_add(t38, s_elbow, -(t37 * c_elbow));
+        let t53 = f64::mul_add(t38, c_elbow, t37 * s_elbow);
+        let t54 = t48 * t48;
+        let t55 = t49 * t49;
+        let t56 = t44 * t44;
+        let t57 = t48 * t49;
+        let t58 = t44 * t48;
+        let t59 = t44 * t49;
+        let t60 = t55 + t56;
+        let t61 = t51 + t58;
+        let t62 = t45 + t57;
+        let t63 = t59 - t50;
+        let t64 = t54 + t55;
+        let t65 = params.elbow_mass
+            * (t52
+                + f64::mul_add(
+                    t3,
+                    t61,
+                    f64::mul_add(params.elbow_com_z, t57 - t45, -(t2 * t60)),
+                ));
+        let t66 = params.elbow_mass
+            * (t53
+                + f64::mul_add(
+                    t3,
+                    t63,
+                    f64::mul_add(t2, t62, -(params.elbow_com_z * (t54 + t56))),
+                ));
+        let t67 = params.elbow_mass
+            * (t39
+                + f64::mul_add(
+                    -t3,
+                    t64,
+                    f64::mul_add(t2, t58 - t51, params.elbow_com_z * (t50 + t59)),
+                ));
+        let t68 = f64::mul_add(
+            t59,
+            params.elbow_inertia_yy - params.elbow_inertia_zz,
+            params.elbow_inertia_xx * t50,
+        ) + f64::mul_add(params.elbow_com_z, t67, -(t3 * t66));
+        let t69 = f64::mul_add(
+            t58,
+            params.elbow_inertia_xx - params.elbow_inertia_yy,
+            params.elbow_inertia_zz * t51,
+        ) + f64::mul_add(t3, t65, -(t2 * t67));
+        let t70 = f64::mul_add(
+            t57,
+            params.elbow_inertia_zz - params.elbow_inertia_xx,
+            params.elbow_inertia_yy * t45,
+        ) + f64::mul_add(t2, t66, -(params.elbow_com_z * t65));
+
+        // link 4 (wrist_roll): forward recursion
+        let t71 = f64::mul_add(-0.0203, t60, f64::mul_add(t61, 0.15005, t52));
+        let t72 = f64::mul_add(t51 - t58, 0.0203, f64::mul_add(t64, 0.15005, -t39));
+        let t73 = f64::mul_add(t40, c_wrist_roll, t5 * s_wrist_roll);
+        let t74 = f64::mul_add(t5, c_wrist_roll, -(t40 * s_wrist_roll));
+        let t75 = f64::mul_add(t42, c_wrist_roll, t7 * s_wrist_roll);
+        let t76 = f64::mul_add(t7, c_wrist_roll, -(t42 * s_wrist_roll));
+        let t77 = qd[3] + t49;
+        let t78 = qdd[3] + t51;
+        let t79 = f64::mul_add(-qd[3], t44, t50);
+        let t80 = f64::mul_add(qd[3], t48, t45);
+        let t81 = f64::mul_add(t48, c_wrist_roll, -(t44 * s_wrist_roll));
+        let t82 = f64::mul_add(t44, c_wrist_roll, t48 * s_wrist_roll);
+        let t83 = f64::mul_add(c_wrist_roll, t79, -(s_wrist_roll * t80));
+        let t84 = f64::mul_add(c_wrist_roll, t80, s_wrist_roll * t79);
+        let t85 = f64::mul_add(t72, c_wrist_roll, -(t71 * s_wrist_roll));
+        let t86 = t77 * t81;
+        let t87 = t77 * t82;
+        let t88 = t86 - t84;
+        let t89 = t83 + t87;
+        let t90 = f64::mul_add(t81, t81, t82 * t82);
+        let t91 = t89 * 0.4318;
+        let t92 = f64::mul_add(
+            t88,
+            0.4318,
+            f64::mul_add(t71, c_wrist_roll, t72 * s_wrist_roll),
+        );
+        let t93 = t85 - t91;
+        let t94 = f64::mul_add(
+            -0.4318,
+            t90,
+            f64::mul_add(t62, 0.0203, f64::mul_add(t63, 0.15005, t53)),
+        );
+        let t95 = params.wrist_roll_mass
+            * f64::mul_add(params.wrist_roll_com_y, t88, t92);
+        let t96 = params.wrist_roll_mass
+            * f64::mul_add(-params.wrist_roll_com_y, t89, t93);
+        let t97 = f64::mul_add(
+            params.wrist_roll_inertia_yy,
+            t78,
+            -(t81 * t82 * (params.wrist_roll_inertia_zz - params.wrist_roll_inertia_xx)),
+        );
+        let t98 = f64::mul_add(
+            -params.wrist_roll_com_y,
+            t96,
+            f64::mul_add(
+                params.wrist_roll_inertia_xx,
+                t83,
+                -(t87 * (params.wrist_roll_inertia_yy - params.wrist_roll_inertia_zz)),
+            ),
+        );
+        let t99 = f64::mul_add(
+            params.wrist_roll_com_y,
+            t95,
+            f64::mul_add(
+                t86,
+                params.wrist_roll_inertia_xx - params.wrist_roll_inertia_yy,
+                -(params.wrist_roll_inertia_zz * t84),
+            ),
+        );
+
+        // link 5 (wrist_bend): forward recursion
+        let t100 = f64::mul_add(t73, c_wrist_bend, t41 * s_wrist_bend);
+        let t101 = f64::mul_add(t41, c_wrist_bend, -(t73 * s_wrist_bend));
+        let t102 = f64::mul_add(t75, c_wrist_bend, t43 * s_wrist_bend);
+        let t103 = f64::mul_add(t43, c_wrist_bend, -(t75 * s_wrist_bend));
+        let t104 = qd[4] + t82;
+        let t105 = qdd[4] + t84;
+        let t106 = f64::mul_add(qd[4], t77, t83);
+        let t107 = f64::mul_add(-qd[4], t81, t78);
+        let t108 = f64::mul_add(t81, c_wrist_bend, t77 * s_wrist_bend);
+        let t109 = f64::mul_add(t77, c_wrist_bend, -(t81 * s_wrist_bend));
+        let t110 = f64::mul_add(c_wrist_bend, t106, s_wrist_bend * t107);
+        let t111 = f64::mul_add(c_wrist_bend, t107, -(s_wrist_bend * t106));
+        let t112 = f64::mul_add(t92, c_wrist_bend, t94 * s_wrist_bend);
+        let t113 = f64::mul_add(t94, c_wrist_bend, -(t92 * s_wrist_bend));
+        let t114 = f64::mul_add(
+            t104 * t109,
+            params.wrist_bend_inertia_yy - params.wrist_bend_inertia_zz,
+            params.wrist_bend_inertia_xx * t110,
+        );
+        let t115 = f64::mul_add(
+            t104 * t108,
+            params.wrist_bend_inertia_xx - params.wrist_bend_inertia_yy,
+            params.wrist_bend_inertia_zz * t111,
+        );
+        let t116 = f64::mul_add(
+            t108 * t109,
+            params.wrist_bend_inertia_zz - params.wrist_bend_inertia_xx,
+            params.wrist_bend_inertia_yy * t105,
+        );
+
+        // link 6 (wrist_swivel): forward recursion
+        let t117 = f64::mul_add(t100, c_wrist_swivel, t74 * s_wrist_swivel);
+        let t118 = f64::mul_add(t74, c_wrist_swivel, -(t100 * s_wrist_swivel));
+        let t119 = f64::mul_add(t102, c_wrist_swivel, t76 * s_wrist_swivel);
+        let t120 = f64::mul_add(t76, c_wrist_swivel, -(t102 * s_wrist_swivel));
+        let t121 = qd[5] + t109;
+        let t122 = f64::mul_add(-qd[5], t104, t110);
+        let t123 = f64::mul_add(qd[5], t108, t105);
+        let t124 = f64::mul_add(t108, c_wrist_swivel, -(t104 * s_wrist_swivel));
+        let t125 = f64::mul_add(t104, c_wrist_swivel, t108 * s_wrist_swivel);
+        let t126 = f64::mul_add(c_wrist_swivel, t122, -(s_wrist_swivel * t123));
+        let t127 = f64::mul_add(c_wrist_swivel, t123, s_wrist_swivel * t122);
+        let t128 = t121 * t124;
+        let t129 = t121 * t125;
+        let t130 = params.wrist_swivel_mass
+            * f64::mul_add(
+                params.wrist_swivel_com_z,
+                t128 - t127,
+                f64::mul_add(t112, c_wrist_swivel, t93 * s_wrist_swivel),
+            );
+        let t131 = params.wrist_swivel_mass
+            * f64::mul_add(
+                -params.wrist_swivel_com_z,
+                t126 + t129,
+                f64::mul_add(t93, c_wrist_swivel, -(t112 * s_wrist_swivel)),
+            );
+        let t132 = f64::mul_add(
+            params.wrist_swivel_inertia_zz,
+            qdd[5] + t111,
+            -(t124 * t125
+                * (params.wrist_swivel_inertia_yy - params.wrist_swivel_inertia_xx)),
+        );
+        let t133 = f64::mul_add(
+            -params.wrist_swivel_com_z,
+            t131,
+            f64::mul_add(
+                params.wrist_swivel_inertia_xx,
+                t126,
+                -(t129
+                    * (params.wrist_swivel_inertia_zz - params.wrist_swivel_inertia_yy)),
+            ),
+        );
+        let t134 = f64::mul_add(
+            params.wrist_swivel_com_z,
+            t130,
+            f64::mul_add(
+                t128,
+                params.wrist_swivel_inertia_xx - params.wrist_swivel_inertia_zz,
+                -(params.wrist_swivel_inertia_yy * t127),
+            ),
+        );
+
+        // link 6 (wrist_swivel): backward recursion
+        let t135 = t117 + t130;
+        let t136 = t118 + t131;
+        let t137 = f64::mul_add(
+            params.wrist_swivel_mass,
+            f64::mul_add(
+                -params.wrist_swivel_com_z,
+                f64::mul_add(t124, t124, t125 * t125),
+                t113,
+            ),
+            t101,
+        );
+        let t138 = t119 + t133;
+        let t139 = t120 + t134;
+        let tau_wrist_swivel = t103 + t132;
+        let t140 = f64::mul_add(c_wrist_swivel, t135, -(s_wrist_swivel * t136));
+        let t141 = f64::mul_add(s_wrist_swivel, t135, c_wrist_swivel * t136);
+        let t142 = f64::mul_add(c_wrist_swivel, t138, -(s_wrist_swivel * t139));
+        let t143 = f64::mul_add(s_wrist_swivel, t138, c_wrist_swivel * t139);
+
+        // link 5 (wrist_bend): backward recursion
+        let t144 = f64::mul_add(params.wrist_bend_mass, t112, t140);
+        let t145 = f64::mul_add(params.wrist_bend_mass, t113, t137);
+        let t146 = t114 + t142;
+        let t147 = t115 + tau_wrist_swivel;
+        let tau_wrist_bend = t116 - t143;
+        let t148 = f64::mul_add(c_wrist_bend, t144, -(s_wrist_bend * t145));
+        let t149 = f64::mul_add(s_wrist_bend, t144, c_wrist_bend * t145);
+        let t150 = f64::mul_add(c_wrist_bend, t146, -(s_wrist_bend * t147));
+        let t151 = f64::mul_add(s_wrist_bend, t146, c_wrist_bend * t147);
+        let t152 = f64::mul_add(-params.wrist_bend_mass, t91 - t85, t141);
+        let t153 = t143 - t116;
+
+        // link 4 (wrist_roll): backward recursion
+        let t154 = t95 + t148;
+        let t155 = t96 + t152;
+        let t156 = f64::mul_add(
+            params.wrist_roll_mass,
+            f64::mul_add(-params.wrist_roll_com_y, t90, t94),
+            t149,
+        );
+        let tau_wrist_roll = t97 + t151;
+        let t157 = f64::mul_add(-0.4318, t155, t98 + t150);
+        let t158 = f64::mul_add(t154, 0.4318, t99 + t153);
+        let t159 = f64::mul_add(c_wrist_roll, t154, -(s_wrist_roll * t155));
+        let t160 = f64::mul_add(s_wrist_roll, t154, c_wrist_roll * t155);
+        let t161 = f64::mul_add(
+            t156,
+            0.0203,
+            -f64::mul_add(s_wrist_roll, t157, c_wrist_roll * t158),
+        );
+        let t162 = f64::mul_add(
+            -0.15005,
+            t156,
+            f64::mul_add(c_wrist_roll, t157, -(s_wrist_roll * t158)),
+        );
+        let t163 = f64::mul_add(
+            t159,
+            0.15005,
+            f64::mul_add(t160, 0.0203, tau_wrist_roll),
+        );
+
+        // link 3 (elbow): backward recursion
+        let t164 = t68 + t162;
+        let t165 = t69 + t163;
+        let tau_elbow = t70 + t161;
+        let t166 = f64::mul_add(c_elbow, t164, -(s_elbow * t165));
+        let t167 = f64::mul_add(
+            -0.4318,
+            t67 - t160,
+            f64::mul_add(s_elbow, t164, c_elbow * t165),
+        );
+        let t168 = f64::mul_add(
+            f64::mul_add(s_elbow, t65 + t159, c_elbow * (t66 + t156)),
+            0.4318,
+            tau_elbow,
+        );
+
+        // link 2 (shoulder): backward recursion
+        let tau_shoulder = t36 + t168;
+        let t169 = f64::mul_add(s_shoulder, t34 + t166, c_shoulder * (t35 + t167));
+
+        // link 1 (waist): backward recursion
+        let tau_waist = f64::mul_add(params.waist_inertia_yy, qdd[0], t169);
+        SVector::from_array_storage(
+            ArrayStorage([
+                [
+                    tau_waist,
+                    tau_shoulder,
+                    tau_elbow,
+                    tau_wrist_roll,
+                    tau_wrist_bend,
+                    tau_wrist_swivel,
+                ],
+            ]),
+        )
+    }
+
+    /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity, viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at the tool point) to the environment.
+    ///
+    /// Algorithm: Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
     /// Operations: 282 mul, 234 add, 0 neg, 6 sin/cos.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn inverse_dynamics(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -1186,8 +1954,371 @@ pub mod puma560 {
     /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity and viscous friction, the tool free (no wrench): [`inverse_dynamics`] with a zero wrench, without the wrench's work.
     ///
     /// Algorithm: Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
+    /// Operations: 234 mul, 204 add, 0 neg, 6 sin/cos; 123 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn inverse_dynamics_without_wrench(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+        params: &Params,
+    ) -> SVector<f64, DOF> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
+        let t1 = params.shoulder_com_x + 0.4318;
+        let t2 = params.elbow_com_x + 0.0203;
+        let t3 = 0.15005 - params.elbow_com_y;
+
+        // link 1 (waist): forward recursion
+        let t4 = f64::mul_add(params.gravity_x, c_waist, params.gravity_y * s_waist);
+        let t5 = params.gravity_x * s_waist;
+
+        // link 2 (shoulder): forward recursion
+        let t6 = f64::mul_add(params.gravity_y, c_waist, -t5);
+        let t7 = qd[0] * qd[1];
+        let t8 = qd[0] * s_shoulder;
+        let t9 = qd[0] * c_shoulder;
+        let t10 = f64::mul_add(c_shoulder, t7, qdd[0] * s_shoulder);
+        let t11 = f64::mul_add(qdd[0], c_shoulder, -(s_shoulder * t7));
+        let t12 = f64::mul_add(t4, c_shoulder, params.gravity_z * s_shoulder);
+        let t13 = f64::mul_add(t4, s_shoulder, -(params.gravity_z * c_shoulder));
+        let t14 = t8 * t8;
+        let t15 = t9 * t9;
+        let t16 = qd[1] * qd[1];
+        let t17 = t8 * t9;
+        let t18 = qd[1] * t8;
+        let t19 = qd[1] * t9;
+        let t20 = t15 + t16;
+        let t21 = qdd[1] + t17;
+        let t22 = t18 - t11;
+        let t23 = params.shoulder_mass
+            * (f64::mul_add(
+                params.shoulder_com_z,
+                t11 + t18,
+                f64::mul_add(params.shoulder_com_y, t17 - qdd[1], -(t1 * t20)),
+            ) - t12);
+        let t24 = params.shoulder_mass
+            * (t13
+                + f64::mul_add(
+                    params.shoulder_com_z,
+                    t19 - t10,
+                    f64::mul_add(t1, t21, -(params.shoulder_com_y * (t14 + t16))),
+                ));
+        let t25 = params.shoulder_mass
+            * (t6
+                + f64::mul_add(
+                    -params.shoulder_com_z,
+                    t14 + t15,
+                    f64::mul_add(t1, t22, params.shoulder_com_y * (t10 + t19)),
+                ));
+        let t26 = f64::mul_add(
+            t19,
+            params.shoulder_inertia_zz - params.shoulder_inertia_yy,
+            params.shoulder_inertia_xx * t10,
+        ) + f64::mul_add(params.shoulder_com_y, t25, -(params.shoulder_com_z * t24));
+        let t27 = f64::mul_add(
+            t18,
+            params.shoulder_inertia_xx - params.shoulder_inertia_zz,
+            params.shoulder_inertia_yy * t11,
+        ) + f64::mul_add(params.shoulder_com_z, t23, -(t1 * t25));
+        let t28 = f64::mul_add(
+            t17,
+            params.shoulder_inertia_yy - params.shoulder_inertia_xx,
+            params.shoulder_inertia_zz * qdd[1],
+        ) + f64::mul_add(t1, t24, -(params.shoulder_com_y * t23));
+
+        // link 3 (elbow): forward recursion
+        let t29 = f64::mul_add(t20, 0.4318, t12);
+        let t30 = f64::mul_add(t21, 0.4318, t13);
+        let t31 = f64::mul_add(t22, 0.4318, t6);
+        let t32 = qd[1] + qd[2];
+        let t33 = qdd[1] + qdd[2];
+        let t34 = f64::mul_add(qd[2], t9, t10);
+        let t35 = f64::mul_add(-qd[2], t8, t11);
+        let t36 = f64::mul_add(t8, c_elbow, t9 * s_elbow);
+        let t37 = f64::mul_add(t9, c_elbow, -(t8 * s_elbow));
+        let t38 = f64::mul_add(c_elbow, t34, s_elbow * t35);
+        let t39 = f64::mul_add(c_elbow, t35, -(s_elbow * t34));
+        let t40 = f64::mul_add(t30, s_elbow, -(t29 * c_elbow));
+        let t41 = f64::mul_add(t30, c_elbow, t29 * s_elbow);
+        let t42 = t36 * t36;
+        let t43 = t37 * t37;
+        let t44 = t32 * t32;
+        let t45 = t36 * t37;
+        let t46 = t32 * t36;
+        let t47 = t32 * t37;
+        let t48 = t43 + t44;
+        let t49 = t39 + t46;
+        let t50 = t33 + t45;
+        let t51 = t47 - t38;
+        let t52 = t42 + t43;
+        let t53 = params.elbow_mass
+            * (t40
+                + f64::mul_add(
+                    t3,
+                    t49,
+                    f64::mul_add(params.elbow_com_z, t45 - t33, -(t2 * t48)),
+                ));
+        let t54 = params.elbow_mass
+            * (t41
+                + f64::mul_add(
+                    t3,
+                    t51,
+                    f64::mul_add(t2, t50, -(params.elbow_com_z * (t42 + t44))),
+                ));
+        let t55 = params.elbow_mass
+            * (t31
+                + f64::mul_add(
+                    -t3,
+                    t52,
+                    f64::mul_add(t2, t46 - t39, params.elbow_com_z * (t38 + t47)),
+                ));
+        let t56 = f64::mul_add(
+            t47,
+            params.elbow_inertia_yy - params.elbow_inertia_zz,
+            params.elbow_inertia_xx * t38,
+        ) + f64::mul_add(params.elbow_com_z, t55, -(t3 * t54));
+        let t57 = f64::mul_add(
+            t46,
+            params.elbow_inertia_xx - params.elbow_inertia_yy,
+            params.elbow_inertia_zz * t39,
+        ) + f64::mul_add(t3, t53, -(t2 * t55));
+        let t58 = f64::mul_add(
+            t45,
+            params.elbow_inertia_zz - params.elbow_inertia_xx,
+            params.elbow_inertia_yy * t33,
+        ) + f64::mul_add(t2, t54, -(params.elbow_com_z * t53));
+
+        // link 4 (wrist_roll): forward recursion
+        let t59 = f64::mul_add(-0.0203, t48, f64::mul_add(t49, 0.15005, t40));
+        let t60 = f64::mul_add(t39 - t46, 0.0203, f64::mul_add(t52, 0.15005, -t31));
+        let t61 = qd[3] + t37;
+        let t62 = qdd[3] + t39;
+        let t63 = f64::mul_add(-qd[3], t32, t38);
+        let t64 = f64::mul_add(qd[3], t36, t33);
+        let t65 = f64::mul_add(t36, c_wrist_roll, -(t32 * s_wrist_roll));
+        let t66 = f64::mul_add(t32, c_wrist_roll, t36 * s_wrist_roll);
+        let t67 = f64::mul_add(c_wrist_roll, t63, -(s_wrist_roll * t64));
+        let t68 = f64::mul_add(c_wrist_roll, t64, s_wrist_roll * t63);
+        let t69 = f64::mul_add(t60, c_wrist_roll, -(t59 * s_wrist_roll));
+        let t70 = t61 * t65;
+        let t71 = t61 * t66;
+        let t72 = t70 - t68;
+        let t73 = t67 + t71;
+        let t74 = f64::mul_add(t65, t65, t66 * t66);
+        let t75 = t73 * 0.4318;
+        let t76 = f64::mul_add(
+            t72,
+            0.4318,
+            f64::mul_add(t59, c_wrist_roll, t60 * s_wrist_roll),
+        );
+        let t77 = t69 - t75;
+        let t78 = f64::mul_add(
+            -0.4318,
+            t74,
+            f64::mul_add(t50, 0.0203, f64::mul_add(t51, 0.15005, t41)),
+        );
+        let t79 = params.wrist_roll_mass
+            * f64::mul_add(params.wrist_roll_com_y, t72, t76);
+        let t80 = params.wrist_roll_mass
+            * f64::mul_add(-params.wrist_roll_com_y, t73, t77);
+        let t81 = f64::mul_add(
+            params.wrist_roll_inertia_yy,
+            t62,
+            -(t65 * t66 * (params.wrist_roll_inertia_zz - params.wrist_roll_inertia_xx)),
+        );
+        let t82 = f64::mul_add(
+            -params.wrist_roll_com_y,
+            t80,
+            f64::mul_add(
+                params.wrist_roll_inertia_xx,
+                t67,
+                -(t71 * (params.wrist_roll_inertia_yy - params.wrist_roll_inertia_zz)),
+            ),
+        );
+        let t83 = f64::mul_add(
+            params.wrist_roll_com_y,
+            t79,
+            f64::mul_add(
+                t70,
+                params.wrist_roll_inertia_xx - params.wrist_roll_inertia_yy,
+                -(params.wrist_roll_inertia_zz * t68),
+            ),
+        );
+
+        // link 5 (wrist_bend): forward recursion
+        let t84 = qd[4] + t66;
+        let t85 = qdd[4] + t68;
+        let t86 = f64::mul_add(qd[4], t61, t67);
+        let t87 = f64::mul_add(-qd[4], t65, t62);
+        let t88 = f64::mul_add(t65, c_wrist_bend, t61 * s_wrist_bend);
+        let t89 = f64::mul_add(t61, c_wrist_bend, -(t65 * s_wrist_bend));
+        let t90 = f64::mul_add(c_wrist_bend, t86, s_wrist_bend * t87);
+        let t91 = f64::mul_add(c_wrist_bend, t87, -(s_wrist_bend * t86));
+        let t92 = f64::mul_add(t76, c_wrist_bend, t78 * s_wrist_bend);
+        let t93 = f64::mul_add(t78, c_wrist_bend, -(t76 * s_wrist_bend));
+        let t94 = f64::mul_add(
+            t84 * t89,
+            params.wrist_bend_inertia_yy - params.wrist_bend_inertia_zz,
+            params.wrist_bend_inertia_xx * t90,
+        );
+        let t95 = f64::mul_add(
+            t84 * t88,
+            params.wrist_bend_inertia_xx - params.wrist_bend_inertia_yy,
+            params.wrist_bend_inertia_zz * t91,
+        );
+        let t96 = f64::mul_add(
+            t88 * t89,
+            params.wrist_bend_inertia_zz - params.wrist_bend_inertia_xx,
+            params.wrist_bend_inertia_yy * t85,
+        );
+
+        // link 6 (wrist_swivel): forward recursion
+        let t97 = qd[5] + t89;
+        let t98 = f64::mul_add(-qd[5], t84, t90);
+        let t99 = f64::mul_add(qd[5], t88, t85);
+        let t100 = f64::mul_add(t88, c_wrist_swivel, -(t84 * s_wrist_swivel));
+        let t101 = f64::mul_add(t84, c_wrist_swivel, t88 * s_wrist_swivel);
+        let t102 = f64::mul_add(c_wrist_swivel, t98, -(s_wrist_swivel * t99));
+        let t103 = f64::mul_add(c_wrist_swivel, t99, s_wrist_swivel * t98);
+        let t104 = t97 * t100;
+        let t105 = t97 * t101;
+        let t106 = params.wrist_swivel_mass
+            * f64::mul_add(
+                params.wrist_swivel_com_z,
+                t104 - t103,
+                f64::mul_add(t92, c_wrist_swivel, t77 * s_wrist_swivel),
+            );
+        let t107 = params.wrist_swivel_mass
+            * f64::mul_add(
+                -params.wrist_swivel_com_z,
+                t102 + t105,
+                f64::mul_add(t77, c_wrist_swivel, -(t92 * s_wrist_swivel)),
+            );
+        let t108 = params.wrist_swivel_mass
+            * f64::mul_add(
+                -params.wrist_swivel_com_z,
+                f64::mul_add(t100, t100, t101 * t101),
+                t93,
+            );
+        let tau_wrist_swivel = f64::mul_add(
+            params.wrist_swivel_inertia_zz,
+            qdd[5] + t91,
+            -(t100 * t101
+                * (params.wrist_swivel_inertia_yy - params.wrist_swivel_inertia_xx)),
+        );
+        let t109 = f64::mul_add(
+            -params.wrist_swivel_com_z,
+            t107,
+            f64::mul_add(
+                params.wrist_swivel_inertia_xx,
+                t102,
+                -(t105
+                    * (params.wrist_swivel_inertia_zz - params.wrist_swivel_inertia_yy)),
+            ),
+        );
+        let t110 = f64::mul_add(
+            params.wrist_swivel_com_z,
+            t106,
+            f64::mul_add(
+                t104,
+                params.wrist_swivel_inertia_xx - params.wrist_swivel_inertia_zz,
+                -(params.wrist_swivel_inertia_yy * t103),
+            ),
+        );
+
+        // link 6 (wrist_swivel): backward recursion
+        let t111 = f64::mul_add(c_wrist_swivel, t106, -(s_wrist_swivel * t107));
+        let t112 = f64::mul_add(s_wrist_swivel, t106, c_wrist_swivel * t107);
+        let t113 = f64::mul_add(c_wrist_swivel, t109, -(s_wrist_swivel * t110));
+        let t114 = f64::mul_add(s_wrist_swivel, t109, c_wrist_swivel * t110);
+
+        // link 5 (wrist_bend): backward recursion
+        let t115 = f64::mul_add(params.wrist_bend_mass, t92, t111);
+        let t116 = f64::mul_add(params.wrist_bend_mass, t93, t108);
+        let t117 = t94 + t113;
+        let t118 = t95 + tau_wrist_swivel;
+        let tau_wrist_bend = t96 - t114;
+        let t119 = f64::mul_add(c_wrist_bend, t115, -(s_wrist_bend * t116));
+        let t120 = f64::mul_add(s_wrist_bend, t115, c_wrist_bend * t116);
+        let t121 = f64::mul_add(c_wrist_bend, t117, -(s_wrist_bend * t118));
+        let t122 = f64::mul_add(s_wrist_bend, t117, c_wrist_bend * t118);
+        let t123 = f64::mul_add(-params.wrist_bend_mass, t75 - t69, t112);
+        let t124 = t114 - t96;
+
+        // link 4 (wrist_roll): backward recursion
+        let t125 = t79 + t119;
+        let t126 = t80 + t123;
+        let t127 = f64::mul_add(
+            params.wrist_roll_mass,
+            f64::mul_add(-params.wrist_roll_com_y, t74, t78),
+            t120,
+        );
+        let tau_wrist_roll = t81 + t122;
+        let t128 = f64::mul_add(-0.4318, t126, t82 + t121);
+        let t129 = f64::mul_add(t125, 0.4318, t83 + t124);
+        let t130 = f64::mul_add(c_wrist_roll, t125, -(s_wrist_roll * t126));
+        let t131 = f64::mul_add(s_wrist_roll, t125, c_wrist_roll * t126);
+        let t132 = f64::mul_add(
+            t127,
+            0.0203,
+            -f64::mul_add(s_wrist_roll, t128, c_wrist_roll * t129),
+        );
+        let t133 = f64::mul_add(
+            -0.15005,
+            t127,
+            f64::mul_add(c_wrist_roll, t128, -(s_wrist_roll * t129)),
+        );
+        let t134 = f64::mul_add(
+            t130,
+            0.15005,
+            f64::mul_add(t131, 0.0203, tau_wrist_roll),
+        );
+
+        // link 3 (elbow): backward recursion
+        let t135 = t56 + t133;
+        let t136 = t57 + t134;
+        let tau_elbow = t58 + t132;
+        let t137 = f64::mul_add(c_elbow, t135, -(s_elbow * t136));
+        let t138 = f64::mul_add(
+            -0.4318,
+            t55 - t131,
+            f64::mul_add(s_elbow, t135, c_elbow * t136),
+        );
+        let t139 = f64::mul_add(
+            f64::mul_add(s_elbow, t53 + t130, c_elbow * (t54 + t127)),
+            0.4318,
+            tau_elbow,
+        );
+
+        // link 2 (shoulder): backward recursion
+        let tau_shoulder = t28 + t139;
+        let t140 = f64::mul_add(s_shoulder, t26 + t137, c_shoulder * (t27 + t138));
+
+        // link 1 (waist): backward recursion
+        let tau_waist = f64::mul_add(params.waist_inertia_yy, qdd[0], t140);
+        SVector::from_array_storage(
+            ArrayStorage([
+                [
+                    tau_waist,
+                    tau_shoulder,
+                    tau_elbow,
+                    tau_wrist_roll,
+                    tau_wrist_bend,
+                    tau_wrist_swivel,
+                ],
+            ]),
+        )
+    }
+
+    /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity and viscous friction, the tool free (no wrench): [`inverse_dynamics`] with a zero wrench, without the wrench's work.
+    ///
+    /// Algorithm: Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
     /// Operations: 234 mul, 204 add, 0 neg, 6 sin/cos.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn inverse_dynamics_without_wrench(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -1433,8 +2564,242 @@ pub mod puma560 {
     /// The joint-space inertia matrix M(q).
     ///
     /// Algorithm: the composite-rigid-body algorithm in link coordinates.
+    /// Operations: 150 mul, 145 add, 2 neg, 5 sin/cos; 65 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn mass_matrix(q: &[f64; DOF], params: &Params) -> SMatrix<f64, DOF, DOF> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[1], q[2], q[3], q[4], q[5], 0.0]);
+        let [s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel, _] = sin;
+        let [c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel, _] = cos;
+        let t1 = params.shoulder_com_x + 0.4318;
+        let t2 = params.elbow_com_x + 0.0203;
+        let t3 = 0.15005 - params.elbow_com_y;
+
+        // link 6 (wrist_swivel): composite inertia
+        let t4 = params.wrist_swivel_mass * params.wrist_swivel_com_z;
+        let t5 = params.wrist_swivel_com_z * t4;
+        let t6 = params.wrist_swivel_inertia_xx + t5;
+        let t7 = params.wrist_swivel_inertia_yy + t5;
+        let t8 = t6 + t7;
+        let t9 = (t6 - t7) * 0.5;
+        let t10 = f64::mul_add(
+            t8,
+            0.5,
+            f64::mul_add(
+                c_wrist_swivel,
+                c_wrist_swivel,
+                -(s_wrist_swivel * s_wrist_swivel),
+            ) * t9,
+        );
+        let t11 = t8 - t10;
+        let t12 = s_wrist_swivel * c_wrist_swivel * 2.0 * t9;
+        let t13 = params.wrist_swivel_inertia_zz + t11;
+        let t14 = (t13 - (t11 - params.wrist_swivel_inertia_zz)) * 0.5;
+        let t15 = t13 - t14;
+
+        // link 5 (wrist_bend): composite inertia
+        let t16 = params.wrist_bend_mass + params.wrist_swivel_mass;
+        let t17 = params.wrist_bend_inertia_xx + t10;
+        let t18 = params.wrist_bend_inertia_zz + t14;
+        let mass_4_4 = params.wrist_bend_inertia_yy + t15;
+        let t19 = t17 + t18;
+        let t20 = (t17 - t18) * 0.5;
+        let t21 = f64::mul_add(
+            t19,
+            0.5,
+            f64::mul_add(c_wrist_bend, c_wrist_bend, -(s_wrist_bend * s_wrist_bend))
+                * t20,
+        );
+        let t22 = t19 - t21;
+        let t23 = c_wrist_bend * t12;
+        let t24 = s_wrist_bend * t12;
+        let mass_3_4 = -t24;
+        let t25 = s_wrist_bend * t4;
+        let t26 = c_wrist_bend * t4;
+        let t27 = params.wrist_swivel_inertia_zz * s_wrist_bend;
+        let mass_3_5 = params.wrist_swivel_inertia_zz * c_wrist_bend;
+        let t28 = mass_4_4 + t22;
+        let t29 = (t28 - (t22 - mass_4_4)) * 0.5;
+        let t30 = t28 - t29;
+
+        // link 4 (wrist_roll): composite inertia
+        let t31 = params.wrist_roll_mass * params.wrist_roll_com_y;
+        let t32 = params.wrist_roll_com_y * t31;
+        let t33 = params.wrist_roll_mass + t16;
+        let t34 = t26 + t31;
+        let mass_3_3 = params.wrist_roll_inertia_yy + t30;
+        let t35 = f64::mul_add(t33, 0.4318, t34);
+        let t36 = (t34 + t35) * 0.4318;
+        let t37 = t36 + (t32 + (params.wrist_roll_inertia_xx + t21));
+        let t38 = t36 + (t32 + (params.wrist_roll_inertia_zz + t29));
+        let t39 = f64::mul_add(s_wrist_bend * c_wrist_bend * 2.0, t20, t25 * 0.4318);
+        let t40 = f64::mul_add(t26, 0.4318, mass_4_4);
+        let t41 = f64::mul_add(
+            c_wrist_roll,
+            c_wrist_roll,
+            -(s_wrist_roll * s_wrist_roll),
+        );
+        let t42 = s_wrist_roll * c_wrist_roll * 2.0;
+        let t43 = t37 + t38;
+        let t44 = (t37 - t38) * 0.5;
+        let t45 = f64::mul_add(-t23, t42, f64::mul_add(t43, 0.5, t41 * t44));
+        let t46 = f64::mul_add(c_wrist_roll, t39, -(s_wrist_roll * t24));
+        let t47 = f64::mul_add(s_wrist_roll, t39, c_wrist_roll * t24);
+        let t48 = c_wrist_roll * t25;
+        let t49 = s_wrist_roll * t25;
+        let t50 = c_wrist_roll * t27;
+        let mass_1_5 = s_wrist_roll * t27;
+        let t51 = c_wrist_roll * t26;
+        let t52 = s_wrist_roll * t26;
+        let t53 = f64::mul_add(t33, 0.0203, -t48);
+        let t54 = t48 * 0.0203;
+        let t55 = f64::mul_add(t53, 0.0203, -t54);
+        let t56 = t55 + (t43 - t45);
+        let t57 = mass_3_3 + t55;
+        let t58 = f64::mul_add(-0.0203, t35, t46);
+        let t59 = t56 + t57;
+        let t60 = (t59 - (t56 - t57)) * 0.5;
+        let t61 = t59 - t60;
+        let mass_2_3 = -t47;
+        let mass_2_4 = f64::mul_add(
+            -0.0203,
+            t25,
+            f64::mul_add(s_wrist_roll, t23, c_wrist_roll * t40),
+        );
+        let t62 = f64::mul_add(t33, 0.15005, t49);
+        let t63 = t49 * 0.15005;
+        let t64 = f64::mul_add(t62, 0.15005, t63);
+        let t65 = t45 + t64;
+        let t66 = t60 + t64;
+        let t67 = f64::mul_add(
+            t53,
+            0.15005,
+            f64::mul_add(t49, 0.0203, f64::mul_add(t42, t44, t23 * t41)),
+        );
+        let t68 = f64::mul_add(t35, 0.15005, t47);
+        let t69 = f64::mul_add(
+            t25,
+            0.15005,
+            f64::mul_add(s_wrist_roll, t40, -(c_wrist_roll * t23)),
+        );
+        let t70 = f64::mul_add(t51, 0.15005, f64::mul_add(t52, 0.0203, t24));
+        let t71 = t63 + (mass_3_3 - t54);
+
+        // link 3 (elbow): composite inertia
+        let t72 = params.elbow_mass * t2;
+        let t73 = params.elbow_mass * params.elbow_com_z;
+        let t74 = params.elbow_mass * t3;
+        let t75 = params.elbow_com_z * t73;
+        let t76 = t3 * t74;
+        let t77 = t2 * t72;
+        let t78 = t53 + t72;
+        let t79 = t35 + t73;
+        let t80 = t76 + (t75 + (params.elbow_inertia_xx + t65));
+        let t81 = t77 + (t76 + (params.elbow_inertia_zz + t66));
+        let mass_2_2 = t77 + (t75 + (params.elbow_inertia_yy + t61));
+        let t82 = f64::mul_add(-params.elbow_com_z, t72, t58);
+        let t83 = f64::mul_add(t3, t72, t67);
+        let t84 = f64::mul_add(t3, t73, t68);
+        let t85 = f64::mul_add(c_elbow, c_elbow, -(s_elbow * s_elbow));
+        let t86 = s_elbow * c_elbow * 2.0;
+        let t87 = t80 + t81;
+        let t88 = (t80 - t81) * 0.5;
+        let t89 = f64::mul_add(-t82, t86, f64::mul_add(t87, 0.5, t85 * t88));
+        let t90 = f64::mul_add(s_elbow, t84, -(c_elbow * t83));
+        let t91 = f64::mul_add(s_elbow, t83, c_elbow * t84);
+        let t92 = f64::mul_add(c_elbow, t78, -(s_elbow * t79));
+        let t93 = f64::mul_add(c_elbow, t50, s_elbow * mass_3_5);
+        let t94 = f64::mul_add(c_elbow, mass_3_5, -(s_elbow * t50));
+        let t95 = f64::mul_add(c_elbow, t69, s_elbow * t70);
+        let t96 = f64::mul_add(c_elbow, t46, -(s_elbow * t71));
+        let t97 = t92 * 0.4318;
+        let t98 = f64::mul_add(
+            f64::mul_add(params.elbow_mass + t33, 0.4318, t92),
+            0.4318,
+            t97,
+        );
+        let t99 = t98 + (t87 - t89);
+        let t100 = mass_2_2 + t98;
+        let t101 = f64::mul_add(
+            -0.4318,
+            f64::mul_add(s_elbow, t78, c_elbow * t79),
+            f64::mul_add(t86, t88, t82 * t85),
+        );
+        let t102 = f64::mul_add(-0.4318, t62 + t74, t90);
+        let t103 = f64::mul_add(
+            -0.4318,
+            t52,
+            f64::mul_add(s_elbow, t69, -(c_elbow * t70)),
+        );
+        let mass_1_4 = f64::mul_add(
+            -0.4318,
+            f64::mul_add(s_elbow, t51, c_elbow * t25),
+            mass_2_4,
+        );
+        let t104 = f64::mul_add(-0.4318, t48, f64::mul_add(s_elbow, t46, c_elbow * t71));
+        let mass_1_3 = f64::mul_add(s_elbow * t49, 0.4318, -t47);
+        let mass_1_2 = mass_2_2 + t97;
+
+        // link 2 (shoulder): composite inertia
+        let t105 = params.shoulder_mass * t1;
+        let t106 = params.shoulder_mass * params.shoulder_com_y;
+        let t107 = params.shoulder_com_y * t106;
+        let t108 = params.shoulder_com_z
+            * (params.shoulder_mass * params.shoulder_com_z);
+        let t109 = t1 * t105;
+        let t110 = t108 + (t107 + (params.shoulder_inertia_xx + t89));
+        let t111 = t109 + (t108 + (params.shoulder_inertia_yy + t99));
+        let mass_1_1 = t109 + (t107 + (params.shoulder_inertia_zz + t100));
+        let t112 = f64::mul_add(
+            f64::mul_add(-params.shoulder_com_y, t105, t101),
+            s_shoulder * c_shoulder * 2.0,
+            f64::mul_add(
+                t110 + t111,
+                0.5,
+                -(f64::mul_add(c_shoulder, c_shoulder, -(s_shoulder * s_shoulder))
+                    * ((t110 - t111) * 0.5)),
+            ),
+        );
+        let mass_0_1 = f64::mul_add(
+            s_shoulder,
+            f64::mul_add(-params.shoulder_com_z, t105, t102),
+            -(c_shoulder * f64::mul_add(params.shoulder_com_z, t106, t91)),
+        );
+        let mass_0_5 = f64::mul_add(c_shoulder, t94, -(s_shoulder * t93));
+        let mass_0_4 = f64::mul_add(s_shoulder, t95, c_shoulder * t103);
+        let mass_0_3 = f64::mul_add(s_shoulder, t96, c_shoulder * t104);
+        let mass_0_2 = f64::mul_add(s_shoulder, t90, -(c_shoulder * t91));
+        let t113 = mass_1_1 + t112;
+        let t114 = f64::mul_add(-0.5, t113 - (t112 - mass_1_1), t113);
+
+        // link 1 (waist): composite inertia
+        let mass_0_0 = params.waist_inertia_yy + t114;
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [mass_0_0, mass_0_1, mass_0_2, mass_0_3, mass_0_4, mass_0_5],
+                [mass_0_1, mass_1_1, mass_1_2, mass_1_3, mass_1_4, mass_1_5],
+                [mass_0_2, mass_1_2, mass_2_2, mass_2_3, mass_2_4, mass_1_5],
+                [mass_0_3, mass_1_3, mass_2_3, mass_3_3, mass_3_4, mass_3_5],
+                [mass_0_4, mass_1_4, mass_2_4, mass_3_4, mass_4_4, 0.0],
+                [
+                    mass_0_5,
+                    mass_1_5,
+                    mass_1_5,
+                    mass_3_5,
+                    0.0,
+                    params.wrist_swivel_inertia_zz,
+                ],
+            ]),
+        )
+    }
+
+    /// The joint-space inertia matrix M(q).
+    ///
+    /// Algorithm: the composite-rigid-body algorithm in link coordinates.
     /// Operations: 150 mul, 145 add, 2 neg, 5 sin/cos.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn mass_matrix(q: &[f64; DOF], params: &Params) -> SMatrix<f64, DOF, DOF> {
         // sin and cos of the joint angles
         let (sin, cos) = sin_cos([q[1], q[2], q[3], q[4], q[5], 0.0]);
@@ -1615,8 +2980,918 @@ pub mod puma560 {
     /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
     ///
     /// Algorithm: inverse dynamics by Luh's recursion in link coordinates (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates; J, J qdot and Jdot qdot in link frame 1, rotated into the world.
+    /// Operations: 544 mul, 450 add, 14 neg, 6 sin/cos; 274 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn unified(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+        wrench: &[f64; 6],
+        params: &Params,
+    ) -> Unified {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
+        let t1 = params.shoulder_com_x + 0.4318;
+        let t2 = params.elbow_com_x + 0.0203;
+        let t3 = 0.15005 - params.elbow_com_y;
+
+        // link 2 (shoulder): frame, in world coordinates
+        let jacobian_4_1 = -c_waist;
+        let t4 = c_waist * c_shoulder;
+        let t5 = s_waist * c_shoulder;
+        let t6 = c_waist * s_shoulder;
+        let t7 = s_waist * s_shoulder;
+
+        // link 3 (elbow): frame, in world coordinates
+        let t8 = s_shoulder * 0.4318;
+        let t9 = f64::mul_add(t4, c_elbow, -(t6 * s_elbow));
+        let t10 = f64::mul_add(t5, c_elbow, -(t7 * s_elbow));
+        let t11 = f64::mul_add(s_shoulder, c_elbow, c_shoulder * s_elbow);
+        let t12 = f64::mul_add(t6, c_elbow, t4 * s_elbow);
+        let t13 = f64::mul_add(t7, c_elbow, t5 * s_elbow);
+        let jacobian_5_3 = f64::mul_add(c_shoulder, c_elbow, -(s_shoulder * s_elbow));
+
+        // link 4 (wrist_roll): frame, in world coordinates
+        let t14 = s_waist * 0.15005;
+        let t15 = c_waist * 0.15005;
+        let t16 = t11 * c_wrist_roll;
+        let t17 = f64::mul_add(t9, c_wrist_roll, -(s_waist * s_wrist_roll));
+        let t18 = f64::mul_add(t10, c_wrist_roll, c_waist * s_wrist_roll);
+        let t19 = s_waist * c_wrist_roll;
+        let t20 = c_waist * c_wrist_roll;
+        let jacobian_5_4 = t11 * s_wrist_roll;
+        let t21 = f64::mul_add(t9, s_wrist_roll, t19);
+        let t22 = f64::mul_add(-t10, s_wrist_roll, t20);
+        let t23 = jacobian_5_3 * 0.4318;
+        let position_x = f64::mul_add(t9, 0.0203, f64::mul_add(t4 - t12, 0.4318, t14));
+        let position_y = f64::mul_add(t10, 0.0203, f64::mul_add(t5 - t13, 0.4318, -t15));
+        let position_z = t23 + f64::mul_add(t11, 0.0203, t8);
+
+        // link 5 (wrist_bend): frame, in world coordinates
+        let t24 = f64::mul_add(t17, c_wrist_bend, -(t12 * s_wrist_bend));
+        let t25 = f64::mul_add(t18, c_wrist_bend, -(t13 * s_wrist_bend));
+        let t26 = f64::mul_add(t16, c_wrist_bend, jacobian_5_3 * s_wrist_bend);
+        let t27 = f64::mul_add(t12, c_wrist_bend, t17 * s_wrist_bend);
+        let rotation_02 = -t27;
+        let t28 = f64::mul_add(t13, c_wrist_bend, t18 * s_wrist_bend);
+        let rotation_12 = -t28;
+        let rotation_22 = f64::mul_add(
+            jacobian_5_3,
+            c_wrist_bend,
+            -(t16 * s_wrist_bend),
+        );
+
+        // link 6 (wrist_swivel): frame, in world coordinates
+        let rotation_00 = f64::mul_add(t24, c_wrist_swivel, -(t21 * s_wrist_swivel));
+        let rotation_10 = f64::mul_add(t25, c_wrist_swivel, t22 * s_wrist_swivel);
+        let rotation_20 = f64::mul_add(
+            t26,
+            c_wrist_swivel,
+            -(jacobian_5_4 * s_wrist_swivel),
+        );
+        let t29 = f64::mul_add(t21, c_wrist_swivel, t24 * s_wrist_swivel);
+        let rotation_01 = -t29;
+        let rotation_11 = f64::mul_add(t22, c_wrist_swivel, -(t25 * s_wrist_swivel));
+        let t30 = f64::mul_add(jacobian_5_4, c_wrist_swivel, t26 * s_wrist_swivel);
+        let rotation_21 = -t30;
+
+        // link 2 (shoulder): Jacobian column
+        let jacobian_0_1 = -(c_waist * position_z);
+        let jacobian_1_1 = -(s_waist * position_z);
+
+        // velocity terms
+        let t31 = qd[3] * jacobian_5_3;
+        let t32 = qd[4] * jacobian_5_4;
+        let t33 = qd[5] * rotation_22;
+        let t34 = qd[0] + qd[0];
+        let t35 = qd[0] + t31;
+        let t36 = t32 + t35;
+        let velocity_5 = t33 + t36;
+
+        // link 3 (elbow): frame, in link frame 1 coordinates
+        let t37 = c_shoulder * 0.4318;
+
+        // link 4 (wrist_roll): frame, in link frame 1 coordinates
+        let t38 = f64::mul_add(jacobian_5_3, 0.0203, t37);
+        let t39 = jacobian_5_3 * c_wrist_roll;
+        let t40 = jacobian_5_3 * s_wrist_roll;
+        let jacobian_2_1 = f64::mul_add(-0.4318, t11, t38);
+
+        // link 5 (wrist_bend): frame, in link frame 1 coordinates
+        let t41 = s_wrist_roll * s_wrist_bend;
+        let t42 = f64::mul_add(t11, c_wrist_bend, s_wrist_bend * t39);
+
+        // link 3 (elbow): Jacobian column
+        let jacobian_2_2 = jacobian_2_1 - t37;
+        let t43 = t8 - position_z;
+
+        // link 4 (wrist_roll): Jacobian column
+        let t44 = f64::mul_add(jacobian_5_3, jacobian_2_1 - t38, t11 * t23);
+
+        // velocity terms
+        let t45 = qd[0] * 0.15005;
+        let t46 = qd[0] * jacobian_2_1;
+        let t47 = qd[1] * position_z;
+        let t48 = qd[1] * jacobian_2_1;
+        let t49 = qd[2] * t43;
+        let t50 = qd[2] * jacobian_2_2;
+        let t51 = qd[3] * t44;
+        let t52 = qd[3] * t11;
+        let t53 = qd[4] * t40;
+        let t54 = qd[4] * c_wrist_roll;
+        let t55 = qd[5] * t42;
+        let t56 = qd[5] * t41;
+        let t57 = qd[1] * t47;
+        let t58 = qd[0] * qd[1];
+        let t59 = qd[1] + qd[2];
+        let t60 = t45 + t49 - t47;
+        let velocity_2 = t48 + t50;
+        let t61 = qd[1] + t59;
+        let t62 = t34 * t49;
+        let t63 = t46 + t51;
+        let t64 = (qd[0] + t35) * t51;
+        let t65 = t53 - t52;
+        let t66 = t54 + t59;
+        let t67 = f64::mul_add(t35, t54, -(t32 * t59));
+        let t68 = f64::mul_add(t35, t53, t32 * t52);
+        let t69 = f64::mul_add(t52, t54, t53 * t59);
+        let t70 = t65 - t55;
+        let t71 = t56 + t66;
+        let t72 = f64::mul_add(t36, t56, -(t33 * t66));
+        let t73 = f64::mul_add(t36, t55, t33 * t65);
+        let t74 = f64::mul_add(t56, t65, t55 * t66);
+
+        // into world coordinates
+        let jacobian_0_0 = f64::mul_add(-s_waist, jacobian_2_1, t15);
+        let jacobian_1_0 = f64::mul_add(c_waist, jacobian_2_1, t14);
+        let jacobian_0_2 = c_waist * t43;
+        let jacobian_1_2 = s_waist * t43;
+        let jacobian_0_3 = -(s_waist * t44);
+        let jacobian_1_3 = c_waist * t44;
+        let jacobian_3_3 = -(c_waist * t11);
+        let jacobian_4_3 = -(s_waist * t11);
+        let jacobian_3_4 = f64::mul_add(c_waist, t40, t19);
+        let jacobian_4_4 = f64::mul_add(s_waist, t40, -t20);
+        let jacobian_3_5 = f64::mul_add(s_waist, t41, -(c_waist * t42));
+        let jacobian_4_5 = -f64::mul_add(s_waist, t42, c_waist * t41);
+        let velocity_0 = f64::mul_add(c_waist, t60, -(s_waist * t63));
+        let velocity_1 = f64::mul_add(s_waist, t60, c_waist * t63);
+        let velocity_3 = f64::mul_add(c_waist, t70, s_waist * t71);
+        let velocity_4 = f64::mul_add(s_waist, t70, -(c_waist * t71));
+
+        // Jdot qdot
+        let t75 = f64::mul_add(-t34, t47, f64::mul_add(qd[0], t45, t62));
+        let t76 = f64::mul_add(
+            qd[1],
+            t48,
+            f64::mul_add(qd[0], t46, f64::mul_add(t50, t61, t64)),
+        );
+        let jdot_qdot_2 = f64::mul_add(-t51, t52, f64::mul_add(t49, t61, -t57));
+        let t77 = f64::mul_add(-t31, t59, f64::mul_add(qd[0], qd[2], t58 + (t67 + t72)));
+        let t78 = f64::mul_add(-qd[0], t52, t68) - t73;
+        let jdot_qdot_5 = f64::mul_add(-t52, t59, t69) - t74;
+        let jdot_qdot_0 = -f64::mul_add(c_waist, t76, s_waist * t75);
+        let jdot_qdot_1 = f64::mul_add(c_waist, t75, -(s_waist * t76));
+        let jdot_qdot_3 = f64::mul_add(c_waist, t77, -(s_waist * t78));
+        let jdot_qdot_4 = f64::mul_add(s_waist, t77, c_waist * t78);
+
+        // link 1 (waist): forward recursion
+        let t79 = f64::mul_add(params.gravity_x, c_waist, params.gravity_y * s_waist);
+        let t80 = params.gravity_x * s_waist;
+
+        // link 2 (shoulder): forward recursion
+        let t81 = f64::mul_add(params.gravity_y, c_waist, -t80);
+        let t82 = qd[0] * s_shoulder;
+        let t83 = qd[0] * c_shoulder;
+        let t84 = f64::mul_add(c_shoulder, t58, qdd[0] * s_shoulder);
+        let t85 = f64::mul_add(qdd[0], c_shoulder, -(s_shoulder * t58));
+        let t86 = f64::mul_add(c_shoulder, t79, params.gravity_z * s_shoulder);
+        let t87 = f64::mul_add(s_shoulder, t79, -(params.gravity_z * c_shoulder));
+        let t88 = t82 * t82;
+        let t89 = t83 * t83;
+        let t90 = qd[1] * qd[1];
+        let t91 = t82 * t83;
+        let t92 = qd[1] * t82;
+        let t93 = qd[1] * t83;
+        let t94 = t89 + t90;
+        let t95 = qdd[1] + t91;
+        let t96 = t92 - t85;
+        let t97 = params.shoulder_mass
+            * (f64::mul_add(
+                params.shoulder_com_z,
+                t85 + t92,
+                f64::mul_add(params.shoulder_com_y, t91 - qdd[1], -(t1 * t94)),
+            ) - t86);
+        let t98 = params.shoulder_mass
+            * f64::mul_add(
+                params.shoulder_com_z,
+                t93 - t84,
+                f64::mul_add(
+                    -params.shoulder_com_y,
+                    t88 + t90,
+                    f64::mul_add(t1, t95, t87),
+                ),
+            );
+        let t99 = params.shoulder_mass
+            * f64::mul_add(
+                -params.shoulder_com_z,
+                t88 + t89,
+                f64::mul_add(
+                    params.shoulder_com_y,
+                    t84 + t93,
+                    f64::mul_add(t1, t96, t81),
+                ),
+            );
+        let t100 = f64::mul_add(
+            -params.shoulder_com_z,
+            t98,
+            f64::mul_add(
+                params.shoulder_com_y,
+                t99,
+                f64::mul_add(
+                    t93,
+                    params.shoulder_inertia_zz - params.shoulder_inertia_yy,
+                    params.shoulder_inertia_xx * t84,
+                ),
+            ),
+        );
+        let t101 = f64::mul_add(
+            -t1,
+            t99,
+            f64::mul_add(
+                params.shoulder_com_z,
+                t97,
+                f64::mul_add(
+                    t92,
+                    params.shoulder_inertia_xx - params.shoulder_inertia_zz,
+                    params.shoulder_inertia_yy * t85,
+                ),
+            ),
+        );
+        let t102 = f64::mul_add(
+            -params.shoulder_com_y,
+            t97,
+            f64::mul_add(
+                t1,
+                t98,
+                f64::mul_add(
+                    t91,
+                    params.shoulder_inertia_yy - params.shoulder_inertia_xx,
+                    params.shoulder_inertia_zz * qdd[1],
+                ),
+            ),
+        );
+
+        // link 3 (elbow): forward recursion
+        let t103 = f64::mul_add(t94, 0.4318, t86);
+        let t104 = f64::mul_add(t95, 0.4318, t87);
+        let t105 = f64::mul_add(t96, 0.4318, t81);
+        let t106 = qdd[1] + qdd[2];
+        let t107 = f64::mul_add(qd[2], t83, t84);
+        let t108 = f64::mul_add(-qd[2], t82, t85);
+        let t109 = f64::mul_add(c_elbow, t82, s_elbow * t83);
+        let t110 = f64::mul_add(c_elbow, t83, -(s_elbow * t82));
+        let t111 = f64::mul_add(c_elbow, t107, s_elbow * t108);
+        let t112 = f64::mul_add(c_elbow, t108, -(s_elbow * t107));
+        let t113 = f64::mul_add(s_elbow, t104, -(c_elbow * t103));
+        let t114 = f64::mul_add(c_elbow, t104, s_elbow * t103);
+        let t115 = t109 * t109;
+        let t116 = t110 * t110;
+        let t117 = t59 * t59;
+        let t118 = t109 * t110;
+        let t119 = t59 * t109;
+        let t120 = t59 * t110;
+        let t121 = t116 + t117;
+        let t122 = t112 + t119;
+        let t123 = t106 + t118;
+        let t124 = t120 - t111;
+        let t125 = t115 + t116;
+        let t126 = params.elbow_mass
+            * f64::mul_add(
+                t3,
+                t122,
+                f64::mul_add(
+                    -t2,
+                    t121,
+                    f64::mul_add(params.elbow_com_z, t118 - t106, t113),
+                ),
+            );
+        let t127 = params.elbow_mass
+            * f64::mul_add(
+                t3,
+                t124,
+                f64::mul_add(
+                    -params.elbow_com_z,
+                    t115 + t117,
+                    f64::mul_add(t2, t123, t114),
+                ),
+            );
+        let t128 = params.elbow_mass
+            * f64::mul_add(
+                -t3,
+                t125,
+                f64::mul_add(
+                    params.elbow_com_z,
+                    t111 + t120,
+                    f64::mul_add(t2, t119 - t112, t105),
+                ),
+            );
+        let t129 = f64::mul_add(
+            -t3,
+            t127,
+            f64::mul_add(
+                params.elbow_com_z,
+                t128,
+                f64::mul_add(
+                    t120,
+                    params.elbow_inertia_yy - params.elbow_inertia_zz,
+                    params.elbow_inertia_xx * t111,
+                ),
+            ),
+        );
+        let t130 = f64::mul_add(
+            -t2,
+            t128,
+            f64::mul_add(
+                t3,
+                t126,
+                f64::mul_add(
+                    t119,
+                    params.elbow_inertia_xx - params.elbow_inertia_yy,
+                    params.elbow_inertia_zz * t112,
+                ),
+            ),
+        );
+        let t131 = f64::mul_add(
+            -params.elbow_com_z,
+            t126,
+            f64::mul_add(
+                t2,
+                t127,
+                f64::mul_add(
+                    t118,
+                    params.elbow_inertia_zz - params.elbow_inertia_xx,
+                    params.elbow_inertia_yy * t106,
+                ),
+            ),
+        );
+
+        // link 4 (wrist_roll): forward recursion
+        let t132 = f64::mul_add(-0.0203, t121, f64::mul_add(t122, 0.15005, t113));
+        let t133 = f64::mul_add(t112 - t119, 0.0203, f64::mul_add(t125, 0.15005, -t105));
+        let t134 = qd[3] + t110;
+        let t135 = qdd[3] + t112;
+        let t136 = f64::mul_add(-qd[3], t59, t111);
+        let t137 = f64::mul_add(qd[3], t109, t106);
+        let t138 = f64::mul_add(c_wrist_roll, t109, -(s_wrist_roll * t59));
+        let t139 = f64::mul_add(c_wrist_roll, t59, s_wrist_roll * t109);
+        let t140 = f64::mul_add(c_wrist_roll, t136, -(s_wrist_roll * t137));
+        let t141 = f64::mul_add(c_wrist_roll, t137, s_wrist_roll * t136);
+        let t142 = f64::mul_add(c_wrist_roll, t133, -(s_wrist_roll * t132));
+        let t143 = t134 * t138;
+        let t144 = t134 * t139;
+        let t145 = t143 - t141;
+        let t146 = t140 + t144;
+        let t147 = f64::mul_add(t138, t138, t139 * t139);
+        let t148 = t146 * 0.4318;
+        let t149 = f64::mul_add(
+            t145,
+            0.4318,
+            f64::mul_add(c_wrist_roll, t132, s_wrist_roll * t133),
+        );
+        let t150 = t142 - t148;
+        let t151 = f64::mul_add(
+            -0.4318,
+            t147,
+            f64::mul_add(t123, 0.0203, f64::mul_add(t124, 0.15005, t114)),
+        );
+        let t152 = params.wrist_roll_mass
+            * f64::mul_add(params.wrist_roll_com_y, t145, t149);
+        let t153 = params.wrist_roll_mass
+            * f64::mul_add(-params.wrist_roll_com_y, t146, t150);
+        let t154 = f64::mul_add(
+            params.wrist_roll_inertia_yy,
+            t135,
+            -(t138 * t139
+                * (params.wrist_roll_inertia_zz - params.wrist_roll_inertia_xx)),
+        );
+        let t155 = f64::mul_add(
+            -params.wrist_roll_com_y,
+            t153,
+            f64::mul_add(
+                params.wrist_roll_inertia_xx,
+                t140,
+                -(t144 * (params.wrist_roll_inertia_yy - params.wrist_roll_inertia_zz)),
+            ),
+        );
+        let t156 = f64::mul_add(
+            params.wrist_roll_com_y,
+            t152,
+            f64::mul_add(
+                t143,
+                params.wrist_roll_inertia_xx - params.wrist_roll_inertia_yy,
+                -(params.wrist_roll_inertia_zz * t141),
+            ),
+        );
+
+        // link 5 (wrist_bend): forward recursion
+        let t157 = qd[4] + t139;
+        let t158 = qdd[4] + t141;
+        let t159 = f64::mul_add(qd[4], t134, t140);
+        let t160 = f64::mul_add(-qd[4], t138, t135);
+        let t161 = f64::mul_add(c_wrist_bend, t138, s_wrist_bend * t134);
+        let t162 = f64::mul_add(c_wrist_bend, t134, -(s_wrist_bend * t138));
+        let t163 = f64::mul_add(c_wrist_bend, t159, s_wrist_bend * t160);
+        let t164 = f64::mul_add(c_wrist_bend, t160, -(s_wrist_bend * t159));
+        let t165 = f64::mul_add(c_wrist_bend, t149, s_wrist_bend * t151);
+        let t166 = f64::mul_add(c_wrist_bend, t151, -(s_wrist_bend * t149));
+        let t167 = f64::mul_add(
+            t157 * t162,
+            params.wrist_bend_inertia_yy - params.wrist_bend_inertia_zz,
+            params.wrist_bend_inertia_xx * t163,
+        );
+        let t168 = f64::mul_add(
+            t157 * t161,
+            params.wrist_bend_inertia_xx - params.wrist_bend_inertia_yy,
+            params.wrist_bend_inertia_zz * t164,
+        );
+        let t169 = f64::mul_add(
+            t161 * t162,
+            params.wrist_bend_inertia_zz - params.wrist_bend_inertia_xx,
+            params.wrist_bend_inertia_yy * t158,
+        );
+
+        // link 6 (wrist_swivel): forward recursion
+        let t170 = qd[5] + t162;
+        let t171 = f64::mul_add(-qd[5], t157, t163);
+        let t172 = f64::mul_add(qd[5], t161, t158);
+        let t173 = f64::mul_add(c_wrist_swivel, t161, -(s_wrist_swivel * t157));
+        let t174 = f64::mul_add(c_wrist_swivel, t157, s_wrist_swivel * t161);
+        let t175 = f64::mul_add(c_wrist_swivel, t171, -(s_wrist_swivel * t172));
+        let t176 = f64::mul_add(c_wrist_swivel, t172, s_wrist_swivel * t171);
+        let t177 = t170 * t173;
+        let t178 = t170 * t174;
+        let t179 = params.wrist_swivel_mass
+            * f64::mul_add(
+                params.wrist_swivel_com_z,
+                t177 - t176,
+                f64::mul_add(c_wrist_swivel, t165, s_wrist_swivel * t150),
+            );
+        let t180 = params.wrist_swivel_mass
+            * f64::mul_add(
+                -params.wrist_swivel_com_z,
+                t175 + t178,
+                f64::mul_add(c_wrist_swivel, t150, -(s_wrist_swivel * t165)),
+            );
+        let t181 = f64::mul_add(
+            params.wrist_swivel_inertia_zz,
+            qdd[5] + t164,
+            -(t173 * t174
+                * (params.wrist_swivel_inertia_yy - params.wrist_swivel_inertia_xx)),
+        );
+        let t182 = f64::mul_add(
+            -params.wrist_swivel_com_z,
+            t180,
+            f64::mul_add(
+                params.wrist_swivel_inertia_xx,
+                t175,
+                -(t178
+                    * (params.wrist_swivel_inertia_zz - params.wrist_swivel_inertia_yy)),
+            ),
+        );
+        let t183 = f64::mul_add(
+            params.wrist_swivel_com_z,
+            t179,
+            f64::mul_add(
+                t177,
+                params.wrist_swivel_inertia_xx - params.wrist_swivel_inertia_zz,
+                -(params.wrist_swivel_inertia_yy * t176),
+            ),
+        );
+
+        // tip wrench into the tool frame
+        let t184 = f64::mul_add(
+            wrench[2],
+            rotation_20,
+            f64::mul_add(wrench[0], rotation_00, wrench[1] * rotation_10),
+        );
+        let t185 = f64::mul_add(
+            -wrench[2],
+            t30,
+            f64::mul_add(wrench[1], rotation_11, -(wrench[0] * t29)),
+        );
+        let t186 = f64::mul_add(
+            -wrench[1],
+            t28,
+            f64::mul_add(wrench[2], rotation_22, -(wrench[0] * t27)),
+        );
+        let t187 = f64::mul_add(
+            wrench[5],
+            rotation_20,
+            f64::mul_add(wrench[3], rotation_00, wrench[4] * rotation_10),
+        );
+        let t188 = f64::mul_add(
+            -wrench[5],
+            t30,
+            f64::mul_add(wrench[4], rotation_11, -(wrench[3] * t29)),
+        );
+        let t189 = f64::mul_add(
+            -wrench[4],
+            t28,
+            f64::mul_add(wrench[5], rotation_22, -(wrench[3] * t27)),
+        );
+
+        // link 6 (wrist_swivel): backward recursion
+        let t190 = t179 + t184;
+        let t191 = t180 + t185;
+        let t192 = f64::mul_add(
+            params.wrist_swivel_mass,
+            f64::mul_add(
+                -params.wrist_swivel_com_z,
+                f64::mul_add(t173, t173, t174 * t174),
+                t166,
+            ),
+            t186,
+        );
+        let t193 = t182 + t187;
+        let t194 = t183 + t188;
+        let tau_wrist_swivel = t181 + t189;
+        let t195 = f64::mul_add(c_wrist_swivel, t190, -(s_wrist_swivel * t191));
+        let t196 = f64::mul_add(s_wrist_swivel, t190, c_wrist_swivel * t191);
+        let t197 = f64::mul_add(c_wrist_swivel, t193, -(s_wrist_swivel * t194));
+        let t198 = f64::mul_add(s_wrist_swivel, t193, c_wrist_swivel * t194);
+
+        // link 5 (wrist_bend): backward recursion
+        let t199 = f64::mul_add(params.wrist_bend_mass, t165, t195);
+        let t200 = f64::mul_add(params.wrist_bend_mass, t166, t192);
+        let t201 = t167 + t197;
+        let t202 = t168 + tau_wrist_swivel;
+        let tau_wrist_bend = t169 - t198;
+        let t203 = f64::mul_add(c_wrist_bend, t199, -(s_wrist_bend * t200));
+        let t204 = f64::mul_add(s_wrist_bend, t199, c_wrist_bend * t200);
+        let t205 = f64::mul_add(c_wrist_bend, t201, -(s_wrist_bend * t202));
+        let t206 = f64::mul_add(s_wrist_bend, t201, c_wrist_bend * t202);
+        let t207 = f64::mul_add(-params.wrist_bend_mass, t148 - t142, t196);
+        let t208 = t198 - t169;
+
+        // link 4 (wrist_roll): backward recursion
+        let t209 = t152 + t203;
+        let t210 = t153 + t207;
+        let t211 = f64::mul_add(
+            params.wrist_roll_mass,
+            f64::mul_add(-params.wrist_roll_com_y, t147, t151),
+            t204,
+        );
+        let tau_wrist_roll = t154 + t206;
+        let t212 = f64::mul_add(-0.4318, t210, t155 + t205);
+        let t213 = f64::mul_add(t209, 0.4318, t156 + t208);
+        let t214 = f64::mul_add(c_wrist_roll, t209, -(s_wrist_roll * t210));
+        let t215 = f64::mul_add(s_wrist_roll, t209, c_wrist_roll * t210);
+        let t216 = f64::mul_add(
+            -c_wrist_roll,
+            t213,
+            f64::mul_add(t211, 0.0203, -(s_wrist_roll * t212)),
+        );
+        let t217 = f64::mul_add(
+            -0.15005,
+            t211,
+            f64::mul_add(c_wrist_roll, t212, -(s_wrist_roll * t213)),
+        );
+        let t218 = f64::mul_add(
+            t214,
+            0.15005,
+            f64::mul_add(t215, 0.0203, tau_wrist_roll),
+        );
+
+        // link 3 (elbow): backward recursion
+        let t219 = t129 + t217;
+        let t220 = t130 + t218;
+        let tau_elbow = t131 + t216;
+        let t221 = f64::mul_add(c_elbow, t219, -(s_elbow * t220));
+        let t222 = f64::mul_add(
+            -0.4318,
+            t128 - t215,
+            f64::mul_add(s_elbow, t219, c_elbow * t220),
+        );
+        let t223 = f64::mul_add(
+            f64::mul_add(s_elbow, t126 + t214, c_elbow * (t127 + t211)),
+            0.4318,
+            tau_elbow,
+        );
+
+        // link 2 (shoulder): backward recursion
+        let tau_shoulder = t102 + t223;
+        let t224 = f64::mul_add(s_shoulder, t100 + t221, c_shoulder * (t101 + t222));
+
+        // link 1 (waist): backward recursion
+        let tau_waist = f64::mul_add(params.waist_inertia_yy, qdd[0], t224);
+
+        // link 6 (wrist_swivel): composite inertia
+        let t225 = params.wrist_swivel_mass * params.wrist_swivel_com_z;
+        let t226 = params.wrist_swivel_com_z * t225;
+        let t227 = params.wrist_swivel_inertia_xx + t226;
+        let t228 = params.wrist_swivel_inertia_yy + t226;
+        let t229 = t227 + t228;
+        let t230 = (t227 - t228) * 0.5;
+        let t231 = f64::mul_add(
+            t229,
+            0.5,
+            f64::mul_add(
+                c_wrist_swivel,
+                c_wrist_swivel,
+                -(s_wrist_swivel * s_wrist_swivel),
+            ) * t230,
+        );
+        let t232 = t229 - t231;
+        let t233 = s_wrist_swivel * c_wrist_swivel * 2.0 * t230;
+        let t234 = params.wrist_swivel_inertia_zz + t232;
+        let t235 = (t234 - (t232 - params.wrist_swivel_inertia_zz)) * 0.5;
+        let t236 = t234 - t235;
+
+        // link 5 (wrist_bend): composite inertia
+        let t237 = params.wrist_bend_mass + params.wrist_swivel_mass;
+        let t238 = params.wrist_bend_inertia_xx + t231;
+        let t239 = params.wrist_bend_inertia_zz + t235;
+        let mass_4_4 = params.wrist_bend_inertia_yy + t236;
+        let t240 = t238 + t239;
+        let t241 = (t238 - t239) * 0.5;
+        let t242 = f64::mul_add(
+            t240,
+            0.5,
+            f64::mul_add(c_wrist_bend, c_wrist_bend, -(s_wrist_bend * s_wrist_bend))
+                * t241,
+        );
+        let t243 = t240 - t242;
+        let t244 = c_wrist_bend * t233;
+        let t245 = s_wrist_bend * t233;
+        let mass_3_4 = -t245;
+        let t246 = s_wrist_bend * t225;
+        let t247 = c_wrist_bend * t225;
+        let t248 = params.wrist_swivel_inertia_zz * s_wrist_bend;
+        let mass_3_5 = params.wrist_swivel_inertia_zz * c_wrist_bend;
+        let t249 = mass_4_4 + t243;
+        let t250 = (t249 - (t243 - mass_4_4)) * 0.5;
+        let t251 = t249 - t250;
+
+        // link 4 (wrist_roll): composite inertia
+        let t252 = params.wrist_roll_mass * params.wrist_roll_com_y;
+        let t253 = params.wrist_roll_com_y * t252;
+        let t254 = params.wrist_roll_mass + t237;
+        let t255 = t247 + t252;
+        let mass_3_3 = params.wrist_roll_inertia_yy + t251;
+        let t256 = f64::mul_add(t254, 0.4318, t255);
+        let t257 = (t255 + t256) * 0.4318;
+        let t258 = t257 + (t253 + (params.wrist_roll_inertia_xx + t242));
+        let t259 = t257 + (t253 + (params.wrist_roll_inertia_zz + t250));
+        let t260 = f64::mul_add(s_wrist_bend * c_wrist_bend * 2.0, t241, t246 * 0.4318);
+        let t261 = f64::mul_add(t247, 0.4318, mass_4_4);
+        let t262 = f64::mul_add(
+            c_wrist_roll,
+            c_wrist_roll,
+            -(s_wrist_roll * s_wrist_roll),
+        );
+        let t263 = s_wrist_roll * c_wrist_roll * 2.0;
+        let t264 = t258 + t259;
+        let t265 = (t258 - t259) * 0.5;
+        let t266 = f64::mul_add(-t244, t263, f64::mul_add(t264, 0.5, t262 * t265));
+        let t267 = f64::mul_add(c_wrist_roll, t260, -(s_wrist_roll * t245));
+        let t268 = f64::mul_add(s_wrist_roll, t260, c_wrist_roll * t245);
+        let t269 = c_wrist_roll * t246;
+        let t270 = s_wrist_roll * t246;
+        let t271 = c_wrist_roll * t248;
+        let mass_1_5 = s_wrist_roll * t248;
+        let t272 = c_wrist_roll * t247;
+        let t273 = s_wrist_roll * t247;
+        let t274 = f64::mul_add(t254, 0.0203, -t269);
+        let t275 = t269 * 0.0203;
+        let t276 = f64::mul_add(t274, 0.0203, -t275);
+        let t277 = t276 + (t264 - t266);
+        let t278 = mass_3_3 + t276;
+        let t279 = f64::mul_add(-0.0203, t256, t267);
+        let t280 = t277 + t278;
+        let t281 = (t280 - (t277 - t278)) * 0.5;
+        let t282 = t280 - t281;
+        let mass_2_3 = -t268;
+        let mass_2_4 = f64::mul_add(
+            -0.0203,
+            t246,
+            f64::mul_add(s_wrist_roll, t244, c_wrist_roll * t261),
+        );
+        let t283 = f64::mul_add(t254, 0.15005, t270);
+        let t284 = t270 * 0.15005;
+        let t285 = f64::mul_add(t283, 0.15005, t284);
+        let t286 = t266 + t285;
+        let t287 = t281 + t285;
+        let t288 = f64::mul_add(
+            t274,
+            0.15005,
+            f64::mul_add(t270, 0.0203, f64::mul_add(t263, t265, t244 * t262)),
+        );
+        let t289 = f64::mul_add(t256, 0.15005, t268);
+        let t290 = f64::mul_add(
+            t246,
+            0.15005,
+            f64::mul_add(s_wrist_roll, t261, -(c_wrist_roll * t244)),
+        );
+        let t291 = f64::mul_add(t272, 0.15005, f64::mul_add(t273, 0.0203, t245));
+        let t292 = t284 + (mass_3_3 - t275);
+
+        // link 3 (elbow): composite inertia
+        let t293 = params.elbow_mass * t2;
+        let t294 = params.elbow_mass * params.elbow_com_z;
+        let t295 = params.elbow_mass * t3;
+        let t296 = params.elbow_com_z * t294;
+        let t297 = t3 * t295;
+        let t298 = t2 * t293;
+        let t299 = t274 + t293;
+        let t300 = t256 + t294;
+        let t301 = t297 + (t296 + (params.elbow_inertia_xx + t286));
+        let t302 = t298 + (t297 + (params.elbow_inertia_zz + t287));
+        let mass_2_2 = t298 + (t296 + (params.elbow_inertia_yy + t282));
+        let t303 = f64::mul_add(-params.elbow_com_z, t293, t279);
+        let t304 = f64::mul_add(t3, t293, t288);
+        let t305 = f64::mul_add(t3, t294, t289);
+        let t306 = f64::mul_add(c_elbow, c_elbow, -(s_elbow * s_elbow));
+        let t307 = s_elbow * c_elbow * 2.0;
+        let t308 = t301 + t302;
+        let t309 = (t301 - t302) * 0.5;
+        let t310 = f64::mul_add(-t303, t307, f64::mul_add(t308, 0.5, t306 * t309));
+        let t311 = f64::mul_add(s_elbow, t305, -(c_elbow * t304));
+        let t312 = f64::mul_add(s_elbow, t304, c_elbow * t305);
+        let t313 = f64::mul_add(c_elbow, t299, -(s_elbow * t300));
+        let t314 = f64::mul_add(c_elbow, t271, s_elbow * mass_3_5);
+        let t315 = f64::mul_add(c_elbow, mass_3_5, -(s_elbow * t271));
+        let t316 = f64::mul_add(c_elbow, t290, s_elbow * t291);
+        let t317 = f64::mul_add(c_elbow, t267, -(s_elbow * t292));
+        let t318 = t313 * 0.4318;
+        let t319 = f64::mul_add(
+            f64::mul_add(params.elbow_mass + t254, 0.4318, t313),
+            0.4318,
+            t318,
+        );
+        let t320 = t319 + (t308 - t310);
+        let t321 = mass_2_2 + t319;
+        let t322 = f64::mul_add(
+            -0.4318,
+            f64::mul_add(s_elbow, t299, c_elbow * t300),
+            f64::mul_add(t307, t309, t303 * t306),
+        );
+        let t323 = f64::mul_add(-0.4318, t283 + t295, t311);
+        let t324 = f64::mul_add(
+            -0.4318,
+            t273,
+            f64::mul_add(s_elbow, t290, -(c_elbow * t291)),
+        );
+        let mass_1_4 = f64::mul_add(
+            -0.4318,
+            f64::mul_add(s_elbow, t272, c_elbow * t246),
+            mass_2_4,
+        );
+        let t325 = f64::mul_add(
+            -0.4318,
+            t269,
+            f64::mul_add(s_elbow, t267, c_elbow * t292),
+        );
+        let mass_1_3 = f64::mul_add(s_elbow * t270, 0.4318, -t268);
+        let mass_1_2 = mass_2_2 + t318;
+
+        // link 2 (shoulder): composite inertia
+        let t326 = params.shoulder_mass * t1;
+        let t327 = params.shoulder_mass * params.shoulder_com_y;
+        let t328 = params.shoulder_com_y * t327;
+        let t329 = params.shoulder_com_z
+            * (params.shoulder_mass * params.shoulder_com_z);
+        let t330 = t1 * t326;
+        let t331 = t329 + (t328 + (params.shoulder_inertia_xx + t310));
+        let t332 = t330 + (t329 + (params.shoulder_inertia_yy + t320));
+        let mass_1_1 = t330 + (t328 + (params.shoulder_inertia_zz + t321));
+        let t333 = f64::mul_add(
+            f64::mul_add(-params.shoulder_com_y, t326, t322),
+            s_shoulder * c_shoulder * 2.0,
+            f64::mul_add(
+                t331 + t332,
+                0.5,
+                -(f64::mul_add(c_shoulder, c_shoulder, -(s_shoulder * s_shoulder))
+                    * ((t331 - t332) * 0.5)),
+            ),
+        );
+        let mass_0_1 = f64::mul_add(
+            s_shoulder,
+            f64::mul_add(-params.shoulder_com_z, t326, t323),
+            -(c_shoulder * f64::mul_add(params.shoulder_com_z, t327, t312)),
+        );
+        let mass_0_5 = f64::mul_add(c_shoulder, t315, -(s_shoulder * t314));
+        let mass_0_4 = f64::mul_add(s_shoulder, t316, c_shoulder * t324);
+        let mass_0_3 = f64::mul_add(s_shoulder, t317, c_shoulder * t325);
+        let mass_0_2 = f64::mul_add(s_shoulder, t311, -(c_shoulder * t312));
+        let t334 = mass_1_1 + t333;
+        let t335 = f64::mul_add(-0.5, t334 - (t333 - mass_1_1), t334);
+
+        // link 1 (waist): composite inertia
+        let mass_0_0 = params.waist_inertia_yy + t335;
+        Unified {
+            pose: Pose {
+                rotation: Matrix3::new(
+                    rotation_00,
+                    rotation_01,
+                    rotation_02,
+                    rotation_10,
+                    rotation_11,
+                    rotation_12,
+                    rotation_20,
+                    rotation_21,
+                    rotation_22,
+                ),
+                position: Vector3::new(position_x, position_y, position_z),
+            },
+            jacobian: SMatrix::from_array_storage(
+                ArrayStorage([
+                    [jacobian_0_0, jacobian_1_0, 0.0, 0.0, 0.0, 1.0],
+                    [
+                        jacobian_0_1,
+                        jacobian_1_1,
+                        jacobian_2_1,
+                        s_waist,
+                        jacobian_4_1,
+                        0.0,
+                    ],
+                    [
+                        jacobian_0_2,
+                        jacobian_1_2,
+                        jacobian_2_2,
+                        s_waist,
+                        jacobian_4_1,
+                        0.0,
+                    ],
+                    [
+                        jacobian_0_3,
+                        jacobian_1_3,
+                        0.0,
+                        jacobian_3_3,
+                        jacobian_4_3,
+                        jacobian_5_3,
+                    ],
+                    [0.0, 0.0, 0.0, jacobian_3_4, jacobian_4_4, jacobian_5_4],
+                    [0.0, 0.0, 0.0, jacobian_3_5, jacobian_4_5, rotation_22],
+                ]),
+            ),
+            velocity: Vector6::new(
+                velocity_0,
+                velocity_1,
+                velocity_2,
+                velocity_3,
+                velocity_4,
+                velocity_5,
+            ),
+            jdot_qdot: Vector6::new(
+                jdot_qdot_0,
+                jdot_qdot_1,
+                jdot_qdot_2,
+                jdot_qdot_3,
+                jdot_qdot_4,
+                jdot_qdot_5,
+            ),
+            tau: SVector::from_array_storage(
+                ArrayStorage([
+                    [
+                        tau_waist,
+                        tau_shoulder,
+                        tau_elbow,
+                        tau_wrist_roll,
+                        tau_wrist_bend,
+                        tau_wrist_swivel,
+                    ],
+                ]),
+            ),
+            mass_matrix: SMatrix::from_array_storage(
+                ArrayStorage([
+                    [mass_0_0, mass_0_1, mass_0_2, mass_0_3, mass_0_4, mass_0_5],
+                    [mass_0_1, mass_1_1, mass_1_2, mass_1_3, mass_1_4, mass_1_5],
+                    [mass_0_2, mass_1_2, mass_2_2, mass_2_3, mass_2_4, mass_1_5],
+                    [mass_0_3, mass_1_3, mass_2_3, mass_3_3, mass_3_4, mass_3_5],
+                    [mass_0_4, mass_1_4, mass_2_4, mass_3_4, mass_4_4, 0.0],
+                    [
+                        mass_0_5,
+                        mass_1_5,
+                        mass_1_5,
+                        mass_3_5,
+                        0.0,
+                        params.wrist_swivel_inertia_zz,
+                    ],
+                ]),
+            ),
+        }
+    }
+
+    /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
+    ///
+    /// Algorithm: inverse dynamics by Luh's recursion in link coordinates (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates; J, J qdot and Jdot qdot in link frame 1, rotated into the world.
     /// Operations: 544 mul, 450 add, 14 neg, 6 sin/cos.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn unified(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -2271,8 +4546,730 @@ pub mod puma560 {
     /// One cycle of resolved acceleration control (thesis (7.4)-(7.10), (8.1)-(8.2)), with the singularity-robust inverse as `damping` says: the error `e = [p_d - p; e_o]`, the adjusted acceleration `rdd_adj = rdd_d + K1 (rdot_d - J qd) + K2 e`, `qdd` from `J qdd = rdd_adj - Jdot qd` on the task rows (the numeric [`solve`]), and the torques at `qdd` with the tool applying `wrench` (as [`inverse_dynamics`]). With an exact model the tool's error obeys `e'' + K1 e' + K2 e = 0`.
     ///
     /// Algorithm: error and adjusted acceleration (7.4)-(7.10), the numeric solve of (7.8), torques (8.2) by Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
+    /// Operations: 428 mul, 369 add, 10 neg, 6 sin/cos here; the numeric solve adds its own (`RAC_COUNTS`); 215 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn rac_with_damping(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        wrench: &[f64; 6],
+        target: &Target,
+        gains: &Gains,
+        damping: &Damping,
+        params: &Params,
+    ) -> Rac {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
+        let t1 = params.shoulder_com_x + 0.4318;
+        let t2 = params.elbow_com_x + 0.0203;
+        let t3 = 0.15005 - params.elbow_com_y;
+
+        // link 2 (shoulder): frame, in world coordinates
+        let jacobian_ry_1 = -c_waist;
+        let t4 = c_waist * c_shoulder;
+        let t5 = s_waist * c_shoulder;
+        let t6 = c_waist * s_shoulder;
+        let t7 = s_waist * s_shoulder;
+
+        // link 3 (elbow): frame, in world coordinates
+        let t8 = t4 * 0.4318;
+        let t9 = t5 * 0.4318;
+        let t10 = s_shoulder * 0.4318;
+        let t11 = f64::mul_add(t4, c_elbow, -(t6 * s_elbow));
+        let t12 = f64::mul_add(t5, c_elbow, -(t7 * s_elbow));
+        let t13 = f64::mul_add(s_shoulder, c_elbow, c_shoulder * s_elbow);
+        let t14 = f64::mul_add(t6, c_elbow, t4 * s_elbow);
+        let jacobian_rx_3 = -t14;
+        let t15 = f64::mul_add(t7, c_elbow, t5 * s_elbow);
+        let jacobian_ry_3 = -t15;
+        let jacobian_rz_3 = f64::mul_add(c_shoulder, c_elbow, -(s_shoulder * s_elbow));
+
+        // link 4 (wrist_roll): frame, in world coordinates
+        let t16 = f64::mul_add(t11, 0.0203, f64::mul_add(s_waist, 0.15005, t8));
+        let t17 = f64::mul_add(t12, 0.0203, f64::mul_add(-0.15005, c_waist, t9));
+        let t18 = t13 * c_wrist_roll;
+        let t19 = f64::mul_add(t11, c_wrist_roll, -(s_waist * s_wrist_roll));
+        let t20 = f64::mul_add(t12, c_wrist_roll, c_waist * s_wrist_roll);
+        let t21 = c_waist * c_wrist_roll;
+        let t22 = t12 * s_wrist_roll;
+        let jacobian_rz_4 = t13 * s_wrist_roll;
+        let jacobian_rx_4 = f64::mul_add(s_waist, c_wrist_roll, t11 * s_wrist_roll);
+        let t23 = t21 - t22;
+        let t24 = t15 * 0.4318;
+        let t25 = jacobian_rz_3 * 0.4318;
+        let jacobian_y_0 = f64::mul_add(-0.4318, t14, t16);
+        let t26 = t17 - t24;
+        let t27 = f64::mul_add(t13, 0.0203, t10) + t25;
+
+        // link 5 (wrist_bend): frame, in world coordinates
+        let jacobian_ry_4 = t22 - t21;
+        let t28 = f64::mul_add(t19, c_wrist_bend, -(t14 * s_wrist_bend));
+        let t29 = f64::mul_add(t20, c_wrist_bend, -(t15 * s_wrist_bend));
+        let t30 = f64::mul_add(t18, c_wrist_bend, jacobian_rz_3 * s_wrist_bend);
+        let t31 = f64::mul_add(t14, c_wrist_bend, t19 * s_wrist_bend);
+        let jacobian_rx_5 = -t31;
+        let t32 = f64::mul_add(t15, c_wrist_bend, t20 * s_wrist_bend);
+        let jacobian_ry_5 = -t32;
+        let jacobian_rz_5 = f64::mul_add(
+            jacobian_rz_3,
+            c_wrist_bend,
+            -(t18 * s_wrist_bend),
+        );
+
+        // link 6 (wrist_swivel): frame, in world coordinates
+        let t33 = f64::mul_add(t28, c_wrist_swivel, -(jacobian_rx_4 * s_wrist_swivel));
+        let t34 = f64::mul_add(t29, c_wrist_swivel, t23 * s_wrist_swivel);
+        let t35 = f64::mul_add(t30, c_wrist_swivel, -(jacobian_rz_4 * s_wrist_swivel));
+        let t36 = f64::mul_add(jacobian_rx_4, c_wrist_swivel, t28 * s_wrist_swivel);
+        let t37 = f64::mul_add(t23, c_wrist_swivel, -(t29 * s_wrist_swivel));
+        let t38 = f64::mul_add(jacobian_rz_4, c_wrist_swivel, t30 * s_wrist_swivel);
+
+        // link 1 (waist): Jacobian column
+        let jacobian_x_0 = t24 - t17;
+
+        // link 2 (shoulder): Jacobian column
+        let t39 = c_waist * t27;
+        let jacobian_x_1 = -t39;
+        let t40 = s_waist * t27;
+        let jacobian_y_1 = -t40;
+        let jacobian_z_1 = f64::mul_add(s_waist, t26, c_waist * jacobian_y_0);
+
+        // link 3 (elbow): Jacobian column
+        let t41 = t27 - t10;
+        let t42 = c_waist * t41;
+        let jacobian_x_2 = -t42;
+        let t43 = s_waist * t41;
+        let jacobian_y_2 = -t43;
+        let jacobian_z_2 = f64::mul_add(
+            s_waist,
+            t26 - t9,
+            c_waist * (jacobian_y_0 - t8),
+        );
+
+        // link 4 (wrist_roll): Jacobian column
+        let t44 = jacobian_y_0 - t16;
+        let t45 = t26 - t17;
+        let t46 = f64::mul_add(t15, t25, jacobian_rz_3 * t45);
+        let jacobian_x_3 = -t46;
+        let jacobian_y_3 = f64::mul_add(jacobian_rz_3, t44, t14 * t25);
+        let jacobian_z_3 = f64::mul_add(t15, t44, -(t14 * t45));
+
+        // velocity terms
+        let t47 = qd[0] * jacobian_x_0;
+        let t48 = qd[0] * jacobian_y_0;
+        let t49 = qd[1] * t39;
+        let t50 = qd[1] * t40;
+        let t51 = qd[1] * jacobian_z_1;
+        let t52 = qd[2] * t42;
+        let t53 = qd[2] * t43;
+        let t54 = qd[2] * jacobian_z_2;
+        let t55 = qd[3] * t46;
+        let t56 = qd[3] * jacobian_y_3;
+        let t57 = qd[3] * jacobian_z_3;
+        let t58 = qd[1] * s_waist;
+        let t59 = qd[1] * c_waist;
+        let t60 = qd[2] * s_waist;
+        let t61 = qd[2] * c_waist;
+        let t62 = qd[3] * t14;
+        let t63 = qd[3] * t15;
+        let t64 = qd[3] * jacobian_rz_3;
+        let t65 = qd[4] * jacobian_rx_4;
+        let t66 = qd[4] * jacobian_ry_4;
+        let t67 = qd[4] * jacobian_rz_4;
+        let t68 = qd[5] * t31;
+        let t69 = qd[5] * t32;
+        let t70 = qd[5] * jacobian_rz_5;
+        let t71 = qd[0] + qd[0];
+        let t72 = f64::mul_add(t50, t71, -(t51 * t59));
+        let t73 = f64::mul_add(t49, t71, t51 * t58);
+        let t74 = f64::mul_add(t50, t58, t49 * t59);
+        let t75 = t58 + t60;
+        let t76 = t59 + t61;
+        let t77 = t58 + t75;
+        let t78 = t59 + t76;
+        let t79 = f64::mul_add(t53, t71, -(t54 * t78));
+        let t80 = f64::mul_add(t52, t71, t54 * t77);
+        let t81 = f64::mul_add(t53, t77, t52 * t78);
+        let t82 = qd[0] * t61;
+        let t83 = qd[0] * t60;
+        let t84 = f64::mul_add(t59, t60, -(t58 * t61));
+        let t85 = t75 - t62;
+        let t86 = t63 + t76;
+        let t87 = qd[0] + t64;
+        let t88 = t47 - t49 - t52 - t55;
+        let t89 = t56 + (t48 - t50 - t53);
+        let t90 = t57 + (t51 + t54);
+        let t91 = t75 + t85;
+        let t92 = t76 + t86;
+        let t93 = qd[0] + t87;
+        let t94 = f64::mul_add(t57, t92, t56 * t93);
+        let t95 = f64::mul_add(t55, t93, t57 * t91);
+        let t96 = f64::mul_add(t56, t91, -(t55 * t92));
+        let t97 = f64::mul_add(qd[0], t63, -(t64 * t76));
+        let t98 = f64::mul_add(qd[0], t62, t64 * t75);
+        let t99 = f64::mul_add(t63, t75, t62 * t76);
+        let t100 = t65 + t85;
+        let t101 = t66 - t86;
+        let t102 = t67 + t87;
+        let t103 = f64::mul_add(t67, t86, t66 * t87);
+        let t104 = f64::mul_add(t65, t87, -(t67 * t85));
+        let t105 = f64::mul_add(t66, t85, t65 * t86);
+        let t106 = t100 - t68;
+        let t107 = t101 - t69;
+        let t108 = t70 + t102;
+        let t109 = f64::mul_add(t70, t101, t69 * t102);
+        let t110 = f64::mul_add(t68, t102, t70 * t100);
+        let t111 = f64::mul_add(t68, t101, -(t69 * t100));
+
+        // Jdot qdot
+        let t112 = t79 + f64::mul_add(-qd[0], t48, t72) - t94;
+        let t113 = f64::mul_add(qd[0], t47, -t73) - t80 - t95;
+        let t114 = t96 - (t74 + t81);
+        let t115 = t109 + (t97 + f64::mul_add(qd[0], t59, t82) - t103);
+        let t116 = t104 + (f64::mul_add(qd[0], t58, t83) - t98) - t110;
+        let t117 = t111 + (t105 + (t84 - t99));
+
+        // error: position difference, orientation error (7.9)-(7.10)
+        let error_3 = (f64::mul_add(
+            -target.rotation[(2, 2)],
+            t32,
+            f64::mul_add(target.rotation[(2, 0)], t34, target.rotation[(2, 1)] * t37),
+        )
+            - f64::mul_add(
+                target.rotation[(1, 2)],
+                jacobian_rz_5,
+                f64::mul_add(
+                    target.rotation[(1, 0)],
+                    t35,
+                    -(target.rotation[(1, 1)] * t38),
+                ),
+            )) * 0.5;
+        let error_4 = (f64::mul_add(
+            target.rotation[(0, 2)],
+            jacobian_rz_5,
+            f64::mul_add(target.rotation[(0, 0)], t35, -(target.rotation[(0, 1)] * t38)),
+        )
+            - f64::mul_add(
+                -target.rotation[(2, 2)],
+                t31,
+                f64::mul_add(
+                    target.rotation[(2, 0)],
+                    t33,
+                    -(target.rotation[(2, 1)] * t36),
+                ),
+            )) * 0.5;
+        let error_5 = (f64::mul_add(
+            -target.rotation[(1, 2)],
+            t31,
+            f64::mul_add(target.rotation[(1, 0)], t33, -(target.rotation[(1, 1)] * t36)),
+        )
+            - f64::mul_add(
+                -target.rotation[(0, 2)],
+                t32,
+                f64::mul_add(target.rotation[(0, 0)], t34, target.rotation[(0, 1)] * t37),
+            )) * 0.5;
+        let error_0 = target.position[0] - jacobian_y_0;
+        let error_1 = target.position[1] - t26;
+        let error_2 = target.position[2] - t27;
+
+        // adjusted acceleration (7.4) and the right-hand side of (7.8)
+        let acceleration_0 = f64::mul_add(
+            gains.k2[0],
+            error_0,
+            f64::mul_add(gains.k1[0], target.velocity[0] - t88, target.acceleration[0]),
+        );
+        let acceleration_1 = f64::mul_add(
+            gains.k2[1],
+            error_1,
+            f64::mul_add(gains.k1[1], target.velocity[1] - t89, target.acceleration[1]),
+        );
+        let acceleration_2 = f64::mul_add(
+            gains.k2[2],
+            error_2,
+            f64::mul_add(gains.k1[2], target.velocity[2] - t90, target.acceleration[2]),
+        );
+        let acceleration_3 = f64::mul_add(
+            gains.k2[3],
+            error_3,
+            f64::mul_add(gains.k1[3], target.velocity[3] - t106, target.acceleration[3]),
+        );
+        let acceleration_4 = f64::mul_add(
+            gains.k2[4],
+            error_4,
+            f64::mul_add(gains.k1[4], target.velocity[4] - t107, target.acceleration[4]),
+        );
+        let acceleration_5 = f64::mul_add(
+            gains.k2[5],
+            error_5,
+            f64::mul_add(gains.k1[5], target.velocity[5] - t108, target.acceleration[5]),
+        );
+        let rhs_x = acceleration_0 - t112;
+        let rhs_y = acceleration_1 - t113;
+        let rhs_z = acceleration_2 - t114;
+        let rhs_rx = acceleration_3 - t115;
+        let rhs_ry = acceleration_4 - t116;
+        let rhs_rz = acceleration_5 - t117;
+
+        // link 1 (waist): forward recursion
+        let t118 = f64::mul_add(params.gravity_x, c_waist, params.gravity_y * s_waist);
+        let t119 = params.gravity_x * s_waist;
+
+        // link 2 (shoulder): forward recursion
+        let t120 = f64::mul_add(params.gravity_y, c_waist, -t119);
+        let t121 = qd[0] * qd[1];
+        let t122 = qd[0] * s_shoulder;
+        let t123 = qd[0] * c_shoulder;
+        let t126 = f64::mul_add(c_shoulder, t118, params.gravity_z * s_shoulder);
+        let t127 = f64::mul_add(s_shoulder, t118, -(params.gravity_z * c_shoulder));
+        let t128 = t122 * t122;
+        let t129 = t123 * t123;
+        let t130 = qd[1] * qd[1];
+        let t131 = t122 * t123;
+        let t132 = qd[1] * t122;
+        let t133 = qd[1] * t123;
+        let t134 = t129 + t130;
+
+        // link 3 (elbow): forward recursion
+        let t143 = f64::mul_add(t134, 0.4318, t126);
+        let t146 = qd[1] + qd[2];
+        let t150 = f64::mul_add(c_elbow, t122, s_elbow * t123);
+        let t151 = f64::mul_add(c_elbow, t123, -(s_elbow * t122));
+        let t156 = t150 * t150;
+        let t157 = t151 * t151;
+        let t158 = t146 * t146;
+        let t159 = t150 * t151;
+        let t160 = t146 * t150;
+        let t161 = t146 * t151;
+        let t162 = t157 + t158;
+        let t166 = t156 + t157;
+
+        // link 4 (wrist_roll): forward recursion
+        let t175 = qd[3] + t151;
+        let t179 = f64::mul_add(c_wrist_roll, t150, -(s_wrist_roll * t146));
+        let t180 = f64::mul_add(c_wrist_roll, t146, s_wrist_roll * t150);
+        let t184 = t175 * t179;
+        let t185 = t175 * t180;
+        let t188 = f64::mul_add(t179, t179, t180 * t180);
+
+        // link 5 (wrist_bend): forward recursion
+        let t198 = qd[4] + t180;
+        let t202 = f64::mul_add(c_wrist_bend, t179, s_wrist_bend * t175);
+        let t203 = f64::mul_add(c_wrist_bend, t175, -(s_wrist_bend * t179));
+
+        // link 6 (wrist_swivel): forward recursion
+        let t211 = qd[5] + t203;
+        let t214 = f64::mul_add(c_wrist_swivel, t202, -(s_wrist_swivel * t198));
+        let t215 = f64::mul_add(c_wrist_swivel, t198, s_wrist_swivel * t202);
+        let t218 = t211 * t214;
+        let t219 = t211 * t215;
+
+        // tip wrench into the tool frame
+        let t225 = f64::mul_add(
+            wrench[2],
+            t35,
+            f64::mul_add(wrench[0], t33, wrench[1] * t34),
+        );
+        let t226 = f64::mul_add(
+            -wrench[2],
+            t38,
+            f64::mul_add(wrench[1], t37, -(wrench[0] * t36)),
+        );
+        let t227 = f64::mul_add(
+            wrench[2],
+            jacobian_rz_5,
+            -f64::mul_add(wrench[0], t31, wrench[1] * t32),
+        );
+        let t228 = f64::mul_add(
+            wrench[5],
+            t35,
+            f64::mul_add(wrench[3], t33, wrench[4] * t34),
+        );
+        let t229 = f64::mul_add(
+            -wrench[5],
+            t38,
+            f64::mul_add(wrench[4], t37, -(wrench[3] * t36)),
+        );
+        let t230 = f64::mul_add(
+            wrench[5],
+            jacobian_rz_5,
+            -f64::mul_add(wrench[3], t31, wrench[4] * t32),
+        );
+
+        // the numeric solve of (7.8): J qdd = rhs on the task rows
+        let solution = solve(
+            &[
+                [jacobian_x_0, jacobian_x_1, jacobian_x_2, jacobian_x_3, 0.0, 0.0],
+                [jacobian_y_0, jacobian_y_1, jacobian_y_2, jacobian_y_3, 0.0, 0.0],
+                [0.0, jacobian_z_1, jacobian_z_2, jacobian_z_3, 0.0, 0.0],
+                [0.0, s_waist, s_waist, jacobian_rx_3, jacobian_rx_4, jacobian_rx_5],
+                [
+                    0.0,
+                    jacobian_ry_1,
+                    jacobian_ry_1,
+                    jacobian_ry_3,
+                    jacobian_ry_4,
+                    jacobian_ry_5,
+                ],
+                [1.0, 0.0, 0.0, jacobian_rz_3, jacobian_rz_4, jacobian_rz_5],
+            ],
+            &[rhs_x, rhs_y, rhs_z, rhs_rx, rhs_ry, rhs_rz],
+            damping,
+        );
+
+        // link 2 (shoulder): forward recursion
+        let t124 = f64::mul_add(c_shoulder, t121, solution.x[0] * s_shoulder);
+        let t125 = f64::mul_add(solution.x[0], c_shoulder, -(s_shoulder * t121));
+        let t135 = solution.x[1] + t131;
+        let t136 = t132 - t125;
+        let t137 = params.shoulder_mass
+            * (f64::mul_add(
+                params.shoulder_com_z,
+                t125 + t132,
+                f64::mul_add(params.shoulder_com_y, t131 - solution.x[1], -(t1 * t134)),
+            ) - t126);
+        let t138 = params.shoulder_mass
+            * (t127
+                + f64::mul_add(
+                    params.shoulder_com_z,
+                    t133 - t124,
+                    f64::mul_add(t1, t135, -(params.shoulder_com_y * (t128 + t130))),
+                ));
+        let t139 = params.shoulder_mass
+            * (t120
+                + f64::mul_add(
+                    -params.shoulder_com_z,
+                    t128 + t129,
+                    f64::mul_add(t1, t136, params.shoulder_com_y * (t124 + t133)),
+                ));
+        let t140 = f64::mul_add(
+            t133,
+            params.shoulder_inertia_zz - params.shoulder_inertia_yy,
+            params.shoulder_inertia_xx * t124,
+        ) + f64::mul_add(params.shoulder_com_y, t139, -(params.shoulder_com_z * t138));
+        let t141 = f64::mul_add(
+            t132,
+            params.shoulder_inertia_xx - params.shoulder_inertia_zz,
+            params.shoulder_inertia_yy * t125,
+        ) + f64::mul_add(params.shoulder_com_z, t137, -(t1 * t139));
+        let t142 = f64::mul_add(
+            t131,
+            params.shoulder_inertia_yy - params.shoulder_inertia_xx,
+            params.shoulder_inertia_zz * solution.x[1],
+        ) + f64::mul_add(t1, t138, -(params.shoulder_com_y * t137));
+
+        // link 3 (elbow): forward recursion
+        let t144 = f64::mul_add(t135, 0.4318, t127);
+        let t145 = f64::mul_add(t136, 0.4318, t120);
+        let t147 = solution.x[1] + solution.x[2];
+        let t148 = f64::mul_add(qd[2], t123, t124);
+        let t149 = f64::mul_add(-qd[2], t122, t125);
+        let t152 = f64::mul_add(c_elbow, t148, s_elbow * t149);
+        let t153 = f64::mul_add(c_elbow, t149, -(s_elbow * t148));
+        let t154 = f64::mul_add(s_elbow, t144, -(c_elbow * t143));
+        let t155 = f64::mul_add(c_elbow, t144, s_elbow * t143);
+        let t163 = t153 + t160;
+        let t164 = t147 + t159;
+        let t165 = t161 - t152;
+        let t167 = params.elbow_mass
+            * (t154
+                + f64::mul_add(
+                    t3,
+                    t163,
+                    f64::mul_add(params.elbow_com_z, t159 - t147, -(t2 * t162)),
+                ));
+        let t168 = params.elbow_mass
+            * (t155
+                + f64::mul_add(
+                    t3,
+                    t165,
+                    f64::mul_add(t2, t164, -(params.elbow_com_z * (t156 + t158))),
+                ));
+        let t169 = params.elbow_mass
+            * (t145
+                + f64::mul_add(
+                    -t3,
+                    t166,
+                    f64::mul_add(t2, t160 - t153, params.elbow_com_z * (t152 + t161)),
+                ));
+        let t170 = f64::mul_add(
+            t161,
+            params.elbow_inertia_yy - params.elbow_inertia_zz,
+            params.elbow_inertia_xx * t152,
+        ) + f64::mul_add(params.elbow_com_z, t169, -(t3 * t168));
+        let t171 = f64::mul_add(
+            t160,
+            params.elbow_inertia_xx - params.elbow_inertia_yy,
+            params.elbow_inertia_zz * t153,
+        ) + f64::mul_add(t3, t167, -(t2 * t169));
+        let t172 = f64::mul_add(
+            t159,
+            params.elbow_inertia_zz - params.elbow_inertia_xx,
+            params.elbow_inertia_yy * t147,
+        ) + f64::mul_add(t2, t168, -(params.elbow_com_z * t167));
+
+        // link 4 (wrist_roll): forward recursion
+        let t173 = f64::mul_add(-0.0203, t162, f64::mul_add(t163, 0.15005, t154));
+        let t174 = f64::mul_add(t153 - t160, 0.0203, f64::mul_add(t166, 0.15005, -t145));
+        let t176 = solution.x[3] + t153;
+        let t177 = f64::mul_add(-qd[3], t146, t152);
+        let t178 = f64::mul_add(qd[3], t150, t147);
+        let t181 = f64::mul_add(c_wrist_roll, t177, -(s_wrist_roll * t178));
+        let t182 = f64::mul_add(c_wrist_roll, t178, s_wrist_roll * t177);
+        let t183 = f64::mul_add(c_wrist_roll, t174, -(s_wrist_roll * t173));
+        let t186 = t184 - t182;
+        let t187 = t181 + t185;
+        let t189 = t187 * 0.4318;
+        let t190 = f64::mul_add(
+            t186,
+            0.4318,
+            f64::mul_add(c_wrist_roll, t173, s_wrist_roll * t174),
+        );
+        let t191 = t183 - t189;
+        let t192 = f64::mul_add(
+            -0.4318,
+            t188,
+            f64::mul_add(t164, 0.0203, f64::mul_add(t165, 0.15005, t155)),
+        );
+        let t193 = params.wrist_roll_mass
+            * f64::mul_add(params.wrist_roll_com_y, t186, t190);
+        let t194 = params.wrist_roll_mass
+            * f64::mul_add(-params.wrist_roll_com_y, t187, t191);
+        let t195 = f64::mul_add(
+            params.wrist_roll_inertia_yy,
+            t176,
+            -(t179 * t180
+                * (params.wrist_roll_inertia_zz - params.wrist_roll_inertia_xx)),
+        );
+        let t196 = f64::mul_add(
+            -params.wrist_roll_com_y,
+            t194,
+            f64::mul_add(
+                params.wrist_roll_inertia_xx,
+                t181,
+                -(t185 * (params.wrist_roll_inertia_yy - params.wrist_roll_inertia_zz)),
+            ),
+        );
+        let t197 = f64::mul_add(
+            params.wrist_roll_com_y,
+            t193,
+            f64::mul_add(
+                t184,
+                params.wrist_roll_inertia_xx - params.wrist_roll_inertia_yy,
+                -(params.wrist_roll_inertia_zz * t182),
+            ),
+        );
+
+        // link 5 (wrist_bend): forward recursion
+        let t199 = solution.x[4] + t182;
+        let t200 = f64::mul_add(qd[4], t175, t181);
+        let t201 = f64::mul_add(-qd[4], t179, t176);
+        let t204 = f64::mul_add(c_wrist_bend, t200, s_wrist_bend * t201);
+        let t205 = f64::mul_add(c_wrist_bend, t201, -(s_wrist_bend * t200));
+        let t206 = f64::mul_add(c_wrist_bend, t190, s_wrist_bend * t192);
+        let t207 = f64::mul_add(c_wrist_bend, t192, -(s_wrist_bend * t190));
+        let t208 = f64::mul_add(
+            t198 * t203,
+            params.wrist_bend_inertia_yy - params.wrist_bend_inertia_zz,
+            params.wrist_bend_inertia_xx * t204,
+        );
+        let t209 = f64::mul_add(
+            t198 * t202,
+            params.wrist_bend_inertia_xx - params.wrist_bend_inertia_yy,
+            params.wrist_bend_inertia_zz * t205,
+        );
+        let t210 = f64::mul_add(
+            t202 * t203,
+            params.wrist_bend_inertia_zz - params.wrist_bend_inertia_xx,
+            params.wrist_bend_inertia_yy * t199,
+        );
+
+        // link 6 (wrist_swivel): forward recursion
+        let t212 = f64::mul_add(-qd[5], t198, t204);
+        let t213 = f64::mul_add(qd[5], t202, t199);
+        let t216 = f64::mul_add(c_wrist_swivel, t212, -(s_wrist_swivel * t213));
+        let t217 = f64::mul_add(c_wrist_swivel, t213, s_wrist_swivel * t212);
+        let t220 = params.wrist_swivel_mass
+            * f64::mul_add(
+                params.wrist_swivel_com_z,
+                t218 - t217,
+                f64::mul_add(c_wrist_swivel, t206, s_wrist_swivel * t191),
+            );
+        let t221 = params.wrist_swivel_mass
+            * f64::mul_add(
+                -params.wrist_swivel_com_z,
+                t216 + t219,
+                f64::mul_add(c_wrist_swivel, t191, -(s_wrist_swivel * t206)),
+            );
+        let t222 = f64::mul_add(
+            params.wrist_swivel_inertia_zz,
+            solution.x[5] + t205,
+            -(t214 * t215
+                * (params.wrist_swivel_inertia_yy - params.wrist_swivel_inertia_xx)),
+        );
+        let t223 = f64::mul_add(
+            -params.wrist_swivel_com_z,
+            t221,
+            f64::mul_add(
+                params.wrist_swivel_inertia_xx,
+                t216,
+                -(t219
+                    * (params.wrist_swivel_inertia_zz - params.wrist_swivel_inertia_yy)),
+            ),
+        );
+        let t224 = f64::mul_add(
+            params.wrist_swivel_com_z,
+            t220,
+            f64::mul_add(
+                t218,
+                params.wrist_swivel_inertia_xx - params.wrist_swivel_inertia_zz,
+                -(params.wrist_swivel_inertia_yy * t217),
+            ),
+        );
+
+        // link 6 (wrist_swivel): backward recursion
+        let t231 = t220 + t225;
+        let t232 = t221 + t226;
+        let t233 = f64::mul_add(
+            params.wrist_swivel_mass,
+            f64::mul_add(
+                -params.wrist_swivel_com_z,
+                f64::mul_add(t214, t214, t215 * t215),
+                t207,
+            ),
+            t227,
+        );
+        let t234 = t223 + t228;
+        let t235 = t224 + t229;
+        let tau_wrist_swivel = t222 + t230;
+        let t236 = f64::mul_add(c_wrist_swivel, t231, -(s_wrist_swivel * t232));
+        let t237 = f64::mul_add(s_wrist_swivel, t231, c_wrist_swivel * t232);
+        let t238 = f64::mul_add(c_wrist_swivel, t234, -(s_wrist_swivel * t235));
+        let t239 = f64::mul_add(s_wrist_swivel, t234, c_wrist_swivel * t235);
+
+        // link 5 (wrist_bend): backward recursion
+        let t240 = f64::mul_add(params.wrist_bend_mass, t206, t236);
+        let t241 = f64::mul_add(params.wrist_bend_mass, t207, t233);
+        let t242 = t208 + t238;
+        let t243 = t209 + tau_wrist_swivel;
+        let tau_wrist_bend = t210 - t239;
+        let t244 = f64::mul_add(c_wrist_bend, t240, -(s_wrist_bend * t241));
+        let t245 = f64::mul_add(s_wrist_bend, t240, c_wrist_bend * t241);
+        let t246 = f64::mul_add(c_wrist_bend, t242, -(s_wrist_bend * t243));
+        let t247 = f64::mul_add(s_wrist_bend, t242, c_wrist_bend * t243);
+        let t248 = f64::mul_add(-params.wrist_bend_mass, t189 - t183, t237);
+        let t249 = t239 - t210;
+
+        // link 4 (wrist_roll): backward recursion
+        let t250 = t193 + t244;
+        let t251 = t194 + t248;
+        let t252 = f64::mul_add(
+            params.wrist_roll_mass,
+            f64::mul_add(-params.wrist_roll_com_y, t188, t192),
+            t245,
+        );
+        let tau_wrist_roll = t195 + t247;
+        let t253 = f64::mul_add(-0.4318, t251, t196 + t246);
+        let t254 = f64::mul_add(t250, 0.4318, t197 + t249);
+        let t255 = f64::mul_add(c_wrist_roll, t250, -(s_wrist_roll * t251));
+        let t256 = f64::mul_add(s_wrist_roll, t250, c_wrist_roll * t251);
+        let t257 = f64::mul_add(
+            t252,
+            0.0203,
+            -f64::mul_add(s_wrist_roll, t253, c_wrist_roll * t254),
+        );
+        let t258 = f64::mul_add(
+            -0.15005,
+            t252,
+            f64::mul_add(c_wrist_roll, t253, -(s_wrist_roll * t254)),
+        );
+        let t259 = f64::mul_add(
+            t255,
+            0.15005,
+            f64::mul_add(t256, 0.0203, tau_wrist_roll),
+        );
+
+        // link 3 (elbow): backward recursion
+        let t260 = t170 + t258;
+        let t261 = t171 + t259;
+        let tau_elbow = t172 + t257;
+        let t262 = f64::mul_add(c_elbow, t260, -(s_elbow * t261));
+        let t263 = f64::mul_add(
+            -0.4318,
+            t169 - t256,
+            f64::mul_add(s_elbow, t260, c_elbow * t261),
+        );
+        let t264 = f64::mul_add(
+            f64::mul_add(s_elbow, t167 + t255, c_elbow * (t168 + t252)),
+            0.4318,
+            tau_elbow,
+        );
+
+        // link 2 (shoulder): backward recursion
+        let tau_shoulder = t142 + t264;
+        let t265 = f64::mul_add(s_shoulder, t140 + t262, c_shoulder * (t141 + t263));
+
+        // link 1 (waist): backward recursion
+        let tau_waist = f64::mul_add(params.waist_inertia_yy, solution.x[0], t265);
+        Rac {
+            tau: SVector::from_array_storage(
+                ArrayStorage([
+                    [
+                        tau_waist,
+                        tau_shoulder,
+                        tau_elbow,
+                        tau_wrist_roll,
+                        tau_wrist_bend,
+                        tau_wrist_swivel,
+                    ],
+                ]),
+            ),
+            qdd: SVector::from_array_storage(
+                ArrayStorage([
+                    [
+                        solution.x[0],
+                        solution.x[1],
+                        solution.x[2],
+                        solution.x[3],
+                        solution.x[4],
+                        solution.x[5],
+                    ],
+                ]),
+            ),
+            acceleration: Vector6::new(
+                acceleration_0,
+                acceleration_1,
+                acceleration_2,
+                acceleration_3,
+                acceleration_4,
+                acceleration_5,
+            ),
+            error: Vector6::new(error_0, error_1, error_2, error_3, error_4, error_5),
+            manipulability: solution.manipulability,
+            damping: solution.damping,
+        }
+    }
+
+    /// [`rac_with_damping`] with [`Damping::DEFAULT`]: the singularity-robust inverse below a manipulability of 0.01.
+    #[cfg(target_feature = "fma")]
+    pub fn rac(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        wrench: &[f64; 6],
+        target: &Target,
+        gains: &Gains,
+        params: &Params,
+    ) -> Rac {
+        rac_with_damping(q, qd, wrench, target, gains, &Damping::DEFAULT, params)
+    }
+
+    /// One cycle of resolved acceleration control (thesis (7.4)-(7.10), (8.1)-(8.2)), with the singularity-robust inverse as `damping` says: the error `e = [p_d - p; e_o]`, the adjusted acceleration `rdd_adj = rdd_d + K1 (rdot_d - J qd) + K2 e`, `qdd` from `J qdd = rdd_adj - Jdot qd` on the task rows (the numeric [`solve`]), and the torques at `qdd` with the tool applying `wrench` (as [`inverse_dynamics`]). With an exact model the tool's error obeys `e'' + K1 e' + K2 e = 0`.
+    ///
+    /// Algorithm: error and adjusted acceleration (7.4)-(7.10), the numeric solve of (7.8), torques (8.2) by Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
     /// Operations: 428 mul, 369 add, 10 neg, 6 sin/cos here; the numeric solve adds its own (`RAC_COUNTS`).
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn rac_with_damping(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -2791,6 +5788,7 @@ pub mod puma560 {
     }
 
     /// [`rac_with_damping`] with [`Damping::DEFAULT`]: the singularity-robust inverse below a manipulability of 0.01.
+    #[cfg(not(target_feature = "fma"))]
     pub fn rac(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -2805,8 +5803,1066 @@ pub mod puma560 {
     /// The identification regressor `Y(q, qd, qdd)`, `DOF x BASE_PARAMETERS.len()`: the joint torques (forces) are `Y * base_parameter_values()`, exactly those of [`inverse_dynamics`] without a tip wrench, gravity and viscous friction included. Column `k` is the torque per unit of base parameter `BASE_PARAMETERS[k]`: the first columns are the regrouped inertial parameters (linear in the torques, each a combination of the links' standard parameters that the torques depend on only through it), the last `DOF` the viscous friction coefficients (`qd_i` in row `i`). It does not depend on any inertial value, only on the kinematics and gravity; stacking it over the samples of a recorded trajectory gives the least-squares problem of identification (docs/identification.md). The regrouping holds for gravity along the file's direction (any magnitude, zero included).
     ///
     /// Algorithm: one column per base parameter, Luh's recursion in link coordinates (acceleration operator, gyroscopic products) with that parameter alone equal to 1 (no friction), then `qd_i` per joint for viscous friction.
+    /// Operations: 543 mul, 375 add, 20 neg, 6 sin/cos; 282 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn regressor(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+        params: &Params,
+    ) -> SMatrix<f64, DOF, 42> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[2], q[3], q[4], q[5]]);
+        let [s_waist, s_shoulder, s_elbow, s_wrist_roll, s_wrist_bend, s_wrist_swivel] = sin;
+        let [c_waist, c_shoulder, c_elbow, c_wrist_roll, c_wrist_bend, c_wrist_swivel] = cos;
+
+        // link 1 (waist): forward recursion
+        let t1 = f64::mul_add(params.gravity_x, c_waist, params.gravity_y * s_waist);
+        let t2 = params.gravity_y * c_waist;
+        let t3 = params.gravity_x * s_waist;
+        let t4 = t3 - t2;
+
+        // link 2 (shoulder): forward recursion
+        let t5 = t2 - t3;
+        let t6 = qd[0] * qd[1];
+        let t7 = qd[0] * s_shoulder;
+        let t8 = qd[0] * c_shoulder;
+        let t9 = f64::mul_add(c_shoulder, t6, qdd[0] * s_shoulder);
+        let t10 = f64::mul_add(qdd[0], c_shoulder, -(s_shoulder * t6));
+        let regressor_1_7 = f64::mul_add(t1, c_shoulder, params.gravity_z * s_shoulder);
+        let regressor_1_6 = f64::mul_add(
+            t1,
+            s_shoulder,
+            -(params.gravity_z * c_shoulder),
+        );
+        let t11 = t7 * t7;
+        let t12 = t8 * t8;
+        let t13 = qd[1] * qd[1];
+        let t14 = t7 * t8;
+        let t15 = qd[1] * t7;
+        let t16 = qd[1] * t8;
+        let t17 = t12 + t13;
+        let regressor_1_5 = t10 + t15;
+        let t18 = qdd[1] + t14;
+        let t19 = t15 - t10;
+        let t20 = t9 + t16;
+        let t21 = t12 - t13;
+        let t22 = t13 - t11;
+        let regressor_1_3 = t11 - t12;
+
+        // link 3 (elbow): forward recursion
+        let t23 = f64::mul_add(t17, 0.4318, regressor_1_7);
+        let t24 = f64::mul_add(t18, 0.4318, regressor_1_6);
+        let t25 = f64::mul_add(t19, 0.4318, t5);
+        let t26 = qd[1] + qd[2];
+        let regressor_1_9 = qdd[1] + qdd[2];
+        let t27 = f64::mul_add(qd[2], t8, t9);
+        let t28 = f64::mul_add(-qd[2], t7, t10);
+        let t29 = f64::mul_add(t7, c_elbow, t8 * s_elbow);
+        let t30 = f64::mul_add(t8, c_elbow, -(t7 * s_elbow));
+        let t31 = f64::mul_add(c_elbow, t27, s_elbow * t28);
+        let t32 = f64::mul_add(c_elbow, t28, -(s_elbow * t27));
+        let t33 = t23 * c_elbow;
+        let t34 = t24 * s_elbow;
+        let t35 = t34 - t33;
+        let regressor_2_13 = f64::mul_add(t24, c_elbow, t23 * s_elbow);
+        let t36 = t29 * t29;
+        let t37 = t30 * t30;
+        let t38 = t26 * t26;
+        let t39 = t29 * t30;
+        let t40 = t26 * t29;
+        let t41 = t26 * t30;
+        let t42 = t37 + t38;
+        let t43 = t39 - regressor_1_9;
+        let regressor_1_12 = t32 + t40;
+        let t44 = regressor_1_9 + t39;
+        let t45 = t36 + t38;
+        let t46 = t41 - t31;
+        let t47 = t40 - t32;
+        let t48 = t31 + t41;
+        let t49 = t36 + t37;
+        let t50 = t37 - t38;
+        let t51 = t38 - t36;
+        let regressor_1_10 = t36 - t37;
+
+        // link 4 (wrist_roll): forward recursion
+        let t52 = t32 - t40;
+        let regressor_1_11 = t31 - t41;
+        let t53 = f64::mul_add(-0.0203, t42, f64::mul_add(regressor_1_12, 0.15005, t35));
+        let t54 = f64::mul_add(t52, 0.0203, f64::mul_add(t49, 0.15005, -t25));
+        let t55 = f64::mul_add(t44, 0.0203, f64::mul_add(t46, 0.15005, regressor_2_13));
+        let t56 = qd[3] + t30;
+        let regressor_3_16 = qdd[3] + t32;
+        let t57 = f64::mul_add(-qd[3], t26, t31);
+        let t58 = f64::mul_add(qd[3], t29, regressor_1_9);
+        let t59 = f64::mul_add(t29, c_wrist_roll, -(t26 * s_wrist_roll));
+        let t60 = f64::mul_add(t26, c_wrist_roll, t29 * s_wrist_roll);
+        let t61 = f64::mul_add(c_wrist_roll, t57, -(s_wrist_roll * t58));
+        let t62 = f64::mul_add(c_wrist_roll, t58, s_wrist_roll * t57);
+        let t63 = f64::mul_add(t54, c_wrist_roll, -(t53 * s_wrist_roll));
+        let t64 = t59 * t59;
+        let t65 = t60 * t60;
+        let t66 = t56 * t56;
+        let regressor_3_15 = t59 * t60;
+        let t67 = t56 * t59;
+        let t68 = t56 * t60;
+        let t69 = t65 + t66;
+        let t70 = regressor_3_16 + regressor_3_15;
+        let regressor_3_19 = t67 - t62;
+        let t71 = regressor_3_16 - regressor_3_15;
+        let t72 = t64 + t66;
+        let regressor_3_18 = t61 + t68;
+        let t73 = t62 + t67;
+        let t74 = t61 - t68;
+        let t75 = regressor_3_18 * 0.4318;
+        let t76 = (t64 + t65) * 0.4318;
+        let t77 = f64::mul_add(
+            regressor_3_19,
+            0.4318,
+            f64::mul_add(t53, c_wrist_roll, t54 * s_wrist_roll),
+        );
+        let regressor_3_20 = t63 - t75;
+        let t78 = t55 - t76;
+        let t79 = t65 - t66;
+        let t80 = t66 - t64;
+        let regressor_3_17 = t64 - t65;
+
+        // link 5 (wrist_bend): forward recursion
+        let t81 = t75 - t63;
+        let t82 = qd[4] + t60;
+        let regressor_4_23 = qdd[4] + t62;
+        let t83 = f64::mul_add(qd[4], t56, t61);
+        let t84 = f64::mul_add(-qd[4], t59, regressor_3_16);
+        let t85 = f64::mul_add(t59, c_wrist_bend, t56 * s_wrist_bend);
+        let t86 = f64::mul_add(t56, c_wrist_bend, -(t59 * s_wrist_bend));
+        let t87 = f64::mul_add(c_wrist_bend, t83, s_wrist_bend * t84);
+        let t88 = f64::mul_add(c_wrist_bend, t84, -(s_wrist_bend * t83));
+        let t89 = f64::mul_add(t77, c_wrist_bend, t78 * s_wrist_bend);
+        let t90 = t78 * c_wrist_bend;
+        let t91 = t77 * s_wrist_bend;
+        let regressor_4_27 = t90 - t91;
+        let t92 = t85 * t85;
+        let t93 = t86 * t86;
+        let t94 = t82 * t82;
+        let t95 = t85 * t86;
+        let t96 = t82 * t85;
+        let t97 = t82 * t86;
+        let t98 = t93 + t94;
+        let t99 = t95 - regressor_4_23;
+        let regressor_4_26 = t88 + t96;
+        let t100 = regressor_4_23 + t95;
+        let t101 = t92 + t94;
+        let t102 = t97 - t87;
+        let t103 = t87 + t97;
+        let t104 = t93 - t94;
+        let t105 = t94 - t92;
+        let regressor_4_24 = t92 - t93;
+
+        // link 6 (wrist_swivel): forward recursion
+        let t106 = t91 - t90;
+        let t107 = qd[5] + t86;
+        let regressor_5_30 = qdd[5] + t88;
+        let t108 = f64::mul_add(-qd[5], t82, t87);
+        let t109 = f64::mul_add(qd[5], t85, regressor_4_23);
+        let t110 = f64::mul_add(t85, c_wrist_swivel, -(t82 * s_wrist_swivel));
+        let t111 = f64::mul_add(t82, c_wrist_swivel, t85 * s_wrist_swivel);
+        let t112 = f64::mul_add(c_wrist_swivel, t108, -(s_wrist_swivel * t109));
+        let t113 = f64::mul_add(c_wrist_swivel, t109, s_wrist_swivel * t108);
+        let t114 = f64::mul_add(t89, c_wrist_swivel, regressor_3_20 * s_wrist_swivel);
+        let regressor_5_34 = f64::mul_add(
+            regressor_3_20,
+            c_wrist_swivel,
+            -(t89 * s_wrist_swivel),
+        );
+        let t115 = t110 * t110;
+        let t116 = t111 * t111;
+        let t117 = t107 * t107;
+        let regressor_5_29 = t110 * t111;
+        let t118 = t107 * t110;
+        let t119 = t107 * t111;
+        let t120 = t116 + t117;
+        let t121 = regressor_5_30 + regressor_5_29;
+        let regressor_5_33 = t118 - t113;
+        let t122 = regressor_5_30 - regressor_5_29;
+        let t123 = t115 + t117;
+        let regressor_5_32 = t112 + t119;
+        let t124 = t113 + t118;
+        let t125 = t112 - t119;
+        let t126 = t116 - t117;
+        let t127 = t117 - t115;
+        let regressor_5_31 = t115 - t116;
+
+        // link 2 (shoulder): forward recursion
+        let regressor_1_1 = -t14;
+
+        // link 2 (shoulder): backward recursion
+        let t128 = c_shoulder * t15;
+        let regressor_0_1 = f64::mul_add(s_shoulder, t9, t128);
+        let regressor_0_2 = f64::mul_add(s_shoulder, t16, -t128);
+
+        // link 2 (shoulder): forward recursion
+        let t129 = t10 - t15;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_3 = f64::mul_add(s_shoulder, t129, c_shoulder * t20);
+
+        // link 2 (shoulder): forward recursion
+        let regressor_1_4 = t9 - t16;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_4 = f64::mul_add(s_shoulder, t18, c_shoulder * t22);
+
+        // link 2 (shoulder): forward recursion
+        let t130 = qdd[1] - t14;
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_5 = f64::mul_add(s_shoulder, t21, c_shoulder * t130);
+        let regressor_0_6 = t4 * c_shoulder;
+        let regressor_0_7 = t5 * s_shoulder;
+
+        // link 3 (elbow): forward recursion
+        let regressor_1_8 = -t39;
+
+        // link 3 (elbow): backward recursion
+        let t131 = s_elbow * t40;
+        let t132 = f64::mul_add(c_elbow, t31, -t131);
+        let t133 = c_elbow * t40;
+        let t134 = f64::mul_add(s_elbow, t31, t133);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_8 = f64::mul_add(s_shoulder, t132, c_shoulder * t134);
+
+        // link 3 (elbow): backward recursion
+        let t135 = f64::mul_add(c_elbow, t41, t131);
+        let t136 = f64::mul_add(s_elbow, t41, -t133);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_9 = f64::mul_add(s_shoulder, t135, c_shoulder * t136);
+
+        // link 3 (elbow): backward recursion
+        let t137 = f64::mul_add(c_elbow, t52, -(s_elbow * t48));
+        let t138 = f64::mul_add(s_elbow, t52, c_elbow * t48);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_10 = f64::mul_add(s_shoulder, t137, c_shoulder * t138);
+
+        // link 3 (elbow): backward recursion
+        let t139 = c_elbow * t44;
+        let t140 = f64::mul_add(-s_elbow, t51, t139);
+        let t141 = f64::mul_add(s_elbow, t44, c_elbow * t51);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_11 = f64::mul_add(s_shoulder, t140, c_shoulder * t141);
+
+        // link 3 (elbow): forward recursion
+        let t142 = regressor_1_9 - t39;
+
+        // link 3 (elbow): backward recursion
+        let t143 = f64::mul_add(c_elbow, t50, -(s_elbow * t142));
+        let t144 = f64::mul_add(s_elbow, t50, c_elbow * t142);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_12 = f64::mul_add(s_shoulder, t143, c_shoulder * t144);
+
+        // link 3 (elbow): backward recursion
+        let t145 = t25 * s_elbow;
+        let t146 = t25 * c_elbow;
+        let t147 = f64::mul_add(t47, 0.4318, t146);
+        let regressor_1_13 = f64::mul_add(
+            f64::mul_add(-s_elbow, t42, t139),
+            0.4318,
+            regressor_2_13,
+        );
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_13 = f64::mul_add(s_shoulder, t145, -(c_shoulder * t147));
+
+        // link 3 (elbow): forward recursion
+        let regressor_2_14 = t33 - t34;
+
+        // link 3 (elbow): backward recursion
+        let t148 = f64::mul_add(-0.4318, t48, t145);
+        let regressor_1_14 = f64::mul_add(
+            f64::mul_add(s_elbow, t43, -(c_elbow * t45)),
+            0.4318,
+            regressor_2_14,
+        );
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_14 = f64::mul_add(s_shoulder, t146, c_shoulder * t148);
+
+        // link 4 (wrist_roll): backward recursion
+        let t149 = s_wrist_roll * t67;
+        let t150 = f64::mul_add(c_wrist_roll, t61, -t149);
+        let t151 = c_wrist_roll * t67;
+        let regressor_1_15 = -f64::mul_add(s_wrist_roll, t61, t151);
+
+        // link 3 (elbow): backward recursion
+        let t152 = f64::mul_add(c_elbow, t150, -(s_elbow * regressor_3_15));
+        let t153 = f64::mul_add(s_elbow, t150, c_elbow * regressor_3_15);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_15 = f64::mul_add(s_shoulder, t152, c_shoulder * t153);
+
+        // link 4 (wrist_roll): backward recursion
+        let t154 = f64::mul_add(-c_wrist_roll, t68, t149);
+        let regressor_1_16 = f64::mul_add(s_wrist_roll, t68, t151);
+
+        // link 3 (elbow): backward recursion
+        let t155 = f64::mul_add(c_elbow, t154, -(s_elbow * regressor_3_16));
+        let t156 = f64::mul_add(s_elbow, t154, c_elbow * regressor_3_16);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_16 = f64::mul_add(s_shoulder, t155, c_shoulder * t156);
+
+        // link 4 (wrist_roll): backward recursion
+        let t157 = f64::mul_add(c_wrist_roll, t73, s_wrist_roll * t74);
+        let regressor_1_17 = f64::mul_add(s_wrist_roll, t73, -(c_wrist_roll * t74));
+
+        // link 3 (elbow): backward recursion
+        let t158 = f64::mul_add(c_elbow, t157, s_elbow * regressor_3_17);
+        let t159 = f64::mul_add(c_elbow, regressor_3_17, -(s_elbow * t157));
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_17 = f64::mul_add(c_shoulder, t159, -(s_shoulder * t158));
+
+        // link 4 (wrist_roll): backward recursion
+        let t160 = c_wrist_roll * t71;
+        let t161 = f64::mul_add(-s_wrist_roll, t80, t160);
+        let t162 = s_wrist_roll * t71;
+        let regressor_1_18 = -f64::mul_add(c_wrist_roll, t80, t162);
+
+        // link 3 (elbow): backward recursion
+        let t163 = f64::mul_add(c_elbow, t161, -(s_elbow * regressor_3_18));
+        let t164 = f64::mul_add(s_elbow, t161, c_elbow * regressor_3_18);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_18 = f64::mul_add(s_shoulder, t163, c_shoulder * t164);
+
+        // link 4 (wrist_roll): backward recursion
+        let t165 = s_wrist_roll * t70;
+        let t166 = f64::mul_add(c_wrist_roll, t79, -t165);
+        let t167 = c_wrist_roll * t70;
+        let regressor_1_19 = -f64::mul_add(s_wrist_roll, t79, t167);
+
+        // link 3 (elbow): backward recursion
+        let t168 = f64::mul_add(c_elbow, t166, -(s_elbow * regressor_3_19));
+        let t169 = f64::mul_add(s_elbow, t166, c_elbow * regressor_3_19);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_19 = f64::mul_add(s_shoulder, t168, c_shoulder * t169);
+
+        // link 4 (wrist_roll): forward recursion
+        let t170 = t76 - t55;
+
+        // link 4 (wrist_roll): backward recursion
+        let t171 = t71 * 0.4318;
+        let t172 = f64::mul_add(-0.4318, t69, t170);
+        let t173 = f64::mul_add(c_wrist_roll, t69, t162);
+        let t174 = s_wrist_roll * t69;
+        let t175 = t174 - t160;
+        let regressor_2_20 = f64::mul_add(
+            t73,
+            0.0203,
+            -f64::mul_add(c_wrist_roll, t172, -(s_wrist_roll * t171)),
+        );
+        let t176 = f64::mul_add(
+            t73,
+            0.15005,
+            f64::mul_add(c_wrist_roll, t171, s_wrist_roll * t172),
+        );
+        let t177 = f64::mul_add(
+            -0.15005,
+            t173,
+            f64::mul_add(t160 - t174, 0.0203, regressor_3_20),
+        );
+
+        // link 3 (elbow): backward recursion
+        let t178 = f64::mul_add(c_elbow, t176, s_elbow * t177);
+        let t179 = f64::mul_add(
+            -0.4318,
+            t175,
+            f64::mul_add(c_elbow, t177, -(s_elbow * t176)),
+        );
+        let regressor_1_20 = f64::mul_add(
+            f64::mul_add(c_elbow, t73, -(s_elbow * t173)),
+            0.4318,
+            regressor_2_20,
+        );
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_20 = f64::mul_add(c_shoulder, t179, -(s_shoulder * t178));
+
+        // link 4 (wrist_roll): forward recursion
+        let regressor_3_21 = -t77;
+
+        // link 4 (wrist_roll): backward recursion
+        let t180 = t70 * 0.4318;
+        let t181 = f64::mul_add(t72, 0.4318, t78);
+        let t182 = f64::mul_add(s_wrist_roll, t72, -t167);
+        let t183 = f64::mul_add(c_wrist_roll, t72, t165);
+        let regressor_2_21 = f64::mul_add(
+            t74,
+            0.0203,
+            -f64::mul_add(s_wrist_roll, t181, -(c_wrist_roll * t180)),
+        );
+        let t184 = f64::mul_add(
+            -0.15005,
+            t74,
+            f64::mul_add(c_wrist_roll, t181, s_wrist_roll * t180),
+        );
+        let t185 = f64::mul_add(t182, 0.15005, -f64::mul_add(t183, 0.0203, t77));
+
+        // link 3 (elbow): backward recursion
+        let t186 = f64::mul_add(c_elbow, t184, -(s_elbow * t185));
+        let t187 = f64::mul_add(
+            -0.4318,
+            t183,
+            f64::mul_add(s_elbow, t184, c_elbow * t185),
+        );
+        let regressor_1_21 = f64::mul_add(
+            f64::mul_add(s_elbow, t182, c_elbow * t74),
+            0.4318,
+            regressor_2_21,
+        );
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_21 = f64::mul_add(s_shoulder, t186, c_shoulder * t187);
+
+        // link 5 (wrist_bend): forward recursion
+        let regressor_4_22 = -t95;
+
+        // link 5 (wrist_bend): backward recursion
+        let t188 = s_wrist_bend * t96;
+        let t189 = f64::mul_add(c_wrist_bend, t87, -t188);
+        let t190 = c_wrist_bend * t96;
+        let regressor_3_22 = f64::mul_add(s_wrist_bend, t87, t190);
+
+        // link 4 (wrist_roll): backward recursion
+        let t191 = f64::mul_add(c_wrist_roll, t189, -(s_wrist_roll * t95));
+        let regressor_1_22 = -f64::mul_add(s_wrist_roll, t189, c_wrist_roll * t95);
+
+        // link 3 (elbow): backward recursion
+        let t192 = f64::mul_add(c_elbow, t191, -(s_elbow * regressor_3_22));
+        let t193 = f64::mul_add(s_elbow, t191, c_elbow * regressor_3_22);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_22 = f64::mul_add(s_shoulder, t192, c_shoulder * t193);
+
+        // link 5 (wrist_bend): backward recursion
+        let t194 = f64::mul_add(c_wrist_bend, t97, t188);
+        let regressor_3_23 = f64::mul_add(s_wrist_bend, t97, -t190);
+
+        // link 4 (wrist_roll): backward recursion
+        let t195 = f64::mul_add(c_wrist_roll, t194, s_wrist_roll * regressor_4_23);
+        let regressor_1_23 = f64::mul_add(
+            c_wrist_roll,
+            regressor_4_23,
+            -(s_wrist_roll * t194),
+        );
+
+        // link 3 (elbow): backward recursion
+        let t196 = f64::mul_add(c_elbow, t195, -(s_elbow * regressor_3_23));
+        let t197 = f64::mul_add(s_elbow, t195, c_elbow * regressor_3_23);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_23 = f64::mul_add(s_shoulder, t196, c_shoulder * t197);
+
+        // link 5 (wrist_bend): forward recursion
+        let t198 = t88 - t96;
+
+        // link 5 (wrist_bend): backward recursion
+        let t199 = f64::mul_add(c_wrist_bend, t198, -(s_wrist_bend * t103));
+        let regressor_3_24 = f64::mul_add(s_wrist_bend, t198, c_wrist_bend * t103);
+        let t200 = t93 - t92;
+
+        // link 4 (wrist_roll): backward recursion
+        let t201 = f64::mul_add(c_wrist_roll, t199, -(s_wrist_roll * t200));
+        let regressor_1_24 = -f64::mul_add(s_wrist_roll, t199, c_wrist_roll * t200);
+
+        // link 3 (elbow): backward recursion
+        let t202 = f64::mul_add(c_elbow, t201, -(s_elbow * regressor_3_24));
+        let t203 = f64::mul_add(s_elbow, t201, c_elbow * regressor_3_24);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_24 = f64::mul_add(s_shoulder, t202, c_shoulder * t203);
+
+        // link 5 (wrist_bend): forward recursion
+        let regressor_4_25 = t87 - t97;
+
+        // link 5 (wrist_bend): backward recursion
+        let t204 = c_wrist_bend * t100;
+        let t205 = f64::mul_add(-s_wrist_bend, t105, t204);
+        let t206 = s_wrist_bend * t100;
+        let regressor_3_25 = f64::mul_add(c_wrist_bend, t105, t206);
+
+        // link 4 (wrist_roll): backward recursion
+        let t207 = f64::mul_add(c_wrist_roll, t205, -(s_wrist_roll * t102));
+        let regressor_1_25 = -f64::mul_add(s_wrist_roll, t205, c_wrist_roll * t102);
+
+        // link 3 (elbow): backward recursion
+        let t208 = f64::mul_add(c_elbow, t207, -(s_elbow * regressor_3_25));
+        let t209 = f64::mul_add(s_elbow, t207, c_elbow * regressor_3_25);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_25 = f64::mul_add(s_shoulder, t208, c_shoulder * t209);
+
+        // link 5 (wrist_bend): forward recursion
+        let t210 = regressor_4_23 - t95;
+
+        // link 5 (wrist_bend): backward recursion
+        let t211 = f64::mul_add(c_wrist_bend, t104, -(s_wrist_bend * t210));
+        let regressor_3_26 = f64::mul_add(s_wrist_bend, t104, c_wrist_bend * t210);
+
+        // link 4 (wrist_roll): backward recursion
+        let t212 = f64::mul_add(c_wrist_roll, t211, s_wrist_roll * regressor_4_26);
+        let regressor_1_26 = f64::mul_add(
+            c_wrist_roll,
+            regressor_4_26,
+            -(s_wrist_roll * t211),
+        );
+
+        // link 3 (elbow): backward recursion
+        let t213 = f64::mul_add(c_elbow, t212, -(s_elbow * regressor_3_26));
+        let t214 = f64::mul_add(s_elbow, t212, c_elbow * regressor_3_26);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_26 = f64::mul_add(s_shoulder, t213, c_shoulder * t214);
+
+        // link 5 (wrist_bend): backward recursion
+        let t215 = f64::mul_add(c_wrist_bend, t98, t206);
+        let t216 = f64::mul_add(-s_wrist_bend, t98, t204);
+        let regressor_3_27 = regressor_3_20 * c_wrist_bend;
+
+        // link 4 (wrist_roll): backward recursion
+        let t217 = f64::mul_add(regressor_3_20, s_wrist_bend, t198 * 0.4318);
+        let t218 = f64::mul_add(-0.4318, t215, t106);
+        let t219 = f64::mul_add(c_wrist_roll, t215, s_wrist_roll * t198);
+        let t220 = s_wrist_roll * t215;
+        let t221 = c_wrist_roll * t198;
+        let t222 = t220 - t221;
+        let regressor_2_27 = f64::mul_add(
+            t216,
+            0.0203,
+            -f64::mul_add(c_wrist_roll, t218, -(s_wrist_roll * t217)),
+        );
+        let t223 = f64::mul_add(
+            t216,
+            0.15005,
+            f64::mul_add(c_wrist_roll, t217, s_wrist_roll * t218),
+        );
+        let t224 = f64::mul_add(
+            -0.15005,
+            t219,
+            f64::mul_add(t221 - t220, 0.0203, regressor_3_27),
+        );
+
+        // link 3 (elbow): backward recursion
+        let t225 = f64::mul_add(c_elbow, t223, s_elbow * t224);
+        let t226 = f64::mul_add(
+            -0.4318,
+            t222,
+            f64::mul_add(c_elbow, t224, -(s_elbow * t223)),
+        );
+        let regressor_1_27 = f64::mul_add(
+            f64::mul_add(c_elbow, t216, -(s_elbow * t219)),
+            0.4318,
+            regressor_2_27,
+        );
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_27 = f64::mul_add(c_shoulder, t226, -(s_shoulder * t225));
+
+        // link 5 (wrist_bend): forward recursion
+        let regressor_4_28 = -t89;
+
+        // link 5 (wrist_bend): backward recursion
+        let t227 = f64::mul_add(c_wrist_bend, t99, s_wrist_bend * t101);
+        let t228 = f64::mul_add(s_wrist_bend, t99, -(c_wrist_bend * t101));
+        let regressor_3_28 = t81 * s_wrist_bend;
+
+        // link 4 (wrist_roll): backward recursion
+        let t229 = f64::mul_add(t81, c_wrist_bend, t103 * 0.4318);
+        let t230 = f64::mul_add(t227, 0.4318, t89);
+        let t231 = f64::mul_add(c_wrist_roll, t227, s_wrist_roll * t103);
+        let t232 = s_wrist_roll * t227;
+        let t233 = c_wrist_roll * t103;
+        let t234 = t233 - t232;
+        let regressor_2_28 = f64::mul_add(
+            t228,
+            0.0203,
+            -f64::mul_add(s_wrist_roll, t229, c_wrist_roll * t230),
+        );
+        let t235 = f64::mul_add(
+            -0.15005,
+            t228,
+            f64::mul_add(c_wrist_roll, t229, -(s_wrist_roll * t230)),
+        );
+        let t236 = f64::mul_add(
+            t231,
+            0.15005,
+            f64::mul_add(t232 - t233, 0.0203, regressor_3_28),
+        );
+
+        // link 3 (elbow): backward recursion
+        let t237 = f64::mul_add(c_elbow, t235, -(s_elbow * t236));
+        let t238 = f64::mul_add(
+            -0.4318,
+            t234,
+            f64::mul_add(s_elbow, t235, c_elbow * t236),
+        );
+        let regressor_1_28 = f64::mul_add(
+            f64::mul_add(s_elbow, t231, c_elbow * t228),
+            0.4318,
+            regressor_2_28,
+        );
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_28 = f64::mul_add(s_shoulder, t237, c_shoulder * t238);
+
+        // link 6 (wrist_swivel): backward recursion
+        let t239 = s_wrist_swivel * t118;
+        let t240 = f64::mul_add(c_wrist_swivel, t112, -t239);
+        let t241 = c_wrist_swivel * t118;
+        let t242 = f64::mul_add(s_wrist_swivel, t112, t241);
+        let regressor_4_29 = -t242;
+
+        // link 5 (wrist_bend): backward recursion
+        let t243 = f64::mul_add(c_wrist_bend, t240, -(s_wrist_bend * regressor_5_29));
+        let regressor_3_29 = f64::mul_add(
+            s_wrist_bend,
+            t240,
+            c_wrist_bend * regressor_5_29,
+        );
+
+        // link 4 (wrist_roll): backward recursion
+        let t244 = f64::mul_add(c_wrist_roll, t243, -(s_wrist_roll * t242));
+        let regressor_1_29 = -f64::mul_add(s_wrist_roll, t243, c_wrist_roll * t242);
+
+        // link 3 (elbow): backward recursion
+        let t245 = f64::mul_add(c_elbow, t244, -(s_elbow * regressor_3_29));
+        let t246 = f64::mul_add(s_elbow, t244, c_elbow * regressor_3_29);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_29 = f64::mul_add(s_shoulder, t245, c_shoulder * t246);
+
+        // link 6 (wrist_swivel): backward recursion
+        let t247 = f64::mul_add(-c_wrist_swivel, t119, t239);
+        let regressor_4_30 = f64::mul_add(s_wrist_swivel, t119, t241);
+
+        // link 5 (wrist_bend): backward recursion
+        let t248 = f64::mul_add(c_wrist_bend, t247, -(s_wrist_bend * regressor_5_30));
+        let regressor_3_30 = f64::mul_add(
+            s_wrist_bend,
+            t247,
+            c_wrist_bend * regressor_5_30,
+        );
+
+        // link 4 (wrist_roll): backward recursion
+        let t249 = f64::mul_add(c_wrist_roll, t248, s_wrist_roll * regressor_4_30);
+        let regressor_1_30 = f64::mul_add(
+            c_wrist_roll,
+            regressor_4_30,
+            -(s_wrist_roll * t248),
+        );
+
+        // link 3 (elbow): backward recursion
+        let t250 = f64::mul_add(c_elbow, t249, -(s_elbow * regressor_3_30));
+        let t251 = f64::mul_add(s_elbow, t249, c_elbow * regressor_3_30);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_30 = f64::mul_add(s_shoulder, t250, c_shoulder * t251);
+
+        // link 6 (wrist_swivel): backward recursion
+        let t252 = f64::mul_add(c_wrist_swivel, t124, s_wrist_swivel * t125);
+        let t253 = s_wrist_swivel * t124;
+        let t254 = c_wrist_swivel * t125;
+        let t255 = t254 - t253;
+        let regressor_4_31 = t253 - t254;
+
+        // link 5 (wrist_bend): backward recursion
+        let t256 = f64::mul_add(c_wrist_bend, t252, s_wrist_bend * regressor_5_31);
+        let regressor_3_31 = f64::mul_add(
+            c_wrist_bend,
+            regressor_5_31,
+            -(s_wrist_bend * t252),
+        );
+
+        // link 4 (wrist_roll): backward recursion
+        let t257 = f64::mul_add(c_wrist_roll, t256, s_wrist_roll * t255);
+        let regressor_1_31 = f64::mul_add(s_wrist_roll, t256, -(c_wrist_roll * t255));
+
+        // link 3 (elbow): backward recursion
+        let t258 = f64::mul_add(c_elbow, t257, s_elbow * regressor_3_31);
+        let t259 = f64::mul_add(c_elbow, regressor_3_31, -(s_elbow * t257));
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_31 = f64::mul_add(c_shoulder, t259, -(s_shoulder * t258));
+
+        // link 6 (wrist_swivel): backward recursion
+        let t260 = c_wrist_swivel * t122;
+        let t261 = f64::mul_add(-s_wrist_swivel, t127, t260);
+        let t262 = s_wrist_swivel * t122;
+        let t263 = f64::mul_add(c_wrist_swivel, t127, t262);
+        let regressor_4_32 = -t263;
+
+        // link 5 (wrist_bend): backward recursion
+        let t264 = f64::mul_add(c_wrist_bend, t261, -(s_wrist_bend * regressor_5_32));
+        let regressor_3_32 = f64::mul_add(
+            s_wrist_bend,
+            t261,
+            c_wrist_bend * regressor_5_32,
+        );
+
+        // link 4 (wrist_roll): backward recursion
+        let t265 = f64::mul_add(c_wrist_roll, t264, -(s_wrist_roll * t263));
+        let regressor_1_32 = -f64::mul_add(s_wrist_roll, t264, c_wrist_roll * t263);
+
+        // link 3 (elbow): backward recursion
+        let t266 = f64::mul_add(c_elbow, t265, -(s_elbow * regressor_3_32));
+        let t267 = f64::mul_add(s_elbow, t265, c_elbow * regressor_3_32);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_32 = f64::mul_add(s_shoulder, t266, c_shoulder * t267);
+
+        // link 6 (wrist_swivel): backward recursion
+        let t268 = s_wrist_swivel * t121;
+        let t269 = f64::mul_add(c_wrist_swivel, t126, -t268);
+        let t270 = c_wrist_swivel * t121;
+        let t271 = f64::mul_add(s_wrist_swivel, t126, t270);
+        let regressor_4_33 = -t271;
+
+        // link 5 (wrist_bend): backward recursion
+        let t272 = f64::mul_add(c_wrist_bend, t269, -(s_wrist_bend * regressor_5_33));
+        let regressor_3_33 = f64::mul_add(
+            s_wrist_bend,
+            t269,
+            c_wrist_bend * regressor_5_33,
+        );
+
+        // link 4 (wrist_roll): backward recursion
+        let t273 = f64::mul_add(c_wrist_roll, t272, -(s_wrist_roll * t271));
+        let regressor_1_33 = -f64::mul_add(s_wrist_roll, t272, c_wrist_roll * t271);
+
+        // link 3 (elbow): backward recursion
+        let t274 = f64::mul_add(c_elbow, t273, -(s_elbow * regressor_3_33));
+        let t275 = f64::mul_add(s_elbow, t273, c_elbow * regressor_3_33);
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_33 = f64::mul_add(s_shoulder, t274, c_shoulder * t275);
+
+        // link 6 (wrist_swivel): backward recursion
+        let t276 = f64::mul_add(c_wrist_swivel, t120, t262);
+        let t277 = f64::mul_add(-s_wrist_swivel, t120, t260);
+        let t278 = t106 * s_wrist_swivel;
+        let t279 = t106 * c_wrist_swivel;
+        let regressor_4_34 = -t279;
+
+        // link 5 (wrist_bend): backward recursion
+        let t280 = f64::mul_add(c_wrist_bend, t276, s_wrist_bend * t124);
+        let t281 = f64::mul_add(c_wrist_bend, t124, -(s_wrist_bend * t276));
+        let t282 = f64::mul_add(c_wrist_bend, t278, s_wrist_bend * regressor_5_34);
+        let regressor_3_34 = f64::mul_add(
+            c_wrist_bend,
+            regressor_5_34,
+            -(s_wrist_bend * t278),
+        );
+
+        // link 4 (wrist_roll): backward recursion
+        let t283 = f64::mul_add(t277, 0.4318, t282);
+        let t284 = f64::mul_add(-0.4318, t280, t279);
+        let t285 = f64::mul_add(c_wrist_roll, t280, s_wrist_roll * t277);
+        let t286 = s_wrist_roll * t280;
+        let t287 = c_wrist_roll * t277;
+        let t288 = t286 - t287;
+        let regressor_2_34 = f64::mul_add(
+            t281,
+            0.0203,
+            -f64::mul_add(c_wrist_roll, t284, -(s_wrist_roll * t283)),
+        );
+        let t289 = f64::mul_add(
+            t281,
+            0.15005,
+            f64::mul_add(c_wrist_roll, t283, s_wrist_roll * t284),
+        );
+        let t290 = f64::mul_add(
+            -0.15005,
+            t285,
+            f64::mul_add(t287 - t286, 0.0203, regressor_3_34),
+        );
+
+        // link 3 (elbow): backward recursion
+        let t291 = f64::mul_add(c_elbow, t289, s_elbow * t290);
+        let t292 = f64::mul_add(
+            -0.4318,
+            t288,
+            f64::mul_add(c_elbow, t290, -(s_elbow * t289)),
+        );
+        let regressor_1_34 = f64::mul_add(
+            f64::mul_add(c_elbow, t281, -(s_elbow * t285)),
+            0.4318,
+            regressor_2_34,
+        );
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_34 = f64::mul_add(c_shoulder, t292, -(s_shoulder * t291));
+
+        // link 6 (wrist_swivel): forward recursion
+        let regressor_5_35 = -t114;
+
+        // link 6 (wrist_swivel): backward recursion
+        let t293 = f64::mul_add(s_wrist_swivel, t123, -t270);
+        let t294 = f64::mul_add(c_wrist_swivel, t123, t268);
+        let t295 = regressor_4_27 * c_wrist_swivel;
+        let t296 = regressor_4_27 * s_wrist_swivel;
+        let regressor_4_35 = -t296;
+
+        // link 5 (wrist_bend): backward recursion
+        let t297 = f64::mul_add(c_wrist_bend, t293, -(s_wrist_bend * t125));
+        let t298 = f64::mul_add(s_wrist_bend, t293, c_wrist_bend * t125);
+        let t299 = f64::mul_add(c_wrist_bend, t295, s_wrist_bend * t114);
+        let regressor_3_35 = f64::mul_add(s_wrist_bend, t295, -(c_wrist_bend * t114));
+
+        // link 4 (wrist_roll): backward recursion
+        let t300 = f64::mul_add(t294, 0.4318, t299);
+        let t301 = f64::mul_add(t297, 0.4318, t296);
+        let t302 = f64::mul_add(c_wrist_roll, t297, s_wrist_roll * t294);
+        let t303 = s_wrist_roll * t297;
+        let t304 = c_wrist_roll * t294;
+        let t305 = t304 - t303;
+        let regressor_2_35 = f64::mul_add(
+            t298,
+            0.0203,
+            -f64::mul_add(s_wrist_roll, t300, c_wrist_roll * t301),
+        );
+        let t306 = f64::mul_add(
+            -0.15005,
+            t298,
+            f64::mul_add(c_wrist_roll, t300, -(s_wrist_roll * t301)),
+        );
+        let t307 = f64::mul_add(
+            t302,
+            0.15005,
+            f64::mul_add(t303 - t304, 0.0203, regressor_3_35),
+        );
+
+        // link 3 (elbow): backward recursion
+        let t308 = f64::mul_add(c_elbow, t306, -(s_elbow * t307));
+        let t309 = f64::mul_add(
+            -0.4318,
+            t305,
+            f64::mul_add(s_elbow, t306, c_elbow * t307),
+        );
+        let regressor_1_35 = f64::mul_add(
+            f64::mul_add(s_elbow, t302, c_elbow * t298),
+            0.4318,
+            regressor_2_35,
+        );
+
+        // link 2 (shoulder): backward recursion
+        let regressor_0_35 = f64::mul_add(s_shoulder, t308, c_shoulder * t309);
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [qdd[0], 0.0, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_1, regressor_1_1, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_2, qdd[1], 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_3, regressor_1_3, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_4, regressor_1_4, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_5, regressor_1_5, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_6, regressor_1_6, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_7, regressor_1_7, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_8, regressor_1_8, regressor_1_8, 0.0, 0.0, 0.0],
+                [regressor_0_9, regressor_1_9, regressor_1_9, 0.0, 0.0, 0.0],
+                [regressor_0_10, regressor_1_10, regressor_1_10, 0.0, 0.0, 0.0],
+                [regressor_0_11, regressor_1_11, regressor_1_11, 0.0, 0.0, 0.0],
+                [regressor_0_12, regressor_1_12, regressor_1_12, 0.0, 0.0, 0.0],
+                [regressor_0_13, regressor_1_13, regressor_2_13, 0.0, 0.0, 0.0],
+                [regressor_0_14, regressor_1_14, regressor_2_14, 0.0, 0.0, 0.0],
+                [
+                    regressor_0_15,
+                    regressor_1_15,
+                    regressor_1_15,
+                    regressor_3_15,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_16,
+                    regressor_1_16,
+                    regressor_1_16,
+                    regressor_3_16,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_17,
+                    regressor_1_17,
+                    regressor_1_17,
+                    regressor_3_17,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_18,
+                    regressor_1_18,
+                    regressor_1_18,
+                    regressor_3_18,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_19,
+                    regressor_1_19,
+                    regressor_1_19,
+                    regressor_3_19,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_20,
+                    regressor_1_20,
+                    regressor_2_20,
+                    regressor_3_20,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_21,
+                    regressor_1_21,
+                    regressor_2_21,
+                    regressor_3_21,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_22,
+                    regressor_1_22,
+                    regressor_1_22,
+                    regressor_3_22,
+                    regressor_4_22,
+                    0.0,
+                ],
+                [
+                    regressor_0_23,
+                    regressor_1_23,
+                    regressor_1_23,
+                    regressor_3_23,
+                    regressor_4_23,
+                    0.0,
+                ],
+                [
+                    regressor_0_24,
+                    regressor_1_24,
+                    regressor_1_24,
+                    regressor_3_24,
+                    regressor_4_24,
+                    0.0,
+                ],
+                [
+                    regressor_0_25,
+                    regressor_1_25,
+                    regressor_1_25,
+                    regressor_3_25,
+                    regressor_4_25,
+                    0.0,
+                ],
+                [
+                    regressor_0_26,
+                    regressor_1_26,
+                    regressor_1_26,
+                    regressor_3_26,
+                    regressor_4_26,
+                    0.0,
+                ],
+                [
+                    regressor_0_27,
+                    regressor_1_27,
+                    regressor_2_27,
+                    regressor_3_27,
+                    regressor_4_27,
+                    0.0,
+                ],
+                [
+                    regressor_0_28,
+                    regressor_1_28,
+                    regressor_2_28,
+                    regressor_3_28,
+                    regressor_4_28,
+                    0.0,
+                ],
+                [
+                    regressor_0_29,
+                    regressor_1_29,
+                    regressor_1_29,
+                    regressor_3_29,
+                    regressor_4_29,
+                    regressor_5_29,
+                ],
+                [
+                    regressor_0_30,
+                    regressor_1_30,
+                    regressor_1_30,
+                    regressor_3_30,
+                    regressor_4_30,
+                    regressor_5_30,
+                ],
+                [
+                    regressor_0_31,
+                    regressor_1_31,
+                    regressor_1_31,
+                    regressor_3_31,
+                    regressor_4_31,
+                    regressor_5_31,
+                ],
+                [
+                    regressor_0_32,
+                    regressor_1_32,
+                    regressor_1_32,
+                    regressor_3_32,
+                    regressor_4_32,
+                    regressor_5_32,
+                ],
+                [
+                    regressor_0_33,
+                    regressor_1_33,
+                    regressor_1_33,
+                    regressor_3_33,
+                    regressor_4_33,
+                    regressor_5_33,
+                ],
+                [
+                    regressor_0_34,
+                    regressor_1_34,
+                    regressor_2_34,
+                    regressor_3_34,
+                    regressor_4_34,
+                    regressor_5_34,
+                ],
+                [
+                    regressor_0_35,
+                    regressor_1_35,
+                    regressor_2_35,
+                    regressor_3_35,
+                    regressor_4_35,
+                    regressor_5_35,
+                ],
+                [qd[0], 0.0, 0.0, 0.0, 0.0, 0.0],
+                [0.0, qd[1], 0.0, 0.0, 0.0, 0.0],
+                [0.0, 0.0, qd[2], 0.0, 0.0, 0.0],
+                [0.0, 0.0, 0.0, qd[3], 0.0, 0.0],
+                [0.0, 0.0, 0.0, 0.0, qd[4], 0.0],
+                [0.0, 0.0, 0.0, 0.0, 0.0, qd[5]],
+            ]),
+        )
+    }
+
+    /// The identification regressor `Y(q, qd, qdd)`, `DOF x BASE_PARAMETERS.len()`: the joint torques (forces) are `Y * base_parameter_values()`, exactly those of [`inverse_dynamics`] without a tip wrench, gravity and viscous friction included. Column `k` is the torque per unit of base parameter `BASE_PARAMETERS[k]`: the first columns are the regrouped inertial parameters (linear in the torques, each a combination of the links' standard parameters that the torques depend on only through it), the last `DOF` the viscous friction coefficients (`qd_i` in row `i`). It does not depend on any inertial value, only on the kinematics and gravity; stacking it over the samples of a recorded trajectory gives the least-squares problem of identification (docs/identification.md). The regrouping holds for gravity along the file's direction (any magnitude, zero included).
+    ///
+    /// Algorithm: one column per base parameter, Luh's recursion in link coordinates (acceleration operator, gyroscopic products) with that parameter alone equal to 1 (no friction), then `qd_i` per joint for viscous friction.
     /// Operations: 543 mul, 375 add, 20 neg, 6 sin/cos.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn regressor(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -3691,8 +7747,145 @@ pub mod puma560 {
     /// The values of the base parameters (`BASE_PARAMETERS`, in its order): the file's inertial parameters, combined as `BASE_PARAMETERS` says, then the viscous friction coefficients; [`regressor`] times them is the joint torques.
     ///
     /// Algorithm: each link's standard parameters about its frame origin (`h = m c`, `I_o = I_c + m (|c|^2 E - c c^T)`), combined as `BASE_PARAMETERS` says.
+    /// Operations: 43 mul, 68 add, 6 neg; 11 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn base_parameter_values(params: &Params) -> SVector<f64, 42> {
+        let t1 = params.shoulder_com_x + 0.4318;
+        let t2 = params.elbow_com_x + 0.0203;
+        let t3 = 0.15005 - params.elbow_com_y;
+        let t4 = params.shoulder_mass * t1;
+        let base_7_0 = params.shoulder_mass * params.shoulder_com_y;
+        let t5 = params.shoulder_com_y * base_7_0;
+        let t6 = params.shoulder_com_z * (params.shoulder_mass * params.shoulder_com_z);
+        let t7 = t1 * t4;
+        let t8 = t7 + (params.shoulder_inertia_yy + t6);
+        let base_3_0 = -(params.shoulder_com_y * t4);
+        let base_5_0 = -(params.shoulder_com_z * base_7_0);
+        let t9 = params.elbow_mass * t2;
+        let t10 = params.elbow_mass * params.elbow_com_z;
+        let t11 = params.elbow_mass * t3;
+        let t12 = params.elbow_com_z * t10;
+        let t13 = t3 * t11;
+        let t14 = t2 * t9;
+        let t15 = t14 + (params.elbow_inertia_zz + t13);
+        let t16 = params.wrist_roll_mass * params.wrist_roll_com_y;
+        let t17 = params.wrist_roll_com_y * t16;
+        let t18 = params.wrist_roll_inertia_zz + t17;
+        let base_28_0 = params.wrist_swivel_mass * params.wrist_swivel_com_z;
+        let t19 = params.wrist_swivel_com_z * base_28_0;
+        let t20 = params.wrist_swivel_inertia_yy + t19;
+        let t21 = params.elbow_mass * 0.18645124;
+        let t22 = params.wrist_swivel_mass
+            + (params.wrist_roll_mass + params.wrist_bend_mass);
+        let base_0_0 = f64::mul_add(
+            t22,
+            0.2093783325,
+            t21 + (t8 + (params.waist_inertia_yy + t15)),
+        );
+        let t23 = params.wrist_roll_mass * 0.18645124;
+        let t24 = params.wrist_bend_mass * 0.18645124;
+        let t25 = params.wrist_swivel_mass * 0.18645124;
+        let base_1_0 = t6 + (params.shoulder_inertia_xx + t5) - t8 - t21 - t23 - t24
+            - t25;
+        let base_2_0 = t21
+            + (t7 + (t5 + (params.shoulder_inertia_zz + (t23 + (t24 + t25)))));
+        let t26 = params.wrist_roll_mass * 0.06479159;
+        let t27 = params.wrist_bend_mass * 0.06479159;
+        let t28 = params.wrist_swivel_mass * 0.06479159;
+        let base_4_0 = -(t28
+            + (t27 + (t26 + f64::mul_add(params.shoulder_com_z, t4, t11 * 0.4318))));
+        let t29 = params.wrist_roll_mass * 0.4318;
+        let t30 = params.wrist_bend_mass * 0.4318;
+        let t31 = params.wrist_swivel_mass * 0.4318;
+        let base_6_0 = t31 + (t30 + (t29 + f64::mul_add(params.elbow_mass, 0.4318, t4)));
+        let t32 = t16 * 0.8636;
+        let base_8_0 = f64::mul_add(
+            t22,
+            0.18603915,
+            t32 + (t13 + (t12 + (params.elbow_inertia_xx + t18)) - t15),
+        );
+        let base_9_0 = f64::mul_add(
+            t22,
+            0.18686333,
+            t18 + (t14 + (t12 + (params.elbow_inertia_yy + t32))),
+        );
+        let base_10_0 = -f64::mul_add(
+            t22,
+            0.00876554,
+            f64::mul_add(params.elbow_com_z, t9, t16 * 0.0203),
+        );
+        let base_11_0 = -f64::mul_add(t3, t9, t22 * 0.003046015);
+        let base_12_0 = -f64::mul_add(
+            t16,
+            0.15005,
+            f64::mul_add(t3, t10, t26 + (t27 + t28)),
+        );
+        let base_13_0 = f64::mul_add(t22, 0.0203, t9);
+        let base_14_0 = t16 + (t10 + (t29 + (t30 + t31)));
+        let base_15_0 = t17
+            + (params.wrist_roll_inertia_xx + params.wrist_bend_inertia_zz) - t18;
+        let base_16_0 = params.wrist_roll_inertia_yy + params.wrist_bend_inertia_zz;
+        let base_22_0 = params.wrist_bend_inertia_xx + t20
+            - params.wrist_bend_inertia_zz;
+        let base_23_0 = params.wrist_bend_inertia_yy + t20;
+        let base_29_0 = params.wrist_swivel_inertia_xx + t19 - t20;
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [
+                    base_0_0,
+                    base_1_0,
+                    base_2_0,
+                    base_3_0,
+                    base_4_0,
+                    base_5_0,
+                    base_6_0,
+                    base_7_0,
+                    base_8_0,
+                    base_9_0,
+                    base_10_0,
+                    base_11_0,
+                    base_12_0,
+                    base_13_0,
+                    base_14_0,
+                    base_15_0,
+                    base_16_0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    base_22_0,
+                    base_23_0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    base_28_0,
+                    base_29_0,
+                    params.wrist_swivel_inertia_zz,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                ],
+            ]),
+        )
+    }
+
+    /// The values of the base parameters (`BASE_PARAMETERS`, in its order): the file's inertial parameters, combined as `BASE_PARAMETERS` says, then the viscous friction coefficients; [`regressor`] times them is the joint torques.
+    ///
+    /// Algorithm: each link's standard parameters about its frame origin (`h = m c`, `I_o = I_c + m (|c|^2 E - c c^T)`), combined as `BASE_PARAMETERS` says.
     /// Operations: 43 mul, 68 add, 6 neg.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn base_parameter_values(params: &Params) -> SVector<f64, 42> {
         let t1 = params.shoulder_com_x + 0.4318;
         let t2 = params.elbow_com_x + 0.0203;

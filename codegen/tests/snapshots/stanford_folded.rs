@@ -19,6 +19,10 @@ pub mod stanford {
 
     use ::nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3, Vector6};
 
+    // In a `#![no_std]` crate, the float methods that `core` lacks are nalgebra's (its `libm` feature).
+    #[allow(unused_imports)]
+    use ::nalgebra::ComplexField as _;
+
     /// Number of joints.
     pub const DOF: usize = 6;
 
@@ -208,6 +212,39 @@ pub mod stanford {
         trig: 0,
     };
 
+    /// Multiply-adds that the fused [`forward_kinematics`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const FORWARD_KINEMATICS_FUSED: usize = 19;
+
+    /// Multiply-adds that the fused [`jacobian`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const JACOBIAN_FUSED: usize = 8;
+
+    /// Multiply-adds that the fused [`tip_velocity`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const TIP_VELOCITY_FUSED: usize = 15;
+
+    /// Multiply-adds that the fused [`jdot_qdot`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const JDOT_QDOT_FUSED: usize = 20;
+
+    /// Multiply-adds that the fused [`inverse_dynamics`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const INVERSE_DYNAMICS_FUSED: usize = 98;
+
+    /// Multiply-adds that the fused [`inverse_dynamics_without_wrench`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const INVERSE_DYNAMICS_WITHOUT_WRENCH_FUSED: usize = 70;
+
+    /// Multiply-adds that the fused [`mass_matrix`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const MASS_MATRIX_FUSED: usize = 28;
+
+    /// Multiply-adds that the fused [`unified`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const UNIFIED_FUSED: usize = 156;
+
+    /// Multiply-adds that the fused [`rac_with_damping`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const RAC_FUSED: usize = 157;
+
+    /// Multiply-adds that the fused [`regressor`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const REGRESSOR_FUSED: usize = 176;
+
+    /// Multiply-adds that the fused [`base_parameter_values`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const BASE_PARAMETER_VALUES_FUSED: usize = 0;
+
     /// The base parameters: column `k` of [`regressor`] and entry `k` of [`base_parameter_values`] are `BASE_PARAMETERS[k]`, a name and the linear combination `sum c * p` of the standard parameters `(p, c)` it stands for.
     ///
     /// The standard parameters of link `i` (from 1, joint `i`'s link) are Khalil's, about the origin of the link frame this module uses, in its axes: `XXi`, `YYi`, `ZZi`, `XYi`, `XZi`, `YZi` the inertia about the origin (`I_c + m (|c|^2 E - c c^T)`), `MXi`, `MYi`, `MZi` the first moment `m c`, `Mi` the mass (from the file's inertial values in these frames); `FVi` is joint `i`'s viscous friction coefficient. A name ending in `R` is a regrouped parameter: the torques depend on the standard parameters only through these combinations, so these are what identification can find. Standard parameters missing from every combination do not act on the torques at all.
@@ -268,7 +305,70 @@ pub mod stanford {
     /// The pose of the tool frame in the world frame.
     ///
     /// Algorithm: (7.11)-(7.13).
+    /// Operations: 43 mul, 19 add, 1 neg, 5 sin/cos; 19 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn forward_kinematics(q: &[f64; DOF]) -> Pose {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
+
+        // link 2 (j2): frame, in world coordinates
+        let t1 = c_j1 * c_j2;
+        let t2 = s_j1 * c_j2;
+        let t3 = c_j1 * s_j2;
+        let t4 = s_j1 * s_j2;
+        let t5 = s_j1 * 0.1337;
+
+        // link 3 (j3): frame, in world coordinates
+        let position_x = f64::mul_add(q[2], t3, -t5);
+        let position_y = f64::mul_add(c_j1, 0.1337, q[2] * t4);
+        let position_z = f64::mul_add(q[2], c_j2, 0.412);
+
+        // link 4 (j4): frame, in world coordinates
+        let t6 = s_j2 * s_j4;
+        let t7 = f64::mul_add(s_j1, c_j4, t1 * s_j4);
+        let t8 = f64::mul_add(t2, s_j4, -(c_j1 * c_j4));
+        let t9 = s_j2 * c_j4;
+        let t10 = f64::mul_add(t1, c_j4, -(s_j1 * s_j4));
+        let t11 = f64::mul_add(t2, c_j4, c_j1 * s_j4);
+
+        // link 5 (j5): frame, in world coordinates
+        let t12 = f64::mul_add(t7, c_j5, -(t3 * s_j5));
+        let t13 = f64::mul_add(t8, c_j5, -(t4 * s_j5));
+        let t14 = f64::mul_add(t6, c_j5, c_j2 * s_j5);
+        let rotation_02 = f64::mul_add(t3, c_j5, t7 * s_j5);
+        let rotation_12 = f64::mul_add(t4, c_j5, t8 * s_j5);
+        let rotation_22 = f64::mul_add(c_j2, c_j5, -(t6 * s_j5));
+
+        // link 6 (j6): frame, in world coordinates
+        let rotation_00 = f64::mul_add(t12, c_j6, t10 * s_j6);
+        let rotation_10 = f64::mul_add(t13, c_j6, t11 * s_j6);
+        let rotation_20 = -f64::mul_add(t14, c_j6, t9 * s_j6);
+        let rotation_01 = f64::mul_add(t10, c_j6, -(t12 * s_j6));
+        let rotation_11 = f64::mul_add(t11, c_j6, -(t13 * s_j6));
+        let rotation_21 = f64::mul_add(t14, s_j6, -(t9 * c_j6));
+        Pose {
+            rotation: Matrix3::new(
+                rotation_00,
+                rotation_01,
+                rotation_02,
+                rotation_10,
+                rotation_11,
+                rotation_12,
+                rotation_20,
+                rotation_21,
+                rotation_22,
+            ),
+            position: Vector3::new(position_x, position_y, position_z),
+        }
+    }
+
+    /// The pose of the tool frame in the world frame.
+    ///
+    /// Algorithm: (7.11)-(7.13).
     /// Operations: 43 mul, 19 add, 1 neg, 5 sin/cos.
+    #[cfg(not(target_feature = "fma"))]
     pub fn forward_kinematics(q: &[f64; DOF]) -> Pose {
         // sin and cos of the joint angles
         let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
@@ -330,7 +430,63 @@ pub mod stanford {
     /// The 6 x DOF Jacobian of the tool point in world coordinates: linear velocity on top, angular below.
     ///
     /// Algorithm: (7.14)-(7.16) in the coordinates of link frame 1, then rotated into the world.
+    /// Operations: 27 mul, 8 add, 4 neg, 4 sin/cos; 8 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn jacobian(q: &[f64; DOF]) -> SMatrix<f64, 6, DOF> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4]]);
+        let [s_j1, s_j2, s_j4, s_j5] = sin;
+        let [c_j1, c_j2, c_j4, c_j5] = cos;
+
+        // link 1 (j1): steps undone, in link frame 1 coordinates
+        let jacobian_3_1 = -s_j1;
+
+        // link 3 (j3): frame, in link frame 1 coordinates
+        let t1 = q[2] * s_j2;
+        let t2 = q[2] * c_j2;
+
+        // link 4 (j4): frame, in link frame 1 coordinates
+        let t3 = c_j2 * s_j4;
+        let t4 = s_j2 * s_j4;
+        let t5 = c_j2 * c_j4;
+        let jacobian_5_4 = -(s_j2 * c_j4);
+
+        // link 5 (j5): frame, in link frame 1 coordinates
+        let t6 = c_j4 * s_j5;
+        let t7 = f64::mul_add(s_j2, c_j5, t3 * s_j5);
+        let jacobian_5_5 = f64::mul_add(c_j2, c_j5, -(t4 * s_j5));
+
+        // link 1 (j1): Jacobian column
+        let jacobian_2_1 = -t1;
+
+        // into world coordinates
+        let jacobian_0_0 = -f64::mul_add(c_j1, 0.1337, s_j1 * t1);
+        let jacobian_1_0 = f64::mul_add(c_j1, t1, -(s_j1 * 0.1337));
+        let jacobian_0_1 = c_j1 * t2;
+        let jacobian_1_1 = s_j1 * t2;
+        let jacobian_0_2 = c_j1 * s_j2;
+        let jacobian_1_2 = s_j1 * s_j2;
+        let jacobian_3_4 = f64::mul_add(c_j1, t5, -(s_j1 * s_j4));
+        let jacobian_4_4 = f64::mul_add(s_j1, t5, c_j1 * s_j4);
+        let jacobian_3_5 = f64::mul_add(c_j1, t7, s_j1 * t6);
+        let jacobian_4_5 = f64::mul_add(s_j1, t7, -(c_j1 * t6));
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [jacobian_0_0, jacobian_1_0, 0.0, 0.0, 0.0, 1.0],
+                [jacobian_0_1, jacobian_1_1, jacobian_2_1, jacobian_3_1, c_j1, 0.0],
+                [jacobian_0_2, jacobian_1_2, c_j2, 0.0, 0.0, 0.0],
+                [0.0, 0.0, 0.0, jacobian_0_2, jacobian_1_2, c_j2],
+                [0.0, 0.0, 0.0, jacobian_3_4, jacobian_4_4, jacobian_5_4],
+                [0.0, 0.0, 0.0, jacobian_3_5, jacobian_4_5, jacobian_5_5],
+            ]),
+        )
+    }
+
+    /// The 6 x DOF Jacobian of the tool point in world coordinates: linear velocity on top, angular below.
+    ///
+    /// Algorithm: (7.14)-(7.16) in the coordinates of link frame 1, then rotated into the world.
     /// Operations: 27 mul, 8 add, 4 neg, 4 sin/cos.
+    #[cfg(not(target_feature = "fma"))]
     pub fn jacobian(q: &[f64; DOF]) -> SMatrix<f64, 6, DOF> {
         // sin and cos of the joint angles
         let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4]]);
@@ -384,7 +540,59 @@ pub mod stanford {
     /// The tool velocity `J qd`: linear velocity of the tool point, then angular velocity, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.20) in the coordinates of link frame 1, then rotated into the world.
+    /// Operations: 33 mul, 16 add, 0 neg, 4 sin/cos; 15 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn tip_velocity(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4]]);
+        let [s_j1, s_j2, s_j4, s_j5] = sin;
+        let [c_j1, c_j2, c_j4, c_j5] = cos;
+
+        // link 3 (j3): frame, in link frame 1 coordinates
+        let t1 = q[2] * s_j2;
+        let t2 = q[2] * c_j2;
+
+        // link 4 (j4): frame, in link frame 1 coordinates
+        let t3 = c_j2 * s_j4;
+        let t4 = s_j2 * s_j4;
+        let t5 = c_j2 * c_j4;
+        let t6 = s_j2 * c_j4;
+
+        // link 5 (j5): frame, in link frame 1 coordinates
+        let t7 = c_j4 * s_j5;
+        let t8 = f64::mul_add(s_j2, c_j5, t3 * s_j5);
+        let t9 = f64::mul_add(t4, s_j5, -(c_j2 * c_j5));
+
+        // velocity terms
+        let t10 = qd[0] * t1;
+        let t11 = qd[1] * t1;
+        let t12 = f64::mul_add(-0.1337, qd[0], f64::mul_add(qd[1], t2, qd[2] * s_j2));
+        let t13 = f64::mul_add(qd[4], t5, f64::mul_add(qd[3], s_j2, qd[5] * t8));
+        let t14 = f64::mul_add(qd[4], t6, qd[5] * t9) - qd[0];
+        let t15 = f64::mul_add(-qd[5], t7, f64::mul_add(qd[4], s_j4, qd[1]));
+
+        // into world coordinates
+        let velocity_2 = f64::mul_add(qd[2], c_j2, -t11);
+        let velocity_0 = f64::mul_add(c_j1, t12, -(s_j1 * t10));
+        let velocity_1 = f64::mul_add(s_j1, t12, c_j1 * t10);
+        let velocity_5 = f64::mul_add(qd[3], c_j2, -t14);
+        let velocity_3 = f64::mul_add(c_j1, t13, -(s_j1 * t15));
+        let velocity_4 = f64::mul_add(s_j1, t13, c_j1 * t15);
+        Vector6::new(
+            velocity_0,
+            velocity_1,
+            velocity_2,
+            velocity_3,
+            velocity_4,
+            velocity_5,
+        )
+    }
+
+    /// The tool velocity `J qd`: linear velocity of the tool point, then angular velocity, world coordinates.
+    ///
+    /// Algorithm: (7.14)-(7.20) in the coordinates of link frame 1, then rotated into the world.
     /// Operations: 33 mul, 16 add, 0 neg, 4 sin/cos.
+    #[cfg(not(target_feature = "fma"))]
     pub fn tip_velocity(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
         // sin and cos of the joint angles
         let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4]]);
@@ -436,7 +644,87 @@ pub mod stanford {
     /// `Jdot qd`: the classical acceleration of the tool point (and the angular acceleration) at zero joint acceleration, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.24) in the coordinates of link frame 1, then rotated into the world.
+    /// Operations: 57 mul, 30 add, 2 neg, 4 sin/cos; 20 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn jdot_qdot(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4]]);
+        let [s_j1, s_j2, s_j4, s_j5] = sin;
+        let [c_j1, c_j2, c_j4, c_j5] = cos;
+
+        // link 3 (j3): frame, in link frame 1 coordinates
+        let t1 = q[2] * s_j2;
+        let t2 = q[2] * c_j2;
+
+        // link 4 (j4): frame, in link frame 1 coordinates
+        let t3 = c_j2 * s_j4;
+        let t4 = s_j2 * s_j4;
+        let t5 = c_j2 * c_j4;
+        let t6 = s_j2 * c_j4;
+
+        // link 5 (j5): frame, in link frame 1 coordinates
+        let t7 = c_j4 * s_j5;
+        let t8 = f64::mul_add(s_j2, c_j5, t3 * s_j5);
+        let t9 = f64::mul_add(t4, s_j5, -(c_j2 * c_j5));
+
+        // velocity terms
+        let t10 = qd[1] * t2;
+        let t11 = qd[2] * s_j2;
+        let t12 = qd[3] * s_j2;
+        let t13 = qd[3] * c_j2;
+        let t14 = qd[4] * t5;
+        let t15 = qd[4] * t6;
+        let t16 = qd[4] * s_j4;
+        let t17 = qd[5] * t8;
+        let t18 = qd[5] * t9;
+        let t19 = qd[5] * t7;
+        let t20 = qd[0] * (qd[0] * 0.1337);
+        let t21 = qd[0] + qd[0];
+        let t22 = qd[1] * (qd[1] * t1);
+        let t23 = qd[0] * qd[1];
+        let t24 = qd[1] + qd[1];
+        let t25 = t11 * t24;
+        let t26 = qd[0] + t13;
+        let t27 = t12 + t14;
+        let t28 = t15 - t26;
+        let t29 = qd[1] + t16;
+        let t30 = f64::mul_add(t16, t26, qd[1] * t15);
+        let t31 = f64::mul_add(qd[1], t14, -(t12 * t16));
+        let t32 = f64::mul_add(t12, t15, t14 * t26);
+        let t33 = f64::mul_add(t19, t28, t18 * t29);
+        let t34 = f64::mul_add(t17, t29, t19 * t27);
+        let t35 = f64::mul_add(t18, t27, -(t17 * t28));
+
+        // Jdot qdot
+        let t36 = f64::mul_add(qd[2] * c_j2, t24, -f64::mul_add(qd[0], qd[0] * t1, t22));
+        let t37 = f64::mul_add(qd[1], t10, t25);
+        let t38 = f64::mul_add(t11, t21, f64::mul_add(t10, t21, -t20));
+        let t39 = f64::mul_add(qd[1], t13, -t23) - t30 - t33;
+        let t40 = t34 + f64::mul_add(qd[1], t12, t31);
+        let t41 = t35 + f64::mul_add(qd[0], t12, t32);
+
+        // into world coordinates
+        let jdot_qdot_2 = -t37;
+        let jdot_qdot_0 = f64::mul_add(c_j1, t36, -(s_j1 * t38));
+        let jdot_qdot_1 = f64::mul_add(s_j1, t36, c_j1 * t38);
+        let jdot_qdot_5 = -t40;
+        let jdot_qdot_3 = f64::mul_add(c_j1, t39, -(s_j1 * t41));
+        let jdot_qdot_4 = f64::mul_add(s_j1, t39, c_j1 * t41);
+        Vector6::new(
+            jdot_qdot_0,
+            jdot_qdot_1,
+            jdot_qdot_2,
+            jdot_qdot_3,
+            jdot_qdot_4,
+            jdot_qdot_5,
+        )
+    }
+
+    /// `Jdot qd`: the classical acceleration of the tool point (and the angular acceleration) at zero joint acceleration, world coordinates.
+    ///
+    /// Algorithm: (7.14)-(7.24) in the coordinates of link frame 1, then rotated into the world.
     /// Operations: 57 mul, 30 add, 2 neg, 4 sin/cos.
+    #[cfg(not(target_feature = "fma"))]
     pub fn jdot_qdot(q: &[f64; DOF], qd: &[f64; DOF]) -> Vector6<f64> {
         // sin and cos of the joint angles
         let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4]]);
@@ -522,7 +810,203 @@ pub mod stanford {
     /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity, viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at the tool point) to the environment.
     ///
     /// Algorithm: Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
+    /// Operations: 177 mul, 130 add, 1 neg, 5 sin/cos; 98 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn inverse_dynamics(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+        wrench: &[f64; 6],
+    ) -> SVector<f64, DOF> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
+
+        // link 1 (j1): forward recursion
+        let t1 = f64::mul_add(wrench[0], c_j1, wrench[1] * s_j1);
+        let t2 = f64::mul_add(wrench[3], c_j1, wrench[4] * s_j1);
+        let t3 = f64::mul_add(wrench[0], s_j1, -(wrench[1] * c_j1));
+        let t4 = f64::mul_add(wrench[3], s_j1, -(wrench[4] * c_j1));
+
+        // link 2 (j2): forward recursion
+        let t5 = f64::mul_add(t1, c_j2, -(wrench[2] * s_j2));
+        let t6 = f64::mul_add(wrench[2], c_j2, t1 * s_j2);
+        let t7 = f64::mul_add(t2, c_j2, -(wrench[5] * s_j2));
+        let t8 = f64::mul_add(wrench[5], c_j2, t2 * s_j2);
+        let t9 = qd[0] * qd[1];
+        let t10 = qd[0] * s_j2;
+        let t11 = qd[0] * c_j2;
+        let t12 = f64::mul_add(c_j2, t9, qdd[0] * s_j2);
+        let t13 = qdd[0] * c_j2;
+        let t14 = s_j2 * t9;
+        let t15 = t10 * t10;
+        let t16 = t10 * t11;
+        let t17 = qd[1] * t10;
+        let t18 = qd[1] * t11;
+        let t19 = f64::mul_add(qd[1], qd[1], t15);
+        let t20 = t12 + t18;
+        let t21 = f64::mul_add(t14 - t13 - t17, 0.1337, -(s_j2 * 9.81));
+        let t22 = t13 - t14;
+        let t23 = f64::mul_add(c_j2, 9.81, -((t12 - t18) * 0.1337));
+        let t24 = qdd[1] - t16;
+        let t25 = f64::mul_add(t18, 179.18432937, t12 * 179.16832937);
+        let t26 = f64::mul_add(qdd[1], 179.18432937, -(t16 * 179.16832937));
+
+        // link 3 (j3): forward recursion
+        let t27 = qd[2] * t10;
+        let t28 = qd[1] * qd[2];
+        let t29 = f64::mul_add(f64::mul_add(t11, t11, t15), 0.1337, -(q[2] * t20)) - t27
+            - t27;
+        let t30 = t28 + f64::mul_add(q[2], t24, t21 + t28);
+        let t31 = f64::mul_add(-q[2], t19, qdd[2] + t23);
+        let t32 = f64::mul_add(t29, 6.47, t20 * 27.49911);
+        let t33 = f64::mul_add(t30, 6.47, -(t24 * 27.49911));
+        let t34 = f64::mul_add(t31, 6.47, t19 * 27.49911);
+        let t35 = t30 * 27.49911;
+
+        // link 4 (j4): forward recursion
+        let t36 = f64::mul_add(t3, c_j4, t5 * s_j4);
+        let t37 = f64::mul_add(t5, c_j4, -(t3 * s_j4));
+        let t38 = f64::mul_add(t4, c_j4, t7 * s_j4);
+        let t39 = f64::mul_add(t7, c_j4, -(t4 * s_j4));
+        let t40 = qd[3] + t11;
+        let t41 = qdd[3] + t22;
+        let t42 = f64::mul_add(qd[3], t10, qdd[1]);
+        let t43 = f64::mul_add(qd[1], qd[3], -t12);
+        let t44 = f64::mul_add(qd[1], c_j4, t10 * s_j4);
+        let t45 = f64::mul_add(qd[1], s_j4, -(t10 * c_j4));
+        let t46 = f64::mul_add(s_j4, t43, -(c_j4 * t42));
+        let t47 = f64::mul_add(c_j4, t43, s_j4 * t42);
+        let t48 = f64::mul_add(t29, c_j4, t30 * s_j4);
+        let t49 = f64::mul_add(t30, c_j4, -(t29 * s_j4));
+        let t50 = t40 * t40;
+        let t51 = f64::mul_add(t44, t45, t41);
+        let t52 = f64::mul_add(t40, t45, t46);
+        let t53 = f64::mul_add(
+            t31,
+            0.29826,
+            f64::mul_add(f64::mul_add(-t45, t45, t50), 0.00536544, t52 * 0.20597356),
+        );
+        let t54 = f64::mul_add(
+            t48,
+            0.29826,
+            f64::mul_add(f64::mul_add(-t40, t44, t47), 0.00536544, -(t51 * 0.20597356)),
+        );
+
+        // link 5 (j5): forward recursion
+        let t55 = f64::mul_add(t36, c_j5, -(t6 * s_j5));
+        let t56 = f64::mul_add(t6, c_j5, t36 * s_j5);
+        let t57 = f64::mul_add(t38, c_j5, -(t8 * s_j5));
+        let t58 = f64::mul_add(t8, c_j5, t38 * s_j5);
+        let t59 = qd[4] + t45;
+        let t60 = qdd[4] + t47;
+        let t61 = f64::mul_add(-qd[4], t40, t46);
+        let t62 = f64::mul_add(qd[4], t44, -t41);
+        let t63 = f64::mul_add(t44, c_j5, t40 * s_j5);
+        let t64 = f64::mul_add(c_j5, t61, s_j5 * t62);
+        let t65 = f64::mul_add(t40, c_j5, -(t44 * s_j5));
+        let t66 = f64::mul_add(s_j5, t61, -(c_j5 * t62));
+        let t67 = t59 * t59;
+        let t68 = t59 * t63;
+        let t69 = t63 * t65;
+        let t70 = t59 * t65;
+        let t71 = f64::mul_add(t68, 0.0025999999999999357, (t69 - t60) * 0.00106974);
+        let t72 = f64::mul_add(
+            -0.79443,
+            t49,
+            f64::mul_add(
+                -0.00106974,
+                f64::mul_add(-t65, t65, t67),
+                f64::mul_add(t64, 1.24761283, -(t70 * 1.24501283)),
+            ),
+        );
+        let t73 = f64::mul_add(
+            f64::mul_add(t48, c_j5, -(t31 * s_j5)),
+            0.79443,
+            f64::mul_add(
+                -1.24761283,
+                t69,
+                f64::mul_add(t60, 1.24501283, -((t66 + t68) * 0.00106974)),
+            ),
+        );
+
+        // link 6 (j6): forward recursion
+        let t74 = f64::mul_add(t55, c_j6, t37 * s_j6);
+        let t75 = f64::mul_add(t37, c_j6, -(t55 * s_j6));
+        let t76 = f64::mul_add(t57, c_j6, t39 * s_j6);
+        let t77 = f64::mul_add(t39, c_j6, -(t57 * s_j6));
+        let t78 = qd[5] + t65;
+
+        // link 6 (j6): backward recursion
+        let t79 = f64::mul_add(t78 * f64::mul_add(t59, c_j6, t63 * s_j6), 0.0003, t76);
+        let t80 = f64::mul_add(
+            -0.0003,
+            t78 * f64::mul_add(t59, s_j6, -(t63 * c_j6)),
+            t77,
+        );
+        let tau_j6 = f64::mul_add(qdd[5] + t66, 0.0003, t58);
+        let t81 = f64::mul_add(c_j6, t74, -(s_j6 * t75));
+        let t82 = f64::mul_add(s_j6, t74, c_j6 * t75);
+        let t83 = f64::mul_add(c_j6, t79, -(s_j6 * t80));
+        let t84 = f64::mul_add(s_j6, t79, c_j6 * t80);
+
+        // link 5 (j5): backward recursion
+        let t85 = f64::mul_add(t60 - t69, 0.79443, t81);
+        let t86 = f64::mul_add(t70 - t64, 0.79443, t82);
+        let t87 = t72 + t83;
+        let tau_j5 = t73 + t84;
+        let t88 = t71 + tau_j6;
+        let t89 = f64::mul_add(f64::mul_add(t63, t63, t67), 0.79443, -t56);
+        let t90 = f64::mul_add(c_j5, t85, -(s_j5 * t89));
+        let t91 = f64::mul_add(s_j5, t85, c_j5 * t89);
+        let t92 = f64::mul_add(c_j5, t87, s_j5 * t88);
+        let t93 = f64::mul_add(s_j5, t87, -(c_j5 * t88));
+
+        // link 4 (j4): backward recursion
+        let t94 = f64::mul_add(-0.29826, t51, t90);
+        let t95 = f64::mul_add(-0.29826, f64::mul_add(t44, t44, t50), t86);
+        let t96 = t53 + t92;
+        let t97 = t54 + t93;
+        let t98 = f64::mul_add(-0.00536544, t51, tau_j5);
+        let t99 = f64::mul_add(t52, 0.29826, -t91);
+        let tau_j4 = -t97;
+        let t100 = f64::mul_add(c_j4, t94, -(s_j4 * t95));
+        let t101 = f64::mul_add(s_j4, t94, c_j4 * t95);
+        let t102 = f64::mul_add(c_j4, t96, -(s_j4 * t98));
+        let t103 = f64::mul_add(s_j4, t96, c_j4 * t98);
+
+        // link 3 (j3): backward recursion
+        let t104 = t33 + t101;
+        let tau_j3 = t34 + t99;
+        let t105 = f64::mul_add(q[2], t32 + t100, f64::mul_add(-27.49911, t29, t103));
+        let t106 = f64::mul_add(q[2], t104, -t35) - t102;
+
+        // link 2 (j2): backward recursion
+        let tau_j2 = t26 + t106;
+        let t107 = f64::mul_add(
+            s_j2,
+            f64::mul_add(tau_j3, 0.1337, t105 - t25),
+            c_j2
+                * f64::mul_add(
+                    t104,
+                    0.1337,
+                    f64::mul_add(t17, 0.015999999999991132, t97),
+                ),
+        );
+
+        // link 1 (j1): backward recursion
+        let tau_j1 = f64::mul_add(qdd[0], 4.5325332225, -t107);
+        SVector::from_array_storage(
+            ArrayStorage([[tau_j1, tau_j2, tau_j3, tau_j4, tau_j5, tau_j6]]),
+        )
+    }
+
+    /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity, viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at the tool point) to the environment.
+    ///
+    /// Algorithm: Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
     /// Operations: 177 mul, 130 add, 1 neg, 5 sin/cos.
+    #[cfg(not(target_feature = "fma"))]
     pub fn inverse_dynamics(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -695,7 +1179,169 @@ pub mod stanford {
     /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity and viscous friction, the tool free (no wrench): [`inverse_dynamics`] with a zero wrench, without the wrench's work.
     ///
     /// Algorithm: Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
+    /// Operations: 133 mul, 102 add, 1 neg, 4 sin/cos; 70 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn inverse_dynamics_without_wrench(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+    ) -> SVector<f64, DOF> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[1], q[3], q[4], q[5]]);
+        let [s_j2, s_j4, s_j5, s_j6] = sin;
+        let [c_j2, c_j4, c_j5, c_j6] = cos;
+
+        // link 2 (j2): forward recursion
+        let t1 = qd[0] * qd[1];
+        let t2 = qd[0] * s_j2;
+        let t3 = qd[0] * c_j2;
+        let t4 = f64::mul_add(c_j2, t1, qdd[0] * s_j2);
+        let t5 = qdd[0] * c_j2;
+        let t6 = s_j2 * t1;
+        let t7 = t2 * t2;
+        let t8 = t2 * t3;
+        let t9 = qd[1] * t2;
+        let t10 = qd[1] * t3;
+        let t11 = f64::mul_add(qd[1], qd[1], t7);
+        let t12 = t4 + t10;
+        let t13 = f64::mul_add(t6 - t5 - t9, 0.1337, -(s_j2 * 9.81));
+        let t14 = t5 - t6;
+        let t15 = f64::mul_add(c_j2, 9.81, -((t4 - t10) * 0.1337));
+        let t16 = qdd[1] - t8;
+        let t17 = f64::mul_add(t10, 179.18432937, t4 * 179.16832937);
+        let t18 = f64::mul_add(qdd[1], 179.18432937, -(t8 * 179.16832937));
+
+        // link 3 (j3): forward recursion
+        let t19 = qd[2] * t2;
+        let t20 = qd[1] * qd[2];
+        let t21 = f64::mul_add(f64::mul_add(t3, t3, t7), 0.1337, -(q[2] * t12)) - t19
+            - t19;
+        let t22 = t20 + f64::mul_add(q[2], t16, t13 + t20);
+        let t23 = f64::mul_add(-q[2], t11, qdd[2] + t15);
+        let t24 = f64::mul_add(t21, 6.47, t12 * 27.49911);
+        let t25 = f64::mul_add(t22, 6.47, -(t16 * 27.49911));
+        let t26 = f64::mul_add(t23, 6.47, t11 * 27.49911);
+        let t27 = t22 * 27.49911;
+
+        // link 4 (j4): forward recursion
+        let t28 = qd[3] + t3;
+        let t29 = qdd[3] + t14;
+        let t30 = f64::mul_add(qd[3], t2, qdd[1]);
+        let t31 = f64::mul_add(qd[1], qd[3], -t4);
+        let t32 = f64::mul_add(qd[1], c_j4, t2 * s_j4);
+        let t33 = f64::mul_add(qd[1], s_j4, -(t2 * c_j4));
+        let t34 = f64::mul_add(s_j4, t31, -(c_j4 * t30));
+        let t35 = f64::mul_add(c_j4, t31, s_j4 * t30);
+        let t36 = f64::mul_add(t21, c_j4, t22 * s_j4);
+        let t37 = f64::mul_add(t22, c_j4, -(t21 * s_j4));
+        let t38 = t28 * t28;
+        let t39 = f64::mul_add(t32, t33, t29);
+        let t40 = f64::mul_add(t28, t33, t34);
+        let t41 = f64::mul_add(t32, t32, t38) * 0.29826;
+        let t42 = f64::mul_add(
+            t23,
+            0.29826,
+            f64::mul_add(f64::mul_add(-t33, t33, t38), 0.00536544, t40 * 0.20597356),
+        );
+        let t43 = f64::mul_add(
+            t36,
+            0.29826,
+            f64::mul_add(f64::mul_add(-t28, t32, t35), 0.00536544, -(t39 * 0.20597356)),
+        );
+
+        // link 5 (j5): forward recursion
+        let t44 = qd[4] + t33;
+        let t45 = qdd[4] + t35;
+        let t46 = f64::mul_add(-qd[4], t28, t34);
+        let t47 = f64::mul_add(qd[4], t32, -t29);
+        let t48 = f64::mul_add(t32, c_j5, t28 * s_j5);
+        let t49 = f64::mul_add(c_j5, t46, s_j5 * t47);
+        let t50 = f64::mul_add(t28, c_j5, -(t32 * s_j5));
+        let t51 = f64::mul_add(s_j5, t46, -(c_j5 * t47));
+        let t52 = t44 * t44;
+        let t53 = t44 * t48;
+        let t54 = t48 * t50;
+        let t55 = t44 * t50;
+        let t56 = (t45 - t54) * 0.79443;
+        let t57 = f64::mul_add(t48, t48, t52) * 0.79443;
+        let t58 = f64::mul_add(t53, 0.0025999999999999357, (t54 - t45) * 0.00106974);
+        let t59 = f64::mul_add(
+            -0.79443,
+            t37,
+            f64::mul_add(
+                -0.00106974,
+                f64::mul_add(-t50, t50, t52),
+                f64::mul_add(t49, 1.24761283, -(t55 * 1.24501283)),
+            ),
+        );
+        let t60 = f64::mul_add(
+            f64::mul_add(t36, c_j5, -(t23 * s_j5)),
+            0.79443,
+            f64::mul_add(
+                -1.24761283,
+                t54,
+                f64::mul_add(t45, 1.24501283, -((t51 + t53) * 0.00106974)),
+            ),
+        );
+
+        // link 6 (j6): forward recursion
+        let t61 = qd[5] + t50;
+        let t62 = t61 * f64::mul_add(t44, c_j6, t48 * s_j6) * 0.0003;
+        let t63 = t61 * f64::mul_add(t44, s_j6, -(t48 * c_j6)) * 0.0003;
+        let tau_j6 = (qdd[5] + t51) * 0.0003;
+
+        // link 6 (j6): backward recursion
+        let t64 = f64::mul_add(c_j6, t62, s_j6 * t63);
+        let t65 = f64::mul_add(s_j6, t62, -(c_j6 * t63));
+
+        // link 5 (j5): backward recursion
+        let t66 = t59 + t64;
+        let tau_j5 = t60 + t65;
+        let t67 = t58 + tau_j6;
+        let t68 = f64::mul_add(c_j5, t56, -(s_j5 * t57));
+        let t69 = f64::mul_add(s_j5, t56, c_j5 * t57);
+        let t70 = f64::mul_add(c_j5, t66, s_j5 * t67);
+        let t71 = f64::mul_add(s_j5, t66, -(c_j5 * t67));
+
+        // link 4 (j4): backward recursion
+        let t72 = f64::mul_add(-0.29826, t39, t68);
+        let t73 = f64::mul_add(t55 - t49, 0.79443, -t41);
+        let t74 = t42 + t70;
+        let t75 = t43 + t71;
+        let t76 = f64::mul_add(-0.00536544, t39, tau_j5);
+        let t77 = f64::mul_add(t40, 0.29826, -t69);
+        let tau_j4 = -t75;
+        let t78 = f64::mul_add(c_j4, t72, -(s_j4 * t73));
+        let t79 = f64::mul_add(s_j4, t72, c_j4 * t73);
+        let t80 = f64::mul_add(c_j4, t74, -(s_j4 * t76));
+        let t81 = f64::mul_add(s_j4, t74, c_j4 * t76);
+
+        // link 3 (j3): backward recursion
+        let t82 = t25 + t79;
+        let tau_j3 = t26 + t77;
+        let t83 = f64::mul_add(q[2], t24 + t78, f64::mul_add(-27.49911, t21, t81));
+        let t84 = f64::mul_add(q[2], t82, -t27) - t80;
+
+        // link 2 (j2): backward recursion
+        let tau_j2 = t18 + t84;
+        let t85 = f64::mul_add(
+            s_j2,
+            f64::mul_add(tau_j3, 0.1337, t83 - t17),
+            c_j2 * f64::mul_add(t82, 0.1337, f64::mul_add(t9, 0.015999999999991132, t75)),
+        );
+
+        // link 1 (j1): backward recursion
+        let tau_j1 = f64::mul_add(qdd[0], 4.5325332225, -t85);
+        SVector::from_array_storage(
+            ArrayStorage([[tau_j1, tau_j2, tau_j3, tau_j4, tau_j5, tau_j6]]),
+        )
+    }
+
+    /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity and viscous friction, the tool free (no wrench): [`inverse_dynamics`] with a zero wrench, without the wrench's work.
+    ///
+    /// Algorithm: Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
     /// Operations: 133 mul, 102 add, 1 neg, 4 sin/cos.
+    #[cfg(not(target_feature = "fma"))]
     pub fn inverse_dynamics_without_wrench(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -839,7 +1485,131 @@ pub mod stanford {
     /// The joint-space inertia matrix M(q).
     ///
     /// Algorithm: the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
+    /// Operations: 71 mul, 66 add, 7 neg, 3 sin/cos; 28 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn mass_matrix(q: &[f64; DOF]) -> SMatrix<f64, DOF, DOF> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[1], q[3], q[4], 0.0]);
+        let [s_j2, s_j4, s_j5, _] = sin;
+        let [c_j2, c_j4, c_j5, _] = cos;
+
+        // link 5 (j5): composite inertia
+        let t1 = f64::mul_add(c_j5, c_j5, -(s_j5 * s_j5)) * 0.623656415;
+        let t2 = 0.623956415 - t1;
+        let t3 = s_j5 * c_j5 * 1.24731283;
+        let t4 = s_j5 * 0.00106974;
+        let t5 = c_j5 * 0.00106974;
+        let t6 = s_j5 * 0.79443;
+        let mass_2_4 = -t6;
+        let t7 = c_j5 * 0.79443;
+        let t8 = s_j5 * 0.0003;
+        let mass_3_5 = c_j5 * 0.0003;
+
+        // link 4 (j4): composite inertia
+        let t9 = t1 + 0.829929975;
+        let t10 = t5 + 0.00536544;
+        let t11 = t2 + 1.45098639;
+        let t12 = (t11 - (t2 - 1.03903927)) * 0.5;
+        let mass_3_3 = t11 - t12;
+        let mass_3_4 = -t5;
+        let t13 = f64::mul_add(c_j4, c_j4, -(s_j4 * s_j4));
+        let t14 = s_j4 * c_j4 * 2.0;
+        let t15 = t9 + t12;
+        let t16 = (t9 - t12) * 0.5;
+        let t17 = f64::mul_add(t4, t14, f64::mul_add(t15, 0.5, t13 * t16));
+        let t18 = t15 - t17;
+        let t19 = t14 * t16;
+        let t20 = f64::mul_add(s_j4, t10, -(c_j4 * t3));
+        let t21 = f64::mul_add(s_j4, t3, c_j4 * t10);
+        let t22 = c_j4 * t6;
+        let t23 = s_j4 * 0.29826;
+        let t24 = t22 - t23;
+        let t25 = f64::mul_add(s_j4, t6, c_j4 * 0.29826);
+        let t26 = c_j4 * t8;
+        let t27 = s_j4 * t8;
+        let t28 = c_j4 * t7;
+        let t29 = s_j4 * t7;
+        let t30 = f64::mul_add(c_j4, t4, s_j4 * 1.24501283);
+        let t31 = f64::mul_add(c_j4, 1.24501283, -(s_j4 * t4));
+        let mass_1_2 = -t25;
+
+        // link 3 (j3): composite inertia
+        let t32 = t7 - 27.49911;
+        let t33 = t23 - t22;
+        let t34 = f64::mul_add(q[2], 6.47, t32);
+        let t35 = f64::mul_add(q[2], t32, q[2] * t34);
+        let t36 = t17 + t35;
+        let t37 = t18 + t35;
+        let t38 = q[2] * t24;
+        let t39 = t20 - t38;
+        let t40 = f64::mul_add(q[2], t25, t21);
+        let mass_1_4 = f64::mul_add(q[2], t29, t30);
+        let t41 = f64::mul_add(q[2], t28, t31);
+        let t42 = t36 + t37;
+        let t43 = (t42 - (t36 - t37)) * 0.5;
+        let t44 = t42 - t43;
+        let t45 = f64::mul_add(t4, t13, -t19);
+        let mass_1_3 = t38 - t20;
+        let mass_1_5 = -t26;
+
+        // link 2 (j2): composite inertia
+        let t46 = t44 + 179.18432937;
+        let t47 = mass_3_3 + t46;
+        let t48 = (t47 - (t46 - mass_3_3)) * 0.5;
+        let mass_1_1 = t47 - t48;
+        let t49 = t33 + 0.865039;
+        let t50 = (t33 + t49) * 0.1337;
+        let t51 = t50 + (t43 + 179.16832937);
+        let t52 = t48 + t50;
+        let t53 = f64::mul_add(
+            t40,
+            s_j2 * c_j2 * 2.0,
+            f64::mul_add(
+                t51 + t52,
+                0.5,
+                -(f64::mul_add(c_j2, c_j2, -(s_j2 * s_j2)) * ((t51 - t52) * 0.5)),
+            ),
+        );
+        let t54 = f64::mul_add(
+            s_j2,
+            f64::mul_add(-0.1337, t25, t45),
+            c_j2 * f64::mul_add(t34, 0.1337, t39),
+        );
+        let t55 = s_j2 * t27;
+        let t56 = f64::mul_add(
+            s_j2,
+            f64::mul_add(-0.106215291, s_j5, t41),
+            c_j2 * f64::mul_add(t29, 0.1337, t5),
+        );
+        let t57 = c_j2 * f64::mul_add(t24, 0.1337, t12 - t11);
+        let t58 = s_j2 * t49;
+
+        // link 1 (j1): composite inertia
+        let t59 = t53 + 4.5325332225;
+        let t60 = mass_1_1 + t59;
+        let mass_0_0 = f64::mul_add(-0.5, t60 - (t59 - mass_1_1), t60);
+        let mass_0_1 = -t54;
+        let mass_0_5 = f64::mul_add(c_j2, mass_3_5, -t55);
+        let mass_0_4 = -t56;
+        let mass_0_3 = f64::mul_add(s_j2, t40, -t57);
+        let mass_0_2 = -t58;
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [mass_0_0, mass_0_1, mass_0_2, mass_0_3, mass_0_4, mass_0_5],
+                [mass_0_1, mass_1_1, mass_1_2, mass_1_3, mass_1_4, mass_1_5],
+                [mass_0_2, mass_1_2, 6.47, 0.0, mass_2_4, 0.0],
+                [mass_0_3, mass_1_3, 0.0, mass_3_3, mass_3_4, mass_3_5],
+                [mass_0_4, mass_1_4, mass_2_4, mass_3_4, 1.24501283, 0.0],
+                [mass_0_5, mass_1_5, 0.0, mass_3_5, 0.0, 0.0003],
+            ]),
+        )
+    }
+
+    /// The joint-space inertia matrix M(q).
+    ///
+    /// Algorithm: the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
     /// Operations: 71 mul, 66 add, 7 neg, 3 sin/cos.
+    #[cfg(not(target_feature = "fma"))]
     pub fn mass_matrix(q: &[f64; DOF]) -> SMatrix<f64, DOF, DOF> {
         // sin and cos of the joint angles
         let (sin, cos) = sin_cos([q[1], q[3], q[4], 0.0]);
@@ -949,7 +1719,480 @@ pub mod stanford {
     /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
     ///
     /// Algorithm: inverse dynamics by Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
+    /// Operations: 326 mul, 253 add, 14 neg, 5 sin/cos; 156 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn unified(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+        wrench: &[f64; 6],
+    ) -> Unified {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
+
+        // link 1 (j1): frame, in world coordinates
+        let jacobian_3_1 = -s_j1;
+
+        // link 2 (j2): frame, in world coordinates
+        let t1 = c_j1 * c_j2;
+        let t2 = s_j1 * c_j2;
+        let jacobian_0_2 = c_j1 * s_j2;
+        let jacobian_1_2 = s_j1 * s_j2;
+        let t3 = s_j1 * 0.1337;
+
+        // link 3 (j3): frame, in world coordinates
+        let t4 = q[2] * c_j2;
+        let position_x = f64::mul_add(q[2], jacobian_0_2, -t3);
+        let position_y = f64::mul_add(c_j1, 0.1337, q[2] * jacobian_1_2);
+        let position_z = t4 + 0.412;
+
+        // link 4 (j4): frame, in world coordinates
+        let t5 = s_j2 * s_j4;
+        let t6 = f64::mul_add(s_j1, c_j4, t1 * s_j4);
+        let t7 = f64::mul_add(t2, s_j4, -(c_j1 * c_j4));
+        let t8 = s_j2 * c_j4;
+        let jacobian_5_4 = -t8;
+        let jacobian_3_4 = f64::mul_add(t1, c_j4, -(s_j1 * s_j4));
+        let jacobian_4_4 = f64::mul_add(t2, c_j4, c_j1 * s_j4);
+
+        // link 5 (j5): frame, in world coordinates
+        let t9 = f64::mul_add(t6, c_j5, -(jacobian_0_2 * s_j5));
+        let t10 = f64::mul_add(t7, c_j5, -(jacobian_1_2 * s_j5));
+        let t11 = f64::mul_add(t5, c_j5, c_j2 * s_j5);
+        let rotation_02 = f64::mul_add(jacobian_0_2, c_j5, t6 * s_j5);
+        let rotation_12 = f64::mul_add(jacobian_1_2, c_j5, t7 * s_j5);
+        let rotation_22 = f64::mul_add(c_j2, c_j5, -(t5 * s_j5));
+
+        // link 6 (j6): frame, in world coordinates
+        let rotation_00 = f64::mul_add(t9, c_j6, jacobian_3_4 * s_j6);
+        let rotation_10 = f64::mul_add(t10, c_j6, jacobian_4_4 * s_j6);
+        let t12 = f64::mul_add(t11, c_j6, t8 * s_j6);
+        let rotation_20 = -t12;
+        let rotation_01 = f64::mul_add(jacobian_3_4, c_j6, -(t9 * s_j6));
+        let rotation_11 = f64::mul_add(jacobian_4_4, c_j6, -(t10 * s_j6));
+        let rotation_21 = f64::mul_add(t11, s_j6, -(t8 * c_j6));
+
+        // link 1 (j1): Jacobian column
+        let jacobian_0_0 = -position_y;
+
+        // link 2 (j2): Jacobian column
+        let jacobian_0_1 = c_j1 * t4;
+        let jacobian_1_1 = s_j1 * t4;
+        let t13 = f64::mul_add(s_j1, position_y, c_j1 * position_x);
+        let jacobian_2_1 = -t13;
+
+        // velocity terms
+        let t14 = qd[0] * position_y;
+        let t15 = qd[0] * position_x;
+        let t16 = qd[1] * jacobian_0_1;
+        let t17 = qd[1] * jacobian_1_1;
+        let t18 = qd[1] * t13;
+        let t19 = qd[2] * jacobian_0_2;
+        let t20 = qd[2] * jacobian_1_2;
+        let t21 = qd[2] * c_j2;
+        let t22 = qd[1] * s_j1;
+        let t23 = qd[1] * c_j1;
+        let t24 = qd[3] * jacobian_0_2;
+        let t25 = qd[3] * jacobian_1_2;
+        let t26 = qd[3] * c_j2;
+        let t27 = qd[4] * jacobian_3_4;
+        let t28 = qd[4] * jacobian_4_4;
+        let t29 = qd[4] * t8;
+        let t30 = qd[5] * rotation_02;
+        let t31 = qd[5] * rotation_12;
+        let t32 = qd[5] * rotation_22;
+        let t33 = qd[0] + qd[0];
+        let t34 = f64::mul_add(t18, t23, t17 * t33);
+        let t35 = f64::mul_add(t16, t33, -(t18 * t22));
+        let t36 = f64::mul_add(t17, t22, t16 * t23);
+        let velocity_0 = t16 + t19 - t14;
+        let velocity_1 = t17 + (t15 + t20);
+        let velocity_2 = t21 - t18;
+        let t37 = t22 + t22;
+        let t38 = t23 + t23;
+        let t39 = f64::mul_add(t21, t38, -(t20 * t33));
+        let t40 = f64::mul_add(t19, t33, t21 * t37);
+        let t41 = f64::mul_add(t20, t37, t19 * t38);
+        let t42 = t24 - t22;
+        let t43 = t23 + t25;
+        let t44 = qd[0] + t26;
+        let t45 = f64::mul_add(t23, t26, -(qd[0] * t25));
+        let t46 = f64::mul_add(qd[0], t24, t22 * t26);
+        let t47 = f64::mul_add(t22, t25, t23 * t24);
+        let t48 = t27 + t42;
+        let t49 = t28 + t43;
+        let t50 = t44 - t29;
+        let t51 = f64::mul_add(t29, t43, t28 * t44);
+        let t52 = f64::mul_add(t27, t44, t29 * t42);
+        let t53 = f64::mul_add(t28, t42, -(t27 * t43));
+        let velocity_3 = t30 + t48;
+        let velocity_4 = t31 + t49;
+        let velocity_5 = t32 + t50;
+        let t54 = f64::mul_add(t32, t49, -(t31 * t50));
+        let t55 = f64::mul_add(t30, t50, -(t32 * t48));
+        let t56 = f64::mul_add(t31, t48, -(t30 * t49));
+
+        // Jdot qdot
+        let jdot_qdot_0 = f64::mul_add(-qd[0], t15, t39) - t34;
+        let jdot_qdot_1 = f64::mul_add(-qd[0], t14, t35 + t40);
+        let jdot_qdot_2 = -(t36 + t41);
+        let jdot_qdot_3 = f64::mul_add(-qd[0], t23, t45 + t54) - t51;
+        let jdot_qdot_4 = f64::mul_add(-qd[0], t22, t46 + (t52 + t55));
+        let jdot_qdot_5 = t53 + t56 - t47;
+
+        // link 2 (j2): forward recursion
+        let t57 = qd[0] * qd[1];
+        let t58 = qd[0] * s_j2;
+        let t59 = qd[0] * c_j2;
+        let t60 = f64::mul_add(c_j2, t57, qdd[0] * s_j2);
+        let t61 = qdd[0] * c_j2;
+        let t62 = s_j2 * t57;
+        let t63 = t58 * t58;
+        let t64 = t58 * t59;
+        let t65 = qd[1] * t58;
+        let t66 = qd[1] * t59;
+        let t67 = f64::mul_add(qd[1], qd[1], t63);
+        let t68 = t60 + t66;
+        let t69 = f64::mul_add(t62 - t61 - t65, 0.1337, -(s_j2 * 9.81));
+        let t70 = t61 - t62;
+        let t71 = f64::mul_add(c_j2, 9.81, -((t60 - t66) * 0.1337));
+        let t72 = qdd[1] - t64;
+        let t73 = f64::mul_add(t66, 179.18432937, t60 * 179.16832937);
+        let t74 = f64::mul_add(qdd[1], 179.18432937, -(t64 * 179.16832937));
+
+        // link 3 (j3): forward recursion
+        let t75 = qd[2] * t58;
+        let t76 = qd[1] * qd[2];
+        let t77 = f64::mul_add(f64::mul_add(t59, t59, t63), 0.1337, -(q[2] * t68)) - t75
+            - t75;
+        let t78 = t76 + f64::mul_add(q[2], t72, t69 + t76);
+        let t79 = f64::mul_add(-q[2], t67, qdd[2] + t71);
+        let t80 = f64::mul_add(t77, 6.47, t68 * 27.49911);
+        let t81 = f64::mul_add(t78, 6.47, -(t72 * 27.49911));
+        let t82 = f64::mul_add(t79, 6.47, t67 * 27.49911);
+        let t83 = t78 * 27.49911;
+
+        // link 4 (j4): forward recursion
+        let t84 = qd[3] + t59;
+        let t85 = qdd[3] + t70;
+        let t86 = f64::mul_add(qd[3], t58, qdd[1]);
+        let t87 = f64::mul_add(qd[1], qd[3], -t60);
+        let t88 = f64::mul_add(qd[1], c_j4, s_j4 * t58);
+        let t89 = f64::mul_add(qd[1], s_j4, -(c_j4 * t58));
+        let t90 = f64::mul_add(s_j4, t87, -(c_j4 * t86));
+        let t91 = f64::mul_add(c_j4, t87, s_j4 * t86);
+        let t92 = f64::mul_add(c_j4, t77, s_j4 * t78);
+        let t93 = f64::mul_add(c_j4, t78, -(s_j4 * t77));
+        let t94 = t84 * t84;
+        let t95 = f64::mul_add(t88, t89, t85);
+        let t96 = f64::mul_add(t84, t89, t90);
+        let t97 = f64::mul_add(
+            t79,
+            0.29826,
+            f64::mul_add(f64::mul_add(-t89, t89, t94), 0.00536544, t96 * 0.20597356),
+        );
+        let t98 = f64::mul_add(
+            t92,
+            0.29826,
+            f64::mul_add(f64::mul_add(-t84, t88, t91), 0.00536544, -(t95 * 0.20597356)),
+        );
+
+        // link 5 (j5): forward recursion
+        let t99 = qd[4] + t89;
+        let t100 = qdd[4] + t91;
+        let t101 = f64::mul_add(-qd[4], t84, t90);
+        let t102 = f64::mul_add(qd[4], t88, -t85);
+        let t103 = f64::mul_add(c_j5, t88, s_j5 * t84);
+        let t104 = f64::mul_add(c_j5, t101, s_j5 * t102);
+        let t105 = f64::mul_add(c_j5, t84, -(s_j5 * t88));
+        let t106 = f64::mul_add(s_j5, t101, -(c_j5 * t102));
+        let t107 = t99 * t99;
+        let t108 = t99 * t103;
+        let t109 = t103 * t105;
+        let t110 = t99 * t105;
+        let t111 = f64::mul_add(t108, 0.0025999999999999357, (t109 - t100) * 0.00106974);
+        let t112 = f64::mul_add(
+            -0.79443,
+            t93,
+            f64::mul_add(
+                -0.00106974,
+                f64::mul_add(-t105, t105, t107),
+                f64::mul_add(t104, 1.24761283, -(t110 * 1.24501283)),
+            ),
+        );
+        let t113 = f64::mul_add(
+            f64::mul_add(c_j5, t92, -(s_j5 * t79)),
+            0.79443,
+            f64::mul_add(
+                -1.24761283,
+                t109,
+                f64::mul_add(t100, 1.24501283, -((t106 + t108) * 0.00106974)),
+            ),
+        );
+
+        // link 6 (j6): forward recursion
+        let t114 = qd[5] + t105;
+
+        // tip wrench into the tool frame
+        let t115 = f64::mul_add(
+            -wrench[2],
+            t12,
+            f64::mul_add(wrench[0], rotation_00, wrench[1] * rotation_10),
+        );
+        let t116 = f64::mul_add(
+            wrench[2],
+            rotation_21,
+            f64::mul_add(wrench[0], rotation_01, wrench[1] * rotation_11),
+        );
+        let t117 = f64::mul_add(
+            wrench[2],
+            rotation_22,
+            f64::mul_add(wrench[0], rotation_02, wrench[1] * rotation_12),
+        );
+        let t118 = f64::mul_add(
+            -wrench[5],
+            t12,
+            f64::mul_add(wrench[3], rotation_00, wrench[4] * rotation_10),
+        );
+        let t119 = f64::mul_add(
+            wrench[5],
+            rotation_21,
+            f64::mul_add(wrench[3], rotation_01, wrench[4] * rotation_11),
+        );
+        let t120 = f64::mul_add(
+            wrench[5],
+            rotation_22,
+            f64::mul_add(wrench[3], rotation_02, wrench[4] * rotation_12),
+        );
+
+        // link 6 (j6): backward recursion
+        let t121 = f64::mul_add(
+            t114 * f64::mul_add(c_j6, t99, s_j6 * t103),
+            0.0003,
+            t118,
+        );
+        let t122 = f64::mul_add(
+            -0.0003,
+            t114 * f64::mul_add(s_j6, t99, -(c_j6 * t103)),
+            t119,
+        );
+        let tau_j6 = f64::mul_add(qdd[5] + t106, 0.0003, t120);
+        let t123 = f64::mul_add(c_j6, t115, -(s_j6 * t116));
+        let t124 = f64::mul_add(s_j6, t115, c_j6 * t116);
+        let t125 = f64::mul_add(c_j6, t121, -(s_j6 * t122));
+        let t126 = f64::mul_add(s_j6, t121, c_j6 * t122);
+
+        // link 5 (j5): backward recursion
+        let t127 = f64::mul_add(t100 - t109, 0.79443, t123);
+        let t128 = f64::mul_add(t110 - t104, 0.79443, t124);
+        let t129 = t112 + t125;
+        let tau_j5 = t113 + t126;
+        let t130 = t111 + tau_j6;
+        let t131 = f64::mul_add(f64::mul_add(t103, t103, t107), 0.79443, -t117);
+        let t132 = f64::mul_add(c_j5, t127, -(s_j5 * t131));
+        let t133 = f64::mul_add(s_j5, t127, c_j5 * t131);
+        let t134 = f64::mul_add(c_j5, t129, s_j5 * t130);
+        let t135 = f64::mul_add(s_j5, t129, -(c_j5 * t130));
+
+        // link 4 (j4): backward recursion
+        let t136 = f64::mul_add(-0.29826, t95, t132);
+        let t137 = f64::mul_add(-0.29826, f64::mul_add(t88, t88, t94), t128);
+        let t138 = t97 + t134;
+        let t139 = t98 + t135;
+        let t140 = f64::mul_add(-0.00536544, t95, tau_j5);
+        let t141 = f64::mul_add(t96, 0.29826, -t133);
+        let tau_j4 = -t139;
+        let t142 = f64::mul_add(c_j4, t136, -(s_j4 * t137));
+        let t143 = f64::mul_add(s_j4, t136, c_j4 * t137);
+        let t144 = f64::mul_add(c_j4, t138, -(s_j4 * t140));
+        let t145 = f64::mul_add(s_j4, t138, c_j4 * t140);
+
+        // link 3 (j3): backward recursion
+        let t146 = t81 + t143;
+        let tau_j3 = t82 + t141;
+        let t147 = f64::mul_add(q[2], t80 + t142, f64::mul_add(-27.49911, t77, t145));
+        let t148 = f64::mul_add(q[2], t146, -t83) - t144;
+
+        // link 2 (j2): backward recursion
+        let tau_j2 = t74 + t148;
+        let t149 = f64::mul_add(
+            s_j2,
+            f64::mul_add(tau_j3, 0.1337, t147 - t73),
+            c_j2
+                * f64::mul_add(
+                    t146,
+                    0.1337,
+                    f64::mul_add(t65, 0.015999999999991132, t139),
+                ),
+        );
+
+        // link 1 (j1): backward recursion
+        let tau_j1 = f64::mul_add(qdd[0], 4.5325332225, -t149);
+
+        // link 5 (j5): composite inertia
+        let t150 = f64::mul_add(c_j5, c_j5, -(s_j5 * s_j5)) * 0.623656415;
+        let t151 = 0.623956415 - t150;
+        let t152 = s_j5 * c_j5 * 1.24731283;
+        let t153 = s_j5 * 0.00106974;
+        let t154 = c_j5 * 0.00106974;
+        let t155 = s_j5 * 0.79443;
+        let mass_2_4 = -t155;
+        let t156 = c_j5 * 0.79443;
+        let t157 = s_j5 * 0.0003;
+        let mass_3_5 = c_j5 * 0.0003;
+
+        // link 4 (j4): composite inertia
+        let t158 = t150 + 0.829929975;
+        let t159 = t154 + 0.00536544;
+        let t160 = t151 + 1.45098639;
+        let t161 = (t160 - (t151 - 1.03903927)) * 0.5;
+        let mass_3_3 = t160 - t161;
+        let mass_3_4 = -t154;
+        let t162 = f64::mul_add(c_j4, c_j4, -(s_j4 * s_j4));
+        let t163 = s_j4 * c_j4 * 2.0;
+        let t164 = t158 + t161;
+        let t165 = (t158 - t161) * 0.5;
+        let t166 = f64::mul_add(t153, t163, f64::mul_add(t164, 0.5, t162 * t165));
+        let t167 = t164 - t166;
+        let t168 = t163 * t165;
+        let t169 = f64::mul_add(s_j4, t159, -(c_j4 * t152));
+        let t170 = f64::mul_add(s_j4, t152, c_j4 * t159);
+        let t171 = c_j4 * t155;
+        let t172 = s_j4 * 0.29826;
+        let t173 = t171 - t172;
+        let t174 = f64::mul_add(s_j4, t155, c_j4 * 0.29826);
+        let t175 = c_j4 * t157;
+        let t176 = s_j4 * t157;
+        let t177 = c_j4 * t156;
+        let t178 = s_j4 * t156;
+        let t179 = f64::mul_add(c_j4, t153, s_j4 * 1.24501283);
+        let t180 = f64::mul_add(c_j4, 1.24501283, -(s_j4 * t153));
+        let mass_1_2 = -t174;
+
+        // link 3 (j3): composite inertia
+        let t181 = t156 - 27.49911;
+        let t182 = t172 - t171;
+        let t183 = f64::mul_add(q[2], 6.47, t181);
+        let t184 = f64::mul_add(q[2], t181, q[2] * t183);
+        let t185 = t166 + t184;
+        let t186 = t167 + t184;
+        let t187 = q[2] * t173;
+        let t188 = t169 - t187;
+        let t189 = f64::mul_add(q[2], t174, t170);
+        let mass_1_4 = f64::mul_add(q[2], t178, t179);
+        let t190 = f64::mul_add(q[2], t177, t180);
+        let t191 = t185 + t186;
+        let t192 = (t191 - (t185 - t186)) * 0.5;
+        let t193 = t191 - t192;
+        let t194 = f64::mul_add(t153, t162, -t168);
+        let mass_1_3 = t187 - t169;
+        let mass_1_5 = -t175;
+
+        // link 2 (j2): composite inertia
+        let t195 = t193 + 179.18432937;
+        let t196 = mass_3_3 + t195;
+        let t197 = (t196 - (t195 - mass_3_3)) * 0.5;
+        let mass_1_1 = t196 - t197;
+        let t198 = t182 + 0.865039;
+        let t199 = (t182 + t198) * 0.1337;
+        let t200 = t199 + (t192 + 179.16832937);
+        let t201 = t197 + t199;
+        let t202 = f64::mul_add(
+            t189,
+            s_j2 * c_j2 * 2.0,
+            f64::mul_add(
+                t200 + t201,
+                0.5,
+                -(f64::mul_add(c_j2, c_j2, -(s_j2 * s_j2)) * ((t200 - t201) * 0.5)),
+            ),
+        );
+        let t203 = f64::mul_add(
+            s_j2,
+            f64::mul_add(-0.1337, t174, t194),
+            c_j2 * f64::mul_add(t183, 0.1337, t188),
+        );
+        let t204 = s_j2 * t176;
+        let t205 = f64::mul_add(
+            s_j2,
+            f64::mul_add(-0.106215291, s_j5, t190),
+            c_j2 * f64::mul_add(t178, 0.1337, t154),
+        );
+        let t206 = c_j2 * f64::mul_add(t173, 0.1337, t161 - t160);
+        let t207 = s_j2 * t198;
+
+        // link 1 (j1): composite inertia
+        let t208 = t202 + 4.5325332225;
+        let t209 = mass_1_1 + t208;
+        let mass_0_0 = f64::mul_add(-0.5, t209 - (t208 - mass_1_1), t209);
+        let mass_0_1 = -t203;
+        let mass_0_5 = f64::mul_add(c_j2, mass_3_5, -t204);
+        let mass_0_4 = -t205;
+        let mass_0_3 = f64::mul_add(s_j2, t189, -t206);
+        let mass_0_2 = -t207;
+        Unified {
+            pose: Pose {
+                rotation: Matrix3::new(
+                    rotation_00,
+                    rotation_01,
+                    rotation_02,
+                    rotation_10,
+                    rotation_11,
+                    rotation_12,
+                    rotation_20,
+                    rotation_21,
+                    rotation_22,
+                ),
+                position: Vector3::new(position_x, position_y, position_z),
+            },
+            jacobian: SMatrix::from_array_storage(
+                ArrayStorage([
+                    [jacobian_0_0, position_x, 0.0, 0.0, 0.0, 1.0],
+                    [jacobian_0_1, jacobian_1_1, jacobian_2_1, jacobian_3_1, c_j1, 0.0],
+                    [jacobian_0_2, jacobian_1_2, c_j2, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, jacobian_0_2, jacobian_1_2, c_j2],
+                    [0.0, 0.0, 0.0, jacobian_3_4, jacobian_4_4, jacobian_5_4],
+                    [0.0, 0.0, 0.0, rotation_02, rotation_12, rotation_22],
+                ]),
+            ),
+            velocity: Vector6::new(
+                velocity_0,
+                velocity_1,
+                velocity_2,
+                velocity_3,
+                velocity_4,
+                velocity_5,
+            ),
+            jdot_qdot: Vector6::new(
+                jdot_qdot_0,
+                jdot_qdot_1,
+                jdot_qdot_2,
+                jdot_qdot_3,
+                jdot_qdot_4,
+                jdot_qdot_5,
+            ),
+            tau: SVector::from_array_storage(
+                ArrayStorage([[tau_j1, tau_j2, tau_j3, tau_j4, tau_j5, tau_j6]]),
+            ),
+            mass_matrix: SMatrix::from_array_storage(
+                ArrayStorage([
+                    [mass_0_0, mass_0_1, mass_0_2, mass_0_3, mass_0_4, mass_0_5],
+                    [mass_0_1, mass_1_1, mass_1_2, mass_1_3, mass_1_4, mass_1_5],
+                    [mass_0_2, mass_1_2, 6.47, 0.0, mass_2_4, 0.0],
+                    [mass_0_3, mass_1_3, 0.0, mass_3_3, mass_3_4, mass_3_5],
+                    [mass_0_4, mass_1_4, mass_2_4, mass_3_4, 1.24501283, 0.0],
+                    [mass_0_5, mass_1_5, 0.0, mass_3_5, 0.0, 0.0003],
+                ]),
+            ),
+        }
+    }
+
+    /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
+    ///
+    /// Algorithm: inverse dynamics by Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates on regrouped (base) inertial parameters.
     /// Operations: 326 mul, 253 add, 14 neg, 5 sin/cos.
+    #[cfg(not(target_feature = "fma"))]
     pub fn unified(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -1372,7 +2615,534 @@ pub mod stanford {
     /// One cycle of resolved acceleration control (thesis (7.4)-(7.10), (8.1)-(8.2)), with the singularity-robust inverse as `damping` says: the error `e = [p_d - p; e_o]`, the adjusted acceleration `rdd_adj = rdd_d + K1 (rdot_d - J qd) + K2 e`, `qdd` from `J qdd = rdd_adj - Jdot qd` on the task rows (the numeric [`solve`]), and the torques at `qdd` with the tool applying `wrench` (as [`inverse_dynamics`]). With an exact model the tool's error obeys `e'' + K1 e' + K2 e = 0`.
     ///
     /// Algorithm: error and adjusted acceleration (7.4)-(7.10), the numeric solve of (7.8), torques (8.2) by Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
+    /// Operations: 291 mul, 232 add, 5 neg, 5 sin/cos here; the numeric solve adds its own (`RAC_COUNTS`); 157 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn rac_with_damping(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        wrench: &[f64; 6],
+        target: &Target,
+        gains: &Gains,
+        damping: &Damping,
+    ) -> Rac {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
+
+        // link 1 (j1): frame, in world coordinates
+        let jacobian_rx_1 = -s_j1;
+
+        // link 2 (j2): frame, in world coordinates
+        let t1 = c_j1 * c_j2;
+        let t2 = s_j1 * c_j2;
+        let jacobian_x_2 = c_j1 * s_j2;
+        let jacobian_y_2 = s_j1 * s_j2;
+        let t3 = s_j1 * 0.1337;
+
+        // link 3 (j3): frame, in world coordinates
+        let t4 = q[2] * c_j2;
+        let jacobian_y_0 = f64::mul_add(q[2], jacobian_x_2, -t3);
+        let t5 = f64::mul_add(c_j1, 0.1337, q[2] * jacobian_y_2);
+        let t6 = t4 + 0.412;
+
+        // link 4 (j4): frame, in world coordinates
+        let t7 = s_j2 * s_j4;
+        let t8 = f64::mul_add(s_j1, c_j4, t1 * s_j4);
+        let t9 = f64::mul_add(t2, s_j4, -(c_j1 * c_j4));
+        let t10 = s_j2 * c_j4;
+        let jacobian_rz_4 = -t10;
+        let jacobian_rx_4 = f64::mul_add(t1, c_j4, -(s_j1 * s_j4));
+        let jacobian_ry_4 = f64::mul_add(t2, c_j4, c_j1 * s_j4);
+
+        // link 5 (j5): frame, in world coordinates
+        let t11 = f64::mul_add(t8, c_j5, -(jacobian_x_2 * s_j5));
+        let t12 = f64::mul_add(t9, c_j5, -(jacobian_y_2 * s_j5));
+        let t13 = f64::mul_add(t7, c_j5, c_j2 * s_j5);
+        let jacobian_rx_5 = f64::mul_add(jacobian_x_2, c_j5, t8 * s_j5);
+        let jacobian_ry_5 = f64::mul_add(jacobian_y_2, c_j5, t9 * s_j5);
+        let jacobian_rz_5 = f64::mul_add(c_j2, c_j5, -(t7 * s_j5));
+
+        // link 6 (j6): frame, in world coordinates
+        let t14 = f64::mul_add(t11, c_j6, jacobian_rx_4 * s_j6);
+        let t15 = f64::mul_add(t12, c_j6, jacobian_ry_4 * s_j6);
+        let t16 = f64::mul_add(t13, c_j6, t10 * s_j6);
+        let t17 = f64::mul_add(jacobian_rx_4, c_j6, -(t11 * s_j6));
+        let t18 = f64::mul_add(jacobian_ry_4, c_j6, -(t12 * s_j6));
+        let t19 = f64::mul_add(t13, s_j6, -(t10 * c_j6));
+
+        // link 1 (j1): Jacobian column
+        let jacobian_x_0 = -t5;
+
+        // link 2 (j2): Jacobian column
+        let jacobian_x_1 = c_j1 * t4;
+        let jacobian_y_1 = s_j1 * t4;
+        let t20 = f64::mul_add(s_j1, t5, c_j1 * jacobian_y_0);
+        let jacobian_z_1 = -t20;
+
+        // velocity terms
+        let t21 = qd[0] * t5;
+        let t22 = qd[0] * jacobian_y_0;
+        let t23 = qd[1] * jacobian_x_1;
+        let t24 = qd[1] * jacobian_y_1;
+        let t25 = qd[1] * t20;
+        let t26 = qd[2] * jacobian_x_2;
+        let t27 = qd[2] * jacobian_y_2;
+        let t28 = qd[2] * c_j2;
+        let t29 = qd[1] * s_j1;
+        let t30 = qd[1] * c_j1;
+        let t31 = qd[3] * jacobian_x_2;
+        let t32 = qd[3] * jacobian_y_2;
+        let t33 = qd[3] * c_j2;
+        let t34 = qd[4] * jacobian_rx_4;
+        let t35 = qd[4] * jacobian_ry_4;
+        let t36 = qd[4] * t10;
+        let t37 = qd[5] * jacobian_rx_5;
+        let t38 = qd[5] * jacobian_ry_5;
+        let t39 = qd[5] * jacobian_rz_5;
+        let t40 = qd[0] + qd[0];
+        let t41 = f64::mul_add(t25, t30, t24 * t40);
+        let t42 = f64::mul_add(t23, t40, -(t25 * t29));
+        let t43 = f64::mul_add(t24, t29, t23 * t30);
+        let t44 = t23 + t26 - t21;
+        let t45 = t24 + (t22 + t27);
+        let t46 = t28 - t25;
+        let t47 = t29 + t29;
+        let t48 = t30 + t30;
+        let t49 = f64::mul_add(t28, t48, -(t27 * t40));
+        let t50 = f64::mul_add(t26, t40, t28 * t47);
+        let t51 = f64::mul_add(t27, t47, t26 * t48);
+        let t52 = t31 - t29;
+        let t53 = t30 + t32;
+        let t54 = qd[0] + t33;
+        let t55 = f64::mul_add(t30, t33, -(qd[0] * t32));
+        let t56 = f64::mul_add(qd[0], t31, t29 * t33);
+        let t57 = f64::mul_add(t29, t32, t30 * t31);
+        let t58 = t34 + t52;
+        let t59 = t35 + t53;
+        let t60 = t54 - t36;
+        let t61 = f64::mul_add(t36, t53, t35 * t54);
+        let t62 = f64::mul_add(t34, t54, t36 * t52);
+        let t63 = f64::mul_add(t35, t52, -(t34 * t53));
+        let t64 = t37 + t58;
+        let t65 = t38 + t59;
+        let t66 = t39 + t60;
+        let t67 = f64::mul_add(t39, t59, -(t38 * t60));
+        let t68 = f64::mul_add(t37, t60, -(t39 * t58));
+        let t69 = f64::mul_add(t38, t58, -(t37 * t59));
+
+        // Jdot qdot
+        let t70 = f64::mul_add(-qd[0], t22, t49) - t41;
+        let t71 = f64::mul_add(-qd[0], t21, t42 + t50);
+        let t72 = t43 + t51;
+        let t73 = f64::mul_add(-qd[0], t30, t55 + t67) - t61;
+        let t74 = f64::mul_add(-qd[0], t29, t56 + (t62 + t68));
+        let t75 = t63 + t69 - t57;
+
+        // error: position difference, orientation error (7.9)-(7.10)
+        let error_3 = f64::mul_add(
+            -target.rotation[(1, 2)],
+            jacobian_rz_5,
+            f64::mul_add(
+                target.rotation[(1, 0)],
+                t16,
+                f64::mul_add(
+                    -target.rotation[(1, 1)],
+                    t19,
+                    f64::mul_add(
+                        target.rotation[(2, 2)],
+                        jacobian_ry_5,
+                        f64::mul_add(
+                            target.rotation[(2, 0)],
+                            t15,
+                            target.rotation[(2, 1)] * t18,
+                        ),
+                    ),
+                ),
+            ),
+        ) * 0.5;
+        let error_4 = f64::mul_add(
+            -target.rotation[(2, 2)],
+            jacobian_rx_5,
+            f64::mul_add(
+                -target.rotation[(2, 1)],
+                t17,
+                f64::mul_add(
+                    -target.rotation[(2, 0)],
+                    t14,
+                    f64::mul_add(
+                        target.rotation[(0, 2)],
+                        jacobian_rz_5,
+                        f64::mul_add(
+                            target.rotation[(0, 1)],
+                            t19,
+                            -(target.rotation[(0, 0)] * t16),
+                        ),
+                    ),
+                ),
+            ),
+        ) * 0.5;
+        let error_5 = f64::mul_add(
+            -target.rotation[(0, 2)],
+            jacobian_ry_5,
+            f64::mul_add(
+                -target.rotation[(0, 1)],
+                t18,
+                f64::mul_add(
+                    -target.rotation[(0, 0)],
+                    t15,
+                    f64::mul_add(
+                        target.rotation[(1, 2)],
+                        jacobian_rx_5,
+                        f64::mul_add(
+                            target.rotation[(1, 0)],
+                            t14,
+                            target.rotation[(1, 1)] * t17,
+                        ),
+                    ),
+                ),
+            ),
+        ) * 0.5;
+        let error_0 = target.position[0] - jacobian_y_0;
+        let error_1 = target.position[1] - t5;
+        let error_2 = target.position[2] - t6;
+
+        // adjusted acceleration (7.4) and the right-hand side of (7.8)
+        let acceleration_0 = f64::mul_add(
+            gains.k2[0],
+            error_0,
+            f64::mul_add(gains.k1[0], target.velocity[0] - t44, target.acceleration[0]),
+        );
+        let acceleration_1 = f64::mul_add(
+            gains.k2[1],
+            error_1,
+            f64::mul_add(gains.k1[1], target.velocity[1] - t45, target.acceleration[1]),
+        );
+        let acceleration_2 = f64::mul_add(
+            gains.k2[2],
+            error_2,
+            f64::mul_add(gains.k1[2], target.velocity[2] - t46, target.acceleration[2]),
+        );
+        let acceleration_3 = f64::mul_add(
+            gains.k2[3],
+            error_3,
+            f64::mul_add(gains.k1[3], target.velocity[3] - t64, target.acceleration[3]),
+        );
+        let acceleration_4 = f64::mul_add(
+            gains.k2[4],
+            error_4,
+            f64::mul_add(gains.k1[4], target.velocity[4] - t65, target.acceleration[4]),
+        );
+        let acceleration_5 = f64::mul_add(
+            gains.k2[5],
+            error_5,
+            f64::mul_add(gains.k1[5], target.velocity[5] - t66, target.acceleration[5]),
+        );
+        let rhs_x = acceleration_0 - t70;
+        let rhs_y = acceleration_1 - t71;
+        let rhs_z = t72 + acceleration_2;
+        let rhs_rx = acceleration_3 - t73;
+        let rhs_ry = acceleration_4 - t74;
+        let rhs_rz = acceleration_5 - t75;
+
+        // link 2 (j2): forward recursion
+        let t76 = qd[0] * qd[1];
+        let t77 = qd[0] * s_j2;
+        let t78 = qd[0] * c_j2;
+        let t81 = s_j2 * t76;
+        let t82 = t77 * t77;
+        let t83 = t77 * t78;
+        let t84 = qd[1] * t77;
+        let t85 = qd[1] * t78;
+        let t86 = f64::mul_add(qd[1], qd[1], t82);
+
+        // link 3 (j3): forward recursion
+        let t94 = qd[2] * t77;
+        let t95 = qd[1] * qd[2];
+
+        // link 4 (j4): forward recursion
+        let t103 = qd[3] + t78;
+        let t107 = f64::mul_add(qd[1], c_j4, s_j4 * t77);
+        let t108 = f64::mul_add(qd[1], s_j4, -(c_j4 * t77));
+        let t113 = t103 * t103;
+
+        // link 5 (j5): forward recursion
+        let t118 = qd[4] + t108;
+        let t122 = f64::mul_add(c_j5, t107, s_j5 * t103);
+        let t124 = f64::mul_add(c_j5, t103, -(s_j5 * t107));
+        let t126 = t118 * t118;
+        let t127 = t118 * t122;
+        let t128 = t122 * t124;
+        let t129 = t118 * t124;
+
+        // link 6 (j6): forward recursion
+        let t133 = qd[5] + t124;
+
+        // tip wrench into the tool frame
+        let t134 = f64::mul_add(
+            -wrench[2],
+            t16,
+            f64::mul_add(wrench[0], t14, wrench[1] * t15),
+        );
+        let t135 = f64::mul_add(
+            wrench[2],
+            t19,
+            f64::mul_add(wrench[0], t17, wrench[1] * t18),
+        );
+        let t136 = f64::mul_add(
+            wrench[2],
+            jacobian_rz_5,
+            f64::mul_add(wrench[0], jacobian_rx_5, wrench[1] * jacobian_ry_5),
+        );
+        let t137 = f64::mul_add(
+            -wrench[5],
+            t16,
+            f64::mul_add(wrench[3], t14, wrench[4] * t15),
+        );
+        let t138 = f64::mul_add(
+            wrench[5],
+            t19,
+            f64::mul_add(wrench[3], t17, wrench[4] * t18),
+        );
+        let t139 = f64::mul_add(
+            wrench[5],
+            jacobian_rz_5,
+            f64::mul_add(wrench[3], jacobian_rx_5, wrench[4] * jacobian_ry_5),
+        );
+
+        // link 6 (j6): backward recursion
+        let t140 = f64::mul_add(
+            t133 * f64::mul_add(c_j6, t118, s_j6 * t122),
+            0.0003,
+            t137,
+        );
+        let t141 = f64::mul_add(
+            -0.0003,
+            t133 * f64::mul_add(s_j6, t118, -(c_j6 * t122)),
+            t138,
+        );
+        let t142 = f64::mul_add(c_j6, t134, -(s_j6 * t135));
+        let t143 = f64::mul_add(s_j6, t134, c_j6 * t135);
+        let t144 = f64::mul_add(c_j6, t140, -(s_j6 * t141));
+        let t145 = f64::mul_add(s_j6, t140, c_j6 * t141);
+
+        // link 5 (j5): backward recursion
+        let t150 = f64::mul_add(f64::mul_add(t122, t122, t126), 0.79443, -t136);
+
+        // the numeric solve of (7.8): J qdd = rhs on the task rows
+        let block_1 = solve_block(
+            &[
+                [jacobian_x_0, jacobian_x_1, jacobian_x_2],
+                [jacobian_y_0, jacobian_y_1, jacobian_y_2],
+                [0.0, jacobian_z_1, c_j2],
+            ],
+            &[rhs_x, rhs_y, rhs_z],
+        );
+
+        // (7.8) by blocks: the next block's right-hand side less the joints solved; |det J|
+        let block_rhs_rx = f64::mul_add(s_j1, block_1.x[1], rhs_rx);
+        let block_rhs_ry = f64::mul_add(-c_j1, block_1.x[1], rhs_ry);
+        let block_rhs_rz = rhs_rz - block_1.x[0];
+        let block_2 = solve_block(
+            &[
+                [jacobian_x_2, jacobian_rx_4, jacobian_rx_5],
+                [jacobian_y_2, jacobian_ry_4, jacobian_ry_5],
+                [c_j2, jacobian_rz_4, jacobian_rz_5],
+            ],
+            &[block_rhs_rx, block_rhs_ry, block_rhs_rz],
+        );
+
+        // (7.8) by blocks: the next block's right-hand side less the joints solved; |det J|
+        let det_j = block_1.det * block_2.det;
+        let solution = solve_blocks(
+            [
+                block_1.x[0],
+                block_1.x[1],
+                block_1.x[2],
+                block_2.x[0],
+                block_2.x[1],
+                block_2.x[2],
+            ],
+            det_j,
+            &[
+                [jacobian_x_0, jacobian_x_1, jacobian_x_2, 0.0, 0.0, 0.0],
+                [jacobian_y_0, jacobian_y_1, jacobian_y_2, 0.0, 0.0, 0.0],
+                [0.0, jacobian_z_1, c_j2, 0.0, 0.0, 0.0],
+                [0.0, jacobian_rx_1, 0.0, jacobian_x_2, jacobian_rx_4, jacobian_rx_5],
+                [0.0, c_j1, 0.0, jacobian_y_2, jacobian_ry_4, jacobian_ry_5],
+                [1.0, 0.0, 0.0, c_j2, jacobian_rz_4, jacobian_rz_5],
+            ],
+            &[rhs_x, rhs_y, rhs_z, rhs_rx, rhs_ry, rhs_rz],
+            damping,
+        );
+
+        // link 2 (j2): forward recursion
+        let t79 = f64::mul_add(c_j2, t76, solution.x[0] * s_j2);
+        let t80 = solution.x[0] * c_j2;
+        let t87 = t79 + t85;
+        let t88 = f64::mul_add(t81 - t80 - t84, 0.1337, -(s_j2 * 9.81));
+        let t89 = t80 - t81;
+        let t90 = f64::mul_add(c_j2, 9.81, -((t79 - t85) * 0.1337));
+        let t91 = solution.x[1] - t83;
+        let t92 = f64::mul_add(t85, 179.18432937, t79 * 179.16832937);
+        let t93 = f64::mul_add(solution.x[1], 179.18432937, -(t83 * 179.16832937));
+
+        // link 3 (j3): forward recursion
+        let t96 = f64::mul_add(f64::mul_add(t78, t78, t82), 0.1337, -(q[2] * t87)) - t94
+            - t94;
+        let t97 = t95 + f64::mul_add(q[2], t91, t88 + t95);
+        let t98 = f64::mul_add(-q[2], t86, solution.x[2] + t90);
+        let t99 = f64::mul_add(t96, 6.47, t87 * 27.49911);
+        let t100 = f64::mul_add(t97, 6.47, -(t91 * 27.49911));
+        let t101 = f64::mul_add(t98, 6.47, t86 * 27.49911);
+        let t102 = t97 * 27.49911;
+
+        // link 4 (j4): forward recursion
+        let t104 = solution.x[3] + t89;
+        let t105 = f64::mul_add(qd[3], t77, solution.x[1]);
+        let t106 = f64::mul_add(qd[1], qd[3], -t79);
+        let t109 = f64::mul_add(s_j4, t106, -(c_j4 * t105));
+        let t110 = f64::mul_add(c_j4, t106, s_j4 * t105);
+        let t111 = f64::mul_add(c_j4, t96, s_j4 * t97);
+        let t112 = f64::mul_add(c_j4, t97, -(s_j4 * t96));
+        let t114 = f64::mul_add(t107, t108, t104);
+        let t115 = f64::mul_add(t103, t108, t109);
+        let t116 = f64::mul_add(
+            t98,
+            0.29826,
+            f64::mul_add(f64::mul_add(-t108, t108, t113), 0.00536544, t115 * 0.20597356),
+        );
+        let t117 = f64::mul_add(
+            t111,
+            0.29826,
+            f64::mul_add(
+                f64::mul_add(-t103, t107, t110),
+                0.00536544,
+                -(t114 * 0.20597356),
+            ),
+        );
+
+        // link 5 (j5): forward recursion
+        let t119 = solution.x[4] + t110;
+        let t120 = f64::mul_add(-qd[4], t103, t109);
+        let t121 = f64::mul_add(qd[4], t107, -t104);
+        let t123 = f64::mul_add(c_j5, t120, s_j5 * t121);
+        let t125 = f64::mul_add(s_j5, t120, -(c_j5 * t121));
+        let t130 = f64::mul_add(t127, 0.0025999999999999357, (t128 - t119) * 0.00106974);
+        let t131 = f64::mul_add(
+            -0.79443,
+            t112,
+            f64::mul_add(
+                -0.00106974,
+                f64::mul_add(-t124, t124, t126),
+                f64::mul_add(t123, 1.24761283, -(t129 * 1.24501283)),
+            ),
+        );
+        let t132 = f64::mul_add(
+            f64::mul_add(c_j5, t111, -(s_j5 * t98)),
+            0.79443,
+            f64::mul_add(
+                -1.24761283,
+                t128,
+                f64::mul_add(t119, 1.24501283, -((t125 + t127) * 0.00106974)),
+            ),
+        );
+
+        // link 6 (j6): backward recursion
+        let tau_j6 = f64::mul_add(solution.x[5] + t125, 0.0003, t139);
+
+        // link 5 (j5): backward recursion
+        let t146 = f64::mul_add(t119 - t128, 0.79443, t142);
+        let t147 = f64::mul_add(t129 - t123, 0.79443, t143);
+        let t148 = t131 + t144;
+        let tau_j5 = t132 + t145;
+        let t149 = t130 + tau_j6;
+        let t151 = f64::mul_add(c_j5, t146, -(s_j5 * t150));
+        let t152 = f64::mul_add(s_j5, t146, c_j5 * t150);
+        let t153 = f64::mul_add(c_j5, t148, s_j5 * t149);
+        let t154 = f64::mul_add(s_j5, t148, -(c_j5 * t149));
+
+        // link 4 (j4): backward recursion
+        let t155 = f64::mul_add(-0.29826, t114, t151);
+        let t156 = f64::mul_add(-0.29826, f64::mul_add(t107, t107, t113), t147);
+        let t157 = t116 + t153;
+        let t158 = t117 + t154;
+        let t159 = f64::mul_add(-0.00536544, t114, tau_j5);
+        let t160 = f64::mul_add(t115, 0.29826, -t152);
+        let tau_j4 = -t158;
+        let t161 = f64::mul_add(c_j4, t155, -(s_j4 * t156));
+        let t162 = f64::mul_add(s_j4, t155, c_j4 * t156);
+        let t163 = f64::mul_add(c_j4, t157, -(s_j4 * t159));
+        let t164 = f64::mul_add(s_j4, t157, c_j4 * t159);
+
+        // link 3 (j3): backward recursion
+        let t165 = t100 + t162;
+        let tau_j3 = t101 + t160;
+        let t166 = f64::mul_add(q[2], t99 + t161, f64::mul_add(-27.49911, t96, t164));
+        let t167 = f64::mul_add(q[2], t165, -t102) - t163;
+
+        // link 2 (j2): backward recursion
+        let tau_j2 = t93 + t167;
+        let t168 = f64::mul_add(
+            s_j2,
+            f64::mul_add(tau_j3, 0.1337, t166 - t92),
+            c_j2
+                * f64::mul_add(
+                    t165,
+                    0.1337,
+                    f64::mul_add(t84, 0.015999999999991132, t158),
+                ),
+        );
+
+        // link 1 (j1): backward recursion
+        let tau_j1 = f64::mul_add(solution.x[0], 4.5325332225, -t168);
+        Rac {
+            tau: SVector::from_array_storage(
+                ArrayStorage([[tau_j1, tau_j2, tau_j3, tau_j4, tau_j5, tau_j6]]),
+            ),
+            qdd: SVector::from_array_storage(
+                ArrayStorage([
+                    [
+                        solution.x[0],
+                        solution.x[1],
+                        solution.x[2],
+                        solution.x[3],
+                        solution.x[4],
+                        solution.x[5],
+                    ],
+                ]),
+            ),
+            acceleration: Vector6::new(
+                acceleration_0,
+                acceleration_1,
+                acceleration_2,
+                acceleration_3,
+                acceleration_4,
+                acceleration_5,
+            ),
+            error: Vector6::new(error_0, error_1, error_2, error_3, error_4, error_5),
+            manipulability: solution.manipulability,
+            damping: solution.damping,
+        }
+    }
+
+    /// [`rac_with_damping`] with [`Damping::DEFAULT`]: the singularity-robust inverse below a manipulability of 0.01.
+    #[cfg(target_feature = "fma")]
+    pub fn rac(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        wrench: &[f64; 6],
+        target: &Target,
+        gains: &Gains,
+    ) -> Rac {
+        rac_with_damping(q, qd, wrench, target, gains, &Damping::DEFAULT)
+    }
+
+    /// One cycle of resolved acceleration control (thesis (7.4)-(7.10), (8.1)-(8.2)), with the singularity-robust inverse as `damping` says: the error `e = [p_d - p; e_o]`, the adjusted acceleration `rdd_adj = rdd_d + K1 (rdot_d - J qd) + K2 e`, `qdd` from `J qdd = rdd_adj - Jdot qd` on the task rows (the numeric [`solve`]), and the torques at `qdd` with the tool applying `wrench` (as [`inverse_dynamics`]). With an exact model the tool's error obeys `e'' + K1 e' + K2 e = 0`.
+    ///
+    /// Algorithm: error and adjusted acceleration (7.4)-(7.10), the numeric solve of (7.8), torques (8.2) by Luh's recursion in link coordinates on regrouped (base) inertial parameters (acceleration operator, gyroscopic products).
     /// Operations: 291 mul, 232 add, 5 neg, 5 sin/cos here; the numeric solve adds its own (`RAC_COUNTS`).
+    #[cfg(not(target_feature = "fma"))]
     pub fn rac_with_damping(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -1775,6 +3545,7 @@ pub mod stanford {
     }
 
     /// [`rac_with_damping`] with [`Damping::DEFAULT`]: the singularity-robust inverse below a manipulability of 0.01.
+    #[cfg(not(target_feature = "fma"))]
     pub fn rac(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -1788,7 +3559,874 @@ pub mod stanford {
     /// The identification regressor `Y(q, qd, qdd)`, `DOF x BASE_PARAMETERS.len()`: the joint torques (forces) are `Y * base_parameter_values()`, exactly those of [`inverse_dynamics`] without a tip wrench, gravity and viscous friction included. Column `k` is the torque per unit of base parameter `BASE_PARAMETERS[k]`: the first columns are the regrouped inertial parameters (linear in the torques, each a combination of the links' standard parameters that the torques depend on only through it), the last `DOF` the viscous friction coefficients (`qd_i` in row `i`). It does not depend on any inertial value, only on the kinematics and gravity; stacking it over the samples of a recorded trajectory gives the least-squares problem of identification (docs/identification.md). The regrouping holds for gravity along the file's direction (any magnitude, zero included).
     ///
     /// Algorithm: one column per base parameter, Luh's recursion in link coordinates (acceleration operator, gyroscopic products) with that parameter alone equal to 1 (no friction), then `qd_i` per joint for viscous friction.
+    /// Operations: 369 mul, 274 add, 50 neg, 4 sin/cos; 176 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn regressor(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+    ) -> SMatrix<f64, DOF, 39> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[1], q[3], q[4], q[5]]);
+        let [s_j2, s_j4, s_j5, s_j6] = sin;
+        let [c_j2, c_j4, c_j5, c_j6] = cos;
+
+        // link 2 (j2): forward recursion
+        let t1 = qd[0] * qd[1];
+        let t2 = qd[0] * s_j2;
+        let t3 = qd[0] * c_j2;
+        let t4 = f64::mul_add(c_j2, t1, qdd[0] * s_j2);
+        let t5 = qdd[0] * c_j2;
+        let t6 = s_j2 * t1;
+        let t7 = c_j2 * 9.81;
+        let t8 = t2 * t2;
+        let t9 = t3 * t3;
+        let t10 = qd[1] * qd[1];
+        let t11 = t2 * t3;
+        let regressor_1_1 = -t11;
+        let t12 = qd[1] * t2;
+        let t13 = qd[1] * t3;
+        let t14 = t9 + t10;
+        let t15 = t11 - qdd[1];
+        let t16 = qdd[1] + t11;
+        let t17 = t8 + t10;
+        let regressor_2_10 = -t17;
+        let regressor_2_8 = t4 - t13;
+        let t18 = t4 + t13;
+        let t19 = t8 + t9;
+        let t20 = regressor_2_8 * 0.1337;
+        let t21 = t19 * 0.1337;
+        let regressor_1_7 = f64::mul_add(t6 - t5 - t12, 0.1337, -(s_j2 * 9.81));
+        let regressor_1_6 = t20 - t7;
+        let t22 = t5 - t6;
+        let t23 = t7 - t20;
+        let regressor_1_5 = t12 + t22;
+        let t24 = qdd[1] - t11;
+        let t25 = t22 - t12;
+        let regressor_2_9 = -t16;
+        let regressor_1_3 = t13 - t4;
+        let t26 = t10 - t9;
+        let regressor_1_4 = t9 - t8;
+
+        // link 3 (j3): forward recursion
+        let t27 = t12 - t22;
+        let t28 = q[2] * t18;
+        let t29 = q[2] * t24;
+        let t30 = qd[2] * t2;
+        let t31 = qd[1] * qd[2];
+        let t32 = t21 - t28 - t30 - t30;
+        let t33 = t31 + (regressor_1_7 + t29 + t31);
+        let regressor_2_11 = qdd[2] + f64::mul_add(-q[2], t17, t23);
+        let t34 = t10 - t8;
+
+        // link 4 (j4): forward recursion
+        let t35 = qd[3] + t3;
+        let regressor_3_13 = qdd[3] + t22;
+        let t36 = f64::mul_add(qd[3], t2, qdd[1]);
+        let t37 = f64::mul_add(qd[1], qd[3], -t4);
+        let t38 = f64::mul_add(qd[1], c_j4, t2 * s_j4);
+        let t39 = f64::mul_add(qd[1], s_j4, -(t2 * c_j4));
+        let t40 = f64::mul_add(s_j4, t37, -(c_j4 * t36));
+        let t41 = f64::mul_add(c_j4, t37, s_j4 * t36);
+        let t42 = f64::mul_add(t32, c_j4, t33 * s_j4);
+        let t43 = t33 * c_j4;
+        let t44 = t32 * s_j4;
+        let regressor_3_17 = t43 - t44;
+        let t45 = t44 - t43;
+        let t46 = t38 * t38;
+        let t47 = t35 * t35;
+        let t48 = t39 * t39;
+        let t49 = t35 * t38;
+        let regressor_3_12 = t38 * t39;
+        let t50 = t35 * t39;
+        let t51 = t47 + t48;
+        let regressor_3_16 = t49 - t41;
+        let t52 = regressor_3_13 + regressor_3_12;
+        let t53 = t41 + t49;
+        let regressor_2_18 = t40 + t50;
+        let t54 = regressor_3_13 - regressor_3_12;
+        let t55 = t40 - t50;
+        let t56 = t46 + t47;
+        let t57 = t47 - t48;
+        let t58 = t48 - t46;
+        let t59 = t46 - t47;
+
+        // link 5 (j5): forward recursion
+        let t60 = qd[4] + t39;
+        let regressor_4_20 = qdd[4] + t41;
+        let t61 = f64::mul_add(-qd[4], t35, t40);
+        let t62 = f64::mul_add(qd[4], t38, -regressor_3_13);
+        let t63 = f64::mul_add(t38, c_j5, t35 * s_j5);
+        let t64 = f64::mul_add(c_j5, t61, s_j5 * t62);
+        let regressor_4_25 = f64::mul_add(t42, c_j5, -(regressor_2_11 * s_j5));
+        let t65 = f64::mul_add(regressor_2_11, c_j5, t42 * s_j5);
+        let regressor_4_24 = -t65;
+        let t66 = f64::mul_add(t35, c_j5, -(t38 * s_j5));
+        let t67 = f64::mul_add(s_j5, t61, -(c_j5 * t62));
+        let t68 = t63 * t63;
+        let t69 = t60 * t60;
+        let t70 = t66 * t66;
+        let t71 = t60 * t63;
+        let t72 = t63 * t66;
+        let regressor_4_19 = -t72;
+        let t73 = t60 * t66;
+        let t74 = t69 + t70;
+        let regressor_4_23 = t67 + t71;
+        let t75 = regressor_4_20 - t72;
+        let t76 = t67 - t71;
+        let t77 = t73 - t64;
+        let t78 = regressor_4_20 + t72;
+        let regressor_4_21 = t64 + t73;
+        let t79 = t68 + t69;
+        let t80 = t69 - t70;
+        let regressor_4_22 = t70 - t68;
+
+        // link 6 (j6): forward recursion
+        let t81 = qd[5] + t66;
+        let regressor_5_27 = qdd[5] + t67;
+        let t82 = f64::mul_add(qd[5], t60, t64);
+        let t83 = f64::mul_add(qd[5], t63, regressor_4_20);
+        let t84 = f64::mul_add(t60, s_j6, -(t63 * c_j6));
+        let t85 = f64::mul_add(t60, c_j6, t63 * s_j6);
+        let t86 = f64::mul_add(c_j6, t82, s_j6 * t83);
+        let t87 = f64::mul_add(c_j6, t83, -(s_j6 * t82));
+        let t88 = f64::mul_add(regressor_4_25, c_j6, regressor_3_17 * s_j6);
+        let t89 = regressor_3_17 * c_j6;
+        let t90 = regressor_4_25 * s_j6;
+        let regressor_5_31 = t89 - t90;
+        let t91 = t84 * t84;
+        let t92 = t85 * t85;
+        let t93 = t81 * t81;
+        let t94 = t84 * t85;
+        let t95 = t81 * t84;
+        let t96 = t81 * t85;
+        let t97 = t92 + t93;
+        let t98 = t94 - regressor_5_27;
+        let regressor_5_30 = t87 + t95;
+        let t99 = regressor_5_27 + t94;
+        let t100 = t91 + t93;
+        let t101 = t96 - t86;
+        let t102 = t86 + t96;
+        let t103 = t92 - t93;
+        let t104 = t93 - t91;
+        let regressor_5_28 = t91 - t92;
+
+        // link 2 (j2): backward recursion
+        let t105 = c_j2 * t12;
+        let regressor_0_1 = f64::mul_add(s_j2, t4, t105);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_2 = f64::mul_add(s_j2, t13, -t105);
+
+        // link 2 (j2): backward recursion
+        let t106 = f64::mul_add(s_j2, t16, c_j2 * t34);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_3 = -t106;
+
+        // link 2 (j2): backward recursion
+        let t107 = f64::mul_add(s_j2, t25, c_j2 * t18);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_4 = -t107;
+
+        // link 2 (j2): backward recursion
+        let t108 = f64::mul_add(s_j2, t26, c_j2 * t15);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_5 = -t108;
+
+        // link 2 (j2): backward recursion
+        let t109 = t16 * 0.1337;
+        let t110 = t14 * 0.1337;
+        let t111 = c_j2 * (t21 - t110);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_6 = f64::mul_add(s_j2, t109, -t111);
+
+        // link 2 (j2): backward recursion
+        let t112 = t17 * 0.1337;
+        let t113 = c_j2 * (t24 * 0.1337);
+        let t114 = f64::mul_add(s_j2, t21 - t112, t113);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_7 = -t114;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_8 = q[2] * regressor_1_5;
+        let t115 = f64::mul_add(q[2], t19, regressor_2_11);
+
+        // link 2 (j2): backward recursion
+        let t116 = c_j2 * f64::mul_add(regressor_1_5, 0.1337, -t33);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_8 = f64::mul_add(
+            s_j2,
+            f64::mul_add(regressor_1_3, 0.1337, t115),
+            -t116,
+        );
+
+        // link 3 (j3): backward recursion
+        let regressor_1_9 = -f64::mul_add(q[2], t14, regressor_2_11);
+
+        // link 2 (j2): backward recursion
+        let t117 = f64::mul_add(
+            s_j2,
+            f64::mul_add(q[2], t27, -t109),
+            c_j2 * (t32 - t110),
+        );
+
+        // link 1 (j1): backward recursion
+        let regressor_0_9 = -t117;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_10 = t29 + t33;
+        let t118 = t32 - t28;
+
+        // link 2 (j2): backward recursion
+        let t119 = f64::mul_add(s_j2, t118 - t112, t113);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_10 = -t119;
+
+        // link 3 (j3): backward recursion
+        let regressor_1_11 = q[2] * t33;
+
+        // link 2 (j2): backward recursion
+        let t120 = f64::mul_add(
+            s_j2,
+            f64::mul_add(q[2], t32, regressor_2_11 * 0.1337),
+            c_j2 * (t33 * 0.1337),
+        );
+
+        // link 1 (j1): backward recursion
+        let regressor_0_11 = -t120;
+
+        // link 4 (j4): backward recursion
+        let t121 = s_j4 * t49;
+        let t122 = f64::mul_add(c_j4, t40, t121);
+        let t123 = c_j4 * t49;
+        let t124 = f64::mul_add(s_j4, t40, -t123);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_12 = -t122;
+
+        // link 2 (j2): backward recursion
+        let t125 = s_j2 * t124;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_12 = f64::mul_add(c_j2, regressor_3_12, -t125);
+
+        // link 4 (j4): backward recursion
+        let t126 = f64::mul_add(s_j4, t50, t123);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_13 = f64::mul_add(-c_j4, t50, t121);
+
+        // link 2 (j2): backward recursion
+        let t127 = s_j2 * t126;
+
+        // link 1 (j1): backward recursion
+        let regressor_0_13 = f64::mul_add(c_j2, regressor_3_13, -t127);
+
+        // link 4 (j4): forward recursion
+        let t128 = regressor_3_12 - regressor_3_13;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_14 = t50 - t40;
+        let t129 = c_j4 * t128;
+        let t130 = f64::mul_add(s_j4, t128, c_j4 * t59);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_14 = f64::mul_add(s_j4, t59, -t129);
+
+        // link 2 (j2): backward recursion
+        let t131 = f64::mul_add(s_j2, t130, c_j2 * t55);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_14 = -t131;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_15 = t46 - t48;
+        let t132 = c_j4 * t53;
+        let t133 = f64::mul_add(s_j4, t53, c_j4 * regressor_2_18);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_15 = f64::mul_add(s_j4, regressor_2_18, -t132);
+
+        // link 2 (j2): backward recursion
+        let t134 = f64::mul_add(s_j2, t133, c_j2 * t58);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_15 = -t134;
+
+        // link 4 (j4): forward recursion
+        let t135 = t41 - t49;
+
+        // link 4 (j4): backward recursion
+        let t136 = s_j4 * t52;
+        let t137 = f64::mul_add(c_j4, t57, t136);
+        let t138 = c_j4 * t52;
+        let t139 = f64::mul_add(s_j4, t57, -t138);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_16 = -t137;
+
+        // link 2 (j2): backward recursion
+        let t140 = f64::mul_add(s_j2, t139, c_j2 * t135);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_16 = -t140;
+
+        // link 4 (j4): backward recursion
+        let regressor_2_17 = -t53;
+        let t141 = f64::mul_add(c_j4, t51, s_j4 * t54);
+        let t142 = f64::mul_add(c_j4, t54, -(s_j4 * t51));
+        let t143 = regressor_2_11 * s_j4;
+        let t144 = regressor_2_11 * c_j4;
+
+        // link 3 (j3): backward recursion
+        let t145 = f64::mul_add(q[2], t141, t144);
+        let regressor_1_17 = f64::mul_add(q[2], t142, -t143);
+
+        // link 2 (j2): backward recursion
+        let t146 = c_j2 * f64::mul_add(t142, 0.1337, t45);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_17 = f64::mul_add(s_j2, f64::mul_add(t53, 0.1337, t145), -t146);
+
+        // link 4 (j4): backward recursion
+        let regressor_3_18 = -t42;
+        let t147 = f64::mul_add(s_j4, t56, -t138);
+        let t148 = f64::mul_add(c_j4, t56, t136);
+
+        // link 3 (j3): backward recursion
+        let t149 = f64::mul_add(q[2], t147, t143);
+        let regressor_1_18 = -f64::mul_add(q[2], t148, t144);
+
+        // link 2 (j2): backward recursion
+        let t150 = f64::mul_add(
+            s_j2,
+            f64::mul_add(regressor_2_18, 0.1337, t149),
+            c_j2 * f64::mul_add(-0.1337, t148, t42),
+        );
+
+        // link 1 (j1): backward recursion
+        let regressor_0_18 = -t150;
+
+        // link 5 (j5): backward recursion
+        let t151 = s_j5 * t71;
+        let t152 = f64::mul_add(c_j5, t64, t151);
+        let t153 = s_j5 * t64;
+        let t154 = c_j5 * t71;
+        let t155 = t153 - t154;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_19 = t154 - t153;
+        let t156 = f64::mul_add(c_j4, t152, s_j4 * t72);
+        let t157 = f64::mul_add(s_j4, t152, -(c_j4 * t72));
+
+        // link 3 (j3): backward recursion
+        let regressor_1_19 = -t156;
+
+        // link 2 (j2): backward recursion
+        let t158 = f64::mul_add(s_j2, t157, c_j2 * t155);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_19 = -t158;
+
+        // link 5 (j5): backward recursion
+        let t159 = f64::mul_add(c_j5, t73, t151);
+        let t160 = s_j5 * t73;
+        let t161 = t154 - t160;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_20 = t160 - t154;
+        let regressor_1_20 = f64::mul_add(c_j4, t159, s_j4 * regressor_4_20);
+        let t162 = f64::mul_add(c_j4, regressor_4_20, -(s_j4 * t159));
+
+        // link 2 (j2): backward recursion
+        let t163 = f64::mul_add(s_j2, t162, c_j2 * t161);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_20 = -t163;
+
+        // link 5 (j5): backward recursion
+        let t164 = t69 - t68;
+        let t165 = c_j5 * t78;
+        let t166 = f64::mul_add(-s_j5, t164, t165);
+        let t167 = s_j5 * t78;
+        let t168 = f64::mul_add(c_j5, t164, t167);
+
+        // link 4 (j4): backward recursion
+        let regressor_3_21 = -t168;
+        let t169 = c_j4 * t166;
+        let t170 = f64::mul_add(s_j4, t166, c_j4 * regressor_4_21);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_21 = f64::mul_add(s_j4, regressor_4_21, -t169);
+
+        // link 2 (j2): backward recursion
+        let t171 = f64::mul_add(s_j2, t170, c_j2 * t168);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_21 = -t171;
+
+        // link 5 (j5): backward recursion
+        let t172 = f64::mul_add(c_j5, t76, -(s_j5 * t77));
+        let t173 = f64::mul_add(s_j5, t76, c_j5 * t77);
+
+        // link 4 (j4): backward recursion
+        let regressor_3_22 = -t173;
+        let t174 = c_j4 * t172;
+        let t175 = f64::mul_add(s_j4, t172, c_j4 * regressor_4_22);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_22 = f64::mul_add(s_j4, regressor_4_22, -t174);
+
+        // link 2 (j2): backward recursion
+        let t176 = f64::mul_add(s_j2, t175, c_j2 * t173);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_22 = -t176;
+
+        // link 5 (j5): backward recursion
+        let t177 = t72 - regressor_4_20;
+        let t178 = f64::mul_add(c_j5, t80, -(s_j5 * t177));
+        let t179 = f64::mul_add(s_j5, t80, c_j5 * t177);
+
+        // link 4 (j4): backward recursion
+        let regressor_3_23 = -t179;
+        let t180 = c_j4 * t178;
+        let t181 = f64::mul_add(s_j4, t178, c_j4 * regressor_4_23);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_23 = f64::mul_add(s_j4, regressor_4_23, -t180);
+
+        // link 2 (j2): backward recursion
+        let t182 = f64::mul_add(s_j2, t181, c_j2 * t179);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_23 = -t182;
+
+        // link 5 (j5): backward recursion
+        let t183 = f64::mul_add(c_j5, t74, t167);
+        let t184 = s_j5 * t74;
+        let t185 = t165 - t184;
+        let t186 = t45 * s_j5;
+        let regressor_3_25 = -t186;
+        let t187 = t45 * c_j5;
+
+        // link 4 (j4): backward recursion
+        let regressor_2_24 = t184 - t165;
+        let regressor_3_24 = -t187;
+        let t188 = f64::mul_add(c_j4, t183, s_j4 * t76);
+        let t189 = f64::mul_add(c_j4, t76, -(s_j4 * t183));
+        let t190 = f64::mul_add(s_j4, t65, -(c_j4 * t186));
+        let t191 = f64::mul_add(s_j4, t186, c_j4 * t65);
+
+        // link 3 (j3): backward recursion
+        let t192 = f64::mul_add(q[2], t188, t191);
+        let regressor_1_24 = f64::mul_add(q[2], t189, -t190);
+
+        // link 2 (j2): backward recursion
+        let t193 = c_j2 * f64::mul_add(t189, 0.1337, t187);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_24 = f64::mul_add(s_j2, f64::mul_add(t185, 0.1337, t192), -t193);
+
+        // link 5 (j5): backward recursion
+        let t194 = f64::mul_add(c_j5, t75, -(s_j5 * t79));
+        let t195 = f64::mul_add(s_j5, t75, c_j5 * t79);
+
+        // link 4 (j4): backward recursion
+        let regressor_2_25 = -t195;
+        let t196 = f64::mul_add(c_j4, t194, -(s_j4 * t77));
+        let t197 = f64::mul_add(s_j4, t194, c_j4 * t77);
+        let t198 = f64::mul_add(c_j4, t187, -(s_j4 * regressor_4_25));
+        let t199 = f64::mul_add(s_j4, t187, c_j4 * regressor_4_25);
+
+        // link 3 (j3): backward recursion
+        let t200 = f64::mul_add(q[2], t196, t199);
+        let regressor_1_25 = f64::mul_add(q[2], t197, -t198);
+
+        // link 2 (j2): backward recursion
+        let t201 = f64::mul_add(
+            s_j2,
+            f64::mul_add(-0.1337, t195, t200),
+            c_j2 * f64::mul_add(t197, 0.1337, t186),
+        );
+
+        // link 1 (j1): backward recursion
+        let regressor_0_25 = -t201;
+
+        // link 6 (j6): forward recursion
+        let regressor_5_26 = -t94;
+
+        // link 6 (j6): backward recursion
+        let t202 = s_j6 * t95;
+        let t203 = f64::mul_add(c_j6, t86, -t202);
+        let t204 = c_j6 * t95;
+        let regressor_4_26 = f64::mul_add(s_j6, t86, t204);
+
+        // link 5 (j5): backward recursion
+        let t205 = f64::mul_add(c_j5, t203, -(s_j5 * t94));
+        let t206 = f64::mul_add(s_j5, t203, c_j5 * t94);
+
+        // link 4 (j4): backward recursion
+        let regressor_3_26 = -t206;
+        let t207 = c_j4 * t205;
+        let t208 = f64::mul_add(s_j4, t205, c_j4 * regressor_4_26);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_26 = f64::mul_add(s_j4, regressor_4_26, -t207);
+
+        // link 2 (j2): backward recursion
+        let t209 = f64::mul_add(s_j2, t208, c_j2 * t206);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_26 = -t209;
+
+        // link 6 (j6): backward recursion
+        let t210 = f64::mul_add(c_j6, t96, t202);
+        let regressor_4_27 = f64::mul_add(s_j6, t96, -t204);
+
+        // link 5 (j5): backward recursion
+        let t211 = f64::mul_add(c_j5, t210, s_j5 * regressor_5_27);
+        let t212 = s_j5 * t210;
+        let t213 = c_j5 * regressor_5_27;
+        let t214 = t212 - t213;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_27 = t213 - t212;
+        let t215 = c_j4 * t211;
+        let t216 = f64::mul_add(s_j4, t211, c_j4 * regressor_4_27);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_27 = f64::mul_add(s_j4, regressor_4_27, -t215);
+
+        // link 2 (j2): backward recursion
+        let t217 = f64::mul_add(s_j2, t216, c_j2 * t214);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_27 = -t217;
+
+        // link 6 (j6): forward recursion
+        let t218 = t87 - t95;
+
+        // link 6 (j6): backward recursion
+        let t219 = f64::mul_add(c_j6, t218, -(s_j6 * t102));
+        let regressor_4_28 = f64::mul_add(s_j6, t218, c_j6 * t102);
+
+        // link 5 (j5): backward recursion
+        let t220 = t92 - t91;
+        let t221 = f64::mul_add(c_j5, t219, -(s_j5 * t220));
+        let t222 = f64::mul_add(s_j5, t219, c_j5 * t220);
+
+        // link 4 (j4): backward recursion
+        let regressor_3_28 = -t222;
+        let t223 = c_j4 * t221;
+        let t224 = f64::mul_add(s_j4, t221, c_j4 * regressor_4_28);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_28 = f64::mul_add(s_j4, regressor_4_28, -t223);
+
+        // link 2 (j2): backward recursion
+        let t225 = f64::mul_add(s_j2, t224, c_j2 * t222);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_28 = -t225;
+
+        // link 6 (j6): forward recursion
+        let regressor_5_29 = t86 - t96;
+
+        // link 6 (j6): backward recursion
+        let t226 = c_j6 * t99;
+        let t227 = f64::mul_add(-s_j6, t104, t226);
+        let t228 = s_j6 * t99;
+        let regressor_4_29 = f64::mul_add(c_j6, t104, t228);
+
+        // link 5 (j5): backward recursion
+        let t229 = f64::mul_add(c_j5, t227, -(s_j5 * t101));
+        let t230 = f64::mul_add(s_j5, t227, c_j5 * t101);
+
+        // link 4 (j4): backward recursion
+        let regressor_3_29 = -t230;
+        let t231 = c_j4 * t229;
+        let t232 = f64::mul_add(s_j4, t229, c_j4 * regressor_4_29);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_29 = f64::mul_add(s_j4, regressor_4_29, -t231);
+
+        // link 2 (j2): backward recursion
+        let t233 = f64::mul_add(s_j2, t232, c_j2 * t230);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_29 = -t233;
+
+        // link 6 (j6): forward recursion
+        let t234 = regressor_5_27 - t94;
+
+        // link 6 (j6): backward recursion
+        let t235 = f64::mul_add(c_j6, t103, -(s_j6 * t234));
+        let regressor_4_30 = f64::mul_add(s_j6, t103, c_j6 * t234);
+
+        // link 5 (j5): backward recursion
+        let t236 = f64::mul_add(c_j5, t235, s_j5 * regressor_5_30);
+        let t237 = s_j5 * t235;
+        let t238 = c_j5 * regressor_5_30;
+        let t239 = t237 - t238;
+
+        // link 4 (j4): backward recursion
+        let regressor_3_30 = t238 - t237;
+        let t240 = c_j4 * t236;
+        let t241 = f64::mul_add(s_j4, t236, c_j4 * regressor_4_30);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_30 = f64::mul_add(s_j4, regressor_4_30, -t240);
+
+        // link 2 (j2): backward recursion
+        let t242 = f64::mul_add(s_j2, t241, c_j2 * t239);
+
+        // link 1 (j1): backward recursion
+        let regressor_0_30 = -t242;
+
+        // link 6 (j6): backward recursion
+        let t243 = f64::mul_add(c_j6, t97, t228);
+        let t244 = f64::mul_add(-s_j6, t97, t226);
+        let regressor_4_32 = t65 * s_j6;
+        let t245 = t65 * c_j6;
+        let regressor_4_31 = -t245;
+
+        // link 5 (j5): backward recursion
+        let t246 = t90 - t89;
+        let t247 = f64::mul_add(c_j5, t243, s_j5 * t218);
+        let t248 = s_j5 * t243;
+        let t249 = c_j5 * t218;
+        let t250 = t249 - t248;
+        let t251 = f64::mul_add(c_j5, regressor_4_32, -(s_j5 * t246));
+        let t252 = f64::mul_add(s_j5, regressor_4_32, c_j5 * t246);
+
+        // link 4 (j4): backward recursion
+        let regressor_2_31 = t248 - t249;
+        let regressor_3_31 = -t252;
+        let t253 = f64::mul_add(c_j4, t247, s_j4 * t244);
+        let t254 = f64::mul_add(c_j4, t244, -(s_j4 * t247));
+        let t255 = f64::mul_add(c_j4, t251, s_j4 * t245);
+        let t256 = f64::mul_add(s_j4, t251, -(c_j4 * t245));
+
+        // link 3 (j3): backward recursion
+        let t257 = f64::mul_add(-q[2], t253, t256);
+        let regressor_1_31 = f64::mul_add(q[2], t254, -t255);
+
+        // link 2 (j2): backward recursion
+        let t258 = f64::mul_add(
+            s_j2,
+            f64::mul_add(-0.1337, t250, t257),
+            c_j2 * f64::mul_add(t254, 0.1337, t252),
+        );
+
+        // link 1 (j1): backward recursion
+        let regressor_0_31 = -t258;
+
+        // link 6 (j6): forward recursion
+        let regressor_5_32 = -t88;
+
+        // link 6 (j6): backward recursion
+        let t259 = f64::mul_add(c_j6, t98, s_j6 * t100);
+        let t260 = f64::mul_add(s_j6, t98, -(c_j6 * t100));
+
+        // link 5 (j5): backward recursion
+        let t261 = f64::mul_add(c_j5, t259, s_j5 * t102);
+        let t262 = s_j5 * t259;
+        let t263 = c_j5 * t102;
+        let t264 = t262 - t263;
+        let t265 = f64::mul_add(c_j5, t245, -(s_j5 * t88));
+        let t266 = f64::mul_add(s_j5, t245, c_j5 * t88);
+
+        // link 4 (j4): backward recursion
+        let regressor_2_32 = t263 - t262;
+        let regressor_3_32 = -t266;
+        let t267 = f64::mul_add(c_j4, t261, -(s_j4 * t260));
+        let t268 = f64::mul_add(s_j4, t261, c_j4 * t260);
+        let t269 = f64::mul_add(c_j4, t265, -(s_j4 * regressor_4_32));
+        let t270 = f64::mul_add(s_j4, t265, c_j4 * regressor_4_32);
+
+        // link 3 (j3): backward recursion
+        let t271 = f64::mul_add(q[2], t267, t270);
+        let regressor_1_32 = f64::mul_add(q[2], t268, -t269);
+
+        // link 2 (j2): backward recursion
+        let t272 = f64::mul_add(
+            s_j2,
+            f64::mul_add(-0.1337, t264, t271),
+            c_j2 * f64::mul_add(t268, 0.1337, t266),
+        );
+
+        // link 1 (j1): backward recursion
+        let regressor_0_32 = -t272;
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [qdd[0], 0.0, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_1, regressor_1_1, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_2, qdd[1], 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_3, regressor_1_3, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_4, regressor_1_4, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_5, regressor_1_5, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_6, regressor_1_6, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_7, regressor_1_7, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_8, regressor_1_8, regressor_2_8, 0.0, 0.0, 0.0],
+                [regressor_0_9, regressor_1_9, regressor_2_9, 0.0, 0.0, 0.0],
+                [regressor_0_10, regressor_1_10, regressor_2_10, 0.0, 0.0, 0.0],
+                [regressor_0_11, regressor_1_11, regressor_2_11, 0.0, 0.0, 0.0],
+                [regressor_0_12, regressor_1_12, 0.0, regressor_3_12, 0.0, 0.0],
+                [regressor_0_13, regressor_1_13, 0.0, regressor_3_13, 0.0, 0.0],
+                [regressor_0_14, regressor_1_14, 0.0, regressor_3_14, 0.0, 0.0],
+                [regressor_0_15, regressor_1_15, 0.0, regressor_3_15, 0.0, 0.0],
+                [regressor_0_16, regressor_1_16, 0.0, regressor_3_16, 0.0, 0.0],
+                [
+                    regressor_0_17,
+                    regressor_1_17,
+                    regressor_2_17,
+                    regressor_3_17,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_18,
+                    regressor_1_18,
+                    regressor_2_18,
+                    regressor_3_18,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_19,
+                    regressor_1_19,
+                    0.0,
+                    regressor_3_19,
+                    regressor_4_19,
+                    0.0,
+                ],
+                [
+                    regressor_0_20,
+                    regressor_1_20,
+                    0.0,
+                    regressor_3_20,
+                    regressor_4_20,
+                    0.0,
+                ],
+                [
+                    regressor_0_21,
+                    regressor_1_21,
+                    0.0,
+                    regressor_3_21,
+                    regressor_4_21,
+                    0.0,
+                ],
+                [
+                    regressor_0_22,
+                    regressor_1_22,
+                    0.0,
+                    regressor_3_22,
+                    regressor_4_22,
+                    0.0,
+                ],
+                [
+                    regressor_0_23,
+                    regressor_1_23,
+                    0.0,
+                    regressor_3_23,
+                    regressor_4_23,
+                    0.0,
+                ],
+                [
+                    regressor_0_24,
+                    regressor_1_24,
+                    regressor_2_24,
+                    regressor_3_24,
+                    regressor_4_24,
+                    0.0,
+                ],
+                [
+                    regressor_0_25,
+                    regressor_1_25,
+                    regressor_2_25,
+                    regressor_3_25,
+                    regressor_4_25,
+                    0.0,
+                ],
+                [
+                    regressor_0_26,
+                    regressor_1_26,
+                    0.0,
+                    regressor_3_26,
+                    regressor_4_26,
+                    regressor_5_26,
+                ],
+                [
+                    regressor_0_27,
+                    regressor_1_27,
+                    0.0,
+                    regressor_3_27,
+                    regressor_4_27,
+                    regressor_5_27,
+                ],
+                [
+                    regressor_0_28,
+                    regressor_1_28,
+                    0.0,
+                    regressor_3_28,
+                    regressor_4_28,
+                    regressor_5_28,
+                ],
+                [
+                    regressor_0_29,
+                    regressor_1_29,
+                    0.0,
+                    regressor_3_29,
+                    regressor_4_29,
+                    regressor_5_29,
+                ],
+                [
+                    regressor_0_30,
+                    regressor_1_30,
+                    0.0,
+                    regressor_3_30,
+                    regressor_4_30,
+                    regressor_5_30,
+                ],
+                [
+                    regressor_0_31,
+                    regressor_1_31,
+                    regressor_2_31,
+                    regressor_3_31,
+                    regressor_4_31,
+                    regressor_5_31,
+                ],
+                [
+                    regressor_0_32,
+                    regressor_1_32,
+                    regressor_2_32,
+                    regressor_3_32,
+                    regressor_4_32,
+                    regressor_5_32,
+                ],
+                [qd[0], 0.0, 0.0, 0.0, 0.0, 0.0],
+                [0.0, qd[1], 0.0, 0.0, 0.0, 0.0],
+                [0.0, 0.0, qd[2], 0.0, 0.0, 0.0],
+                [0.0, 0.0, 0.0, qd[3], 0.0, 0.0],
+                [0.0, 0.0, 0.0, 0.0, qd[4], 0.0],
+                [0.0, 0.0, 0.0, 0.0, 0.0, qd[5]],
+            ]),
+        )
+    }
+
+    /// The identification regressor `Y(q, qd, qdd)`, `DOF x BASE_PARAMETERS.len()`: the joint torques (forces) are `Y * base_parameter_values()`, exactly those of [`inverse_dynamics`] without a tip wrench, gravity and viscous friction included. Column `k` is the torque per unit of base parameter `BASE_PARAMETERS[k]`: the first columns are the regrouped inertial parameters (linear in the torques, each a combination of the links' standard parameters that the torques depend on only through it), the last `DOF` the viscous friction coefficients (`qd_i` in row `i`). It does not depend on any inertial value, only on the kinematics and gravity; stacking it over the samples of a recorded trajectory gives the least-squares problem of identification (docs/identification.md). The regrouping holds for gravity along the file's direction (any magnitude, zero included).
+    ///
+    /// Algorithm: one column per base parameter, Luh's recursion in link coordinates (acceleration operator, gyroscopic products) with that parameter alone equal to 1 (no friction), then `qd_i` per joint for viscous friction.
     /// Operations: 369 mul, 274 add, 50 neg, 4 sin/cos.
+    #[cfg(not(target_feature = "fma"))]
     pub fn regressor(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -2646,7 +5284,63 @@ pub mod stanford {
     /// The values of the base parameters (`BASE_PARAMETERS`, in its order): the file's inertial parameters, combined as `BASE_PARAMETERS` says, then the viscous friction coefficients; [`regressor`] times them is the joint torques.
     ///
     /// Algorithm: each link's standard parameters about its frame origin (`h = m c`, `I_o = I_c + m (|c|^2 E - c c^T)`), combined as `BASE_PARAMETERS` says.
+    /// Operations: 0 mul, 0 add, 2 neg; 0 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    #[cfg(target_feature = "fma")]
+    pub fn base_parameter_values() -> SVector<f64, 39> {
+        let base_23_0 = -0.00106974;
+        let base_10_0 = -27.49911;
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [
+                    4.5325332225,
+                    179.16832937,
+                    179.18432937,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    base_10_0,
+                    6.47,
+                    0.20597356,
+                    0.20597356,
+                    0.0,
+                    0.0,
+                    0.00536544,
+                    0.0,
+                    0.29826,
+                    1.24761283,
+                    1.24501283,
+                    0.0,
+                    0.0,
+                    base_23_0,
+                    0.0,
+                    0.79443,
+                    0.0,
+                    0.0003,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                ],
+            ]),
+        )
+    }
+
+    /// The values of the base parameters (`BASE_PARAMETERS`, in its order): the file's inertial parameters, combined as `BASE_PARAMETERS` says, then the viscous friction coefficients; [`regressor`] times them is the joint torques.
+    ///
+    /// Algorithm: each link's standard parameters about its frame origin (`h = m c`, `I_o = I_c + m (|c|^2 E - c c^T)`), combined as `BASE_PARAMETERS` says.
     /// Operations: 0 mul, 0 add, 2 neg.
+    #[cfg(not(target_feature = "fma"))]
     pub fn base_parameter_values() -> SVector<f64, 39> {
         let base_23_0 = -0.00106974;
         let base_10_0 = -27.49911;

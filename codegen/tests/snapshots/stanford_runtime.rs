@@ -19,6 +19,10 @@ pub mod stanford {
 
     use ::nalgebra::{ArrayStorage, Matrix3, SMatrix, SVector, Vector3, Vector6};
 
+    // In a `#![no_std]` crate, the float methods that `core` lacks are nalgebra's (its `libm` feature).
+    #[allow(unused_imports)]
+    use ::nalgebra::ComplexField as _;
+
     /// Number of joints.
     pub const DOF: usize = 6;
 
@@ -454,6 +458,39 @@ pub mod stanford {
         trig: 0,
     };
 
+    /// Multiply-adds that the fused [`forward_kinematics`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const FORWARD_KINEMATICS_FUSED: usize = 19;
+
+    /// Multiply-adds that the fused [`jacobian`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const JACOBIAN_FUSED: usize = 8;
+
+    /// Multiply-adds that the fused [`tip_velocity`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const TIP_VELOCITY_FUSED: usize = 16;
+
+    /// Multiply-adds that the fused [`jdot_qdot`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const JDOT_QDOT_FUSED: usize = 20;
+
+    /// Multiply-adds that the fused [`inverse_dynamics`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const INVERSE_DYNAMICS_FUSED: usize = 120;
+
+    /// Multiply-adds that the fused [`inverse_dynamics_without_wrench`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const INVERSE_DYNAMICS_WITHOUT_WRENCH_FUSED: usize = 100;
+
+    /// Multiply-adds that the fused [`mass_matrix`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const MASS_MATRIX_FUSED: usize = 36;
+
+    /// Multiply-adds that the fused [`unified`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const UNIFIED_FUSED: usize = 194;
+
+    /// Multiply-adds that the fused [`rac_with_damping`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const RAC_FUSED: usize = 176;
+
+    /// Multiply-adds that the fused [`regressor`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const REGRESSOR_FUSED: usize = 177;
+
+    /// Multiply-adds that the fused [`base_parameter_values`] (built with `target_feature = "fma"`) computes as one `mul_add` each: each is one multiplication and one addition of the operation counts.
+    pub const BASE_PARAMETER_VALUES_FUSED: usize = 1;
+
     /// The base parameters: column `k` of [`regressor`] and entry `k` of [`base_parameter_values`] are `BASE_PARAMETERS[k]`, a name and the linear combination `sum c * p` of the standard parameters `(p, c)` it stands for.
     ///
     /// The standard parameters of link `i` (from 1, joint `i`'s link) are Khalil's, about the origin of the link frame this module uses, in its axes: `XXi`, `YYi`, `ZZi`, `XYi`, `XZi`, `YZi` the inertia about the origin (`I_c + m (|c|^2 E - c c^T)`), `MXi`, `MYi`, `MZi` the first moment `m c`, `Mi` the mass (from the `Params`' inertial values (the file's, about each link's centre of mass in the file's frames) carried into these frames); `FVi` is joint `i`'s viscous friction coefficient. A name ending in `R` is a regrouped parameter: the torques depend on the standard parameters only through these combinations, so these are what identification can find. Standard parameters missing from every combination do not act on the torques at all.
@@ -505,8 +542,74 @@ pub mod stanford {
     /// The pose of the tool frame in the world frame.
     ///
     /// Algorithm: (7.11)-(7.13).
+    /// Operations: 43 mul, 19 add, 1 neg, 5 sin/cos; 19 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn forward_kinematics(q: &[f64; DOF], params: &Params) -> Pose {
+        let _ = params;
+
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
+
+        // link 2 (j2): frame, in world coordinates
+        let t1 = c_j1 * c_j2;
+        let t2 = s_j1 * c_j2;
+        let t3 = c_j1 * s_j2;
+        let t4 = s_j1 * s_j2;
+
+        // link 3 (j3): frame, in world coordinates
+        let position_x = f64::mul_add(q[2], t3, -(s_j1 * 0.1337));
+        let position_y = f64::mul_add(c_j1, 0.1337, q[2] * t4);
+        let position_z = f64::mul_add(q[2], c_j2, 0.412);
+
+        // link 4 (j4): frame, in world coordinates
+        let t5 = s_j2 * s_j4;
+        let t6 = f64::mul_add(s_j1, c_j4, t1 * s_j4);
+        let t7 = f64::mul_add(t2, s_j4, -(c_j1 * c_j4));
+        let t8 = s_j2 * c_j4;
+        let t9 = f64::mul_add(t1, c_j4, -(s_j1 * s_j4));
+        let t10 = f64::mul_add(t2, c_j4, c_j1 * s_j4);
+
+        // link 5 (j5): frame, in world coordinates
+        let t11 = f64::mul_add(t6, c_j5, -(t3 * s_j5));
+        let t12 = f64::mul_add(t7, c_j5, -(t4 * s_j5));
+        let t13 = f64::mul_add(t5, c_j5, c_j2 * s_j5);
+        let t14 = t5 * s_j5;
+        let rotation_02 = f64::mul_add(t3, c_j5, t6 * s_j5);
+        let rotation_12 = f64::mul_add(t4, c_j5, t7 * s_j5);
+
+        // link 6 (j6): frame, in world coordinates
+        let rotation_22 = f64::mul_add(c_j2, c_j5, -t14);
+        let rotation_00 = f64::mul_add(t11, c_j6, t9 * s_j6);
+        let rotation_10 = f64::mul_add(t12, c_j6, t10 * s_j6);
+        let rotation_20 = -f64::mul_add(t13, c_j6, t8 * s_j6);
+        let rotation_01 = f64::mul_add(t9, c_j6, -(t11 * s_j6));
+        let rotation_11 = f64::mul_add(t10, c_j6, -(t12 * s_j6));
+        let rotation_21 = f64::mul_add(t13, s_j6, -(t8 * c_j6));
+        Pose {
+            rotation: Matrix3::new(
+                rotation_00,
+                rotation_01,
+                rotation_02,
+                rotation_10,
+                rotation_11,
+                rotation_12,
+                rotation_20,
+                rotation_21,
+                rotation_22,
+            ),
+            position: Vector3::new(position_x, position_y, position_z),
+        }
+    }
+
+    /// The pose of the tool frame in the world frame.
+    ///
+    /// Algorithm: (7.11)-(7.13).
     /// Operations: 43 mul, 19 add, 1 neg, 5 sin/cos.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn forward_kinematics(q: &[f64; DOF], params: &Params) -> Pose {
         let _ = params;
 
@@ -570,8 +673,70 @@ pub mod stanford {
     /// The 6 x DOF Jacobian of the tool point in world coordinates: linear velocity on top, angular below.
     ///
     /// Algorithm: (7.14)-(7.16) in the coordinates of link frame 1, then rotated into the world.
+    /// Operations: 27 mul, 8 add, 4 neg, 4 sin/cos; 8 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn jacobian(q: &[f64; DOF], params: &Params) -> SMatrix<f64, 6, DOF> {
+        let _ = params;
+
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4]]);
+        let [s_j1, s_j2, s_j4, s_j5] = sin;
+        let [c_j1, c_j2, c_j4, c_j5] = cos;
+
+        // link 1 (j1): steps undone, in link frame 1 coordinates
+        let jacobian_3_1 = -s_j1;
+
+        // link 3 (j3): frame, in link frame 1 coordinates
+        let t1 = q[2] * s_j2;
+        let t2 = q[2] * c_j2;
+
+        // link 4 (j4): frame, in link frame 1 coordinates
+        let t3 = c_j2 * s_j4;
+        let t4 = s_j2 * s_j4;
+        let t5 = c_j2 * c_j4;
+        let jacobian_5_4 = -(s_j2 * c_j4);
+
+        // link 5 (j5): frame, in link frame 1 coordinates
+        let t6 = c_j4 * s_j5;
+        let t7 = t4 * s_j5;
+        let t8 = f64::mul_add(s_j2, c_j5, t3 * s_j5);
+
+        // link 6 (j6): frame, in link frame 1 coordinates
+        let jacobian_5_5 = f64::mul_add(c_j2, c_j5, -t7);
+
+        // link 2 (j2): Jacobian column
+        let jacobian_2_1 = -t1;
+
+        // into world coordinates
+        let jacobian_0_0 = -f64::mul_add(c_j1, 0.1337, s_j1 * t1);
+        let jacobian_1_0 = f64::mul_add(c_j1, t1, -(s_j1 * 0.1337));
+        let jacobian_0_1 = c_j1 * t2;
+        let jacobian_1_1 = s_j1 * t2;
+        let jacobian_0_2 = c_j1 * s_j2;
+        let jacobian_1_2 = s_j1 * s_j2;
+        let jacobian_3_4 = f64::mul_add(c_j1, t5, -(s_j1 * s_j4));
+        let jacobian_4_4 = f64::mul_add(s_j1, t5, c_j1 * s_j4);
+        let jacobian_3_5 = f64::mul_add(c_j1, t8, s_j1 * t6);
+        let jacobian_4_5 = f64::mul_add(s_j1, t8, -(c_j1 * t6));
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [jacobian_0_0, jacobian_1_0, 0.0, 0.0, 0.0, 1.0],
+                [jacobian_0_1, jacobian_1_1, jacobian_2_1, jacobian_3_1, c_j1, 0.0],
+                [jacobian_0_2, jacobian_1_2, c_j2, 0.0, 0.0, 0.0],
+                [0.0, 0.0, 0.0, jacobian_0_2, jacobian_1_2, c_j2],
+                [0.0, 0.0, 0.0, jacobian_3_4, jacobian_4_4, jacobian_5_4],
+                [0.0, 0.0, 0.0, jacobian_3_5, jacobian_4_5, jacobian_5_5],
+            ]),
+        )
+    }
+
+    /// The 6 x DOF Jacobian of the tool point in world coordinates: linear velocity on top, angular below.
+    ///
+    /// Algorithm: (7.14)-(7.16) in the coordinates of link frame 1, then rotated into the world.
     /// Operations: 27 mul, 8 add, 4 neg, 4 sin/cos.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn jacobian(q: &[f64; DOF], params: &Params) -> SMatrix<f64, 6, DOF> {
         let _ = params;
 
@@ -631,8 +796,72 @@ pub mod stanford {
     /// The tool velocity `J qd`: linear velocity of the tool point, then angular velocity, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.20) in the coordinates of link frame 1, then rotated into the world.
+    /// Operations: 33 mul, 16 add, 0 neg, 4 sin/cos; 16 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn tip_velocity(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        params: &Params,
+    ) -> Vector6<f64> {
+        let _ = params;
+
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4]]);
+        let [s_j1, s_j2, s_j4, s_j5] = sin;
+        let [c_j1, c_j2, c_j4, c_j5] = cos;
+
+        // link 3 (j3): frame, in link frame 1 coordinates
+        let t1 = q[2] * s_j2;
+        let t2 = q[2] * c_j2;
+
+        // link 4 (j4): frame, in link frame 1 coordinates
+        let t3 = c_j2 * s_j4;
+        let t4 = s_j2 * s_j4;
+        let t5 = c_j2 * c_j4;
+        let t6 = s_j2 * c_j4;
+
+        // link 5 (j5): frame, in link frame 1 coordinates
+        let t7 = c_j4 * s_j5;
+        let t8 = t4 * s_j5;
+        let t9 = f64::mul_add(s_j2, c_j5, t3 * s_j5);
+
+        // link 6 (j6): frame, in link frame 1 coordinates
+        let t10 = f64::mul_add(c_j2, c_j5, -t8);
+
+        // velocity terms
+        let t11 = qd[0] * t1;
+        let t12 = f64::mul_add(qd[2], s_j2, f64::mul_add(qd[1], t2, -(qd[0] * 0.1337)));
+        let velocity_2 = f64::mul_add(qd[2], c_j2, -(qd[1] * t1));
+        let t13 = f64::mul_add(qd[5], t9, f64::mul_add(qd[3], s_j2, qd[4] * t5));
+        let t14 = f64::mul_add(-qd[5], t7, f64::mul_add(qd[4], s_j4, qd[1]));
+        let velocity_5 = f64::mul_add(
+            qd[5],
+            t10,
+            f64::mul_add(-qd[4], t6, f64::mul_add(qd[3], c_j2, qd[0])),
+        );
+
+        // into world coordinates
+        let velocity_0 = f64::mul_add(c_j1, t12, -(s_j1 * t11));
+        let velocity_1 = f64::mul_add(s_j1, t12, c_j1 * t11);
+        let velocity_3 = f64::mul_add(c_j1, t13, -(s_j1 * t14));
+        let velocity_4 = f64::mul_add(s_j1, t13, c_j1 * t14);
+        Vector6::new(
+            velocity_0,
+            velocity_1,
+            velocity_2,
+            velocity_3,
+            velocity_4,
+            velocity_5,
+        )
+    }
+
+    /// The tool velocity `J qd`: linear velocity of the tool point, then angular velocity, world coordinates.
+    ///
+    /// Algorithm: (7.14)-(7.20) in the coordinates of link frame 1, then rotated into the world.
     /// Operations: 33 mul, 16 add, 0 neg, 4 sin/cos.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn tip_velocity(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -690,8 +919,92 @@ pub mod stanford {
     /// `Jdot qd`: the classical acceleration of the tool point (and the angular acceleration) at zero joint acceleration, world coordinates.
     ///
     /// Algorithm: (7.14)-(7.24) in the coordinates of link frame 1, then rotated into the world.
+    /// Operations: 57 mul, 30 add, 1 neg, 4 sin/cos; 20 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn jdot_qdot(q: &[f64; DOF], qd: &[f64; DOF], params: &Params) -> Vector6<f64> {
+        let _ = params;
+
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4]]);
+        let [s_j1, s_j2, s_j4, s_j5] = sin;
+        let [c_j1, c_j2, c_j4, c_j5] = cos;
+
+        // link 3 (j3): frame, in link frame 1 coordinates
+        let t1 = q[2] * s_j2;
+        let t2 = q[2] * c_j2;
+
+        // link 4 (j4): frame, in link frame 1 coordinates
+        let t3 = c_j2 * s_j4;
+        let t4 = s_j2 * s_j4;
+        let t5 = c_j2 * c_j4;
+        let t6 = s_j2 * c_j4;
+
+        // link 5 (j5): frame, in link frame 1 coordinates
+        let t7 = c_j4 * s_j5;
+        let t8 = t4 * s_j5;
+        let t9 = f64::mul_add(s_j2, c_j5, t3 * s_j5);
+
+        // link 6 (j6): frame, in link frame 1 coordinates
+        let t10 = f64::mul_add(c_j2, c_j5, -t8);
+
+        // velocity terms
+        let t11 = qd[1] * t2;
+        let t12 = qd[2] * s_j2;
+        let t13 = qd[3] * s_j2;
+        let t14 = qd[3] * c_j2;
+        let t15 = qd[4] * t5;
+        let t16 = qd[4] * s_j4;
+        let t17 = qd[4] * t6;
+        let t18 = qd[5] * t9;
+        let t19 = qd[5] * t7;
+        let t20 = qd[5] * t10;
+        let t21 = qd[0] * (qd[0] * 0.1337);
+        let t22 = qd[0] + qd[0];
+        let t23 = qd[1] * (qd[1] * t1);
+        let t24 = qd[0] * qd[1];
+        let t25 = qd[1] + qd[1];
+        let t26 = t12 * t25;
+        let t27 = qd[0] + t14;
+        let t28 = t13 + t15;
+        let t29 = qd[1] + t16;
+        let t30 = t27 - t17;
+        let t31 = f64::mul_add(qd[1], t17, t16 * t27);
+        let t32 = f64::mul_add(t15, t27, t13 * t17);
+        let t33 = f64::mul_add(t13, t16, -(qd[1] * t15));
+        let t34 = f64::mul_add(t20, t29, t19 * t30);
+        let t35 = f64::mul_add(t18, t30, -(t20 * t28));
+        let t36 = f64::mul_add(t19, t28, t18 * t29);
+
+        // Jdot qdot
+        let t37 = f64::mul_add(qd[2] * c_j2, t25, -f64::mul_add(qd[0], qd[0] * t1, t23));
+        let t38 = f64::mul_add(t12, t22, f64::mul_add(t11, t22, -t21));
+        let jdot_qdot_2 = -f64::mul_add(qd[1], t11, t26);
+        let t39 = t34 + (f64::mul_add(qd[1], t14, -t24) - t31);
+        let t40 = t35 + f64::mul_add(qd[0], t13, t32);
+        let jdot_qdot_5 = f64::mul_add(-qd[1], t13, t33) - t36;
+
+        // into world coordinates
+        let jdot_qdot_0 = f64::mul_add(c_j1, t37, -(s_j1 * t38));
+        let jdot_qdot_1 = f64::mul_add(s_j1, t37, c_j1 * t38);
+        let jdot_qdot_3 = f64::mul_add(c_j1, t39, -(s_j1 * t40));
+        let jdot_qdot_4 = f64::mul_add(s_j1, t39, c_j1 * t40);
+        Vector6::new(
+            jdot_qdot_0,
+            jdot_qdot_1,
+            jdot_qdot_2,
+            jdot_qdot_3,
+            jdot_qdot_4,
+            jdot_qdot_5,
+        )
+    }
+
+    /// `Jdot qd`: the classical acceleration of the tool point (and the angular acceleration) at zero joint acceleration, world coordinates.
+    ///
+    /// Algorithm: (7.14)-(7.24) in the coordinates of link frame 1, then rotated into the world.
     /// Operations: 57 mul, 30 add, 1 neg, 4 sin/cos.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn jdot_qdot(q: &[f64; DOF], qd: &[f64; DOF], params: &Params) -> Vector6<f64> {
         let _ = params;
 
@@ -781,8 +1094,368 @@ pub mod stanford {
     /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity, viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at the tool point) to the environment.
     ///
     /// Algorithm: Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
+    /// Operations: 239 mul, 202 add, 0 neg, 5 sin/cos; 120 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn inverse_dynamics(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+        wrench: &[f64; 6],
+        params: &Params,
+    ) -> SVector<f64, DOF> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
+        let t1 = params.j2_com_y + 0.154;
+
+        // link 1 (j1): forward recursion
+        let t2 = f64::mul_add(wrench[0], c_j1, wrench[1] * s_j1);
+        let t3 = wrench[1] * c_j1;
+        let t4 = f64::mul_add(wrench[3], c_j1, wrench[4] * s_j1);
+        let t5 = wrench[4] * c_j1;
+        let t6 = f64::mul_add(params.gravity_x, c_j1, params.gravity_y * s_j1);
+        let t7 = f64::mul_add(params.gravity_x, s_j1, -(params.gravity_y * c_j1));
+        let t8 = f64::mul_add(
+            params.j1_inertia_yy,
+            qdd[0],
+            params.j1_com_z
+                * (params.j1_mass * f64::mul_add(params.j1_com_z, qdd[0], t6)),
+        );
+
+        // link 2 (j2): forward recursion
+        let t9 = f64::mul_add(wrench[0], s_j1, -t3);
+        let t10 = f64::mul_add(wrench[3], s_j1, -t5);
+        let t11 = f64::mul_add(t2, c_j2, -(wrench[2] * s_j2));
+        let t12 = f64::mul_add(wrench[2], c_j2, t2 * s_j2);
+        let t13 = f64::mul_add(t4, c_j2, -(wrench[5] * s_j2));
+        let t14 = f64::mul_add(wrench[5], c_j2, t4 * s_j2);
+        let t15 = qd[0] * qd[1];
+        let t16 = qd[0] * s_j2;
+        let t17 = qd[0] * c_j2;
+        let t18 = f64::mul_add(c_j2, t15, qdd[0] * s_j2);
+        let t19 = qdd[0] * c_j2;
+        let t20 = s_j2 * t15;
+        let t21 = t20 - t19;
+        let t22 = f64::mul_add(params.gravity_z, s_j2, -(t6 * c_j2));
+        let t23 = f64::mul_add(params.gravity_z, c_j2, t6 * s_j2);
+        let t24 = t16 * t16;
+        let t25 = t16 * t17;
+        let t26 = qd[1] * t16;
+        let t27 = qd[1] * t17;
+        let t28 = t21 - t26;
+        let t29 = f64::mul_add(qd[1], qd[1], t24);
+        let t30 = t18 - t27;
+        let t31 = t18 + t27;
+        let t32 = f64::mul_add(t17, t17, t24);
+        let t33 = f64::mul_add(
+            t25,
+            params.j2_inertia_zz - params.j2_inertia_xx,
+            params.j2_inertia_yy * qdd[1],
+        );
+        let t34 = f64::mul_add(
+            t1,
+            params.j2_mass * f64::mul_add(t1, t30, t23),
+            f64::mul_add(
+                t27,
+                params.j2_inertia_yy - params.j2_inertia_zz,
+                params.j2_inertia_xx * t18,
+            ),
+        );
+        let t35 = f64::mul_add(
+            t1,
+            params.j2_mass * f64::mul_add(t1, t28, t22),
+            f64::mul_add(
+                params.j2_inertia_zz,
+                t21,
+                -(t26 * (params.j2_inertia_xx - params.j2_inertia_yy)),
+            ),
+        );
+
+        // link 3 (j3): forward recursion
+        let t36 = t19 - t20;
+        let t37 = qdd[1] - t25;
+        let t38 = f64::mul_add(q[2], t29, f64::mul_add(t30, 0.1337, t23));
+        let t39 = qd[2] * t16;
+        let t40 = qd[1] * qd[2];
+        let t41 = f64::mul_add(-q[2], t31, f64::mul_add(t32, 0.1337, -t7)) - t39 - t39;
+        let t42 = t40 + (f64::mul_add(q[2], t37, f64::mul_add(t28, 0.1337, t22)) + t40);
+        let t43 = qdd[2] - t38;
+        let t44 = params.j3_mass * f64::mul_add(-params.j3_com_z, t31, t41);
+        let t45 = params.j3_mass * f64::mul_add(params.j3_com_z, t37, t42);
+        let t46 = f64::mul_add(
+            t26,
+            params.j3_inertia_yy - params.j3_inertia_xx,
+            params.j3_inertia_zz * t36,
+        );
+        let t47 = f64::mul_add(
+            params.j3_com_z,
+            t45,
+            f64::mul_add(
+                t25,
+                params.j3_inertia_zz - params.j3_inertia_yy,
+                params.j3_inertia_xx * qdd[1],
+            ),
+        );
+        let t48 = f64::mul_add(
+            params.j3_com_z,
+            t44,
+            -f64::mul_add(
+                t27,
+                params.j3_inertia_xx - params.j3_inertia_zz,
+                params.j3_inertia_yy * t18,
+            ),
+        );
+
+        // link 4 (j4): forward recursion
+        let t49 = f64::mul_add(t9, c_j4, t11 * s_j4);
+        let t50 = f64::mul_add(t11, c_j4, -(t9 * s_j4));
+        let t51 = f64::mul_add(t10, c_j4, t13 * s_j4);
+        let t52 = f64::mul_add(t13, c_j4, -(t10 * s_j4));
+        let t53 = qd[3] + t17;
+        let t54 = qdd[3] + t36;
+        let t55 = f64::mul_add(qd[3], t16, qdd[1]);
+        let t56 = f64::mul_add(qd[1], qd[3], -t18);
+        let t57 = f64::mul_add(qd[1], c_j4, t16 * s_j4);
+        let t58 = f64::mul_add(qd[1], s_j4, -(t16 * c_j4));
+        let t59 = f64::mul_add(s_j4, t56, -(c_j4 * t55));
+        let t60 = f64::mul_add(c_j4, t56, s_j4 * t55);
+        let t61 = f64::mul_add(t41, c_j4, t42 * s_j4);
+        let t62 = f64::mul_add(t42, c_j4, -(t41 * s_j4));
+        let t63 = t57 * t57;
+        let t64 = t57 * t58;
+        let t65 = t53 * t57;
+        let t66 = t53 * t58;
+        let t67 = params.j4_mass
+            * (t61
+                - f64::mul_add(
+                    params.j4_com_z,
+                    t54 + t64,
+                    params.j4_com_y * (t60 - t65),
+                ));
+        let t68 = params.j4_mass
+            * (t62
+                - f64::mul_add(
+                    params.j4_com_z,
+                    f64::mul_add(t53, t53, t63),
+                    params.j4_com_y * (t66 - t59),
+                ));
+        let t69 = params.j4_mass
+            * (t43
+                + f64::mul_add(
+                    params.j4_com_z,
+                    t59 + t66,
+                    params.j4_com_y * f64::mul_add(t58, t58, t63),
+                ));
+        let t70 = f64::mul_add(
+            t66,
+            params.j4_inertia_yy - params.j4_inertia_zz,
+            params.j4_inertia_xx * t59,
+        ) + f64::mul_add(params.j4_com_z, t69, params.j4_com_y * t68);
+        let t71 = f64::mul_add(
+            -params.j4_com_y,
+            t67,
+            f64::mul_add(
+                params.j4_inertia_zz,
+                t60,
+                -(t65 * (params.j4_inertia_xx - params.j4_inertia_yy)),
+            ),
+        );
+        let t72 = f64::mul_add(
+            -params.j4_com_z,
+            t67,
+            f64::mul_add(
+                params.j4_inertia_yy,
+                t54,
+                -(t64 * (params.j4_inertia_zz - params.j4_inertia_xx)),
+            ),
+        );
+
+        // link 5 (j5): forward recursion
+        let t73 = t38 - qdd[2];
+        let t74 = f64::mul_add(t49, c_j5, -(t12 * s_j5));
+        let t75 = f64::mul_add(t12, c_j5, t49 * s_j5);
+        let t76 = f64::mul_add(t51, c_j5, -(t14 * s_j5));
+        let t77 = f64::mul_add(t14, c_j5, t51 * s_j5);
+        let t78 = qd[4] + t58;
+        let t79 = qdd[4] + t60;
+        let t80 = f64::mul_add(-qd[4], t53, t59);
+        let t81 = f64::mul_add(qd[4], t57, -t54);
+        let t82 = f64::mul_add(t57, c_j5, t53 * s_j5);
+        let t83 = t53 * c_j5;
+        let t84 = t57 * s_j5;
+        let t85 = t84 - t83;
+        let t86 = f64::mul_add(c_j5, t80, s_j5 * t81);
+        let t87 = c_j5 * t81;
+        let t88 = s_j5 * t80;
+        let t89 = f64::mul_add(t61, c_j5, t73 * s_j5);
+        let t90 = t73 * c_j5;
+        let t91 = t61 * s_j5;
+        let t92 = t82 * t82;
+        let t93 = t82 * t85;
+        let t94 = t78 * t82;
+        let t95 = t78 * t85;
+        let t96 = params.j5_mass
+            * (t89
+                + f64::mul_add(
+                    params.j5_com_z,
+                    t79 + t93,
+                    params.j5_com_y * (t87 - t88 - t94),
+                ));
+        let t97 = params.j5_mass
+            * (t90 - t91
+                + f64::mul_add(
+                    params.j5_com_z,
+                    f64::mul_add(t78, t78, t92),
+                    params.j5_com_y * (t95 - t86),
+                ));
+        let t98 = params.j5_mass
+            * (t62
+                - f64::mul_add(
+                    params.j5_com_z,
+                    t86 + t95,
+                    params.j5_com_y * f64::mul_add(t85, t85, t92),
+                ));
+        let t99 = f64::mul_add(params.j5_inertia_yy, t95, params.j5_inertia_xx * t86)
+            - f64::mul_add(params.j5_com_z, t98, params.j5_com_y * t97);
+        let t100 = f64::mul_add(
+            params.j5_com_y,
+            t96,
+            -(t94 * (params.j5_inertia_xx - params.j5_inertia_yy)),
+        );
+        let t101 = f64::mul_add(
+            params.j5_com_z,
+            t96,
+            f64::mul_add(params.j5_inertia_xx, t93, params.j5_inertia_yy * t79),
+        );
+
+        // link 6 (j6): forward recursion
+        let t102 = f64::mul_add(t74, c_j6, t50 * s_j6);
+        let t103 = f64::mul_add(t50, c_j6, -(t74 * s_j6));
+        let t104 = f64::mul_add(t76, c_j6, t52 * s_j6);
+        let t105 = f64::mul_add(t52, c_j6, -(t76 * s_j6));
+        let t106 = qd[5] + (t83 - t84);
+        let t107 = f64::mul_add(qd[5], t78, t86);
+        let t108 = f64::mul_add(qd[5], t82, t79);
+        let t109 = f64::mul_add(t78, s_j6, -(t82 * c_j6));
+        let t110 = f64::mul_add(t78, c_j6, t82 * s_j6);
+        let t111 = f64::mul_add(c_j6, t107, s_j6 * t108);
+        let t112 = f64::mul_add(c_j6, t108, -(s_j6 * t107));
+        let t113 = t106 * t109;
+        let t114 = t106 * t110;
+        let t115 = params.j6_mass
+            * f64::mul_add(
+                params.j6_com_z,
+                t112 + t113,
+                f64::mul_add(t89, c_j6, t62 * s_j6),
+            );
+        let t116 = params.j6_mass
+            * f64::mul_add(
+                params.j6_com_z,
+                t114 - t111,
+                f64::mul_add(t62, c_j6, -(t89 * s_j6)),
+            );
+        let t117 = f64::mul_add(
+            t109 * t110,
+            params.j6_inertia_yy - params.j6_inertia_xx,
+            params.j6_inertia_zz * (qdd[5] + (t88 - t87)),
+        );
+        let t118 = f64::mul_add(
+            -params.j6_com_z,
+            t116,
+            f64::mul_add(
+                t114,
+                params.j6_inertia_zz - params.j6_inertia_yy,
+                params.j6_inertia_xx * t111,
+            ),
+        );
+        let t119 = f64::mul_add(
+            params.j6_com_z,
+            t115,
+            f64::mul_add(
+                t113,
+                params.j6_inertia_xx - params.j6_inertia_zz,
+                params.j6_inertia_yy * t112,
+            ),
+        );
+
+        // link 6 (j6): backward recursion
+        let t120 = t102 + t115;
+        let t121 = t103 + t116;
+        let t122 = f64::mul_add(
+            params.j6_mass,
+            f64::mul_add(
+                -params.j6_com_z,
+                f64::mul_add(t109, t109, t110 * t110),
+                t91 - t90,
+            ),
+            t75,
+        );
+        let t123 = t104 + t118;
+        let t124 = t105 + t119;
+        let tau_j6 = t77 + t117;
+        let t125 = f64::mul_add(c_j6, t120, -(s_j6 * t121));
+        let t126 = f64::mul_add(s_j6, t120, c_j6 * t121);
+        let t127 = f64::mul_add(c_j6, t123, -(s_j6 * t124));
+        let t128 = f64::mul_add(s_j6, t123, c_j6 * t124);
+
+        // link 5 (j5): backward recursion
+        let t129 = t96 + t125;
+        let t130 = t97 - t122;
+        let t131 = t98 + t126;
+        let t132 = t99 + t127;
+        let t133 = t100 - tau_j6;
+        let tau_j5 = t101 + t128;
+        let t134 = f64::mul_add(c_j5, t129, -(s_j5 * t130));
+        let t135 = f64::mul_add(s_j5, t129, c_j5 * t130);
+        let t136 = f64::mul_add(c_j5, t132, -(s_j5 * t133));
+        let t137 = f64::mul_add(s_j5, t132, c_j5 * t133);
+
+        // link 4 (j4): backward recursion
+        let t138 = t67 + t134;
+        let t139 = t68 + t131;
+        let t140 = t69 - t135;
+        let t141 = t70 + t136;
+        let t142 = t71 + tau_j5;
+        let tau_j4 = t72 - t137;
+        let t143 = f64::mul_add(c_j4, t138, -(s_j4 * t139));
+        let t144 = f64::mul_add(s_j4, t138, c_j4 * t139);
+        let t145 = f64::mul_add(c_j4, t141, -(s_j4 * t142));
+        let t146 = f64::mul_add(s_j4, t141, c_j4 * t142);
+
+        // link 3 (j3): backward recursion
+        let t147 = t45 + t144;
+        let tau_j3 = f64::mul_add(
+            params.j3_mass,
+            f64::mul_add(-params.j3_com_z, t29, t43),
+            t140,
+        );
+        let t148 = f64::mul_add(q[2], t147, -(t145 - t47));
+        let t149 = f64::mul_add(
+            tau_j3,
+            0.1337,
+            f64::mul_add(q[2], t44 + t143, t48 + t146),
+        );
+        let t150 = f64::mul_add(t147, 0.1337, -(t46 + tau_j4));
+
+        // link 2 (j2): backward recursion
+        let tau_j2 = t33 + t148;
+        let t151 = f64::mul_add(s_j2, t149 - t34, c_j2 * (t35 + t150));
+
+        // link 1 (j1): backward recursion
+        let tau_j1 = t8 - t151;
+        SVector::from_array_storage(
+            ArrayStorage([[tau_j1, tau_j2, tau_j3, tau_j4, tau_j5, tau_j6]]),
+        )
+    }
+
+    /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity, viscous friction, and the tool applying `wrench` = `[fx, fy, fz, nx, ny, nz]` (world coordinates, at the tool point) to the environment.
+    ///
+    /// Algorithm: Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
     /// Operations: 239 mul, 202 add, 0 neg, 5 sin/cos.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn inverse_dynamics(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -1022,8 +1695,335 @@ pub mod stanford {
     /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity and viscous friction, the tool free (no wrench): [`inverse_dynamics`] with a zero wrench, without the wrench's work.
     ///
     /// Algorithm: Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
+    /// Operations: 199 mul, 176 add, 0 neg, 5 sin/cos; 100 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn inverse_dynamics_without_wrench(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+        params: &Params,
+    ) -> SVector<f64, DOF> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
+        let t1 = params.j2_com_y + 0.154;
+
+        // link 1 (j1): forward recursion
+        let t2 = f64::mul_add(params.gravity_x, c_j1, params.gravity_y * s_j1);
+        let t3 = f64::mul_add(params.gravity_x, s_j1, -(params.gravity_y * c_j1));
+        let t4 = f64::mul_add(
+            params.j1_inertia_yy,
+            qdd[0],
+            params.j1_com_z
+                * (params.j1_mass * f64::mul_add(params.j1_com_z, qdd[0], t2)),
+        );
+
+        // link 2 (j2): forward recursion
+        let t5 = qd[0] * qd[1];
+        let t6 = qd[0] * s_j2;
+        let t7 = qd[0] * c_j2;
+        let t8 = f64::mul_add(c_j2, t5, qdd[0] * s_j2);
+        let t9 = qdd[0] * c_j2;
+        let t10 = s_j2 * t5;
+        let t11 = t10 - t9;
+        let t12 = f64::mul_add(params.gravity_z, s_j2, -(t2 * c_j2));
+        let t13 = f64::mul_add(params.gravity_z, c_j2, t2 * s_j2);
+        let t14 = t6 * t6;
+        let t15 = t6 * t7;
+        let t16 = qd[1] * t6;
+        let t17 = qd[1] * t7;
+        let t18 = t11 - t16;
+        let t19 = f64::mul_add(qd[1], qd[1], t14);
+        let t20 = t8 - t17;
+        let t21 = t8 + t17;
+        let t22 = f64::mul_add(t7, t7, t14);
+        let t23 = f64::mul_add(
+            t15,
+            params.j2_inertia_zz - params.j2_inertia_xx,
+            params.j2_inertia_yy * qdd[1],
+        );
+        let t24 = f64::mul_add(
+            t1,
+            params.j2_mass * f64::mul_add(t1, t20, t13),
+            f64::mul_add(
+                t17,
+                params.j2_inertia_yy - params.j2_inertia_zz,
+                params.j2_inertia_xx * t8,
+            ),
+        );
+        let t25 = f64::mul_add(
+            t1,
+            params.j2_mass * f64::mul_add(t1, t18, t12),
+            f64::mul_add(
+                params.j2_inertia_zz,
+                t11,
+                -(t16 * (params.j2_inertia_xx - params.j2_inertia_yy)),
+            ),
+        );
+
+        // link 3 (j3): forward recursion
+        let t26 = t9 - t10;
+        let t27 = qdd[1] - t15;
+        let t28 = f64::mul_add(q[2], t19, f64::mul_add(t20, 0.1337, t13));
+        let t29 = qd[2] * t6;
+        let t30 = qd[1] * qd[2];
+        let t31 = f64::mul_add(-q[2], t21, f64::mul_add(t22, 0.1337, -t3)) - t29 - t29;
+        let t32 = t30 + (f64::mul_add(q[2], t27, f64::mul_add(t18, 0.1337, t12)) + t30);
+        let t33 = qdd[2] - t28;
+        let t34 = params.j3_mass * f64::mul_add(-params.j3_com_z, t21, t31);
+        let t35 = params.j3_mass * f64::mul_add(params.j3_com_z, t27, t32);
+        let t36 = f64::mul_add(
+            t16,
+            params.j3_inertia_yy - params.j3_inertia_xx,
+            params.j3_inertia_zz * t26,
+        );
+        let t37 = f64::mul_add(
+            params.j3_com_z,
+            t35,
+            f64::mul_add(
+                t15,
+                params.j3_inertia_zz - params.j3_inertia_yy,
+                params.j3_inertia_xx * qdd[1],
+            ),
+        );
+        let t38 = f64::mul_add(
+            params.j3_com_z,
+            t34,
+            -f64::mul_add(
+                t17,
+                params.j3_inertia_xx - params.j3_inertia_zz,
+                params.j3_inertia_yy * t8,
+            ),
+        );
+
+        // link 4 (j4): forward recursion
+        let t39 = qd[3] + t7;
+        let t40 = qdd[3] + t26;
+        let t41 = f64::mul_add(qd[3], t6, qdd[1]);
+        let t42 = f64::mul_add(qd[1], qd[3], -t8);
+        let t43 = f64::mul_add(qd[1], c_j4, t6 * s_j4);
+        let t44 = f64::mul_add(qd[1], s_j4, -(t6 * c_j4));
+        let t45 = f64::mul_add(s_j4, t42, -(c_j4 * t41));
+        let t46 = f64::mul_add(c_j4, t42, s_j4 * t41);
+        let t47 = f64::mul_add(t31, c_j4, t32 * s_j4);
+        let t48 = f64::mul_add(t32, c_j4, -(t31 * s_j4));
+        let t49 = t43 * t43;
+        let t50 = t43 * t44;
+        let t51 = t39 * t43;
+        let t52 = t39 * t44;
+        let t53 = params.j4_mass
+            * (t47
+                - f64::mul_add(
+                    params.j4_com_z,
+                    t40 + t50,
+                    params.j4_com_y * (t46 - t51),
+                ));
+        let t54 = params.j4_mass
+            * (t48
+                - f64::mul_add(
+                    params.j4_com_z,
+                    f64::mul_add(t39, t39, t49),
+                    params.j4_com_y * (t52 - t45),
+                ));
+        let t55 = params.j4_mass
+            * (t33
+                + f64::mul_add(
+                    params.j4_com_z,
+                    t45 + t52,
+                    params.j4_com_y * f64::mul_add(t44, t44, t49),
+                ));
+        let t56 = f64::mul_add(
+            t52,
+            params.j4_inertia_yy - params.j4_inertia_zz,
+            params.j4_inertia_xx * t45,
+        ) + f64::mul_add(params.j4_com_z, t55, params.j4_com_y * t54);
+        let t57 = f64::mul_add(
+            -params.j4_com_y,
+            t53,
+            f64::mul_add(
+                params.j4_inertia_zz,
+                t46,
+                -(t51 * (params.j4_inertia_xx - params.j4_inertia_yy)),
+            ),
+        );
+        let t58 = f64::mul_add(
+            -params.j4_com_z,
+            t53,
+            f64::mul_add(
+                params.j4_inertia_yy,
+                t40,
+                -(t50 * (params.j4_inertia_zz - params.j4_inertia_xx)),
+            ),
+        );
+
+        // link 5 (j5): forward recursion
+        let t59 = t28 - qdd[2];
+        let t60 = qd[4] + t44;
+        let t61 = qdd[4] + t46;
+        let t62 = f64::mul_add(-qd[4], t39, t45);
+        let t63 = f64::mul_add(qd[4], t43, -t40);
+        let t64 = f64::mul_add(t43, c_j5, t39 * s_j5);
+        let t65 = t39 * c_j5;
+        let t66 = t43 * s_j5;
+        let t67 = t66 - t65;
+        let t68 = f64::mul_add(c_j5, t62, s_j5 * t63);
+        let t69 = c_j5 * t63;
+        let t70 = s_j5 * t62;
+        let t71 = f64::mul_add(t47, c_j5, t59 * s_j5);
+        let t72 = t59 * c_j5;
+        let t73 = t47 * s_j5;
+        let t74 = t64 * t64;
+        let t75 = t64 * t67;
+        let t76 = t60 * t64;
+        let t77 = t60 * t67;
+        let t78 = params.j5_mass
+            * (t71
+                + f64::mul_add(
+                    params.j5_com_z,
+                    t61 + t75,
+                    params.j5_com_y * (t69 - t70 - t76),
+                ));
+        let t79 = params.j5_mass
+            * (t72 - t73
+                + f64::mul_add(
+                    params.j5_com_z,
+                    f64::mul_add(t60, t60, t74),
+                    params.j5_com_y * (t77 - t68),
+                ));
+        let t80 = params.j5_mass
+            * (t48
+                - f64::mul_add(
+                    params.j5_com_z,
+                    t68 + t77,
+                    params.j5_com_y * f64::mul_add(t67, t67, t74),
+                ));
+        let t81 = f64::mul_add(params.j5_inertia_yy, t77, params.j5_inertia_xx * t68)
+            - f64::mul_add(params.j5_com_z, t80, params.j5_com_y * t79);
+        let t82 = f64::mul_add(
+            params.j5_com_y,
+            t78,
+            -(t76 * (params.j5_inertia_xx - params.j5_inertia_yy)),
+        );
+        let t83 = f64::mul_add(
+            params.j5_com_z,
+            t78,
+            f64::mul_add(params.j5_inertia_xx, t75, params.j5_inertia_yy * t61),
+        );
+
+        // link 6 (j6): forward recursion
+        let t84 = qd[5] + (t65 - t66);
+        let t85 = f64::mul_add(qd[5], t60, t68);
+        let t86 = f64::mul_add(qd[5], t64, t61);
+        let t87 = f64::mul_add(t60, s_j6, -(t64 * c_j6));
+        let t88 = f64::mul_add(t60, c_j6, t64 * s_j6);
+        let t89 = f64::mul_add(c_j6, t85, s_j6 * t86);
+        let t90 = f64::mul_add(c_j6, t86, -(s_j6 * t85));
+        let t91 = t84 * t87;
+        let t92 = t84 * t88;
+        let t93 = params.j6_mass
+            * f64::mul_add(
+                params.j6_com_z,
+                t90 + t91,
+                f64::mul_add(t71, c_j6, t48 * s_j6),
+            );
+        let t94 = params.j6_mass
+            * f64::mul_add(
+                params.j6_com_z,
+                t92 - t89,
+                f64::mul_add(t48, c_j6, -(t71 * s_j6)),
+            );
+        let tau_j6 = f64::mul_add(
+            t87 * t88,
+            params.j6_inertia_yy - params.j6_inertia_xx,
+            params.j6_inertia_zz * (qdd[5] + (t70 - t69)),
+        );
+        let t95 = f64::mul_add(
+            -params.j6_com_z,
+            t94,
+            f64::mul_add(
+                t92,
+                params.j6_inertia_zz - params.j6_inertia_yy,
+                params.j6_inertia_xx * t89,
+            ),
+        );
+        let t96 = f64::mul_add(
+            params.j6_com_z,
+            t93,
+            f64::mul_add(
+                t91,
+                params.j6_inertia_xx - params.j6_inertia_zz,
+                params.j6_inertia_yy * t90,
+            ),
+        );
+
+        // link 6 (j6): backward recursion
+        let t97 = f64::mul_add(c_j6, t93, -(s_j6 * t94));
+        let t98 = f64::mul_add(s_j6, t93, c_j6 * t94);
+        let t99 = f64::mul_add(c_j6, t95, -(s_j6 * t96));
+        let t100 = f64::mul_add(s_j6, t95, c_j6 * t96);
+
+        // link 5 (j5): backward recursion
+        let t101 = t78 + t97;
+        let t102 = f64::mul_add(
+            -params.j6_mass,
+            f64::mul_add(-params.j6_com_z, f64::mul_add(t87, t87, t88 * t88), t73 - t72),
+            t79,
+        );
+        let t103 = t80 + t98;
+        let t104 = t81 + t99;
+        let t105 = t82 - tau_j6;
+        let tau_j5 = t83 + t100;
+        let t106 = f64::mul_add(c_j5, t101, -(s_j5 * t102));
+        let t107 = f64::mul_add(s_j5, t101, c_j5 * t102);
+        let t108 = f64::mul_add(c_j5, t104, -(s_j5 * t105));
+        let t109 = f64::mul_add(s_j5, t104, c_j5 * t105);
+
+        // link 4 (j4): backward recursion
+        let t110 = t53 + t106;
+        let t111 = t54 + t103;
+        let t112 = t55 - t107;
+        let t113 = t56 + t108;
+        let t114 = t57 + tau_j5;
+        let tau_j4 = t58 - t109;
+        let t115 = f64::mul_add(c_j4, t110, -(s_j4 * t111));
+        let t116 = f64::mul_add(s_j4, t110, c_j4 * t111);
+        let t117 = f64::mul_add(c_j4, t113, -(s_j4 * t114));
+        let t118 = f64::mul_add(s_j4, t113, c_j4 * t114);
+
+        // link 3 (j3): backward recursion
+        let t119 = t35 + t116;
+        let tau_j3 = f64::mul_add(
+            params.j3_mass,
+            f64::mul_add(-params.j3_com_z, t19, t33),
+            t112,
+        );
+        let t120 = f64::mul_add(q[2], t119, -(t117 - t37));
+        let t121 = f64::mul_add(
+            tau_j3,
+            0.1337,
+            f64::mul_add(q[2], t34 + t115, t38 + t118),
+        );
+        let t122 = f64::mul_add(t119, 0.1337, -(t36 + tau_j4));
+
+        // link 2 (j2): backward recursion
+        let tau_j2 = t23 + t120;
+        let t123 = f64::mul_add(s_j2, t121 - t24, c_j2 * (t25 + t122));
+
+        // link 1 (j1): backward recursion
+        let tau_j1 = t4 - t123;
+        SVector::from_array_storage(
+            ArrayStorage([[tau_j1, tau_j2, tau_j3, tau_j4, tau_j5, tau_j6]]),
+        )
+    }
+
+    /// Joint torques (forces for prismatic joints) for the acceleration `qdd` at `(q, qd)`, with gravity and viscous friction, the tool free (no wrench): [`inverse_dynamics`] with a zero wrench, without the wrench's work.
+    ///
+    /// Algorithm: Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
     /// Operations: 199 mul, 176 add, 0 neg, 5 sin/cos.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn inverse_dynamics_without_wrench(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -1232,8 +2232,170 @@ pub mod stanford {
     /// The joint-space inertia matrix M(q).
     ///
     /// Algorithm: the composite-rigid-body algorithm in link coordinates.
+    /// Operations: 104 mul, 109 add, 7 neg, 4 sin/cos; 36 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn mass_matrix(q: &[f64; DOF], params: &Params) -> SMatrix<f64, DOF, DOF> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[1], q[3], q[4], q[5]]);
+        let [s_j2, s_j4, s_j5, s_j6] = sin;
+        let [c_j2, c_j4, c_j5, c_j6] = cos;
+        let t1 = params.j2_com_y + 0.154;
+
+        // link 6 (j6): composite inertia
+        let t2 = params.j6_mass * params.j6_com_z;
+        let t3 = params.j6_com_z * t2;
+        let t4 = params.j6_inertia_xx + t3;
+        let t5 = params.j6_inertia_yy + t3;
+        let t6 = t4 + t5;
+        let t7 = (t4 - t5) * 0.5;
+        let t8 = f64::mul_add(t6, 0.5, f64::mul_add(c_j6, c_j6, -(s_j6 * s_j6)) * t7);
+        let t9 = t6 - t8;
+        let t10 = s_j6 * c_j6 * 2.0 * t7;
+        let t11 = params.j6_inertia_zz + t9;
+        let t12 = (t11 - (t9 - params.j6_inertia_zz)) * 0.5;
+        let t13 = t11 - t12;
+
+        // link 5 (j5): composite inertia
+        let t14 = params.j5_mass * params.j5_com_z;
+        let t15 = params.j5_mass * params.j5_com_y;
+        let t16 = params.j5_com_z * t14;
+        let t17 = params.j5_com_y * t15;
+        let t18 = params.j5_com_y * t14;
+        let t19 = params.j5_mass + params.j6_mass;
+        let t20 = t2 + t14;
+        let t21 = t17 + (t16 + (params.j5_inertia_xx + t8));
+        let t22 = t12 + t17;
+        let mass_4_4 = t16 + (params.j5_inertia_yy + t13);
+        let t23 = t21 + t22;
+        let t24 = (t21 - t22) * 0.5;
+        let t25 = f64::mul_add(t23, 0.5, f64::mul_add(c_j5, c_j5, -(s_j5 * s_j5)) * t24);
+        let t26 = t23 - t25;
+        let t27 = s_j5 * c_j5 * 2.0 * t24;
+        let t28 = f64::mul_add(c_j5, t10, -(s_j5 * t18));
+        let t29 = f64::mul_add(s_j5, t10, c_j5 * t18);
+        let t30 = s_j5 * t20;
+        let mass_2_4 = -t30;
+        let t31 = c_j5 * t20;
+        let t32 = params.j6_inertia_zz * s_j5;
+        let mass_3_5 = params.j6_inertia_zz * c_j5;
+        let t33 = mass_4_4 + t26;
+        let t34 = (t33 - (t26 - mass_4_4)) * 0.5;
+        let t35 = t33 - t34;
+        let mass_3_4 = -t29;
+
+        // link 4 (j4): composite inertia
+        let t36 = params.j4_mass * params.j4_com_z;
+        let t37 = params.j4_mass * params.j4_com_y;
+        let t38 = params.j4_com_z * t36;
+        let t39 = params.j4_com_y * t37;
+        let t40 = params.j4_mass + t19;
+        let t41 = t15 + t36;
+        let t42 = t31 - t37;
+        let t43 = t39 + (t38 + (params.j4_inertia_xx + t25));
+        let t44 = t39 + (params.j4_inertia_zz + t34);
+        let mass_3_3 = t38 + (params.j4_inertia_yy + t35);
+        let t45 = f64::mul_add(params.j4_com_y, t36, -t29);
+        let t46 = f64::mul_add(c_j4, c_j4, -(s_j4 * s_j4));
+        let t47 = s_j4 * c_j4 * 2.0;
+        let t48 = t43 + t44;
+        let t49 = (t43 - t44) * 0.5;
+        let t50 = f64::mul_add(-t28, t47, f64::mul_add(t48, 0.5, t46 * t49));
+        let t51 = t48 - t50;
+        let t52 = f64::mul_add(t47, t49, t28 * t46);
+        let t53 = f64::mul_add(c_j4, t27, s_j4 * t45);
+        let t54 = f64::mul_add(c_j4, t45, -(s_j4 * t27));
+        let t55 = c_j4 * t30;
+        let t56 = s_j4 * t41;
+        let t57 = t55 - t56;
+        let t58 = f64::mul_add(s_j4, t30, c_j4 * t41);
+        let t59 = c_j4 * t32;
+        let t60 = s_j4 * t32;
+        let t61 = c_j4 * t31;
+        let t62 = s_j4 * t31;
+        let t63 = f64::mul_add(c_j4, t28, -(s_j4 * mass_4_4));
+        let t64 = f64::mul_add(s_j4, t28, c_j4 * mass_4_4);
+        let mass_1_2 = -t58;
+
+        // link 3 (j3): composite inertia
+        let t65 = params.j3_mass * params.j3_com_z;
+        let t66 = params.j3_com_z * t65;
+        let mass_2_2 = params.j3_mass + t40;
+        let t67 = t42 + t65;
+        let t68 = params.j3_inertia_zz + mass_3_3;
+        let t69 = t56 - t55;
+        let t70 = f64::mul_add(q[2], mass_2_2, t67);
+        let t71 = f64::mul_add(q[2], t67, q[2] * t70);
+        let t72 = t71 + (t66 + (params.j3_inertia_xx + t50));
+        let t73 = t71 + (t66 + (params.j3_inertia_yy + t51));
+        let mass_1_3 = f64::mul_add(q[2], t57, t53);
+        let t74 = q[2] * t58;
+        let t75 = t54 - t74;
+        let t76 = t72 + t73;
+        let t77 = (t76 - (t72 - t73)) * 0.5;
+        let t78 = t76 - t77;
+        let t79 = t74 - t54;
+        let mass_1_5 = -t59;
+        let mass_1_4 = f64::mul_add(q[2], t62, -t63);
+        let t80 = t68 + t78;
+        let t81 = (t80 - (t78 - t68)) * 0.5;
+        let t82 = t80 - t81;
+        let t83 = f64::mul_add(mass_2_2, 0.1337, t69);
+        let t84 = (t69 + t83) * 0.1337;
+        let t85 = t77 + t84;
+        let t86 = t81 + t84;
+        let t87 = f64::mul_add(t58, 0.1337, t52);
+        let t88 = f64::mul_add(t70, 0.1337, -mass_1_3);
+        let t89 = f64::mul_add(-0.1337, t30, f64::mul_add(q[2], t61, t64));
+        let t90 = f64::mul_add(t62, 0.1337, t29);
+        let t91 = f64::mul_add(t57, 0.1337, -mass_3_3);
+
+        // link 2 (j2): composite inertia
+        let t92 = t1 * (params.j2_mass * t1);
+        let t93 = t92 + (params.j2_inertia_xx + t85);
+        let t94 = t92 + (params.j2_inertia_zz + t86);
+        let mass_1_1 = params.j2_inertia_yy + t82;
+        let t95 = f64::mul_add(
+            t79,
+            s_j2 * c_j2 * 2.0,
+            f64::mul_add(
+                t93 + t94,
+                0.5,
+                -(f64::mul_add(c_j2, c_j2, -(s_j2 * s_j2)) * ((t93 - t94) * 0.5)),
+            ),
+        );
+        let t96 = mass_1_1 + t95;
+        let t97 = f64::mul_add(-0.5, t96 - (t95 - mass_1_1), t96);
+        let mass_0_1 = f64::mul_add(s_j2, t87, -(c_j2 * t88));
+        let mass_0_5 = f64::mul_add(c_j2, mass_3_5, -(s_j2 * t60));
+        let mass_0_4 = -f64::mul_add(s_j2, t89, c_j2 * t90);
+        let mass_0_3 = -f64::mul_add(s_j2, t75, c_j2 * t91);
+        let mass_0_2 = -(s_j2 * t83);
+
+        // link 1 (j1): composite inertia
+        let mass_0_0 = f64::mul_add(
+            params.j1_com_z,
+            params.j1_mass * params.j1_com_z,
+            params.j1_inertia_yy + t97,
+        );
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [mass_0_0, mass_0_1, mass_0_2, mass_0_3, mass_0_4, mass_0_5],
+                [mass_0_1, mass_1_1, mass_1_2, mass_1_3, mass_1_4, mass_1_5],
+                [mass_0_2, mass_1_2, mass_2_2, 0.0, mass_2_4, 0.0],
+                [mass_0_3, mass_1_3, 0.0, mass_3_3, mass_3_4, mass_3_5],
+                [mass_0_4, mass_1_4, mass_2_4, mass_3_4, mass_4_4, 0.0],
+                [mass_0_5, mass_1_5, 0.0, mass_3_5, 0.0, params.j6_inertia_zz],
+            ]),
+        )
+    }
+
+    /// The joint-space inertia matrix M(q).
+    ///
+    /// Algorithm: the composite-rigid-body algorithm in link coordinates.
     /// Operations: 104 mul, 109 add, 7 neg, 4 sin/cos.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn mass_matrix(q: &[f64; DOF], params: &Params) -> SMatrix<f64, DOF, DOF> {
         // sin and cos of the joint angles
         let (sin, cos) = sin_cos([q[1], q[3], q[4], q[5]]);
@@ -1382,8 +2544,698 @@ pub mod stanford {
     /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
     ///
     /// Algorithm: inverse dynamics by Luh's recursion in link coordinates (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates.
+    /// Operations: 421 mul, 367 add, 13 neg, 5 sin/cos; 194 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn unified(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+        wrench: &[f64; 6],
+        params: &Params,
+    ) -> Unified {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
+        let t1 = params.j2_com_y + 0.154;
+
+        // link 1 (j1): frame, in world coordinates
+        let jacobian_3_1 = -s_j1;
+
+        // link 2 (j2): frame, in world coordinates
+        let t2 = c_j1 * c_j2;
+        let t3 = s_j1 * c_j2;
+        let jacobian_0_2 = c_j1 * s_j2;
+        let jacobian_1_2 = s_j1 * s_j2;
+
+        // link 3 (j3): frame, in world coordinates
+        let t4 = q[2] * c_j2;
+        let position_x = f64::mul_add(q[2], jacobian_0_2, -(s_j1 * 0.1337));
+        let position_y = f64::mul_add(c_j1, 0.1337, q[2] * jacobian_1_2);
+        let position_z = t4 + 0.412;
+
+        // link 4 (j4): frame, in world coordinates
+        let t5 = s_j2 * s_j4;
+        let t6 = f64::mul_add(s_j1, c_j4, t2 * s_j4);
+        let t7 = f64::mul_add(t3, s_j4, -(c_j1 * c_j4));
+        let t8 = s_j2 * c_j4;
+        let jacobian_5_4 = -t8;
+        let jacobian_3_4 = f64::mul_add(t2, c_j4, -(s_j1 * s_j4));
+        let jacobian_4_4 = f64::mul_add(t3, c_j4, c_j1 * s_j4);
+
+        // link 5 (j5): frame, in world coordinates
+        let t9 = f64::mul_add(t6, c_j5, -(jacobian_0_2 * s_j5));
+        let t10 = f64::mul_add(t7, c_j5, -(jacobian_1_2 * s_j5));
+        let t11 = f64::mul_add(t5, c_j5, c_j2 * s_j5);
+        let t12 = t5 * s_j5;
+        let rotation_02 = f64::mul_add(jacobian_0_2, c_j5, t6 * s_j5);
+        let rotation_12 = f64::mul_add(jacobian_1_2, c_j5, t7 * s_j5);
+
+        // link 6 (j6): frame, in world coordinates
+        let rotation_22 = f64::mul_add(c_j2, c_j5, -t12);
+        let rotation_00 = f64::mul_add(t9, c_j6, jacobian_3_4 * s_j6);
+        let rotation_10 = f64::mul_add(t10, c_j6, jacobian_4_4 * s_j6);
+        let t13 = f64::mul_add(t11, c_j6, t8 * s_j6);
+        let rotation_20 = -t13;
+        let rotation_01 = f64::mul_add(jacobian_3_4, c_j6, -(t9 * s_j6));
+        let rotation_11 = f64::mul_add(jacobian_4_4, c_j6, -(t10 * s_j6));
+        let rotation_21 = f64::mul_add(t11, s_j6, -(t8 * c_j6));
+
+        // link 1 (j1): Jacobian column
+        let jacobian_0_0 = -position_y;
+
+        // link 2 (j2): Jacobian column
+        let jacobian_0_1 = c_j1 * t4;
+        let jacobian_1_1 = s_j1 * t4;
+        let t14 = f64::mul_add(s_j1, position_y, c_j1 * position_x);
+        let jacobian_2_1 = -t14;
+
+        // velocity terms
+        let t15 = qd[0] * position_y;
+        let t16 = qd[0] * position_x;
+        let t17 = qd[1] * jacobian_0_1;
+        let t18 = qd[1] * jacobian_1_1;
+        let t19 = qd[1] * t14;
+        let t20 = qd[2] * jacobian_0_2;
+        let t21 = qd[2] * jacobian_1_2;
+        let t22 = qd[2] * c_j2;
+        let t23 = qd[1] * s_j1;
+        let t24 = qd[1] * c_j1;
+        let t25 = qd[3] * jacobian_0_2;
+        let t26 = qd[3] * jacobian_1_2;
+        let t27 = qd[3] * c_j2;
+        let t28 = qd[4] * jacobian_3_4;
+        let t29 = qd[4] * jacobian_4_4;
+        let t30 = qd[4] * t8;
+        let t31 = qd[5] * rotation_02;
+        let t32 = qd[5] * rotation_12;
+        let t33 = qd[5] * rotation_22;
+        let t34 = qd[0] + qd[0];
+        let t35 = f64::mul_add(t19, t24, t18 * t34);
+        let t36 = f64::mul_add(t17, t34, -(t19 * t23));
+        let t37 = f64::mul_add(t18, t23, t17 * t24);
+        let velocity_0 = t17 + t20 - t15;
+        let velocity_1 = t18 + (t16 + t21);
+        let velocity_2 = t22 - t19;
+        let t38 = t23 + t23;
+        let t39 = t24 + t24;
+        let t40 = f64::mul_add(t22, t39, -(t21 * t34));
+        let t41 = f64::mul_add(t20, t34, t22 * t38);
+        let t42 = f64::mul_add(t21, t38, t20 * t39);
+        let t43 = t25 - t23;
+        let t44 = t24 + t26;
+        let t45 = qd[0] + t27;
+        let t46 = f64::mul_add(t24, t27, -(qd[0] * t26));
+        let t47 = f64::mul_add(qd[0], t25, t23 * t27);
+        let t48 = f64::mul_add(t23, t26, t24 * t25);
+        let t49 = t28 + t43;
+        let t50 = t29 + t44;
+        let t51 = t45 - t30;
+        let t52 = f64::mul_add(t30, t44, t29 * t45);
+        let t53 = f64::mul_add(t28, t45, t30 * t43);
+        let t54 = f64::mul_add(t29, t43, -(t28 * t44));
+        let velocity_3 = t31 + t49;
+        let velocity_4 = t32 + t50;
+        let velocity_5 = t33 + t51;
+        let t55 = f64::mul_add(t33, t50, -(t32 * t51));
+        let t56 = f64::mul_add(t31, t51, -(t33 * t49));
+        let t57 = f64::mul_add(t32, t49, -(t31 * t50));
+
+        // Jdot qdot
+        let jdot_qdot_0 = f64::mul_add(-qd[0], t16, t40) - t35;
+        let jdot_qdot_1 = f64::mul_add(-qd[0], t15, t36 + t41);
+        let jdot_qdot_2 = -(t37 + t42);
+        let jdot_qdot_3 = f64::mul_add(-qd[0], t24, t46 + t55) - t52;
+        let jdot_qdot_4 = f64::mul_add(-qd[0], t23, t47 + (t53 + t56));
+        let jdot_qdot_5 = t54 + t57 - t48;
+
+        // link 1 (j1): forward recursion
+        let t58 = f64::mul_add(params.gravity_x, c_j1, params.gravity_y * s_j1);
+        let t59 = f64::mul_add(params.gravity_x, s_j1, -(params.gravity_y * c_j1));
+        let t60 = f64::mul_add(
+            params.j1_inertia_yy,
+            qdd[0],
+            params.j1_com_z
+                * (params.j1_mass * f64::mul_add(params.j1_com_z, qdd[0], t58)),
+        );
+
+        // link 2 (j2): forward recursion
+        let t61 = qd[0] * qd[1];
+        let t62 = qd[0] * s_j2;
+        let t63 = qd[0] * c_j2;
+        let t64 = f64::mul_add(c_j2, t61, qdd[0] * s_j2);
+        let t65 = qdd[0] * c_j2;
+        let t66 = s_j2 * t61;
+        let t67 = t66 - t65;
+        let t68 = f64::mul_add(params.gravity_z, s_j2, -(c_j2 * t58));
+        let t69 = f64::mul_add(params.gravity_z, c_j2, s_j2 * t58);
+        let t70 = t62 * t62;
+        let t71 = t62 * t63;
+        let t72 = qd[1] * t62;
+        let t73 = qd[1] * t63;
+        let t74 = t67 - t72;
+        let t75 = f64::mul_add(qd[1], qd[1], t70);
+        let t76 = t64 - t73;
+        let t77 = t64 + t73;
+        let t78 = f64::mul_add(t63, t63, t70);
+        let t79 = f64::mul_add(
+            t71,
+            params.j2_inertia_zz - params.j2_inertia_xx,
+            params.j2_inertia_yy * qdd[1],
+        );
+        let t80 = f64::mul_add(
+            t1,
+            params.j2_mass * f64::mul_add(t1, t76, t69),
+            f64::mul_add(
+                t73,
+                params.j2_inertia_yy - params.j2_inertia_zz,
+                params.j2_inertia_xx * t64,
+            ),
+        );
+        let t81 = f64::mul_add(
+            t1,
+            params.j2_mass * f64::mul_add(t1, t74, t68),
+            f64::mul_add(
+                params.j2_inertia_zz,
+                t67,
+                -(t72 * (params.j2_inertia_xx - params.j2_inertia_yy)),
+            ),
+        );
+
+        // link 3 (j3): forward recursion
+        let t82 = t65 - t66;
+        let t83 = qdd[1] - t71;
+        let t84 = f64::mul_add(q[2], t75, f64::mul_add(t76, 0.1337, t69));
+        let t85 = qd[2] * t62;
+        let t86 = qd[1] * qd[2];
+        let t87 = f64::mul_add(-q[2], t77, f64::mul_add(t78, 0.1337, -t59)) - t85 - t85;
+        let t88 = t86 + f64::mul_add(q[2], t83, f64::mul_add(t74, 0.1337, t68 + t86));
+        let t89 = qdd[2] - t84;
+        let t90 = params.j3_mass * f64::mul_add(-params.j3_com_z, t77, t87);
+        let t91 = params.j3_mass * f64::mul_add(params.j3_com_z, t83, t88);
+        let t92 = f64::mul_add(
+            t72,
+            params.j3_inertia_yy - params.j3_inertia_xx,
+            params.j3_inertia_zz * t82,
+        );
+        let t93 = f64::mul_add(
+            params.j3_com_z,
+            t91,
+            f64::mul_add(
+                t71,
+                params.j3_inertia_zz - params.j3_inertia_yy,
+                params.j3_inertia_xx * qdd[1],
+            ),
+        );
+        let t94 = f64::mul_add(
+            -params.j3_inertia_yy,
+            t64,
+            f64::mul_add(
+                params.j3_com_z,
+                t90,
+                -(t73 * (params.j3_inertia_xx - params.j3_inertia_zz)),
+            ),
+        );
+
+        // link 4 (j4): forward recursion
+        let t95 = qd[3] + t63;
+        let t96 = qdd[3] + t82;
+        let t97 = f64::mul_add(qd[3], t62, qdd[1]);
+        let t98 = f64::mul_add(qd[1], qd[3], -t64);
+        let t99 = f64::mul_add(qd[1], c_j4, s_j4 * t62);
+        let t100 = f64::mul_add(qd[1], s_j4, -(c_j4 * t62));
+        let t101 = f64::mul_add(s_j4, t98, -(c_j4 * t97));
+        let t102 = f64::mul_add(c_j4, t98, s_j4 * t97);
+        let t103 = f64::mul_add(c_j4, t87, s_j4 * t88);
+        let t104 = f64::mul_add(c_j4, t88, -(s_j4 * t87));
+        let t105 = t99 * t99;
+        let t106 = t99 * t100;
+        let t107 = t95 * t99;
+        let t108 = t95 * t100;
+        let t109 = params.j4_mass
+            * f64::mul_add(
+                -params.j4_com_y,
+                t102 - t107,
+                f64::mul_add(-params.j4_com_z, t96 + t106, t103),
+            );
+        let t110 = params.j4_mass
+            * f64::mul_add(
+                -params.j4_com_y,
+                t108 - t101,
+                f64::mul_add(-params.j4_com_z, f64::mul_add(t95, t95, t105), t104),
+            );
+        let t111 = params.j4_mass
+            * f64::mul_add(
+                params.j4_com_y,
+                f64::mul_add(t100, t100, t105),
+                f64::mul_add(params.j4_com_z, t101 + t108, t89),
+            );
+        let t112 = f64::mul_add(
+            params.j4_com_y,
+            t110,
+            f64::mul_add(
+                params.j4_com_z,
+                t111,
+                f64::mul_add(
+                    t108,
+                    params.j4_inertia_yy - params.j4_inertia_zz,
+                    params.j4_inertia_xx * t101,
+                ),
+            ),
+        );
+        let t113 = f64::mul_add(
+            -params.j4_com_y,
+            t109,
+            f64::mul_add(
+                params.j4_inertia_zz,
+                t102,
+                -(t107 * (params.j4_inertia_xx - params.j4_inertia_yy)),
+            ),
+        );
+        let t114 = f64::mul_add(
+            -params.j4_com_z,
+            t109,
+            f64::mul_add(
+                params.j4_inertia_yy,
+                t96,
+                -(t106 * (params.j4_inertia_zz - params.j4_inertia_xx)),
+            ),
+        );
+
+        // link 5 (j5): forward recursion
+        let t115 = t84 - qdd[2];
+        let t116 = qd[4] + t100;
+        let t117 = qdd[4] + t102;
+        let t118 = f64::mul_add(-qd[4], t95, t101);
+        let t119 = f64::mul_add(qd[4], t99, -t96);
+        let t120 = f64::mul_add(c_j5, t99, s_j5 * t95);
+        let t121 = c_j5 * t95;
+        let t122 = s_j5 * t99;
+        let t123 = t122 - t121;
+        let t124 = f64::mul_add(c_j5, t118, s_j5 * t119);
+        let t125 = c_j5 * t119;
+        let t126 = s_j5 * t118;
+        let t127 = f64::mul_add(c_j5, t103, s_j5 * t115);
+        let t128 = c_j5 * t115;
+        let t129 = s_j5 * t103;
+        let t130 = t120 * t120;
+        let t131 = t120 * t123;
+        let t132 = t116 * t120;
+        let t133 = t116 * t123;
+        let t134 = params.j5_mass
+            * f64::mul_add(
+                params.j5_com_y,
+                t125 - t126 - t132,
+                f64::mul_add(params.j5_com_z, t117 + t131, t127),
+            );
+        let t135 = params.j5_mass
+            * f64::mul_add(
+                params.j5_com_y,
+                t133 - t124,
+                f64::mul_add(
+                    params.j5_com_z,
+                    f64::mul_add(t116, t116, t130),
+                    t128 - t129,
+                ),
+            );
+        let t136 = params.j5_mass
+            * f64::mul_add(
+                -params.j5_com_y,
+                f64::mul_add(t123, t123, t130),
+                f64::mul_add(-params.j5_com_z, t124 + t133, t104),
+            );
+        let t137 = f64::mul_add(
+            -params.j5_com_y,
+            t135,
+            f64::mul_add(
+                -params.j5_com_z,
+                t136,
+                f64::mul_add(params.j5_inertia_yy, t133, params.j5_inertia_xx * t124),
+            ),
+        );
+        let t138 = f64::mul_add(
+            params.j5_com_y,
+            t134,
+            -(t132 * (params.j5_inertia_xx - params.j5_inertia_yy)),
+        );
+        let t139 = f64::mul_add(
+            params.j5_com_z,
+            t134,
+            f64::mul_add(params.j5_inertia_xx, t131, params.j5_inertia_yy * t117),
+        );
+
+        // link 6 (j6): forward recursion
+        let t140 = qd[5] + t121 - t122;
+        let t141 = f64::mul_add(qd[5], t116, t124);
+        let t142 = f64::mul_add(qd[5], t120, t117);
+        let t143 = f64::mul_add(s_j6, t116, -(c_j6 * t120));
+        let t144 = f64::mul_add(c_j6, t116, s_j6 * t120);
+        let t145 = f64::mul_add(c_j6, t141, s_j6 * t142);
+        let t146 = f64::mul_add(c_j6, t142, -(s_j6 * t141));
+        let t147 = t140 * t143;
+        let t148 = t140 * t144;
+        let t149 = params.j6_mass
+            * f64::mul_add(
+                params.j6_com_z,
+                t146 + t147,
+                f64::mul_add(c_j6, t127, s_j6 * t104),
+            );
+        let t150 = params.j6_mass
+            * f64::mul_add(
+                params.j6_com_z,
+                t148 - t145,
+                f64::mul_add(c_j6, t104, -(s_j6 * t127)),
+            );
+        let t151 = f64::mul_add(
+            t143 * t144,
+            params.j6_inertia_yy - params.j6_inertia_xx,
+            params.j6_inertia_zz * (qdd[5] + t126 - t125),
+        );
+        let t152 = f64::mul_add(
+            -params.j6_com_z,
+            t150,
+            f64::mul_add(
+                t148,
+                params.j6_inertia_zz - params.j6_inertia_yy,
+                params.j6_inertia_xx * t145,
+            ),
+        );
+        let t153 = f64::mul_add(
+            params.j6_com_z,
+            t149,
+            f64::mul_add(
+                t147,
+                params.j6_inertia_xx - params.j6_inertia_zz,
+                params.j6_inertia_yy * t146,
+            ),
+        );
+
+        // tip wrench into the tool frame
+        let t154 = f64::mul_add(
+            -wrench[2],
+            t13,
+            f64::mul_add(wrench[0], rotation_00, wrench[1] * rotation_10),
+        );
+        let t155 = f64::mul_add(
+            wrench[2],
+            rotation_21,
+            f64::mul_add(wrench[0], rotation_01, wrench[1] * rotation_11),
+        );
+        let t156 = f64::mul_add(
+            wrench[2],
+            rotation_22,
+            f64::mul_add(wrench[0], rotation_02, wrench[1] * rotation_12),
+        );
+        let t157 = f64::mul_add(
+            -wrench[5],
+            t13,
+            f64::mul_add(wrench[3], rotation_00, wrench[4] * rotation_10),
+        );
+        let t158 = f64::mul_add(
+            wrench[5],
+            rotation_21,
+            f64::mul_add(wrench[3], rotation_01, wrench[4] * rotation_11),
+        );
+        let t159 = f64::mul_add(
+            wrench[5],
+            rotation_22,
+            f64::mul_add(wrench[3], rotation_02, wrench[4] * rotation_12),
+        );
+
+        // link 6 (j6): backward recursion
+        let t160 = t149 + t154;
+        let t161 = t150 + t155;
+        let t162 = f64::mul_add(
+            params.j6_mass,
+            f64::mul_add(
+                -params.j6_com_z,
+                f64::mul_add(t143, t143, t144 * t144),
+                t129 - t128,
+            ),
+            t156,
+        );
+        let t163 = t152 + t157;
+        let t164 = t153 + t158;
+        let tau_j6 = t151 + t159;
+        let t165 = f64::mul_add(c_j6, t160, -(s_j6 * t161));
+        let t166 = f64::mul_add(s_j6, t160, c_j6 * t161);
+        let t167 = f64::mul_add(c_j6, t163, -(s_j6 * t164));
+        let t168 = f64::mul_add(s_j6, t163, c_j6 * t164);
+
+        // link 5 (j5): backward recursion
+        let t169 = t134 + t165;
+        let t170 = t135 - t162;
+        let t171 = t136 + t166;
+        let t172 = t137 + t167;
+        let t173 = t138 - tau_j6;
+        let tau_j5 = t139 + t168;
+        let t174 = f64::mul_add(c_j5, t169, -(s_j5 * t170));
+        let t175 = f64::mul_add(s_j5, t169, c_j5 * t170);
+        let t176 = f64::mul_add(c_j5, t172, -(s_j5 * t173));
+        let t177 = f64::mul_add(s_j5, t172, c_j5 * t173);
+
+        // link 4 (j4): backward recursion
+        let t178 = t109 + t174;
+        let t179 = t110 + t171;
+        let t180 = t111 - t175;
+        let t181 = t112 + t176;
+        let t182 = t113 + tau_j5;
+        let tau_j4 = t114 - t177;
+        let t183 = f64::mul_add(c_j4, t178, -(s_j4 * t179));
+        let t184 = f64::mul_add(s_j4, t178, c_j4 * t179);
+        let t185 = f64::mul_add(c_j4, t181, -(s_j4 * t182));
+        let t186 = f64::mul_add(s_j4, t181, c_j4 * t182);
+
+        // link 3 (j3): backward recursion
+        let t187 = t91 + t184;
+        let tau_j3 = f64::mul_add(
+            params.j3_mass,
+            f64::mul_add(-params.j3_com_z, t75, t89),
+            t180,
+        );
+        let t188 = t93 + f64::mul_add(q[2], t187, -t185);
+        let t189 = f64::mul_add(
+            tau_j3,
+            0.1337,
+            f64::mul_add(q[2], t90 + t183, t94 + t186),
+        );
+        let t190 = f64::mul_add(t187, 0.1337, -t92) - tau_j4;
+
+        // link 2 (j2): backward recursion
+        let tau_j2 = t79 + t188;
+        let t191 = f64::mul_add(s_j2, t189 - t80, c_j2 * (t81 + t190));
+
+        // link 1 (j1): backward recursion
+        let tau_j1 = t60 - t191;
+
+        // link 6 (j6): composite inertia
+        let t192 = params.j6_mass * params.j6_com_z;
+        let t193 = params.j6_com_z * t192;
+        let t194 = params.j6_inertia_xx + t193;
+        let t195 = params.j6_inertia_yy + t193;
+        let t196 = t194 + t195;
+        let t197 = (t194 - t195) * 0.5;
+        let t198 = f64::mul_add(
+            t196,
+            0.5,
+            f64::mul_add(c_j6, c_j6, -(s_j6 * s_j6)) * t197,
+        );
+        let t199 = t196 - t198;
+        let t200 = s_j6 * c_j6 * 2.0 * t197;
+        let t201 = params.j6_inertia_zz + t199;
+        let t202 = (t201 - (t199 - params.j6_inertia_zz)) * 0.5;
+        let t203 = t201 - t202;
+
+        // link 5 (j5): composite inertia
+        let t204 = params.j5_mass * params.j5_com_z;
+        let t205 = params.j5_mass * params.j5_com_y;
+        let t206 = params.j5_com_z * t204;
+        let t207 = params.j5_com_y * t205;
+        let t208 = params.j5_com_y * t204;
+        let t209 = params.j5_mass + params.j6_mass;
+        let t210 = t192 + t204;
+        let t211 = t207 + (t206 + (params.j5_inertia_xx + t198));
+        let t212 = t202 + t207;
+        let mass_4_4 = t206 + (params.j5_inertia_yy + t203);
+        let t213 = t211 + t212;
+        let t214 = (t211 - t212) * 0.5;
+        let t215 = f64::mul_add(
+            t213,
+            0.5,
+            f64::mul_add(c_j5, c_j5, -(s_j5 * s_j5)) * t214,
+        );
+        let t216 = t213 - t215;
+        let t217 = s_j5 * c_j5 * 2.0 * t214;
+        let t218 = f64::mul_add(c_j5, t200, -(s_j5 * t208));
+        let t219 = f64::mul_add(s_j5, t200, c_j5 * t208);
+        let t220 = s_j5 * t210;
+        let mass_2_4 = -t220;
+        let t221 = c_j5 * t210;
+        let t222 = params.j6_inertia_zz * s_j5;
+        let mass_3_5 = params.j6_inertia_zz * c_j5;
+        let t223 = mass_4_4 + t216;
+        let t224 = (t223 - (t216 - mass_4_4)) * 0.5;
+        let t225 = t223 - t224;
+        let mass_3_4 = -t219;
+
+        // link 4 (j4): composite inertia
+        let t226 = params.j4_mass * params.j4_com_z;
+        let t227 = params.j4_mass * params.j4_com_y;
+        let t228 = params.j4_com_z * t226;
+        let t229 = params.j4_com_y * t227;
+        let t230 = params.j4_mass + t209;
+        let t231 = t205 + t226;
+        let t232 = t221 - t227;
+        let t233 = t229 + (t228 + (params.j4_inertia_xx + t215));
+        let t234 = t229 + (params.j4_inertia_zz + t224);
+        let mass_3_3 = t228 + (params.j4_inertia_yy + t225);
+        let t235 = f64::mul_add(params.j4_com_y, t226, -t219);
+        let t236 = f64::mul_add(c_j4, c_j4, -(s_j4 * s_j4));
+        let t237 = s_j4 * c_j4 * 2.0;
+        let t238 = t233 + t234;
+        let t239 = (t233 - t234) * 0.5;
+        let t240 = f64::mul_add(-t218, t237, f64::mul_add(t238, 0.5, t236 * t239));
+        let t241 = t238 - t240;
+        let t242 = f64::mul_add(t237, t239, t218 * t236);
+        let t243 = f64::mul_add(c_j4, t217, s_j4 * t235);
+        let t244 = f64::mul_add(c_j4, t235, -(s_j4 * t217));
+        let t245 = c_j4 * t220;
+        let t246 = s_j4 * t231;
+        let t247 = t245 - t246;
+        let t248 = f64::mul_add(s_j4, t220, c_j4 * t231);
+        let t249 = c_j4 * t222;
+        let t250 = s_j4 * t222;
+        let t251 = c_j4 * t221;
+        let t252 = s_j4 * t221;
+        let t253 = f64::mul_add(c_j4, t218, -(s_j4 * mass_4_4));
+        let t254 = f64::mul_add(s_j4, t218, c_j4 * mass_4_4);
+        let mass_1_2 = -t248;
+
+        // link 3 (j3): composite inertia
+        let t255 = params.j3_mass * params.j3_com_z;
+        let t256 = params.j3_com_z * t255;
+        let mass_2_2 = params.j3_mass + t230;
+        let t257 = t232 + t255;
+        let t258 = params.j3_inertia_zz + mass_3_3;
+        let t259 = t246 - t245;
+        let t260 = f64::mul_add(q[2], mass_2_2, t257);
+        let t261 = f64::mul_add(q[2], t257, q[2] * t260);
+        let t262 = t261 + (t256 + (params.j3_inertia_xx + t240));
+        let t263 = t261 + (t256 + (params.j3_inertia_yy + t241));
+        let mass_1_3 = f64::mul_add(q[2], t247, t243);
+        let t264 = q[2] * t248;
+        let t265 = t244 - t264;
+        let t266 = t262 + t263;
+        let t267 = (t266 - (t262 - t263)) * 0.5;
+        let t268 = t266 - t267;
+        let t269 = t264 - t244;
+        let mass_1_5 = -t249;
+        let mass_1_4 = f64::mul_add(q[2], t252, -t253);
+        let t270 = t258 + t268;
+        let t271 = (t270 - (t268 - t258)) * 0.5;
+        let t272 = t270 - t271;
+        let t273 = f64::mul_add(mass_2_2, 0.1337, t259);
+        let t274 = (t259 + t273) * 0.1337;
+        let t275 = t267 + t274;
+        let t276 = t271 + t274;
+        let t277 = f64::mul_add(t248, 0.1337, t242);
+        let t278 = f64::mul_add(t260, 0.1337, -mass_1_3);
+        let t279 = f64::mul_add(-0.1337, t220, f64::mul_add(q[2], t251, t254));
+        let t280 = f64::mul_add(t252, 0.1337, t219);
+        let t281 = f64::mul_add(t247, 0.1337, -mass_3_3);
+
+        // link 2 (j2): composite inertia
+        let t282 = t1 * (params.j2_mass * t1);
+        let t283 = t282 + (params.j2_inertia_xx + t275);
+        let t284 = t282 + (params.j2_inertia_zz + t276);
+        let mass_1_1 = params.j2_inertia_yy + t272;
+        let t285 = f64::mul_add(
+            t269,
+            s_j2 * c_j2 * 2.0,
+            f64::mul_add(
+                t283 + t284,
+                0.5,
+                -(f64::mul_add(c_j2, c_j2, -(s_j2 * s_j2)) * ((t283 - t284) * 0.5)),
+            ),
+        );
+        let t286 = mass_1_1 + t285;
+        let t287 = f64::mul_add(-0.5, t286 - (t285 - mass_1_1), t286);
+        let mass_0_1 = f64::mul_add(s_j2, t277, -(c_j2 * t278));
+        let mass_0_5 = f64::mul_add(c_j2, mass_3_5, -(s_j2 * t250));
+        let mass_0_4 = -f64::mul_add(s_j2, t279, c_j2 * t280);
+        let mass_0_3 = -f64::mul_add(s_j2, t265, c_j2 * t281);
+        let mass_0_2 = -(s_j2 * t273);
+
+        // link 1 (j1): composite inertia
+        let mass_0_0 = f64::mul_add(
+            params.j1_com_z,
+            params.j1_mass * params.j1_com_z,
+            params.j1_inertia_yy + t287,
+        );
+        Unified {
+            pose: Pose {
+                rotation: Matrix3::new(
+                    rotation_00,
+                    rotation_01,
+                    rotation_02,
+                    rotation_10,
+                    rotation_11,
+                    rotation_12,
+                    rotation_20,
+                    rotation_21,
+                    rotation_22,
+                ),
+                position: Vector3::new(position_x, position_y, position_z),
+            },
+            jacobian: SMatrix::from_array_storage(
+                ArrayStorage([
+                    [jacobian_0_0, position_x, 0.0, 0.0, 0.0, 1.0],
+                    [jacobian_0_1, jacobian_1_1, jacobian_2_1, jacobian_3_1, c_j1, 0.0],
+                    [jacobian_0_2, jacobian_1_2, c_j2, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, jacobian_0_2, jacobian_1_2, c_j2],
+                    [0.0, 0.0, 0.0, jacobian_3_4, jacobian_4_4, jacobian_5_4],
+                    [0.0, 0.0, 0.0, rotation_02, rotation_12, rotation_22],
+                ]),
+            ),
+            velocity: Vector6::new(
+                velocity_0,
+                velocity_1,
+                velocity_2,
+                velocity_3,
+                velocity_4,
+                velocity_5,
+            ),
+            jdot_qdot: Vector6::new(
+                jdot_qdot_0,
+                jdot_qdot_1,
+                jdot_qdot_2,
+                jdot_qdot_3,
+                jdot_qdot_4,
+                jdot_qdot_5,
+            ),
+            tau: SVector::from_array_storage(
+                ArrayStorage([[tau_j1, tau_j2, tau_j3, tau_j4, tau_j5, tau_j6]]),
+            ),
+            mass_matrix: SMatrix::from_array_storage(
+                ArrayStorage([
+                    [mass_0_0, mass_0_1, mass_0_2, mass_0_3, mass_0_4, mass_0_5],
+                    [mass_0_1, mass_1_1, mass_1_2, mass_1_3, mass_1_4, mass_1_5],
+                    [mass_0_2, mass_1_2, mass_2_2, 0.0, mass_2_4, 0.0],
+                    [mass_0_3, mass_1_3, 0.0, mass_3_3, mass_3_4, mass_3_5],
+                    [mass_0_4, mass_1_4, mass_2_4, mass_3_4, mass_4_4, 0.0],
+                    [mass_0_5, mass_1_5, 0.0, mass_3_5, 0.0, params.j6_inertia_zz],
+                ]),
+            ),
+        }
+    }
+
+    /// Every output for one state, computed in one body that shares all common work (the thesis's unified computation, Table 7.2 Case B): pose, Jacobian, `J qd`, `Jdot qd`, torques (as [`inverse_dynamics`]) and M(q).
+    ///
+    /// Algorithm: inverse dynamics by Luh's recursion in link coordinates (acceleration operator, gyroscopic products); M by the composite-rigid-body algorithm in link coordinates.
     /// Operations: 421 mul, 367 add, 13 neg, 5 sin/cos.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn unified(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -1910,8 +3762,665 @@ pub mod stanford {
     /// One cycle of resolved acceleration control (thesis (7.4)-(7.10), (8.1)-(8.2)), with the singularity-robust inverse as `damping` says: the error `e = [p_d - p; e_o]`, the adjusted acceleration `rdd_adj = rdd_d + K1 (rdot_d - J qd) + K2 e`, `qdd` from `J qdd = rdd_adj - Jdot qd` on the task rows (the numeric [`solve`]), and the torques at `qdd` with the tool applying `wrench` (as [`inverse_dynamics`]). With an exact model the tool's error obeys `e'' + K1 e' + K2 e = 0`.
     ///
     /// Algorithm: error and adjusted acceleration (7.4)-(7.10), the numeric solve of (7.8), torques (8.2) by Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
+    /// Operations: 353 mul, 304 add, 4 neg, 5 sin/cos here; the numeric solve adds its own (`RAC_COUNTS`); 176 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn rac_with_damping(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        wrench: &[f64; 6],
+        target: &Target,
+        gains: &Gains,
+        damping: &Damping,
+        params: &Params,
+    ) -> Rac {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
+        let t1 = params.j2_com_y + 0.154;
+
+        // link 1 (j1): frame, in world coordinates
+        let jacobian_rx_1 = -s_j1;
+
+        // link 2 (j2): frame, in world coordinates
+        let t2 = c_j1 * c_j2;
+        let t3 = s_j1 * c_j2;
+        let jacobian_x_2 = c_j1 * s_j2;
+        let jacobian_y_2 = s_j1 * s_j2;
+
+        // link 3 (j3): frame, in world coordinates
+        let t4 = q[2] * c_j2;
+        let jacobian_y_0 = f64::mul_add(q[2], jacobian_x_2, -(s_j1 * 0.1337));
+        let t5 = f64::mul_add(c_j1, 0.1337, q[2] * jacobian_y_2);
+        let t6 = t4 + 0.412;
+
+        // link 4 (j4): frame, in world coordinates
+        let t7 = s_j2 * s_j4;
+        let t8 = f64::mul_add(s_j1, c_j4, t2 * s_j4);
+        let t9 = f64::mul_add(t3, s_j4, -(c_j1 * c_j4));
+        let t10 = s_j2 * c_j4;
+        let jacobian_rz_4 = -t10;
+        let jacobian_rx_4 = f64::mul_add(t2, c_j4, -(s_j1 * s_j4));
+        let jacobian_ry_4 = f64::mul_add(t3, c_j4, c_j1 * s_j4);
+
+        // link 5 (j5): frame, in world coordinates
+        let t11 = f64::mul_add(t8, c_j5, -(jacobian_x_2 * s_j5));
+        let t12 = f64::mul_add(t9, c_j5, -(jacobian_y_2 * s_j5));
+        let t13 = f64::mul_add(t7, c_j5, c_j2 * s_j5);
+        let t14 = t7 * s_j5;
+        let jacobian_rx_5 = f64::mul_add(jacobian_x_2, c_j5, t8 * s_j5);
+        let jacobian_ry_5 = f64::mul_add(jacobian_y_2, c_j5, t9 * s_j5);
+
+        // link 6 (j6): frame, in world coordinates
+        let jacobian_rz_5 = f64::mul_add(c_j2, c_j5, -t14);
+        let t15 = f64::mul_add(t11, c_j6, jacobian_rx_4 * s_j6);
+        let t16 = f64::mul_add(t12, c_j6, jacobian_ry_4 * s_j6);
+        let t17 = f64::mul_add(t13, c_j6, t10 * s_j6);
+        let t18 = f64::mul_add(jacobian_rx_4, c_j6, -(t11 * s_j6));
+        let t19 = f64::mul_add(jacobian_ry_4, c_j6, -(t12 * s_j6));
+        let t20 = f64::mul_add(t13, s_j6, -(t10 * c_j6));
+
+        // link 1 (j1): Jacobian column
+        let jacobian_x_0 = -t5;
+
+        // link 2 (j2): Jacobian column
+        let jacobian_x_1 = c_j1 * t4;
+        let jacobian_y_1 = s_j1 * t4;
+        let t21 = f64::mul_add(s_j1, t5, c_j1 * jacobian_y_0);
+        let jacobian_z_1 = -t21;
+
+        // velocity terms
+        let t22 = qd[0] * t5;
+        let t23 = qd[0] * jacobian_y_0;
+        let t24 = qd[1] * jacobian_x_1;
+        let t25 = qd[1] * jacobian_y_1;
+        let t26 = qd[1] * t21;
+        let t27 = qd[2] * jacobian_x_2;
+        let t28 = qd[2] * jacobian_y_2;
+        let t29 = qd[2] * c_j2;
+        let t30 = qd[1] * s_j1;
+        let t31 = qd[1] * c_j1;
+        let t32 = qd[3] * jacobian_x_2;
+        let t33 = qd[3] * jacobian_y_2;
+        let t34 = qd[3] * c_j2;
+        let t35 = qd[4] * jacobian_rx_4;
+        let t36 = qd[4] * jacobian_ry_4;
+        let t37 = qd[4] * t10;
+        let t38 = qd[5] * jacobian_rx_5;
+        let t39 = qd[5] * jacobian_ry_5;
+        let t40 = qd[5] * jacobian_rz_5;
+        let t41 = qd[0] + qd[0];
+        let t42 = f64::mul_add(t26, t31, t25 * t41);
+        let t43 = f64::mul_add(t24, t41, -(t26 * t30));
+        let t44 = f64::mul_add(t25, t30, t24 * t31);
+        let t45 = t27 + (t24 - t22);
+        let t46 = t28 + (t23 + t25);
+        let t47 = t29 - t26;
+        let t48 = t30 + t30;
+        let t49 = t31 + t31;
+        let t50 = f64::mul_add(t29, t49, -(t28 * t41));
+        let t51 = f64::mul_add(t27, t41, t29 * t48);
+        let t52 = f64::mul_add(t28, t48, t27 * t49);
+        let t53 = t32 - t30;
+        let t54 = t31 + t33;
+        let t55 = qd[0] + t34;
+        let t56 = f64::mul_add(t31, t34, -(qd[0] * t33));
+        let t57 = f64::mul_add(qd[0], t32, t30 * t34);
+        let t58 = f64::mul_add(t30, t33, t31 * t32);
+        let t59 = t35 + t53;
+        let t60 = t36 + t54;
+        let t61 = t55 - t37;
+        let t62 = f64::mul_add(t37, t54, t36 * t55);
+        let t63 = f64::mul_add(t35, t55, t37 * t53);
+        let t64 = f64::mul_add(t36, t53, -(t35 * t54));
+        let t65 = t38 + t59;
+        let t66 = t39 + t60;
+        let t67 = t40 + t61;
+        let t68 = f64::mul_add(t40, t60, -(t39 * t61));
+        let t69 = f64::mul_add(t38, t61, -(t40 * t59));
+        let t70 = f64::mul_add(t39, t59, -(t38 * t60));
+
+        // Jdot qdot
+        let t71 = t50 - f64::mul_add(qd[0], t23, t42);
+        let t72 = t51 + f64::mul_add(-qd[0], t22, t43);
+        let t73 = t44 + t52;
+        let t74 = t68 + (f64::mul_add(-qd[0], t31, t56) - t62);
+        let t75 = t69 + (t63 + f64::mul_add(-qd[0], t30, t57));
+        let t76 = t70 + (t64 - t58);
+
+        // error: position difference, orientation error (7.9)-(7.10)
+        let error_3 = (f64::mul_add(
+            target.rotation[(2, 2)],
+            jacobian_ry_5,
+            f64::mul_add(target.rotation[(2, 0)], t16, target.rotation[(2, 1)] * t19),
+        )
+            - f64::mul_add(
+                target.rotation[(1, 2)],
+                jacobian_rz_5,
+                f64::mul_add(
+                    target.rotation[(1, 1)],
+                    t20,
+                    -(target.rotation[(1, 0)] * t17),
+                ),
+            )) * 0.5;
+        let error_4 = (f64::mul_add(
+            target.rotation[(0, 2)],
+            jacobian_rz_5,
+            f64::mul_add(target.rotation[(0, 1)], t20, -(target.rotation[(0, 0)] * t17)),
+        )
+            - f64::mul_add(
+                target.rotation[(2, 2)],
+                jacobian_rx_5,
+                f64::mul_add(target.rotation[(2, 0)], t15, target.rotation[(2, 1)] * t18),
+            )) * 0.5;
+        let error_5 = (f64::mul_add(
+            target.rotation[(1, 2)],
+            jacobian_rx_5,
+            f64::mul_add(target.rotation[(1, 0)], t15, target.rotation[(1, 1)] * t18),
+        )
+            - f64::mul_add(
+                target.rotation[(0, 2)],
+                jacobian_ry_5,
+                f64::mul_add(target.rotation[(0, 0)], t16, target.rotation[(0, 1)] * t19),
+            )) * 0.5;
+        let error_0 = target.position[0] - jacobian_y_0;
+        let error_1 = target.position[1] - t5;
+        let error_2 = target.position[2] - t6;
+
+        // adjusted acceleration (7.4) and the right-hand side of (7.8)
+        let acceleration_0 = f64::mul_add(
+            gains.k2[0],
+            error_0,
+            f64::mul_add(gains.k1[0], target.velocity[0] - t45, target.acceleration[0]),
+        );
+        let acceleration_1 = f64::mul_add(
+            gains.k2[1],
+            error_1,
+            f64::mul_add(gains.k1[1], target.velocity[1] - t46, target.acceleration[1]),
+        );
+        let acceleration_2 = f64::mul_add(
+            gains.k2[2],
+            error_2,
+            f64::mul_add(gains.k1[2], target.velocity[2] - t47, target.acceleration[2]),
+        );
+        let acceleration_3 = f64::mul_add(
+            gains.k2[3],
+            error_3,
+            f64::mul_add(gains.k1[3], target.velocity[3] - t65, target.acceleration[3]),
+        );
+        let acceleration_4 = f64::mul_add(
+            gains.k2[4],
+            error_4,
+            f64::mul_add(gains.k1[4], target.velocity[4] - t66, target.acceleration[4]),
+        );
+        let acceleration_5 = f64::mul_add(
+            gains.k2[5],
+            error_5,
+            f64::mul_add(gains.k1[5], target.velocity[5] - t67, target.acceleration[5]),
+        );
+        let rhs_x = acceleration_0 - t71;
+        let rhs_y = acceleration_1 - t72;
+        let rhs_z = t73 + acceleration_2;
+        let rhs_rx = acceleration_3 - t74;
+        let rhs_ry = acceleration_4 - t75;
+        let rhs_rz = acceleration_5 - t76;
+
+        // link 1 (j1): forward recursion
+        let t77 = f64::mul_add(params.gravity_x, c_j1, params.gravity_y * s_j1);
+        let t78 = f64::mul_add(params.gravity_x, s_j1, -(params.gravity_y * c_j1));
+
+        // link 2 (j2): forward recursion
+        let t80 = qd[0] * qd[1];
+        let t81 = qd[0] * s_j2;
+        let t82 = qd[0] * c_j2;
+        let t85 = s_j2 * t80;
+        let t87 = f64::mul_add(params.gravity_z, s_j2, -(c_j2 * t77));
+        let t88 = f64::mul_add(params.gravity_z, c_j2, s_j2 * t77);
+        let t89 = t81 * t81;
+        let t90 = t81 * t82;
+        let t91 = qd[1] * t81;
+        let t92 = qd[1] * t82;
+        let t94 = f64::mul_add(qd[1], qd[1], t89);
+        let t97 = f64::mul_add(t82, t82, t89);
+
+        // link 3 (j3): forward recursion
+        let t104 = qd[2] * t81;
+        let t105 = qd[1] * qd[2];
+
+        // link 4 (j4): forward recursion
+        let t114 = qd[3] + t82;
+        let t118 = f64::mul_add(qd[1], c_j4, s_j4 * t81);
+        let t119 = f64::mul_add(qd[1], s_j4, -(c_j4 * t81));
+        let t124 = t118 * t118;
+        let t125 = t118 * t119;
+        let t126 = t114 * t118;
+        let t127 = t114 * t119;
+
+        // link 5 (j5): forward recursion
+        let t135 = qd[4] + t119;
+        let t139 = f64::mul_add(c_j5, t118, s_j5 * t114);
+        let t140 = c_j5 * t114;
+        let t141 = s_j5 * t118;
+        let t142 = t141 - t140;
+        let t149 = t139 * t139;
+        let t150 = t139 * t142;
+        let t151 = t135 * t139;
+        let t152 = t135 * t142;
+
+        // link 6 (j6): forward recursion
+        let t159 = qd[5] + (t140 - t141);
+        let t162 = f64::mul_add(s_j6, t135, -(c_j6 * t139));
+        let t163 = f64::mul_add(c_j6, t135, s_j6 * t139);
+        let t166 = t159 * t162;
+        let t167 = t159 * t163;
+
+        // tip wrench into the tool frame
+        let t173 = f64::mul_add(
+            -wrench[2],
+            t17,
+            f64::mul_add(wrench[0], t15, wrench[1] * t16),
+        );
+        let t174 = f64::mul_add(
+            wrench[2],
+            t20,
+            f64::mul_add(wrench[0], t18, wrench[1] * t19),
+        );
+        let t175 = f64::mul_add(
+            wrench[2],
+            jacobian_rz_5,
+            f64::mul_add(wrench[0], jacobian_rx_5, wrench[1] * jacobian_ry_5),
+        );
+        let t176 = f64::mul_add(
+            -wrench[5],
+            t17,
+            f64::mul_add(wrench[3], t15, wrench[4] * t16),
+        );
+        let t177 = f64::mul_add(
+            wrench[5],
+            t20,
+            f64::mul_add(wrench[3], t18, wrench[4] * t19),
+        );
+        let t178 = f64::mul_add(
+            wrench[5],
+            jacobian_rz_5,
+            f64::mul_add(wrench[3], jacobian_rx_5, wrench[4] * jacobian_ry_5),
+        );
+
+        // the numeric solve of (7.8): J qdd = rhs on the task rows
+        let block_1 = solve_block(
+            &[
+                [jacobian_x_0, jacobian_x_1, jacobian_x_2],
+                [jacobian_y_0, jacobian_y_1, jacobian_y_2],
+                [0.0, jacobian_z_1, c_j2],
+            ],
+            &[rhs_x, rhs_y, rhs_z],
+        );
+
+        // (7.8) by blocks: the next block's right-hand side less the joints solved; |det J|
+        let block_rhs_rx = f64::mul_add(s_j1, block_1.x[1], rhs_rx);
+        let block_rhs_ry = f64::mul_add(-c_j1, block_1.x[1], rhs_ry);
+        let block_rhs_rz = rhs_rz - block_1.x[0];
+        let block_2 = solve_block(
+            &[
+                [jacobian_x_2, jacobian_rx_4, jacobian_rx_5],
+                [jacobian_y_2, jacobian_ry_4, jacobian_ry_5],
+                [c_j2, jacobian_rz_4, jacobian_rz_5],
+            ],
+            &[block_rhs_rx, block_rhs_ry, block_rhs_rz],
+        );
+
+        // (7.8) by blocks: the next block's right-hand side less the joints solved; |det J|
+        let det_j = block_1.det * block_2.det;
+        let solution = solve_blocks(
+            [
+                block_1.x[0],
+                block_1.x[1],
+                block_1.x[2],
+                block_2.x[0],
+                block_2.x[1],
+                block_2.x[2],
+            ],
+            det_j,
+            &[
+                [jacobian_x_0, jacobian_x_1, jacobian_x_2, 0.0, 0.0, 0.0],
+                [jacobian_y_0, jacobian_y_1, jacobian_y_2, 0.0, 0.0, 0.0],
+                [0.0, jacobian_z_1, c_j2, 0.0, 0.0, 0.0],
+                [0.0, jacobian_rx_1, 0.0, jacobian_x_2, jacobian_rx_4, jacobian_rx_5],
+                [0.0, c_j1, 0.0, jacobian_y_2, jacobian_ry_4, jacobian_ry_5],
+                [1.0, 0.0, 0.0, c_j2, jacobian_rz_4, jacobian_rz_5],
+            ],
+            &[rhs_x, rhs_y, rhs_z, rhs_rx, rhs_ry, rhs_rz],
+            damping,
+        );
+
+        // link 1 (j1): forward recursion
+        let t79 = f64::mul_add(
+            params.j1_inertia_yy,
+            solution.x[0],
+            params.j1_com_z
+                * (params.j1_mass * f64::mul_add(params.j1_com_z, solution.x[0], t77)),
+        );
+
+        // link 2 (j2): forward recursion
+        let t83 = f64::mul_add(c_j2, t80, solution.x[0] * s_j2);
+        let t84 = solution.x[0] * c_j2;
+        let t86 = t85 - t84;
+        let t93 = t86 - t91;
+        let t95 = t83 - t92;
+        let t96 = t83 + t92;
+        let t98 = f64::mul_add(
+            t90,
+            params.j2_inertia_zz - params.j2_inertia_xx,
+            params.j2_inertia_yy * solution.x[1],
+        );
+        let t99 = f64::mul_add(
+            t1,
+            params.j2_mass * f64::mul_add(t1, t95, t88),
+            f64::mul_add(
+                t92,
+                params.j2_inertia_yy - params.j2_inertia_zz,
+                params.j2_inertia_xx * t83,
+            ),
+        );
+        let t100 = f64::mul_add(
+            t1,
+            params.j2_mass * f64::mul_add(t1, t93, t87),
+            f64::mul_add(
+                params.j2_inertia_zz,
+                t86,
+                -(t91 * (params.j2_inertia_xx - params.j2_inertia_yy)),
+            ),
+        );
+
+        // link 3 (j3): forward recursion
+        let t101 = t84 - t85;
+        let t102 = solution.x[1] - t90;
+        let t103 = f64::mul_add(q[2], t94, f64::mul_add(t95, 0.1337, t88));
+        let t106 = f64::mul_add(-q[2], t96, f64::mul_add(t97, 0.1337, -t78)) - t104
+            - t104;
+        let t107 = t105
+            + (f64::mul_add(q[2], t102, f64::mul_add(t93, 0.1337, t87)) + t105);
+        let t108 = solution.x[2] - t103;
+        let t109 = params.j3_mass * f64::mul_add(-params.j3_com_z, t96, t106);
+        let t110 = params.j3_mass * f64::mul_add(params.j3_com_z, t102, t107);
+        let t111 = f64::mul_add(
+            t91,
+            params.j3_inertia_yy - params.j3_inertia_xx,
+            params.j3_inertia_zz * t101,
+        );
+        let t112 = f64::mul_add(
+            params.j3_com_z,
+            t110,
+            f64::mul_add(
+                t90,
+                params.j3_inertia_zz - params.j3_inertia_yy,
+                params.j3_inertia_xx * solution.x[1],
+            ),
+        );
+        let t113 = f64::mul_add(
+            params.j3_com_z,
+            t109,
+            -f64::mul_add(
+                t92,
+                params.j3_inertia_xx - params.j3_inertia_zz,
+                params.j3_inertia_yy * t83,
+            ),
+        );
+
+        // link 4 (j4): forward recursion
+        let t115 = solution.x[3] + t101;
+        let t116 = f64::mul_add(qd[3], t81, solution.x[1]);
+        let t117 = f64::mul_add(qd[1], qd[3], -t83);
+        let t120 = f64::mul_add(s_j4, t117, -(c_j4 * t116));
+        let t121 = f64::mul_add(c_j4, t117, s_j4 * t116);
+        let t122 = f64::mul_add(c_j4, t106, s_j4 * t107);
+        let t123 = f64::mul_add(c_j4, t107, -(s_j4 * t106));
+        let t128 = params.j4_mass
+            * (t122
+                - f64::mul_add(
+                    params.j4_com_z,
+                    t115 + t125,
+                    params.j4_com_y * (t121 - t126),
+                ));
+        let t129 = params.j4_mass
+            * (t123
+                - f64::mul_add(
+                    params.j4_com_z,
+                    f64::mul_add(t114, t114, t124),
+                    params.j4_com_y * (t127 - t120),
+                ));
+        let t130 = params.j4_mass
+            * (t108
+                + f64::mul_add(
+                    params.j4_com_z,
+                    t120 + t127,
+                    params.j4_com_y * f64::mul_add(t119, t119, t124),
+                ));
+        let t131 = f64::mul_add(
+            t127,
+            params.j4_inertia_yy - params.j4_inertia_zz,
+            params.j4_inertia_xx * t120,
+        ) + f64::mul_add(params.j4_com_z, t130, params.j4_com_y * t129);
+        let t132 = f64::mul_add(
+            -params.j4_com_y,
+            t128,
+            f64::mul_add(
+                params.j4_inertia_zz,
+                t121,
+                -(t126 * (params.j4_inertia_xx - params.j4_inertia_yy)),
+            ),
+        );
+        let t133 = f64::mul_add(
+            -params.j4_com_z,
+            t128,
+            f64::mul_add(
+                params.j4_inertia_yy,
+                t115,
+                -(t125 * (params.j4_inertia_zz - params.j4_inertia_xx)),
+            ),
+        );
+
+        // link 5 (j5): forward recursion
+        let t134 = t103 - solution.x[2];
+        let t136 = solution.x[4] + t121;
+        let t137 = f64::mul_add(-qd[4], t114, t120);
+        let t138 = f64::mul_add(qd[4], t118, -t115);
+        let t143 = f64::mul_add(c_j5, t137, s_j5 * t138);
+        let t144 = c_j5 * t138;
+        let t145 = s_j5 * t137;
+        let t146 = f64::mul_add(c_j5, t122, s_j5 * t134);
+        let t147 = c_j5 * t134;
+        let t148 = s_j5 * t122;
+        let t153 = params.j5_mass
+            * (t146
+                + f64::mul_add(
+                    params.j5_com_z,
+                    t136 + t150,
+                    params.j5_com_y * (t144 - t145 - t151),
+                ));
+        let t154 = params.j5_mass
+            * (t147 - t148
+                + f64::mul_add(
+                    params.j5_com_z,
+                    f64::mul_add(t135, t135, t149),
+                    params.j5_com_y * (t152 - t143),
+                ));
+        let t155 = params.j5_mass
+            * (t123
+                - f64::mul_add(
+                    params.j5_com_z,
+                    t143 + t152,
+                    params.j5_com_y * f64::mul_add(t142, t142, t149),
+                ));
+        let t156 = f64::mul_add(params.j5_inertia_yy, t152, params.j5_inertia_xx * t143)
+            - f64::mul_add(params.j5_com_z, t155, params.j5_com_y * t154);
+        let t157 = f64::mul_add(
+            params.j5_com_y,
+            t153,
+            -(t151 * (params.j5_inertia_xx - params.j5_inertia_yy)),
+        );
+        let t158 = f64::mul_add(
+            params.j5_com_z,
+            t153,
+            f64::mul_add(params.j5_inertia_xx, t150, params.j5_inertia_yy * t136),
+        );
+
+        // link 6 (j6): forward recursion
+        let t160 = f64::mul_add(qd[5], t135, t143);
+        let t161 = f64::mul_add(qd[5], t139, t136);
+        let t164 = f64::mul_add(c_j6, t160, s_j6 * t161);
+        let t165 = f64::mul_add(c_j6, t161, -(s_j6 * t160));
+        let t168 = params.j6_mass
+            * f64::mul_add(
+                params.j6_com_z,
+                t165 + t166,
+                f64::mul_add(c_j6, t146, s_j6 * t123),
+            );
+        let t169 = params.j6_mass
+            * f64::mul_add(
+                params.j6_com_z,
+                t167 - t164,
+                f64::mul_add(c_j6, t123, -(s_j6 * t146)),
+            );
+        let t170 = f64::mul_add(
+            t162 * t163,
+            params.j6_inertia_yy - params.j6_inertia_xx,
+            params.j6_inertia_zz * (solution.x[5] + (t145 - t144)),
+        );
+        let t171 = f64::mul_add(
+            -params.j6_com_z,
+            t169,
+            f64::mul_add(
+                t167,
+                params.j6_inertia_zz - params.j6_inertia_yy,
+                params.j6_inertia_xx * t164,
+            ),
+        );
+        let t172 = f64::mul_add(
+            params.j6_com_z,
+            t168,
+            f64::mul_add(
+                t166,
+                params.j6_inertia_xx - params.j6_inertia_zz,
+                params.j6_inertia_yy * t165,
+            ),
+        );
+
+        // link 6 (j6): backward recursion
+        let t179 = t168 + t173;
+        let t180 = t169 + t174;
+        let t181 = f64::mul_add(
+            params.j6_mass,
+            f64::mul_add(
+                -params.j6_com_z,
+                f64::mul_add(t162, t162, t163 * t163),
+                t148 - t147,
+            ),
+            t175,
+        );
+        let t182 = t171 + t176;
+        let t183 = t172 + t177;
+        let tau_j6 = t170 + t178;
+        let t184 = f64::mul_add(c_j6, t179, -(s_j6 * t180));
+        let t185 = f64::mul_add(s_j6, t179, c_j6 * t180);
+        let t186 = f64::mul_add(c_j6, t182, -(s_j6 * t183));
+        let t187 = f64::mul_add(s_j6, t182, c_j6 * t183);
+
+        // link 5 (j5): backward recursion
+        let t188 = t153 + t184;
+        let t189 = t154 - t181;
+        let t190 = t155 + t185;
+        let t191 = t156 + t186;
+        let t192 = t157 - tau_j6;
+        let tau_j5 = t158 + t187;
+        let t193 = f64::mul_add(c_j5, t188, -(s_j5 * t189));
+        let t194 = f64::mul_add(s_j5, t188, c_j5 * t189);
+        let t195 = f64::mul_add(c_j5, t191, -(s_j5 * t192));
+        let t196 = f64::mul_add(s_j5, t191, c_j5 * t192);
+
+        // link 4 (j4): backward recursion
+        let t197 = t128 + t193;
+        let t198 = t129 + t190;
+        let t199 = t130 - t194;
+        let t200 = t131 + t195;
+        let t201 = t132 + tau_j5;
+        let tau_j4 = t133 - t196;
+        let t202 = f64::mul_add(c_j4, t197, -(s_j4 * t198));
+        let t203 = f64::mul_add(s_j4, t197, c_j4 * t198);
+        let t204 = f64::mul_add(c_j4, t200, -(s_j4 * t201));
+        let t205 = f64::mul_add(s_j4, t200, c_j4 * t201);
+
+        // link 3 (j3): backward recursion
+        let t206 = t110 + t203;
+        let tau_j3 = f64::mul_add(
+            params.j3_mass,
+            f64::mul_add(-params.j3_com_z, t94, t108),
+            t199,
+        );
+        let t207 = f64::mul_add(q[2], t206, -(t204 - t112));
+        let t208 = f64::mul_add(
+            tau_j3,
+            0.1337,
+            f64::mul_add(q[2], t109 + t202, t113 + t205),
+        );
+        let t209 = f64::mul_add(t206, 0.1337, -(t111 + tau_j4));
+
+        // link 2 (j2): backward recursion
+        let tau_j2 = t98 + t207;
+        let t210 = f64::mul_add(s_j2, t208 - t99, c_j2 * (t100 + t209));
+
+        // link 1 (j1): backward recursion
+        let tau_j1 = t79 - t210;
+        Rac {
+            tau: SVector::from_array_storage(
+                ArrayStorage([[tau_j1, tau_j2, tau_j3, tau_j4, tau_j5, tau_j6]]),
+            ),
+            qdd: SVector::from_array_storage(
+                ArrayStorage([
+                    [
+                        solution.x[0],
+                        solution.x[1],
+                        solution.x[2],
+                        solution.x[3],
+                        solution.x[4],
+                        solution.x[5],
+                    ],
+                ]),
+            ),
+            acceleration: Vector6::new(
+                acceleration_0,
+                acceleration_1,
+                acceleration_2,
+                acceleration_3,
+                acceleration_4,
+                acceleration_5,
+            ),
+            error: Vector6::new(error_0, error_1, error_2, error_3, error_4, error_5),
+            manipulability: solution.manipulability,
+            damping: solution.damping,
+        }
+    }
+
+    /// [`rac_with_damping`] with [`Damping::DEFAULT`]: the singularity-robust inverse below a manipulability of 0.01.
+    #[cfg(target_feature = "fma")]
+    pub fn rac(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        wrench: &[f64; 6],
+        target: &Target,
+        gains: &Gains,
+        params: &Params,
+    ) -> Rac {
+        rac_with_damping(q, qd, wrench, target, gains, &Damping::DEFAULT, params)
+    }
+
+    /// One cycle of resolved acceleration control (thesis (7.4)-(7.10), (8.1)-(8.2)), with the singularity-robust inverse as `damping` says: the error `e = [p_d - p; e_o]`, the adjusted acceleration `rdd_adj = rdd_d + K1 (rdot_d - J qd) + K2 e`, `qdd` from `J qdd = rdd_adj - Jdot qd` on the task rows (the numeric [`solve`]), and the torques at `qdd` with the tool applying `wrench` (as [`inverse_dynamics`]). With an exact model the tool's error obeys `e'' + K1 e' + K2 e = 0`.
+    ///
+    /// Algorithm: error and adjusted acceleration (7.4)-(7.10), the numeric solve of (7.8), torques (8.2) by Luh's recursion in link coordinates (acceleration operator, gyroscopic products).
     /// Operations: 353 mul, 304 add, 4 neg, 5 sin/cos here; the numeric solve adds its own (`RAC_COUNTS`).
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn rac_with_damping(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -2379,6 +4888,7 @@ pub mod stanford {
     }
 
     /// [`rac_with_damping`] with [`Damping::DEFAULT`]: the singularity-robust inverse below a manipulability of 0.01.
+    #[cfg(not(target_feature = "fma"))]
     pub fn rac(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -2393,8 +4903,794 @@ pub mod stanford {
     /// The identification regressor `Y(q, qd, qdd)`, `DOF x BASE_PARAMETERS.len()`: the joint torques (forces) are `Y * base_parameter_values()`, exactly those of [`inverse_dynamics`] without a tip wrench, gravity and viscous friction included. Column `k` is the torque per unit of base parameter `BASE_PARAMETERS[k]`: the first columns are the regrouped inertial parameters (linear in the torques, each a combination of the links' standard parameters that the torques depend on only through it), the last `DOF` the viscous friction coefficients (`qd_i` in row `i`). It does not depend on any inertial value, only on the kinematics and gravity; stacking it over the samples of a recorded trajectory gives the least-squares problem of identification (docs/identification.md). The regrouping holds for gravity along the file's direction (any magnitude, zero included).
     ///
     /// Algorithm: one column per base parameter, Luh's recursion in link coordinates (acceleration operator, gyroscopic products) with that parameter alone equal to 1 (no friction), then `qd_i` per joint for viscous friction.
+    /// Operations: 376 mul, 277 add, 47 neg, 5 sin/cos; 177 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn regressor(
+        q: &[f64; DOF],
+        qd: &[f64; DOF],
+        qdd: &[f64; DOF],
+        params: &Params,
+    ) -> SMatrix<f64, DOF, 39> {
+        // sin and cos of the joint angles
+        let (sin, cos) = sin_cos([q[0], q[1], q[3], q[4], q[5], 0.0]);
+        let [s_j1, s_j2, s_j4, s_j5, s_j6, _] = sin;
+        let [c_j1, c_j2, c_j4, c_j5, c_j6, _] = cos;
+
+        // link 1 (j1): forward recursion
+        let t1 = f64::mul_add(params.gravity_x, c_j1, params.gravity_y * s_j1);
+        let t2 = params.gravity_y * c_j1;
+        let t3 = params.gravity_x * s_j1;
+        let t4 = t3 - t2;
+
+        // link 2 (j2): forward recursion
+        let t5 = t2 - t3;
+        let t6 = qd[0] * qd[1];
+        let t7 = qd[0] * s_j2;
+        let t8 = qd[0] * c_j2;
+        let t9 = f64::mul_add(c_j2, t6, qdd[0] * s_j2);
+        let t10 = qdd[0] * c_j2;
+        let t11 = s_j2 * t6;
+        let t12 = t11 - t10;
+        let t13 = t1 * c_j2;
+        let t14 = params.gravity_z * s_j2;
+        let t15 = t14 - t13;
+        let regressor_1_6 = f64::mul_add(params.gravity_z, c_j2, t1 * s_j2);
+        let t16 = t7 * t7;
+        let t17 = t8 * t8;
+        let t18 = qd[1] * qd[1];
+        let t19 = t7 * t8;
+        let regressor_1_1 = -t19;
+        let t20 = qd[1] * t7;
+        let t21 = qd[1] * t8;
+        let t22 = t17 + t18;
+        let regressor_1_5 = t12 - t20;
+        let t23 = qdd[1] + t19;
+        let t24 = t16 + t18;
+        let regressor_2_10 = -t24;
+        let regressor_2_8 = t9 - t21;
+        let t25 = t12 + t20;
+        let t26 = t9 + t21;
+        let t27 = t16 + t17;
+        let t28 = t17 - t18;
+        let t29 = t18 - t16;
+        let regressor_1_3 = t16 - t17;
+
+        // link 3 (j3): forward recursion
+        let t30 = t10 - t11;
+        let t31 = t20 - t30;
+        let t32 = t20 + t30;
+        let t33 = qdd[1] - t19;
+        let regressor_2_9 = -t23;
+        let t34 = q[2] * t26;
+        let t35 = q[2] * t33;
+        let t36 = f64::mul_add(
+            q[2],
+            t24,
+            f64::mul_add(regressor_2_8, 0.1337, regressor_1_6),
+        );
+        let t37 = qd[2] * t7;
+        let t38 = qd[1] * qd[2];
+        let t39 = f64::mul_add(t27, 0.1337, -t4) - t34 - t37 - t37;
+        let t40 = t38 + (t35 + f64::mul_add(regressor_1_5, 0.1337, t15 + t38));
+        let regressor_2_11 = qdd[2] - t36;
+
+        // link 4 (j4): forward recursion
+        let t41 = qd[3] + t8;
+        let regressor_3_13 = qdd[3] + t30;
+        let t42 = f64::mul_add(qd[3], t7, qdd[1]);
+        let t43 = f64::mul_add(qd[1], qd[3], -t9);
+        let t44 = f64::mul_add(qd[1], c_j4, t7 * s_j4);
+        let t45 = f64::mul_add(qd[1], s_j4, -(t7 * c_j4));
+        let t46 = f64::mul_add(s_j4, t43, -(c_j4 * t42));
+        let t47 = f64::mul_add(c_j4, t43, s_j4 * t42);
+        let t48 = f64::mul_add(t39, c_j4, t40 * s_j4);
+        let t49 = t40 * c_j4;
+        let t50 = t39 * s_j4;
+        let regressor_3_17 = t49 - t50;
+        let t51 = t44 * t44;
+        let t52 = t45 * t45;
+        let t53 = t41 * t41;
+        let regressor_3_12 = t44 * t45;
+        let t54 = t41 * t44;
+        let t55 = t41 * t45;
+        let t56 = t52 + t53;
+        let t57 = regressor_3_13 + regressor_3_12;
+        let regressor_3_16 = t47 - t54;
+        let t58 = regressor_3_13 - regressor_3_12;
+        let t59 = t51 + t53;
+        let t60 = t55 - t46;
+        let t61 = t47 + t54;
+        let regressor_2_17 = -t61;
+        let regressor_2_18 = t46 + t55;
+        let t62 = t52 - t53;
+        let t63 = t53 - t51;
+        let regressor_3_14 = t51 - t52;
+
+        // link 5 (j5): forward recursion
+        let t64 = t36 - qdd[2];
+        let t65 = t50 - t49;
+        let t66 = qd[4] + t45;
+        let regressor_4_20 = qdd[4] + t47;
+        let t67 = f64::mul_add(-qd[4], t41, t46);
+        let t68 = f64::mul_add(qd[4], t44, -regressor_3_13);
+        let t69 = f64::mul_add(t44, c_j5, t41 * s_j5);
+        let t70 = t41 * c_j5;
+        let t71 = t44 * s_j5;
+        let t72 = t71 - t70;
+        let t73 = f64::mul_add(c_j5, t67, s_j5 * t68);
+        let t74 = c_j5 * t68;
+        let t75 = s_j5 * t67;
+        let t76 = t74 - t75;
+        let t77 = f64::mul_add(t48, c_j5, t64 * s_j5);
+        let t78 = t64 * c_j5;
+        let t79 = t48 * s_j5;
+        let regressor_4_24 = t78 - t79;
+        let t80 = t69 * t69;
+        let t81 = t72 * t72;
+        let t82 = t66 * t66;
+        let regressor_4_19 = t69 * t72;
+        let t83 = t66 * t69;
+        let t84 = t66 * t72;
+        let t85 = t81 + t82;
+        let t86 = regressor_4_20 + regressor_4_19;
+        let regressor_4_23 = t76 - t83;
+        let t87 = regressor_4_20 - regressor_4_19;
+        let t88 = t80 + t82;
+        let t89 = t76 + t83;
+        let t90 = t73 + t84;
+        let t91 = t81 - t82;
+        let t92 = t82 - t80;
+        let regressor_4_21 = t80 - t81;
+
+        // link 6 (j6): forward recursion
+        let t93 = t79 - t78;
+        let t94 = qd[5] + t70 - t71;
+        let regressor_5_27 = qdd[5] + t75 - t74;
+        let t95 = f64::mul_add(qd[5], t66, t73);
+        let t96 = f64::mul_add(qd[5], t69, regressor_4_20);
+        let t97 = f64::mul_add(t66, s_j6, -(t69 * c_j6));
+        let t98 = f64::mul_add(t66, c_j6, t69 * s_j6);
+        let t99 = f64::mul_add(c_j6, t95, s_j6 * t96);
+        let t100 = f64::mul_add(c_j6, t96, -(s_j6 * t95));
+        let t101 = f64::mul_add(t77, c_j6, regressor_3_17 * s_j6);
+        let t102 = regressor_3_17 * c_j6;
+        let t103 = t77 * s_j6;
+        let regressor_5_31 = t102 - t103;
+        let t104 = t97 * t97;
+        let t105 = t98 * t98;
+        let t106 = t94 * t94;
+        let t107 = t97 * t98;
+        let t108 = t94 * t97;
+        let t109 = t94 * t98;
+        let t110 = t105 + t106;
+        let t111 = t107 - regressor_5_27;
+        let regressor_5_30 = t100 + t108;
+        let t112 = regressor_5_27 + t107;
+        let t113 = t104 + t106;
+        let t114 = t109 - t99;
+        let t115 = t99 + t109;
+        let t116 = t105 - t106;
+        let t117 = t106 - t104;
+        let regressor_5_28 = t104 - t105;
+
+        // link 2 (j2): backward recursion
+        let t118 = c_j2 * t20;
+        let regressor_0_1 = f64::mul_add(s_j2, t9, t118);
+        let regressor_0_2 = f64::mul_add(s_j2, t21, -t118);
+        let regressor_0_3 = f64::mul_add(c_j2, t26, -(s_j2 * t25));
+
+        // link 2 (j2): forward recursion
+        let regressor_1_4 = t21 - t9;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_4 = -f64::mul_add(s_j2, t23, c_j2 * t29);
+        let regressor_0_5 = -f64::mul_add(s_j2, t28, c_j2 * t33);
+        let regressor_0_6 = -(t5 * c_j2);
+
+        // link 2 (j2): forward recursion
+        let regressor_1_7 = t13 - t14;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_7 = -(t4 * s_j2);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_8 = q[2] * t32;
+        let t119 = f64::mul_add(-0.1337, regressor_1_4, f64::mul_add(-q[2], t27, t64));
+        let t120 = f64::mul_add(t32, 0.1337, -t40);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_8 = -f64::mul_add(s_j2, t119, c_j2 * t120);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_9 = f64::mul_add(-q[2], t22, t64);
+        let t121 = f64::mul_add(q[2], t31, -(t23 * 0.1337));
+        let t122 = f64::mul_add(-0.1337, t22, t39);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_9 = -f64::mul_add(s_j2, t121, c_j2 * t122);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_10 = t35 + t40;
+        let t123 = t33 * 0.1337;
+        let t124 = f64::mul_add(-0.1337, t24, t39 - t34);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_10 = -f64::mul_add(s_j2, t124, c_j2 * t123);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_11 = q[2] * t40;
+        let t125 = t40 * 0.1337;
+        let t126 = f64::mul_add(q[2], t39, -(t64 * 0.1337));
+
+        // link 2 (j2): backward recursion
+        let regressor_0_11 = -f64::mul_add(s_j2, t126, c_j2 * t125);
+
+        // link 4 (j4): backward recursion
+        let t127 = s_j4 * t54;
+        let t128 = f64::mul_add(c_j4, t46, t127);
+        let t129 = c_j4 * t54;
+        let t130 = f64::mul_add(s_j4, t46, -t129);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_12 = -t128;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_12 = f64::mul_add(c_j2, regressor_3_12, -(s_j2 * t130));
+
+        // link 4 (j4): backward recursion
+        let t131 = f64::mul_add(s_j4, t55, t129);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_13 = f64::mul_add(-c_j4, t55, t127);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_13 = f64::mul_add(c_j2, regressor_3_13, -(s_j2 * t131));
+
+        // link 4 (j4): backward recursion
+        let t132 = c_j4 * t61;
+        let t133 = f64::mul_add(s_j4, t61, c_j4 * regressor_2_18);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_14 = f64::mul_add(s_j4, regressor_2_18, -t132);
+        let t134 = t52 - t51;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_14 = -f64::mul_add(s_j2, t133, c_j2 * t134);
+
+        // link 4 (j4): forward recursion
+        let regressor_3_15 = t46 - t55;
+
+        // link 4 (j4): backward recursion
+        let t135 = c_j4 * t58;
+        let t136 = s_j4 * t58;
+        let t137 = f64::mul_add(c_j4, t63, t136);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_15 = f64::mul_add(s_j4, t63, -t135);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_15 = -f64::mul_add(s_j2, t137, c_j2 * t60);
+
+        // link 4 (j4): backward recursion
+        let t138 = s_j4 * t57;
+        let t139 = c_j4 * t57;
+        let t140 = f64::mul_add(s_j4, t62, t139);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_16 = f64::mul_add(-c_j4, t62, t138);
+        let t141 = t54 - t47;
+
+        // link 2 (j2): backward recursion
+        let regressor_0_16 = -f64::mul_add(s_j2, t140, c_j2 * t141);
+
+        // link 4 (j4): backward recursion
+        let t142 = f64::mul_add(c_j4, t56, t136);
+        let t143 = f64::mul_add(-s_j4, t56, t135);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_17 = f64::mul_add(s_j4, t64, q[2] * t143);
+        let t144 = f64::mul_add(-0.1337, t61, f64::mul_add(c_j4, t64, -(q[2] * t142)));
+        let t145 = f64::mul_add(t143, 0.1337, t65);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_17 = -f64::mul_add(s_j2, t144, c_j2 * t145);
+
+        // link 4 (j4): forward recursion
+        let regressor_3_18 = -t48;
+
+        // link 4 (j4): backward recursion
+        let t146 = f64::mul_add(s_j4, t59, -t139);
+        let t147 = f64::mul_add(c_j4, t59, t138);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_18 = -f64::mul_add(regressor_2_11, c_j4, q[2] * t147);
+        let t148 = f64::mul_add(
+            regressor_2_18,
+            0.1337,
+            f64::mul_add(regressor_2_11, s_j4, q[2] * t146),
+        );
+        let t149 = f64::mul_add(-0.1337, t147, t48);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_18 = -f64::mul_add(s_j2, t148, c_j2 * t149);
+
+        // link 5 (j5): backward recursion
+        let t150 = s_j5 * t83;
+        let t151 = f64::mul_add(c_j5, t73, t150);
+        let t152 = s_j5 * t73;
+        let t153 = c_j5 * t83;
+        let t154 = t152 - t153;
+        let regressor_3_19 = t153 - t152;
+
+        // link 4 (j4): backward recursion
+        let t155 = c_j4 * t151;
+        let t156 = f64::mul_add(s_j4, t151, c_j4 * regressor_4_19);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_19 = f64::mul_add(s_j4, regressor_4_19, -t155);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_19 = -f64::mul_add(s_j2, t156, c_j2 * t154);
+
+        // link 5 (j5): backward recursion
+        let t157 = f64::mul_add(c_j5, t84, -t150);
+        let t158 = f64::mul_add(s_j5, t84, t153);
+        let regressor_3_20 = -t158;
+
+        // link 4 (j4): backward recursion
+        let t159 = c_j4 * t157;
+        let t160 = f64::mul_add(s_j4, t157, c_j4 * regressor_4_20);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_20 = f64::mul_add(s_j4, regressor_4_20, -t159);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_20 = -f64::mul_add(s_j2, t160, c_j2 * t158);
+
+        // link 5 (j5): backward recursion
+        let t161 = f64::mul_add(c_j5, t89, -(s_j5 * t90));
+        let t162 = f64::mul_add(s_j5, t89, c_j5 * t90);
+        let regressor_3_21 = -t162;
+
+        // link 4 (j4): backward recursion
+        let t163 = c_j4 * t161;
+        let t164 = f64::mul_add(s_j4, t161, c_j4 * regressor_4_21);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_21 = f64::mul_add(s_j4, regressor_4_21, -t163);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_21 = -f64::mul_add(s_j2, t164, c_j2 * t162);
+
+        // link 5 (j5): forward recursion
+        let regressor_4_22 = t73 - t84;
+
+        // link 5 (j5): backward recursion
+        let t165 = c_j5 * t87;
+        let t166 = f64::mul_add(-s_j5, t92, t165);
+        let t167 = s_j5 * t87;
+        let t168 = f64::mul_add(c_j5, t92, t167);
+        let regressor_3_22 = -t168;
+
+        // link 4 (j4): backward recursion
+        let t169 = c_j4 * t166;
+        let t170 = f64::mul_add(s_j4, t166, c_j4 * regressor_4_22);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_22 = f64::mul_add(s_j4, regressor_4_22, -t169);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_22 = -f64::mul_add(s_j2, t170, c_j2 * t168);
+
+        // link 5 (j5): backward recursion
+        let t171 = s_j5 * t86;
+        let t172 = f64::mul_add(c_j5, t91, -t171);
+        let t173 = c_j5 * t86;
+        let t174 = f64::mul_add(s_j5, t91, t173);
+        let regressor_3_23 = -t174;
+
+        // link 4 (j4): backward recursion
+        let t175 = c_j4 * t172;
+        let t176 = f64::mul_add(s_j4, t172, c_j4 * regressor_4_23);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_23 = f64::mul_add(s_j4, regressor_4_23, -t175);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_23 = -f64::mul_add(s_j2, t176, c_j2 * t174);
+
+        // link 5 (j5): backward recursion
+        let t177 = f64::mul_add(c_j5, t85, t167);
+        let t178 = s_j5 * t85;
+        let t179 = t165 - t178;
+        let t180 = t65 * s_j5;
+        let t181 = t65 * c_j5;
+        let regressor_2_24 = t178 - t165;
+        let regressor_3_24 = -t181;
+
+        // link 4 (j4): backward recursion
+        let t182 = f64::mul_add(s_j4, t89, -(c_j4 * t177));
+        let t183 = f64::mul_add(s_j4, t177, c_j4 * t89);
+        let t184 = f64::mul_add(c_j4, t180, s_j4 * regressor_4_24);
+        let t185 = f64::mul_add(c_j4, regressor_4_24, -(s_j4 * t180));
+
+        // link 3 (j3): backward recursion
+        let regressor_1_24 = f64::mul_add(-q[2], t183, t184);
+        let t186 = f64::mul_add(-0.1337, t179, f64::mul_add(q[2], t182, t185));
+        let t187 = f64::mul_add(-0.1337, t183, t181);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_24 = -f64::mul_add(s_j2, t186, c_j2 * t187);
+
+        // link 5 (j5): forward recursion
+        let regressor_4_25 = -t77;
+
+        // link 5 (j5): backward recursion
+        let t188 = f64::mul_add(s_j5, t88, -t173);
+        let regressor_2_25 = f64::mul_add(c_j5, t88, t171);
+        let t189 = regressor_3_17 * c_j5;
+        let t190 = regressor_3_17 * s_j5;
+        let regressor_3_25 = -t190;
+
+        // link 4 (j4): backward recursion
+        let t191 = f64::mul_add(c_j4, t188, -(s_j4 * t90));
+        let t192 = f64::mul_add(s_j4, t188, c_j4 * t90);
+        let t193 = f64::mul_add(c_j4, t189, s_j4 * t77);
+        let t194 = f64::mul_add(s_j4, t189, -(c_j4 * t77));
+
+        // link 3 (j3): backward recursion
+        let regressor_1_25 = f64::mul_add(q[2], t192, -t193);
+        let t195 = f64::mul_add(regressor_2_25, 0.1337, f64::mul_add(q[2], t191, t194));
+        let t196 = f64::mul_add(t192, 0.1337, t190);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_25 = -f64::mul_add(s_j2, t195, c_j2 * t196);
+
+        // link 6 (j6): forward recursion
+        let regressor_5_26 = -t107;
+
+        // link 6 (j6): backward recursion
+        let t197 = s_j6 * t108;
+        let t198 = f64::mul_add(c_j6, t99, -t197);
+        let t199 = c_j6 * t108;
+        let regressor_4_26 = f64::mul_add(s_j6, t99, t199);
+
+        // link 5 (j5): backward recursion
+        let t200 = f64::mul_add(c_j5, t198, -(s_j5 * t107));
+        let t201 = f64::mul_add(s_j5, t198, c_j5 * t107);
+        let regressor_3_26 = -t201;
+
+        // link 4 (j4): backward recursion
+        let t202 = c_j4 * t200;
+        let t203 = f64::mul_add(s_j4, t200, c_j4 * regressor_4_26);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_26 = f64::mul_add(s_j4, regressor_4_26, -t202);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_26 = -f64::mul_add(s_j2, t203, c_j2 * t201);
+
+        // link 6 (j6): backward recursion
+        let t204 = f64::mul_add(c_j6, t109, t197);
+        let regressor_4_27 = f64::mul_add(s_j6, t109, -t199);
+
+        // link 5 (j5): backward recursion
+        let t205 = f64::mul_add(c_j5, t204, s_j5 * regressor_5_27);
+        let t206 = s_j5 * t204;
+        let t207 = c_j5 * regressor_5_27;
+        let t208 = t206 - t207;
+        let regressor_3_27 = t207 - t206;
+
+        // link 4 (j4): backward recursion
+        let t209 = c_j4 * t205;
+        let t210 = f64::mul_add(s_j4, t205, c_j4 * regressor_4_27);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_27 = f64::mul_add(s_j4, regressor_4_27, -t209);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_27 = -f64::mul_add(s_j2, t210, c_j2 * t208);
+
+        // link 6 (j6): forward recursion
+        let t211 = t100 - t108;
+
+        // link 6 (j6): backward recursion
+        let t212 = f64::mul_add(c_j6, t211, -(s_j6 * t115));
+        let regressor_4_28 = f64::mul_add(s_j6, t211, c_j6 * t115);
+        let t213 = t105 - t104;
+
+        // link 5 (j5): backward recursion
+        let t214 = f64::mul_add(c_j5, t212, -(s_j5 * t213));
+        let t215 = f64::mul_add(s_j5, t212, c_j5 * t213);
+        let regressor_3_28 = -t215;
+
+        // link 4 (j4): backward recursion
+        let t216 = c_j4 * t214;
+        let t217 = f64::mul_add(s_j4, t214, c_j4 * regressor_4_28);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_28 = f64::mul_add(s_j4, regressor_4_28, -t216);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_28 = -f64::mul_add(s_j2, t217, c_j2 * t215);
+
+        // link 6 (j6): forward recursion
+        let regressor_5_29 = t99 - t109;
+
+        // link 6 (j6): backward recursion
+        let t218 = c_j6 * t112;
+        let t219 = f64::mul_add(-s_j6, t117, t218);
+        let t220 = s_j6 * t112;
+        let regressor_4_29 = f64::mul_add(c_j6, t117, t220);
+
+        // link 5 (j5): backward recursion
+        let t221 = f64::mul_add(c_j5, t219, -(s_j5 * t114));
+        let t222 = f64::mul_add(s_j5, t219, c_j5 * t114);
+        let regressor_3_29 = -t222;
+
+        // link 4 (j4): backward recursion
+        let t223 = c_j4 * t221;
+        let t224 = f64::mul_add(s_j4, t221, c_j4 * regressor_4_29);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_29 = f64::mul_add(s_j4, regressor_4_29, -t223);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_29 = -f64::mul_add(s_j2, t224, c_j2 * t222);
+
+        // link 6 (j6): forward recursion
+        let t225 = regressor_5_27 - t107;
+
+        // link 6 (j6): backward recursion
+        let t226 = f64::mul_add(c_j6, t116, -(s_j6 * t225));
+        let regressor_4_30 = f64::mul_add(s_j6, t116, c_j6 * t225);
+
+        // link 5 (j5): backward recursion
+        let t227 = f64::mul_add(c_j5, t226, s_j5 * regressor_5_30);
+        let t228 = s_j5 * t226;
+        let t229 = c_j5 * regressor_5_30;
+        let t230 = t228 - t229;
+        let regressor_3_30 = t229 - t228;
+
+        // link 4 (j4): backward recursion
+        let t231 = c_j4 * t227;
+        let t232 = f64::mul_add(s_j4, t227, c_j4 * regressor_4_30);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_30 = f64::mul_add(s_j4, regressor_4_30, -t231);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_30 = -f64::mul_add(s_j2, t232, c_j2 * t230);
+
+        // link 6 (j6): backward recursion
+        let t233 = f64::mul_add(c_j6, t110, t220);
+        let t234 = f64::mul_add(-s_j6, t110, t218);
+        let t235 = regressor_4_24 * s_j6;
+        let regressor_4_31 = regressor_4_24 * c_j6;
+        let t236 = t103 - t102;
+
+        // link 5 (j5): backward recursion
+        let t237 = f64::mul_add(c_j5, t233, s_j5 * t211);
+        let t238 = s_j5 * t233;
+        let t239 = c_j5 * t211;
+        let t240 = t239 - t238;
+        let t241 = f64::mul_add(c_j5, t235, s_j5 * t236);
+        let t242 = s_j5 * t235;
+        let t243 = c_j5 * t236;
+        let t244 = t243 - t242;
+        let regressor_2_31 = t238 - t239;
+        let regressor_3_31 = t242 - t243;
+
+        // link 4 (j4): backward recursion
+        let t245 = f64::mul_add(c_j4, t237, s_j4 * t234);
+        let t246 = f64::mul_add(c_j4, t234, -(s_j4 * t237));
+        let t247 = f64::mul_add(c_j4, t241, s_j4 * regressor_4_31);
+        let t248 = f64::mul_add(c_j4, regressor_4_31, -(s_j4 * t241));
+
+        // link 3 (j3): backward recursion
+        let regressor_1_31 = f64::mul_add(q[2], t246, t247);
+        let t249 = f64::mul_add(-0.1337, t240, f64::mul_add(-q[2], t245, t248));
+        let t250 = f64::mul_add(t246, 0.1337, t244);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_31 = -f64::mul_add(s_j2, t249, c_j2 * t250);
+
+        // link 6 (j6): forward recursion
+        let regressor_5_32 = -t101;
+
+        // link 6 (j6): backward recursion
+        let t251 = f64::mul_add(c_j6, t111, s_j6 * t113);
+        let t252 = f64::mul_add(s_j6, t111, -(c_j6 * t113));
+        let t253 = t93 * c_j6;
+        let regressor_4_32 = t93 * s_j6;
+
+        // link 5 (j5): backward recursion
+        let t254 = f64::mul_add(c_j5, t251, s_j5 * t115);
+        let t255 = s_j5 * t251;
+        let t256 = c_j5 * t115;
+        let t257 = t255 - t256;
+        let t258 = f64::mul_add(c_j5, t253, -(s_j5 * t101));
+        let t259 = f64::mul_add(s_j5, t253, c_j5 * t101);
+        let regressor_2_32 = t256 - t255;
+        let regressor_3_32 = -t259;
+
+        // link 4 (j4): backward recursion
+        let t260 = f64::mul_add(c_j4, t254, -(s_j4 * t252));
+        let t261 = f64::mul_add(s_j4, t254, c_j4 * t252);
+        let t262 = f64::mul_add(c_j4, t258, -(s_j4 * regressor_4_32));
+        let t263 = f64::mul_add(s_j4, t258, c_j4 * regressor_4_32);
+
+        // link 3 (j3): backward recursion
+        let regressor_1_32 = f64::mul_add(q[2], t261, -t262);
+        let t264 = f64::mul_add(-0.1337, t257, f64::mul_add(q[2], t260, t263));
+        let t265 = f64::mul_add(t261, 0.1337, t259);
+
+        // link 2 (j2): backward recursion
+        let regressor_0_32 = -f64::mul_add(s_j2, t264, c_j2 * t265);
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [qdd[0], 0.0, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_1, regressor_1_1, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_2, qdd[1], 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_3, regressor_1_3, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_4, regressor_1_4, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_5, regressor_1_5, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_6, regressor_1_6, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_7, regressor_1_7, 0.0, 0.0, 0.0, 0.0],
+                [regressor_0_8, regressor_1_8, regressor_2_8, 0.0, 0.0, 0.0],
+                [regressor_0_9, regressor_1_9, regressor_2_9, 0.0, 0.0, 0.0],
+                [regressor_0_10, regressor_1_10, regressor_2_10, 0.0, 0.0, 0.0],
+                [regressor_0_11, regressor_1_11, regressor_2_11, 0.0, 0.0, 0.0],
+                [regressor_0_12, regressor_1_12, 0.0, regressor_3_12, 0.0, 0.0],
+                [regressor_0_13, regressor_1_13, 0.0, regressor_3_13, 0.0, 0.0],
+                [regressor_0_14, regressor_1_14, 0.0, regressor_3_14, 0.0, 0.0],
+                [regressor_0_15, regressor_1_15, 0.0, regressor_3_15, 0.0, 0.0],
+                [regressor_0_16, regressor_1_16, 0.0, regressor_3_16, 0.0, 0.0],
+                [
+                    regressor_0_17,
+                    regressor_1_17,
+                    regressor_2_17,
+                    regressor_3_17,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_18,
+                    regressor_1_18,
+                    regressor_2_18,
+                    regressor_3_18,
+                    0.0,
+                    0.0,
+                ],
+                [
+                    regressor_0_19,
+                    regressor_1_19,
+                    0.0,
+                    regressor_3_19,
+                    regressor_4_19,
+                    0.0,
+                ],
+                [
+                    regressor_0_20,
+                    regressor_1_20,
+                    0.0,
+                    regressor_3_20,
+                    regressor_4_20,
+                    0.0,
+                ],
+                [
+                    regressor_0_21,
+                    regressor_1_21,
+                    0.0,
+                    regressor_3_21,
+                    regressor_4_21,
+                    0.0,
+                ],
+                [
+                    regressor_0_22,
+                    regressor_1_22,
+                    0.0,
+                    regressor_3_22,
+                    regressor_4_22,
+                    0.0,
+                ],
+                [
+                    regressor_0_23,
+                    regressor_1_23,
+                    0.0,
+                    regressor_3_23,
+                    regressor_4_23,
+                    0.0,
+                ],
+                [
+                    regressor_0_24,
+                    regressor_1_24,
+                    regressor_2_24,
+                    regressor_3_24,
+                    regressor_4_24,
+                    0.0,
+                ],
+                [
+                    regressor_0_25,
+                    regressor_1_25,
+                    regressor_2_25,
+                    regressor_3_25,
+                    regressor_4_25,
+                    0.0,
+                ],
+                [
+                    regressor_0_26,
+                    regressor_1_26,
+                    0.0,
+                    regressor_3_26,
+                    regressor_4_26,
+                    regressor_5_26,
+                ],
+                [
+                    regressor_0_27,
+                    regressor_1_27,
+                    0.0,
+                    regressor_3_27,
+                    regressor_4_27,
+                    regressor_5_27,
+                ],
+                [
+                    regressor_0_28,
+                    regressor_1_28,
+                    0.0,
+                    regressor_3_28,
+                    regressor_4_28,
+                    regressor_5_28,
+                ],
+                [
+                    regressor_0_29,
+                    regressor_1_29,
+                    0.0,
+                    regressor_3_29,
+                    regressor_4_29,
+                    regressor_5_29,
+                ],
+                [
+                    regressor_0_30,
+                    regressor_1_30,
+                    0.0,
+                    regressor_3_30,
+                    regressor_4_30,
+                    regressor_5_30,
+                ],
+                [
+                    regressor_0_31,
+                    regressor_1_31,
+                    regressor_2_31,
+                    regressor_3_31,
+                    regressor_4_31,
+                    regressor_5_31,
+                ],
+                [
+                    regressor_0_32,
+                    regressor_1_32,
+                    regressor_2_32,
+                    regressor_3_32,
+                    regressor_4_32,
+                    regressor_5_32,
+                ],
+                [qd[0], 0.0, 0.0, 0.0, 0.0, 0.0],
+                [0.0, qd[1], 0.0, 0.0, 0.0, 0.0],
+                [0.0, 0.0, qd[2], 0.0, 0.0, 0.0],
+                [0.0, 0.0, 0.0, qd[3], 0.0, 0.0],
+                [0.0, 0.0, 0.0, 0.0, qd[4], 0.0],
+                [0.0, 0.0, 0.0, 0.0, 0.0, qd[5]],
+            ]),
+        )
+    }
+
+    /// The identification regressor `Y(q, qd, qdd)`, `DOF x BASE_PARAMETERS.len()`: the joint torques (forces) are `Y * base_parameter_values()`, exactly those of [`inverse_dynamics`] without a tip wrench, gravity and viscous friction included. Column `k` is the torque per unit of base parameter `BASE_PARAMETERS[k]`: the first columns are the regrouped inertial parameters (linear in the torques, each a combination of the links' standard parameters that the torques depend on only through it), the last `DOF` the viscous friction coefficients (`qd_i` in row `i`). It does not depend on any inertial value, only on the kinematics and gravity; stacking it over the samples of a recorded trajectory gives the least-squares problem of identification (docs/identification.md). The regrouping holds for gravity along the file's direction (any magnitude, zero included).
+    ///
+    /// Algorithm: one column per base parameter, Luh's recursion in link coordinates (acceleration operator, gyroscopic products) with that parameter alone equal to 1 (no friction), then `qd_i` per joint for viscous friction.
     /// Operations: 376 mul, 277 add, 47 neg, 5 sin/cos.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn regressor(
         q: &[f64; DOF],
         qd: &[f64; DOF],
@@ -3187,8 +6483,101 @@ pub mod stanford {
     /// The values of the base parameters (`BASE_PARAMETERS`, in its order): the file's inertial parameters, combined as `BASE_PARAMETERS` says, then the viscous friction coefficients; [`regressor`] times them is the joint torques.
     ///
     /// Algorithm: each link's standard parameters about its frame origin (`h = m c`, `I_o = I_c + m (|c|^2 E - c c^T)`), combined as `BASE_PARAMETERS` says.
+    /// Operations: 18 mul, 34 add, 1 neg; 1 of the multiplications and additions fused in pairs (`mul_add`, one rounding each).
+    /// Constants marked as parameters are read from `params`.
+    #[cfg(target_feature = "fma")]
+    pub fn base_parameter_values(params: &Params) -> SVector<f64, 39> {
+        let t1 = params.j2_com_y + 0.154;
+        let t2 = t1 * (params.j2_mass * t1);
+        let t3 = params.j2_inertia_zz + t2;
+        let t4 = params.j3_mass * params.j3_com_z;
+        let t5 = params.j3_com_z * t4;
+        let t6 = params.j4_mass * params.j4_com_z;
+        let t7 = params.j4_mass * params.j4_com_y;
+        let t8 = params.j4_com_z * t6;
+        let t9 = params.j4_com_y * t7;
+        let t10 = params.j4_inertia_zz + t9;
+        let base_16_0 = params.j4_com_y * t6;
+        let t11 = params.j5_mass * params.j5_com_z;
+        let t12 = params.j5_mass * params.j5_com_y;
+        let t13 = params.j5_com_z * t11;
+        let t14 = params.j5_com_y * t12;
+        let base_23_0 = params.j5_com_y * t11;
+        let t15 = params.j6_mass * params.j6_com_z;
+        let t16 = params.j6_com_z * t15;
+        let t17 = params.j6_inertia_yy + t16;
+        let base_0_0 = t3
+            + f64::mul_add(
+                params.j1_com_z,
+                params.j1_mass * params.j1_com_z,
+                params.j1_inertia_yy + params.j3_inertia_zz,
+            );
+        let base_1_0 = t2 + (params.j2_inertia_xx + (t5 + (params.j3_inertia_yy + t10)))
+            - t3 - params.j3_inertia_zz;
+        let base_2_0 = t5 + (params.j3_inertia_xx + (params.j2_inertia_yy + t10));
+        let base_10_0 = t4 - t7;
+        let base_11_0 = params.j4_mass
+            + (params.j3_mass + (params.j5_mass + params.j6_mass));
+        let base_12_0 = t9 + (t8 + (params.j4_inertia_xx + t14)) - t10;
+        let base_13_0 = t14 + (params.j4_inertia_yy + t8);
+        let base_18_0 = t6 + t12;
+        let base_19_0 = t13 + (params.j5_inertia_xx + t17);
+        let base_20_0 = t17 + (params.j5_inertia_yy + t13);
+        let base_25_0 = -(t11 + t15);
+        let base_26_0 = params.j6_inertia_xx + t16 - t17;
+        SMatrix::from_array_storage(
+            ArrayStorage([
+                [
+                    base_0_0,
+                    base_1_0,
+                    base_2_0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    base_10_0,
+                    base_11_0,
+                    base_12_0,
+                    base_13_0,
+                    0.0,
+                    0.0,
+                    base_16_0,
+                    0.0,
+                    base_18_0,
+                    base_19_0,
+                    base_20_0,
+                    0.0,
+                    0.0,
+                    base_23_0,
+                    0.0,
+                    base_25_0,
+                    base_26_0,
+                    params.j6_inertia_zz,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                ],
+            ]),
+        )
+    }
+
+    /// The values of the base parameters (`BASE_PARAMETERS`, in its order): the file's inertial parameters, combined as `BASE_PARAMETERS` says, then the viscous friction coefficients; [`regressor`] times them is the joint torques.
+    ///
+    /// Algorithm: each link's standard parameters about its frame origin (`h = m c`, `I_o = I_c + m (|c|^2 E - c c^T)`), combined as `BASE_PARAMETERS` says.
     /// Operations: 18 mul, 34 add, 1 neg.
     /// Constants marked as parameters are read from `params`.
+    #[cfg(not(target_feature = "fma"))]
     pub fn base_parameter_values(params: &Params) -> SVector<f64, 39> {
         let t1 = params.j2_com_y + 0.154;
         let t2 = t1 * (params.j2_mass * t1);
