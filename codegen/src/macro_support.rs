@@ -120,16 +120,18 @@ pub struct PairExpansion {
 /// column and field; for a relative `path`, the files named relative to the
 /// directory it was resolved against (so the pair file as written).
 pub fn expand_pair(path: &str, manifest_dir: &Path, calling_dir: Option<&Path>) -> Result<PairExpansion, Error> {
-    expand_pair_with(path, ParamMode::Folded, manifest_dir, calling_dir)
+    expand_pair_with(path, ParamMode::Folded, true, manifest_dir, calling_dir)
 }
 
 /// [`expand_pair`] with the parameter mode of both arms and the law
 /// (`pair!(path = "...", params = runtime)`: the arms' inertial parameters
 /// and gravity as `master::Params` / `slave::Params` arguments of `control`,
-/// as `Builder::params` gives them).
+/// as `Builder::params` gives them) and fused multiply-add (`fma = false`:
+/// the unfused functions alone, as `Builder::fma(false)`; default `true`).
 pub fn expand_pair_with(
     path: &str,
     params: ParamMode,
+    fma: bool,
     manifest_dir: &Path,
     calling_dir: Option<&Path>,
 ) -> Result<PairExpansion, Error> {
@@ -138,7 +140,12 @@ pub fn expand_pair_with(
         let relative = Path::new(path).is_relative();
         Error::Pair(if relative { relative_to(e, base) } else { e })
     })?;
-    let source = pipeline::pair_file(&spec, path, params);
+    let fma = if fma {
+        crate::emit::Fma::Target
+    } else {
+        crate::emit::Fma::Off
+    };
+    let source = pipeline::pair_file(&spec, path, params, fma);
     let files = spec
         .files
         .iter()

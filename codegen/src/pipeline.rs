@@ -303,6 +303,6 @@ pub(crate) fn generate_pairs_within(
 /// The generated file of one loaded pair, named `source` in its docs:
 /// what [`generate_pairs`] makes of that one pair file named so (the
 /// `pair!()` macro's expansion).
-pub(crate) fn pair_file(spec: &PairSpec, source: &str, params: ParamMode) -> String {
-    emit::pairs_file(&[pair_module(spec, source, params.into(), emit::Fma::default())])
+pub(crate) fn pair_file(spec: &PairSpec, source: &str, params: ParamMode, fma: emit::Fma) -> String {
+    emit::pairs_file(&[pair_module(spec, source, params.into(), fma)])
 }

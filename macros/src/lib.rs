@@ -32,9 +32,11 @@
 //!
 //! `pair!(path = "robots/pairs/planar2_task.yaml")` (or `pair!("...")`) expands
 //! likewise to a master-slave pair's `pub mod <pair>` (as `Builder::compile_pairs`
-//! writes it), tracking the pair file and every robot file it names; option
+//! writes it), tracking the pair file and every robot file it names; options
 //! `params` as for `robot!()` (`runtime`: both arms' inertial parameters and
-//! gravity as `master::Params` / `slave::Params` arguments of `control`).
+//! gravity as `master::Params` / `slave::Params` arguments of `control`) and
+//! `fma` (default `true`: the controller and the arms' functions fused under
+//! `cfg(target_feature = "fma")`; `false`: unfused alone).
 //!
 //! This crate only parses the arguments; the work is `symdyn::macro_support::expand`
 //! (and `expand_pair`).
@@ -164,10 +166,11 @@ fn param_mode(v: &Ident) -> syn::Result<ParamMode> {
     }
 }
 
-/// `pair!()`'s arguments: the path alone, or `path = "..."` and `params`.
+/// `pair!()`'s arguments: the path alone, or `path = "..."`, `params` and `fma`.
 struct PairArgs {
     path: LitStr,
     params: ParamMode,
+    fma: bool,
 }
 
 impl Parse for PairArgs {
@@ -180,20 +183,23 @@ impl Parse for PairArgs {
             return Ok(PairArgs {
                 path,
                 params: ParamMode::Folded,
+                fma: true,
             });
         }
         let mut path = None;
         let mut params = ParamMode::Folded;
+        let mut fma = true;
         while !input.is_empty() {
             let key: Ident = input.parse()?;
             input.parse::<Token![=]>()?;
             match key.to_string().as_str() {
                 "path" => path = Some(input.parse::<LitStr>()?),
                 "params" => params = param_mode(&input.parse::<Ident>()?)?,
+                "fma" => fma = input.parse::<syn::LitBool>()?.value,
                 other => {
                     return Err(syn::Error::new(
                         key.span(),
-                        format!("unknown option `{other}`; expected `path`, `params`"),
+                        format!("unknown option `{other}`; expected `path`, `params`, `fma`"),
                     ));
                 }
             }
@@ -202,7 +208,7 @@ impl Parse for PairArgs {
             }
         }
         let path = path.ok_or_else(|| syn::Error::new(Span::call_site(), "missing `path = \"...\"`"))?;
-        Ok(PairArgs { path, params })
+        Ok(PairArgs { path, params, fma })
     }
 }
 
@@ -305,7 +311,7 @@ pub fn pair(input: TokenStream) -> TokenStream {
     let path = args.path.value();
     let expanded = guarded(&args.path, || {
         let (manifest_dir, calling_dir) = directories(&args.path);
-        expand_pair_with(&path, args.params, &manifest_dir, calling_dir.as_deref())
+        expand_pair_with(&path, args.params, args.fma, &manifest_dir, calling_dir.as_deref())
     })
     .and_then(|e| {
         let module = tokens(&args.path, &e.source)?;

@@ -398,7 +398,7 @@ fn pair_macro_and_builder_generate_the_same_bytes() {
     // `pair!(path = ..., params = runtime)` is the Builder with runtime parameters.
     let path = root.join("robots/pairs/planar2_task.yaml");
     let written = path.to_str().unwrap();
-    let by_macro = expand_pair_with(written, ParamMode::Runtime, &root, None).unwrap_or_else(|e| panic!("{e}"));
+    let by_macro = expand_pair_with(written, ParamMode::Runtime, true, &root, None).unwrap_or_else(|e| panic!("{e}"));
     Builder::new()
         .out_dir(&out)
         .emit_rerun_if_changed(false)
@@ -409,6 +409,20 @@ fn pair_macro_and_builder_generate_the_same_bytes() {
     let by_builder = std::fs::read_to_string(out.join("pairs.rs")).unwrap();
     assert_eq!(by_macro.source, by_builder, "{written}, runtime parameters");
     assert!(by_macro.source.contains("master_params: &master::Params"));
+    // `pair!(path = ..., fma = false)` is the Builder with `fma(false)`: one
+    // unfused controller, no `cfg`.
+    let by_macro = expand_pair_with(written, ParamMode::Folded, false, &root, None).unwrap_or_else(|e| panic!("{e}"));
+    Builder::new()
+        .out_dir(&out)
+        .emit_rerun_if_changed(false)
+        .print_warnings(false)
+        .fma(false)
+        .compile_pairs(&[&path])
+        .unwrap();
+    let by_builder = std::fs::read_to_string(out.join("pairs.rs")).unwrap();
+    assert_eq!(by_macro.source, by_builder, "{written}, fma = false");
+    assert_eq!(by_macro.source.matches("pub fn control_with_damping(").count(), 1);
+    assert!(!by_macro.source.contains("CONTROL_FUSED"));
     // Relative to CARGO_MANIFEST_DIR, the module's doc names the file as written.
     let by_macro = expand_pair("robots/pairs/planar2_task.yaml", &root, None).unwrap();
     assert!(
