@@ -7,7 +7,7 @@
 
 use symdyn::recursions::{Model, Wrench, unified};
 use symdyn::{FramedRobot, JointKind, Robot};
-use symdyn_generated::{fma, fma_always, folded, runtime, thesis};
+use symdyn_generated::{fma, fma_always, folded, runtime, thesis, unfused};
 use symdyn_test_support::{Rng, assert_close, joint_range, robot_files, workspace_root};
 
 fn load(path: &std::path::Path) -> Robot {
@@ -276,7 +276,8 @@ fn urdf_arms() {
 /// Fused multiply-add (issue 16): the modules built with `Builder::fma`
 /// (`fma`: fused where the target has FMA, so on a baseline build the
 /// unfused fallback; `fma_always`: the fused code on every target, each
-/// `mul_add` a library call without hardware FMA) against the generic
+/// `mul_add` a library call without hardware FMA; `unfused`, built with
+/// `fma(false)`, the unfused code on every target) against the generic
 /// recursion at the same tolerance as every other variant (1e-10 of the
 /// largest value, 1e-9 floor): fusing changes roundings only, each `mul_add`
 /// rounding once where `a * b + c` rounds twice, about 1e-16 relative per
@@ -290,10 +291,12 @@ fn fused_multiply_add_matches_the_generic_recursion() {
             "puma560" => {
                 check_module!(fma::puma560, &model, &robot, "puma560 fma");
                 check_module!(fma_always::puma560, &model, &robot, "puma560 fma_always");
+                check_module!(unfused::puma560, &model, &robot, "puma560 unfused");
             }
             _ => {
                 check_module!(fma::stanford, &model, &robot, "stanford fma");
                 check_module!(fma_always::stanford, &model, &robot, "stanford fma_always");
+                check_module!(unfused::stanford, &model, &robot, "stanford unfused");
             }
         }
     }
@@ -311,7 +314,7 @@ fn fused_torques_differ_from_unfused_by_rounding_only() {
         let (q, qd, qdd): ([f64; 6], [f64; 6], [f64; 6]) =
             (q.try_into().unwrap(), qd.try_into().unwrap(), qdd.try_into().unwrap());
         let fused = fma_always::puma560::inverse_dynamics(&q, &qd, &qdd, &w);
-        let plain = folded::puma560::inverse_dynamics(&q, &qd, &qdd, &w);
+        let plain = unfused::puma560::inverse_dynamics(&q, &qd, &qdd, &w);
         let scale = plain.iter().fold(1.0f64, |m, x| m.max(x.abs()));
         let diff = (fused - plain).iter().fold(0.0f64, |m, x| m.max(x.abs())) / scale;
         largest = largest.max(diff);
