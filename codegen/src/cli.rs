@@ -348,6 +348,12 @@ pub fn execute(command: &Command) -> Result<(), Error> {
             scalar,
         } => {
             check_tip(robot, tip.as_deref())?;
+            // What was asked for (`None`: the default, fused under `cfg` for f64).
+            let fma = match (*fma, *no_fma) {
+                (true, _) => Some(crate::emit::Fma::Target),
+                (_, true) => Some(crate::emit::Fma::Off),
+                _ => None,
+            };
             let file = robot.display().to_string();
             let text = read(robot, "read the robot description")?;
             if !crate::model::urdf::is_urdf(&file) && is_pair_file(&text) {
@@ -360,15 +366,8 @@ pub fn execute(command: &Command) -> Result<(), Error> {
                     });
                 }
                 // A pair: optimal frames, folded or runtime.
-                let (specs, generated) = pipeline::generate_pairs(
-                    &[robot.as_path()],
-                    (*params).into(),
-                    if *no_fma {
-                        crate::emit::Fma::Off
-                    } else {
-                        crate::emit::Fma::Target
-                    },
-                )?;
+                let (specs, generated) =
+                    pipeline::generate_pairs(&[robot.as_path()], (*params).into(), fma.unwrap_or_default())?;
                 for w in specs.iter().flat_map(|s| &s.warnings) {
                     eprintln!("{w}");
                 }
@@ -377,11 +376,6 @@ pub fn execute(command: &Command) -> Result<(), Error> {
                 let source = Source {
                     file: &file,
                     text: &text,
-                };
-                let fma = match (*fma, *no_fma) {
-                    (true, _) => Some(crate::emit::Fma::Target),
-                    (_, true) => Some(crate::emit::Fma::Off),
-                    _ => None,
                 };
                 let options = crate::emit::CodeOptions::new(fma, *lanes == 4, *trig_inputs, *scalar)?;
                 let (robots, generated) =

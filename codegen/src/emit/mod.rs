@@ -122,7 +122,7 @@ impl CodeOptions {
                 return Err(refused_with_f32("fma", "the fused variants are f64 only"));
             }
             (Some(fma), _) => fma,
-            (None, ScalarType::F64) => Fma::Target,
+            (None, ScalarType::F64) => Fma::default(),
             (None, ScalarType::F32) => Fma::Off,
         };
         CodeOptions {
@@ -152,6 +152,19 @@ impl CodeOptions {
             ));
         }
         Ok(self)
+    }
+}
+
+/// The variants a function is emitted in under `fma`: whether fused, and the
+/// `cfg` that selects it (`None`: always compiled).
+pub(crate) fn fused_variants(fma: Fma) -> Vec<(bool, Option<TokenStream>)> {
+    match fma {
+        Fma::Off => vec![(false, None)],
+        Fma::Target => vec![
+            (true, Some(quote!(#[cfg(target_feature = "fma")]))),
+            (false, Some(quote!(#[cfg(not(target_feature = "fma"))]))),
+        ],
+        Fma::Always => vec![(true, None)],
     }
 }
 
@@ -617,13 +630,7 @@ pub(crate) fn module(
     let has_control = functions.iter().any(|f| f.function == Function::Rac);
     let mut uses_batched_trig = false;
     let mut float_methods = false;
-    let fused_cfg = quote!(#[cfg(target_feature = "fma")]);
-    let unfused_cfg = quote!(#[cfg(not(target_feature = "fma"))]);
-    let variants: Vec<(bool, Option<&TokenStream>)> = match options.fma() {
-        Fma::Off => vec![(false, None)],
-        Fma::Target => vec![(true, Some(&fused_cfg)), (false, Some(&unfused_cfg))],
-        Fma::Always => vec![(true, None)],
-    };
+    let variants = fused_variants(options.fma());
     // (lanes, trig inputs): the scalar functions, those taking sines and
     // cosines, the four-lane ones.
     let mut styles = vec![(false, false)];
@@ -647,13 +654,13 @@ pub(crate) fn module(
             {
                 continue;
             }
-            for &(fuse, cfg) in &variants {
+            for (fuse, cfg) in &variants {
                 let style = body::Style {
-                    fuse,
+                    fuse: *fuse,
                     lanes,
                     trig_inputs,
                 };
-                let f = function::function(rec, &joint_names, runtime, &param_ident, style, cfg);
+                let f = function::function(rec, &joint_names, runtime, &param_ident, style, cfg.as_ref());
                 bodies.extend(f.tokens);
                 uses_batched_trig |= f.batched_trig && !lanes;
                 float_methods |= f.float_methods;

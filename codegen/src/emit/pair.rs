@@ -98,22 +98,16 @@ fn controller(
         let robot = if arm == Some(Arm::Slave) { frames[1] } else { frames[0] };
         super::params::ident(robot, q)
     };
-    let fused_cfg = quote!(#[cfg(target_feature = "fma")]);
-    let unfused_cfg = quote!(#[cfg(not(target_feature = "fma"))]);
-    let variants: Vec<(bool, Option<&TokenStream>)> = match fma {
-        super::Fma::Off => vec![(false, None)],
-        super::Fma::Target => vec![(true, Some(&fused_cfg)), (false, Some(&unfused_cfg))],
-        super::Fma::Always => vec![(true, None)],
-    };
-    let bodies: Vec<(body::Body, Option<&TokenStream>)> = variants
-        .iter()
-        .map(|&(fuse, cfg)| {
+    // Each variant's body, whether it is fused, and its `cfg`.
+    let bodies: Vec<(body::Body, bool, Option<TokenStream>)> = super::fused_variants(fma)
+        .into_iter()
+        .map(|(fuse, cfg)| {
             let style = body::Style {
                 fuse,
                 ..Default::default()
             };
             let b = body::body(&r.graph, &r.leaves, &named, &joint_names, &param_name, calls(), style);
-            (b, cfg)
+            (b, fuse, cfg)
         })
         .collect();
     let damping_unused = r.systems.is_empty().then(|| quote!(let _ = damping;));
@@ -147,27 +141,23 @@ fn controller(
         " Operations of [`control`], by part: {} in all away from singularities.",
         counts.total()
     );
-    let uses_batched_trig = bodies.iter().any(|(b, _)| b.uses_batched_trig);
+    let uses_batched_trig = bodies.iter().any(|(b, ..)| b.uses_batched_trig);
     let trig = uses_batched_trig.then(|| {
         quote!(
             use self::common::sin_cos;
         )
     });
-    let float_methods = bodies.iter().any(|(b, _)| b.float_methods).then(super::no_std_import);
-    let fused_const = bodies
-        .iter()
-        .zip(&variants)
-        .find(|(_, (fuse, _))| *fuse)
-        .map(|((b, _), _)| {
-            let n = Literal::usize_unsuffixed(b.fused);
-            quote! {
-                /// Multiply-adds that the fused [`control_with_damping`] (built with
-                /// `target_feature = "fma"`) computes as one `mul_add` each: each is
-                /// one multiplication and one addition of [`CONTROL_COUNTS`].
-                pub const CONTROL_FUSED: usize = #n;
-            }
-        });
-    let functions = bodies.iter().map(|(b, cfg)| {
+    let float_methods = bodies.iter().any(|(b, ..)| b.float_methods).then(super::no_std_import);
+    let fused_const = bodies.iter().find(|(_, fuse, _)| *fuse).map(|(b, ..)| {
+        let n = Literal::usize_unsuffixed(b.fused);
+        quote! {
+            /// Multiply-adds that the fused [`control_with_damping`] (built with
+            /// `target_feature = "fma"`) computes as one `mul_add` each: each is
+            /// one multiplication and one addition of [`CONTROL_COUNTS`].
+            pub const CONTROL_FUSED: usize = #n;
+        }
+    });
+    let functions = bodies.iter().map(|(b, _, cfg)| {
         let statements = &b.statements;
         let (tm, rest) = b.outputs.split_at(dofs[0]);
         let ts = &rest[..dofs[1]];
