@@ -4,7 +4,9 @@
 //! most task Jacobians, so the damped solve is exercised), with the pair
 //! file's damping; and `control` is `control_with_damping` with it. The
 //! runtime modules equal it with the file's gains and parameters, and with
-//! changed ones (every gain scaled, a heavier last link on both arms).
+//! changed ones (every gain scaled, a heavier last link on both arms). The
+//! four pairs of `pairs_fma_always` (fused on every target) equal it on the
+//! same states.
 
 use symdyn::PairSpec;
 use symdyn::control::bilateral::{GENERAL_GAIN_NAMES, Law, OneDofLaw, Signals, control};
@@ -105,7 +107,9 @@ fn heavier(robot: &Robot, names: &[&str], values: &mut [f64]) -> Robot {
 }
 
 macro_rules! pair_test {
-    ($name:ident) => {
+    // `fused`: the pair is also in `pairs_fma_always` (its controller fused,
+    // `mul_add` on every target), checked on the same states.
+    ($name:ident $(, $fused:tt)?) => {
         #[test]
         fn $name() {
             use pairs::$name as generated;
@@ -155,6 +159,21 @@ macro_rules! pair_test {
                     &format!("{what}: slave"),
                 );
                 assert_eq!(generated::control(&gm, &gs), got, "{what}: control uses DAMPING");
+                $({
+                    let _ = stringify!($fused);
+                    use pairs_fma_always::$name as fused;
+                    assert!(fused::CONTROL_FUSED > 0, "{what}: nothing fused");
+                    let arm = |x: &Signals<f64>| fused::ArmSignals {
+                        q: x.q.clone().try_into().expect("the arm's joints"),
+                        qd: x.qd.clone().try_into().expect("the arm's joints"),
+                        qdd: x.qdd.clone().try_into().expect("the arm's joints"),
+                        wrench: x.wrench,
+                    };
+                    let got = fused::control_with_damping(&arm(m), &arm(s), &fused::Damping { w0: d.w0, k0: d.k0 });
+                    let what = format!("{what} fused");
+                    assert_close(got.tau_master.as_slice(), &want.master, REL, FLOOR, &format!("{what}: master"));
+                    assert_close(got.tau_slave.as_slice(), &want.slave, REL, FLOOR, &format!("{what}: slave"));
+                })?
             }
             // Runtime gains and parameters: the file's give the same torques;
             // changed gains (every one 1.3 times) and a heavier last link of
@@ -237,19 +256,19 @@ macro_rules! pair_test {
 }
 
 pair_test!(ch6_force_reflecting_servo);
-pair_test!(ch6_force_reflection);
+pair_test!(ch6_force_reflection, fused);
 pair_test!(ch6_kappa_0);
 pair_test!(ch6_kappa_0_5);
 pair_test!(ch6_kappa_0_8);
 pair_test!(ch6_position_servo);
 pair_test!(planar2_intervenient_no_acceleration);
 pair_test!(planar2_isomorphic);
-pair_test!(planar2_task);
+pair_test!(planar2_task, fused);
 pair_test!(planar2_virtual);
 pair_test!(planar2_virtual_no_acceleration);
 pair_test!(planar2_virtual_no_force);
-pair_test!(planar3_operator);
-pair_test!(puma560_stanford);
+pair_test!(planar3_operator, fused);
+pair_test!(puma560_stanford, fused);
 pair_test!(slider1_force_reflecting_servo);
 pair_test!(slider1_force_reflection);
 pair_test!(slider1_general);
@@ -259,54 +278,6 @@ pair_test!(slider1_kappa);
 pair_test!(slider1_no_acceleration);
 pair_test!(slider1_no_force);
 pair_test!(slider1_position_servo);
-
-/// The fused controllers (`mul_add` on every target, `pairs_fma_always`)
-/// equal the generic law as the unfused ones do.
-macro_rules! fused_pair_test {
-    ($name:ident) => {{
-        use pairs_fma_always::$name as fused;
-        let spec = load(stringify!($name));
-        let pair = spec.generic();
-        let d = fused::DAMPING;
-        let damping = fused::Damping { w0: d.w0, k0: d.k0 };
-        assert!(fused::CONTROL_FUSED > 0, "{}: nothing fused", stringify!($name));
-        let mut rng = Rng::new(0xF0_5ED);
-        for k in 0..200 {
-            let (m, s) = (signals(&mut rng, &spec.master), signals(&mut rng, &spec.slave));
-            let want = control(&pair, &m, &s).expect("the state fits the arms");
-            let arm = |x: &Signals<f64>| fused::ArmSignals {
-                q: x.q.clone().try_into().expect("the arm's joints"),
-                qd: x.qd.clone().try_into().expect("the arm's joints"),
-                qdd: x.qdd.clone().try_into().expect("the arm's joints"),
-                wrench: x.wrench,
-            };
-            let got = fused::control_with_damping(&arm(&m), &arm(&s), &damping);
-            let what = format!("{} fused case {k}", stringify!($name));
-            assert_close(
-                got.tau_master.as_slice(),
-                &want.master,
-                REL,
-                FLOOR,
-                &format!("{what}: master"),
-            );
-            assert_close(
-                got.tau_slave.as_slice(),
-                &want.slave,
-                REL,
-                FLOOR,
-                &format!("{what}: slave"),
-            );
-        }
-    }};
-}
-
-#[test]
-fn fused_controllers_match_the_generic_law() {
-    fused_pair_test!(puma560_stanford);
-    fused_pair_test!(planar2_task);
-    fused_pair_test!(planar3_operator);
-    fused_pair_test!(ch6_force_reflection);
-}
 
 /// Every shipped pair file has a test above.
 #[test]
@@ -320,8 +291,10 @@ fn every_pair_is_checked() {
         .collect();
     names.sort();
     for name in names {
+        let plain = format!("pair_test!({name});");
+        let with_fused = format!("pair_test!({name}, fused);");
         assert!(
-            tested.contains(&format!("pair_test!({name});")),
+            tested.contains(&plain) || tested.contains(&with_fused),
             "robots/pairs/{name}.yaml has no test"
         );
     }

@@ -150,6 +150,38 @@ impl<'ast> Visit<'ast> for Operators {
     }
 }
 
+/// The value of the `usize` constant `name` among `items`.
+fn usize_const(items: &[syn::Item], name: &str) -> usize {
+    items
+        .iter()
+        .find_map(|i| match i {
+            syn::Item::Const(c) if c.ident == name => match &*c.expr {
+                syn::Expr::Lit(syn::ExprLit {
+                    lit: syn::Lit::Int(v), ..
+                }) => Some(v.base10_parse().unwrap()),
+                _ => None,
+            },
+            _ => None,
+        })
+        .unwrap_or_else(|| panic!("{name}"))
+}
+
+/// Whether `f` is the fused variant (`cfg(target_feature = "fma")`) or the
+/// unfused one (`cfg(not(...))`); any other `cfg` is an error.
+fn is_fused_variant(f: &syn::ItemFn) -> bool {
+    let cfg: Vec<String> = f
+        .attrs
+        .iter()
+        .filter(|a| a.path().is_ident("cfg"))
+        .map(|a| quote::quote!(#a).to_string())
+        .collect();
+    match cfg.as_slice() {
+        [c] if c == "# [cfg (target_feature = \"fma\")]" => true,
+        [c] if c == "# [cfg (not (target_feature = \"fma\"))]" => false,
+        other => panic!("{}: cfg {other:?}", f.sig.ident),
+    }
+}
+
 /// Counts from an `OpCounts { .. }` struct literal.
 fn counts_literal(s: &syn::ExprStruct) -> OpCounts {
     let mut counts = OpCounts::default();
@@ -394,21 +426,7 @@ fn fused_and_lane_functions_emit_exactly_their_counted_operations() {
                 panic!("first item is the module")
             };
             let items = &m.content.as_ref().unwrap().1;
-            let fused_const = |name: &str| -> usize {
-                let want = format!("{}_FUSED", name.to_uppercase());
-                items
-                    .iter()
-                    .find_map(|i| match i {
-                        syn::Item::Const(c) if c.ident == want => match &*c.expr {
-                            syn::Expr::Lit(syn::ExprLit {
-                                lit: syn::Lit::Int(v), ..
-                            }) => Some(v.base10_parse().unwrap()),
-                            _ => None,
-                        },
-                        _ => None,
-                    })
-                    .unwrap_or_else(|| panic!("{want}"))
-            };
+            let fused_const = |name: &str| usize_const(items, &format!("{}_FUSED", name.to_uppercase()));
             let mut seen = BTreeMap::new();
             for item in items {
                 let syn::Item::Fn(f) = item else { continue };
@@ -416,17 +434,7 @@ fn fused_and_lane_functions_emit_exactly_their_counted_operations() {
                 if name == "sin_cos" || name == "rac" {
                     continue;
                 }
-                let cfg: Vec<String> = f
-                    .attrs
-                    .iter()
-                    .filter(|a| a.path().is_ident("cfg"))
-                    .map(|a| quote::quote!(#a).to_string())
-                    .collect();
-                let fused = match cfg.as_slice() {
-                    [c] if c == "# [cfg (target_feature = \"fma\")]" => true,
-                    [c] if c == "# [cfg (not (target_feature = \"fma\"))]" => false,
-                    other => panic!("{name}: cfg {other:?}"),
-                };
+                let fused = is_fused_variant(f);
                 let base = name.strip_suffix("_x4").unwrap_or(&name);
                 let function = if base == "rac_with_damping" { "rac" } else { base };
                 let mut ops = Operators::default();
@@ -720,18 +728,7 @@ fn pair_controllers_emit_exactly_their_counted_operations() {
         };
         let items = &m.content.as_ref().unwrap().1;
         let what = spec.name.clone();
-        let fused_pairs = items
-            .iter()
-            .find_map(|item| match item {
-                syn::Item::Const(c) if c.ident == "CONTROL_FUSED" => match &*c.expr {
-                    syn::Expr::Lit(syn::ExprLit {
-                        lit: syn::Lit::Int(v), ..
-                    }) => Some(v.base10_parse::<usize>().unwrap()),
-                    _ => None,
-                },
-                _ => None,
-            })
-            .unwrap_or_else(|| panic!("{what}: CONTROL_FUSED"));
+        let fused_pairs = usize_const(items, "CONTROL_FUSED");
         // Fused under `cfg(target_feature = "fma")`, unfused otherwise: each
         // variant's operators, and whether it is the fused one.
         let variants: Vec<(bool, Operators)> = items
@@ -741,20 +738,9 @@ fn pair_controllers_emit_exactly_their_counted_operations() {
                 _ => None,
             })
             .map(|f| {
-                let cfg: Vec<String> = f
-                    .attrs
-                    .iter()
-                    .filter(|a| a.path().is_ident("cfg"))
-                    .map(|a| quote::quote!(#a).to_string())
-                    .collect();
-                let fused = match cfg.as_slice() {
-                    [c] if c == "# [cfg (target_feature = \"fma\")]" => true,
-                    [c] if c == "# [cfg (not (target_feature = \"fma\"))]" => false,
-                    other => panic!("{what}: cfg {other:?}"),
-                };
                 let mut ops = Operators::default();
                 ops.visit_block(&f.block);
-                (fused, ops)
+                (is_fused_variant(f), ops)
             })
             .collect();
         let fused: Vec<bool> = variants.iter().map(|v| v.0).collect();
