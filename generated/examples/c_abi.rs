@@ -1,5 +1,6 @@
-//! A C ABI over the generated PUMA 560 `forward_kinematics`,
-//! `inverse_dynamics`, `mass_matrix` and `sin_cos`, the functions' operation
+//! A C ABI over the generated PUMA 560 `forward_kinematics`, `jacobian`,
+//! `tip_velocity`, `jdot_qdot`, `inverse_dynamics`, `mass_matrix` and
+//! `sin_cos`, the functions' operation
 //! counts, and the generic Luh recursion, so that programs in other languages
 //! can time them side by side with their own code in one process
 //! (`generated/pinocchio/run.sh` links it with Pinocchio's numeric algorithms,
@@ -232,6 +233,65 @@ pub unsafe extern "C" fn symdyn_puma560_mass_matrix(n: usize, q: *const f64, m: 
     }
 }
 
+/// Values per state of a Jacobian (6 x 6, column by column: linear velocity of
+/// the tool point over angular, world coordinates).
+pub const JACOBIAN_VALUES: usize = 36;
+
+/// `j[k] = jacobian(q[k])` for `k < n` by the generated code: rows of 6
+/// doubles in, of [`JACOBIAN_VALUES`] out; nothing is read or written if
+/// `n == 0`.
+///
+/// # Safety
+/// For `n > 0`, as for [`rows`] with rows of 6 doubles in and 36 out.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn symdyn_puma560_jacobian(n: usize, q: *const f64, j: *mut f64) {
+    if n == 0 {
+        return;
+    }
+    // SAFETY: forwarded from the caller, n > 0.
+    let ([q], j) = unsafe { rows::<1, 6, JACOBIAN_VALUES>(n, [q], j) };
+    for k in 0..n {
+        j[k].copy_from_slice(folded::jacobian(&q[k]).as_slice());
+    }
+}
+
+/// `v[k] = tip_velocity(q[k], qd[k])` for `k < n` by the generated code (the
+/// tool point's linear velocity, then the angular velocity, world
+/// coordinates): rows of 6 doubles; nothing is read or written if `n == 0`.
+///
+/// # Safety
+/// For `n > 0`, as for [`rows`] with rows of 6 doubles in and out.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn symdyn_puma560_tip_velocity(n: usize, q: *const f64, qd: *const f64, v: *mut f64) {
+    if n == 0 {
+        return;
+    }
+    // SAFETY: forwarded from the caller, n > 0.
+    let ([q, qd], v) = unsafe { rows::<2, 6, 6>(n, [q, qd], v) };
+    for k in 0..n {
+        v[k].copy_from_slice(folded::tip_velocity(&q[k], &qd[k]).as_slice());
+    }
+}
+
+/// `a[k] = jdot_qdot(q[k], qd[k])` for `k < n` by the generated code (the
+/// tool point's classical acceleration at zero joint acceleration, then the
+/// angular one, world coordinates): rows of 6 doubles; nothing is read or
+/// written if `n == 0`.
+///
+/// # Safety
+/// For `n > 0`, as for [`rows`] with rows of 6 doubles in and out.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn symdyn_puma560_jdot_qdot(n: usize, q: *const f64, qd: *const f64, a: *mut f64) {
+    if n == 0 {
+        return;
+    }
+    // SAFETY: forwarded from the caller, n > 0.
+    let ([q, qd], a) = unsafe { rows::<2, 6, 6>(n, [q, qd], a) };
+    for k in 0..n {
+        a[k].copy_from_slice(folded::jdot_qdot(&q[k], &qd[k]).as_slice());
+    }
+}
+
 /// `out[k] = [sin q[k], cos q[k]]` (6 sines, then 6 cosines) for `k < n` by
 /// the generated module's batched `sin_cos`, which its functions call for the
 /// joint angles: for scale beside the C library's `sin` and `cos`. Rows of 6
@@ -256,7 +316,8 @@ pub unsafe extern "C" fn symdyn_puma560_sin_cos(n: usize, q: *const f64, out: *m
 /// Writes the operation counts of one generated function, `mul, add, neg,
 /// div, sqrt, trig` (its `OpCounts`, as emitted), into `out[0 .. 6]`:
 /// `which` 0 is `forward_kinematics`, 1 `inverse_dynamics` (with its wrench),
-/// 2 `mass_matrix`. Returns 0; 1 for any other `which` (nothing is written).
+/// 2 `mass_matrix`, 3 `jacobian`, 4 `tip_velocity`, 5 `jdot_qdot`. Returns 0;
+/// 1 for any other `which` (nothing is written).
 ///
 /// # Safety
 /// `out` must be non-null, aligned for `usize` and valid for writing 6 values
@@ -267,6 +328,9 @@ pub unsafe extern "C" fn symdyn_puma560_op_counts(which: u32, out: *mut usize) -
         0 => folded::FORWARD_KINEMATICS_COUNTS,
         1 => folded::INVERSE_DYNAMICS_COUNTS,
         2 => folded::MASS_MATRIX_COUNTS,
+        3 => folded::JACOBIAN_COUNTS,
+        4 => folded::TIP_VELOCITY_COUNTS,
+        5 => folded::JDOT_QDOT_COUNTS,
         _ => return 1,
     };
     for (i, v) in [c.mul, c.add, c.neg, c.div, c.sqrt, c.trig].into_iter().enumerate() {

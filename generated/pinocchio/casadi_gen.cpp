@@ -2,8 +2,10 @@
 // would write it: the model of puma560_model.hpp (built from
 // robots/puma560.yaml's values through the C ABI) cast to casadi::SX, then
 // Pinocchio's rnea (without and with the tool wrench), forwardKinematics plus
-// updateFramePlacement (the tool pose) and crba (LOCAL convention, Pinocchio's
-// default) evaluated on symbols, each made a casadi::Function and written as C
+// updateFramePlacement (the tool pose), computeFrameJacobian, getFrameVelocity
+// and getFrameClassicalAcceleration (the tool point, LOCAL_WORLD_ALIGNED: world
+// axes, as symdyn's jacobian, tip_velocity and jdot_qdot) and crba (LOCAL
+// convention, Pinocchio's default) evaluated on symbols, each made a casadi::Function and written as C
 // by casadi::CodeGenerator. Prints the operation counts of each Function, read
 // from its instruction list, beside symdyn's counts of the same computation.
 // Built and run by run.sh beside this.
@@ -12,7 +14,10 @@
 //   writes, for each PREFIX, DIR/PREFIX_puma560.c and .h with the functions
 //   PREFIX_rnea (q, v, a -> tau), PREFIX_rnea_fext (q, v, a, wrench -> tau),
 //   PREFIX_fk (q -> the tool frame's rotation column by column, then the tool
-//   point: 12 values) and PREFIX_crba (q -> M, 6 x 6, both triangles), built
+//   point: 12 values), PREFIX_jacobian (q -> J, 6 x 6: linear rows over
+//   angular), PREFIX_tip_velocity (q, v -> 6), PREFIX_jdot_qdot (q, v -> the
+//   classical acceleration at a = 0: 6) and PREFIX_crba (q -> M, 6 x 6, both
+//   triangles), built
 //   with CasADi's default options, and DIR/PREFIX_cse_puma560.c and .h with
 //   PREFIX_cse_rnea etc., the same Functions built with the option "cse"
 //   (common subexpression elimination). ID_COUNTS is symdyn's count of
@@ -157,6 +162,17 @@ int main(int argc, char **argv) {
   const pinocchio::SE3Tpl<SX> &pose = pinocchio::updateFramePlacement(ad_model, data, tool);
   const SX fk = SX::vertcat({SX::reshape(to_sx(pose.rotation()), 9, 1), to_sx(pose.translation())});
 
+  Eigen::Matrix<SX, 6, puma560::kDof> jac = Eigen::Matrix<SX, 6, puma560::kDof>::Zero();
+  pinocchio::computeFrameJacobian(ad_model, data, eq, tool, pinocchio::LOCAL_WORLD_ALIGNED, jac);
+  const SX jacobian = to_sx(jac);
+
+  pinocchio::forwardKinematics(ad_model, data, eq, ev);
+  const SX velocity = to_sx(pinocchio::getFrameVelocity(ad_model, data, tool, pinocchio::LOCAL_WORLD_ALIGNED).toVector());
+
+  pinocchio::forwardKinematics(ad_model, data, eq, ev, Vec6::Zero().eval());
+  const SX jdot_qdot =
+      to_sx(pinocchio::getFrameClassicalAcceleration(ad_model, data, tool, pinocchio::LOCAL_WORLD_ALIGNED).toVector());
+
   pinocchio::crba(ad_model, data, eq, pinocchio::Convention::LOCAL);
   Eigen::Matrix<SX, puma560::kDof, puma560::kDof> m = data.M;
   for (int r = 1; r < puma560::kDof; ++r)  // crba fills the upper triangle
@@ -175,11 +191,15 @@ int main(int argc, char **argv) {
           casadi::Function(prefix + "_rnea_fext", {q, v, a, w}, {tau_fext}, {"q", "v", "a", "wrench"}, {"tau"}, opts),
           casadi::Function(prefix + "_fk", {q}, {fk}, {"q"}, {"pose"}, opts),
           casadi::Function(prefix + "_crba", {q}, {mass}, {"q"}, {"M"}, opts),
+          casadi::Function(prefix + "_jacobian", {q}, {jacobian}, {"q"}, {"J"}, opts),
+          casadi::Function(prefix + "_tip_velocity", {q, v}, {velocity}, {"q", "v"}, {"velocity"}, opts),
+          casadi::Function(prefix + "_jdot_qdot", {q, v}, {jdot_qdot}, {"q", "v"}, {"jdot_qdot"}, opts),
       };
       if (p == 3) {
         // The counts do not depend on the names: once per set of options.
         // symdyn's: 0 = forward_kinematics, 1 = inverse_dynamics (with its
-        // wrench), 2 = mass_matrix.
+        // wrench), 2 = mass_matrix, 3 = jacobian, 4 = tip_velocity, 5 =
+        // jdot_qdot.
         std::printf("\nOperations of CasADi's Functions (%s), from their instruction lists, beside symdyn's (add:\n"
                     "additions and subtractions; trig: the angles whose sine or cosine is taken):\n\n",
                     cse ? "option cse" : "default options");
@@ -189,6 +209,10 @@ int main(int argc, char **argv) {
         print_row("rnea with fext from the tool wrench / inverse_dynamics", count(functions[1]), symdyn_counts(1));
         print_row("forwardKinematics + updateFramePlacement / forward_kinematics", count(functions[2]), symdyn_counts(0));
         print_row("crba (LOCAL), lower triangle copied / mass_matrix", count(functions[3]), symdyn_counts(2));
+        print_row("computeFrameJacobian (LOCAL_WORLD_ALIGNED) / jacobian", count(functions[4]), symdyn_counts(3));
+        print_row("forwardKinematics (q, v) + getFrameVelocity / tip_velocity", count(functions[5]), symdyn_counts(4));
+        print_row("forwardKinematics (q, v, 0) + getFrameClassicalAcceleration / jdot_qdot", count(functions[6]),
+                  symdyn_counts(5));
       }
       casadi::CodeGenerator gen(prefix + "_puma560.c", casadi::Dict{{"with_header", true}});
       for (const casadi::Function &f : functions) gen.add(f);

@@ -1,11 +1,12 @@
-// The PUMA 560's forward kinematics, inverse dynamics (without and with a tool
-// wrench) and mass matrix timed side by side in one process: symdyn's
+// The PUMA 560's forward kinematics, Jacobian, tip velocity, Jdot qdot, inverse
+// dynamics (without and with a tool wrench) and mass matrix timed side by side
+// in one process: symdyn's
 // generated code (and, for the inverse dynamics, its generic Luh recursion)
 // through the C ABI of generated/examples/c_abi.rs; the C that Pinocchio's
-// CasADi code generation writes for rnea, forwardKinematics and crba
-// (casadi_gen.cpp), with CasADi's default options and with its option cse, each
+// CasADi code generation writes for rnea, forwardKinematics, the frame
+// Jacobian, velocity and classical acceleration, and crba (casadi_gen.cpp), with CasADi's default options and with its option cse, each
 // compiled by gcc at two sets of flags (two objects, distinct symbol prefixes);
-// Pinocchio's numeric rnea, forwardKinematics and crba; and, for the inverse
+// Pinocchio's numeric algorithms for the same; and, for the inverse
 // dynamics without wrench, a hand-written C++ recursion (Luh, Walker and Paul,
 // in link coordinates); and, for scale, symdyn's batched sin_cos of the joint
 // angles beside the C library's sin and cos. Every code gets the same 1,000 random states and must
@@ -15,7 +16,9 @@
 // Conventions, as symdyn's: the wrench [f, n] is what the tool applies to the
 // environment, world coordinates, moment about the tool point (Pinocchio gets it
 // as fext on the last joint, puma560_model.hpp); a pose is the tool frame's
-// rotation in the world column by column, then the tool point; M is the whole
+// rotation in the world column by column, then the tool point; J (column by
+// column), the tip velocity and Jdot qdot are the tool point's, world axes,
+// linear over angular (Pinocchio's LOCAL_WORLD_ALIGNED); M is the whole
 // symmetric matrix (Pinocchio's crba fills the upper triangle; the lower one is
 // copied from it).
 //
@@ -183,11 +186,14 @@ class CasadiBatch {
 
 struct CasadiSet {
   std::string label;
-  CasadiFn rnea, rnea_fext, fk, crba;
-  CasadiWork rnea_work, rnea_fext_work, fk_work, crba_work;
+  CasadiFn rnea, rnea_fext, fk, crba, jacobian, tip_velocity, jdot_qdot;
+  CasadiWork rnea_work, rnea_fext_work, fk_work, crba_work, jacobian_work, tip_velocity_work, jdot_qdot_work;
 };
-#define PUMA560_CASADI_SET(P, LABEL) \
-  CasadiSet { LABEL, P##_rnea, P##_rnea_fext, P##_fk, P##_crba, P##_rnea_work, P##_rnea_fext_work, P##_fk_work, P##_crba_work }
+#define PUMA560_CASADI_SET(P, LABEL)                                                                              \
+  CasadiSet {                                                                                                     \
+    LABEL, P##_rnea, P##_rnea_fext, P##_fk, P##_crba, P##_jacobian, P##_tip_velocity, P##_jdot_qdot, P##_rnea_work, \
+        P##_rnea_fext_work, P##_fk_work, P##_crba_work, P##_jacobian_work, P##_tip_velocity_work, P##_jdot_qdot_work \
+  }
 
 struct Code {
   std::string name;
@@ -320,6 +326,55 @@ int main(int argc, char **argv) {
                           }
                         }});
     suites.push_back(std::move(fk));
+  }
+  {
+    Suite jac{"Jacobian (tool point, world axes)", SYMDYN_JACOBIAN_VALUES, {}};
+    jac.codes.push_back({"symdyn generated jacobian", [&] { symdyn_puma560_jacobian(kStates, q[0].data(), out.data()); }});
+    for (const CasadiSet &s : sets)
+      jac.codes.push_back(casadi(s, "jacobian", s.jacobian, s.jacobian_work, {q.data()}, SYMDYN_JACOBIAN_VALUES));
+    jac.codes.push_back({"Pinocchio numeric computeFrameJacobian (LOCAL_WORLD_ALIGNED)", [&] {
+                           pinocchio::Data::Matrix6x j = pinocchio::Data::Matrix6x::Zero(6, model.nv);
+                           for (size_t k = 0; k < kStates; ++k) {
+                             eq = Eigen::Map<const Eigen::Matrix<double, kDof, 1>>(q[k].data());
+                             pinocchio::computeFrameJacobian(model, data, eq, tool, pinocchio::LOCAL_WORLD_ALIGNED, j);
+                             Eigen::Map<Eigen::Matrix<double, 6, kDof>>(out.data() + k * SYMDYN_JACOBIAN_VALUES) = j;
+                           }
+                         }});
+    suites.push_back(std::move(jac));
+  }
+  {
+    Suite tv{"tip velocity (tool point, world axes)", 6, {}};
+    tv.codes.push_back({"symdyn generated tip_velocity",
+                        [&] { symdyn_puma560_tip_velocity(kStates, q[0].data(), qd[0].data(), out.data()); }});
+    for (const CasadiSet &s : sets)
+      tv.codes.push_back(casadi(s, "tip_velocity", s.tip_velocity, s.tip_velocity_work, {q.data(), qd.data()}, 6));
+    tv.codes.push_back({"Pinocchio numeric forwardKinematics (q, v), getFrameVelocity", [&] {
+                          for (size_t k = 0; k < kStates; ++k) {
+                            load(k);
+                            pinocchio::forwardKinematics(model, data, eq, eqd);
+                            Eigen::Map<Eigen::Matrix<double, 6, 1>>(out.data() + k * 6) =
+                                pinocchio::getFrameVelocity(model, data, tool, pinocchio::LOCAL_WORLD_ALIGNED).toVector();
+                          }
+                        }});
+    suites.push_back(std::move(tv));
+  }
+  {
+    Suite ja{"Jdot qdot (tool point's classical acceleration at zero joint acceleration, world axes)", 6, {}};
+    ja.codes.push_back({"symdyn generated jdot_qdot",
+                        [&] { symdyn_puma560_jdot_qdot(kStates, q[0].data(), qd[0].data(), out.data()); }});
+    for (const CasadiSet &s : sets)
+      ja.codes.push_back(casadi(s, "jdot_qdot", s.jdot_qdot, s.jdot_qdot_work, {q.data(), qd.data()}, 6));
+    ja.codes.push_back({"Pinocchio numeric forwardKinematics (q, v, 0), getFrameClassicalAcceleration", [&] {
+                          const Eigen::Matrix<double, kDof, 1> rest = Eigen::Matrix<double, kDof, 1>::Zero();
+                          for (size_t k = 0; k < kStates; ++k) {
+                            load(k);
+                            pinocchio::forwardKinematics(model, data, eq, eqd, rest);
+                            Eigen::Map<Eigen::Matrix<double, 6, 1>>(out.data() + k * 6) =
+                                pinocchio::getFrameClassicalAcceleration(model, data, tool, pinocchio::LOCAL_WORLD_ALIGNED)
+                                    .toVector();
+                          }
+                        }});
+    suites.push_back(std::move(ja));
   }
   {
     Suite mm{"mass matrix", SYMDYN_MASS_MATRIX_VALUES, {}};

@@ -1,8 +1,9 @@
 #!/bin/sh
-# The PUMA 560 in one process: symdyn's generated forward kinematics, inverse
-# dynamics (without and with a tool wrench) and mass matrix, and its generic
-# Luh recursion; the C that Pinocchio's CasADi code generation writes for the
-# same computations (casadi_gen.cpp), compiled by gcc at two sets of flags;
+# The PUMA 560 in one process: symdyn's generated forward kinematics, Jacobian,
+# tip velocity, Jdot qdot, inverse dynamics (without and with a tool wrench)
+# and mass matrix, and its generic Luh recursion; the C that Pinocchio's CasADi
+# code generation writes for the same computations (casadi_gen.cpp), compiled
+# by gcc at two sets of flags;
 # Pinocchio's numeric algorithms; and a hand-written C++ recursion
 # (puma560.cpp). Prints the machine and the versions, the operation counts of
 # CasADi's functions beside symdyn's, then the agreement checks and the timing
