@@ -65,16 +65,18 @@ fn main() -> Result<(), symdyn::Error> {
         ));
     }
     // Trigonometry supplied by the caller (issue 16 item 4): the `_trig`
-    // variants beside every function, folded and runtime.
+    // variants beside every function, the four-lane ones (`_x4_trig`)
+    // included, folded and runtime.
     for (name, mode) in [("trig", ParamMode::Folded), ("trig_runtime", ParamMode::Runtime)] {
         Builder::new()
             .params(mode)
             .trig_inputs(true)
+            .lanes(4)
             .out_dir(out.join(name))
             .print_warnings(false)
             .compile(&arms)?;
         lib.push_str(&format!(
-            "/// The PUMA 560 and the Stanford arm, {} parameters, optimal frames, with the `_trig` functions taking the joint angles' sines and cosines.\npub mod {name} {{ include!(\"{name}/robots.rs\"); }}\n",
+            "/// The PUMA 560 and the Stanford arm, {} parameters, optimal frames, with the `_trig` functions taking the joint angles' sines and cosines, and the four-lane functions (`_x4`, `_x4_trig`).\npub mod {name} {{ include!(\"{name}/robots.rs\"); }}\n",
             mode.name()
         ));
     }

@@ -3,10 +3,12 @@
 //! 560 and the Stanford arm: equal bit for bit, since every lane performs
 //! exactly the scalar function's operations in the same order (with fused
 //! multiply-add too: both sides fuse the same products, in `fma_always`
-//! always and in `fma` when the build has FMA).
+//! always and in `fma` when the build has FMA). The four-lane functions of
+//! supplied trigonometry (`_x4_trig`, with `trig_inputs(true)` too) against
+//! the four-lane functions of the same module, folded and runtime.
 
 use symdyn::{JointKind, Robot};
-use symdyn_generated::{fma, fma_always, unfused};
+use symdyn_generated::{fma, fma_always, trig, trig_runtime, unfused};
 use symdyn_test_support::{Rng, joint_range, workspace_root};
 
 const STATES: usize = 400;
@@ -145,6 +147,115 @@ fn stanford_lanes_equal_four_scalar_calls() {
     check_lanes!(fma::stanford, &robot, "stanford fma");
     check_lanes!(fma_always::stanford, &robot, "stanford fma_always");
     check_lanes!(unfused::stanford, &robot, "stanford unfused");
+}
+
+/// `_x4_trig` against `_x4` of the same module (`$params`: the runtime
+/// parameters), bit for bit: given the module's own `sin_cos` of each
+/// state's angles, with the entries they must not read (`q` of the revolute
+/// joints, `sin_q` and `cos_q` of a prismatic one) NaN.
+macro_rules! check_lanes_trig {
+    ($m:path, $robot:expr, $label:expr $(, $params:expr)?) => {{
+        use $m as g;
+        let robot: &Robot = $robot;
+        let revolute: Vec<bool> = robot.joints.iter().map(|j| j.kind == JointKind::Revolute).collect();
+        $(let p = $params;)?
+        for (b, (lanes, wrench, states)) in batches(robot, 0x7A16).into_iter().enumerate() {
+            let [q, qd, qdd] = &lanes;
+            let mut sin_q = [[f64::NAN; 4]; 6];
+            let mut cos_q = [[f64::NAN; 4]; 6];
+            let mut q_read = *q;
+            for (k, state) in states.iter().enumerate() {
+                let (s, c) = g::sin_cos(state.0);
+                for j in 0..6 {
+                    if revolute[j] {
+                        (sin_q[j][k], cos_q[j][k]) = (s[j], c[j]);
+                        q_read[j][k] = f64::NAN;
+                    }
+                }
+            }
+            let p4 = (
+                g::forward_kinematics_x4(q $(, { let _ = $params; &p })?),
+                g::jacobian_x4(q $(, { let _ = $params; &p })?),
+                g::tip_velocity_x4(q, qd $(, { let _ = $params; &p })?),
+                g::jdot_qdot_x4(q, qd $(, { let _ = $params; &p })?),
+                g::inverse_dynamics_x4(q, qd, qdd, &wrench $(, { let _ = $params; &p })?),
+                g::mass_matrix_x4(q $(, { let _ = $params; &p })?),
+                g::unified_x4(q, qd, qdd, &wrench $(, { let _ = $params; &p })?),
+            );
+            let t = (&sin_q, &cos_q);
+            let got = (
+                g::forward_kinematics_x4_trig(t.0, t.1, &q_read $(, { let _ = $params; &p })?),
+                g::jacobian_x4_trig(t.0, t.1, &q_read $(, { let _ = $params; &p })?),
+                g::tip_velocity_x4_trig(t.0, t.1, &q_read, qd $(, { let _ = $params; &p })?),
+                g::jdot_qdot_x4_trig(t.0, t.1, &q_read, qd $(, { let _ = $params; &p })?),
+                g::inverse_dynamics_x4_trig(t.0, t.1, &q_read, qd, qdd, &wrench $(, { let _ = $params; &p })?),
+                g::mass_matrix_x4_trig(t.0, t.1, &q_read $(, { let _ = $params; &p })?),
+                g::unified_x4_trig(t.0, t.1, &q_read, qd, qdd, &wrench $(, { let _ = $params; &p })?),
+            );
+            // One lane of every output, in a fixed order.
+            type Matrix = [[[f64; 4]; 6]; 6];
+            type Vector = [[f64; 4]; 6];
+            type Outputs = (g::PoseX4, Matrix, Vector, Vector, Vector, Matrix, g::UnifiedX4);
+            let flat = |o: &Outputs, k: usize| {
+                let u = &o.6;
+                vec![
+                    ("forward_kinematics", [lane_rows(&o.0.rotation, k), lane(&o.0.position, k)].concat()),
+                    ("jacobian", lane_rows(&o.1, k)),
+                    ("tip_velocity", lane(&o.2, k)),
+                    ("jdot_qdot", lane(&o.3, k)),
+                    ("inverse_dynamics", lane(&o.4, k)),
+                    ("mass_matrix", lane_rows(&o.5, k)),
+                    (
+                        "unified",
+                        [
+                            lane_rows(&u.pose.rotation, k),
+                            lane(&u.pose.position, k),
+                            lane_rows(&u.jacobian, k),
+                            lane(&u.velocity, k),
+                            lane(&u.jdot_qdot, k),
+                            lane(&u.tau, k),
+                            lane_rows(&u.mass_matrix, k),
+                        ]
+                        .concat(),
+                    ),
+                ]
+            };
+            for k in 0..4 {
+                for ((f, a), (_, w)) in flat(&got, k).iter().zip(&flat(&p4, k)) {
+                    same(a, w, &format!("{} batch {b} lane {k}: {f}_x4_trig vs {f}_x4", $label));
+                }
+            }
+        }
+    }};
+}
+
+#[test]
+fn four_lane_trig_functions_equal_the_four_lane_ones() {
+    for name in ["puma560", "stanford"] {
+        let robot = symdyn::load(workspace_root().join(format!("robots/{name}.yaml"))).unwrap();
+        match name {
+            "puma560" => {
+                check_lanes!(trig::puma560, &robot, "trig::puma560");
+                check_lanes_trig!(trig::puma560, &robot, "trig::puma560");
+                check_lanes_trig!(
+                    trig_runtime::puma560,
+                    &robot,
+                    "trig_runtime::puma560",
+                    trig_runtime::puma560::Params::default()
+                );
+            }
+            _ => {
+                check_lanes!(trig::stanford, &robot, "trig::stanford");
+                check_lanes_trig!(trig::stanford, &robot, "trig::stanford");
+                check_lanes_trig!(
+                    trig_runtime::stanford,
+                    &robot,
+                    "trig_runtime::stanford",
+                    trig_runtime::stanford::Params::default()
+                );
+            }
+        }
+    }
 }
 
 /// On a build without FMA, the module built with `fma` (its unfused

@@ -208,8 +208,11 @@ impl Builder {
     /// replaced by the inputs, with a `<FUNCTION>_TRIG_COUNTS` constant each
     /// (the counts but those angles' trig); given the module's own
     /// `sin_cos(*q)` it returns exactly what the normal function returns. The
-    /// other functions are unchanged; with [`lanes`](Builder::lanes) the
-    /// four-lane functions have no such variant.
+    /// other functions are unchanged. With [`lanes`](Builder::lanes) the
+    /// four-lane functions have such a variant too, `<function>_x4_trig(sin_q,
+    /// cos_q, q, ...)` with `sin_q` and `cos_q` `&[[f64; 4]; DOF]` (element
+    /// `[j][k]`: joint `j` of state `k`), which returns exactly what
+    /// `<function>_x4` returns given each state's `sin_cos`.
     ///
     /// ```
     /// let files = symdyn::Builder::new()

@@ -68,7 +68,8 @@ pub enum Command {
         lanes: usize,
         /// Trigonometry supplied by the caller: every function also as
         /// `<function>_trig(sin_q, cos_q, q, ...)`, taking the joint angles'
-        /// sines and cosines instead of computing them.
+        /// sines and cosines instead of computing them (with --lanes 4 the
+        /// four-lane ones too, `<function>_x4_trig`).
         #[arg(long)]
         trig_inputs: bool,
         /// The floating-point type: f64, or f32 (single precision for

@@ -5,7 +5,11 @@
 //! default: fused when the build has FMA, e.g. `RUSTFLAGS="-C
 //! target-cpu=native"` on a CPU with it; the unfused fallback otherwise) and
 //! its four-lane functions, and `fma_always::puma560` (fused on every target:
-//! without hardware FMA each `mul_add` is a library call).
+//! without hardware FMA each `mul_add` is a library call); and, for what the
+//! joint angles' trigonometry costs inside a function, the `_trig` and
+//! `_x4_trig` functions of `trig::puma560` (`trig_inputs(true).lanes(4)`)
+//! given sines and cosines computed beforehand, against the same module's
+//! functions that compute them.
 //!
 //! Timing: each row alternates two batches of 1,000 states (the order
 //! alternating by round) and keeps the per-round ratio, as
@@ -25,6 +29,7 @@ use std::time::Instant;
 
 use symdyn_generated::fma::puma560 as fma;
 use symdyn_generated::fma_always::puma560 as always;
+use symdyn_generated::trig::puma560 as trig;
 use symdyn_generated::unfused::puma560 as unfused;
 
 const STATES: usize = 1000;
@@ -35,6 +40,9 @@ struct Work {
     qd: Vec<[f64; 6]>,
     qdd: Vec<[f64; 6]>,
     lanes: Vec<[[[f64; 4]; 6]; 3]>,
+    /// The sines and cosines of `q`, one by one and four per lane array.
+    trig: Vec<[[f64; 6]; 2]>,
+    lane_trig: Vec<[[[f64; 4]; 6]; 2]>,
 }
 
 impl Work {
@@ -62,7 +70,19 @@ impl Work {
                 [pack(&q), pack(&qd), pack(&qdd)]
             })
             .collect();
-        Work { q, qd, qdd, lanes }
+        let trig: Vec<[[f64; 6]; 2]> = q.iter().map(|q| trig::sin_cos(*q).into()).collect();
+        let lane_trig = trig
+            .chunks(4)
+            .map(|t| std::array::from_fn(|f| std::array::from_fn(|i| std::array::from_fn(|k| t[k][f][i]))))
+            .collect();
+        Work {
+            q,
+            qd,
+            qdd,
+            lanes,
+            trig,
+            lane_trig,
+        }
     }
 }
 
@@ -91,13 +111,13 @@ macro_rules! batches {
 }
 
 macro_rules! lane_batches {
-    ($($name:ident: |$l:ident| $lanes:expr;)*) => {
+    ($($name:ident: |$l:ident, $t:tt| $lanes:expr;)*) => {
         $(
             #[inline(never)]
             fn $name(w: &Work) -> f64 {
                 let w = black_box(w);
                 let mut sum = 0.0;
-                for $l in &w.lanes {
+                for ($l, $t) in w.lanes.iter().zip(&w.lane_trig) {
                     sum += $lanes;
                 }
                 sum
@@ -116,22 +136,26 @@ batches! {
     batch_fk_fma: |w, k| { let p = fma::forward_kinematics(&w.q[k]); p.rotation.sum() + p.position.sum() };
     batch_unified_unfused: |w, k| { let u = unfused::unified(&w.q[k], &w.qd[k], &w.qdd[k], &W0); u.tau.sum() + u.mass_matrix.sum() + u.jacobian.sum() + u.jdot_qdot.sum() };
     batch_unified_fma: |w, k| { let u = fma::unified(&w.q[k], &w.qd[k], &w.qdd[k], &W0); u.tau.sum() + u.mass_matrix.sum() + u.jacobian.sum() + u.jdot_qdot.sum() };
+    batch_id_trig_module: |w, k| trig::inverse_dynamics(&w.q[k], &w.qd[k], &w.qdd[k], &W0).sum();
+    batch_id_trig: |w, k| { let [s, c] = &w.trig[k]; trig::inverse_dynamics_trig(s, c, &w.q[k], &w.qd[k], &w.qdd[k], &W0).sum() };
     batch_sc: |w, k| { let (s, c) = fma::sin_cos(w.q[k]); s.iter().sum::<f64>() + c.iter().sum::<f64>() };
     batch_sc_std: |w, k| w.q[k].iter().map(|x| { let (s, c) = x.sin_cos(); s + c }).sum::<f64>();
 }
 
 lane_batches! {
-    batch_id_x4: |l| sum4(&fma::inverse_dynamics_x4(&l[0], &l[1], &l[2], &W0X4));
-    batch_mm_x4: |l| fma::mass_matrix_x4(&l[0]).iter().map(sum4).sum::<f64>();
-    batch_fk_x4: |l| { let p = fma::forward_kinematics_x4(&l[0]); p.rotation.iter().map(sum4).sum::<f64>() + sum4(&p.position) };
-    batch_unified_x4: |l| { let u = fma::unified_x4(&l[0], &l[1], &l[2], &W0X4); sum4(&u.tau) + u.mass_matrix.iter().map(sum4).sum::<f64>() + u.jacobian.iter().map(sum4).sum::<f64>() + sum4(&u.jdot_qdot) };
-    batch_sc_x4: |l| { let (s, c) = fma::sin_cos_x4(fma::to_lanes(&l[0])); s.iter().chain(&c).map(|v| v.0.iter().sum::<f64>()).sum::<f64>() };
+    batch_id_x4: |l, _| sum4(&fma::inverse_dynamics_x4(&l[0], &l[1], &l[2], &W0X4));
+    batch_mm_x4: |l, _| fma::mass_matrix_x4(&l[0]).iter().map(sum4).sum::<f64>();
+    batch_fk_x4: |l, _| { let p = fma::forward_kinematics_x4(&l[0]); p.rotation.iter().map(sum4).sum::<f64>() + sum4(&p.position) };
+    batch_unified_x4: |l, _| { let u = fma::unified_x4(&l[0], &l[1], &l[2], &W0X4); sum4(&u.tau) + u.mass_matrix.iter().map(sum4).sum::<f64>() + u.jacobian.iter().map(sum4).sum::<f64>() + sum4(&u.jdot_qdot) };
+    batch_id_x4_trig_module: |l, _| sum4(&trig::inverse_dynamics_x4(&l[0], &l[1], &l[2], &W0X4));
+    batch_id_x4_trig: |l, t| sum4(&trig::inverse_dynamics_x4_trig(&t[0], &t[1], &l[0], &l[1], &l[2], &W0X4));
+    batch_sc_x4: |l, _| { let (s, c) = fma::sin_cos_x4(fma::to_lanes(&l[0])); s.iter().chain(&c).map(|v| v.0.iter().sum::<f64>()).sum::<f64>() };
 }
 
 type Batch = fn(&Work) -> f64;
 
 /// (row name, what is compared, left batch, right batch): ratio = right / left.
-const ROWS: [(&str, &str, Batch, Batch); 14] = [
+const ROWS: [(&str, &str, Batch, Batch); 16] = [
     (
         "id_fma",
         "inverse_dynamics: fma vs unfused",
@@ -181,6 +205,18 @@ const ROWS: [(&str, &str, Batch, Batch); 14] = [
         "unified: fma x4 vs fma scalar",
         batch_unified_x4,
         batch_unified_fma,
+    ),
+    (
+        "id_trig",
+        "inverse_dynamics: sines and cosines supplied (_trig) vs computed",
+        batch_id_trig,
+        batch_id_trig_module,
+    ),
+    (
+        "id_x4_trig",
+        "inverse_dynamics: x4 with sines and cosines supplied (_x4_trig) vs x4",
+        batch_id_x4_trig,
+        batch_id_x4_trig_module,
     ),
     (
         "sc",

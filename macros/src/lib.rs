@@ -25,8 +25,8 @@
 //! four-lane functions `inverse_dynamics_x4`, ... too, as `Builder::lanes`),
 //! `trig_inputs` (`true` or `false`; default `false`: with `true`, the
 //! functions taking the joint angles' sines and cosines,
-//! `inverse_dynamics_trig(sin_q, cos_q, q, ...)`, ... too, as
-//! `Builder::trig_inputs`), `scalar` (`f64` or `f32`; default `f64`: with
+//! `inverse_dynamics_trig(sin_q, cos_q, q, ...)`, ... too, and with `lanes
+//! = 4` `inverse_dynamics_x4_trig`, ..., as `Builder::trig_inputs`), `scalar` (`f64` or `f32`; default `f64`: with
 //! `f32`, single-precision code for microcontrollers, as `Builder::scalar`;
 //! not with `lanes = 4` or `fma = true`).
 //!

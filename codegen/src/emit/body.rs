@@ -443,9 +443,11 @@ impl Emitter<'_> {
                 angles[k].2 = name;
             }
         }
-        if self.style.trig_inputs && !self.style.lanes {
+        if self.style.trig_inputs {
             // An angle that is `q[j]` itself: its sine and cosine are the
-            // arguments `sin_q[j]`, `cos_q[j]`; the others stay below.
+            // arguments `sin_q[j]`, `cos_q[j]` (over lanes, as
+            // `F64x4`s); the others stay below.
+            let lanes = self.style.lanes;
             let mut supplied = TokenStream::new();
             angles.retain(|(a, s, c)| {
                 let Node::Leaf(k) = self.g.node(*a) else { return true };
@@ -453,11 +455,15 @@ impl Emitter<'_> {
                     return true;
                 };
                 let index = Literal::usize_unsuffixed(j);
+                let (sin, cos) = match lanes {
+                    true => (quote!(F64x4(sin_q[#index])), quote!(F64x4(cos_q[#index]))),
+                    false => (quote!(sin_q[#index]), quote!(cos_q[#index])),
+                };
                 if let Some(s) = s {
-                    supplied.extend(quote! { let #s = sin_q[#index]; });
+                    supplied.extend(quote! { let #s = #sin; });
                 }
                 if let Some(c) = c {
-                    supplied.extend(quote! { let #c = cos_q[#index]; });
+                    supplied.extend(quote! { let #c = #cos; });
                 }
                 self.reads_trig.insert(j);
                 false

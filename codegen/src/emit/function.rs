@@ -281,18 +281,25 @@ pub(crate) fn function(
     let b = body::body(&r.graph, &r.leaves, &named, joint_names, param_name, calls, style);
     let is_rac = rec.function == Function::Rac;
     let lanes = style.lanes;
-    let trig = style.trig_inputs && !lanes;
+    let trig = style.trig_inputs;
     let base = match is_rac {
         true => "rac_with_damping",
         false => rec.function.name(),
     };
-    let name = match (lanes, trig) {
-        (true, _) => format_ident!("{base}_x4"),
-        (false, true) => format_ident!("{base}_trig"),
-        (false, false) => format_ident!("{base}"),
+    // The function the `_trig` form computes from supplied trigonometry.
+    let of = match lanes {
+        true => format!("{base}_x4"),
+        false => base.to_string(),
+    };
+    let name = match trig {
+        true => format_ident!("{of}_trig"),
+        false => format_ident!("{of}"),
     };
     // The supplied sines and cosines come first.
-    let trig_args = trig.then(|| quote!(sin_q: &[f64; DOF], cos_q: &[f64; DOF],));
+    let trig_args = trig.then(|| match lanes {
+        true => quote!(sin_q: &[[f64; 4]; DOF], cos_q: &[[f64; 4]; DOF],),
+        false => quote!(sin_q: &[f64; DOF], cos_q: &[f64; DOF],),
+    });
     let trig_unused = (trig && b.reads_trig.is_empty()).then(|| quote!(let _ = (sin_q, cos_q);));
     let arg_names =
         |args: &[Arg]| -> Vec<Ident> { args.iter().map(|a| Ident::new(a.name(), Span::call_site())).collect() };
@@ -396,26 +403,40 @@ pub(crate) fn function(
                 true => "RAC_TRIG_COUNTS".to_string(),
                 false => format!("{}_TRIG_COUNTS", rec.function.name().to_uppercase()),
             };
+            // The element of an angle, and where the sines and cosines the
+            // function would compute come from.
+            let (element, computed) = match lanes {
+                false => (
+                    "[j]",
+                    format!("`(sin_q, cos_q) = sin_cos(*q)` (this module's [`sin_cos`], as [`{of}`] computes them)"),
+                ),
+                true => (
+                    "[j][k]",
+                    format!(
+                        "the sines and cosines of each state's angles by this module's [`sin_cos`] (as \
+                         [`sin_cos_x4`] computes them for [`{of}`], lane by lane)"
+                    ),
+                ),
+            };
             let same = match b.reads_trig.is_empty() {
                 true => format!(
-                    "The body is [`{base}`]'s: it has no joint angle whose sine and cosine it could read, \
-                     and returns exactly what [`{base}`] returns."
+                    "The body is [`{of}`]'s: it has no joint angle whose sine and cosine it could read, \
+                     and returns exactly what [`{of}`] returns."
                 ),
                 false => format!(
-                    "The body is [`{base}`]'s with its sines and cosines of those angles replaced by the \
-                     inputs: the same operations but the trig of {} angles (`{counts_name}`). With \
-                     `(sin_q, cos_q) = sin_cos(*q)` (this module's [`sin_cos`], as [`{base}`] computes \
-                     them) it returns exactly what [`{base}`] returns, bit for bit.",
+                    "The body is [`{of}`]'s with its sines and cosines of those angles replaced by the \
+                     inputs: the same operations but the trig of {} angles (`{counts_name}`). With {computed} \
+                     it returns exactly what [`{of}`] returns, bit for bit.",
                     b.reads_trig.len()
                 ),
             };
             format!(
-                "[`{base}`] with the sines and cosines of the joint angles supplied by the caller: `sin_q[j]` \
-                 and `cos_q[j]` are the sine and cosine of `q[j]`.\n\n\
+                "[`{of}`] with the sines and cosines of the joint angles supplied by the caller: \
+                 `sin_q{element}` and `cos_q{element}` are the sine and cosine of `q{element}`.\n\n\
                  Reads `sin_q` and `cos_q` at {} (the revolute joints whose angle is `q[j]` itself), `q` at \
                  {} (prismatic joints, and a revolute joint whose angle has a constant offset in these link \
                  frames, such as a D-H theta in general mode: its sine and cosine are computed from `q` as in \
-                 [`{base}`]), and no other entry: passing the whole `q` with its sines and cosines is always \
+                 [`{of}`]), and no other entry: passing the whole `q` with its sines and cosines is always \
                  right.\n\n{same}",
                 joint_list(&b.reads_trig, joint_names),
                 joint_list(&b.reads_q, joint_names),

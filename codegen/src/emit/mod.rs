@@ -632,13 +632,17 @@ pub(crate) fn module(
     let mut float_methods = false;
     let variants = fused_variants(options.fma());
     // (lanes, trig inputs): the scalar functions, those taking sines and
-    // cosines, the four-lane ones.
+    // cosines, the four-lane ones, and the four-lane ones taking sines and
+    // cosines.
     let mut styles = vec![(false, false)];
     if options.trig_inputs {
         styles.push((false, true));
     }
     if options.lanes {
         styles.push((true, false));
+        if options.trig_inputs {
+            styles.push((true, true));
+        }
     }
     let mut bodies = TokenStream::new();
     // The angles each function's `_trig` variant reads (the same in each variant).
