@@ -9,7 +9,8 @@
 //! joint angles' trigonometry costs inside a function, the `_trig` and
 //! `_x4_trig` functions of `trig::puma560` (`trig_inputs(true).lanes(4)`)
 //! given sines and cosines computed beforehand, against the same module's
-//! functions that compute them.
+//! functions that compute them; and single precision, `f32::puma560`
+//! (`ScalarType::F32`, unfused as `f32` code is) against `unfused::puma560`.
 //!
 //! Timing: each row alternates two batches of 1,000 states (the order
 //! alternating by round) and keeps the per-round ratio, as
@@ -27,6 +28,7 @@
 use std::hint::black_box;
 use std::time::Instant;
 
+use symdyn_generated::f32::puma560 as single;
 use symdyn_generated::fma::puma560 as fma;
 use symdyn_generated::fma_always::puma560 as always;
 use symdyn_generated::trig::puma560 as trig;
@@ -43,6 +45,8 @@ struct Work {
     /// The sines and cosines of `q`, one by one and four per lane array.
     trig: Vec<[[f64; 6]; 2]>,
     lane_trig: Vec<[[[f64; 4]; 6]; 2]>,
+    /// The states in `f32`.
+    single: Vec<[[f32; 6]; 3]>,
 }
 
 impl Work {
@@ -75,6 +79,10 @@ impl Work {
             .chunks(4)
             .map(|t| std::array::from_fn(|f| std::array::from_fn(|i| std::array::from_fn(|k| t[k][f][i]))))
             .collect();
+        let narrow = |x: &[f64; 6]| x.map(|v| v as f32);
+        let single = (0..STATES)
+            .map(|k| [narrow(&q[k]), narrow(&qd[k]), narrow(&qdd[k])])
+            .collect();
         Work {
             q,
             qd,
@@ -82,6 +90,7 @@ impl Work {
             lanes,
             trig,
             lane_trig,
+            single,
         }
     }
 }
@@ -138,6 +147,8 @@ batches! {
     batch_unified_fma: |w, k| { let u = fma::unified(&w.q[k], &w.qd[k], &w.qdd[k], &W0); u.tau.sum() + u.mass_matrix.sum() + u.jacobian.sum() + u.jdot_qdot.sum() };
     batch_id_trig_module: |w, k| trig::inverse_dynamics(&w.q[k], &w.qd[k], &w.qdd[k], &W0).sum();
     batch_id_trig: |w, k| { let [s, c] = &w.trig[k]; trig::inverse_dynamics_trig(s, c, &w.q[k], &w.qd[k], &w.qdd[k], &W0).sum() };
+    batch_id_f32: |w, k| { let [q, qd, qdd] = &w.single[k]; f64::from(single::inverse_dynamics(q, qd, qdd, &[0.0; 6]).sum()) };
+    batch_mm_f32: |w, k| f64::from(single::mass_matrix(&w.single[k][0]).sum());
     batch_sc: |w, k| { let (s, c) = fma::sin_cos(w.q[k]); s.iter().sum::<f64>() + c.iter().sum::<f64>() };
     batch_sc_std: |w, k| w.q[k].iter().map(|x| { let (s, c) = x.sin_cos(); s + c }).sum::<f64>();
 }
@@ -155,7 +166,7 @@ lane_batches! {
 type Batch = fn(&Work) -> f64;
 
 /// (row name, what is compared, left batch, right batch): ratio = right / left.
-const ROWS: [(&str, &str, Batch, Batch); 16] = [
+const ROWS: [(&str, &str, Batch, Batch); 18] = [
     (
         "id_fma",
         "inverse_dynamics: fma vs unfused",
@@ -217,6 +228,18 @@ const ROWS: [(&str, &str, Batch, Batch); 16] = [
         "inverse_dynamics: x4 with sines and cosines supplied (_x4_trig) vs x4",
         batch_id_x4_trig,
         batch_id_x4_trig_module,
+    ),
+    (
+        "id_f32",
+        "inverse_dynamics: f32 vs f64 (both unfused)",
+        batch_id_f32,
+        batch_id_unfused,
+    ),
+    (
+        "mm_f32",
+        "mass_matrix: f32 vs f64 (both unfused)",
+        batch_mm_f32,
+        batch_mm_unfused,
     ),
     (
         "sc",
