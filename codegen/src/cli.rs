@@ -366,6 +366,27 @@ pub fn execute(command: &Command) -> Result<(), Error> {
                         ),
                     });
                 }
+                // The robot-only options, which would otherwise be ignored.
+                let mut robot_only = Vec::new();
+                if *frames != FrameChoice::Optimal {
+                    robot_only.push(format!("--frames {}", frames.name()));
+                }
+                if *lanes != 1 {
+                    robot_only.push(format!("--lanes {lanes}"));
+                }
+                if *trig_inputs {
+                    robot_only.push("--trig-inputs".to_string());
+                }
+                if !robot_only.is_empty() {
+                    return Err(Error::Usage {
+                        message: format!(
+                            "emit: {} apply to robots; a pair's module has its arms' functions in the optimal \
+                             frames, one state per call, and its controller (for a pair file: --params, --fma, \
+                             --no-fma)",
+                            robot_only.join(", ")
+                        ),
+                    });
+                }
                 // A pair: optimal frames, folded or runtime.
                 let (specs, generated) =
                     pipeline::generate_pairs(&[robot.as_path()], (*params).into(), fma.unwrap_or_default())?;

@@ -670,6 +670,11 @@ fn emit_options_give_the_builders_bytes() {
             trig_inputs,
             "{args:?}"
         );
+        assert_eq!(
+            printed.contains("pub fn inverse_dynamics_x4_trig("),
+            trig_inputs && lanes == 4,
+            "{args:?}"
+        );
         // Fused variants by default in f64, never in f32 or with --no-fma.
         let fused = scalar == ScalarType::F64 && fma != Some(false);
         assert_eq!(printed.contains("pub const INVERSE_DYNAMICS_FUSED"), fused, "{args:?}");
@@ -682,7 +687,8 @@ fn emit_options_give_the_builders_bytes() {
 }
 
 /// `--scalar` names what it accepts for an unknown type, and `--scalar f32`
-/// with `--lanes 4` or `--fma` is refused, saying why and what to use.
+/// with `--lanes 4` or `--fma` is refused, saying why and what to use; for a
+/// pair file every robot-only option is refused.
 #[test]
 fn emit_scalar_errors_say_what_is_accepted() {
     let run = |args: &[&str]| {
@@ -703,6 +709,22 @@ fn emit_scalar_errors_say_what_is_accepted() {
     assert!(e.contains("scalar f32 with fma is not supported"), "{e}");
     let e = run(&["robots/pairs/puma560_stanford.yaml", "--scalar", "f32"]);
     assert!(e.contains("a pair's module is f64"), "{e}");
+    // The other robot-only options are refused for a pair file, each named.
+    for (args, named) in [
+        (&["--lanes", "4"][..], "--lanes 4"),
+        (&["--trig-inputs"][..], "--trig-inputs"),
+        (&["--frames", "thesis"][..], "--frames thesis"),
+        (
+            &["--lanes", "4", "--trig-inputs"][..],
+            "--lanes 4, --trig-inputs apply to robots",
+        ),
+    ] {
+        let e = run(&[&["robots/pairs/puma560_stanford.yaml"][..], args].concat());
+        assert!(
+            e.contains(named) && e.contains("for a pair file: --params, --fma, --no-fma"),
+            "{args:?}: {e}"
+        );
+    }
 }
 
 /// The text of each `pub mod <name> {` block at the top level of a generated
