@@ -462,8 +462,10 @@ fn every_urdf_arm_function_on_extreme_inputs_neither_panics_nor_allocates() {
 }
 
 /// Every pair's controller, folded and runtime, and its arms' modules.
+/// Each pair of robots/pairs/ (those marked `fused` also in
+/// `pairs_fma_always`, whose controller is fused on every target).
 macro_rules! pairs {
-    ($($name:ident),* $(,)?) => {
+    ($($name:ident $($fused:ident)?),* $(,)?) => {
         #[test]
         fn every_pair_controller_on_extreme_inputs_neither_panics_nor_allocates() {
             let mut tally = Tally::default();
@@ -478,6 +480,14 @@ macro_rules! pairs {
                         let damping = f::Damping { w0: v, k0: v };
                         tally.check(what("control"), || f::control(&master, &slave));
                         tally.check(what("control_with_damping"), || f::control_with_damping(&master, &slave, &damping));
+                        $({
+                            let _ = stringify!($fused);
+                            use pairs_fma_always::$name as ff;
+                            let master = ff::ArmSignals::<{ ff::MASTER_DOF }> { q: master.q, qd: master.qd, qdd: master.qdd, wrench: master.wrench };
+                            let slave = ff::ArmSignals::<{ ff::SLAVE_DOF }> { q: slave.q, qd: slave.qd, qdd: slave.qdd, wrench: slave.wrench };
+                            let damping = ff::Damping { w0: v, k0: v };
+                            tally.check(what("fused control_with_damping"), || ff::control_with_damping(&master, &slave, &damping));
+                        })?
                         let master = r::ArmSignals::<{ r::MASTER_DOF }> { q: master.q, qd: master.qd, qdd: master.qdd, wrench: master.wrench };
                         let slave = r::ArmSignals::<{ r::SLAVE_DOF }> { q: slave.q, qd: slave.qd, qdd: slave.qdd, wrench: slave.wrench };
                         let damping = r::Damping { w0: v, k0: v };
@@ -519,19 +529,19 @@ macro_rules! pairs {
 
 pairs!(
     ch6_force_reflecting_servo,
-    ch6_force_reflection,
+    ch6_force_reflection fused,
     ch6_kappa_0,
     ch6_kappa_0_5,
     ch6_kappa_0_8,
     ch6_position_servo,
     planar2_intervenient_no_acceleration,
     planar2_isomorphic,
-    planar2_task,
+    planar2_task fused,
     planar2_virtual,
     planar2_virtual_no_acceleration,
     planar2_virtual_no_force,
-    planar3_operator,
-    puma560_stanford,
+    planar3_operator fused,
+    puma560_stanford fused,
     slider1_force_reflecting_servo,
     slider1_force_reflection,
     slider1_general,
@@ -542,28 +552,6 @@ pairs!(
     slider1_no_force,
     slider1_position_servo,
 );
-
-/// The fused controllers (`mul_add` on every target) of `pairs_fma_always`.
-#[test]
-fn fused_pair_controllers_on_extreme_inputs_neither_panic_nor_allocate() {
-    let mut tally = Tally::default();
-    macro_rules! fused {
-        ($($name:ident),*) => {$({
-            use pairs_fma_always::$name as f;
-            for v in VALUES {
-                for one in [None, Some(0), Some(5)] {
-                    let what = move || format!("{} fused control at {v:e} ({one:?})", stringify!($name));
-                    let master = f::ArmSignals::<{ f::MASTER_DOF }> { q: fill(v, one), qd: fill(v, one), qdd: fill(v, one), wrench: fill(v, one) };
-                    let slave = f::ArmSignals::<{ f::SLAVE_DOF }> { q: fill(v, one), qd: fill(v, one), qdd: fill(v, one), wrench: fill(v, one) };
-                    let damping = f::Damping { w0: v, k0: v };
-                    tally.check(what, || f::control_with_damping(&master, &slave, &damping));
-                }
-            }
-        })*};
-    }
-    fused!(puma560_stanford, planar2_task, planar3_operator, ch6_force_reflection);
-    tally.assert_clean("fused pair controllers");
-}
 
 /// The numeric solves every module shares (`common`), and `sin_cos`, at
 /// the sizes in use (1 to 7 unknowns, 1 to 6 equations, square or not).
