@@ -231,31 +231,16 @@ macro_rules! check_lanes_trig {
 
 #[test]
 fn four_lane_trig_functions_equal_the_four_lane_ones() {
-    for name in ["puma560", "stanford"] {
-        let robot = symdyn::load(workspace_root().join(format!("robots/{name}.yaml"))).unwrap();
-        match name {
-            "puma560" => {
-                check_lanes!(trig::puma560, &robot, "trig::puma560");
-                check_lanes_trig!(trig::puma560, &robot, "trig::puma560");
-                check_lanes_trig!(
-                    trig_runtime::puma560,
-                    &robot,
-                    "trig_runtime::puma560",
-                    trig_runtime::puma560::Params::default()
-                );
-            }
-            _ => {
-                check_lanes!(trig::stanford, &robot, "trig::stanford");
-                check_lanes_trig!(trig::stanford, &robot, "trig::stanford");
-                check_lanes_trig!(
-                    trig_runtime::stanford,
-                    &robot,
-                    "trig_runtime::stanford",
-                    trig_runtime::stanford::Params::default()
-                );
-            }
-        }
-    }
+    let puma560 = symdyn::load(workspace_root().join("robots/puma560.yaml")).unwrap();
+    check_lanes!(trig::puma560, &puma560, "trig::puma560");
+    check_lanes_trig!(trig::puma560, &puma560, "trig::puma560");
+    let p = trig_runtime::puma560::Params::default();
+    check_lanes_trig!(trig_runtime::puma560, &puma560, "trig_runtime::puma560", p);
+    let stanford = symdyn::load(workspace_root().join("robots/stanford.yaml")).unwrap();
+    check_lanes!(trig::stanford, &stanford, "trig::stanford");
+    check_lanes_trig!(trig::stanford, &stanford, "trig::stanford");
+    let p = trig_runtime::stanford::Params::default();
+    check_lanes_trig!(trig_runtime::stanford, &stanford, "trig_runtime::stanford", p);
 }
 
 /// On a build without FMA, the module built with `fma` (its unfused
