@@ -117,14 +117,10 @@ impl CodeOptions {
         trig_inputs: bool,
         scalar: ScalarType,
     ) -> Result<CodeOptions, crate::Error> {
-        let fma = match (fma, scalar) {
-            (Some(Fma::Target | Fma::Always), ScalarType::F32) => {
-                return Err(refused_with_f32("fma", "the fused variants are f64 only"));
-            }
-            (Some(fma), _) => fma,
-            (None, ScalarType::F64) => Fma::default(),
-            (None, ScalarType::F32) => Fma::Off,
-        };
+        let fma = fma.unwrap_or(match scalar {
+            ScalarType::F64 => Fma::default(),
+            ScalarType::F32 => Fma::Off,
+        });
         CodeOptions {
             fma,
             lanes,
@@ -134,17 +130,12 @@ impl CodeOptions {
         .check()
     }
 
-    /// The fusion the functions are emitted with: `f32` code is never fused.
-    fn fma(self) -> Fma {
-        match self.scalar {
-            ScalarType::F64 => self.fma,
-            ScalarType::F32 => Fma::Off,
-        }
-    }
-
     /// The options, or the error for a combination that is not supported:
-    /// `f32` code has no four-lane variants (and is never fused).
+    /// `f32` code is never fused and has no four-lane variants.
     pub(crate) fn check(self) -> Result<CodeOptions, crate::Error> {
+        if self.scalar == ScalarType::F32 && self.fma != Fma::Off {
+            return Err(refused_with_f32("fma", "the fused variants are f64 only"));
+        }
         if self.scalar == ScalarType::F32 && self.lanes {
             return Err(refused_with_f32(
                 "lanes 4",
@@ -602,7 +593,7 @@ pub(crate) fn module(
         let d = format!(" Operations of [`{}`]: {}.", rec.function.name(), rec.counts());
         items.extend(quote! { #[doc = #d] pub const #counts_name: OpCounts = #counts; });
     }
-    if options.fma() != Fma::Off {
+    if options.fma != Fma::Off {
         for rec in functions {
             let r = &rec.recording;
             let ids: Vec<crate::symbolic::Id> = r.outputs.values().flat_map(|v| v.ids()).collect();
@@ -630,7 +621,7 @@ pub(crate) fn module(
     let has_control = functions.iter().any(|f| f.function == Function::Rac);
     let mut uses_batched_trig = false;
     let mut float_methods = false;
-    let variants = fused_variants(options.fma());
+    let variants = fused_variants(options.fma);
     // (lanes, trig inputs): the scalar functions, those taking sines and
     // cosines, the four-lane ones, and the four-lane ones taking sines and
     // cosines.

@@ -337,7 +337,7 @@ fn emitted_operators_equal_the_counts_for_every_robot() {
 fn f32_functions_emit_exactly_their_counted_operations() {
     let options = emit::CodeOptions {
         scalar: emit::ScalarType::F32,
-        ..Default::default()
+        ..unfused()
     };
     for path in robot_files() {
         for mode in [Mode::Folded, Mode::Runtime] {
@@ -660,7 +660,7 @@ fn snapshots_are_current() {
         let path = workspace_root().join(format!("robots/{robot}.yaml"));
         let options = emit::CodeOptions {
             scalar: emit::ScalarType::F32,
-            ..Default::default()
+            ..unfused()
         };
         let text = generate_with(&path, Mode::Folded, options).1;
         let snapshot = dir.join(format!("{robot}_f32.rs"));
@@ -970,7 +970,7 @@ fn emitted_code_cannot_panic_allocate_or_be_unsafe() {
         let options = emit::CodeOptions {
             trig_inputs: true,
             scalar: emit::ScalarType::F32,
-            ..Default::default()
+            ..unfused()
         };
         for mode in [Mode::Folded, Mode::Runtime] {
             let what = format!("{} {} f32 trig_inputs", path.display(), mode.name());
