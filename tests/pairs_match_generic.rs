@@ -106,6 +106,19 @@ fn heavier(robot: &Robot, names: &[&str], values: &mut [f64]) -> Robot {
     changed
 }
 
+/// One arm's signals as the generated module `$m`'s `ArmSignals` (its
+/// arrays of the arm's joint count).
+macro_rules! arm_signals {
+    ($m:ident, $x:expr) => {
+        $m::ArmSignals {
+            q: $x.q.clone().try_into().expect("the arm's joints"),
+            qd: $x.qd.clone().try_into().expect("the arm's joints"),
+            qdd: $x.qdd.clone().try_into().expect("the arm's joints"),
+            wrench: $x.wrench,
+        }
+    };
+}
+
 macro_rules! pair_test {
     // `fused`: the pair is also in `pairs_fma_always` (its controller fused,
     // `mul_add` on every target), checked on the same states.
@@ -135,12 +148,7 @@ macro_rules! pair_test {
             }
             for (k, (m, s)) in cases.iter().enumerate() {
                 let want = control(&pair, m, s).expect("the state fits the arms");
-                let arm = |x: &Signals<f64>| generated::ArmSignals {
-                    q: x.q.clone().try_into().expect("the arm's joints"),
-                    qd: x.qd.clone().try_into().expect("the arm's joints"),
-                    qdd: x.qdd.clone().try_into().expect("the arm's joints"),
-                    wrench: x.wrench,
-                };
+                let arm = |x: &Signals<f64>| arm_signals!(generated, x);
                 let (gm, gs) = (arm(m), arm(s));
                 let got = generated::control_with_damping(&gm, &gs, &damping);
                 let what = format!("{} case {k}", stringify!($name));
@@ -163,12 +171,7 @@ macro_rules! pair_test {
                     let _ = stringify!($fused);
                     use pairs_fma_always::$name as fused;
                     assert!(fused::CONTROL_FUSED > 0, "{what}: nothing fused");
-                    let arm = |x: &Signals<f64>| fused::ArmSignals {
-                        q: x.q.clone().try_into().expect("the arm's joints"),
-                        qd: x.qd.clone().try_into().expect("the arm's joints"),
-                        qdd: x.qdd.clone().try_into().expect("the arm's joints"),
-                        wrench: x.wrench,
-                    };
+                    let arm = |x: &Signals<f64>| arm_signals!(fused, x);
                     let got = fused::control_with_damping(&arm(m), &arm(s), &fused::Damping { w0: d.w0, k0: d.k0 });
                     let what = format!("{what} fused");
                     assert_close(got.tau_master.as_slice(), &want.master, REL, FLOOR, &format!("{what}: master"));
@@ -210,12 +213,7 @@ macro_rules! pair_test {
             );
             let rd = runtime::Damping { w0: d.w0, k0: d.k0 };
             for (k, (m, s)) in cases.iter().enumerate().take(200) {
-                let arm = |x: &Signals<f64>| runtime::ArmSignals {
-                    q: x.q.clone().try_into().expect("the arm's joints"),
-                    qd: x.qd.clone().try_into().expect("the arm's joints"),
-                    qdd: x.qdd.clone().try_into().expect("the arm's joints"),
-                    wrench: x.wrench,
-                };
+                let arm = |x: &Signals<f64>| arm_signals!(runtime, x);
                 let (gm, gs) = (arm(m), arm(s));
                 let what = format!("{} runtime case {k}", stringify!($name));
                 let want = control(&pair, m, s).expect("fits");
