@@ -75,6 +75,23 @@ fn same(got: &[f64], want: &[f64], what: &str) {
     assert_eq!(bits(got), bits(want), "{what}: lanes {got:?} vs scalar {want:?}");
 }
 
+/// Lane `k` of every output of a four-lane `unified` (any module's
+/// `UnifiedX4`), in the order of the scalar `unified`'s fields.
+macro_rules! unified_lane {
+    ($u:expr, $k:expr) => {
+        [
+            lane_rows(&$u.pose.rotation, $k),
+            lane(&$u.pose.position, $k),
+            lane_rows(&$u.jacobian, $k),
+            lane(&$u.velocity, $k),
+            lane(&$u.jdot_qdot, $k),
+            lane(&$u.tau, $k),
+            lane_rows(&$u.mass_matrix, $k),
+        ]
+        .concat()
+    };
+}
+
 macro_rules! check_lanes {
     ($m:path, $robot:expr, $label:expr) => {{
         use $m as g;
@@ -117,17 +134,7 @@ macro_rules! check_lanes {
                     rows(&u.mass_matrix),
                 ]
                 .concat();
-                let got = [
-                    lane_rows(&all.pose.rotation, k),
-                    lane(&all.pose.position, k),
-                    lane_rows(&all.jacobian, k),
-                    lane(&all.velocity, k),
-                    lane(&all.jdot_qdot, k),
-                    lane(&all.tau, k),
-                    lane_rows(&all.mass_matrix, k),
-                ]
-                .concat();
-                same(&got, &want, &what("unified"));
+                same(&unified_lane!(all, k), &want, &what("unified"));
             }
         }
     }};
@@ -197,7 +204,6 @@ macro_rules! check_lanes_trig {
             type Vector = [[f64; 4]; 6];
             type Outputs = (g::PoseX4, Matrix, Vector, Vector, Vector, Matrix, g::UnifiedX4);
             let flat = |o: &Outputs, k: usize| {
-                let u = &o.6;
                 vec![
                     ("forward_kinematics", [lane_rows(&o.0.rotation, k), lane(&o.0.position, k)].concat()),
                     ("jacobian", lane_rows(&o.1, k)),
@@ -205,19 +211,7 @@ macro_rules! check_lanes_trig {
                     ("jdot_qdot", lane(&o.3, k)),
                     ("inverse_dynamics", lane(&o.4, k)),
                     ("mass_matrix", lane_rows(&o.5, k)),
-                    (
-                        "unified",
-                        [
-                            lane_rows(&u.pose.rotation, k),
-                            lane(&u.pose.position, k),
-                            lane_rows(&u.jacobian, k),
-                            lane(&u.velocity, k),
-                            lane(&u.jdot_qdot, k),
-                            lane(&u.tau, k),
-                            lane_rows(&u.mass_matrix, k),
-                        ]
-                        .concat(),
-                    ),
+                    ("unified", unified_lane!(o.6, k)),
                 ]
             };
             for k in 0..4 {
