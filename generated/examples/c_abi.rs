@@ -88,25 +88,33 @@ pub unsafe extern "C" fn symdyn_puma560_links(out: *mut f64) -> i32 {
     0
 }
 
-/// The inputs and outputs of one batch: `n` rows of `IN` doubles each for
-/// every input, `n` rows of `OUT` doubles for the output.
+/// Calls `f` on row `k` of every input and row `k` of the output, for each
+/// `k < n`: `n` rows of `IN` doubles each for every input, `n` rows of `OUT`
+/// doubles for the output; nothing is read or written if `n == 0`.
 ///
 /// # Safety
-/// `n > 0`; each pointer non-null and aligned for `f64`; each input valid for
-/// reading `IN * n` and `out` for writing `OUT * n` initialised doubles; `out`
-/// overlapping no input; nothing else writing to any of them (or reading `out`)
-/// during the call.
-unsafe fn rows<'a, const K: usize, const IN: usize, const OUT: usize>(
+/// For `n > 0`: each pointer non-null and aligned for `f64`; each input valid
+/// for reading `IN * n` and `out` for writing `OUT * n` initialised doubles;
+/// `out` overlapping no input; nothing else writing to any of them (or
+/// reading `out`) during the call.
+unsafe fn for_each_row<const K: usize, const IN: usize, const OUT: usize>(
     n: usize,
     inputs: [*const f64; K],
     out: *mut f64,
-) -> ([&'a [[f64; IN]]; K], &'a mut [[f64; OUT]]) {
-    // SAFETY: as the caller promises; [f64; N] has the alignment of f64.
-    unsafe {
+    mut f: impl FnMut([&[f64; IN]; K], &mut [f64; OUT]),
+) {
+    if n == 0 {
+        return;
+    }
+    // SAFETY: as the caller promises, n > 0; [f64; N] has the alignment of f64.
+    let (inputs, out) = unsafe {
         (
             inputs.map(|p| std::slice::from_raw_parts(p.cast::<[f64; IN]>(), n)),
             std::slice::from_raw_parts_mut(out.cast::<[f64; OUT]>(), n),
         )
+    };
+    for (k, out) in out.iter_mut().enumerate() {
+        f(inputs.map(|rows| &rows[k]), out);
     }
 }
 
@@ -115,7 +123,7 @@ unsafe fn rows<'a, const K: usize, const IN: usize, const OUT: usize>(
 /// is read or written if `n == 0`.
 ///
 /// # Safety
-/// For `n > 0`, as for [`rows`] with rows of 6 doubles in and out.
+/// For `n > 0`, as for [`for_each_row`] with rows of 6 doubles in and out.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn symdyn_puma560_inverse_dynamics(
     n: usize,
@@ -125,13 +133,11 @@ pub unsafe extern "C" fn symdyn_puma560_inverse_dynamics(
     wrench: *const f64,
     tau: *mut f64,
 ) {
-    if n == 0 {
-        return;
-    }
-    // SAFETY: forwarded from the caller, n > 0.
-    let ([q, qd, qdd, w], tau) = unsafe { rows::<4, 6, 6>(n, [q, qd, qdd, wrench], tau) };
-    for k in 0..n {
-        tau[k] = folded::inverse_dynamics(&q[k], &qd[k], &qdd[k], &w[k]).into();
+    // SAFETY: forwarded from the caller.
+    unsafe {
+        for_each_row::<4, 6, 6>(n, [q, qd, qdd, wrench], tau, |[q, qd, qdd, w], tau| {
+            *tau = folded::inverse_dynamics(q, qd, qdd, w).into();
+        })
     }
 }
 
@@ -140,7 +146,7 @@ pub unsafe extern "C" fn symdyn_puma560_inverse_dynamics(
 /// free). Rows of 6 doubles; nothing is read or written if `n == 0`.
 ///
 /// # Safety
-/// For `n > 0`, as for [`rows`] with rows of 6 doubles in and out.
+/// For `n > 0`, as for [`for_each_row`] with rows of 6 doubles in and out.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn symdyn_puma560_inverse_dynamics_without_wrench(
     n: usize,
@@ -149,13 +155,11 @@ pub unsafe extern "C" fn symdyn_puma560_inverse_dynamics_without_wrench(
     qdd: *const f64,
     tau: *mut f64,
 ) {
-    if n == 0 {
-        return;
-    }
-    // SAFETY: forwarded from the caller, n > 0.
-    let ([q, qd, qdd], tau) = unsafe { rows::<3, 6, 6>(n, [q, qd, qdd], tau) };
-    for k in 0..n {
-        tau[k] = folded::inverse_dynamics_without_wrench(&q[k], &qd[k], &qdd[k]).into();
+    // SAFETY: forwarded from the caller.
+    unsafe {
+        for_each_row::<3, 6, 6>(n, [q, qd, qdd], tau, |[q, qd, qdd], tau| {
+            *tau = folded::inverse_dynamics_without_wrench(q, qd, qdd).into();
+        })
     }
 }
 
@@ -164,7 +168,7 @@ pub unsafe extern "C" fn symdyn_puma560_inverse_dynamics_without_wrench(
 /// cannot be read (then nothing is written).
 ///
 /// # Safety
-/// For `n > 0`, as for [`rows`] with rows of 6 doubles in and out.
+/// For `n > 0`, as for [`for_each_row`] with rows of 6 doubles in and out.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn symdyn_puma560_generic_luh(
     n: usize,
@@ -175,14 +179,12 @@ pub unsafe extern "C" fn symdyn_puma560_generic_luh(
     tau: *mut f64,
 ) -> i32 {
     let Some(model) = model() else { return 1 };
-    if n == 0 {
-        return 0;
-    }
-    // SAFETY: forwarded from the caller, n > 0.
-    let ([q, qd, qdd, w], tau) = unsafe { rows::<4, 6, 6>(n, [q, qd, qdd, wrench], tau) };
-    for k in 0..n {
-        let t = luh::inverse_dynamics(model, &q[k], &qd[k], &qdd[k], Some(&Wrench::from_array(w[k])));
-        tau[k].copy_from_slice(&t);
+    // SAFETY: forwarded from the caller.
+    unsafe {
+        for_each_row::<4, 6, 6>(n, [q, qd, qdd, wrench], tau, |[q, qd, qdd, w], tau| {
+            let t = luh::inverse_dynamics(model, q, qd, qdd, Some(&Wrench::from_array(*w)));
+            tau.copy_from_slice(&t);
+        })
     }
     0
 }
@@ -200,18 +202,16 @@ pub const MASS_MATRIX_VALUES: usize = 36;
 /// point); nothing is read or written if `n == 0`.
 ///
 /// # Safety
-/// For `n > 0`, as for [`rows`] with rows of 6 doubles in and 12 out.
+/// For `n > 0`, as for [`for_each_row`] with rows of 6 doubles in and 12 out.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn symdyn_puma560_forward_kinematics(n: usize, q: *const f64, pose: *mut f64) {
-    if n == 0 {
-        return;
-    }
-    // SAFETY: forwarded from the caller, n > 0.
-    let ([q], pose) = unsafe { rows::<1, 6, POSE_VALUES>(n, [q], pose) };
-    for k in 0..n {
-        let p = folded::forward_kinematics(&q[k]);
-        pose[k][..9].copy_from_slice(p.rotation.as_slice());
-        pose[k][9..].copy_from_slice(p.position.as_slice());
+    // SAFETY: forwarded from the caller.
+    unsafe {
+        for_each_row::<1, 6, POSE_VALUES>(n, [q], pose, |[q], pose| {
+            let p = folded::forward_kinematics(q);
+            pose[..9].copy_from_slice(p.rotation.as_slice());
+            pose[9..].copy_from_slice(p.position.as_slice());
+        })
     }
 }
 
@@ -220,16 +220,14 @@ pub unsafe extern "C" fn symdyn_puma560_forward_kinematics(n: usize, q: *const f
 /// column by column); nothing is read or written if `n == 0`.
 ///
 /// # Safety
-/// For `n > 0`, as for [`rows`] with rows of 6 doubles in and 36 out.
+/// For `n > 0`, as for [`for_each_row`] with rows of 6 doubles in and 36 out.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn symdyn_puma560_mass_matrix(n: usize, q: *const f64, m: *mut f64) {
-    if n == 0 {
-        return;
-    }
-    // SAFETY: forwarded from the caller, n > 0.
-    let ([q], m) = unsafe { rows::<1, 6, MASS_MATRIX_VALUES>(n, [q], m) };
-    for k in 0..n {
-        m[k].copy_from_slice(folded::mass_matrix(&q[k]).as_slice());
+    // SAFETY: forwarded from the caller.
+    unsafe {
+        for_each_row::<1, 6, MASS_MATRIX_VALUES>(n, [q], m, |[q], m| {
+            m.copy_from_slice(folded::mass_matrix(q).as_slice());
+        })
     }
 }
 
@@ -242,16 +240,14 @@ pub const JACOBIAN_VALUES: usize = 36;
 /// `n == 0`.
 ///
 /// # Safety
-/// For `n > 0`, as for [`rows`] with rows of 6 doubles in and 36 out.
+/// For `n > 0`, as for [`for_each_row`] with rows of 6 doubles in and 36 out.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn symdyn_puma560_jacobian(n: usize, q: *const f64, j: *mut f64) {
-    if n == 0 {
-        return;
-    }
-    // SAFETY: forwarded from the caller, n > 0.
-    let ([q], j) = unsafe { rows::<1, 6, JACOBIAN_VALUES>(n, [q], j) };
-    for k in 0..n {
-        j[k].copy_from_slice(folded::jacobian(&q[k]).as_slice());
+    // SAFETY: forwarded from the caller.
+    unsafe {
+        for_each_row::<1, 6, JACOBIAN_VALUES>(n, [q], j, |[q], j| {
+            j.copy_from_slice(folded::jacobian(q).as_slice());
+        })
     }
 }
 
@@ -260,16 +256,14 @@ pub unsafe extern "C" fn symdyn_puma560_jacobian(n: usize, q: *const f64, j: *mu
 /// coordinates): rows of 6 doubles; nothing is read or written if `n == 0`.
 ///
 /// # Safety
-/// For `n > 0`, as for [`rows`] with rows of 6 doubles in and out.
+/// For `n > 0`, as for [`for_each_row`] with rows of 6 doubles in and out.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn symdyn_puma560_tip_velocity(n: usize, q: *const f64, qd: *const f64, v: *mut f64) {
-    if n == 0 {
-        return;
-    }
-    // SAFETY: forwarded from the caller, n > 0.
-    let ([q, qd], v) = unsafe { rows::<2, 6, 6>(n, [q, qd], v) };
-    for k in 0..n {
-        v[k].copy_from_slice(folded::tip_velocity(&q[k], &qd[k]).as_slice());
+    // SAFETY: forwarded from the caller.
+    unsafe {
+        for_each_row::<2, 6, 6>(n, [q, qd], v, |[q, qd], v| {
+            v.copy_from_slice(folded::tip_velocity(q, qd).as_slice());
+        })
     }
 }
 
@@ -279,16 +273,14 @@ pub unsafe extern "C" fn symdyn_puma560_tip_velocity(n: usize, q: *const f64, qd
 /// written if `n == 0`.
 ///
 /// # Safety
-/// For `n > 0`, as for [`rows`] with rows of 6 doubles in and out.
+/// For `n > 0`, as for [`for_each_row`] with rows of 6 doubles in and out.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn symdyn_puma560_jdot_qdot(n: usize, q: *const f64, qd: *const f64, a: *mut f64) {
-    if n == 0 {
-        return;
-    }
-    // SAFETY: forwarded from the caller, n > 0.
-    let ([q, qd], a) = unsafe { rows::<2, 6, 6>(n, [q, qd], a) };
-    for k in 0..n {
-        a[k].copy_from_slice(folded::jdot_qdot(&q[k], &qd[k]).as_slice());
+    // SAFETY: forwarded from the caller.
+    unsafe {
+        for_each_row::<2, 6, 6>(n, [q, qd], a, |[q, qd], a| {
+            a.copy_from_slice(folded::jdot_qdot(q, qd).as_slice());
+        })
     }
 }
 
@@ -298,18 +290,16 @@ pub unsafe extern "C" fn symdyn_puma560_jdot_qdot(n: usize, q: *const f64, qd: *
 /// doubles in, 12 out; nothing is read or written if `n == 0`.
 ///
 /// # Safety
-/// For `n > 0`, as for [`rows`] with rows of 6 doubles in and 12 out.
+/// For `n > 0`, as for [`for_each_row`] with rows of 6 doubles in and 12 out.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn symdyn_puma560_sin_cos(n: usize, q: *const f64, out: *mut f64) {
-    if n == 0 {
-        return;
-    }
-    // SAFETY: forwarded from the caller, n > 0.
-    let ([q], out) = unsafe { rows::<1, 6, 12>(n, [q], out) };
-    for k in 0..n {
-        let (s, c) = folded::sin_cos(q[k]);
-        out[k][..6].copy_from_slice(&s);
-        out[k][6..].copy_from_slice(&c);
+    // SAFETY: forwarded from the caller.
+    unsafe {
+        for_each_row::<1, 6, 12>(n, [q], out, |[q], out| {
+            let (s, c) = folded::sin_cos(*q);
+            out[..6].copy_from_slice(&s);
+            out[6..].copy_from_slice(&c);
+        })
     }
 }
 
